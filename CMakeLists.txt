@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(strider VERSION 0.1.0 LANGUAGES CXX)
+
+# strider: BipedalWalker (normal + hardcore) on Box2D 2.4, trained with ES and A3C
+# over ZeroMQ. One library per top-level folder; the `strider` program in app/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The environment's own arithmetic must round exactly as the reference does
+# (docs/parity.md): no fused multiply-add contraction, no fast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                    -ffp-contract=off -fno-fast-math)
+
+# Every library comes from a Debian 12 package (scripts/install-deps.sh).
+find_package(box2d 2.4.1 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(GTest REQUIRED CONFIG)
+find_package(benchmark REQUIRED CONFIG)
+
+add_subdirectory(common)
+add_subdirectory(env)
+add_subdirectory(tools)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

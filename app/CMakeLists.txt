@@ -1,0 +1,11 @@
+# The one command-line program, with a subcommand per job.
+add_executable(strider
+  main.cc
+  cmd_bench.cc
+  cmd_parity.cc
+  cmd_rollout.cc
+  seed_range.cc
+)
+target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider PRIVATE strider_env strider_parity strider_envbench CLI11::CLI11
+                      nlohmann_json::nlohmann_json)

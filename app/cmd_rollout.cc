@@ -1,0 +1,101 @@
+// strider rollout: one episode per seed with a scripted policy, on a fresh
+// environment each; per-episode lines, then a summary of the returns.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/seed_range.h"
+#include "env/episode.h"
+
+namespace strider::app {
+namespace {
+
+struct RolloutOptions {
+  std::string policy = "heuristic";  // zero | random | heuristic
+  std::string seeds = "0:10";        // A:B, half-open
+  bool hardcore = false;
+  bool jsonl = false;  // one JSON object per episode instead of text
+};
+
+void PrintEpisode(const env::EpisodeResult& e, bool jsonl) {
+  if (jsonl) {
+    nlohmann::ordered_json j;
+    j["seed"] = e.seed;
+    j["steps"] = e.steps;
+    j["ret"] = e.ret;
+    j["terminated"] = e.terminated;
+    j["truncated"] = e.truncated;
+    j["final_hull_x"] = static_cast<double>(e.final_hull_x);
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("seed=%llu steps=%d ret=%.3f terminated=%d truncated=%d final_hull_x=%.3f\n",
+                static_cast<unsigned long long>(e.seed), e.steps, e.ret, e.terminated ? 1 : 0,
+                e.truncated ? 1 : 0, static_cast<double>(e.final_hull_x));
+  }
+  std::fflush(stdout);
+}
+
+int Run(const RolloutOptions& o) {
+  const auto range = ParseSeedRange(o.seeds);
+  if (!range.ok()) {
+    std::fprintf(stderr, "strider rollout: %s\n", range.status().message().c_str());
+    return 2;
+  }
+  const auto kind = env::ParseScriptedPolicy(o.policy);
+  if (!kind) {
+    std::fprintf(stderr, "strider rollout: unknown policy '%s'; use zero, random or heuristic\n",
+                 o.policy.c_str());
+    return 2;
+  }
+  env::ScriptedPolicy policy(*kind);
+  double sum = 0, sum_sq = 0, lo = INFINITY, hi = -INFINITY;
+  long long steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (uint64_t seed = range->begin; seed < range->end; ++seed) {
+    env::BipedalWalker walker(env::WalkerOptions{.hardcore = o.hardcore});
+    const env::EpisodeResult e = env::RunEpisode(walker, seed, policy);
+    PrintEpisode(e, o.jsonl);
+    sum += e.ret;
+    sum_sq += e.ret * e.ret;
+    lo = std::min(lo, e.ret);
+    hi = std::max(hi, e.ret);
+    steps += e.steps;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto n = static_cast<double>(range->end - range->begin);
+  const double mean = sum / n;
+  const double stdev = std::sqrt(std::max(0.0, sum_sq / n - mean * mean));
+  // The summary goes to stderr with --jsonl so that stdout stays pure JSON Lines.
+  std::FILE* out = o.jsonl ? stderr : stdout;
+  std::fprintf(out,
+               "summary: %s %s episodes=%.0f return mean=%.3f std=%.3f min=%.3f max=%.3f "
+               "steps=%lld (%.0f steps/s)\n",
+               o.hardcore ? "hardcore" : "normal", o.policy.c_str(), n, mean, stdev, lo, hi, steps,
+               static_cast<double>(steps) / std::max(secs, 1e-9));
+  return 0;
+}
+
+}  // namespace
+
+void RegisterRollout(CLI::App& app) {
+  auto opts = std::make_shared<RolloutOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "rollout", "Run one episode per seed with a scripted policy and print the outcomes");
+  cmd->add_option("--policy", opts->policy, "zero | random | heuristic")
+      ->check(CLI::IsMember({"zero", "random", "heuristic"}))
+      ->capture_default_str();
+  cmd->add_option("--seeds", opts->seeds, "Environment seeds A:B (B exclusive)")
+      ->capture_default_str();
+  cmd->add_flag("--hardcore", opts->hardcore, "BipedalWalkerHardcore-v3 terrain");
+  cmd->add_flag("--jsonl", opts->jsonl,
+                "One JSON object per episode on stdout (keys seed, steps, ret, terminated, "
+                "truncated, final_hull_x); the summary goes to stderr");
+  cmd->callback([opts] { ExitCode() = Run(*opts); });
+}
+
+}  // namespace strider::app

@@ -1,0 +1,17 @@
+// The `strider` program's subcommands. Each Register* adds one subcommand with
+// its flags to the CLI11 app and sets the function that runs it; flags are
+// parsed once, here at the edge, into options structs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace strider::app {
+
+// The exit code a subcommand sets for main() to return.
+int& ExitCode();
+
+void RegisterRollout(CLI::App& app);
+void RegisterParity(CLI::App& app);
+void RegisterBench(CLI::App& app);
+
+}  // namespace strider::app

@@ -1,0 +1,17 @@
+# strider_env: the walker on Box2D. Knows nothing of sockets, protobuf, threads
+# or training.
+add_library(strider_env
+  bodies.cc
+  contact_detector.cc
+  episode.cc
+  heuristic.cc
+  history.cc
+  lidar.cc
+  observation.cc
+  rng.cc
+  scripted_policy.cc
+  terrain.cc
+  walker.cc
+)
+target_include_directories(strider_env PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_env PUBLIC box2d::box2d strider_status)

@@ -1,0 +1,147 @@
+#include "env/walker.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <box2d/box2d.h>
+
+#include "env/bodies.h"
+#include "env/constants.h"
+#include "env/contact_detector.h"
+#include "env/lidar.h"
+
+namespace strider::env {
+namespace {
+
+BodyState ReadBody(const b2Body* b) {
+  const b2Vec2 p = b->GetPosition();
+  const b2Vec2 v = b->GetLinearVelocity();
+  return BodyState{p.x, p.y, b->GetAngle(), v.x, v.y, b->GetAngularVelocity()};
+}
+
+double Sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+BipedalWalker::BipedalWalker(WalkerOptions options) : options_(options), rng_(0) {}
+BipedalWalker::~BipedalWalker() = default;
+BipedalWalker::BipedalWalker(BipedalWalker&&) noexcept = default;
+BipedalWalker& BipedalWalker::operator=(BipedalWalker&&) noexcept = default;
+
+int BipedalWalker::max_episode_steps() const {
+  if (options_.max_episode_steps > 0) return options_.max_episode_steps;
+  return options_.hardcore ? kMaxStepsHardcore : kMaxStepsNormal;
+}
+
+Observation BipedalWalker::Reset(uint64_t seed) {
+  rng_ = Generator(seed);
+  return Reset();
+}
+
+Observation BipedalWalker::Reset() {
+  terrain_ = GenerateTerrain(rng_, options_.hardcore);
+  return BuildEpisode();
+}
+
+Observation BipedalWalker::ResetWithTerrain(const Terrain& terrain) {
+  terrain_ = terrain;
+  return BuildEpisode();
+}
+
+Observation BipedalWalker::BuildEpisode() {
+  // Listener and bodies go before the world; the world's destructor fires no
+  // EndContact, matching the reference's listener-less _destroy().
+  contacts_.reset();
+  bodies_.reset();
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
+  CreateTerrainBodies(*world_, terrain_);
+  bodies_ = std::make_unique<WalkerBodies>(CreateWalker(*world_, terrain_.init_force_x));
+  contacts_ = std::make_unique<ContactDetector>(bodies_->hull, bodies_->legs[1], bodies_->legs[3]);
+  world_->SetContactListener(contacts_.get());
+  prev_shaping_.reset();
+  elapsed_steps_ = 0;
+  prestep_ = body_states();
+  return StepPhysics(Action{0, 0, 0, 0}).obs;
+}
+
+Status ValidateAction(const Action& action) {
+  for (int j = 0; j < kActionSize; ++j) {
+    if (!std::isfinite(action[j])) {
+      return Status::Error("action[" + std::to_string(j) + "] is " +
+                           (std::isnan(action[j]) ? "NaN" : "infinite") +
+                           "; every action entry must be a finite number (nominally in [-1, 1])");
+    }
+  }
+  return Status::Ok();
+}
+
+StatusOr<StepResult> BipedalWalker::Step(const Action& action) {
+  assert(world_ != nullptr && "Step() before Reset()");
+  if (Status s = ValidateAction(action); !s.ok()) return s;
+  StepResult r = StepPhysics(action);
+  ++elapsed_steps_;
+  r.truncated = elapsed_steps_ >= max_episode_steps();
+  return r;
+}
+
+StepResult BipedalWalker::StepPhysics(const Action& action) {
+  // Box2D 2.3's motor setters wake both bodies every call; 2.4.1's only on a
+  // change of value, and its SetAwake(true) resets the sleep timer even on an
+  // awake body. Waking only the sleeping bodies reproduces 2.3 (section 9).
+  b2Body* walker[5] = {bodies_->hull, bodies_->legs[0], bodies_->legs[1], bodies_->legs[2],
+                       bodies_->legs[3]};
+  for (b2Body* b : walker) {
+    if (!b->IsAwake()) b->SetAwake(true);
+  }
+  for (int j = 0; j < kActionSize; ++j) {
+    const double speed = (j % 2 == 0) ? kSpeedHip : kSpeedKnee;
+    bodies_->joints[j]->SetMotorSpeed(static_cast<float>(speed * Sign(action[j])));
+    bodies_->joints[j]->SetMaxMotorTorque(
+        static_cast<float>(kMotorsTorque * std::clamp(std::abs(action[j]), 0.0, 1.0)));
+  }
+  if (profile_ == nullptr) {
+    world_->Step(kTimeStep, kVelocityIterations, kPositionIterations);
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    world_->Step(kTimeStep, kVelocityIterations, kPositionIterations);
+    profile_->physics_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++profile_->physics_steps;
+  }
+
+  const BodyState hull = ReadBody(bodies_->hull);
+  const Lidar lidar = CastLidar(*world_, bodies_->hull->GetPosition());
+  StepResult r;
+  r.obs = MakeObservation(hull, joint_states(), contacts_->shin_contact(), lidar);
+  const RewardResult rr =
+      ComputeReward(hull.x, hull.angle, action, contacts_->game_over(), prev_shaping_);
+  r.reward = rr.reward;
+  r.terminated = rr.terminated;
+  return r;
+}
+
+bool BipedalWalker::game_over() const { return contacts_->game_over(); }
+std::array<bool, 2> BipedalWalker::shin_contact() const { return contacts_->shin_contact(); }
+bool BipedalWalker::hull_awake() const { return bodies_->hull->IsAwake(); }
+
+std::array<BodyState, 5> BipedalWalker::body_states() const {
+  return {ReadBody(bodies_->hull), ReadBody(bodies_->legs[0]), ReadBody(bodies_->legs[1]),
+          ReadBody(bodies_->legs[2]), ReadBody(bodies_->legs[3])};
+}
+
+std::array<JointState, 4> BipedalWalker::joint_states() const {
+  std::array<JointState, 4> out{};
+  for (int j = 0; j < 4; ++j) {
+    out[j] = JointState{bodies_->joints[j]->GetJointAngle(), bodies_->joints[j]->GetJointSpeed()};
+  }
+  return out;
+}
+
+Lidar BipedalWalker::CastLidarFrom(float x, float y) const {
+  return CastLidar(*world_, b2Vec2(x, y));
+}
+
+}  // namespace strider::env

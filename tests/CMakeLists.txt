@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# Tests read the reference's golden files from ../shared (beside the clone, as
+# in CI); override with -DSTRIDER_SHARED_DIR=... The programs never need it.
+set(STRIDER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder")
+
+function(strider_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE strider_env strider_parity GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    STRIDER_SHARED_DIR="${STRIDER_SHARED_DIR}"
+    STRIDER_BINARY="$<TARGET_FILE:strider>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+strider_test(rng_test rng_test.cc)
+strider_test(terrain_test terrain_test.cc)
+strider_test(walker_test walker_test.cc)
