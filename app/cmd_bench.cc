@@ -2,6 +2,7 @@
 // runs, with the share of each step spent outside b2World::Step.
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/commands.h"
 #include "bench/env_bench.h"
@@ -14,6 +15,13 @@ struct BenchEnvOptions {
   int repetitions = 5;
 };
 
+void PrintRep(bool hardcore, const std::string& label, const bench::EnvBenchRep& r) {
+  std::printf("%-8s %-6s %8.0f steps/s | b2World::Step alone %8.0f steps/s | outside it %4.1f%% | "
+              "%6.0f resets/s\n",
+              hardcore ? "hardcore" : "normal", label.c_str(), r.steps_per_second,
+              r.physics_steps_per_second, 100.0 * r.outside_physics, r.resets_per_second);
+}
+
 int RunEnv(const BenchEnvOptions& o) {
   std::printf("env throughput, one thread, random actions; %d repetitions of %.1f s each\n",
               o.repetitions, o.seconds);
@@ -21,13 +29,9 @@ int RunEnv(const BenchEnvOptions& o) {
     bench::EnvBenchOptions bo{hardcore, o.seconds, o.repetitions};
     const bench::EnvBenchReport r = bench::RunEnvBench(bo);
     for (size_t k = 0; k < r.reps.size(); ++k) {
-      std::printf("  %-8s rep %zu: %8.0f steps/s  %7.0f resets/s  outside b2World::Step %5.1f%%\n",
-                  hardcore ? "hardcore" : "normal", k + 1, r.reps[k].steps_per_second,
-                  r.reps[k].resets_per_second, 100.0 * r.reps[k].outside_physics);
+      PrintRep(hardcore, "rep " + std::to_string(k + 1), r.reps[k]);
     }
-    std::printf("%-8s median: %8.0f steps/s  %7.0f resets/s  outside b2World::Step %5.1f%%\n",
-                hardcore ? "hardcore" : "normal", r.median.steps_per_second,
-                r.median.resets_per_second, 100.0 * r.median.outside_physics);
+    PrintRep(hardcore, "median", r.median);
     std::fflush(stdout);
   }
   return 0;

@@ -20,9 +20,12 @@ struct RolloutOptions {
   std::string seeds = "0:10";        // A:B, half-open
   bool hardcore = false;
   bool jsonl = false;  // one JSON object per episode instead of text
+  bool hash = false;   // also print each episode's trajectory hash
 };
 
-void PrintEpisode(const env::EpisodeResult& e, bool jsonl) {
+void PrintEpisode(const env::EpisodeResult& e, bool jsonl, bool hash) {
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(e.trajectory_hash));
   if (jsonl) {
     nlohmann::ordered_json j;
     j["seed"] = e.seed;
@@ -31,11 +34,13 @@ void PrintEpisode(const env::EpisodeResult& e, bool jsonl) {
     j["terminated"] = e.terminated;
     j["truncated"] = e.truncated;
     j["final_hull_x"] = static_cast<double>(e.final_hull_x);
+    if (hash) j["trajectory_hash"] = hex;
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("seed=%llu steps=%d ret=%.3f terminated=%d truncated=%d final_hull_x=%.3f\n",
+    std::printf("seed=%llu steps=%d ret=%.3f terminated=%d truncated=%d final_hull_x=%.3f%s%s\n",
                 static_cast<unsigned long long>(e.seed), e.steps, e.ret, e.terminated ? 1 : 0,
-                e.truncated ? 1 : 0, static_cast<double>(e.final_hull_x));
+                e.truncated ? 1 : 0, static_cast<double>(e.final_hull_x),
+                hash ? " trajectory_hash=" : "", hash ? hex : "");
   }
   std::fflush(stdout);
 }
@@ -59,7 +64,7 @@ int Run(const RolloutOptions& o) {
   for (uint64_t seed = range->begin; seed < range->end; ++seed) {
     env::BipedalWalker walker(env::WalkerOptions{.hardcore = o.hardcore});
     const env::EpisodeResult e = env::RunEpisode(walker, seed, policy);
-    PrintEpisode(e, o.jsonl);
+    PrintEpisode(e, o.jsonl, o.hash);
     sum += e.ret;
     sum_sq += e.ret * e.ret;
     lo = std::min(lo, e.ret);
@@ -95,6 +100,9 @@ void RegisterRollout(CLI::App& app) {
   cmd->add_flag("--jsonl", opts->jsonl,
                 "One JSON object per episode on stdout (keys seed, steps, ret, terminated, "
                 "truncated, final_hull_x); the summary goes to stderr");
+  cmd->add_flag("--hash", opts->hash,
+                "Also print each episode's trajectory hash (FNV-1a of every observation, "
+                "reward and flag): equal hashes mean bit-identical episodes");
   cmd->callback([opts] { ExitCode() = Run(*opts); });
 }
 

@@ -47,6 +47,7 @@ EnvBenchRep RunRep(const EnvBenchOptions& o, uint64_t first_seed) {
   rep.steps_per_second = static_cast<double>(rep.steps) / step_seconds;
   rep.resets_per_second = static_cast<double>(rep.resets) / reset_seconds;
   rep.outside_physics = 1.0 - profile.physics_seconds / step_seconds;
+  rep.physics_steps_per_second = static_cast<double>(rep.steps) / profile.physics_seconds;
   return rep;
 }
 
@@ -54,16 +55,18 @@ EnvBenchRep RunRep(const EnvBenchOptions& o, uint64_t first_seed) {
 
 EnvBenchReport RunEnvBench(const EnvBenchOptions& o) {
   EnvBenchReport report;
-  std::vector<double> sps, rps, out;
+  std::vector<double> sps, rps, out, pps;
   for (int k = 0; k < o.repetitions; ++k) {
     report.reps.push_back(RunRep(o, 1000u * static_cast<uint64_t>(k)));
     sps.push_back(report.reps.back().steps_per_second);
     rps.push_back(report.reps.back().resets_per_second);
     out.push_back(report.reps.back().outside_physics);
+    pps.push_back(report.reps.back().physics_steps_per_second);
   }
   report.median.steps_per_second = Median(sps);
   report.median.resets_per_second = Median(rps);
   report.median.outside_physics = Median(out);
+  report.median.physics_steps_per_second = Median(pps);
   return report;
 }
 

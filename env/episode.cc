@@ -1,5 +1,7 @@
 #include "env/episode.h"
 
+#include "env/trajectory_hash.h"
+
 namespace strider::env {
 
 EpisodeResult RunEpisode(BipedalWalker& walker, uint64_t seed, ScriptedPolicy& policy,
@@ -8,11 +10,14 @@ EpisodeResult RunEpisode(BipedalWalker& walker, uint64_t seed, ScriptedPolicy& p
   out.seed = seed;
   Observation obs = walker.Reset(seed);
   policy.Reset(seed);
+  TrajectoryHash hash;
+  hash.Add(obs);
   while (true) {
     const Action a = policy.Act(obs);
     // Scripted actions are always finite, so Step cannot fail here.
     const StepResult r = *walker.Step(a);
     if (observer) observer(a, r);
+    hash.Add(r);
     ++out.steps;
     out.ret += r.reward;
     obs = r.obs;
@@ -23,6 +28,7 @@ EpisodeResult RunEpisode(BipedalWalker& walker, uint64_t seed, ScriptedPolicy& p
     }
   }
   out.final_hull_x = walker.body_states()[0].x;
+  out.trajectory_hash = hash.value();
   return out;
 }
 

@@ -16,6 +16,7 @@ struct EpisodeResult {
   bool terminated = false;
   bool truncated = false;
   float final_hull_x = 0;
+  uint64_t trajectory_hash = 0;  // TrajectoryHash of the reset observation and every step
 };
 
 // Called after each step with (action, result); may be empty.

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages strider needs to build and test.
+# Idempotent: prints nothing and changes nothing when all are present.
+# Run as root (or with sudo).
+set -euo pipefail
+
+PACKAGES=(
+  g++ cmake ninja-build pkg-config   # toolchain
+  libbox2d-dev                       # physics (Box2D 2.4.1)
+  libcli11-dev                       # command line of `strider`
+  nlohmann-json3-dev                 # golden files, --jsonl output
+  libgtest-dev                       # tests
+  libbenchmark-dev                   # bench/
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}" >&2
+  echo "install-deps: run this script as root (sudo bash scripts/install-deps.sh)" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
