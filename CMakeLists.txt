@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(common)
 add_subdirectory(env)

@@ -11,6 +11,7 @@ PACKAGES=(
   nlohmann-json3-dev                 # golden files, --jsonl output
   libgtest-dev                       # tests
   libbenchmark-dev                   # bench/
+  libeigen3-dev librandom123-dev     # common/: policy maths, counter-based Philox noise
 )
 
 missing=()
