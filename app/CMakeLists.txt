@@ -2,10 +2,16 @@
 add_executable(strider
   main.cc
   cmd_bench.cc
+  cmd_es.cc
+  cmd_evaluate.cc
   cmd_parity.cc
   cmd_rollout.cc
+  config_file.cc
+  es_flags.cc
+  local_workers.cc
   seed_range.cc
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider PRIVATE strider_env strider_parity strider_envbench CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(strider PRIVATE strider_env strider_parity strider_bench
+                      strider_coordinator strider_worker CLI11::CLI11
+                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

@@ -1,11 +1,16 @@
 // strider bench env: single-thread environment throughput, medians of repeated
 // runs, with the share of each step spent outside b2World::Step.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "app/commands.h"
+#include "app/local_workers.h"
+#include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
+#include "coordinator/es_coordinator.h"
 
 namespace strider::app {
 namespace {
@@ -37,6 +42,60 @@ int RunEnv(const BenchEnvOptions& o) {
   return 0;
 }
 
+struct BenchClusterOptions {
+  int generations = 8;   // per worker count; the first 2 are warm-up
+  int population = 256;
+  double env_seconds = 2.0;
+  std::string out = "runs/bench-cluster";
+};
+
+// (a) and (c): ES generations with 1 and 2 local workers against the bare
+// single-thread environment measured just before, in the same run.
+int RunCluster(const BenchClusterOptions& o) {
+  bench::EnvBenchOptions eo{false, o.env_seconds, 3};
+  const double bare = bench::RunEnvBench(eo).median.steps_per_second;
+  std::printf("bare environment, one thread: %.0f steps/s (median of 3)\n", bare);
+  for (int workers : {1, 2}) {
+    coordinator::CoordinatorOptions co;
+    co.bind = "tcp://127.0.0.1:*";
+    co.run_dir = o.out + "/workers-" + std::to_string(workers);
+    std::filesystem::remove_all(co.run_dir);
+    co.quiet = true;
+    co.config.generations = o.generations;
+    co.config.population = o.population;
+    co.config.eval_every = 0;
+    co.config.checkpoint_every = 1000000;
+    LocalWorkers local;
+    co.on_listening = [&](const std::string& ep) { local.Start(ep, workers, 1); };
+    coordinator::RunEsCoordinator(co);
+    local.Reap();
+    const auto f = bench::MedianFigures(bench::ReadGenerationFigures(co.run_dir, 2));
+    std::printf("%d worker(s): %8.0f env steps/s (median over generations 2..%d) = %5.1f%% of "
+                "%d x bare | wire per generation: in %.1f kB, out %.1f kB | coordinator busy "
+                "%.2f ms of %.0f ms\n",
+                workers, f.steps_per_second, o.generations - 1,
+                100.0 * f.steps_per_second / (workers * bare), workers, f.bytes_in / 1e3,
+                f.bytes_out / 1e3, 1e3 * f.coordinator_busy_seconds, 1e3 * f.generation_seconds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+// (b): the coordinator's own time per generation with instant fake workers.
+int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
+  int n = 0;
+  const auto rows = bench::RunCoordinatorBench(o, &n);
+  const auto f = bench::MedianFigures(rows);
+  std::printf("coordinator, population %d, %d parameters, %d instant fake workers, %zu "
+              "generations measured:\n  busy %.2f ms per generation (median), generation "
+              "%.2f ms, busy share %.1f%% | wire per generation: in %.1f kB, out %.1f kB\n",
+              o.population, n, o.fake_workers, rows.size(), 1e3 * f.coordinator_busy_seconds,
+              1e3 * f.generation_seconds,
+              100.0 * f.coordinator_busy_seconds / std::max(f.generation_seconds, 1e-9),
+              f.bytes_in / 1e3, f.bytes_out / 1e3);
+  return 0;
+}
+
 }  // namespace
 
 void RegisterBench(CLI::App& app) {
@@ -52,6 +111,30 @@ void RegisterBench(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   env->callback([opts] { ExitCode() = RunEnv(*opts); });
+
+  auto copts = std::make_shared<BenchClusterOptions>();
+  CLI::App* cluster = bench->add_subcommand(
+      "cluster", "ES env steps/s with 1 and 2 local workers vs the bare environment; wire bytes");
+  cluster->add_option("--generations", copts->generations, "Generations per worker count")
+      ->check(CLI::Range(3, 100000))
+      ->capture_default_str();
+  cluster->add_option("--population", copts->population, "Episodes per generation")
+      ->capture_default_str();
+  cluster->add_option("--out", copts->out, "Folder for the runs' metrics")->capture_default_str();
+  cluster->callback([copts] { ExitCode() = RunCluster(*copts); });
+
+  auto bopts = std::make_shared<bench::CoordinatorBenchOptions>();
+  CLI::App* coord = bench->add_subcommand(
+      "coordinator", "Coordinator time per generation with instant fake workers");
+  coord->add_option("--population", bopts->population, "Episodes per generation")
+      ->capture_default_str();
+  coord->add_option("--generations", bopts->generations, "Generations (first 2 are warm-up)")
+      ->check(CLI::Range(3, 100000))
+      ->capture_default_str();
+  coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
+      ->capture_default_str();
+  coord->add_option("--out", bopts->run_dir, "Run folder")->capture_default_str();
+  coord->callback([bopts] { ExitCode() = RunCoordinator(*bopts); });
 }
 
 }  // namespace strider::app

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   strider::app::RegisterRollout(app);
   strider::app::RegisterParity(app);
   strider::app::RegisterBench(app);
+  strider::app::RegisterEs(app);
+  strider::app::RegisterEvaluate(app);
   CLI11_PARSE(app, argc, argv);
   return strider::app::ExitCode();
 }

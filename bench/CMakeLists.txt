@@ -1,7 +1,8 @@
-# strider_envbench: the measurement code behind `strider bench env`.
-add_library(strider_envbench env_bench.cc)
-target_include_directories(strider_envbench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_envbench PUBLIC strider_env)
+# strider_bench: the measurement code behind `strider bench ...`.
+add_library(strider_bench env_bench.cc cluster_bench.cc)
+target_include_directories(strider_bench PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_proto
+                      nlohmann_json::nlohmann_json)
 
 # Google Benchmark microbenchmarks of the environment's parts.
 add_executable(bench_env bench_env.cc)

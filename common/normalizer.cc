@@ -53,6 +53,12 @@ void ObsNormalizer::Update(const ObsStats& total) {
   }
 }
 
+void ObsNormalizer::Set(std::vector<float> mean, std::vector<float> std) {
+  assert(mean.size() == mean_.size() && std.size() == std_.size());
+  mean_ = std::move(mean);
+  std_ = std::move(std);
+}
+
 void ObsNormalizer::Apply(const float* obs, float* out) const {
   for (size_t i = 0; i < mean_.size(); ++i) {
     const float z = (obs[i] - mean_[i]) / std_[i];

@@ -38,6 +38,9 @@ class ObsNormalizer {
   // keeps near-constant components (the lidar's far readings) from being
   // blown up. count == 0 gives mean 0, std 1. total.dim() == dim() (asserted).
   void Update(const ObsStats& total);
+  // Takes a published mean and std as they are (a worker receives them with a
+  // generation; ValidateGenerationData has checked them). Sizes equal dim().
+  void Set(std::vector<float> mean, std::vector<float> std);
 
   const std::vector<float>& mean() const { return mean_; }
   const std::vector<float>& std() const { return std_; }

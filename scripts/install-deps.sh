@@ -12,6 +12,10 @@ PACKAGES=(
   libgtest-dev                       # tests
   libbenchmark-dev                   # bench/
   libeigen3-dev librandom123-dev     # common/: policy maths, counter-based Philox noise
+  libprotobuf-dev protobuf-compiler  # proto/: wire messages and checkpoints
+  libzmq3-dev cppzmq-dev             # proto/: ZeroMQ transport
+  libspdlog-dev                      # logs of the coordinator and workers
+  libtomlplusplus-dev                # run configuration files
 )
 
 missing=()

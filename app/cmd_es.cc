@@ -1,0 +1,123 @@
+// strider train / coordinator / worker: the ES cluster's entry points.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "app/commands.h"
+#include "app/config_file.h"
+#include "app/es_flags.h"
+#include "app/local_workers.h"
+#include "coordinator/es_coordinator.h"
+#include "coordinator/run_files.h"
+#include "worker/es_worker.h"
+
+namespace strider::app {
+namespace {
+
+struct TrainOptions {
+  EsFlags es;
+  int workers = 0;  // 0 = one per core
+  int threads = 1;  // evaluation threads per worker
+  std::string bind = "tcp://127.0.0.1:*";
+  bool quiet = false;
+};
+
+int RunTrain(const TrainOptions& o) {
+  coordinator::CoordinatorOptions co;
+  if (!o.es.resume) {
+    auto config = ResolveEsConfig(o.es);
+    if (!config.ok()) {
+      std::fprintf(stderr, "strider train: %s\n", config.status().message().c_str());
+      return 2;
+    }
+    co.config = *config;
+    if (Status s = coordinator::WriteFileAtomically(o.es.out + "/config.toml",
+                                                    EsConfigToToml(co.config));
+        !s.ok()) {
+      std::fprintf(stderr, "strider train: %s\n", s.message().c_str());
+      return 1;
+    }
+  }
+  co.bind = o.bind;
+  co.run_dir = o.es.out;
+  co.resume = o.es.resume;
+  co.quiet = o.quiet;
+  const int workers =
+      o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
+  LocalWorkers local;
+  co.on_listening = [&](const std::string& endpoint) { local.Start(endpoint, workers, o.threads); };
+  const int rc = coordinator::RunEsCoordinator(co);
+  local.Reap();
+  return rc;
+}
+
+}  // namespace
+
+void RegisterEs(CLI::App& app) {
+  {
+    auto o = std::make_shared<TrainOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "train", "Train with ES: a coordinator plus N local worker processes, live progress");
+    AddEsFlags(cmd, &o->es);
+    cmd->add_option("--workers", o->workers, "Local worker processes (0 = one per core)")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    cmd->add_option("--threads", o->threads, "Evaluation threads per worker")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
+    cmd->add_option("--bind", o->bind, "Coordinator endpoint (port * = any free port)")
+        ->capture_default_str();
+    cmd->add_flag("--quiet", o->quiet, "No status line per generation");
+    cmd->callback([o] { ExitCode() = RunTrain(*o); });
+  }
+  {
+    auto f = std::make_shared<EsFlags>();
+    auto bind = std::make_shared<std::string>("tcp://127.0.0.1:5555");
+    auto quiet = std::make_shared<bool>(false);
+    CLI::App* cmd = app.add_subcommand(
+        "coordinator", "Run the ES coordinator alone; workers on any machine connect to it");
+    AddEsFlags(cmd, f.get());
+    cmd->add_option("--bind", *bind, "ZeroMQ endpoint to bind")->capture_default_str();
+    cmd->add_flag("--quiet", *quiet, "No status line per generation");
+    cmd->callback([f, bind, quiet] {
+      coordinator::CoordinatorOptions co;
+      if (!f->resume) {
+        auto config = ResolveEsConfig(*f);
+        if (!config.ok()) {
+          std::fprintf(stderr, "strider coordinator: %s\n", config.status().message().c_str());
+          ExitCode() = 2;
+          return;
+        }
+        co.config = *config;
+        (void)coordinator::WriteFileAtomically(f->out + "/config.toml", EsConfigToToml(co.config));
+      }
+      co.bind = *bind;
+      co.run_dir = f->out;
+      co.resume = f->resume;
+      co.quiet = *quiet;
+      ExitCode() = coordinator::RunEsCoordinator(co);
+    });
+  }
+  {
+    auto o = std::make_shared<worker::WorkerOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "worker", "Run an ES worker: connects to a coordinator, evaluates episodes");
+    cmd->add_option("--connect", o->connect, "The coordinator's endpoint")->capture_default_str();
+    cmd->add_option("--threads", o->threads, "Evaluation threads (one environment each)")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
+    cmd->add_option("--name", o->name, "Name in the coordinator's logs (default host:pid)");
+    cmd->add_option("--give-up-after-ms", o->give_up_after_ms,
+                    "Exit after this long without a coordinator (0 = keep trying)")
+        ->capture_default_str();
+    cmd->callback([o] { ExitCode() = worker::RunEsWorker(*o); });
+  }
+}
+
+}  // namespace strider::app

@@ -1,0 +1,21 @@
+// Reads an ES run configuration from a TOML file (flat keys named like the
+// fields of common::EsConfig), validated; unknown keys are errors, so that a
+// typo never silently trains with a default.
+#pragma once
+
+#include <string>
+
+#include "common/es_config.h"
+#include "common/status.h"
+
+namespace strider::app {
+
+inline constexpr size_t kMaxConfigBytes = 1u << 20;
+
+// Applies the keys of `path` on top of `base`.
+StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsConfig base);
+
+// The TOML text of a config (what `strider train` saves as RUN_DIR/config.toml).
+std::string EsConfigToToml(const common::EsConfig& c);
+
+}  // namespace strider::app

@@ -1,0 +1,46 @@
+#include "app/es_flags.h"
+
+#include "app/config_file.h"
+
+namespace strider::app {
+
+void AddEsFlags(CLI::App* cmd, EsFlags* f) {
+  cmd->add_option("--config", f->config_file, "TOML run configuration (keys: common/es_config.h)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--seed", f->seed, "Run seed (noise, environment seeds, initial parameters)");
+  cmd->add_option("--generations", f->generations, "Generations to run")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--population", f->population, "Episodes per generation (even)");
+  cmd->add_option("--history", f->history, "Observations stacked as the policy's input");
+  cmd->add_option("--eval-every", f->eval_every, "Evaluate every K generations (0 = never)");
+  cmd->add_option("--eval-episodes", f->eval_episodes, "Held-out episodes per evaluation");
+  cmd->add_option("--sigma", f->sigma, "Noise standard deviation");
+  cmd->add_option("--step-size", f->step_size, "Adam step size");
+  cmd->add_flag("--hardcore", f->hardcore, "Train on BipedalWalkerHardcore-v3");
+  cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl")
+      ->capture_default_str();
+  cmd->add_flag("--resume", f->resume,
+                "Continue the run in --out from its latest checkpoint, bit-identically "
+                "(its saved configuration is used)");
+}
+
+StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
+  common::EsConfig c;
+  if (!f.config_file.empty()) {
+    auto loaded = LoadEsConfigFile(f.config_file, c);
+    if (!loaded.ok()) return loaded.status();
+    c = *loaded;
+  }
+  if (f.seed) c.seed = *f.seed;
+  if (f.generations) c.generations = *f.generations;
+  if (f.population) c.population = *f.population;
+  if (f.history) c.history = *f.history;
+  if (f.eval_every) c.eval_every = *f.eval_every;
+  if (f.eval_episodes) c.eval_episodes = *f.eval_episodes;
+  if (f.sigma) c.sigma = *f.sigma;
+  if (f.step_size) c.step_size = *f.step_size;
+  if (f.hardcore) c.hardcore = true;
+  if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
+  return c;
+}
+
+}  // namespace strider::app

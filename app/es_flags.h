@@ -1,0 +1,31 @@
+// Command-line flags shared by `strider train` and `strider coordinator`: a
+// config file plus overrides of its most used keys, resolved once into an
+// EsConfig.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/es_config.h"
+#include "common/status.h"
+
+namespace strider::app {
+
+struct EsFlags {
+  std::string config_file;  // TOML; empty = built-in defaults
+  std::optional<uint64_t> seed;
+  std::optional<int> generations, population, history, eval_every, eval_episodes;
+  std::optional<double> sigma, step_size;
+  bool hardcore = false;
+  std::string out = "runs/es";
+  bool resume = false;
+};
+
+void AddEsFlags(CLI::App* cmd, EsFlags* flags);
+// Defaults <- config file <- flags, validated.
+StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& flags);
+
+}  // namespace strider::app

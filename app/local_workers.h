@@ -1,0 +1,26 @@
+// Local worker processes for `strider train` and the cluster benchmark: this
+// same executable started as `strider worker --connect ENDPOINT`.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace strider::app {
+
+class LocalWorkers {
+ public:
+  ~LocalWorkers() { Reap(); }
+  // Starts `count` workers with `threads` evaluation threads each.
+  void Start(const std::string& endpoint, int count, int threads);
+  // Waits up to 5 s for them to exit (they do on the coordinator's BYE), then
+  // terminates the rest.
+  void Reap();
+  size_t size() const { return pids_.size(); }
+
+ private:
+  std::vector<pid_t> pids_;
+};
+
+}  // namespace strider::app

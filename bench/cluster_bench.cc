@@ -1,0 +1,146 @@
+#include "bench/cluster_bench.h"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <zmq.hpp>
+
+#include "common/mlp.h"
+#include "common/policy_shape.h"
+#include "coordinator/es_coordinator.h"
+#include "proto/codec.h"
+#include "proto/transport.h"
+
+namespace strider::bench {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// A worker that answers every unit at once with made-up outcomes.
+void FakeWorker(const std::string& endpoint, int index, const std::atomic<bool>& stop) {
+  zmq::context_t ctx(1);
+  zmq::socket_t s(ctx, zmq::socket_type::dealer);
+  proto::WireLimits limits;
+  proto::ConfigureSocket(s, limits);
+  s.connect(endpoint);
+  std::string run_id;
+  uint64_t seq = 0;
+  auto send = [&](wire::Kind kind, const google::protobuf::MessageLite& body) {
+    wire::Header h;
+    h.set_protocol_version(proto::kProtocolVersion);
+    h.set_run_id(run_id);
+    h.set_kind(kind);
+    h.set_seq(++seq);
+    proto::Send(s, nullptr, h, body);
+  };
+  wire::Hello hello;
+  hello.set_worker_name("fake-" + std::to_string(index));
+  send(wire::HELLO, hello);
+  uint64_t draw = static_cast<uint64_t>(index) * 7919;
+  while (!stop.load()) {
+    zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+    if (!proto::PollIn(item, 20)) continue;
+    proto::RawMessage m;
+    while (proto::Receive(s, false, &m) == proto::RecvStatus::kOk) {
+      wire::Header h;
+      if (proto::DecodeHeader(m.header, limits, "", &h)) continue;
+      if (h.kind() == wire::WELCOME) {
+        run_id = h.run_id();
+        for (int k = 0; k < 2; ++k) send(wire::WORK_REQUEST, wire::WorkRequest{});
+      } else if (h.kind() == wire::WORK_UNIT) {
+        wire::WorkUnit u;
+        if (proto::DecodeBody(m.body, limits, &u)) continue;
+        wire::UnitResult r;
+        r.set_generation(u.generation());
+        r.set_unit_id(u.unit_id());
+        const int per_item = u.kind() == wire::TRAIN ? 2 : 1;
+        for (int k = 0; k < per_item * u.items_size(); ++k) {
+          auto* o = r.add_outcomes();
+          o->set_ret(static_cast<double>(++draw * 2654435761u % 1000) / 10.0);
+          o->set_steps(100);
+        }
+        auto* st = r.mutable_obs_stats();
+        for (int k = 0; k < common::kPolicyObsSize; ++k) {
+          st->add_sum(0);
+          st->add_sumsq(0);
+        }
+        st->set_count(0);
+        send(wire::UNIT_RESULT, r);
+        send(wire::WORK_REQUEST, wire::WorkRequest{});
+      } else if (h.kind() == wire::BYE) {
+        return;
+      }
+      m = proto::RawMessage{};
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<GenerationFigures> ReadGenerationFigures(const std::string& run_dir, int skip) {
+  std::vector<GenerationFigures> rows;
+  std::ifstream in(run_dir + "/metrics.jsonl");
+  std::string line;
+  int k = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || k++ < skip) continue;
+    GenerationFigures f;
+    f.steps_per_second = j.value("steps_per_second", 0.0);
+    f.generation_seconds = j.value("generation_seconds", 0.0);
+    f.coordinator_busy_seconds = j.value("coordinator_busy_seconds", 0.0);
+    f.bytes_in = j.value("bytes_in", 0.0);
+    f.bytes_out = j.value("bytes_out", 0.0);
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows) {
+  std::vector<double> a, b, c, d, e;
+  for (const auto& r : rows) {
+    a.push_back(r.steps_per_second);
+    b.push_back(r.generation_seconds);
+    c.push_back(r.coordinator_busy_seconds);
+    d.push_back(r.bytes_in);
+    e.push_back(r.bytes_out);
+  }
+  return GenerationFigures{Median(a), Median(b), Median(c), Median(d), Median(e)};
+}
+
+std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions& o,
+                                                   int* num_params) {
+  std::filesystem::remove_all(o.run_dir);
+  coordinator::CoordinatorOptions co;
+  co.bind = "tcp://127.0.0.1:*";
+  co.run_dir = o.run_dir;
+  co.quiet = true;
+  co.config.population = o.population;
+  co.config.hidden = o.hidden;
+  co.config.generations = o.generations;
+  co.config.eval_every = 0;
+  co.config.checkpoint_every = 1000000;
+  *num_params = common::Mlp(common::PolicyShape(co.config)).num_params();
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> fakes;
+  co.on_listening = [&](const std::string& endpoint) {
+    for (int k = 0; k < o.fake_workers; ++k) {
+      fakes.emplace_back([endpoint, k, &stop] { FakeWorker(endpoint, k, stop); });
+    }
+  };
+  coordinator::RunEsCoordinator(co);
+  stop.store(true);
+  for (auto& t : fakes) t.join();
+  return ReadGenerationFigures(o.run_dir, 2);
+}
+
+}  // namespace strider::bench

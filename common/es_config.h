@@ -1,0 +1,76 @@
+// The configuration of an ES run: every field with its default and meaning.
+// Parsed once at the edge (a TOML file plus command-line overrides, app/),
+// validated by ValidateEsConfig, then passed down; libraries never read files
+// or environment variables themselves.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace strider::common {
+
+struct EsConfig {
+  // --- Environment ---
+  bool hardcore = false;      // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
+  int history = 1;            // observations stacked as the policy's input (1 = none)
+  int max_episode_steps = 0;  // TimeLimit; 0 = the registered 1600 / 2000
+
+  // --- Policy: an MLP with tanh units, input 24*history, output 4 ---
+  std::vector<int> hidden = {40, 40};
+
+  // --- Evolution Strategies ---
+  uint64_t seed = 1;        // run seed: noise, environment seeds, initial parameters
+  int population = 256;     // episodes per generation: population/2 antithetic pairs
+  int pairs_per_unit = 2;   // pairs in one work unit (fixed, so results never depend on workers)
+  double sigma = 0.02;      // noise standard deviation
+  double step_size = 0.01;  // Adam step size
+  double l2_coeff = 0.005;  // L2 weight decay coefficient
+  // false: during training only, the -100 fall penalty counts as 0 (estool's
+  // trick); evaluation always uses the true reward.
+  bool fall_penalty = true;
+  // Cut training episodes at twice the previous generation's mean length
+  // (OpenAI-ES); evaluation episodes always run to the time limit.
+  bool adaptive_episode_cap = true;
+  int generations = 500;  // generations to run (the run stops after this many)
+
+  // --- Evaluation of the noise-free policy on held-out seeds ---
+  int eval_every = 10;     // every K generations (0 = never)
+  int eval_episodes = 16;  // episodes per evaluation
+
+  // --- Run folder and cluster ---
+  int checkpoint_every = 10;  // generations between checkpoints (and on SIGINT/SIGTERM)
+  int lease_ms = 15000;       // a unit not returned by then goes to another worker
+  int heartbeat_ms = 1000;    // heartbeat interval; a peer silent for 3 is dead
+};
+
+// Checks ranges and consistency; the error names the field and the fix.
+inline Status ValidateEsConfig(const EsConfig& c) {
+  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
+  if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
+    return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
+  if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
+  for (int h : c.hidden)
+    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
+  if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
+    return bad("population must be even and in [2, 1000000] (antithetic pairs)");
+  if (c.pairs_per_unit < 1 || c.pairs_per_unit > 1024)
+    return bad("pairs_per_unit must be in [1, 1024]");
+  if (!(c.sigma > 0 && c.sigma < 10)) return bad("sigma must be in (0, 10)");
+  if (!(c.step_size > 0 && c.step_size < 10)) return bad("step_size must be in (0, 10)");
+  if (!(c.l2_coeff >= 0 && c.l2_coeff < 10)) return bad("l2_coeff must be in [0, 10)");
+  if (c.generations < 0) return bad("generations must be >= 0");
+  if (c.eval_every < 0) return bad("eval_every must be >= 0 (0 = never)");
+  if (c.eval_episodes < 1 || c.eval_episodes > 100000)
+    return bad("eval_episodes must be in [1, 100000]");
+  if (c.checkpoint_every < 1) return bad("checkpoint_every must be >= 1");
+  if (c.lease_ms < 100) return bad("lease_ms must be >= 100");
+  if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
+    return bad("heartbeat_ms must be in [10, 60000]");
+  return Status::Ok();
+}
+
+}  // namespace strider::common

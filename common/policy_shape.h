@@ -1,0 +1,21 @@
+// The network an ES config implies: input 24 * history, the configured hidden
+// layers, output 4 (one torque command per joint).
+#pragma once
+
+#include "common/es_config.h"
+#include "common/mlp.h"
+
+namespace strider::common {
+
+inline constexpr int kPolicyObsSize = 24;  // env::kObsSize; common/ does not include env/
+inline constexpr int kPolicyActionSize = 4;
+
+inline MlpShape PolicyShape(const EsConfig& config) {
+  MlpShape s;
+  s.input = kPolicyObsSize * config.history;
+  s.hidden = config.hidden;
+  s.output = kPolicyActionSize;
+  return s;
+}
+
+}  // namespace strider::common

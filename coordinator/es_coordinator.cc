@@ -1,0 +1,428 @@
+#include "coordinator/es_coordinator.h"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+#include <zmq.hpp>
+
+#include "coordinator/es_state.h"
+#include "coordinator/run_files.h"
+#include "coordinator/unit_scheduler.h"
+#include "proto/codec.h"
+#include "proto/convert.h"
+#include "proto/transport.h"
+
+namespace strider::coordinator {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop.store(true); }
+
+using Clock = std::chrono::steady_clock;
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+std::string NewRunId() {
+  std::random_device rd;
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
+  return buf;
+}
+
+struct WorkerInfo {
+  std::string name;
+  int64_t last_seen_ms = 0;
+  int64_t last_sent_ms = 0;
+  int64_t generation_sent = -1;  // the generation whose data it holds
+  int wants = 0;                 // outstanding work requests
+};
+
+class Coordinator {
+ public:
+  explicit Coordinator(const CoordinatorOptions& o)
+      : options_(o), state_(o.config), socket_(context_, zmq::socket_type::router) {}
+
+  int Run();
+
+ private:
+  bool Start();
+  void StartGeneration();
+  void Poll(int timeout_ms);
+  void Handle(proto::RawMessage& m);
+  void HandleResult(const std::string& identity, const wire::UnitResult& r);
+  void Tick();
+  void ServeWaiting();
+  void FinishGeneration();
+  void Checkpoint();
+  void Reject(proto::Reject kind, const std::string& identity, const std::string& why);
+  template <typename M>
+  void SendTo(const std::string& identity, wire::Kind kind, const M& body);
+  int AliveWorkers() const { return static_cast<int>(workers_.size()); }
+
+  CoordinatorOptions options_;
+  EsState state_;
+  UnitScheduler scheduler_;
+  zmq::context_t context_{1};
+  zmq::socket_t socket_;
+  proto::WireLimits limits_;
+  proto::RejectCounters rejects_;
+  std::map<std::string, WorkerInfo> workers_;
+  std::string run_id_;
+  std::string endpoint_;
+  uint64_t seq_ = 0;
+
+  // Counters (checkpointed).
+  uint64_t env_steps_ = 0, episodes_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+  double elapsed_before_ = 0;  // seconds from earlier sessions of this run
+  double best_eval_ = -1e300;
+
+  Clock::time_point started_ = Clock::now();
+  Clock::time_point generation_started_ = Clock::now();
+  uint64_t generation_bytes_in_ = 0, generation_bytes_out_ = 0;
+  double busy_seconds_ = 0;  // coordinator work this generation (outside poll waits)
+};
+
+template <typename M>
+void Coordinator::SendTo(const std::string& identity, wire::Kind kind, const M& body) {
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_run_id(run_id_);
+  h.set_kind(kind);
+  h.set_seq(++seq_);
+  const size_t n = proto::Send(socket_, &identity, h, body);
+  bytes_out_ += n;
+  generation_bytes_out_ += n;
+  auto it = workers_.find(identity);
+  if (it != workers_.end()) it->second.last_sent_ms = NowMs();
+}
+
+void Coordinator::Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
+  rejects_.Add(kind);
+  spdlog::warn("dropped a message ({}): {}", proto::RejectName(kind), why);
+  if (kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
+    wire::Reject r;
+    r.set_reason(why);
+    SendTo(identity, wire::REJECT, r);
+  }
+}
+
+bool Coordinator::Start() {
+  const auto& c = options_.config;
+  if (options_.resume) {
+    auto ckpt = LoadCheckpoint(options_.run_dir);
+    if (!ckpt.ok()) {
+      spdlog::error("cannot resume: {}", ckpt.status().message());
+      return false;
+    }
+    auto config = proto::FromWire(ckpt->config());
+    if (!config.ok()) {
+      spdlog::error("cannot resume: the checkpoint's {}", config.status().message());
+      return false;
+    }
+    state_ = EsState(*config);
+    options_.config = *config;
+    if (auto err = state_.RestoreFrom(*ckpt)) {
+      spdlog::error("cannot resume: {}", *err);
+      return false;
+    }
+    run_id_ = ckpt->run_id();
+    env_steps_ = ckpt->env_steps();
+    episodes_ = ckpt->episodes();
+    elapsed_before_ = ckpt->elapsed_seconds();
+    best_eval_ = ckpt->best_eval_return();
+    bytes_in_ = ckpt->wire_bytes_in();
+    bytes_out_ = ckpt->wire_bytes_out();
+    if (Status s = TruncateMetrics(options_.run_dir, state_.generation()); !s.ok()) {
+      spdlog::error("cannot resume: {}", s.message());
+      return false;
+    }
+    spdlog::info("resumed run {} at generation {} from {}", run_id_, state_.generation(),
+                 options_.run_dir);
+  } else {
+    if (Status s = ValidateEsConfig(c); !s.ok()) {
+      spdlog::error("{}", s.message());
+      return false;
+    }
+    run_id_ = NewRunId();
+  }
+  proto::ConfigureSocket(socket_, limits_);
+  try {
+    socket_.bind(options_.bind);
+  } catch (const zmq::error_t& e) {
+    spdlog::error("cannot bind {}: {}; pick a free port with --bind", options_.bind, e.what());
+    return false;
+  }
+  if (!options_.resume) Checkpoint();  // generation 0's state, so a run can always resume
+  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  // The actual endpoint, for scripts and tests that bind port *.
+  (void)WriteFileAtomically(options_.run_dir + "/endpoint", endpoint_ + "\n");
+  if (options_.on_listening) options_.on_listening(endpoint_);
+  return true;
+}
+
+void Coordinator::StartGeneration() {
+  scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
+  generation_started_ = Clock::now();
+  generation_bytes_in_ = generation_bytes_out_ = 0;
+  busy_seconds_ = 0;
+}
+
+void Coordinator::Handle(proto::RawMessage& m) {
+  bytes_in_ += m.bytes;
+  generation_bytes_in_ += m.bytes;
+  wire::Header h;
+  if (auto rej = proto::DecodeHeader(m.header, limits_, run_id_, &h)) {
+    return Reject(rej->kind, m.identity, rej->message);
+  }
+  auto it = workers_.find(m.identity);
+  if (h.kind() == wire::HELLO) {
+    wire::Hello hello;
+    if (auto rej = proto::DecodeBody(m.body, limits_, &hello)) {
+      return Reject(rej->kind, m.identity, rej->message);
+    }
+    WorkerInfo& w = workers_[m.identity];
+    w = WorkerInfo{};
+    w.name = hello.worker_name().substr(0, 128);
+    w.last_seen_ms = NowMs();
+    spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
+    wire::Welcome welcome;
+    welcome.set_run_id(run_id_);
+    proto::ToWire(options_.config, welcome.mutable_config());
+    return SendTo(m.identity, wire::WELCOME, welcome);
+  }
+  if (it == workers_.end()) {
+    return Reject(proto::Reject::kUnexpected, m.identity,
+                  "message from an unregistered peer; send HELLO first");
+  }
+  it->second.last_seen_ms = NowMs();
+  switch (h.kind()) {
+    case wire::HEARTBEAT: return;
+    case wire::WORK_REQUEST:
+      if (it->second.wants < 1024) ++it->second.wants;
+      return;
+    case wire::UNIT_RESULT: {
+      wire::UnitResult r;
+      if (auto rej = proto::DecodeBody(m.body, limits_, &r)) {
+        return Reject(rej->kind, m.identity, rej->message);
+      }
+      return HandleResult(m.identity, r);
+    }
+    case wire::BYE:
+      scheduler_.ReleaseWorker(m.identity);
+      spdlog::info("worker {} left", it->second.name);
+      workers_.erase(it);
+      return;
+    default:
+      return Reject(proto::Reject::kUnexpected, m.identity,
+                    "a coordinator does not take messages of kind " + wire::Kind_Name(h.kind()));
+  }
+}
+
+void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
+  if (r.generation() != scheduler_.generation()) {
+    return Reject(proto::Reject::kStale, identity,
+                  "result for generation " + std::to_string(r.generation()) + ", now at " +
+                      std::to_string(scheduler_.generation()));
+  }
+  if (r.unit_id() >= scheduler_.num_units()) {
+    return Reject(proto::Reject::kInvalid, identity,
+                  "unit id " + std::to_string(r.unit_id()) + " does not exist");
+  }
+  const UnitSpec& unit = scheduler_.unit(r.unit_id());
+  if (auto err = state_.ValidateResult(unit, r)) return Reject(proto::Reject::kInvalid, identity, *err);
+  switch (scheduler_.Complete(r.generation(), r.unit_id())) {
+    case Completion::kAccepted: break;
+    case Completion::kDuplicate:
+      return Reject(proto::Reject::kDuplicate, identity,
+                    "unit " + std::to_string(r.unit_id()) + " is already complete");
+    case Completion::kStale:
+    case Completion::kUnknownUnit:
+      return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
+  }
+  state_.StoreResult(unit, r);
+  for (const auto& o : r.outcomes()) env_steps_ += o.steps();
+  episodes_ += static_cast<uint64_t>(r.outcomes_size());
+}
+
+void Coordinator::Tick() {
+  const int64_t now = NowMs();
+  const int64_t hb = options_.config.heartbeat_ms;
+  for (auto it = workers_.begin(); it != workers_.end();) {
+    if (now - it->second.last_seen_ms > 3 * hb) {
+      const int n = scheduler_.ReleaseWorker(it->first);
+      spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned",
+                   it->second.name, now - it->second.last_seen_ms, n);
+      it = workers_.erase(it);
+      continue;
+    }
+    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
+    ++it;
+  }
+  if (const int n = scheduler_.ExpireLeases(now); n > 0) {
+    spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
+  }
+}
+
+void Coordinator::ServeWaiting() {
+  for (auto& [identity, w] : workers_) {
+    while (w.wants > 0) {
+      const UnitSpec* unit = scheduler_.Assign(identity, NowMs(), options_.config.lease_ms);
+      if (unit == nullptr) return;
+      wire::WorkUnit msg;
+      msg.set_generation(scheduler_.generation());
+      msg.set_unit_id(unit->id);
+      msg.set_kind(unit->kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+      msg.mutable_items()->Assign(unit->items.begin(), unit->items.end());
+      if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
+        state_.FillGenerationData(msg.mutable_data());
+        w.generation_sent = static_cast<int64_t>(scheduler_.generation());
+      }
+      --w.wants;
+      SendTo(identity, wire::WORK_UNIT, msg);
+    }
+  }
+}
+
+void Coordinator::Checkpoint() {
+  wire::EsCheckpoint c;
+  c.set_format_version(kCheckpointFormat);
+  c.set_run_id(run_id_);
+  state_.SaveTo(&c);
+  c.set_env_steps(env_steps_);
+  c.set_episodes(episodes_);
+  c.set_elapsed_seconds(elapsed_before_ +
+                        std::chrono::duration<double>(Clock::now() - started_).count());
+  c.set_best_eval_return(best_eval_);
+  c.set_wire_bytes_in(bytes_in_);
+  c.set_wire_bytes_out(bytes_out_);
+  if (Status s = SaveCheckpoint(options_.run_dir, c); !s.ok()) {
+    spdlog::error("checkpoint failed: {}", s.message());
+  }
+}
+
+void Coordinator::FinishGeneration() {
+  const auto t0 = Clock::now();
+  const GenerationStats s = state_.Update();
+  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  const double gen_seconds = std::chrono::duration<double>(Clock::now() - generation_started_).count();
+  const double elapsed =
+      elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
+  const double sps = static_cast<double>(s.train_steps + s.eval_steps) / gen_seconds;
+  if (s.eval_return) best_eval_ = std::max(best_eval_, *s.eval_return);
+
+  nlohmann::ordered_json j;
+  j["generation"] = s.generation;
+  j["mean_return"] = s.mean_return;
+  j["max_return"] = s.max_return;
+  j["min_return"] = s.min_return;
+  j["eval_return"] = s.eval_return ? nlohmann::json(*s.eval_return) : nlohmann::json(nullptr);
+  j["eval_std"] = s.eval_std ? nlohmann::json(*s.eval_std) : nlohmann::json(nullptr);
+  j["train_steps"] = s.train_steps;
+  j["eval_steps"] = s.eval_steps;
+  j["env_steps_total"] = env_steps_;
+  j["steps_per_second"] = sps;
+  j["episode_step_cap"] = s.episode_step_cap;
+  j["workers"] = AliveWorkers();
+  j["units_reassigned"] = scheduler_.reassigned();
+  j["bytes_in"] = generation_bytes_in_;
+  j["bytes_out"] = generation_bytes_out_;
+  j["generation_seconds"] = gen_seconds;
+  j["coordinator_busy_seconds"] = busy_seconds_;
+  j["elapsed_seconds"] = elapsed;
+  nlohmann::ordered_json rej;
+  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
+    rej[proto::RejectName(static_cast<proto::Reject>(k))] =
+        rejects_.count(static_cast<proto::Reject>(k));
+  }
+  j["rejected"] = rej;
+  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+    spdlog::error("metrics: {}", st.message());
+  }
+  if (!options_.quiet) {
+    char eval[48] = "";
+    if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
+    std::printf("gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
+                "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
+                static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
+                s.min_return, s.eval_return ? eval : "              ",
+                static_cast<unsigned long long>(env_steps_), sps, AliveWorkers(),
+                static_cast<double>(generation_bytes_in_) / 1e3,
+                static_cast<double>(generation_bytes_out_) / 1e3, elapsed);
+    std::fflush(stdout);
+  }
+  if (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
+      state_.finished()) {
+    Checkpoint();
+  }
+}
+
+void Coordinator::Poll(int timeout_ms) {
+  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+  proto::PollIn(items[0], timeout_ms);
+  const auto t0 = Clock::now();
+  proto::RawMessage m;
+  for (int k = 0; k < 1000; ++k) {
+    m = proto::RawMessage{};
+    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
+    if (st == proto::RecvStatus::kNone) break;
+    if (st == proto::RecvStatus::kBadFrames) {
+      bytes_in_ += m.bytes;
+      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
+      continue;
+    }
+    Handle(m);
+  }
+  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int Coordinator::Run() {
+  if (!Start()) return 1;
+  g_stop.store(false);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  spdlog::info("coordinator of run {} listening on {}; run folder {}", run_id_, endpoint_,
+               options_.run_dir);
+  while (!state_.finished() && !g_stop.load()) {
+    StartGeneration();
+    while (!scheduler_.done() && !g_stop.load()) {
+      Poll(5);
+      Tick();
+      ServeWaiting();
+    }
+    if (scheduler_.done()) FinishGeneration();
+  }
+  if (g_stop.load()) {
+    spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",
+                 state_.generation());
+    Checkpoint();
+  }
+  // BYE only when the run is over: after a stop, workers wait for the resume.
+  if (state_.finished()) {
+    for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
+  }
+  spdlog::info("run {} {} after generation {}; rejected messages: {}", run_id_,
+               state_.finished() ? "finished" : "stopped", state_.generation(),
+               rejects_.Summary());
+  return 0;
+}
+
+}  // namespace
+
+void RequestCoordinatorStop() { g_stop.store(true); }
+
+int RunEsCoordinator(const CoordinatorOptions& options) {
+  Coordinator c(options);
+  return c.Run();
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,35 @@
+// The ES coordinator: a ROUTER socket, the generation loop, the run folder.
+// Workers register with HELLO, ask for units, return scalar results; the
+// coordinator reassigns the units of dead or stalled workers, drops stale,
+// duplicate and invalid messages (counting each kind), updates once every
+// pair is in, evaluates every K generations, and writes a metrics row per
+// generation and checkpoints every K generations and on SIGINT/SIGTERM.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "common/es_config.h"
+
+namespace strider::coordinator {
+
+struct CoordinatorOptions {
+  std::string bind = "tcp://127.0.0.1:5555";  // ZeroMQ endpoint to bind
+  std::string run_dir = "runs/es";            // config, checkpoints/, metrics.jsonl
+  bool resume = false;                        // continue from run_dir's latest checkpoint
+  common::EsConfig config;                    // ignored on resume (the checkpoint's is used)
+  bool quiet = false;                         // no status line per generation
+  // Called once the socket is bound, with the actual endpoint (a bind to
+  // port * picks a free one): how `strider train` tells its workers.
+  std::function<void(const std::string& endpoint)> on_listening;
+};
+
+// Runs until the configured generations are done or a signal stops it.
+// Returns the process exit code (0 when done or stopped cleanly).
+int RunEsCoordinator(const CoordinatorOptions& options);
+
+// Asks a running coordinator in this process to checkpoint and stop (what
+// SIGINT and SIGTERM do).
+void RequestCoordinatorStop();
+
+}  // namespace strider::coordinator

@@ -1,0 +1,212 @@
+#include "coordinator/es_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/es.h"
+#include "common/mlp.h"
+#include "env/observation.h"
+#include "proto/convert.h"
+#include "common/es_seeds.h"
+#include "common/policy_shape.h"
+
+namespace strider::coordinator {
+namespace {
+
+constexpr int kEvalEpisodesPerUnit = 2;
+constexpr int kObsDim = env::kObsSize;
+
+int MaxSteps(const common::EsConfig& c) {
+  if (c.max_episode_steps > 0) return c.max_episode_steps;
+  return c.hardcore ? 2000 : 1600;
+}
+
+}  // namespace
+
+EsState::EsState(const common::EsConfig& config)
+    : config_(config),
+      noise_(config.seed),
+      num_params_(common::Mlp(common::PolicyShape(config)).num_params()),
+      // A seed apart from the noise's, so that the initial weights are not
+      // perturbation 0 of generation 0 in disguise.
+      params_(common::Mlp(common::PolicyShape(config)).InitParams(common::SplitMix64(config.seed))),
+      adam_(num_params_, common::AdamOptions{.step_size = config.step_size}),
+      obs_totals_(kObsDim),
+      normalizer_(kObsDim) {
+  ret_pos_.assign(num_pairs(), 0);
+  ret_neg_.assign(num_pairs(), 0);
+  steps_pos_.assign(num_pairs(), 0);
+  steps_neg_.assign(num_pairs(), 0);
+}
+
+bool EsState::evaluates_this_generation() const {
+  return config_.eval_every > 0 &&
+         (generation_ % static_cast<uint64_t>(config_.eval_every) == 0 ||
+          generation_ + 1 == static_cast<uint64_t>(config_.generations));
+}
+
+void EsState::FillGenerationData(wire::GenerationData* out) const {
+  out->set_generation(generation_);
+  out->mutable_params()->Assign(params_.begin(), params_.end());
+  out->mutable_obs_mean()->Assign(normalizer_.mean().begin(), normalizer_.mean().end());
+  out->mutable_obs_std()->Assign(normalizer_.std().begin(), normalizer_.std().end());
+  out->set_episode_step_cap(static_cast<uint32_t>(episode_step_cap_));
+}
+
+std::vector<UnitSpec> EsState::MakeUnits() const {
+  std::vector<UnitSpec> units;
+  const int pairs = num_pairs();
+  for (int first = 0; first < pairs; first += config_.pairs_per_unit) {
+    UnitSpec u;
+    u.id = units.size();
+    u.kind = UnitKindTag::kTrain;
+    for (int p = first; p < std::min(pairs, first + config_.pairs_per_unit); ++p) {
+      u.items.push_back(static_cast<uint32_t>(p));
+    }
+    units.push_back(std::move(u));
+  }
+  if (evaluates_this_generation()) {
+    for (int first = 0; first < config_.eval_episodes; first += kEvalEpisodesPerUnit) {
+      UnitSpec u;
+      u.id = units.size();
+      u.kind = UnitKindTag::kEval;
+      for (int j = first; j < std::min(config_.eval_episodes, first + kEvalEpisodesPerUnit); ++j) {
+        u.items.push_back(static_cast<uint32_t>(j));
+      }
+      units.push_back(std::move(u));
+    }
+  }
+  return units;
+}
+
+std::optional<std::string> EsState::ValidateResult(const UnitSpec& unit,
+                                                   const wire::UnitResult& r) const {
+  const size_t per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
+  if (static_cast<size_t>(r.outcomes_size()) != per_item * unit.items.size()) {
+    return "unit " + std::to_string(unit.id) + " needs " +
+           std::to_string(per_item * unit.items.size()) + " outcomes, got " +
+           std::to_string(r.outcomes_size());
+  }
+  const auto max_steps = static_cast<uint32_t>(MaxSteps(config_));
+  for (const auto& o : r.outcomes()) {
+    if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6) return "a return is not finite or absurd";
+    if (o.steps() < 1 || o.steps() > max_steps) return "a step count is out of range";
+  }
+  if (unit.kind == UnitKindTag::kTrain) {
+    const auto stats = proto::FromWire(r.obs_stats(), kObsDim);
+    if (!stats.ok()) return stats.status().message();
+    uint64_t steps = 0;
+    for (const auto& o : r.outcomes()) steps += o.steps();
+    if (stats->count > static_cast<double>(steps)) return "more observations than steps";
+  }
+  return std::nullopt;
+}
+
+void EsState::StoreResult(const UnitSpec& unit, const wire::UnitResult& r) {
+  if (unit.kind == UnitKindTag::kTrain) {
+    for (size_t k = 0; k < unit.items.size(); ++k) {
+      const uint32_t p = unit.items[k];
+      ret_pos_[p] = r.outcomes(static_cast<int>(2 * k)).ret();
+      steps_pos_[p] = r.outcomes(static_cast<int>(2 * k)).steps();
+      ret_neg_[p] = r.outcomes(static_cast<int>(2 * k + 1)).ret();
+      steps_neg_[p] = r.outcomes(static_cast<int>(2 * k + 1)).steps();
+    }
+    if (unit_stats_.size() <= unit.id) unit_stats_.resize(unit.id + 1);
+    unit_stats_[unit.id] = *proto::FromWire(r.obs_stats(), kObsDim);
+  } else {
+    if (eval_returns_.size() < static_cast<size_t>(config_.eval_episodes)) {
+      eval_returns_.assign(config_.eval_episodes, 0);
+      eval_steps_.assign(config_.eval_episodes, 0);
+    }
+    for (size_t k = 0; k < unit.items.size(); ++k) {
+      eval_returns_[unit.items[k]] = r.outcomes(static_cast<int>(k)).ret();
+      eval_steps_[unit.items[k]] = r.outcomes(static_cast<int>(k)).steps();
+    }
+  }
+}
+
+GenerationStats EsState::Update() {
+  GenerationStats s;
+  s.generation = generation_;
+  s.episode_step_cap = episode_step_cap_;
+  const int pairs = num_pairs();
+  s.max_return = -INFINITY;
+  s.min_return = INFINITY;
+  double sum = 0;
+  for (int p = 0; p < pairs; ++p) {
+    for (double r : {ret_pos_[p], ret_neg_[p]}) {
+      sum += r;
+      s.max_return = std::max(s.max_return, r);
+      s.min_return = std::min(s.min_return, r);
+    }
+    s.train_steps += steps_pos_[p] + steps_neg_[p];
+  }
+  s.mean_return = sum / (2.0 * pairs);
+  if (!eval_returns_.empty()) {
+    double es = 0, es2 = 0;
+    for (size_t j = 0; j < eval_returns_.size(); ++j) {
+      es += eval_returns_[j];
+      es2 += eval_returns_[j] * eval_returns_[j];
+      s.eval_steps += eval_steps_[j];
+    }
+    const double n = static_cast<double>(eval_returns_.size());
+    s.eval_return = es / n;
+    s.eval_std = std::sqrt(std::max(0.0, es2 / n - (es / n) * (es / n)));
+  }
+
+  const std::vector<double> grad = common::EsGradient(
+      noise_, generation_, ret_pos_, ret_neg_, params_,
+      common::EsOptions{.sigma = config_.sigma, .l2_coeff = config_.l2_coeff});
+  adam_.Step(grad, params_);
+
+  for (auto& st : unit_stats_) {  // in unit order
+    if (st) obs_totals_.Merge(*st);
+  }
+  normalizer_.Update(obs_totals_);
+  if (config_.adaptive_episode_cap) {
+    episode_step_cap_ = static_cast<int>(2 * s.train_steps / (2 * static_cast<uint64_t>(pairs)));
+  }
+
+  unit_stats_.clear();
+  eval_returns_.clear();
+  eval_steps_.clear();
+  ++generation_;
+  return s;
+}
+
+void EsState::SaveTo(wire::EsCheckpoint* c) const {
+  proto::ToWire(config_, c->mutable_config());
+  c->set_generation(generation_);
+  c->mutable_params()->Assign(params_.begin(), params_.end());
+  c->set_adam_t(adam_.t());
+  c->mutable_adam_m()->Assign(adam_.m().begin(), adam_.m().end());
+  c->mutable_adam_v()->Assign(adam_.v().begin(), adam_.v().end());
+  proto::ToWire(obs_totals_, c->mutable_obs_totals());
+  c->set_episode_step_cap(static_cast<uint32_t>(episode_step_cap_));
+}
+
+std::optional<std::string> EsState::RestoreFrom(const wire::EsCheckpoint& c) {
+  const auto n = static_cast<int>(num_params_);
+  if (c.params_size() != n || c.adam_m_size() != n || c.adam_v_size() != n) {
+    return "checkpoint holds " + std::to_string(c.params_size()) + " parameters, this config's " +
+           "network has " + std::to_string(n);
+  }
+  for (float p : c.params()) {
+    if (!std::isfinite(p)) return "checkpoint parameters are not finite";
+  }
+  const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
+  if (!stats.ok()) return "checkpoint " + stats.status().message();
+  if (Status s = adam_.Restore(c.adam_t(), std::vector<double>(c.adam_m().begin(), c.adam_m().end()),
+                               std::vector<double>(c.adam_v().begin(), c.adam_v().end()));
+      !s.ok()) {
+    return "checkpoint optimizer state: " + s.message();
+  }
+  generation_ = c.generation();
+  params_.assign(c.params().begin(), c.params().end());
+  obs_totals_ = *stats;
+  normalizer_.Update(obs_totals_);
+  episode_step_cap_ = static_cast<int>(c.episode_step_cap());
+  return std::nullopt;
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,86 @@
+// The ES run's state and its generation step, free of sockets and time:
+// the parameters, Adam's moments, the observation statistics, the episode
+// cap; the units a generation consists of; the results collected for it; and
+// the update once every pair is in. Everything the update reads is indexed by
+// pair or unit, never by arrival, so the result does not depend on which
+// worker ran what, or on how many there were.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/adam.h"
+#include "common/es_config.h"
+#include "common/noise.h"
+#include "common/normalizer.h"
+#include "coordinator/unit_scheduler.h"
+#include "proto/checkpoint.pb.h"
+#include "proto/wire.pb.h"
+
+namespace strider::coordinator {
+
+// One generation's summary, for the status line and the metrics.
+struct GenerationStats {
+  uint64_t generation = 0;
+  double mean_return = 0, max_return = 0, min_return = 0;  // training episodes (shaped)
+  uint64_t train_steps = 0;
+  uint64_t eval_steps = 0;
+  std::optional<double> eval_return;  // mean over held-out episodes, when evaluated
+  std::optional<double> eval_std;
+  int episode_step_cap = 0;  // the cap this generation ran with
+};
+
+class EsState {
+ public:
+  explicit EsState(const common::EsConfig& config);
+
+  const common::EsConfig& config() const { return config_; }
+  uint64_t generation() const { return generation_; }
+  bool finished() const { return generation_ >= static_cast<uint64_t>(config_.generations); }
+  const std::vector<float>& params() const { return params_; }
+  int num_pairs() const { return config_.population / 2; }
+  bool evaluates_this_generation() const;
+
+  // The data every episode of the current generation is evaluated with.
+  void FillGenerationData(wire::GenerationData* out) const;
+  // The current generation's units: train units of pairs_per_unit pairs, then,
+  // when it evaluates, eval units of two episodes each.
+  std::vector<UnitSpec> MakeUnits() const;
+
+  // Stores a unit's result (already validated by ValidateResult).
+  void StoreResult(const UnitSpec& unit, const wire::UnitResult& result);
+  // Checks a result against its unit: outcome count, finite returns, step
+  // counts within the limit, statistics of the right size and finite.
+  std::optional<std::string> ValidateResult(const UnitSpec& unit,
+                                            const wire::UnitResult& result) const;
+
+  // Once every unit is stored: ranks, gradient, Adam, statistics merge, new
+  // episode cap; moves to the next generation. Returns the finished one's stats.
+  GenerationStats Update();
+
+  // Checkpoint state (counters live in the coordinator).
+  void SaveTo(wire::EsCheckpoint* ckpt) const;
+  // Restores from a checkpoint whose config equals this state's.
+  std::optional<std::string> RestoreFrom(const wire::EsCheckpoint& ckpt);
+
+ private:
+  common::EsConfig config_;
+  common::NoiseSource noise_;
+  int num_params_;
+  uint64_t generation_ = 0;
+  std::vector<float> params_;
+  common::Adam adam_;
+  common::ObsStats obs_totals_;
+  common::ObsNormalizer normalizer_;
+  int episode_step_cap_ = 0;
+
+  // The current generation's results, by pair and by unit.
+  std::vector<double> ret_pos_, ret_neg_;
+  std::vector<uint32_t> steps_pos_, steps_neg_;
+  std::vector<std::optional<common::ObsStats>> unit_stats_;  // train units, by unit id
+  std::vector<double> eval_returns_;
+  std::vector<uint32_t> eval_steps_;
+};
+
+}  // namespace strider::coordinator

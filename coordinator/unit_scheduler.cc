@@ -1,0 +1,70 @@
+#include "coordinator/unit_scheduler.h"
+
+namespace strider::coordinator {
+
+void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> units) {
+  generation_ = generation;
+  units_ = std::move(units);
+  slots_.assign(units_.size(), Slot{});
+  pending_.clear();
+  for (uint64_t id = 0; id < units_.size(); ++id) pending_.push_back(id);
+  completed_ = 0;
+  reassigned_ = 0;
+}
+
+const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
+                                      int64_t lease_ms) {
+  while (!pending_.empty()) {
+    const uint64_t id = pending_.front();
+    pending_.pop_front();
+    Slot& s = slots_[id];
+    if (s.state != State::kPending) continue;  // completed while queued
+    s.state = State::kLeased;
+    s.worker = worker;
+    s.deadline_ms = now_ms + lease_ms;
+    return &units_[id];
+  }
+  return nullptr;
+}
+
+Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
+  if (generation != generation_) return Completion::kStale;
+  if (unit_id >= slots_.size()) return Completion::kUnknownUnit;
+  Slot& s = slots_[unit_id];
+  if (s.state == State::kDone) return Completion::kDuplicate;
+  s.state = State::kDone;
+  s.worker.clear();
+  ++completed_;
+  return Completion::kAccepted;
+}
+
+void UnitScheduler::Requeue(uint64_t id) {
+  slots_[id].state = State::kPending;
+  slots_[id].worker.clear();
+  pending_.push_front(id);
+  ++reassigned_;
+}
+
+int UnitScheduler::ReleaseWorker(const std::string& worker) {
+  int n = 0;
+  for (uint64_t id = slots_.size(); id-- > 0;) {
+    if (slots_[id].state == State::kLeased && slots_[id].worker == worker) {
+      Requeue(id);
+      ++n;
+    }
+  }
+  return n;
+}
+
+int UnitScheduler::ExpireLeases(int64_t now_ms) {
+  int n = 0;
+  for (uint64_t id = slots_.size(); id-- > 0;) {
+    if (slots_[id].state == State::kLeased && slots_[id].deadline_ms <= now_ms) {
+      Requeue(id);
+      ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,65 @@
+// Decoding of untrusted bytes from the wire: every decode is bounded and
+// validated, and a failure names what was wrong and which kind of rejection it
+// is, for the receiver to log, count and drop. Nothing here aborts.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "proto/wire.pb.h"
+
+namespace strider::proto {
+
+inline constexpr uint32_t kProtocolVersion = 1;
+
+// Size limits, per frame. The socket-level cap (ZMQ_MAXMSGSIZE) is the sum.
+struct WireLimits {
+  size_t max_header_bytes = 512;
+  size_t max_body_bytes = 64u << 20;  // a generation's parameters dominate
+};
+
+// Why a message was dropped; counted per kind in the metrics.
+enum class Reject : int {
+  kGarbage = 0,     // does not parse as the declared message
+  kTruncated,       // wrong number of frames
+  kOversized,       // a frame over its limit
+  kWrongVersion,    // protocol version mismatch
+  kWrongRun,        // run id of another run
+  kUnexpected,      // a kind this receiver does not take, or from an unregistered peer
+  kInvalid,         // parses, but a field is out of range, NaN, or inconsistent
+  kDuplicate,       // a result for a unit that is already complete
+  kStale,           // a result for an older generation
+  kCount
+};
+const char* RejectName(Reject r);
+
+struct Rejection {
+  Reject kind = Reject::kGarbage;
+  std::string message;
+};
+
+class RejectCounters {
+ public:
+  void Add(Reject r) { ++n_[static_cast<int>(r)]; }
+  uint64_t count(Reject r) const { return n_[static_cast<int>(r)]; }
+  uint64_t total() const;
+  // "garbage=1 stale=3 ..." for the non-zero kinds; "none" if all are zero.
+  std::string Summary() const;
+
+ private:
+  std::array<uint64_t, static_cast<int>(Reject::kCount)> n_{};
+};
+
+// Parses a header frame and checks its version, kind, and run id (`run_id`
+// empty accepts any; HELLO is exempt, since the worker learns it in WELCOME).
+std::optional<Rejection> DecodeHeader(std::string_view bytes, const WireLimits& limits,
+                                      const std::string& run_id, wire::Header* out);
+
+// Parses a body frame of the given message type within the limits.
+std::optional<Rejection> DecodeBody(std::string_view bytes, const WireLimits& limits,
+                                    google::protobuf::MessageLite* out);
+
+}  // namespace strider::proto

@@ -1,0 +1,92 @@
+#include "proto/convert.h"
+
+#include <cmath>
+
+namespace strider::proto {
+
+void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
+  out->set_hardcore(c.hardcore);
+  out->set_history(static_cast<uint32_t>(c.history));
+  out->set_max_episode_steps(static_cast<uint32_t>(c.max_episode_steps));
+  out->clear_hidden();
+  for (int h : c.hidden) out->add_hidden(static_cast<uint32_t>(h));
+  out->set_seed(c.seed);
+  out->set_population(static_cast<uint32_t>(c.population));
+  out->set_pairs_per_unit(static_cast<uint32_t>(c.pairs_per_unit));
+  out->set_sigma(c.sigma);
+  out->set_step_size(c.step_size);
+  out->set_l2_coeff(c.l2_coeff);
+  out->set_fall_penalty(c.fall_penalty);
+  out->set_adaptive_episode_cap(c.adaptive_episode_cap);
+  out->set_generations(static_cast<uint32_t>(c.generations));
+  out->set_eval_every(static_cast<uint32_t>(c.eval_every));
+  out->set_eval_episodes(static_cast<uint32_t>(c.eval_episodes));
+  out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
+  out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
+  out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+}
+
+StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
+  // Values beyond int range are mapped to -1 so that validation refuses them.
+  auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
+  common::EsConfig c;
+  c.hardcore = m.hardcore();
+  c.history = i(m.history());
+  c.max_episode_steps = i(m.max_episode_steps());
+  if (m.hidden_size() > 8) return Status::Error("config: hidden must list 1 to 8 layer sizes");
+  c.hidden.clear();
+  for (uint32_t h : m.hidden()) c.hidden.push_back(i(h));
+  c.seed = m.seed();
+  c.population = i(m.population());
+  c.pairs_per_unit = i(m.pairs_per_unit());
+  c.sigma = m.sigma();
+  c.step_size = m.step_size();
+  c.l2_coeff = m.l2_coeff();
+  c.fall_penalty = m.fall_penalty();
+  c.adaptive_episode_cap = m.adaptive_episode_cap();
+  c.generations = i(m.generations());
+  c.eval_every = i(m.eval_every());
+  c.eval_episodes = i(m.eval_episodes());
+  c.checkpoint_every = i(m.checkpoint_every());
+  c.lease_ms = i(m.lease_ms());
+  c.heartbeat_ms = i(m.heartbeat_ms());
+  if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
+  return c;
+}
+
+bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b) {
+  wire::EsConfigMsg ma, mb;
+  ToWire(a, &ma);
+  ToWire(b, &mb);
+  return ma.SerializeAsString() == mb.SerializeAsString();
+}
+
+void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out) {
+  out->mutable_sum()->Assign(s.sum.begin(), s.sum.end());
+  out->mutable_sumsq()->Assign(s.sumsq.begin(), s.sumsq.end());
+  out->set_count(s.count);
+}
+
+StatusOr<common::ObsStats> FromWire(const wire::ObsStatsMsg& m, int dim) {
+  if (m.sum_size() != dim || m.sumsq_size() != dim) {
+    return Status::Error("observation statistics have " + std::to_string(m.sum_size()) + "/" +
+                         std::to_string(m.sumsq_size()) + " entries, expected " +
+                         std::to_string(dim));
+  }
+  if (!std::isfinite(m.count()) || m.count() < 0) {
+    return Status::Error("observation statistics count is not a finite non-negative number");
+  }
+  common::ObsStats s(dim);
+  for (int k = 0; k < dim; ++k) {
+    if (!std::isfinite(m.sum(k)) || !std::isfinite(m.sumsq(k)) || m.sumsq(k) < 0) {
+      return Status::Error("observation statistics entry " + std::to_string(k) +
+                           " is not finite (or its sum of squares is negative)");
+    }
+    s.sum[k] = m.sum(k);
+    s.sumsq[k] = m.sumsq(k);
+  }
+  s.count = m.count();
+  return s;
+}
+
+}  // namespace strider::proto

@@ -1,0 +1,81 @@
+#include "proto/transport.h"
+
+#include <cerrno>
+#include <chrono>
+#include <vector>
+
+namespace strider::proto {
+
+void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits) {
+  socket.set(zmq::sockopt::linger, 0);
+  socket.set(zmq::sockopt::maxmsgsize,
+             static_cast<int64_t>(limits.max_body_bytes + limits.max_header_bytes + 1024));
+  socket.set(zmq::sockopt::sndhwm, 10000);
+  socket.set(zmq::sockopt::rcvhwm, 10000);
+}
+
+bool PollIn(zmq::pollitem_t& item, int timeout_ms) {
+  try {
+    return zmq::poll(&item, 1, std::chrono::milliseconds(timeout_ms)) > 0;
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return false;
+    throw;
+  }
+}
+
+RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out) {
+  std::vector<zmq::message_t> frames;
+  zmq::message_t msg;
+  try {
+    if (!socket.recv(msg, zmq::recv_flags::dontwait)) return RecvStatus::kNone;
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return RecvStatus::kNone;
+    throw;
+  }
+  out->bytes = msg.size();
+  frames.push_back(std::move(msg));
+  while (frames.back().more()) {
+    zmq::message_t part;
+    (void)socket.recv(part, zmq::recv_flags::none);  // parts of a message arrive together
+    out->bytes += part.size();
+    frames.push_back(std::move(part));
+    if (frames.size() > 8) {  // drain the rest without keeping it
+      while (frames.back().more()) {
+        zmq::message_t skip;
+        (void)socket.recv(skip, zmq::recv_flags::none);
+        out->bytes += skip.size();
+        frames.back() = std::move(skip);
+      }
+      return RecvStatus::kBadFrames;
+    }
+  }
+  const size_t want = router ? 3 : 2;
+  if (router && !frames.empty()) out->identity = frames[0].to_string();
+  if (frames.size() != want) return RecvStatus::kBadFrames;
+  const size_t h = router ? 1 : 0;
+  out->header = frames[h].to_string();
+  out->body = frames[h + 1].to_string();
+  return RecvStatus::kOk;
+}
+
+size_t Send(zmq::socket_t& socket, const std::string* identity, const wire::Header& header,
+            const google::protobuf::MessageLite& body) {
+  const std::string h = header.SerializeAsString();
+  const std::string b = body.SerializeAsString();
+  size_t bytes = h.size() + b.size();
+  try {
+    if (identity != nullptr) {
+      if (!socket.send(zmq::buffer(*identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait))
+        return 0;
+      bytes += identity->size();
+    }
+    if (!socket.send(zmq::buffer(h), zmq::send_flags::sndmore | zmq::send_flags::dontwait))
+      return 0;
+    socket.send(zmq::buffer(b), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t&) {
+    return 0;  // EHOSTUNREACH on a ROUTER for a peer that has gone: drop
+  }
+  return bytes;
+}
+
+}  // namespace strider::proto

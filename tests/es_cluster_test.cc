@@ -1,0 +1,152 @@
+// The ES cluster end to end, with real processes over real ZeroMQ sockets:
+// the same config and seed give bit-identical parameters whatever the number
+// of workers, when a worker is SIGKILLed mid-generation, when workers join
+// mid-run, and when the coordinator is stopped and resumed.
+#include <fcntl.h>
+
+#include <gtest/gtest.h>
+
+#include "coordinator/run_files.h"
+#include "tests/process.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::FreshDir;
+using testing::Process;
+
+// A short run: 4 generations of 24 episodes, evaluation on generation 0 and 3.
+const std::vector<std::string> kRun = {"--seed",          "7",  "--generations",   "4",
+                                       "--population",    "24", "--eval-every",    "3",
+                                       "--eval-episodes", "2"};
+
+std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The final parameters' bytes (and the generation they belong to).
+std::string FinalParams(const std::string& run_dir, uint64_t* generation = nullptr) {
+  auto ckpt = coordinator::LoadCheckpoint(run_dir);
+  if (!ckpt.ok()) return "no checkpoint: " + ckpt.status().message();
+  if (generation) *generation = ckpt->generation();
+  return std::string(reinterpret_cast<const char*>(ckpt->params().data()),
+                     sizeof(float) * static_cast<size_t>(ckpt->params_size()));
+}
+
+std::string Train(const std::string& name, int workers) {
+  const std::string dir = FreshDir(name);
+  Process p(With({"train", "--workers", std::to_string(workers), "--quiet", "--out", dir}, kRun),
+            dir + "/log");
+  EXPECT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
+  return dir;
+}
+
+class EsCluster : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { reference_ = new std::string(FinalParams(Train("reference", 1))); }
+  static void TearDownTestSuite() { delete reference_; }
+  static const std::string& Reference() { return *reference_; }
+  static std::string* reference_;
+};
+std::string* EsCluster::reference_ = nullptr;
+
+TEST_F(EsCluster, ReferenceRunFinishesAllGenerations) {
+  uint64_t g = 0;
+  const std::string dir = FreshDir("finishes");
+  Process p(With({"train", "--workers", "1", "--quiet", "--out", dir}, kRun), dir + "/log");
+  ASSERT_EQ(p.Wait(120s), 0);
+  EXPECT_EQ(FinalParams(dir, &g), Reference());
+  EXPECT_EQ(g, 4u);
+  const std::string metrics = testing::ReadFile(dir + "/metrics.jsonl");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);
+}
+
+TEST_F(EsCluster, SameParametersWithTwoAndFourWorkers) {
+  EXPECT_EQ(FinalParams(Train("two", 2)), Reference());
+  EXPECT_EQ(FinalParams(Train("four", 4)), Reference());
+}
+
+// A coordinator alone, with fast failure detection, and workers started apart.
+struct Cluster {
+  std::string dir;
+  std::unique_ptr<Process> coordinator;
+  std::string endpoint;
+  explicit Cluster(const std::string& name, std::vector<std::string> extra = {}) {
+    dir = FreshDir(name);
+    std::ofstream(dir + "/fast.toml") << "heartbeat_ms = 100\nlease_ms = 3000\n";
+    coordinator = std::make_unique<Process>(
+        With(With({"coordinator", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out", dir,
+                   "--config", dir + "/fast.toml"},
+                  kRun),
+             extra),
+        dir + "/coordinator.log");
+    endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  }
+  std::unique_ptr<Process> Worker(const std::string& name) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{"worker", "--connect", endpoint, "--name", name},
+        dir + "/" + name + ".log");
+  }
+};
+
+// Waits until metrics.jsonl lists at least `n` generations.
+bool WaitForGenerations(const std::string& dir, int n, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    const std::string m = testing::ReadFile(dir + "/metrics.jsonl");
+    if (std::count(m.begin(), m.end(), '\n') >= n) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+TEST_F(EsCluster, SameParametersWhenAWorkerIsKilledMidGeneration) {
+  Cluster c("killed");
+  ASSERT_FALSE(c.endpoint.empty());
+  auto victim = c.Worker("victim");
+  auto survivor = c.Worker("survivor");
+  ASSERT_TRUE(WaitForGenerations(c.dir, 1, 60s));
+  std::this_thread::sleep_for(100ms);  // inside generation 1
+  victim->Signal(SIGKILL);
+  ASSERT_EQ(c.coordinator->Wait(120s), 0) << testing::ReadFile(c.dir + "/coordinator.log");
+  EXPECT_EQ(FinalParams(c.dir), Reference());
+  EXPECT_NE(testing::ReadFile(c.dir + "/coordinator.log").find("presumed dead"), std::string::npos);
+}
+
+TEST_F(EsCluster, SameParametersWhenWorkersJoinMidRun) {
+  Cluster c("join");
+  ASSERT_FALSE(c.endpoint.empty());
+  auto first = c.Worker("first");
+  ASSERT_TRUE(WaitForGenerations(c.dir, 1, 60s));
+  auto second = c.Worker("second");
+  auto third = c.Worker("third");
+  ASSERT_EQ(c.coordinator->Wait(120s), 0);
+  EXPECT_EQ(FinalParams(c.dir), Reference());
+}
+
+TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
+  Cluster c("resume");
+  ASSERT_FALSE(c.endpoint.empty());
+  auto w = c.Worker("w");
+  ASSERT_TRUE(WaitForGenerations(c.dir, 2, 60s));
+  c.coordinator->Signal(SIGTERM);
+  ASSERT_EQ(c.coordinator->Wait(30s), 0);
+  uint64_t stopped_at = 0;
+  FinalParams(c.dir, &stopped_at);
+  EXPECT_GE(stopped_at, 2u);
+  EXPECT_LT(stopped_at, 4u);
+  // Resume on the same folder; the worker reconnects by itself.
+  Process resumed({"coordinator", "--bind", c.endpoint, "--quiet", "--out", c.dir, "--resume"},
+                  c.dir + "/coordinator.log");
+  ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(c.dir + "/coordinator.log");
+  uint64_t g = 0;
+  EXPECT_EQ(FinalParams(c.dir, &g), Reference());
+  EXPECT_EQ(g, 4u);
+  const std::string metrics = testing::ReadFile(c.dir + "/metrics.jsonl");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // no generation twice
+}
+
+}  // namespace
+}  // namespace strider

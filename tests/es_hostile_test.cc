@@ -1,0 +1,160 @@
+// Hostile input against a real run: a rogue client on a real socket sends
+// garbage, truncated, oversized, wrong-version, wrong-run, unregistered,
+// NaN-carrying, duplicate and stale messages while real workers train. The
+// run's parameters stay bit-identical to an undisturbed run, and every kind
+// of rejection is counted in the metrics.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <zmq.hpp>
+
+#include "coordinator/run_files.h"
+#include "proto/codec.h"
+#include "proto/convert.h"
+#include "proto/transport.h"
+#include "tests/process.h"
+#include "worker/unit_evaluator.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::FreshDir;
+using testing::Process;
+
+const std::vector<std::string> kRun = {"--seed", "11", "--generations", "4", "--population", "16",
+                                       "--eval-every", "0", "--quiet"};
+
+std::string Params(const std::string& dir) {
+  auto c = coordinator::LoadCheckpoint(dir);
+  return c.ok() ? std::string(reinterpret_cast<const char*>(c->params().data()),
+                                  4 * static_cast<size_t>(c->params_size()))
+                : "missing";
+}
+
+class Rogue {
+ public:
+  explicit Rogue(const std::string& endpoint) : socket_(ctx_, zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+  }
+  void Raw(const std::vector<std::string>& frames) {
+    for (size_t k = 0; k < frames.size(); ++k) {
+      socket_.send(zmq::buffer(frames[k]),
+                   k + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+    }
+  }
+  void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = 1,
+            const std::string* run = nullptr) {
+    wire::Header h;
+    h.set_protocol_version(version);
+    h.set_run_id(run ? *run : run_id_);
+    h.set_kind(kind);
+    Raw({h.SerializeAsString(), body.SerializeAsString()});
+  }
+  // Waits for a message of `kind`, answering nothing; false on timeout.
+  bool Expect(wire::Kind kind, std::string* body, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      if (!proto::PollIn(item, 20)) continue;
+      proto::RawMessage m;
+      while (proto::Receive(socket_, false, &m) == proto::RecvStatus::kOk) {
+        wire::Header h;
+        h.ParseFromString(m.header);
+        if (h.kind() == wire::WELCOME) run_id_ = h.run_id();
+        if (h.kind() == kind) {
+          *body = m.body;
+          return true;
+        }
+        m = proto::RawMessage{};
+      }
+    }
+    return false;
+  }
+  const std::string& run_id() const { return run_id_; }
+
+ private:
+  zmq::context_t ctx_{1};
+  zmq::socket_t socket_;
+  std::string run_id_;
+};
+
+TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
+  const std::string clean = FreshDir("hostile-clean");
+  {
+    std::vector<std::string> args = {"train", "--workers", "1", "--out", clean};
+    args.insert(args.end(), kRun.begin(), kRun.end());
+    Process p(args, clean + "/log");
+    ASSERT_EQ(p.Wait(120s), 0);
+  }
+
+  const std::string dir = FreshDir("hostile");
+  std::vector<std::string> args = {"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir};
+  args.insert(args.end(), kRun.begin(), kRun.end());
+  Process coordinator(args, dir + "/coordinator.log");
+  const std::string endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  ASSERT_FALSE(endpoint.empty());
+
+  Rogue rogue(endpoint);
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_kind(wire::WORK_REQUEST);
+  rogue.Raw({"\xff\xfe garbage", "x"});                             // garbage
+  rogue.Raw({h.SerializeAsString()});                               // truncated
+  rogue.Raw({std::string(4096, '\x08'), ""});                       // oversized header
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 99);          // wrong version
+  wire::Hello hello;
+  hello.set_worker_name("rogue");
+  rogue.Send(wire::HELLO, hello);
+  std::string body;
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
+  wire::Welcome welcome;
+  ASSERT_TRUE(welcome.ParseFromString(body));
+  const std::string other_run = "not-this-run";
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &other_run);  // wrong run
+  Rogue stranger(endpoint);  // knows the run id, never registered
+  stranger.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &rogue.run_id());  // unexpected
+
+  // Take one real unit and compute its true result, to replay it.
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
+  wire::WorkUnit unit;
+  ASSERT_TRUE(unit.ParseFromString(body));
+  ASSERT_TRUE(unit.has_data());
+  const auto config = proto::FromWire(welcome.config());
+  ASSERT_TRUE(config.ok());
+  const worker::PolicySnapshot snap = worker::SnapshotFromWire(unit.data());
+  worker::UnitEvaluator evaluator(*config);
+  const wire::UnitResult truth = evaluator.Evaluate(unit, snap);
+
+  wire::UnitResult poisoned = truth;  // NaN return: invalid
+  poisoned.mutable_outcomes(0)->set_ret(std::nan(""));
+  rogue.Send(wire::UNIT_RESULT, poisoned);
+  rogue.Send(wire::UNIT_RESULT, truth);  // accepted: it is the true result
+  rogue.Send(wire::UNIT_RESULT, truth);  // duplicate
+
+  // Real workers do the rest; replay the old result once the run moved on.
+  auto worker = std::make_unique<Process>(
+      std::vector<std::string>{"worker", "--connect", endpoint, "--name", "honest"},
+      dir + "/worker.log");
+  const auto end = std::chrono::steady_clock::now() + 60s;
+  while (testing::ReadFile(dir + "/metrics.jsonl").empty() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(10ms);
+  rogue.Send(wire::UNIT_RESULT, truth);  // stale
+  ASSERT_EQ(coordinator.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+
+  EXPECT_EQ(Params(dir), Params(clean));
+  std::ifstream metrics(dir + "/metrics.jsonl");
+  std::string line, last;
+  while (std::getline(metrics, line)) last = line;
+  const auto j = nlohmann::json::parse(last);
+  const auto& rejected = j["rejected"];
+  for (const char* kind : {"garbage", "truncated", "oversized", "wrong_version", "wrong_run",
+                           "unexpected", "invalid", "duplicate", "stale"}) {
+    EXPECT_GE(rejected[kind].get<int>(), 1) << kind << " in " << rejected.dump();
+  }
+}
+
+}  // namespace
+}  // namespace strider

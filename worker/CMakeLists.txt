@@ -1,0 +1,10 @@
+# strider_worker: the ES evaluator (episodes with an MLP policy) and the
+# worker process's connection loop.
+add_library(strider_worker
+  episode_runner.cc
+  es_worker.cc
+  unit_evaluator.cc
+)
+target_include_directories(strider_worker PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_worker PUBLIC strider_env strider_common strider_proto
+                      spdlog::spdlog Threads::Threads)

@@ -1,0 +1,51 @@
+// Runs walker episodes with an MLP policy: raw observation -> normaliser ->
+// history stack -> MLP -> action. One runner per thread: it owns its
+// environment, network scratch space and history buffer.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/es_config.h"
+#include "common/mlp.h"
+#include "common/policy_shape.h"
+#include "common/normalizer.h"
+#include "env/history.h"
+#include "env/walker.h"
+
+namespace strider::worker {
+
+// What every episode of one generation is evaluated with.
+struct PolicySnapshot {
+  uint64_t generation = 0;
+  std::vector<float> params;
+  common::ObsNormalizer normalizer{common::kPolicyObsSize};  // published mean and std
+  int episode_step_cap = 0;  // 0 = no cap beyond the time limit
+};
+
+struct EpisodeOutcome {
+  double ret = 0;  // true return, or shaped (no fall penalty) if asked for
+  int steps = 0;
+};
+
+class EpisodeRunner {
+ public:
+  explicit EpisodeRunner(const common::EsConfig& config);
+
+  int num_params() const { return mlp_.num_params(); }
+
+  // One episode of `params` (num_params() floats) on environment `env_seed`.
+  // `step_cap` > 0 cuts it after that many steps. `fall_penalty` false counts
+  // the -100 of a fall as 0. Raw observations go into `stats` if non-null.
+  EpisodeOutcome Run(const float* params, const PolicySnapshot& snapshot, uint64_t env_seed,
+                     int step_cap, bool fall_penalty, common::ObsStats* stats);
+
+ private:
+  common::Mlp mlp_;
+  env::BipedalWalker walker_;
+  env::ObservationHistory history_;
+  std::vector<float> normalized_;
+  std::vector<float> action_;
+};
+
+}  // namespace strider::worker

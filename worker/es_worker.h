@@ -1,0 +1,28 @@
+// The ES worker process: one DEALER connection to the coordinator and
+// `threads` evaluation threads, each owning its own environment and policy
+// scratch space. It registers, asks for one unit per idle thread, rebuilds
+// each pair's noise from (run seed, generation, pair), runs both antithetic
+// episodes on the same environment seed and sends back only scalars: returns,
+// step counts and observation sums. It heartbeats, and when the coordinator
+// goes silent it reconnects with exponential back-off (re-resolving the host
+// name) and registers again.
+#pragma once
+
+#include <string>
+
+namespace strider::worker {
+
+struct WorkerOptions {
+  std::string connect = "tcp://127.0.0.1:5555";  // the coordinator's endpoint
+  int threads = 1;                                // evaluation threads
+  std::string name;                               // for the coordinator's logs; default host:pid
+  int max_backoff_ms = 5000;                      // reconnect back-off ceiling
+  // Exit after this long without reaching any coordinator (0 = keep trying).
+  int give_up_after_ms = 0;
+};
+
+// Runs until the coordinator says BYE (the run is over), a signal stops it,
+// or give_up_after_ms passes without a coordinator. Returns the exit code.
+int RunEsWorker(const WorkerOptions& options);
+
+}  // namespace strider::worker

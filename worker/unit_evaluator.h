@@ -1,0 +1,38 @@
+// Evaluates one work unit: for a TRAIN unit, each antithetic pair's two
+// episodes (theta + sigma*eps, theta - sigma*eps) on the pair's environment
+// seed; for an EVAL unit, the noise-free policy on held-out seeds with the
+// true reward and no episode cap. Owned by one thread.
+#pragma once
+
+#include <vector>
+
+#include "common/es_config.h"
+#include "common/noise.h"
+#include "proto/wire.pb.h"
+#include "worker/episode_runner.h"
+
+namespace strider::worker {
+
+class UnitEvaluator {
+ public:
+  explicit UnitEvaluator(const common::EsConfig& config);
+  // `snapshot` must match unit.generation().
+  wire::UnitResult Evaluate(const wire::WorkUnit& unit, const PolicySnapshot& snapshot);
+
+ private:
+  common::EsConfig config_;
+  common::NoiseSource noise_;
+  EpisodeRunner runner_;
+  std::vector<float> eps_;
+  std::vector<float> perturbed_;
+};
+
+// The snapshot a (validated) generation's data describes.
+PolicySnapshot SnapshotFromWire(const wire::GenerationData& data);
+
+// Checks a generation's data against the config: sizes, finite values,
+// positive standard deviations. The error names what was wrong.
+std::optional<std::string> ValidateGenerationData(const wire::GenerationData& data,
+                                                  const common::EsConfig& config);
+
+}  // namespace strider::worker
