@@ -1,4 +1,59 @@
+// strider parity FILE...: checks the environment against files in the
+// reference's golden format (docs/parity.md). One line per case, then a
+// summary; exit code 1 if any exact check, required tolerance or input
+// failed, 2 on a usage error.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "app/commands.h"
+#include "tools/parity.h"
+#include "tools/parity_format.h"
+
 namespace strider::app {
-void RegisterParity(CLI::App&) {}
+namespace {
+
+struct ParityOptions {
+  std::vector<std::string> files;
+  bool quiet = false;  // print only failed cases and the summary
+  int max_cases = 0;   // 0 = all
+};
+
+int Run(const ParityOptions& o) {
+  std::vector<tools::CaseReport> all;
+  for (const std::string& file : o.files) {
+    int remaining = 0;
+    if (o.max_cases > 0) {
+      remaining = o.max_cases - static_cast<int>(all.size());
+      if (remaining <= 0) break;
+    }
+    std::vector<tools::CaseReport> reports =
+        tools::CheckGoldenFile(file, remaining, [&o](const tools::CaseReport& r) {
+          if (!o.quiet || !r.ok()) std::printf("%s\n", tools::FormatCase(r).c_str());
+          std::fflush(stdout);
+        });
+    for (tools::CaseReport& r : reports) all.push_back(std::move(r));
+  }
+  const tools::ParitySummary summary = tools::Summarize(all);
+  std::printf("%s\n", tools::FormatSummary(summary).c_str());
+  return summary.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterParity(CLI::App& app) {
+  auto opts = std::make_shared<ParityOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "parity",
+      "Check the environment against golden files (rng, terrain and trajectory lines): exact "
+      "checks, mass tolerance, and open-loop replay drift; exit 1 if a required check fails");
+  cmd->add_option("files", opts->files, "Golden JSON Lines files")->required();
+  cmd->add_flag("--quiet", opts->quiet, "Print only failed cases and the summary");
+  cmd->add_option("--max-cases", opts->max_cases, "Stop after N cases (0 = all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([opts] { ExitCode() = Run(*opts); });
+}
+
 }  // namespace strider::app
