@@ -1,6 +1,8 @@
 #include "common/es.h"
 
+#include <algorithm>
 #include <cassert>
+#include <thread>
 
 #include "common/ranks.h"
 
@@ -18,16 +20,27 @@ std::vector<double> EsGradient(const NoiseSource& noise, uint64_t generation,
 
   const size_t dim = params.size();
   std::vector<double> acc(dim, 0.0);
-  std::vector<float> eps(dim);
-  for (size_t i = 0; i < n; ++i) {
-    const double w = static_cast<double>(ranks[i]) - static_cast<double>(ranks[n + i]);
-    noise.Fill(generation, i, eps.data(), dim);
-    for (size_t j = 0; j < dim; ++j) acc[j] += w * static_cast<double>(eps[j]);
-  }
   const double count = static_cast<double>(2 * n);  // OpenAI: g /= returns.size
-  for (size_t j = 0; j < dim; ++j) {
-    acc[j] = -(acc[j] / count) + o.l2_coeff * static_cast<double>(params[j]);
+  // Components [begin, end): their noise slices, summed over i in order.
+  auto range = [&](size_t begin, size_t end) {
+    std::vector<float> eps(end - begin);
+    for (size_t i = 0; i < n; ++i) {
+      const double w = static_cast<double>(ranks[i]) - static_cast<double>(ranks[n + i]);
+      noise.FillRange(generation, i, begin, eps.data(), end - begin);
+      for (size_t j = begin; j < end; ++j) acc[j] += w * static_cast<double>(eps[j - begin]);
+    }
+    for (size_t j = begin; j < end; ++j) {
+      acc[j] = -(acc[j] / count) + o.l2_coeff * static_cast<double>(params[j]);
+    }
+  };
+  const size_t parts = std::clamp<size_t>(static_cast<size_t>(std::max(o.threads, 1)), 1,
+                                          std::max<size_t>(1, dim / 256));
+  std::vector<std::thread> pool;
+  for (size_t p = 1; p < parts; ++p) {
+    pool.emplace_back(range, dim * p / parts, dim * (p + 1) / parts);
   }
+  range(0, dim / parts);
+  for (auto& t : pool) t.join();
   return acc;
 }
 

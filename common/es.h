@@ -30,6 +30,11 @@ namespace strider::common {
 struct EsOptions {
   double sigma = 0.02;  // perturbation scale (used by the workers; not in the formula above)
   double l2_coeff = 0.005;
+  // Threads that share the work, each over its own range of parameters; the
+  // result is the same bits for any value (each component's sum over i keeps
+  // its order). The coordinator uses every core: its workers are idle while
+  // it updates, waiting for the next generation.
+  int threads = 1;
 };
 
 // Requires returns_pos.size() == returns_neg.size() >= 1 (asserted: the

@@ -1,5 +1,6 @@
 #include "common/noise.h"
 
+#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -10,32 +11,95 @@
 namespace strider::common {
 namespace {
 
-constexpr double kTwoPi = 6.28318530717958647693;  // rounds to the double nearest 2 pi
-constexpr double kTwoPow53 = 9007199254740992.0;
+using Philox = r123::Philox4x32;
 
-// The 53 high bits of the 64-bit word (hi:lo).
-uint64_t High53(uint32_t lo, uint32_t hi) { return ((static_cast<uint64_t>(hi) << 32) | lo) >> 11; }
+// Marsaglia & Tsang's ziggurat for the standard normal, 128 layers (J. Stat.
+// Softw. 5(8), 2000), with the tables computed once from DetExp/DetLog so
+// they are the same bits everywhere.
+struct Ziggurat {
+  static constexpr double kR = 3.442619855899;  // start of the tail
+  std::array<uint32_t, 128> k{};  // fast-path bounds on |hz|
+  std::array<double, 128> w{};    // layer widths / 2^31
+  std::array<double, 128> f{};    // density at each layer's edge
+
+  Ziggurat() {
+    const double m1 = 2147483648.0;
+    const double vn = 9.91256303526217e-3;
+    double dn = kR, tn = dn;
+    const double q = vn / DetExp(-0.5 * dn * dn);
+    k[0] = static_cast<uint32_t>((dn / q) * m1);
+    k[1] = 0;
+    w[0] = q / m1;
+    w[127] = dn / m1;
+    f[0] = 1.0;
+    f[127] = DetExp(-0.5 * dn * dn);
+    for (int i = 126; i >= 1; --i) {
+      dn = std::sqrt(-2.0 * DetLog(vn / dn + DetExp(-0.5 * dn * dn)));
+      k[i + 1] = static_cast<uint32_t>((dn / tn) * m1);
+      tn = dn;
+      f[i] = DetExp(-0.5 * dn * dn);
+      w[i] = dn / m1;
+    }
+  }
+};
+
+const Ziggurat& Tables() {
+  static const Ziggurat z;
+  return z;
+}
+
+// A uniform in (0, 1) from 32 bits.
+double Uniform(uint32_t bits) { return (static_cast<double>(bits) + 0.5) * (1.0 / 4294967296.0); }
+
+Philox::ctr_type Counter(uint32_t c0, uint64_t index, uint64_t generation, uint32_t domain) {
+  return {{c0, static_cast<uint32_t>(index), static_cast<uint32_t>(generation), domain}};
+}
+
+// Sample `k` from its two main words (hz: value bits, layer: the layer's
+// bits, independent of hz). Rejections, about 1.2% of samples, draw from
+// sample k's own fallback blocks, so every sample stays a pure function of
+// (seed, generation, index, k).
+double Sample(const Philox& philox, const Philox::key_type& key, uint64_t generation,
+              uint64_t index, uint32_t k, uint32_t hz_bits, uint32_t layer_bits) {
+  const Ziggurat& z = Tables();
+  for (uint32_t attempt = 1;; ++attempt) {
+    const auto hz = static_cast<int32_t>(hz_bits);
+    const uint32_t iz = layer_bits & 127u;
+    const auto habs = static_cast<uint32_t>(hz < 0 ? -static_cast<int64_t>(hz) : hz);
+    if (habs < z.k[iz]) return hz * z.w[iz];
+    const auto g = philox(Counter(k, index, generation, attempt), key);
+    if (iz == 0) {  // the tail beyond kR
+      const double x = -DetLog(Uniform(g[0])) / Ziggurat::kR;
+      const double y = -DetLog(Uniform(g[1]));
+      if (y + y >= x * x) return hz > 0 ? Ziggurat::kR + x : -Ziggurat::kR - x;
+    } else {  // the wedge of layer iz
+      const double x = hz * z.w[iz];
+      if (z.f[iz] + Uniform(g[0]) * (z.f[iz - 1] - z.f[iz]) < DetExp(-0.5 * x * x)) return x;
+    }
+    hz_bits = g[2];
+    layer_bits = g[3];
+  }
+}
 
 }  // namespace
 
-void NoiseSource::Fill(uint64_t generation, uint64_t index, float* out, size_t n) const {
+void NoiseSource::FillRange(uint64_t generation, uint64_t index, size_t begin, float* out,
+                            size_t n) const {
   assert(generation < kMaxCounter && index < kMaxCounter);
-  assert(n / 2 < (size_t{1} << 32));
-  using Philox = r123::Philox4x32;
+  assert(begin + n <= (size_t{1} << 32));
   const Philox philox;
   const Philox::key_type key = {{static_cast<uint32_t>(seed_), static_cast<uint32_t>(seed_ >> 32)}};
-  Philox::ctr_type ctr = {
-      {0u, static_cast<uint32_t>(index), static_cast<uint32_t>(generation),
-       static_cast<uint32_t>(((index >> 32) & 0xffffu) | (((generation >> 32) & 0xffffu) << 16))}};
-  for (size_t i = 0; i < n; i += 2) {
-    ctr[0] = static_cast<uint32_t>(i / 2);
-    const Philox::ctr_type w = philox(ctr, key);
-    const double u1 = static_cast<double>(High53(w[0], w[1]) + 1) / kTwoPow53;  // (0, 1]
-    const double u2 = static_cast<double>(High53(w[2], w[3])) / kTwoPow53;      // [0, 1)
-    const double radius = std::sqrt(-2.0 * DetLog(u1));
-    const double theta = kTwoPi * u2;
-    out[i] = static_cast<float>(radius * DetCos(theta));
-    if (i + 1 < n) out[i + 1] = static_cast<float>(radius * DetSin(theta));
+  size_t k = begin;
+  const size_t end = begin + n;
+  while (k < end) {
+    // Block b holds samples 2b and 2b+1: words (0, 1) and (2, 3).
+    const auto b = static_cast<uint32_t>(k / 2);
+    const auto words = philox(Counter(b, index, generation, 0), key);
+    for (size_t s = k % 2; s < 2 && k < end; ++s, ++k) {
+      const double v = Sample(philox, key, generation, index, static_cast<uint32_t>(k),
+                              words[2 * s], words[2 * s + 1]);
+      *out++ = static_cast<float>(v);
+    }
   }
 }
 

@@ -6,21 +6,22 @@
 //
 // Generator: Random123's Philox4x32-10 (the Debian package librandom123-dev),
 // key = run_seed (two 32-bit words, low first), counter words
-//   c0 = block number within the vector (0, 1, 2, ...)
-//   c1 = index bits 0..31
-//   c2 = generation bits 0..31
-//   c3 = index bits 32..47 | generation bits 32..47 << 16
-// which is injective for generation, index < 2^48 (asserted). Philox is a
-// bijection of the counter for each key, so distinct (generation, index,
-// block) never share a block of bits.
+//   c0 = block number (main draws) or sample number (fallback draws)
+//   c1 = index, c2 = generation (each < 2^32, asserted)
+//   c3 = 0 for the main draws, 1, 2, ... for a sample's fallback attempts
+// Philox is a bijection of the counter for each key, so no two of these
+// share bits.
 //
-// One block (4 words) gives two normals by Box-Muller: u1 = (k1 + 1) 2^-53 in
-// (0, 1] from the 53 high bits of (w1:w0), so log never sees 0; u2 = k2 2^-53
-// in [0, 1) from (w3:w2); with R = sqrt(-2 DetLog(u1)), theta = 2 pi u2,
-// out[2b] = R DetCos(theta), out[2b+1] = R DetSin(theta), computed in double
-// and rounded once to float. Both outputs are used; for odd n the last
-// block's sine output is dropped, so Fill(n) is always a prefix of
-// Fill(m > n). The largest |value| is sqrt(2 * 53 ln 2) ~ 8.57.
+// Normals come from Marsaglia and Tsang's 128-layer ziggurat: sample k takes
+// the two words (2(k%2), 2(k%2)+1) of main block k/2, one as the signed value
+// and one for the layer (independent bits, which avoids the original's
+// correlation between them); the ~1.2% of samples that fall outside the
+// fast path draw fresh words from their own fallback blocks. The tables and
+// the rare log/exp calls use DetExp/DetLog, so no libm result enters. About
+// 5x faster than Box-Muller here, which is what lets the coordinator rebuild
+// a generation's noise within its time budget. Every sample is a pure
+// function of (run_seed, generation, index, k), so any range of a vector can
+// be generated alone (FillRange), and Fill(n) is a prefix of Fill(m > n).
 //
 // The bits are fixed forever: tests/noise_test.cc pins a hash of them.
 //
@@ -36,13 +37,17 @@ namespace strider::common {
 class NoiseSource {
  public:
   // Largest generation and index (exclusive) the counter layout can encode.
-  static constexpr uint64_t kMaxCounter = uint64_t{1} << 48;
+  static constexpr uint64_t kMaxCounter = uint64_t{1} << 32;
 
   explicit NoiseSource(uint64_t run_seed) : seed_(run_seed) {}
 
   // Writes n standard normal floats for (generation, index) to out[0..n).
-  // Requires generation, index < kMaxCounter and n < 2^33.
-  void Fill(uint64_t generation, uint64_t index, float* out, size_t n) const;
+  // Requires generation, index < kMaxCounter and n <= 2^32.
+  void Fill(uint64_t generation, uint64_t index, float* out, size_t n) const {
+    FillRange(generation, index, 0, out, n);
+  }
+  // Samples [begin, begin + n) of the same vector, to out[0..n).
+  void FillRange(uint64_t generation, uint64_t index, size_t begin, float* out, size_t n) const;
 
   uint64_t run_seed() const { return seed_; }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "common/es.h"
 #include "common/mlp.h"
@@ -156,7 +157,9 @@ GenerationStats EsState::Update() {
 
   const std::vector<double> grad = common::EsGradient(
       noise_, generation_, ret_pos_, ret_neg_, params_,
-      common::EsOptions{.sigma = config_.sigma, .l2_coeff = config_.l2_coeff});
+      common::EsOptions{.sigma = config_.sigma,
+                        .l2_coeff = config_.l2_coeff,
+                        .threads = static_cast<int>(std::thread::hardware_concurrency())});
   adam_.Step(grad, params_);
 
   for (auto& st : unit_stats_) {  // in unit order

@@ -118,7 +118,30 @@ TEST(EsGradient, TwoRunsGiveIdenticalBits) {
   const auto b = RunEs(100, 30, nullptr);
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float)));
   // Pinned from this implementation: the same bits on every x86-64 machine.
-  EXPECT_EQ(Fnv1a(a), 0x4c10e6d97e5717bdull);
+  EXPECT_EQ(Fnv1a(a), 0x9fed02d3cce42ef9ull);
+}
+
+}  // namespace
+}  // namespace strider::common
+
+namespace strider::common {
+namespace {
+
+TEST(EsGradient, ThreadCountDoesNotChangeABit) {
+  const NoiseSource noise(77);
+  std::vector<double> pos(40), neg(40);
+  for (size_t i = 0; i < pos.size(); ++i) {
+    pos[i] = std::sin(static_cast<double>(i));
+    neg[i] = std::cos(static_cast<double>(i) * 1.3);
+  }
+  std::vector<float> theta(10064);
+  for (size_t j = 0; j < theta.size(); ++j) theta[j] = static_cast<float>(j % 17) * 0.01f;
+  const auto one = EsGradient(noise, 5, pos, neg, theta, EsOptions{.threads = 1});
+  for (int t : {2, 3, 8}) {
+    const auto many = EsGradient(noise, 5, pos, neg, theta, EsOptions{.threads = t});
+    ASSERT_EQ(many.size(), one.size());
+    EXPECT_EQ(0, std::memcmp(many.data(), one.data(), one.size() * sizeof(double))) << t;
+  }
 }
 
 }  // namespace

@@ -146,8 +146,8 @@ TEST(Mlp, PinnedForwardBits) {
     mlp.Forward(p.data(), x.data(), y.data());
     out.insert(out.end(), y.begin(), y.end());
   }
-  EXPECT_EQ(Fnv1a(p.data(), p.size()), 0xa0ae91a30a11748eull);
-  EXPECT_EQ(Fnv1a(out.data(), out.size()), 0xbd4de6aa8d12a0b4ull);
+  EXPECT_EQ(Fnv1a(p.data(), p.size()), 0xa07c5ac9028f81f4ull);
+  EXPECT_EQ(Fnv1a(out.data(), out.size()), 0xd4e7c31936fba675ull);
 }
 
 TEST(Mlp, ForwardAllocatesNothing) {
