@@ -59,9 +59,9 @@ Philox::ctr_type Counter(uint32_t c0, uint64_t index, uint64_t generation, uint3
 // bits, independent of hz). Rejections, about 1.2% of samples, draw from
 // sample k's own fallback blocks, so every sample stays a pure function of
 // (seed, generation, index, k).
-double Sample(const Philox& philox, const Philox::key_type& key, uint64_t generation,
-              uint64_t index, uint32_t k, uint32_t hz_bits, uint32_t layer_bits) {
-  const Ziggurat& z = Tables();
+double Sample(const Ziggurat& z, const Philox& philox, const Philox::key_type& key,
+              uint64_t generation, uint64_t index, uint32_t k, uint32_t hz_bits,
+              uint32_t layer_bits) {
   for (uint32_t attempt = 1;; ++attempt) {
     const auto hz = static_cast<int32_t>(hz_bits);
     const uint32_t iz = layer_bits & 127u;
@@ -89,15 +89,22 @@ void NoiseSource::FillRange(uint64_t generation, uint64_t index, size_t begin, f
   assert(begin + n <= (size_t{1} << 32));
   const Philox philox;
   const Philox::key_type key = {{static_cast<uint32_t>(seed_), static_cast<uint32_t>(seed_ >> 32)}};
+  const Ziggurat& z = Tables();
   size_t k = begin;
   const size_t end = begin + n;
   while (k < end) {
-    // Block b holds samples 2b and 2b+1: words (0, 1) and (2, 3).
-    const auto b = static_cast<uint32_t>(k / 2);
+    // Block b holds samples 3b, 3b+1, 3b+2: values in words 0, 1, 2 and
+    // their layers in bits 0-6, 8-14, 16-22 of word 3.
+    const auto b = static_cast<uint32_t>(k / 3);
     const auto words = philox(Counter(b, index, generation, 0), key);
-    for (size_t s = k % 2; s < 2 && k < end; ++s, ++k) {
-      const double v = Sample(philox, key, generation, index, static_cast<uint32_t>(k),
-                              words[2 * s], words[2 * s + 1]);
+    for (size_t s = k % 3; s < 3 && k < end; ++s, ++k) {
+      // The fast path inline; Sample() repeats it and handles the rest.
+      const auto hz = static_cast<int32_t>(words[s]);
+      const uint32_t iz = (words[3] >> (8 * s)) & 127u;
+      const auto habs = static_cast<uint32_t>(hz < 0 ? -static_cast<int64_t>(hz) : hz);
+      const double v = habs < z.k[iz] ? hz * z.w[iz]
+                                      : Sample(z, philox, key, generation, index,
+                                               static_cast<uint32_t>(k), words[s], iz);
       *out++ = static_cast<float>(v);
     }
   }

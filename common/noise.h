@@ -13,9 +13,9 @@
 // share bits.
 //
 // Normals come from Marsaglia and Tsang's 128-layer ziggurat: sample k takes
-// the two words (2(k%2), 2(k%2)+1) of main block k/2, one as the signed value
-// and one for the layer (independent bits, which avoids the original's
-// correlation between them); the ~1.2% of samples that fall outside the
+// word k%3 of main block k/3 as its signed value and 7 bits of the block's
+// word 3 as its layer (bits independent of the value, which avoids the
+// original's correlation between them); the ~1.2% of samples that fall outside the
 // fast path draw fresh words from their own fallback blocks. The tables and
 // the rare log/exp calls use DetExp/DetLog, so no libm result enters. About
 // 5x faster than Box-Muller here, which is what lets the coordinator rebuild

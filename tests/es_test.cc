@@ -118,7 +118,7 @@ TEST(EsGradient, TwoRunsGiveIdenticalBits) {
   const auto b = RunEs(100, 30, nullptr);
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float)));
   // Pinned from this implementation: the same bits on every x86-64 machine.
-  EXPECT_EQ(Fnv1a(a), 0x9fed02d3cce42ef9ull);
+  EXPECT_EQ(Fnv1a(a), 0x58e501b954fac1ddull);
 }
 
 }  // namespace

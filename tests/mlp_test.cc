@@ -146,8 +146,8 @@ TEST(Mlp, PinnedForwardBits) {
     mlp.Forward(p.data(), x.data(), y.data());
     out.insert(out.end(), y.begin(), y.end());
   }
-  EXPECT_EQ(Fnv1a(p.data(), p.size()), 0xa07c5ac9028f81f4ull);
-  EXPECT_EQ(Fnv1a(out.data(), out.size()), 0xd4e7c31936fba675ull);
+  EXPECT_EQ(Fnv1a(p.data(), p.size()), 0x420e706682661261ull);
+  EXPECT_EQ(Fnv1a(out.data(), out.size()), 0xb1eb1ce315eac3bbull);
 }
 
 TEST(Mlp, ForwardAllocatesNothing) {

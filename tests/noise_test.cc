@@ -55,10 +55,10 @@ TEST(Noise, PinnedBits) {
   // Pinned from this implementation: if this fails, every saved run's
   // perturbations (and so its replay) changed.
   const auto v = Draw(20240601, 7, 3, 1000);
-  EXPECT_EQ(Fnv1a(v), 0x441aa902c24e197eull);
+  EXPECT_EQ(Fnv1a(v), 0xd1d0fb369e3e21a0ull);
   EXPECT_EQ(v[0], 0x1.50a562p-4f);
-  EXPECT_EQ(v[1], -0x1.16b252p+1f);
-  EXPECT_EQ(v[999], -0x1.4b71b4p-3f);
+  EXPECT_EQ(v[1], -0x1.ba9a32p-2f);
+  EXPECT_EQ(v[999], -0x1.f72fbep-1f);
 }
 
 TEST(Noise, MeanAndVarianceOfAMillionDraws) {
