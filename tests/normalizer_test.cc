@@ -36,7 +36,8 @@ TEST(ObsStats, MergeOfHalvesEqualsWhole) {
   for (int d = 0; d < dim; ++d) {
     EXPECT_NEAR(a.mean()[d], b.mean()[d], 1e-6);
     EXPECT_NEAR(a.std()[d], b.std()[d], 1e-6);
-    EXPECT_NEAR(a.mean()[d], static_cast<float>(d), 0.2);
+    // 1000 draws of N(d, 4): the mean's standard error is 0.063; 0.35 is 5.5 of them.
+    EXPECT_NEAR(a.mean()[d], static_cast<float>(d), 0.35);
     EXPECT_NEAR(a.std()[d], 2.0f, 0.15);
   }
 }
