@@ -52,30 +52,47 @@ struct BenchClusterOptions {
 // (a) and (c): ES generations with 1 and 2 local workers against the bare
 // single-thread environment measured just before, in the same run.
 int RunCluster(const BenchClusterOptions& o) {
+  common::EsConfig config;
+  config.generations = o.generations;
+  config.population = o.population;
+  config.eval_every = 0;
+  config.checkpoint_every = 1000000;
   bench::EnvBenchOptions eo{false, o.env_seconds, 3};
-  const double bare = bench::RunEnvBench(eo).median.steps_per_second;
-  std::printf("bare environment, one thread: %.0f steps/s (median of 3)\n", bare);
+  std::printf("bare environment, one thread, random actions: %.0f steps/s (median of 3)\n",
+              bench::RunEnvBench(eo).median.steps_per_second);
+  std::printf("baseline: the same %d generations in one thread, no transport...\n",
+              o.generations);
+  std::fflush(stdout);
+  const auto base = bench::RunLocalBaseline(config);
+  const double base_sps = bench::MedianFigures({base.begin() + 2, base.end()}).steps_per_second;
+  std::printf("baseline: %8.0f env steps/s (median over generations 2..%d)\n", base_sps,
+              o.generations - 1);
   for (int workers : {1, 2}) {
     coordinator::CoordinatorOptions co;
     co.bind = "tcp://127.0.0.1:*";
     co.run_dir = o.out + "/workers-" + std::to_string(workers);
     std::filesystem::remove_all(co.run_dir);
     co.quiet = true;
-    co.config.generations = o.generations;
-    co.config.population = o.population;
-    co.config.eval_every = 0;
-    co.config.checkpoint_every = 1000000;
+    co.config = config;
     LocalWorkers local;
     co.on_listening = [&](const std::string& ep) { local.Start(ep, workers, 1); };
     coordinator::RunEsCoordinator(co);
     local.Reap();
-    const auto f = bench::MedianFigures(bench::ReadGenerationFigures(co.run_dir, 2));
-    std::printf("%d worker(s): %8.0f env steps/s (median over generations 2..%d) = %5.1f%% of "
-                "%d x bare | wire per generation: in %.1f kB, out %.1f kB | coordinator busy "
-                "%.2f ms of %.0f ms\n",
-                workers, f.steps_per_second, o.generations - 1,
-                100.0 * f.steps_per_second / (workers * bare), workers, f.bytes_in / 1e3,
-                f.bytes_out / 1e3, 1e3 * f.coordinator_busy_seconds, 1e3 * f.generation_seconds);
+    const auto rows = bench::ReadGenerationFigures(co.run_dir, 0);
+    // Per generation: the baseline's time for the same episodes over the
+    // cluster's time, per worker.
+    std::vector<double> eff;
+    for (size_t g = 2; g < rows.size() && g < base.size(); ++g) {
+      eff.push_back(base[g].generation_seconds / (workers * rows[g].generation_seconds));
+    }
+    std::sort(eff.begin(), eff.end());
+    const auto f = bench::MedianFigures({rows.begin() + 2, rows.end()});
+    std::printf("%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x baseline (median "
+                "over generations) | wire per generation: in %.1f kB, out %.1f kB | "
+                "coordinator busy %.2f ms of %.0f ms\n",
+                workers, f.steps_per_second, eff.empty() ? 0.0 : 100.0 * eff[eff.size() / 2],
+                workers, f.bytes_in / 1e3, f.bytes_out / 1e3, 1e3 * f.coordinator_busy_seconds,
+                1e3 * f.generation_seconds);
     std::fflush(stdout);
   }
   return 0;

@@ -53,7 +53,9 @@ int RunTrain(const TrainOptions& o) {
   LocalWorkers local;
   co.on_listening = [&](const std::string& endpoint) { local.Start(endpoint, workers, o.threads); };
   const int rc = coordinator::RunEsCoordinator(co);
-  local.Reap();
+  // After a finished run the workers leave on BYE; after a stop (SIGINT or
+  // SIGTERM) they would wait for a resume, so they are ended at once.
+  local.Reap(coordinator::LastRunFinished() ? 5000 : 0);
   return rc;
 }
 

@@ -43,8 +43,8 @@ void LocalWorkers::Start(const std::string& endpoint, int count, int threads) {
   spdlog::info("started {} local worker process(es) x {} thread(s)", pids_.size(), threads);
 }
 
-void LocalWorkers::Reap() {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+void LocalWorkers::Reap(int grace_ms) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(grace_ms);
   for (pid_t pid : pids_) {
     int status = 0;
     while (waitpid(pid, &status, WNOHANG) == 0) {

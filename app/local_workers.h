@@ -11,12 +11,12 @@ namespace strider::app {
 
 class LocalWorkers {
  public:
-  ~LocalWorkers() { Reap(); }
+  ~LocalWorkers() { Reap(0); }
   // Starts `count` workers with `threads` evaluation threads each.
   void Start(const std::string& endpoint, int count, int threads);
-  // Waits up to 5 s for them to exit (they do on the coordinator's BYE), then
-  // terminates the rest.
-  void Reap();
+  // Waits up to `grace_ms` for them to exit (they do on the coordinator's
+  // BYE, when the run is over), then terminates the rest.
+  void Reap(int grace_ms = 5000);
   size_t size() const { return pids_.size(); }
 
  private:

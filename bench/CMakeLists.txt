@@ -1,7 +1,7 @@
 # strider_bench: the measurement code behind `strider bench ...`.
 add_library(strider_bench env_bench.cc cluster_bench.cc)
 target_include_directories(strider_bench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_proto
+target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_worker strider_proto
                       nlohmann_json::nlohmann_json)
 
 # Google Benchmark microbenchmarks of the environment's parts.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -12,6 +13,8 @@
 #include "common/mlp.h"
 #include "common/policy_shape.h"
 #include "coordinator/es_coordinator.h"
+#include "coordinator/es_state.h"
+#include "worker/unit_evaluator.h"
 #include "proto/codec.h"
 #include "proto/transport.h"
 
@@ -115,6 +118,33 @@ GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows) {
     e.push_back(r.bytes_out);
   }
   return GenerationFigures{Median(a), Median(b), Median(c), Median(d), Median(e)};
+}
+
+std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config) {
+  coordinator::EsState state(config);
+  worker::UnitEvaluator evaluator(config);
+  std::vector<GenerationFigures> rows;
+  while (!state.finished()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    wire::GenerationData data;
+    state.FillGenerationData(&data);
+    const worker::PolicySnapshot snap = worker::SnapshotFromWire(data);
+    for (const coordinator::UnitSpec& u : state.MakeUnits()) {
+      wire::WorkUnit unit;
+      unit.set_generation(state.generation());
+      unit.set_unit_id(u.id);
+      unit.set_kind(u.kind == coordinator::UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+      unit.mutable_items()->Assign(u.items.begin(), u.items.end());
+      state.StoreResult(u, evaluator.Evaluate(unit, snap));
+    }
+    const coordinator::GenerationStats st = state.Update();
+    GenerationFigures f;
+    f.generation_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    f.steps_per_second = static_cast<double>(st.train_steps + st.eval_steps) / f.generation_seconds;
+    rows.push_back(f);
+  }
+  return rows;
 }
 
 std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions& o,

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/es_config.h"
+
 namespace strider::bench {
 
 struct GenerationFigures {
@@ -22,6 +24,11 @@ struct GenerationFigures {
 // Reads RUN_DIR/metrics.jsonl, skipping the first `skip` generations (warm-up).
 std::vector<GenerationFigures> ReadGenerationFigures(const std::string& run_dir, int skip);
 GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows);
+
+// The same generations as a cluster run of `config` would compute, in this
+// thread with no transport at all (EsState + UnitEvaluator): the baseline the
+// cluster's throughput is compared with, on exactly the same episodes.
+std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config);
 
 struct CoordinatorBenchOptions {
   int population = 256;

@@ -1,4 +1,6 @@
 // The configuration of an ES run: every field with its default and meaning.
+// The defaults train BipedalWalker-v3 to a mean return above 300 over 100
+// held-out episodes in about 100 generations (README, "A trained walker").
 // Parsed once at the edge (a TOML file plus command-line overrides, app/),
 // validated by ValidateEsConfig, then passed down; libraries never read files
 // or environment variables themselves.
@@ -23,18 +25,18 @@ struct EsConfig {
 
   // --- Evolution Strategies ---
   uint64_t seed = 1;        // run seed: noise, environment seeds, initial parameters
-  int population = 256;     // episodes per generation: population/2 antithetic pairs
+  int population = 128;     // episodes per generation: population/2 antithetic pairs
   int pairs_per_unit = 2;   // pairs in one work unit (fixed, so results never depend on workers)
-  double sigma = 0.02;      // noise standard deviation
-  double step_size = 0.01;  // Adam step size
+  double sigma = 0.05;      // noise standard deviation
+  double step_size = 0.02;  // Adam step size
   double l2_coeff = 0.005;  // L2 weight decay coefficient
   // false: during training only, the -100 fall penalty counts as 0 (estool's
   // trick); evaluation always uses the true reward.
-  bool fall_penalty = true;
+  bool fall_penalty = false;
   // Cut training episodes at twice the previous generation's mean length
   // (OpenAI-ES); evaluation episodes always run to the time limit.
   bool adaptive_episode_cap = true;
-  int generations = 500;  // generations to run (the run stops after this many)
+  int generations = 150;  // generations to run (the run stops after this many)
 
   // --- Evaluation of the noise-free policy on held-out seeds ---
   int eval_every = 10;     // every K generations (0 = never)

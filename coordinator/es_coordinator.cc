@@ -23,6 +23,7 @@ namespace strider::coordinator {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<bool> g_finished{false};
 void OnSignal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
@@ -64,6 +65,8 @@ class Coordinator {
   void ServeWaiting();
   void FinishGeneration();
   void Checkpoint();
+  wire::EsCheckpoint MakeCheckpoint() const;
+  void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why);
   template <typename M>
   void SendTo(const std::string& identity, wire::Kind kind, const M& body);
@@ -89,6 +92,9 @@ class Coordinator {
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in_ = 0, generation_bytes_out_ = 0;
+  int backup_results_dropped_ = 0;
+  std::vector<float> evaluated_params_;
+  common::ObsStats evaluated_obs_totals_;  // this generation: the slower copy of a backed-up unit
   double busy_seconds_ = 0;  // coordinator work this generation (outside poll waits)
 };
 
@@ -174,6 +180,7 @@ void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
   generation_started_ = Clock::now();
   generation_bytes_in_ = generation_bytes_out_ = 0;
+  backup_results_dropped_ = 0;
   busy_seconds_ = 0;
 }
 
@@ -242,6 +249,9 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
   if (auto err = state_.ValidateResult(unit, r)) return Reject(proto::Reject::kInvalid, identity, *err);
   switch (scheduler_.Complete(r.generation(), r.unit_id())) {
     case Completion::kAccepted: break;
+    case Completion::kBackupDuplicate:
+      ++backup_results_dropped_;
+      return;
     case Completion::kDuplicate:
       return Reject(proto::Reject::kDuplicate, identity,
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
@@ -293,7 +303,7 @@ void Coordinator::ServeWaiting() {
   }
 }
 
-void Coordinator::Checkpoint() {
+wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   wire::EsCheckpoint c;
   c.set_format_version(kCheckpointFormat);
   c.set_run_id(run_id_);
@@ -305,12 +315,33 @@ void Coordinator::Checkpoint() {
   c.set_best_eval_return(best_eval_);
   c.set_wire_bytes_in(bytes_in_);
   c.set_wire_bytes_out(bytes_out_);
-  if (Status s = SaveCheckpoint(options_.run_dir, c); !s.ok()) {
+  return c;
+}
+
+void Coordinator::Checkpoint() {
+  if (Status s = SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
     spdlog::error("checkpoint failed: {}", s.message());
   }
 }
 
+// The parameters that were just evaluated (those of the finished generation)
+// with the statistics they were evaluated under, as checkpoints/best.pb.
+void Coordinator::SaveBest(const GenerationStats& s) {
+  wire::EsCheckpoint c = MakeCheckpoint();
+  c.set_generation(s.generation);
+  c.mutable_params()->Assign(evaluated_params_.begin(), evaluated_params_.end());
+  proto::ToWire(evaluated_obs_totals_, c.mutable_obs_totals());
+  const std::string path = options_.run_dir + "/checkpoints/best.pb";
+  if (Status st = WriteFileAtomically(path, c.SerializeAsString()); !st.ok()) {
+    spdlog::error("best checkpoint failed: {}", st.message());
+  }
+}
+
 void Coordinator::FinishGeneration() {
+  if (state_.evaluates_this_generation()) {  // kept in case the evaluation is a new best
+    evaluated_params_ = state_.params();
+    evaluated_obs_totals_ = state_.obs_totals();
+  }
   const auto t0 = Clock::now();
   const GenerationStats s = state_.Update();
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -318,7 +349,8 @@ void Coordinator::FinishGeneration() {
   const double elapsed =
       elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
   const double sps = static_cast<double>(s.train_steps + s.eval_steps) / gen_seconds;
-  if (s.eval_return) best_eval_ = std::max(best_eval_, *s.eval_return);
+  const bool new_best = s.eval_return && *s.eval_return > best_eval_;
+  if (new_best) best_eval_ = *s.eval_return;
 
   nlohmann::ordered_json j;
   j["generation"] = s.generation;
@@ -334,6 +366,7 @@ void Coordinator::FinishGeneration() {
   j["episode_step_cap"] = s.episode_step_cap;
   j["workers"] = AliveWorkers();
   j["units_reassigned"] = scheduler_.reassigned();
+  j["units_backed_up"] = scheduler_.backups();
   j["bytes_in"] = generation_bytes_in_;
   j["bytes_out"] = generation_bytes_out_;
   j["generation_seconds"] = gen_seconds;
@@ -364,6 +397,7 @@ void Coordinator::FinishGeneration() {
       state_.finished()) {
     Checkpoint();
   }
+  if (new_best) SaveBest(s);
 }
 
 void Coordinator::Poll(int timeout_ms) {
@@ -407,6 +441,7 @@ int Coordinator::Run() {
     Checkpoint();
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
+  g_finished.store(state_.finished());
   if (state_.finished()) {
     for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
   }
@@ -419,6 +454,7 @@ int Coordinator::Run() {
 }  // namespace
 
 void RequestCoordinatorStop() { g_stop.store(true); }
+bool LastRunFinished() { return g_finished.load(); }
 
 int RunEsCoordinator(const CoordinatorOptions& options) {
   Coordinator c(options);

@@ -28,6 +28,10 @@ struct CoordinatorOptions {
 // Returns the process exit code (0 when done or stopped cleanly).
 int RunEsCoordinator(const CoordinatorOptions& options);
 
+// Whether the last RunEsCoordinator in this process ran all its generations
+// (false: it was stopped, and can be resumed).
+bool LastRunFinished();
+
 // Asks a running coordinator in this process to checkpoint and stop (what
 // SIGINT and SIGTERM do).
 void RequestCoordinatorStop();

@@ -39,6 +39,7 @@ class EsState {
   uint64_t generation() const { return generation_; }
   bool finished() const { return generation_ >= static_cast<uint64_t>(config_.generations); }
   const std::vector<float>& params() const { return params_; }
+  const common::ObsStats& obs_totals() const { return obs_totals_; }
   int num_pairs() const { return config_.population / 2; }
   bool evaluates_this_generation() const;
 

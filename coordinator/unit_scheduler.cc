@@ -10,6 +10,7 @@ void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> u
   for (uint64_t id = 0; id < units_.size(); ++id) pending_.push_back(id);
   completed_ = 0;
   reassigned_ = 0;
+  backups_ = 0;
 }
 
 const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
@@ -24,14 +25,33 @@ const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
     s.deadline_ms = now_ms + lease_ms;
     return &units_[id];
   }
-  return nullptr;
+  return AssignBackup(worker);
+}
+
+const UnitSpec* UnitScheduler::AssignBackup(const std::string& worker) {
+  const Slot* oldest = nullptr;
+  uint64_t oldest_id = 0;
+  for (uint64_t id = 0; id < slots_.size(); ++id) {
+    const Slot& s = slots_[id];
+    if (s.state != State::kLeased || s.backed_up || s.worker == worker) continue;
+    if (oldest == nullptr || s.deadline_ms < oldest->deadline_ms) {
+      oldest = &s;
+      oldest_id = id;
+    }
+  }
+  if (oldest == nullptr) return nullptr;
+  slots_[oldest_id].backed_up = true;
+  ++backups_;
+  return &units_[oldest_id];
 }
 
 Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
   if (generation != generation_) return Completion::kStale;
   if (unit_id >= slots_.size()) return Completion::kUnknownUnit;
   Slot& s = slots_[unit_id];
-  if (s.state == State::kDone) return Completion::kDuplicate;
+  if (s.state == State::kDone) {
+    return s.backed_up ? Completion::kBackupDuplicate : Completion::kDuplicate;
+  }
   s.state = State::kDone;
   s.worker.clear();
   ++completed_;

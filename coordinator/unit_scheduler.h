@@ -1,6 +1,9 @@
 // Hands out the work units of one generation and takes them back: pending
 // units go to workers that ask, a unit whose lease runs out or whose worker
-// dies goes back to pending, and the first result for a unit wins. Pure logic:
+// dies goes back to pending, and the first result for a unit wins. When
+// nothing is pending, an idle worker gets a backup copy of the unit leased
+// longest ago to another worker (once per unit), so that the end of a
+// generation does not wait on units queued behind a slow or busy worker. Pure logic:
 // time is passed in, no sockets, so every rule is testable on its own.
 // Not thread-safe; the coordinator's one thread owns it.
 #pragma once
@@ -22,15 +25,18 @@ struct UnitSpec {
   std::vector<uint32_t> items;  // pair indices (train) or eval episode indices
 };
 
-enum class Completion { kAccepted, kDuplicate, kStale, kUnknownUnit };
+// kBackupDuplicate: the second result of a unit that was backed up (expected,
+// not an error); kDuplicate: any other repeated result.
+enum class Completion { kAccepted, kDuplicate, kBackupDuplicate, kStale, kUnknownUnit };
 
 class UnitScheduler {
  public:
   // Starts generation `generation` with these units, all pending.
   void StartGeneration(uint64_t generation, std::vector<UnitSpec> units);
 
-  // A pending unit for `worker`, leased until now_ms + lease_ms; nullptr if
-  // none is pending. The pointer lives until the next StartGeneration.
+  // A pending unit for `worker`, leased until now_ms + lease_ms; else a backup
+  // copy of another worker's oldest lease; nullptr if neither exists. The
+  // pointer lives until the next StartGeneration.
   const UnitSpec* Assign(const std::string& worker, int64_t now_ms, int64_t lease_ms);
 
   // Marks a unit done. kStale for another generation, kDuplicate if already
@@ -49,6 +55,7 @@ class UnitScheduler {
   size_t num_pending() const { return pending_.size(); }
   size_t num_completed() const { return completed_; }
   int reassigned() const { return reassigned_; }  // this generation, so far
+  int backups() const { return backups_; }        // this generation, so far
 
  private:
   enum class State { kPending, kLeased, kDone };
@@ -56,7 +63,9 @@ class UnitScheduler {
     State state = State::kPending;
     std::string worker;
     int64_t deadline_ms = 0;
+    bool backed_up = false;
   };
+  const UnitSpec* AssignBackup(const std::string& worker);
   void Requeue(uint64_t id);
 
   uint64_t generation_ = 0;
@@ -65,6 +74,7 @@ class UnitScheduler {
   std::deque<uint64_t> pending_;  // in unit order, requeued ones at the front
   size_t completed_ = 0;
   int reassigned_ = 0;
+  int backups_ = 0;
 };
 
 }  // namespace strider::coordinator

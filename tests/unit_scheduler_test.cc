@@ -18,7 +18,23 @@ TEST(UnitScheduler, HandsOutEachUnitOnceInOrder) {
   EXPECT_EQ(s.Assign("a", 0, 100)->id, 0u);
   EXPECT_EQ(s.Assign("b", 0, 100)->id, 1u);
   EXPECT_EQ(s.Assign("a", 0, 100)->id, 2u);
-  EXPECT_EQ(s.Assign("a", 0, 100), nullptr);
+  EXPECT_EQ(s.Assign("a", 0, 100)->id, 1u);  // a backup of b's unit
+  EXPECT_EQ(s.Assign("a", 0, 100), nullptr);  // its own units are never backed up to it
+}
+
+TEST(UnitScheduler, BackupGoesToTheOldestLeaseOnceAndItsSecondResultIsExpected) {
+  UnitScheduler s;
+  s.StartGeneration(0, Units(2));
+  s.Assign("busy", 0, 100);  // unit 0, deadline 100
+  s.Assign("busy", 5, 100);  // unit 1, deadline 105
+  const UnitSpec* backup = s.Assign("idle", 10, 100);
+  ASSERT_NE(backup, nullptr);
+  EXPECT_EQ(backup->id, 0u);
+  EXPECT_EQ(s.Assign("idle", 10, 100)->id, 1u);
+  EXPECT_EQ(s.Assign("third", 10, 100), nullptr);  // each unit is backed up once
+  EXPECT_EQ(s.backups(), 2);
+  EXPECT_EQ(s.Complete(0, 0), Completion::kAccepted);
+  EXPECT_EQ(s.Complete(0, 0), Completion::kBackupDuplicate);
 }
 
 TEST(UnitScheduler, FirstResultWinsLaterOnesAreDuplicates) {
