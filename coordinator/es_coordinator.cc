@@ -1,5 +1,6 @@
 #include "coordinator/es_coordinator.h"
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -92,9 +93,10 @@ class Coordinator {
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in_ = 0, generation_bytes_out_ = 0;
-  int backup_results_dropped_ = 0;
-  std::vector<float> evaluated_params_;
-  common::ObsStats evaluated_obs_totals_;  // this generation: the slower copy of a backed-up unit
+  uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
+  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  std::vector<float> evaluated_params_;     // of the generation being evaluated,
+  common::ObsStats evaluated_obs_totals_;   // kept in case it is a new best
   double busy_seconds_ = 0;  // coordinator work this generation (outside poll waits)
 };
 
@@ -114,7 +116,11 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind, const M& 
 
 void Coordinator::Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
   rejects_.Add(kind);
-  spdlog::warn("dropped a message ({}): {}", proto::RejectName(kind), why);
+  // The first few of each kind, then every 1000th: a flood must not flood the log.
+  const uint64_t n = ++logged_[static_cast<int>(kind)];
+  if (n <= 5 || n % 1000 == 0) {
+    spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
+  }
   if (kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
     wire::Reject r;
     r.set_reason(why);
@@ -180,7 +186,6 @@ void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
   generation_started_ = Clock::now();
   generation_bytes_in_ = generation_bytes_out_ = 0;
-  backup_results_dropped_ = 0;
   busy_seconds_ = 0;
 }
 
@@ -236,6 +241,10 @@ void Coordinator::Handle(proto::RawMessage& m) {
 }
 
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
+  if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id())) {
+    ++late_backup_results_;  // the slower copy of a backed-up unit: expected
+    return;
+  }
   if (r.generation() != scheduler_.generation()) {
     return Reject(proto::Reject::kStale, identity,
                   "result for generation " + std::to_string(r.generation()) + ", now at " +
@@ -250,7 +259,7 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
   switch (scheduler_.Complete(r.generation(), r.unit_id())) {
     case Completion::kAccepted: break;
     case Completion::kBackupDuplicate:
-      ++backup_results_dropped_;
+      ++late_backup_results_;
       return;
     case Completion::kDuplicate:
       return Reject(proto::Reject::kDuplicate, identity,
@@ -367,6 +376,7 @@ void Coordinator::FinishGeneration() {
   j["workers"] = AliveWorkers();
   j["units_reassigned"] = scheduler_.reassigned();
   j["units_backed_up"] = scheduler_.backups();
+  j["late_backup_results"] = late_backup_results_;
   j["bytes_in"] = generation_bytes_in_;
   j["bytes_out"] = generation_bytes_out_;
   j["generation_seconds"] = gen_seconds;

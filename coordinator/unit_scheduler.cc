@@ -3,6 +3,9 @@
 namespace strider::coordinator {
 
 void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> units) {
+  previous_backed_up_.assign(slots_.size(), false);
+  for (size_t id = 0; id < slots_.size(); ++id) previous_backed_up_[id] = slots_[id].backed_up;
+  if (generation != generation_ + 1) previous_backed_up_.clear();
   generation_ = generation;
   units_ = std::move(units);
   slots_.assign(units_.size(), Slot{});
@@ -63,6 +66,11 @@ void UnitScheduler::Requeue(uint64_t id) {
   slots_[id].worker.clear();
   pending_.push_front(id);
   ++reassigned_;
+}
+
+bool UnitScheduler::BackedUpInPreviousGeneration(uint64_t generation, uint64_t unit_id) const {
+  return generation + 1 == generation_ && unit_id < previous_backed_up_.size() &&
+         previous_backed_up_[unit_id];
 }
 
 int UnitScheduler::ReleaseWorker(const std::string& worker) {

@@ -43,6 +43,10 @@ class UnitScheduler {
   // done, kUnknownUnit for an id this generation does not have.
   Completion Complete(uint64_t generation, uint64_t unit_id);
 
+  // Whether `unit_id` of the generation just before this one had a backup
+  // copy: its slower result then arrives late, as expected.
+  bool BackedUpInPreviousGeneration(uint64_t generation, uint64_t unit_id) const;
+
   // The units leased to `worker` go back to pending (it died or left).
   int ReleaseWorker(const std::string& worker);
   // Units whose lease ran out go back to pending. Returns how many.
@@ -71,6 +75,7 @@ class UnitScheduler {
   uint64_t generation_ = 0;
   std::vector<UnitSpec> units_;
   std::vector<Slot> slots_;
+  std::vector<bool> previous_backed_up_;  // by unit id, generation_ - 1
   std::deque<uint64_t> pending_;  // in unit order, requeued ones at the front
   size_t completed_ = 0;
   int reassigned_ = 0;

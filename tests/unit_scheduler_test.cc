@@ -35,6 +35,13 @@ TEST(UnitScheduler, BackupGoesToTheOldestLeaseOnceAndItsSecondResultIsExpected) 
   EXPECT_EQ(s.backups(), 2);
   EXPECT_EQ(s.Complete(0, 0), Completion::kAccepted);
   EXPECT_EQ(s.Complete(0, 0), Completion::kBackupDuplicate);
+  EXPECT_EQ(s.Complete(0, 1), Completion::kAccepted);
+  s.StartGeneration(1, Units(2));
+  EXPECT_TRUE(s.BackedUpInPreviousGeneration(0, 1));  // its slow copy arrives late: expected
+  EXPECT_FALSE(s.BackedUpInPreviousGeneration(1, 1));
+  s.StartGeneration(2, Units(2));
+  EXPECT_FALSE(s.BackedUpInPreviousGeneration(1, 0));  // generation 1 had no backups
+  EXPECT_FALSE(s.BackedUpInPreviousGeneration(0, 1));  // too old: stale
 }
 
 TEST(UnitScheduler, FirstResultWinsLaterOnesAreDuplicates) {

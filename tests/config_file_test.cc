@@ -1,0 +1,59 @@
+#include "app/config_file.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace strider::app {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ConfigFile, ReadsKeysOverDefaults) {
+  const auto c = LoadEsConfigFile(
+      Write("ok.toml", "population = 64\nsigma = 0.1\nhidden = [16, 8]\nhardcore = true\n"), {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->population, 64);
+  EXPECT_EQ(c->sigma, 0.1);
+  EXPECT_EQ(c->hidden, (std::vector<int>{16, 8}));
+  EXPECT_TRUE(c->hardcore);
+  EXPECT_EQ(c->eval_every, common::EsConfig{}.eval_every);
+}
+
+TEST(ConfigFile, UnknownKeyIsAnErrorThatNamesIt) {
+  const auto c = LoadEsConfigFile(Write("typo.toml", "populaton = 64\n"), {});
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("unknown key 'populaton'"), std::string::npos);
+}
+
+TEST(ConfigFile, WrongTypeAndInvalidValueAreErrors) {
+  EXPECT_FALSE(LoadEsConfigFile(Write("type.toml", "population = \"many\"\n"), {}).ok());
+  const auto odd = LoadEsConfigFile(Write("odd.toml", "population = 7\n"), {});
+  ASSERT_FALSE(odd.ok());
+  EXPECT_NE(odd.status().message().find("population must be even"), std::string::npos);
+}
+
+TEST(ConfigFile, SyntaxErrorNamesTheLine) {
+  const auto c = LoadEsConfigFile(Write("syntax.toml", "sigma = 0.1\npopulation = = 3\n"), {});
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find(":2:"), std::string::npos) << c.status().message();
+}
+
+TEST(ConfigFile, WrittenConfigReadsBackEqual) {
+  common::EsConfig c;
+  c.population = 32;
+  c.sigma = 0.123456789;
+  c.hidden = {7, 9, 11};
+  const auto back = LoadEsConfigFile(Write("round.toml", EsConfigToToml(c)), {});
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->population, 32);
+  EXPECT_EQ(back->sigma, 0.123456789);
+  EXPECT_EQ(back->hidden, c.hidden);
+}
+
+}  // namespace
+}  // namespace strider::app
