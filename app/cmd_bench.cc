@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -44,56 +45,76 @@ int RunEnv(const BenchEnvOptions& o) {
 
 struct BenchClusterOptions {
   int generations = 8;   // per worker count; the first 2 are warm-up
-  int population = 256;
+  int population = common::EsConfig{}.population;
+  int pairs_per_unit = common::EsConfig{}.pairs_per_unit;
   double env_seconds = 2.0;
+  int repetitions = 3;
+  std::string init_from;  // warm start, for generations as long as a trained policy's
   std::string out = "runs/bench-cluster";
 };
 
 // (a) and (c): ES generations with 1 and 2 local workers against the bare
 // single-thread environment measured just before, in the same run.
+double TotalSeconds(const std::vector<bench::GenerationFigures>& rows, size_t skip) {
+  double t = 0;
+  for (size_t g = skip; g < rows.size(); ++g) t += rows[g].generation_seconds;
+  return t;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// Repetitions interleave the baseline and the cluster runs, so that the
+// machine's drift affects both alike; each efficiency compares the same
+// generations (2..G-1, the same episodes, since runs are deterministic).
 int RunCluster(const BenchClusterOptions& o) {
   common::EsConfig config;
   config.generations = o.generations;
   config.population = o.population;
+  config.pairs_per_unit = o.pairs_per_unit;
   config.eval_every = 0;
   config.checkpoint_every = 1000000;
   bench::EnvBenchOptions eo{false, o.env_seconds, 3};
   std::printf("bare environment, one thread, random actions: %.0f steps/s (median of 3)\n",
               bench::RunEnvBench(eo).median.steps_per_second);
-  std::printf("baseline: the same %d generations in one thread, no transport...\n",
-              o.generations);
-  std::fflush(stdout);
-  const auto base = bench::RunLocalBaseline(config);
-  const double base_sps = bench::MedianFigures({base.begin() + 2, base.end()}).steps_per_second;
-  std::printf("baseline: %8.0f env steps/s (median over generations 2..%d)\n", base_sps,
-              o.generations - 1);
-  for (int workers : {1, 2}) {
-    coordinator::CoordinatorOptions co;
-    co.bind = "tcp://127.0.0.1:*";
-    co.run_dir = o.out + "/workers-" + std::to_string(workers);
-    std::filesystem::remove_all(co.run_dir);
-    co.quiet = true;
-    co.config = config;
-    LocalWorkers local;
-    co.on_listening = [&](const std::string& ep) { local.Start(ep, workers, 1); };
-    coordinator::RunEsCoordinator(co);
-    local.Reap();
-    const auto rows = bench::ReadGenerationFigures(co.run_dir, 0);
-    // Per generation: the baseline's time for the same episodes over the
-    // cluster's time, per worker.
-    std::vector<double> eff;
-    for (size_t g = 2; g < rows.size() && g < base.size(); ++g) {
-      eff.push_back(base[g].generation_seconds / (workers * rows[g].generation_seconds));
+  std::map<int, std::vector<double>> eff, sps, in, out;
+  for (int rep = 0; rep < o.repetitions; ++rep) {
+    const auto base = bench::RunLocalBaseline(config, o.init_from);
+    if (base.size() < 3) {
+      std::fprintf(stderr, "strider bench cluster: cannot run the baseline (bad --init-from?)\n");
+      return 1;
     }
-    std::sort(eff.begin(), eff.end());
-    const auto f = bench::MedianFigures({rows.begin() + 2, rows.end()});
-    std::printf("%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x baseline (median "
-                "over generations) | wire per generation: in %.1f kB, out %.1f kB | "
-                "coordinator busy %.2f ms of %.0f ms\n",
-                workers, f.steps_per_second, eff.empty() ? 0.0 : 100.0 * eff[eff.size() / 2],
-                workers, f.bytes_in / 1e3, f.bytes_out / 1e3, 1e3 * f.coordinator_busy_seconds,
-                1e3 * f.generation_seconds);
-    std::fflush(stdout);
+    const double base_seconds = TotalSeconds(base, 2);
+    for (int workers : {1, 2}) {
+      coordinator::CoordinatorOptions co;
+      co.bind = "tcp://127.0.0.1:*";
+      co.run_dir = o.out + "/workers-" + std::to_string(workers);
+      std::filesystem::remove_all(co.run_dir);
+      co.quiet = true;
+      co.config = config;
+      co.init_from = o.init_from;
+      LocalWorkers local;
+      co.on_listening = [&](const std::string& ep) { local.Start(ep, workers, 1); };
+      coordinator::RunEsCoordinator(co);
+      local.Reap();
+      const auto rows = bench::ReadGenerationFigures(co.run_dir, 0);
+      const auto f = bench::MedianFigures({rows.begin() + 2, rows.end()});
+      eff[workers].push_back(base_seconds / (workers * TotalSeconds(rows, 2)));
+      sps[workers].push_back(f.steps_per_second);
+      in[workers].push_back(f.bytes_in);
+      out[workers].push_back(f.bytes_out);
+      std::printf("  rep %d, %d worker(s): efficiency %5.1f%%\n", rep + 1, workers,
+                  100.0 * eff[workers].back());
+      std::fflush(stdout);
+    }
+  }
+  for (int workers : {1, 2}) {
+    std::printf("%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x the one-thread "
+                "baseline (median of %d) | wire per generation: in %.1f kB, out %.1f kB\n",
+                workers, Median(sps[workers]), 100.0 * Median(eff[workers]), workers,
+                o.repetitions, Median(in[workers]) / 1e3, Median(out[workers]) / 1e3);
   }
   return 0;
 }
@@ -136,6 +157,13 @@ void RegisterBench(CLI::App& app) {
       ->check(CLI::Range(3, 100000))
       ->capture_default_str();
   cluster->add_option("--population", copts->population, "Episodes per generation")
+      ->capture_default_str();
+  cluster->add_option("--init-from", copts->init_from,
+                      "Start from this checkpoint's policy (generations of a walking policy)");
+  cluster->add_option("--repetitions", copts->repetitions, "Repetitions; medians are reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cluster->add_option("--pairs-per-unit", copts->pairs_per_unit, "Antithetic pairs per work unit")
       ->capture_default_str();
   cluster->add_option("--out", copts->out, "Folder for the runs' metrics")->capture_default_str();
   cluster->callback([copts] { ExitCode() = RunCluster(*copts); });

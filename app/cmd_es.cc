@@ -45,6 +45,7 @@ int RunTrain(const TrainOptions& o) {
     }
   }
   co.bind = o.bind;
+  co.init_from = o.es.init_from;
   co.run_dir = o.es.out;
   co.resume = o.es.resume;
   co.quiet = o.quiet;
@@ -100,6 +101,7 @@ void RegisterEs(CLI::App& app) {
         (void)coordinator::WriteFileAtomically(f->out + "/config.toml", EsConfigToToml(co.config));
       }
       co.bind = *bind;
+      co.init_from = f->init_from;
       co.run_dir = f->out;
       co.resume = f->resume;
       co.quiet = *quiet;

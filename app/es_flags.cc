@@ -18,6 +18,10 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   cmd->add_flag("--hardcore", f->hardcore, "Train on BipedalWalkerHardcore-v3");
   cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl")
       ->capture_default_str();
+  cmd->add_option("--init-from", f->init_from,
+                  "Warm start: begin from this checkpoint's policy and observation statistics "
+                  "(same network), with a fresh optimizer")
+      ->check(CLI::ExistingPath);
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "
                 "(its saved configuration is used)");

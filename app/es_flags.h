@@ -22,6 +22,7 @@ struct EsFlags {
   bool hardcore = false;
   std::string out = "runs/es";
   bool resume = false;
+  std::string init_from;  // warm start from another run's checkpoint
 };
 
 void AddEsFlags(CLI::App* cmd, EsFlags* flags);

@@ -14,6 +14,7 @@
 #include "common/policy_shape.h"
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
+#include "coordinator/run_files.h"
 #include "worker/unit_evaluator.h"
 #include "proto/codec.h"
 #include "proto/transport.h"
@@ -120,8 +121,13 @@ GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows) {
   return GenerationFigures{Median(a), Median(b), Median(c), Median(d), Median(e)};
 }
 
-std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config) {
+std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
+                                                const std::string& init_from) {
   coordinator::EsState state(config);
+  if (!init_from.empty()) {
+    auto ckpt = coordinator::LoadCheckpoint(init_from);
+    if (!ckpt.ok() || state.WarmStartFrom(*ckpt)) return {};
+  }
   worker::UnitEvaluator evaluator(config);
   std::vector<GenerationFigures> rows;
   while (!state.finished()) {

@@ -28,7 +28,9 @@ GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows);
 // The same generations as a cluster run of `config` would compute, in this
 // thread with no transport at all (EsState + UnitEvaluator): the baseline the
 // cluster's throughput is compared with, on exactly the same episodes.
-std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config);
+// `init_from`: a checkpoint to warm-start from, or empty.
+std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
+                                                const std::string& init_from);
 
 struct CoordinatorBenchOptions {
   int population = 256;

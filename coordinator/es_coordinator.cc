@@ -166,6 +166,18 @@ bool Coordinator::Start() {
       return false;
     }
     run_id_ = NewRunId();
+    if (!options_.init_from.empty()) {
+      auto init = LoadCheckpoint(options_.init_from);
+      if (!init.ok()) {
+        spdlog::error("cannot warm-start: {}", init.status().message());
+        return false;
+      }
+      if (auto err = state_.WarmStartFrom(*init)) {
+        spdlog::error("cannot warm-start from {}: {}", options_.init_from, *err);
+        return false;
+      }
+      spdlog::info("warm start from {}", options_.init_from);
+    }
   }
   proto::ConfigureSocket(socket_, limits_);
   try {

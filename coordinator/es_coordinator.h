@@ -18,6 +18,7 @@ struct CoordinatorOptions {
   std::string run_dir = "runs/es";            // config, checkpoints/, metrics.jsonl
   bool resume = false;                        // continue from run_dir's latest checkpoint
   common::EsConfig config;                    // ignored on resume (the checkpoint's is used)
+  std::string init_from;                      // checkpoint to warm-start from (new runs only)
   bool quiet = false;                         // no status line per generation
   // Called once the socket is bound, with the actual endpoint (a bind to
   // port * picks a free one): how `strider train` tells its workers.

@@ -188,6 +188,22 @@ void EsState::SaveTo(wire::EsCheckpoint* c) const {
   c->set_episode_step_cap(static_cast<uint32_t>(episode_step_cap_));
 }
 
+std::optional<std::string> EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
+  if (c.params_size() != num_params_) {
+    return "warm-start checkpoint holds " + std::to_string(c.params_size()) +
+           " parameters, this config's network has " + std::to_string(num_params_);
+  }
+  for (float p : c.params()) {
+    if (!std::isfinite(p)) return "warm-start parameters are not finite";
+  }
+  const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
+  if (!stats.ok()) return "warm-start checkpoint " + stats.status().message();
+  params_.assign(c.params().begin(), c.params().end());
+  obs_totals_ = *stats;
+  normalizer_.Update(obs_totals_);
+  return std::nullopt;
+}
+
 std::optional<std::string> EsState::RestoreFrom(const wire::EsCheckpoint& c) {
   const auto n = static_cast<int>(num_params_);
   if (c.params_size() != n || c.adam_m_size() != n || c.adam_v_size() != n) {

@@ -64,6 +64,9 @@ class EsState {
   void SaveTo(wire::EsCheckpoint* ckpt) const;
   // Restores from a checkpoint whose config equals this state's.
   std::optional<std::string> RestoreFrom(const wire::EsCheckpoint& ckpt);
+  // A warm start: takes another run's parameters and observation statistics
+  // (same network shape), keeps generation 0 and a fresh optimizer.
+  std::optional<std::string> WarmStartFrom(const wire::EsCheckpoint& ckpt);
 
  private:
   common::EsConfig config_;
