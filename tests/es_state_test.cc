@@ -1,0 +1,121 @@
+// The coordinator's ES state without sockets: units fixed by the config,
+// result validation, checkpoint round trip, warm start.
+#include "coordinator/es_state.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace strider::coordinator {
+namespace {
+
+common::EsConfig Small() {
+  common::EsConfig c;
+  c.population = 10;
+  c.pairs_per_unit = 2;
+  c.eval_every = 5;
+  c.eval_episodes = 3;
+  c.generations = 10;
+  return c;
+}
+
+TEST(EsState, UnitsDependOnlyOnTheConfig) {
+  EsState s(Small());
+  const auto units = s.MakeUnits();  // generation 0 evaluates
+  ASSERT_EQ(units.size(), 3u + 2u);  // 5 pairs in units of 2, then 3 episodes in units of 2
+  EXPECT_EQ(units[2].items, (std::vector<uint32_t>{4}));
+  EXPECT_EQ(units[3].kind, UnitKindTag::kEval);
+  EXPECT_EQ(units[4].items, (std::vector<uint32_t>{2}));
+}
+
+wire::UnitResult GoodResult(const UnitSpec& u) {
+  wire::UnitResult r;
+  r.set_unit_id(u.id);
+  for (size_t k = 0; k < 2 * u.items.size(); ++k) {
+    auto* o = r.add_outcomes();
+    o->set_ret(1.0);
+    o->set_steps(10);
+  }
+  for (int k = 0; k < 24; ++k) {
+    r.mutable_obs_stats()->add_sum(0.5);
+    r.mutable_obs_stats()->add_sumsq(1.0);
+  }
+  r.mutable_obs_stats()->set_count(20);
+  return r;
+}
+
+TEST(EsState, ValidationRefusesWrongCountsNaNAndImpossibleStatistics) {
+  EsState s(Small());
+  const UnitSpec u = s.MakeUnits()[0];
+  EXPECT_FALSE(s.ValidateResult(u, GoodResult(u)).has_value());
+  auto r = GoodResult(u);
+  r.mutable_outcomes()->RemoveLast();
+  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  r = GoodResult(u);
+  r.mutable_outcomes(1)->set_ret(NAN);
+  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  r = GoodResult(u);
+  r.mutable_outcomes(1)->set_steps(5000);  // beyond the time limit
+  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  r = GoodResult(u);
+  r.mutable_obs_stats()->set_count(1e9);  // more observations than steps
+  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  r = GoodResult(u);
+  r.mutable_obs_stats()->mutable_sum()->RemoveLast();
+  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+}
+
+TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
+  EsState a(Small());
+  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, GoodResult(u));
+  a.Update();
+  wire::EsCheckpoint c;
+  a.SaveTo(&c);
+  EsState b(Small());
+  ASSERT_FALSE(b.RestoreFrom(c).has_value());
+  EXPECT_EQ(b.generation(), 1u);
+  EXPECT_EQ(b.params(), a.params());
+  wire::EsCheckpoint c2;
+  b.SaveTo(&c2);
+  EXPECT_EQ(c2.SerializeAsString(), c.SerializeAsString());
+}
+
+TEST(EsState, RestoreRefusesBadCheckpointsAndKeepsItsState) {
+  EsState a(Small());
+  wire::EsCheckpoint c;
+  a.SaveTo(&c);
+  EsState b(Small());
+  const auto before = b.params();
+  auto bad = c;
+  bad.mutable_params()->RemoveLast();
+  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  bad = c;
+  bad.set_params(0, INFINITY);
+  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  bad = c;
+  bad.set_adam_v(0, -1.0);
+  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  EXPECT_EQ(b.params(), before);
+  EXPECT_EQ(b.generation(), 0u);
+}
+
+TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
+  EsState a(Small());
+  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, GoodResult(u));
+  a.Update();
+  wire::EsCheckpoint c;
+  a.SaveTo(&c);
+  common::EsConfig other = Small();
+  other.seed = 99;
+  EsState b(other);
+  ASSERT_FALSE(b.WarmStartFrom(c).has_value());
+  EXPECT_EQ(b.params(), a.params());
+  EXPECT_EQ(b.generation(), 0u);
+  common::EsConfig wider = Small();
+  wider.hidden = {8};
+  EsState w(wider);
+  EXPECT_TRUE(w.WarmStartFrom(c).has_value());
+}
+
+}  // namespace
+}  // namespace strider::coordinator
