@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# README command 1: installs what is missing, builds in Release, runs the main
-# job. Until the ES cluster lands, the main job is a demo: the reference's
-# heuristic walker on normal and hardcore terrain, each episode's return, and
-# the environment's single-thread throughput.
+# README command 1: installs what is missing, builds in Release, and runs the
+# main job: an ES training run of BipedalWalker-v3 (a coordinator plus one
+# local worker process per core, one status line per generation), then the
+# trained policy's evaluation on 100 held-out episodes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 S=build/app/strider
-echo "== heuristic walker, BipedalWalker-v3, seeds 0..9"
-$S rollout --policy heuristic --seeds 0:10
-echo "== heuristic walker, BipedalWalkerHardcore-v3, seeds 0..9"
-$S rollout --policy heuristic --seeds 0:10 --hardcore
-echo "== environment throughput"
-$S bench env --seconds 1 --repetitions 3
+RUN=${RUN_DIR:-runs/walker}
+if [ -f "$RUN/checkpoints/latest.pb" ]; then
+  echo "== resuming the run in $RUN (delete it to start over)"
+  $S train --out "$RUN" --resume
+else
+  echo "== training BipedalWalker-v3 with ES into $RUN (about 4 minutes on 2 cores)"
+  $S train --out "$RUN"
+fi
+echo "== evaluating $RUN/checkpoints/latest.pb on 100 held-out episodes"
+$S evaluate "$RUN" --episodes 100
