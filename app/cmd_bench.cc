@@ -22,10 +22,11 @@ struct BenchEnvOptions {
 };
 
 void PrintRep(bool hardcore, const std::string& label, const bench::EnvBenchRep& r) {
-  std::printf("%-8s %-6s %8.0f steps/s | b2World::Step alone %8.0f steps/s | outside it %4.1f%% | "
-              "%6.0f resets/s\n",
-              hardcore ? "hardcore" : "normal", label.c_str(), r.steps_per_second,
-              r.physics_steps_per_second, 100.0 * r.outside_physics, r.resets_per_second);
+  std::printf(
+      "%-8s %-6s %8.0f steps/s | b2World::Step alone %8.0f steps/s | outside it %4.1f%% | "
+      "%6.0f resets/s\n",
+      hardcore ? "hardcore" : "normal", label.c_str(), r.steps_per_second,
+      r.physics_steps_per_second, 100.0 * r.outside_physics, r.resets_per_second);
 }
 
 int RunEnv(const BenchEnvOptions& o) {
@@ -44,7 +45,7 @@ int RunEnv(const BenchEnvOptions& o) {
 }
 
 struct BenchClusterOptions {
-  int generations = 8;   // per worker count; the first 2 are warm-up
+  int generations = 8;  // per worker count; the first 2 are warm-up
   int population = common::EsConfig{}.population;
   int pairs_per_unit = common::EsConfig{}.pairs_per_unit;
   double env_seconds = 2.0;
@@ -111,10 +112,11 @@ int RunCluster(const BenchClusterOptions& o) {
     }
   }
   for (int workers : {1, 2}) {
-    std::printf("%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x the one-thread "
-                "baseline (median of %d) | wire per generation: in %.1f kB, out %.1f kB\n",
-                workers, Median(sps[workers]), 100.0 * Median(eff[workers]), workers,
-                o.repetitions, Median(in[workers]) / 1e3, Median(out[workers]) / 1e3);
+    std::printf(
+        "%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x the one-thread "
+        "baseline (median of %d) | wire per generation: in %.1f kB, out %.1f kB\n",
+        workers, Median(sps[workers]), 100.0 * Median(eff[workers]), workers, o.repetitions,
+        Median(in[workers]) / 1e3, Median(out[workers]) / 1e3);
   }
   return 0;
 }
@@ -124,13 +126,14 @@ int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
   int n = 0;
   const auto rows = bench::RunCoordinatorBench(o, &n);
   const auto f = bench::MedianFigures(rows);
-  std::printf("coordinator, population %d, %d parameters, %d instant fake workers, %zu "
-              "generations measured:\n  busy %.2f ms per generation (median), generation "
-              "%.2f ms, busy share %.1f%% | wire per generation: in %.1f kB, out %.1f kB\n",
-              o.population, n, o.fake_workers, rows.size(), 1e3 * f.coordinator_busy_seconds,
-              1e3 * f.generation_seconds,
-              100.0 * f.coordinator_busy_seconds / std::max(f.generation_seconds, 1e-9),
-              f.bytes_in / 1e3, f.bytes_out / 1e3);
+  std::printf(
+      "coordinator, population %d, %d parameters, %d instant fake workers, %zu "
+      "generations measured:\n  busy %.2f ms per generation (median), generation "
+      "%.2f ms, busy share %.1f%% | wire per generation: in %.1f kB, out %.1f kB\n",
+      o.population, n, o.fake_workers, rows.size(), 1e3 * f.coordinator_busy_seconds,
+      1e3 * f.generation_seconds,
+      100.0 * f.coordinator_busy_seconds / std::max(f.generation_seconds, 1e-9), f.bytes_in / 1e3,
+      f.bytes_out / 1e3);
   return 0;
 }
 

@@ -37,8 +37,8 @@ int RunTrain(const TrainOptions& o) {
       return 2;
     }
     co.config = *config;
-    if (Status s = coordinator::WriteFileAtomically(o.es.out + "/config.toml",
-                                                    EsConfigToToml(co.config));
+    if (Status s =
+            coordinator::WriteFileAtomically(o.es.out + "/config.toml", EsConfigToToml(co.config));
         !s.ok()) {
       std::fprintf(stderr, "strider train: %s\n", s.message().c_str());
       return 1;

@@ -65,8 +65,8 @@ int RunEvaluate(const EvaluateOptions& o) {
     return 2;
   }
 
-  const int threads = std::max(1, o.threads > 0 ? o.threads
-                                                : static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::max(
+      1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
   std::printf("evaluating %s (generation %llu, %s) on %zu episodes, %d thread(s)\n",
               o.checkpoint.c_str(), static_cast<unsigned long long>(ckpt->generation()),
               config->hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),

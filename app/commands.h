@@ -13,7 +13,7 @@ int& ExitCode();
 void RegisterRollout(CLI::App& app);
 void RegisterParity(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterEs(CLI::App& app);        // train, coordinator, worker
+void RegisterEs(CLI::App& app);  // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app);
 
 }  // namespace strider::app

@@ -8,7 +8,8 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   cmd->add_option("--config", f->config_file, "TOML run configuration (keys: common/es_config.h)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", f->seed, "Run seed (noise, environment seeds, initial parameters)");
-  cmd->add_option("--generations", f->generations, "Generations to run")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--generations", f->generations, "Generations to run")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--population", f->population, "Episodes per generation (even)");
   cmd->add_option("--history", f->history, "Observations stacked as the policy's input");
   cmd->add_option("--eval-every", f->eval_every, "Evaluate every K generations (0 = never)");

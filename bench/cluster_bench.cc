@@ -15,9 +15,9 @@
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
-#include "worker/unit_evaluator.h"
 #include "proto/codec.h"
 #include "proto/transport.h"
+#include "worker/unit_evaluator.h"
 
 namespace strider::bench {
 namespace {

@@ -14,9 +14,9 @@ struct EnvBenchOptions {
 };
 
 struct EnvBenchRep {
-  double steps_per_second = 0;    // user steps / time inside Step()
-  double resets_per_second = 0;   // resets / time inside Reset()
-  double outside_physics = 0;     // share of Step() time outside b2World::Step
+  double steps_per_second = 0;          // user steps / time inside Step()
+  double resets_per_second = 0;         // resets / time inside Reset()
+  double outside_physics = 0;           // share of Step() time outside b2World::Step
   double physics_steps_per_second = 0;  // b2World::Step alone: the baseline
   long long steps = 0;
   long long resets = 0;

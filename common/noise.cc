@@ -18,9 +18,9 @@ using Philox = r123::Philox4x32;
 // they are the same bits everywhere.
 struct Ziggurat {
   static constexpr double kR = 3.442619855899;  // start of the tail
-  std::array<uint32_t, 128> k{};  // fast-path bounds on |hz|
-  std::array<double, 128> w{};    // layer widths / 2^31
-  std::array<double, 128> f{};    // density at each layer's edge
+  std::array<uint32_t, 128> k{};                // fast-path bounds on |hz|
+  std::array<double, 128> w{};                  // layer widths / 2^31
+  std::array<double, 128> f{};                  // density at each layer's edge
 
   Ziggurat() {
     const double m1 = 2147483648.0;

@@ -9,8 +9,8 @@
 #include <map>
 #include <random>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
 #include "coordinator/es_state.h"
@@ -95,9 +95,9 @@ class Coordinator {
   uint64_t generation_bytes_in_ = 0, generation_bytes_out_ = 0;
   uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
   std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
-  std::vector<float> evaluated_params_;     // of the generation being evaluated,
-  common::ObsStats evaluated_obs_totals_;   // kept in case it is a new best
-  double busy_seconds_ = 0;  // coordinator work this generation (outside poll waits)
+  std::vector<float> evaluated_params_;    // of the generation being evaluated,
+  common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
+  double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
 };
 
 template <typename M>
@@ -230,7 +230,8 @@ void Coordinator::Handle(proto::RawMessage& m) {
   }
   it->second.last_seen_ms = NowMs();
   switch (h.kind()) {
-    case wire::HEARTBEAT: return;
+    case wire::HEARTBEAT:
+      return;
     case wire::WORK_REQUEST:
       if (it->second.wants < 1024) ++it->second.wants;
       return;
@@ -267,9 +268,11 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
                   "unit id " + std::to_string(r.unit_id()) + " does not exist");
   }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
-  if (auto err = state_.ValidateResult(unit, r)) return Reject(proto::Reject::kInvalid, identity, *err);
+  if (auto err = state_.ValidateResult(unit, r))
+    return Reject(proto::Reject::kInvalid, identity, *err);
   switch (scheduler_.Complete(r.generation(), r.unit_id())) {
-    case Completion::kAccepted: break;
+    case Completion::kAccepted:
+      break;
     case Completion::kBackupDuplicate:
       ++late_backup_results_;
       return;
@@ -366,7 +369,8 @@ void Coordinator::FinishGeneration() {
   const auto t0 = Clock::now();
   const GenerationStats s = state_.Update();
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
-  const double gen_seconds = std::chrono::duration<double>(Clock::now() - generation_started_).count();
+  const double gen_seconds =
+      std::chrono::duration<double>(Clock::now() - generation_started_).count();
   const double elapsed =
       elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
   const double sps = static_cast<double>(s.train_steps + s.eval_steps) / gen_seconds;
@@ -406,13 +410,13 @@ void Coordinator::FinishGeneration() {
   if (!options_.quiet) {
     char eval[48] = "";
     if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
-    std::printf("gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
-                "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
-                static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
-                s.min_return, s.eval_return ? eval : "              ",
-                static_cast<unsigned long long>(env_steps_), sps, AliveWorkers(),
-                static_cast<double>(generation_bytes_in_) / 1e3,
-                static_cast<double>(generation_bytes_out_) / 1e3, elapsed);
+    std::printf(
+        "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
+        "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
+        static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return, s.min_return,
+        s.eval_return ? eval : "              ", static_cast<unsigned long long>(env_steps_), sps,
+        AliveWorkers(), static_cast<double>(generation_bytes_in_) / 1e3,
+        static_cast<double>(generation_bytes_out_) / 1e3, elapsed);
     std::fflush(stdout);
   }
   if (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
@@ -468,8 +472,7 @@ int Coordinator::Run() {
     for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
   }
   spdlog::info("run {} {} after generation {}; rejected messages: {}", run_id_,
-               state_.finished() ? "finished" : "stopped", state_.generation(),
-               rejects_.Summary());
+               state_.finished() ? "finished" : "stopped", state_.generation(), rejects_.Summary());
   return 0;
 }
 

@@ -5,11 +5,11 @@
 #include <thread>
 
 #include "common/es.h"
+#include "common/es_seeds.h"
 #include "common/mlp.h"
+#include "common/policy_shape.h"
 #include "env/observation.h"
 #include "proto/convert.h"
-#include "common/es_seeds.h"
-#include "common/policy_shape.h"
 
 namespace strider::coordinator {
 namespace {
@@ -41,9 +41,8 @@ EsState::EsState(const common::EsConfig& config)
 }
 
 bool EsState::evaluates_this_generation() const {
-  return config_.eval_every > 0 &&
-         (generation_ % static_cast<uint64_t>(config_.eval_every) == 0 ||
-          generation_ + 1 == static_cast<uint64_t>(config_.generations));
+  return config_.eval_every > 0 && (generation_ % static_cast<uint64_t>(config_.eval_every) == 0 ||
+                                    generation_ + 1 == static_cast<uint64_t>(config_.generations));
 }
 
 void EsState::FillGenerationData(wire::GenerationData* out) const {
@@ -90,7 +89,8 @@ std::optional<std::string> EsState::ValidateResult(const UnitSpec& unit,
   }
   const auto max_steps = static_cast<uint32_t>(MaxSteps(config_));
   for (const auto& o : r.outcomes()) {
-    if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6) return "a return is not finite or absurd";
+    if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6)
+      return "a return is not finite or absurd";
     if (o.steps() < 1 || o.steps() > max_steps) return "a step count is out of range";
   }
   if (unit.kind == UnitKindTag::kTrain) {
@@ -215,8 +215,9 @@ std::optional<std::string> EsState::RestoreFrom(const wire::EsCheckpoint& c) {
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
   if (!stats.ok()) return "checkpoint " + stats.status().message();
-  if (Status s = adam_.Restore(c.adam_t(), std::vector<double>(c.adam_m().begin(), c.adam_m().end()),
-                               std::vector<double>(c.adam_v().begin(), c.adam_v().end()));
+  if (Status s =
+          adam_.Restore(c.adam_t(), std::vector<double>(c.adam_m().begin(), c.adam_m().end()),
+                        std::vector<double>(c.adam_v().begin(), c.adam_v().end()));
       !s.ok()) {
     return "checkpoint optimizer state: " + s.message();
   }

@@ -16,8 +16,7 @@ void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> u
   backups_ = 0;
 }
 
-const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
-                                      int64_t lease_ms) {
+const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms, int64_t lease_ms) {
   while (!pending_.empty()) {
     const uint64_t id = pending_.front();
     pending_.pop_front();

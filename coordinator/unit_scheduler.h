@@ -76,7 +76,7 @@ class UnitScheduler {
   std::vector<UnitSpec> units_;
   std::vector<Slot> slots_;
   std::vector<bool> previous_backed_up_;  // by unit id, generation_ - 1
-  std::deque<uint64_t> pending_;  // in unit order, requeued ones at the front
+  std::deque<uint64_t> pending_;          // in unit order, requeued ones at the front
   size_t completed_ = 0;
   int reassigned_ = 0;
   int backups_ = 0;

@@ -47,8 +47,8 @@ b2RevoluteJoint* CreateLegJoint(b2World& world, b2Body* a, b2Body* b, double anc
   jd.bodyB = b;
   jd.localAnchorA = ToVec(0, anchor_a_y);
   jd.localAnchorB = ToVec(0, anchor_b_y);
-  jd.referenceAngle = static_cast<float>(static_cast<double>(b->GetAngle()) -
-                                         static_cast<double>(a->GetAngle()));
+  jd.referenceAngle =
+      static_cast<float>(static_cast<double>(b->GetAngle()) - static_cast<double>(a->GetAngle()));
   jd.enableMotor = true;
   jd.enableLimit = true;
   jd.maxMotorTorque = static_cast<float>(kMotorsTorque);
@@ -82,10 +82,12 @@ WalkerBodies CreateWalker(b2World& world, double init_force_x) {
   WalkerBodies w;
   static constexpr double kHullPoly[5][2] = {{-30, +9}, {+6, +9}, {+34, +1}, {+34, -8}, {-30, -8}};
   b2Vec2 hull_vertices[5];
-  for (int k = 0; k < 5; ++k) hull_vertices[k] = ToVec(kHullPoly[k][0] / kScale, kHullPoly[k][1] / kScale);
+  for (int k = 0; k < 5; ++k)
+    hull_vertices[k] = ToVec(kHullPoly[k][0] / kScale, kHullPoly[k][1] / kScale);
   b2PolygonShape hull_shape;
   hull_shape.Set(hull_vertices, 5);
-  w.hull = CreateDynamic(world, ToVec(kInitX, kInitY), 0.0f, WalkerFixture(&hull_shape, 5.0f, 0.1f));
+  w.hull =
+      CreateDynamic(world, ToVec(kInitX, kInitY), 0.0f, WalkerFixture(&hull_shape, 5.0f, 0.1f));
   w.hull->ApplyForceToCenter(ToVec(init_force_x, 0), true);
 
   b2PolygonShape thigh_shape;

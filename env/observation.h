@@ -34,7 +34,8 @@ inline constexpr int kObsHullAngle = 0;
 inline constexpr int kObsHullAngularVel = 1;
 inline constexpr int kObsVelX = 2;
 inline constexpr int kObsVelY = 3;
-inline constexpr int kObsLegBase[2] = {4, 9};  // + 0 hip angle, 1 hip speed, 2 knee, 3 knee speed, 4 contact
+inline constexpr int kObsLegBase[2] = {
+    4, 9};  // + 0 hip angle, 1 hip speed, 2 knee, 3 knee speed, 4 contact
 inline constexpr int kObsLidar = 14;
 
 // Action layout (4 values, nominally in [-1, 1]): torque commands for

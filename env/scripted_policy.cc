@@ -11,9 +11,12 @@ std::optional<ScriptedPolicyKind> ParseScriptedPolicy(std::string_view name) {
 
 const char* ScriptedPolicyName(ScriptedPolicyKind kind) {
   switch (kind) {
-    case ScriptedPolicyKind::kZero: return "zero";
-    case ScriptedPolicyKind::kRandom: return "random";
-    case ScriptedPolicyKind::kHeuristic: return "heuristic";
+    case ScriptedPolicyKind::kZero:
+      return "zero";
+    case ScriptedPolicyKind::kRandom:
+      return "random";
+    case ScriptedPolicyKind::kHeuristic:
+      return "heuristic";
   }
   return "unknown";
 }
@@ -28,7 +31,8 @@ Action ScriptedPolicy::Act(const Observation& obs) {
   const bool first = first_step_;
   first_step_ = false;
   switch (kind_) {
-    case ScriptedPolicyKind::kZero: return Action{0, 0, 0, 0};
+    case ScriptedPolicyKind::kZero:
+      return Action{0, 0, 0, 0};
     case ScriptedPolicyKind::kRandom: {
       Action a{};
       for (double& v : a) v = static_cast<float>(action_rng_.Uniform(-1.0, 1.0));

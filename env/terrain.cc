@@ -147,10 +147,14 @@ void GenerateClouds(TracedRng& rng, Terrain& t) {
 
 const char* ObstacleKindName(ObstacleKind kind) {
   switch (kind) {
-    case ObstacleKind::kStump: return "stump";
-    case ObstacleKind::kStair: return "stair";
-    case ObstacleKind::kPitLeftWall: return "pit_left_wall";
-    case ObstacleKind::kPitRightWall: return "pit_right_wall";
+    case ObstacleKind::kStump:
+      return "stump";
+    case ObstacleKind::kStair:
+      return "stair";
+    case ObstacleKind::kPitLeftWall:
+      return "pit_left_wall";
+    case ObstacleKind::kPitRightWall:
+      return "pit_right_wall";
   }
   return "unknown";
 }

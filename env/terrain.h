@@ -43,17 +43,17 @@ struct Cloud {
 // One Generator call made while building the terrain, for parity traces.
 struct RngCall {
   enum class Method { kUniform, kIntegers, kRandom } method = Method::kUniform;
-  double low = 0;   // unused for kRandom
-  double high = 0;  // unused for kRandom
-  double value = 0; // the result (an integer for kIntegers)
-  std::string tag;  // where: "grass@21", "counter@19", "cloud3.v2.dx", "force", ...
+  double low = 0;    // unused for kRandom
+  double high = 0;   // unused for kRandom
+  double value = 0;  // the result (an integer for kIntegers)
+  std::string tag;   // where: "grass@21", "counter@19", "cloud3.v2.dx", "force", ...
 };
 
 struct Terrain {
   bool hardcore = false;
   std::array<double, kTerrainLength> x{};  // terrain_x
   std::array<double, kTerrainLength> y{};  // terrain_y
-  std::vector<Obstacle> obstacles;          // creation order
+  std::vector<Obstacle> obstacles;         // creation order
   std::array<Cloud, 10> clouds{};
   double init_force_x = 0;  // the hull's initial force (fx, 0), drawn after the clouds
 };

@@ -14,7 +14,8 @@ class TrajectoryHash {
   void Add(const StepResult& r) {
     AddBytes(r.obs.data(), sizeof(float) * r.obs.size());
     AddBytes(&r.reward, sizeof r.reward);
-    const unsigned char flags = static_cast<unsigned char>((r.terminated ? 1 : 0) | (r.truncated ? 2 : 0));
+    const unsigned char flags =
+        static_cast<unsigned char>((r.terminated ? 1 : 0) | (r.truncated ? 2 : 0));
     AddBytes(&flags, 1);
   }
   void Add(const Observation& obs) { AddBytes(obs.data(), sizeof(float) * obs.size()); }

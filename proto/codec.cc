@@ -4,16 +4,26 @@ namespace strider::proto {
 
 const char* RejectName(Reject r) {
   switch (r) {
-    case Reject::kGarbage: return "garbage";
-    case Reject::kTruncated: return "truncated";
-    case Reject::kOversized: return "oversized";
-    case Reject::kWrongVersion: return "wrong_version";
-    case Reject::kWrongRun: return "wrong_run";
-    case Reject::kUnexpected: return "unexpected";
-    case Reject::kInvalid: return "invalid";
-    case Reject::kDuplicate: return "duplicate";
-    case Reject::kStale: return "stale";
-    case Reject::kCount: break;
+    case Reject::kGarbage:
+      return "garbage";
+    case Reject::kTruncated:
+      return "truncated";
+    case Reject::kOversized:
+      return "oversized";
+    case Reject::kWrongVersion:
+      return "wrong_version";
+    case Reject::kWrongRun:
+      return "wrong_run";
+    case Reject::kUnexpected:
+      return "unexpected";
+    case Reject::kInvalid:
+      return "invalid";
+    case Reject::kDuplicate:
+      return "duplicate";
+    case Reject::kStale:
+      return "stale";
+    case Reject::kCount:
+      break;
   }
   return "unknown";
 }
@@ -71,8 +81,7 @@ std::optional<Rejection> DecodeBody(std::string_view bytes, const WireLimits& li
                                              std::to_string(limits.max_body_bytes)};
   }
   if (!out->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Rejection{Reject::kGarbage, std::string("body does not parse as ") +
-                                           out->GetTypeName()};
+    return Rejection{Reject::kGarbage, std::string("body does not parse as ") + out->GetTypeName()};
   }
   return std::nullopt;
 }

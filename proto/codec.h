@@ -23,15 +23,15 @@ struct WireLimits {
 
 // Why a message was dropped; counted per kind in the metrics.
 enum class Reject : int {
-  kGarbage = 0,     // does not parse as the declared message
-  kTruncated,       // wrong number of frames
-  kOversized,       // a frame over its limit
-  kWrongVersion,    // protocol version mismatch
-  kWrongRun,        // run id of another run
-  kUnexpected,      // a kind this receiver does not take, or from an unregistered peer
-  kInvalid,         // parses, but a field is out of range, NaN, or inconsistent
-  kDuplicate,       // a result for a unit that is already complete
-  kStale,           // a result for an older generation
+  kGarbage = 0,   // does not parse as the declared message
+  kTruncated,     // wrong number of frames
+  kOversized,     // a frame over its limit
+  kWrongVersion,  // protocol version mismatch
+  kWrongRun,      // run id of another run
+  kUnexpected,    // a kind this receiver does not take, or from an unregistered peer
+  kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
+  kDuplicate,     // a result for a unit that is already complete
+  kStale,         // a result for an older generation
   kCount
 };
 const char* RejectName(Reject r);

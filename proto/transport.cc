@@ -65,7 +65,8 @@ size_t Send(zmq::socket_t& socket, const std::string* identity, const wire::Head
   size_t bytes = h.size() + b.size();
   try {
     if (identity != nullptr) {
-      if (!socket.send(zmq::buffer(*identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait))
+      if (!socket.send(zmq::buffer(*identity),
+                       zmq::send_flags::sndmore | zmq::send_flags::dontwait))
         return 0;
       bytes += identity->size();
     }

@@ -54,3 +54,11 @@ strider_test(config_file_test config_file_test.cc ${PROJECT_SOURCE_DIR}/app/conf
 target_link_libraries(config_file_test PRIVATE tomlplusplus::tomlplusplus)
 strider_test(es_state_test es_state_test.cc)
 target_link_libraries(es_state_test PRIVATE strider_coordinator)
+
+# The tree follows .clang-format (skipped where clang-format is not installed).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME FormatCheck.TreeFollowsClangFormat
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/tests/format_check.cmake)
+endif()

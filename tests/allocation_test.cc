@@ -55,8 +55,8 @@ TEST(Allocation, StepAllocatesNothingOverWholeEpisodes) {
         obs = r->obs;
         if (r->terminated || r->truncated) break;
       }
-      EXPECT_EQ(g_mallocs.load() - before, 0)
-          << (hardcore ? "hardcore" : "normal") << " seed " << seed << " over " << steps << " steps";
+      EXPECT_EQ(g_mallocs.load() - before, 0) << (hardcore ? "hardcore" : "normal") << " seed "
+                                              << seed << " over " << steps << " steps";
     }
   }
 }

@@ -64,8 +64,9 @@ TEST(Determinism, SeparateProcessesProduceTheSameHash) {
   const std::string a = RunStrider(args);
   const std::string b = RunStrider(args);
   char hex[24];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(FreshHash(0, ScriptedPolicyKind::kHeuristic, false)));
+  std::snprintf(
+      hex, sizeof hex, "%016llx",
+      static_cast<unsigned long long>(FreshHash(0, ScriptedPolicyKind::kHeuristic, false)));
   EXPECT_NE(a.find(std::string("trajectory_hash=") + hex), std::string::npos) << a;
   EXPECT_EQ(a.substr(0, a.find("summary")), b.substr(0, b.find("summary")));
 }

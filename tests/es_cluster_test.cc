@@ -17,8 +17,8 @@ using testing::FreshDir;
 using testing::Process;
 
 // A short run: 4 generations of 24 episodes, evaluation on generation 0 and 3.
-const std::vector<std::string> kRun = {"--seed",          "7",  "--generations",   "4",
-                                       "--population",    "24", "--eval-every",    "3",
+const std::vector<std::string> kRun = {"--seed",          "7",  "--generations", "4",
+                                       "--population",    "24", "--eval-every",  "3",
                                        "--eval-episodes", "2"};
 
 std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {

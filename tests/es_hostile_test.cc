@@ -22,13 +22,13 @@ using namespace std::chrono_literals;
 using testing::FreshDir;
 using testing::Process;
 
-const std::vector<std::string> kRun = {"--seed", "11", "--generations", "4", "--population", "16",
-                                       "--eval-every", "0", "--quiet"};
+const std::vector<std::string> kRun = {
+    "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};
 
 std::string Params(const std::string& dir) {
   auto c = coordinator::LoadCheckpoint(dir);
   return c.ok() ? std::string(reinterpret_cast<const char*>(c->params().data()),
-                                  4 * static_cast<size_t>(c->params_size()))
+                              4 * static_cast<size_t>(c->params_size()))
                 : "missing";
 }
 
@@ -100,10 +100,10 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   wire::Header h;
   h.set_protocol_version(proto::kProtocolVersion);
   h.set_kind(wire::WORK_REQUEST);
-  rogue.Raw({"\xff\xfe garbage", "x"});                             // garbage
-  rogue.Raw({h.SerializeAsString()});                               // truncated
-  rogue.Raw({std::string(4096, '\x08'), ""});                       // oversized header
-  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 99);          // wrong version
+  rogue.Raw({"\xff\xfe garbage", "x"});                     // garbage
+  rogue.Raw({h.SerializeAsString()});                       // truncated
+  rogue.Raw({std::string(4096, '\x08'), ""});               // oversized header
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 99);  // wrong version
   wire::Hello hello;
   hello.set_worker_name("rogue");
   rogue.Send(wire::HELLO, hello);
@@ -139,7 +139,8 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
       std::vector<std::string>{"worker", "--connect", endpoint, "--name", "honest"},
       dir + "/worker.log");
   const auto end = std::chrono::steady_clock::now() + 60s;
-  while (testing::ReadFile(dir + "/metrics.jsonl").empty() && std::chrono::steady_clock::now() < end)
+  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
+         std::chrono::steady_clock::now() < end)
     std::this_thread::sleep_for(10ms);
   rogue.Send(wire::UNIT_RESULT, truth);  // stale
   ASSERT_EQ(coordinator.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");

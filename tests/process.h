@@ -85,7 +85,8 @@ inline std::string WaitForFile(const std::string& path, std::chrono::millisecond
 
 // A fresh folder under the test's temporary directory.
 inline std::string FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("strider-test-" + std::to_string(getpid())) / name;
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("strider-test-" + std::to_string(getpid())) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -28,9 +28,12 @@ struct Outcomes {
   void Add(double r, int n, bool trunc, double final_x) {
     ret.push_back(r);
     steps.push_back(n);
-    if (final_x > kFinishX) ++finished;
-    else if (trunc) ++truncated;
-    else ++fell;
+    if (final_x > kFinishX)
+      ++finished;
+    else if (trunc)
+      ++truncated;
+    else
+      ++fell;
   }
 };
 
@@ -57,7 +60,8 @@ double ProportionZ(int ka, int kb, int n) {
 
 Outcomes Reference(const std::string& env_id, const std::string& policy) {
   Outcomes o;
-  for (const auto& j : testing::ReadJsonLines(testing::ReferencePath("episode_stats_seeds_0_199.jsonl"))) {
+  for (const auto& j :
+       testing::ReadJsonLines(testing::ReferencePath("episode_stats_seeds_0_199.jsonl"))) {
     if (j["env_id"] != env_id || j["policy"] != policy) continue;
     o.Add(j["ret"].get<double>(), j["steps"].get<int>(), j["truncated"].get<bool>(),
           j["final_hull_x"].get<double>());

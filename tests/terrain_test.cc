@@ -10,9 +10,12 @@ namespace {
 
 const char* MethodName(RngCall::Method m) {
   switch (m) {
-    case RngCall::Method::kUniform: return "uniform";
-    case RngCall::Method::kIntegers: return "integers";
-    case RngCall::Method::kRandom: return "random";
+    case RngCall::Method::kUniform:
+      return "uniform";
+    case RngCall::Method::kIntegers:
+      return "integers";
+    case RngCall::Method::kRandom:
+      return "random";
   }
   return "?";
 }
@@ -75,7 +78,8 @@ TEST_F(TerrainGolden, ProfileObstaclesForceAndFinalStateAreBitExact) {
 }
 
 TEST(Terrain, NormalTerrainHasNoObstacles) {
-  for (uint64_t seed = 0; seed < 20; ++seed) EXPECT_TRUE(GenerateTerrain(seed, false).obstacles.empty());
+  for (uint64_t seed = 0; seed < 20; ++seed)
+    EXPECT_TRUE(GenerateTerrain(seed, false).obstacles.empty());
 }
 
 TEST(Terrain, FirstObstacleStartsAtIndexTwenty) {

@@ -33,7 +33,8 @@ TEST(TrainedPolicy, CommittedEsWalkerScoresAboveThreeHundred) {
 TEST(TrainedPolicy, EvaluateRefusesATruncatedCheckpointWithAClearError) {
   const std::string bad = ::testing::TempDir() + "/truncated.pb";
   {
-    FILE* in = std::fopen((std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb").c_str(), "rb");
+    FILE* in = std::fopen(
+        (std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb").c_str(), "rb");
     ASSERT_NE(in, nullptr);
     char buf[1000];
     const size_t n = std::fread(buf, 1, sizeof buf, in);

@@ -18,7 +18,7 @@ TEST(UnitScheduler, HandsOutEachUnitOnceInOrder) {
   EXPECT_EQ(s.Assign("a", 0, 100)->id, 0u);
   EXPECT_EQ(s.Assign("b", 0, 100)->id, 1u);
   EXPECT_EQ(s.Assign("a", 0, 100)->id, 2u);
-  EXPECT_EQ(s.Assign("a", 0, 100)->id, 1u);  // a backup of b's unit
+  EXPECT_EQ(s.Assign("a", 0, 100)->id, 1u);   // a backup of b's unit
   EXPECT_EQ(s.Assign("a", 0, 100), nullptr);  // its own units are never backed up to it
 }
 
@@ -67,7 +67,7 @@ TEST(UnitScheduler, ExpiredLeaseGoesToAnotherWorkerAndEitherResultCounts) {
   EXPECT_EQ(s.Assign("slow", 0, 100)->id, 0u);
   EXPECT_EQ(s.ExpireLeases(99), 0);
   EXPECT_EQ(s.ExpireLeases(100), 1);
-  EXPECT_EQ(s.Assign("fast", 100, 100)->id, 0u);  // requeued units go first
+  EXPECT_EQ(s.Assign("fast", 100, 100)->id, 0u);       // requeued units go first
   EXPECT_EQ(s.Complete(0, 0), Completion::kAccepted);  // the slow worker's late result
   EXPECT_EQ(s.Complete(0, 0), Completion::kDuplicate);
   EXPECT_EQ(s.reassigned(), 1);
@@ -89,7 +89,7 @@ TEST(UnitScheduler, CompletedUnitIsNotHandedOutAgainAfterRequeue) {
   UnitScheduler s;
   s.StartGeneration(0, Units(1));
   s.Assign("a", 0, 10);
-  s.ExpireLeases(10);                 // back to pending...
+  s.ExpireLeases(10);                                  // back to pending...
   EXPECT_EQ(s.Complete(0, 0), Completion::kAccepted);  // ...but its result arrives
   EXPECT_EQ(s.Assign("b", 11, 10), nullptr);
 }

@@ -8,8 +8,8 @@
 
 #include "common/es_config.h"
 #include "common/mlp.h"
-#include "common/policy_shape.h"
 #include "common/normalizer.h"
+#include "common/policy_shape.h"
 #include "env/history.h"
 #include "env/walker.h"
 
@@ -20,7 +20,7 @@ struct PolicySnapshot {
   uint64_t generation = 0;
   std::vector<float> params;
   common::ObsNormalizer normalizer{common::kPolicyObsSize};  // published mean and std
-  int episode_step_cap = 0;  // 0 = no cap beyond the time limit
+  int episode_step_cap = 0;                                  // 0 = no cap beyond the time limit
 };
 
 struct EpisodeOutcome {

@@ -185,7 +185,8 @@ void Worker::HandleWelcome(const wire::Welcome& w) {
     config_ = *config;
     pool_ = std::make_unique<EvalPool>(*config_, o_.threads);
   }
-  if (run_id_ != w.run_id()) spdlog::info("joined run {} with {} thread(s)", w.run_id(), o_.threads);
+  if (run_id_ != w.run_id())
+    spdlog::info("joined run {} with {} thread(s)", w.run_id(), o_.threads);
   run_id_ = w.run_id();
   registered_ = true;
   backoff_ms_ = 100;
@@ -204,8 +205,7 @@ void Worker::HandleUnit(wire::WorkUnit& unit) {
   }
   if (!snapshot_ || snapshot_->generation != unit.generation()) {
     rejects_.Add(proto::Reject::kInvalid);
-    spdlog::warn("dropped a unit of generation {} that came without its data",
-                 unit.generation());
+    spdlog::warn("dropped a unit of generation {} that came without its data", unit.generation());
     return RequestWork(1);
   }
   ++in_flight_;
@@ -237,7 +237,8 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
       if (registered_ && h.run_id() == run_id_) HandleUnit(u);
       break;
     }
-    case wire::HEARTBEAT: break;
+    case wire::HEARTBEAT:
+      break;
     case wire::REJECT: {
       wire::Reject r;
       (void)proto::DecodeBody(m.body, limits_, &r);
@@ -251,7 +252,9 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
     case wire::BYE:
       spdlog::info("coordinator says the run is over; {} unit(s) done", units_done_);
       return false;
-    default: rejects_.Add(proto::Reject::kUnexpected); break;
+    default:
+      rejects_.Add(proto::Reject::kUnexpected);
+      break;
   }
   return true;
 }

@@ -14,9 +14,9 @@ namespace strider::worker {
 
 struct WorkerOptions {
   std::string connect = "tcp://127.0.0.1:5555";  // the coordinator's endpoint
-  int threads = 1;                                // evaluation threads
-  std::string name;                               // for the coordinator's logs; default host:pid
-  int max_backoff_ms = 5000;                      // reconnect back-off ceiling
+  int threads = 1;                               // evaluation threads
+  std::string name;                              // for the coordinator's logs; default host:pid
+  int max_backoff_ms = 5000;                     // reconnect back-off ceiling
   // Exit after this long without reaching any coordinator (0 = keep trying).
   int give_up_after_ms = 0;
 };

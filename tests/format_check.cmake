@@ -1,0 +1,22 @@
+# Fails, listing the files, if any C++ source of the project differs from
+# what clang-format makes of it with the project's .clang-format.
+file(GLOB_RECURSE sources RELATIVE ${ROOT}
+     ${ROOT}/app/*.cc ${ROOT}/app/*.h ${ROOT}/bench/*.cc ${ROOT}/bench/*.h
+     ${ROOT}/common/*.cc ${ROOT}/common/*.h ${ROOT}/coordinator/*.cc ${ROOT}/coordinator/*.h
+     ${ROOT}/env/*.cc ${ROOT}/env/*.h ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
+     ${ROOT}/render/*.cc ${ROOT}/render/*.h ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
+     ${ROOT}/tools/*.cc ${ROOT}/tools/*.h ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)
+set(bad "")
+foreach(f ${sources})
+  execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${ROOT}/${f}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    list(APPEND bad ${f})
+  endif()
+endforeach()
+if(bad)
+  string(REPLACE ";" "\n  " list "${bad}")
+  message(FATAL_ERROR "not formatted (run clang-format -i on them):\n  ${list}")
+endif()
+list(LENGTH sources n)
+message(STATUS "${n} files follow .clang-format")
