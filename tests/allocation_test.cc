@@ -2,7 +2,6 @@
 // nor Box2D underneath it (malloc, which b2Alloc uses) once its pools are warm.
 #include <malloc.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <new>
 
@@ -10,30 +9,7 @@
 
 #include "env/scripted_policy.h"
 #include "env/walker.h"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void __libc_free(void*);
-
-namespace {
-std::atomic<long> g_mallocs{0};
-}  // namespace
-
-// Interposes the C allocator for this test binary (Box2D links to it too).
-extern "C" void* malloc(size_t n) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t size) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-extern "C" void free(void* p) { __libc_free(p); }
+#include "tests/malloc_counter.h"
 
 namespace strider::env {
 namespace {
@@ -47,7 +23,7 @@ TEST(Allocation, StepAllocatesNothingOverWholeEpisodes) {
       policy.Reset(seed);
       // A few steps to warm Box2D's block allocator, then count.
       for (int t = 0; t < 5; ++t) obs = w.Step(policy.Act(obs))->obs;
-      const long before = g_mallocs.load();
+      const long before = testing::MallocCount();
       long steps = 0;
       for (;;) {
         const auto r = w.Step(policy.Act(obs));
@@ -55,16 +31,17 @@ TEST(Allocation, StepAllocatesNothingOverWholeEpisodes) {
         obs = r->obs;
         if (r->terminated || r->truncated) break;
       }
-      EXPECT_EQ(g_mallocs.load() - before, 0) << (hardcore ? "hardcore" : "normal") << " seed "
-                                              << seed << " over " << steps << " steps";
+      EXPECT_EQ(testing::MallocCount() - before, 0)
+          << (hardcore ? "hardcore" : "normal") << " seed " << seed << " over " << steps
+          << " steps";
     }
   }
 }
 
 TEST(Allocation, CounterSeesAllocations) {
-  const long before = g_mallocs.load();
+  const long before = testing::MallocCount();
   void* p = std::malloc(64);
-  EXPECT_GT(g_mallocs.load(), before);
+  EXPECT_GT(testing::MallocCount(), before);
   std::free(p);
 }
 

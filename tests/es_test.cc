@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/float_hash.h"
+
 #include "common/adam.h"
 #include "common/ranks.h"
 
@@ -59,19 +61,6 @@ std::vector<float> RunEs(int generations, int pairs, std::vector<double>* distan
   return theta;
 }
 
-uint64_t Fnv1a(const std::vector<float>& v) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (float f : v) {
-    uint32_t bits = 0;
-    std::memcpy(&bits, &f, 4);
-    for (int b = 0; b < 4; ++b) {
-      h ^= (bits >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
-  }
-  return h;
-}
-
 TEST(EsGradient, MatchesTheFormulaOnASmallCase) {
   const NoiseSource noise(5);
   const std::vector<double> pos = {1.0, 5.0, -2.0};
@@ -118,7 +107,7 @@ TEST(EsGradient, TwoRunsGiveIdenticalBits) {
   const auto b = RunEs(100, 30, nullptr);
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float)));
   // Pinned from this implementation: the same bits on every x86-64 machine.
-  EXPECT_EQ(Fnv1a(a), 0x58e501b954fac1ddull);
+  EXPECT_EQ(testing::Fnv1a(a), 0x58e501b954fac1ddull);
 }
 
 }  // namespace

@@ -11,30 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "common/noise.h"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void __libc_free(void*);
-
-namespace {
-std::atomic<long> g_mallocs{0};
-}  // namespace
-
-// Counts every allocation in this binary (operator new goes through malloc).
-extern "C" void* malloc(size_t n) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t size) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-extern "C" void free(void* p) { __libc_free(p); }
+#include "tests/float_hash.h"
+#include "tests/malloc_counter.h"
 
 namespace strider::common {
 namespace {
@@ -67,19 +45,6 @@ std::vector<float> RandomVector(uint64_t seed, size_t n, float scale) {
   NoiseSource(seed).Fill(0, 0, v.data(), n);
   for (float& f : v) f *= scale;
   return v;
-}
-
-uint64_t Fnv1a(const float* v, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t k = 0; k < n; ++k) {
-    uint32_t bits = 0;
-    std::memcpy(&bits, &v[k], 4);
-    for (int b = 0; b < 4; ++b) {
-      h ^= (bits >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
-  }
-  return h;
 }
 
 TEST(Mlp, NumParamsOfTheDefaultShape) {
@@ -146,8 +111,8 @@ TEST(Mlp, PinnedForwardBits) {
     mlp.Forward(p.data(), x.data(), y.data());
     out.insert(out.end(), y.begin(), y.end());
   }
-  EXPECT_EQ(Fnv1a(p.data(), p.size()), 0x420e706682661261ull);
-  EXPECT_EQ(Fnv1a(out.data(), out.size()), 0xb1eb1ce315eac3bbull);
+  EXPECT_EQ(testing::Fnv1a(p.data(), p.size()), 0x420e706682661261ull);
+  EXPECT_EQ(testing::Fnv1a(out.data(), out.size()), 0xb1eb1ce315eac3bbull);
 }
 
 TEST(Mlp, ForwardAllocatesNothing) {
@@ -156,9 +121,9 @@ TEST(Mlp, ForwardAllocatesNothing) {
   const auto x = RandomVector(2, 24, 1.0f);
   std::vector<float> y(4);
   mlp.Forward(p.data(), x.data(), y.data());
-  const long before = g_mallocs.load();
+  const long before = testing::MallocCount();
   for (int k = 0; k < 1000; ++k) mlp.Forward(p.data(), x.data(), y.data());
-  EXPECT_EQ(g_mallocs.load() - before, 0);
+  EXPECT_EQ(testing::MallocCount() - before, 0);
 }
 
 TEST(Mlp, InitParamsIsDeterministicWithZeroBiasesAndScaledWeights) {

@@ -11,6 +11,8 @@
 #include <Random123/philox.h>
 #include <gtest/gtest.h>
 
+#include "tests/float_hash.h"
+
 namespace strider::common {
 namespace {
 
@@ -18,19 +20,6 @@ std::vector<float> Draw(uint64_t seed, uint64_t gen, uint64_t index, size_t n) {
   std::vector<float> v(n);
   NoiseSource(seed).Fill(gen, index, v.data(), n);
   return v;
-}
-
-uint64_t Fnv1a(const std::vector<float>& v) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (float f : v) {
-    uint32_t bits = 0;
-    std::memcpy(&bits, &f, 4);
-    for (int b = 0; b < 4; ++b) {
-      h ^= (bits >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
-  }
-  return h;
 }
 
 TEST(Noise, Philox4x32KnownAnswer) {
@@ -55,7 +44,7 @@ TEST(Noise, PinnedBits) {
   // Pinned from this implementation: if this fails, every saved run's
   // perturbations (and so its replay) changed.
   const auto v = Draw(20240601, 7, 3, 1000);
-  EXPECT_EQ(Fnv1a(v), 0xd1d0fb369e3e21a0ull);
+  EXPECT_EQ(testing::Fnv1a(v), 0xd1d0fb369e3e21a0ull);
   EXPECT_EQ(v[0], 0x1.50a562p-4f);
   EXPECT_EQ(v[1], -0x1.ba9a32p-2f);
   EXPECT_EQ(v[999], -0x1.f72fbep-1f);
