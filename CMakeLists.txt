@@ -36,6 +36,7 @@ add_subdirectory(proto)
 add_subdirectory(worker)
 add_subdirectory(coordinator)
 add_subdirectory(tools)
+add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(bench)
 

@@ -5,6 +5,8 @@ add_executable(strider
   cmd_es.cc
   cmd_evaluate.cc
   cmd_parity.cc
+  cmd_plot.cc
+  cmd_render.cc
   cmd_rollout.cc
   config_file.cc
   es_flags.cc
@@ -13,5 +15,5 @@ add_executable(strider
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_env strider_parity strider_bench
-                      strider_coordinator strider_worker CLI11::CLI11
+                      strider_coordinator strider_worker strider_render CLI11::CLI11
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

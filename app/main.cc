@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   strider::app::RegisterBench(app);
   strider::app::RegisterEs(app);
   strider::app::RegisterEvaluate(app);
+  strider::app::RegisterRender(app);
+  strider::app::RegisterPlot(app);
   CLI11_PARSE(app, argc, argv);
   return strider::app::ExitCode();
 }

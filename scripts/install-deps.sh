@@ -16,6 +16,9 @@ PACKAGES=(
   libzmq3-dev cppzmq-dev             # proto/: ZeroMQ transport
   libspdlog-dev                      # logs of the coordinator and workers
   libtomlplusplus-dev                # run configuration files
+  libcairo2-dev                      # render/: 2-D drawing of episodes (Cairo)
+  libgif-dev                         # render/: animated GIF encoding (giflib)
+  gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)
 )
 
 missing=()

@@ -54,6 +54,11 @@ strider_test(config_file_test config_file_test.cc ${PROJECT_SOURCE_DIR}/app/conf
 target_link_libraries(config_file_test PRIVATE tomlplusplus::tomlplusplus)
 strider_test(es_state_test es_state_test.cc)
 target_link_libraries(es_state_test PRIVATE strider_coordinator)
+# render/ and `strider plot`.
+strider_test(render_test render_test.cc)
+target_link_libraries(render_test PRIVATE strider_render)
+strider_test(plot_test plot_test.cc)
+add_dependencies(plot_test strider)
 
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)

@@ -1,0 +1,118 @@
+// strider render CHECKPOINT|--policy NAME: draws one episode headless into an
+// animated GIF or an MP4, and optionally PNG frames (render/).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "common/policy_shape.h"
+#include "coordinator/run_files.h"
+#include "proto/convert.h"
+#include "render/episode_render.h"
+#include "render/policy.h"
+
+namespace strider::app {
+namespace {
+
+struct RenderCmdOptions {
+  std::string checkpoint;  // file or run folder; or empty with --policy
+  std::string policy;      // zero | random | heuristic
+  bool hardcore = false;
+  uint64_t seed = 0;
+  int max_steps = 0;
+  std::string out;
+  std::string frames;
+  int every = 1;
+  double scale = 1.0;
+};
+
+// The policy and the walker options it runs with.
+StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptions& o,
+                                                            env::WalkerOptions* walker) {
+  walker->hardcore = o.hardcore;
+  if (!o.policy.empty()) {
+    const auto kind = env::ParseScriptedPolicy(o.policy);
+    if (!kind) {
+      return Status::Error("unknown policy '" + o.policy + "'; use zero, random or heuristic");
+    }
+    return std::unique_ptr<render::EpisodePolicy>(new render::ScriptedEpisodePolicy(*kind));
+  }
+  auto ckpt = coordinator::LoadCheckpoint(o.checkpoint);
+  if (!ckpt.ok()) return ckpt.status();
+  auto config = proto::FromWire(ckpt->config());
+  if (!config.ok()) return Status::Error("checkpoint " + config.status().message());
+  auto stats = proto::FromWire(ckpt->obs_totals(), common::kPolicyObsSize);
+  if (!stats.ok()) return Status::Error("checkpoint " + stats.status().message());
+  common::ObsNormalizer norm(common::kPolicyObsSize);
+  norm.Update(*stats);
+  walker->hardcore = o.hardcore || config->hardcore;
+  walker->max_episode_steps = config->max_episode_steps;
+  auto p = render::MlpEpisodePolicy::Create(
+      std::filesystem::path(o.checkpoint).filename().string(), *config,
+      std::vector<float>(ckpt->params().begin(), ckpt->params().end()), norm);
+  if (!p.ok()) return Status::Error("checkpoint " + o.checkpoint + ": " + p.status().message());
+  return std::unique_ptr<render::EpisodePolicy>(std::move(*p));
+}
+
+int RunRender(const RenderCmdOptions& o) {
+  if (o.checkpoint.empty() == o.policy.empty()) {
+    std::fprintf(stderr,
+                 "strider render: give either a CHECKPOINT (file or run folder) or --policy "
+                 "heuristic|zero|random, not %s\n",
+                 o.checkpoint.empty() ? "neither" : "both");
+    return 2;
+  }
+  render::RenderOptions r;
+  auto policy = MakePolicy(o, &r.walker);
+  if (!policy.ok()) {
+    std::fprintf(stderr, "strider render: %s\n", policy.status().message().c_str());
+    return 2;
+  }
+  r.seed = o.seed;
+  r.max_steps = o.max_steps;
+  r.every = o.every;
+  r.scale = o.scale;
+  r.out = o.out;
+  r.frames_dir = o.frames;
+  const auto sum = render::RenderEpisode(r, **policy);
+  if (!sum.ok()) {
+    std::fprintf(stderr, "strider render: %s\n", sum.status().message().c_str());
+    return 1;
+  }
+  std::printf(
+      "rendered %s seed=%llu steps=%d ret=%.3f terminated=%d truncated=%d: %d frames of "
+      "%dx%d to %s%s%s\n",
+      (*policy)->name().c_str(), static_cast<unsigned long long>(o.seed), sum->steps, sum->ret,
+      sum->terminated ? 1 : 0, sum->truncated ? 1 : 0, sum->frames, sum->width, sum->height,
+      o.out.c_str(), o.frames.empty() ? "" : " and PNGs in ", o.frames.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void RegisterRender(CLI::App& app) {
+  auto o = std::make_shared<RenderCmdOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Draw one episode (as the reference's render) into a GIF or MP4 and PNG frames");
+  cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder (or use --policy)");
+  cmd->add_option("--policy", o->policy, "A scripted policy instead: heuristic | zero | random")
+      ->check(CLI::IsMember({"zero", "random", "heuristic"}));
+  cmd->add_flag("--hardcore", o->hardcore, "BipedalWalkerHardcore-v3 terrain");
+  cmd->add_option("--seed", o->seed, "Environment seed")->capture_default_str();
+  cmd->add_option("--max-steps", o->max_steps, "Stop after N steps (0 = until the episode ends)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Animation file: NAME.gif, or NAME.mp4 (needs ffmpeg on PATH)")
+      ->required();
+  cmd->add_option("--frames", o->frames, "Also write frame-NNNNN.png files into this folder");
+  cmd->add_option("--every", o->every, "Draw every K-th step (the animation plays in real time)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--scale", o->scale, "Frame size: 600x400 times this (smaller files)")
+      ->check(CLI::Range(0.1, 4.0))
+      ->capture_default_str();
+  cmd->callback([o] { ExitCode() = RunRender(*o); });
+}
+
+}  // namespace strider::app
