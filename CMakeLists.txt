@@ -29,6 +29,9 @@ find_package(Threads REQUIRED)
 find_package(cppzmq 4.9 REQUIRED CONFIG)
 find_package(spdlog 1.10 REQUIRED CONFIG)
 find_package(tomlplusplus 3.3 REQUIRED CONFIG)
+# CRC32C of TensorBoard event files: Intel's ISA-L ships only a pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 add_subdirectory(common)
 add_subdirectory(env)

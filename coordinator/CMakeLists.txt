@@ -4,8 +4,12 @@ add_library(strider_coordinator
   es_coordinator.cc
   es_state.cc
   run_files.cc
+  tensorboard_reader.cc
+  tensorboard_writer.cc
+  tfrecord.cc
   unit_scheduler.cc
 )
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto spdlog::spdlog
                       nlohmann_json::nlohmann_json)
+target_link_libraries(strider_coordinator PRIVATE PkgConfig::ISAL)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 
 #include <spdlog/spdlog.h>
@@ -15,6 +16,7 @@
 
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
+#include "coordinator/tensorboard_writer.h"
 #include "coordinator/unit_scheduler.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -98,6 +100,7 @@ class Coordinator {
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
+  std::optional<TensorBoardWriter> tensorboard_;  // none if its file could not be opened
 };
 
 template <typename M>
@@ -187,6 +190,12 @@ bool Coordinator::Start() {
     return false;
   }
   if (!options_.resume) Checkpoint();  // generation 0's state, so a run can always resume
+  // A new event file per session (also on --resume): TensorBoard merges a folder's files.
+  if (auto tb = TensorBoardWriter::Open(options_.run_dir); tb.ok()) {
+    tensorboard_.emplace(std::move(*tb));
+  } else {
+    spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
+  }
   endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
   // The actual endpoint, for scripts and tests that bind port *.
   (void)WriteFileAtomically(options_.run_dir + "/endpoint", endpoint_ + "\n");
@@ -406,6 +415,26 @@ void Coordinator::FinishGeneration() {
   j["rejected"] = rej;
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     spdlog::error("metrics: {}", st.message());
+  }
+  if (tensorboard_) {
+    std::vector<std::pair<std::string, float>> v = {
+        {"train/mean_return", static_cast<float>(s.mean_return)},
+        {"train/max_return", static_cast<float>(s.max_return)},
+        {"train/min_return", static_cast<float>(s.min_return)}};
+    if (s.eval_return) v.emplace_back("eval/return", static_cast<float>(*s.eval_return));
+    v.emplace_back("perf/env_steps_per_second", static_cast<float>(sps));
+    v.emplace_back("perf/bytes_in_per_second",
+                   static_cast<float>(static_cast<double>(generation_bytes_in_) / gen_seconds));
+    v.emplace_back("perf/bytes_out_per_second",
+                   static_cast<float>(static_cast<double>(generation_bytes_out_) / gen_seconds));
+    v.emplace_back("perf/generation_seconds", static_cast<float>(gen_seconds));
+    v.emplace_back("run/env_steps_total", static_cast<float>(env_steps_));
+    v.emplace_back("run/workers", static_cast<float>(AliveWorkers()));
+    const double wall =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    Status st = tensorboard_->AddScalars(static_cast<int64_t>(s.generation), wall, v);
+    if (st.ok()) st = tensorboard_->Flush();
+    if (!st.ok()) spdlog::error("tensorboard: {}", st.message());
   }
   if (!options_.quiet) {
     char eval[48] = "";

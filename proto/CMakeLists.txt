@@ -2,7 +2,7 @@
 # the codec that decodes them with limits, and the ZeroMQ transport helpers.
 # protoc runs from the project root so that every schema is named
 # "proto/<file>.proto", as the imports name it.
-set(STRIDER_PROTOS wire checkpoint)
+set(STRIDER_PROTOS wire checkpoint tensorboard)
 set(STRIDER_PROTO_SRCS)
 foreach(p ${STRIDER_PROTOS})
   set(out ${PROJECT_BINARY_DIR}/proto/${p}.pb)

@@ -16,6 +16,7 @@ PACKAGES=(
   libzmq3-dev cppzmq-dev             # proto/: ZeroMQ transport
   libspdlog-dev                      # logs of the coordinator and workers
   libtomlplusplus-dev                # run configuration files
+  libisal-dev                        # CRC32C of TensorBoard event files (Intel ISA-L)
   libcairo2-dev                      # render/: 2-D drawing of episodes (Cairo)
   libgif-dev                         # render/: animated GIF encoding (giflib)
   gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)

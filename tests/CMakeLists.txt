@@ -54,6 +54,9 @@ strider_test(config_file_test config_file_test.cc ${PROJECT_SOURCE_DIR}/app/conf
 target_link_libraries(config_file_test PRIVATE tomlplusplus::tomlplusplus)
 strider_test(es_state_test es_state_test.cc)
 target_link_libraries(es_state_test PRIVATE strider_coordinator)
+strider_test(tensorboard_test tensorboard_test.cc)
+target_link_libraries(tensorboard_test PRIVATE strider_coordinator)
+add_dependencies(tensorboard_test strider)
 # render/ and `strider plot`.
 strider_test(render_test render_test.cc)
 target_link_libraries(render_test PRIVATE strider_render)

@@ -1,0 +1,27 @@
+// Reads a TensorBoard event file back (for tests and tools): every record's
+// framing is checked (coordinator/tfrecord.h) and every Event decoded.
+//
+// Contract: returns all the Events in file order, or an error that names the
+// first bad record by index (0 = the file_version record) and byte offset:
+// a truncated header, data or footer, a length over kMaxEventRecordBytes, a
+// length or data CRC mismatch, or data that is not an Event. A file over
+// kMaxEventFileBytes is refused before it is read. Never crashes or throws on
+// a truncated or garbage file. (TensorBoard itself ignores a torn final
+// record; this reader is strict and reports it.)
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+#include "proto/tensorboard.pb.h"
+
+namespace strider::coordinator {
+
+inline constexpr size_t kMaxEventRecordBytes = 16u << 20;
+inline constexpr size_t kMaxEventFileBytes = 1u << 30;
+
+StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path);
+
+}  // namespace strider::coordinator
