@@ -8,6 +8,7 @@ target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 # ranks, Adam, observation statistics). Random123 is header-only from
 # /usr/include (librandom123-dev), so it needs no target.
 add_library(strider_common
+  actor_critic.cc
   adam.cc
   detmath.cc
   es.cc
