@@ -10,6 +10,7 @@ target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 add_library(strider_common
   actor_critic.cc
   adam.cc
+  advantages.cc
   detmath.cc
   es.cc
   mlp.cc

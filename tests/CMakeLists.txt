@@ -54,6 +54,8 @@ strider_test(config_file_test config_file_test.cc ${PROJECT_SOURCE_DIR}/app/conf
 target_link_libraries(config_file_test PRIVATE tomlplusplus::tomlplusplus)
 strider_test(actor_critic_test actor_critic_test.cc)
 target_link_libraries(actor_critic_test PRIVATE strider_common)
+strider_test(advantages_test advantages_test.cc)
+target_link_libraries(advantages_test PRIVATE strider_common)
 strider_test(es_state_test es_state_test.cc)
 target_link_libraries(es_state_test PRIVATE strider_coordinator)
 strider_test(tensorboard_test tensorboard_test.cc)
