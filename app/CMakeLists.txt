@@ -1,6 +1,7 @@
 # The one command-line program, with a subcommand per job.
 add_executable(strider
   main.cc
+  checkpoint_policy.cc
   cmd_bench.cc
   cmd_es.cc
   cmd_evaluate.cc

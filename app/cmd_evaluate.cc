@@ -10,11 +10,10 @@
 #include <thread>
 #include <vector>
 
+#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/seed_range.h"
 #include "common/es_seeds.h"
-#include "coordinator/run_files.h"
-#include "proto/convert.h"
 #include "worker/episode_runner.h"
 
 namespace strider::app {
@@ -28,16 +27,12 @@ struct EvaluateOptions {
 };
 
 int RunEvaluate(const EvaluateOptions& o) {
-  auto ckpt = coordinator::LoadCheckpoint(o.checkpoint);
+  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) {
     std::fprintf(stderr, "strider evaluate: %s\n", ckpt.status().message().c_str());
     return 2;
   }
-  auto config = proto::FromWire(ckpt->config());
-  if (!config.ok()) {
-    std::fprintf(stderr, "strider evaluate: checkpoint %s\n", config.status().message().c_str());
-    return 2;
-  }
+  const common::EsConfig& config = ckpt->config;
   std::vector<uint64_t> seeds;
   if (!o.seeds.empty()) {
     auto r = ParseSeedRange(o.seeds);
@@ -49,27 +44,15 @@ int RunEvaluate(const EvaluateOptions& o) {
   } else {
     for (int j = 0; j < o.episodes; ++j) seeds.push_back(common::EvalEnvSeed(j));
   }
-  auto stats = proto::FromWire(ckpt->obs_totals(), common::kPolicyObsSize);
-  if (!stats.ok()) {
-    std::fprintf(stderr, "strider evaluate: checkpoint %s\n", stats.status().message().c_str());
-    return 2;
-  }
-  common::ObsNormalizer norm(common::kPolicyObsSize);
-  norm.Update(*stats);
   worker::PolicySnapshot snap;
-  snap.params.assign(ckpt->params().begin(), ckpt->params().end());
-  snap.normalizer = norm;
-  if (static_cast<int>(snap.params.size()) !=
-      common::Mlp(common::PolicyShape(*config)).num_params()) {
-    std::fprintf(stderr, "strider evaluate: checkpoint parameters do not fit its network\n");
-    return 2;
-  }
+  snap.params = ckpt->params;
+  snap.normalizer = ckpt->normalizer;
 
   const int threads = std::max(
       1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
   std::printf("evaluating %s (generation %llu, %s) on %zu episodes, %d thread(s)\n",
-              o.checkpoint.c_str(), static_cast<unsigned long long>(ckpt->generation()),
-              config->hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),
+              o.checkpoint.c_str(), static_cast<unsigned long long>(ckpt->generation),
+              config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),
               threads);
   std::vector<double> returns(seeds.size());
   std::atomic<size_t> next{0};
@@ -77,7 +60,7 @@ int RunEvaluate(const EvaluateOptions& o) {
   std::mutex print_mu;
   const auto t0 = std::chrono::steady_clock::now();
   auto work = [&] {
-    worker::EpisodeRunner runner(*config);
+    worker::EpisodeRunner runner(config);
     for (size_t k; (k = next.fetch_add(1)) < seeds.size();) {
       returns[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr).ret;
       const size_t d = ++done;

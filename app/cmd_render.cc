@@ -5,10 +5,9 @@
 #include <memory>
 #include <string>
 
+#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "common/policy_shape.h"
-#include "coordinator/run_files.h"
-#include "proto/convert.h"
 #include "render/episode_render.h"
 #include "render/policy.h"
 
@@ -38,19 +37,13 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
     }
     return std::unique_ptr<render::EpisodePolicy>(new render::ScriptedEpisodePolicy(*kind));
   }
-  auto ckpt = coordinator::LoadCheckpoint(o.checkpoint);
+  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) return ckpt.status();
-  auto config = proto::FromWire(ckpt->config());
-  if (!config.ok()) return Status::Error("checkpoint " + config.status().message());
-  auto stats = proto::FromWire(ckpt->obs_totals(), common::kPolicyObsSize);
-  if (!stats.ok()) return Status::Error("checkpoint " + stats.status().message());
-  common::ObsNormalizer norm(common::kPolicyObsSize);
-  norm.Update(*stats);
-  walker->hardcore = o.hardcore || config->hardcore;
-  walker->max_episode_steps = config->max_episode_steps;
-  auto p = render::MlpEpisodePolicy::Create(
-      std::filesystem::path(o.checkpoint).filename().string(), *config,
-      std::vector<float>(ckpt->params().begin(), ckpt->params().end()), norm);
+  walker->hardcore = o.hardcore || ckpt->config.hardcore;
+  walker->max_episode_steps = ckpt->config.max_episode_steps;
+  auto p =
+      render::MlpEpisodePolicy::Create(std::filesystem::path(o.checkpoint).filename().string(),
+                                       ckpt->config, std::move(ckpt->params), ckpt->normalizer);
   if (!p.ok()) return Status::Error("checkpoint " + o.checkpoint + ": " + p.status().message());
   return std::unique_ptr<render::EpisodePolicy>(std::move(*p));
 }
