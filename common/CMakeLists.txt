@@ -17,6 +17,7 @@ add_library(strider_common
   noise.cc
   normalizer.cc
   ranks.cc
+  rmsprop.cc
 )
 target_include_directories(strider_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status)

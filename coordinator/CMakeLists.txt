@@ -1,8 +1,9 @@
 # strider_coordinator: the ES coordinator (scheduling, leases, updates,
-# checkpoints, metrics).
+# checkpoints, metrics) and the A3C parameter server's rules.
 add_library(strider_coordinator
   es_coordinator.cc
   es_state.cc
+  param_server.cc
   run_files.cc
   tensorboard_reader.cc
   tensorboard_writer.cc

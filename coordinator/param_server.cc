@@ -1,0 +1,55 @@
+#include "coordinator/param_server.h"
+
+#include <cmath>
+
+namespace strider::coordinator {
+
+ParamServer::ParamServer(std::vector<float> params, ParamServerOptions options)
+    : options_(options),
+      params_(std::move(params)),
+      optimizer_(static_cast<int>(params_.size()), options.optimizer),
+      histogram_(static_cast<size_t>(options.max_staleness) + 2, 0) {}
+
+PushOutcome ParamServer::Apply(const Push& push) {
+  auto outcome = [this](PushOutcome o) {
+    ++outcomes_[static_cast<int>(o)];
+    return o;
+  };
+  if (push.gradient.size() != params_.size() || push.version > version_) {
+    return outcome(PushOutcome::kInvalid);
+  }
+  double norm_sq = 0;
+  for (double g : push.gradient) {
+    if (!std::isfinite(g)) return outcome(PushOutcome::kInvalid);
+    norm_sq += g * g;
+  }
+  auto [it, inserted] = last_seq_.try_emplace(push.worker, 0);
+  if (push.seq <= it->second) return outcome(PushOutcome::kDuplicate);
+  it->second = push.seq;
+
+  const uint64_t staleness = version_ - push.version;
+  const auto bin = std::min<uint64_t>(staleness, static_cast<uint64_t>(options_.max_staleness) + 1);
+  ++histogram_[bin];
+  if (staleness > static_cast<uint64_t>(options_.max_staleness)) {
+    return outcome(PushOutcome::kDroppedStale);
+  }
+  double scale = 1.0;
+  const double norm = std::sqrt(norm_sq);
+  if (options_.max_grad_norm > 0 && norm > options_.max_grad_norm) {
+    scale = options_.max_grad_norm / norm;
+  }
+  if (options_.weighting == StaleWeighting::kInverse) {
+    scale /= 1.0 + static_cast<double>(staleness);
+  }
+  if (scale == 1.0) {
+    optimizer_.Step(push.gradient, params_);
+  } else {
+    std::vector<double> g = push.gradient;
+    for (double& x : g) x *= scale;
+    optimizer_.Step(g, params_);
+  }
+  ++version_;
+  return outcome(PushOutcome::kApplied);
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,68 @@
+// The A3C parameter server's rules, free of sockets and time: it holds the
+// parameters and the optimizer, applies pushed gradients one at a time, and
+// bumps the version with each applied push. Every push carries (worker,
+// sequence number, parameter version it was computed on):
+//  - staleness = current version - that version; pushes staler than
+//    max_staleness are dropped, the others applied with weight 1 or
+//    1 / (1 + staleness) (StaleWeighting::kInverse);
+//  - a sequence number not above the worker's last one is a duplicate;
+//  - a gradient of the wrong size, with a non-finite entry, or computed on a
+//    version from the future is invalid.
+// Staleness is counted in a histogram (bins 0..max_staleness, then one for
+// all beyond), for the metrics. Not thread-safe: the server's thread owns it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/rmsprop.h"
+
+namespace strider::coordinator {
+
+enum class StaleWeighting { kNone, kInverse };
+
+struct ParamServerOptions {
+  int max_staleness = 8;                             // pushes staler than this are dropped
+  StaleWeighting weighting = StaleWeighting::kNone;  // down-weighting of stale pushes
+  double max_grad_norm = 0.5;                        // clip each push to this L2 norm (0 = off)
+  common::RmsPropOptions optimizer;
+};
+
+struct Push {
+  std::string worker;
+  uint64_t seq = 0;      // the worker's push counter, increasing from 1
+  uint64_t version = 0;  // the parameter version the gradient was computed on
+  std::vector<double> gradient;
+};
+
+enum class PushOutcome { kApplied, kDroppedStale, kDuplicate, kInvalid };
+
+class ParamServer {
+ public:
+  ParamServer(std::vector<float> params, ParamServerOptions options);
+
+  PushOutcome Apply(const Push& push);
+  // A worker that left or died: its sequence numbers are forgotten, so a new
+  // connection under the same name starts from 1 again.
+  void ForgetWorker(const std::string& worker) { last_seq_.erase(worker); }
+
+  uint64_t version() const { return version_; }
+  const std::vector<float>& params() const { return params_; }
+  // counts[s] = applied or dropped pushes of staleness s; the last bin holds
+  // every staleness above max_staleness.
+  const std::vector<uint64_t>& staleness_histogram() const { return histogram_; }
+  uint64_t count(PushOutcome o) const { return outcomes_[static_cast<int>(o)]; }
+
+ private:
+  ParamServerOptions options_;
+  std::vector<float> params_;
+  common::RmsProp optimizer_;
+  uint64_t version_ = 0;
+  std::map<std::string, uint64_t> last_seq_;
+  std::vector<uint64_t> histogram_;
+  uint64_t outcomes_[4] = {0, 0, 0, 0};
+};
+
+}  // namespace strider::coordinator
