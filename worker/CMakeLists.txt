@@ -1,6 +1,7 @@
 # strider_worker: the ES evaluator (episodes with an MLP policy) and the
 # worker process's connection loop.
 add_library(strider_worker
+  a3c_learner.cc
   episode_runner.cc
   es_worker.cc
   unit_evaluator.cc
