@@ -11,6 +11,7 @@
 #include "app/local_workers.h"
 #include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
+#include "bench/median.h"
 #include "coordinator/es_coordinator.h"
 
 namespace strider::app {
@@ -62,11 +63,6 @@ double TotalSeconds(const std::vector<bench::GenerationFigures>& rows, size_t sk
   return t;
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 // Repetitions interleave the baseline and the cluster runs, so that the
 // machine's drift affects both alike; each efficiency compares the same
 // generations (2..G-1, the same episodes, since runs are deterministic).
@@ -115,8 +111,8 @@ int RunCluster(const BenchClusterOptions& o) {
     std::printf(
         "%d worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x the one-thread "
         "baseline (median of %d) | wire per generation: in %.1f kB, out %.1f kB\n",
-        workers, Median(sps[workers]), 100.0 * Median(eff[workers]), workers, o.repetitions,
-        Median(in[workers]) / 1e3, Median(out[workers]) / 1e3);
+        workers, bench::Median(sps[workers]), 100.0 * bench::Median(eff[workers]), workers,
+        o.repetitions, bench::Median(in[workers]) / 1e3, bench::Median(out[workers]) / 1e3);
   }
   return 0;
 }

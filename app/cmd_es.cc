@@ -10,11 +10,9 @@
 #include <spdlog/spdlog.h>
 
 #include "app/commands.h"
-#include "app/config_file.h"
 #include "app/es_flags.h"
 #include "app/local_workers.h"
 #include "coordinator/es_coordinator.h"
-#include "coordinator/run_files.h"
 #include "worker/es_worker.h"
 
 namespace strider::app {
@@ -29,25 +27,13 @@ struct TrainOptions {
 };
 
 int RunTrain(const TrainOptions& o) {
-  coordinator::CoordinatorOptions co;
-  if (!o.es.resume) {
-    auto config = ResolveEsConfig(o.es);
-    if (!config.ok()) {
-      std::fprintf(stderr, "strider train: %s\n", config.status().message().c_str());
-      return 2;
-    }
-    co.config = *config;
-    if (Status s =
-            coordinator::WriteFileAtomically(o.es.out + "/config.toml", EsConfigToToml(co.config));
-        !s.ok()) {
-      std::fprintf(stderr, "strider train: %s\n", s.message().c_str());
-      return 1;
-    }
+  auto options = CoordinatorOptionsFromFlags(o.es);
+  if (!options.ok()) {
+    std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
+    return 2;
   }
+  coordinator::CoordinatorOptions co = *options;
   co.bind = o.bind;
-  co.init_from = o.es.init_from;
-  co.run_dir = o.es.out;
-  co.resume = o.es.resume;
   co.quiet = o.quiet;
   const int workers =
       o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
@@ -89,21 +75,14 @@ void RegisterEs(CLI::App& app) {
     cmd->add_option("--bind", *bind, "ZeroMQ endpoint to bind")->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
     cmd->callback([f, bind, quiet] {
-      coordinator::CoordinatorOptions co;
-      if (!f->resume) {
-        auto config = ResolveEsConfig(*f);
-        if (!config.ok()) {
-          std::fprintf(stderr, "strider coordinator: %s\n", config.status().message().c_str());
-          ExitCode() = 2;
-          return;
-        }
-        co.config = *config;
-        (void)coordinator::WriteFileAtomically(f->out + "/config.toml", EsConfigToToml(co.config));
+      auto options = CoordinatorOptionsFromFlags(*f);
+      if (!options.ok()) {
+        std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
+        ExitCode() = 2;
+        return;
       }
+      coordinator::CoordinatorOptions co = *options;
       co.bind = *bind;
-      co.init_from = f->init_from;
-      co.run_dir = f->out;
-      co.resume = f->resume;
       co.quiet = *quiet;
       ExitCode() = coordinator::RunEsCoordinator(co);
     });

@@ -1,6 +1,7 @@
 #include "app/es_flags.h"
 
 #include "app/config_file.h"
+#include "coordinator/run_files.h"
 
 namespace strider::app {
 
@@ -46,6 +47,24 @@ StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
   if (f.hardcore) c.hardcore = true;
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
+}
+
+StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& f) {
+  coordinator::CoordinatorOptions co;
+  if (!f.resume) {
+    auto config = ResolveEsConfig(f);
+    if (!config.ok()) return config.status();
+    co.config = *config;
+    if (Status s =
+            coordinator::WriteFileAtomically(f.out + "/config.toml", EsConfigToToml(co.config));
+        !s.ok()) {
+      return s;
+    }
+  }
+  co.init_from = f.init_from;
+  co.run_dir = f.out;
+  co.resume = f.resume;
+  return co;
 }
 
 }  // namespace strider::app

@@ -11,6 +11,7 @@
 
 #include "common/es_config.h"
 #include "common/status.h"
+#include "coordinator/es_coordinator.h"
 
 namespace strider::app {
 
@@ -28,5 +29,9 @@ struct EsFlags {
 void AddEsFlags(CLI::App* cmd, EsFlags* flags);
 // Defaults <- config file <- flags, validated.
 StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& flags);
+
+// The coordinator's options the flags describe: on a new run the resolved
+// config, also saved as OUT/config.toml; on --resume the checkpoint's.
+StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& flags);
 
 }  // namespace strider::app

@@ -1,5 +1,7 @@
 #include "bench/cluster_bench.h"
 
+#include "bench/median.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -21,13 +23,6 @@
 
 namespace strider::bench {
 namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // A worker that answers every unit at once with made-up outcomes.
 void FakeWorker(const std::string& endpoint, int index, const std::atomic<bool>& stop) {

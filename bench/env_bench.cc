@@ -1,5 +1,7 @@
 #include "bench/env_bench.h"
 
+#include "bench/median.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -12,12 +14,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 EnvBenchRep RunRep(const EnvBenchOptions& o, uint64_t first_seed) {
   env::BipedalWalker walker(env::WalkerOptions{.hardcore = o.hardcore});

@@ -8,6 +8,7 @@
 #include "common/es_seeds.h"
 #include "common/mlp.h"
 #include "common/policy_shape.h"
+#include "env/constants.h"
 #include "env/observation.h"
 #include "proto/convert.h"
 
@@ -19,7 +20,7 @@ constexpr int kObsDim = env::kObsSize;
 
 int MaxSteps(const common::EsConfig& c) {
   if (c.max_episode_steps > 0) return c.max_episode_steps;
-  return c.hardcore ? 2000 : 1600;
+  return c.hardcore ? env::kMaxStepsHardcore : env::kMaxStepsNormal;
 }
 
 }  // namespace
