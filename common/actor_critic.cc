@@ -59,7 +59,7 @@ std::vector<float> ActorCritic::InitParams(uint64_t seed) const {
 }
 
 void ActorCritic::NetForward(const Net& net, const std::vector<double>& p, const Eigen::MatrixXd& x,
-                             std::vector<Eigen::MatrixXd>* acts) const {
+                             bool tanh_output, std::vector<Eigen::MatrixXd>* acts) const {
   acts->resize(net.widths.size());
   (*acts)[0] = x;
   int off = net.offset;
@@ -70,7 +70,7 @@ void ActorCritic::NetForward(const Net& net, const std::vector<double>& p, const
     Eigen::Map<const Eigen::VectorXd> b(p.data() + off + out * in, out);
     Eigen::MatrixXd z = (*acts)[l] * w.transpose();
     z.rowwise() += b.transpose();
-    (*acts)[l + 1] = l + 1 < layers ? Eigen::MatrixXd(z.array().tanh()) : z;
+    (*acts)[l + 1] = l + 1 < layers || tanh_output ? Eigen::MatrixXd(z.array().tanh()) : z;
     off += out * in + out;
   }
 }
@@ -103,11 +103,11 @@ void ActorCritic::Forward(const std::vector<double>& params, const Eigen::Matrix
   assert(static_cast<int>(params.size()) == num_params_);
   std::vector<Eigen::MatrixXd> acts;
   if (mean != nullptr) {
-    NetForward(policy_, params, obs, &acts);
+    NetForward(policy_, params, obs, shape_.squash_mean, &acts);
     *mean = acts.back();
   }
   if (value != nullptr) {
-    NetForward(value_, params, obs, &acts);
+    NetForward(value_, params, obs, false, &acts);
     *value = acts.back().col(0);
   }
 }
@@ -134,7 +134,7 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
 
   // Policy: -mean(log pi * A), and the entropy bonus.
   std::vector<Eigen::MatrixXd> acts;
-  NetForward(policy_, params, batch.obs, &acts);
+  NetForward(policy_, params, batch.obs, shape_.squash_mean, &acts);
   const Eigen::MatrixXd& mean = acts.back();
   Eigen::Map<const Eigen::VectorXd> log_std(params.data() + policy_params_, shape_.action_dim);
   const Eigen::ArrayXd inv_std = (-log_std.array()).exp();
@@ -147,8 +147,9 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
   loss.entropy = log_std.sum() + 0.5 * (kLog2Pi + 1.0) * shape_.action_dim;
 
   // d policy / d mean = -(A / T) (a - mu) / sigma^2.
-  const Eigen::ArrayXXd d_mean =
+  Eigen::ArrayXXd d_mean =
       (z.rowwise() * inv_std.transpose()).colwise() * (-batch.advantages.array() / t_count);
+  if (shape_.squash_mean) d_mean *= 1.0 - mean.array().square();  // through the output tanh
   NetBackward(policy_, params, acts, d_mean.matrix(), grad);
   // d policy / d log_std_k = -(1/T) sum_t A_t (z_tk^2 - 1); d entropy / d log_std_k = 1.
   for (int k = 0; k < shape_.action_dim; ++k) {
@@ -158,7 +159,7 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
   }
 
   // Value: mean((V - R)^2).
-  NetForward(value_, params, batch.obs, &acts);
+  NetForward(value_, params, batch.obs, false, &acts);
   const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
   loss.value = err.squaredNorm() / t_count;
   const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;

@@ -1,8 +1,14 @@
 // The actor-critic model for A3C, forward and backward by hand on Eigen:
-// a Gaussian policy whose mean comes from an MLP (tanh hidden layers, linear
-// output) with a learned, state-independent log standard deviation per
-// action, and a value function from a separate MLP (tanh hidden, linear
-// output).
+// a Gaussian policy whose mean comes from an MLP (tanh hidden layers, and a
+// tanh output unless squash_mean is off) with a learned, state-independent log
+// standard deviation per action, and a value function from a separate MLP
+// (tanh hidden, linear output).
+//
+// With the tanh output, the policy's mean network is exactly common::Mlp
+// (same layout, tanh on every layer): the noise-free A3C policy is an ES
+// policy, so `strider evaluate`, `render` and the ES evaluation path run it
+// unchanged. The mean lies in [-1, 1], the action space; samples outside it
+// saturate in the environment.
 //
 // Separate networks rather than a shared trunk: the value loss has a scale
 // (returns in the hundreds) unrelated to the policy's, and with a shared
@@ -33,6 +39,7 @@ struct ActorCriticShape {
   std::vector<int> policy_hidden = {64, 64};
   std::vector<int> value_hidden = {64, 64};
   double initial_log_std = -0.5;  // sigma about 0.6 at the start
+  bool squash_mean = true;        // tanh on the mean's output layer
 };
 
 // Loss coefficients of one update (A2C form).
@@ -91,9 +98,11 @@ class ActorCritic {
     int size = 0;
   };
   // Activations of every layer (input, then each layer's output).
+  // tanh_output: also the last layer (the policy's mean when squash_mean).
   void NetForward(const Net& net, const std::vector<double>& p, const Eigen::MatrixXd& x,
-                  std::vector<Eigen::MatrixXd>* acts) const;
-  // Accumulates d loss / d params of `net` into grad, given d loss / d output.
+                  bool tanh_output, std::vector<Eigen::MatrixXd>* acts) const;
+  // Accumulates d loss / d params of `net` into grad, given d loss / d the
+  // last layer's pre-activation.
   void NetBackward(const Net& net, const std::vector<double>& p,
                    const std::vector<Eigen::MatrixXd>& acts, Eigen::MatrixXd d_out,
                    std::vector<double>* grad) const;

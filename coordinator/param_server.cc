@@ -10,7 +10,7 @@ ParamServer::ParamServer(std::vector<float> params, ParamServerOptions options)
       optimizer_(static_cast<int>(params_.size()), options.optimizer),
       histogram_(static_cast<size_t>(options.max_staleness) + 2, 0) {}
 
-PushOutcome ParamServer::Apply(const Push& push) {
+PushOutcome ParamServer::Apply(const Push& push, double step_scale) {
   auto outcome = [this](PushOutcome o) {
     ++outcomes_[static_cast<int>(o)];
     return o;
@@ -42,11 +42,11 @@ PushOutcome ParamServer::Apply(const Push& push) {
     scale /= 1.0 + static_cast<double>(staleness);
   }
   if (scale == 1.0) {
-    optimizer_.Step(push.gradient, params_);
+    optimizer_.Step(push.gradient, params_, step_scale);
   } else {
     std::vector<double> g = push.gradient;
     for (double& x : g) x *= scale;
-    optimizer_.Step(g, params_);
+    optimizer_.Step(g, params_, step_scale);
   }
   ++version_;
   return outcome(PushOutcome::kApplied);

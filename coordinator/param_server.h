@@ -43,7 +43,8 @@ class ParamServer {
  public:
   ParamServer(std::vector<float> params, ParamServerOptions options);
 
-  PushOutcome Apply(const Push& push);
+  // step_scale multiplies the optimizer's step (the learning-rate schedule).
+  PushOutcome Apply(const Push& push, double step_scale = 1.0);
   // A worker that left or died: its sequence numbers are forgotten, so a new
   // connection under the same name starts from 1 again.
   void ForgetWorker(const std::string& worker) { last_seq_.erase(worker); }

@@ -1,8 +1,9 @@
-// A short, seeded single-learner A2C run (the learner and the parameter
-// server's rules in one process, no sockets): the noise-free policy's return
-// on held-out seeds improves over the initial policy's.
+// The A3C learner on its own (and with the parameter server's rules in one
+// process, no sockets): rollout shapes, determinism, and a short seeded run
+// that learns.
 #include "worker/a3c_learner.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -13,40 +14,60 @@
 namespace strider::worker {
 namespace {
 
-double MeanReturn(const A3cLearner& learner, const std::vector<float>& params) {
-  const std::vector<double> p(params.begin(), params.end());
-  double sum = 0;
-  for (uint64_t j = 0; j < 3; ++j) sum += learner.EvaluateDeterministic(p, common::EvalEnvSeed(j));
-  return sum / 3;
+common::A3cConfig SmallConfig() {
+  common::A3cConfig c;
+  c.envs_per_learner = 4;
+  c.n_steps = 8;
+  return c;
 }
 
 TEST(A3cLearner, RolloutGradientHasTheModelsSizeAndCountsSteps) {
-  A3cLearner learner(A3cOptions{}, 0);
+  A3cLearner learner(SmallConfig(), 0);
   const auto init = learner.model().InitParams(1);
   const auto r = learner.Rollout({init.begin(), init.end()});
-  EXPECT_EQ(r.steps, 8);
+  EXPECT_EQ(r.steps, 32);
   EXPECT_EQ(static_cast<int>(r.gradient.size()), learner.model().num_params());
   for (double g : r.gradient) ASSERT_TRUE(std::isfinite(g));
+  const common::ObsStats s = learner.TakeObsStats();
+  EXPECT_EQ(s.count, 32);
+  EXPECT_EQ(learner.TakeObsStats().count, 0);  // taken
+}
+
+TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
+  const common::A3cConfig c = SmallConfig();
+  A3cLearner a(c, 0), b(c, 0), other(c, 1);
+  const auto init = a.model().InitParams(1);
+  const std::vector<double> p(init.begin(), init.end());
+  for (int k = 0; k < 5; ++k) {
+    const auto ra = a.Rollout(p), rb = b.Rollout(p), ro = other.Rollout(p);
+    ASSERT_EQ(ra.gradient, rb.gradient) << "rollout " << k;
+    ASSERT_NE(ra.gradient, ro.gradient) << "rollout " << k;
+  }
 }
 
 // The first thing A2C learns on the walker is to stop falling at once: the
-// episodes of the first 20 last about 100-200 steps, those after 150,000 steps
-// many hundreds. The bound (3x) leaves room for the run's ups and downs; the
-// returns themselves swing too much at this stage to assert on (they are
-// printed).
+// early episodes last about 100-200 steps, those after 200,000 steps many
+// hundreds. The bound (3x) leaves room for the run's ups and downs. The
+// server's normaliser is emulated: merged statistics published after every
+// push, as the parameter server does.
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
-  A3cLearner learner(A3cOptions{}, 0);
+  common::A3cConfig c;  // the defaults: 8 environments x 8 steps per push
+  A3cLearner learner(c, 0);
   coordinator::ParamServerOptions po;
-  po.max_grad_norm = 0.5;
-  po.optimizer.step_size = 7e-4;
+  po.max_grad_norm = c.max_grad_norm;
+  po.optimizer.step_size = c.learning_rate;
   coordinator::ParamServer server(learner.model().InitParams(1), po);
-  const double before = MeanReturn(learner, server.params());
+  common::ObsStats total(24);
+  common::ObsNormalizer norm(24);
   std::vector<int> lengths;
-  for (uint64_t u = 1; u <= 18750; ++u) {  // 150,000 env steps
+  for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
     const auto r = learner.Rollout({server.params().begin(), server.params().end()});
     lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
     ASSERT_EQ(server.Apply(coordinator::Push{"learner", u, server.version(), r.gradient}),
               coordinator::PushOutcome::kApplied);
+    total.Merge(learner.TakeObsStats());
+    norm.Update(total);
+    learner.SetNormalizer(norm.mean(), norm.std());
   }
   ASSERT_GE(lengths.size(), 30u);
   auto mean = [](auto begin, auto end) {
@@ -56,8 +77,7 @@ TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
   };
   const double first = mean(lengths.begin(), lengths.begin() + 20);
   const double last = mean(lengths.end() - 10, lengths.end());
-  std::printf("episode length: first 20 %.0f, last 10 %.0f; evaluation return %.1f -> %.1f\n",
-              first, last, before, MeanReturn(learner, server.params()));
+  std::printf("episode length: first 20 %.0f, last 10 %.0f\n", first, last);
   EXPECT_GT(last, 3 * first);
 }
 

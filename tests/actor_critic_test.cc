@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mlp.h"
 #include "common/noise.h"
 
 namespace strider::common {
@@ -54,8 +55,13 @@ TEST(ActorCritic, ParameterCountAndLayout) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(p[static_cast<size_t>(policy + k)], -0.5f);
 }
 
-TEST(ActorCritic, GradientMatchesFiniteDifferencesForEveryBlock) {
-  const ActorCritic ac(SmallShape());
+class ActorCriticGradient : public ::testing::TestWithParam<bool> {};
+
+// With and without the tanh on the mean's output layer.
+TEST_P(ActorCriticGradient, MatchesFiniteDifferencesForEveryBlock) {
+  ActorCriticShape shape = SmallShape();
+  shape.squash_mean = GetParam();
+  const ActorCritic ac(shape);
   std::vector<double> p = ToDouble(ac.InitParams(3));
   // Move the policy's output layer and log-stds off their special start.
   for (int k = 0; k < ac.policy_params(); ++k) p[static_cast<size_t>(k)] *= 1.0 + 0.1 * (k % 5);
@@ -96,6 +102,30 @@ TEST(ActorCritic, GradientMatchesFiniteDifferencesForEveryBlock) {
       worst = std::max(worst, std::abs(fd - g) / scale);
     }
     EXPECT_LT(worst, 1e-6) << blk.name << " (largest entry " << scale << ")";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SquashMean, ActorCriticGradient, ::testing::Bool());
+
+// The squashed mean network is common::Mlp: same layout, same function (to
+// rounding: Mlp computes in float with DetTanh).
+TEST(ActorCritic, SquashedMeanIsTheEsPolicyNetwork) {
+  const ActorCriticShape s = SmallShape();
+  const ActorCritic ac(s);
+  std::vector<float> pf = ac.InitParams(11);
+  for (size_t k = 0; k < pf.size(); ++k) pf[k] *= 1.0f + 0.05f * static_cast<float>(k % 7);
+  const Mlp mlp(MlpShape{.input = s.obs_dim, .hidden = s.policy_hidden, .output = s.action_dim});
+  ASSERT_EQ(mlp.num_params(), ac.policy_params());
+  const ActorCriticBatch b = RandomBatch(s, 6, 4);
+  Eigen::MatrixXd mean;
+  ac.Forward(ToDouble(pf), b.obs, &mean, nullptr);
+  for (int t = 0; t < 6; ++t) {
+    std::vector<float> in(static_cast<size_t>(s.obs_dim)), out(static_cast<size_t>(s.action_dim));
+    for (int k = 0; k < s.obs_dim; ++k)
+      in[static_cast<size_t>(k)] = static_cast<float>(b.obs(t, k));
+    mlp.Forward(pf.data(), in.data(), out.data());
+    for (int k = 0; k < s.action_dim; ++k)
+      EXPECT_NEAR(out[static_cast<size_t>(k)], mean(t, k), 1e-5);
   }
 }
 

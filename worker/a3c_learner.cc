@@ -1,104 +1,175 @@
 #include "worker/a3c_learner.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "common/advantages.h"
 #include "common/es_seeds.h"
 
 namespace strider::worker {
-namespace {
 
-common::ActorCriticShape Shape(const A3cOptions& o) {
+common::ActorCriticShape A3cShape(const common::A3cConfig& c) {
   common::ActorCriticShape s;
-  s.policy_hidden = o.hidden;
-  s.value_hidden = o.hidden;
+  s.obs_dim = env::kObsSize;
+  s.action_dim = env::kActionSize;
+  s.policy_hidden = c.hidden;
+  s.value_hidden = c.hidden;
+  s.initial_log_std = c.initial_log_std;
+  s.squash_mean = true;
   return s;
 }
 
-}  // namespace
+struct A3cLearner::Env {
+  explicit Env(bool hardcore) : walker(env::WalkerOptions{.hardcore = hardcore}) {}
+  env::BipedalWalker walker;
+  env::Observation obs{};
+  double episode_return = 0;  // true reward
+  int episode_length = 0;
+  double discounted = 0;  // of the true reward, for the reward scaling
+};
 
-A3cLearner::A3cLearner(const A3cOptions& o, uint64_t learner_index)
-    : options_(o),
+A3cLearner::A3cLearner(const common::A3cConfig& c, uint64_t learner_index)
+    : config_(c),
       index_(learner_index),
-      model_(Shape(o)),
-      walker_(env::WalkerOptions{.hardcore = o.hardcore}),
-      noise_(common::SplitMix64(o.seed ^ 0xa3c)),
+      model_(A3cShape(c)),
+      noise_(common::SplitMix64(c.seed ^ 0xa3c)),
       stats_(env::kObsSize),
       normalizer_(env::kObsSize) {
-  StartEpisode();
+  for (int k = 0; k < c.envs_per_learner; ++k) {
+    envs_.push_back(std::make_unique<Env>(c.hardcore));
+    StartEpisode(*envs_.back());
+  }
 }
 
-void A3cLearner::StartEpisode() {
-  const uint64_t seed = common::TrainEnvSeed(options_.seed, index_, episodes_++);
-  obs_ = walker_.Reset(seed);
-  episode_return_ = 0;
-  episode_length_ = 0;
+A3cLearner::~A3cLearner() = default;
+
+void A3cLearner::StartEpisode(Env& e) {
+  e.obs = e.walker.Reset(common::TrainEnvSeed(config_.seed, index_, episodes_++));
+  e.episode_return = 0;
+  e.episode_length = 0;
+  e.discounted = 0;
 }
 
-Eigen::RowVectorXd A3cLearner::Normalized(const env::Observation& obs) const {
-  env::Observation n{};
-  normalizer_.Apply(obs.data(), n.data());
-  Eigen::RowVectorXd row(env::kObsSize);
-  for (int k = 0; k < env::kObsSize; ++k) row(k) = n[k];
-  return row;
+void A3cLearner::SetNormalizer(std::vector<float> mean, std::vector<float> std) {
+  normalizer_.Set(std::move(mean), std::move(std));
+}
+
+common::ObsStats A3cLearner::TakeObsStats() {
+  common::ObsStats out(env::kObsSize);
+  std::swap(out, stats_);
+  return out;
+}
+
+double A3cLearner::ScaleReward(Env& e, double reward) {
+  if (!config_.normalize_rewards) return reward;
+  e.discounted = e.discounted * config_.gamma + reward;
+  // One-sample update of the running mean and variance.
+  const double delta = e.discounted - ret_mean_;
+  const double total = ret_count_ + 1;
+  ret_mean_ += delta / total;
+  const double m2 = ret_var_ * ret_count_ + delta * delta * ret_count_ / total;
+  ret_var_ = m2 / total;
+  ret_count_ = total;
+  const double r = reward / std::sqrt(ret_var_ + 1e-8);
+  return std::clamp(r, -config_.reward_clip, config_.reward_clip);
 }
 
 RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
-  const int n = options_.n_steps, a_dim = env::kActionSize;
+  const int n = config_.n_steps, e_count = static_cast<int>(envs_.size());
+  const int a_dim = env::kActionSize, rows = n * e_count;
+  // Row (env e, step t) at e * n + t, so each environment's steps are contiguous.
   common::ActorCriticBatch batch;
-  batch.obs.resize(n, env::kObsSize);
-  batch.actions.resize(n, a_dim);
-  std::vector<double> rewards(static_cast<size_t>(n)), values(static_cast<size_t>(n));
-  std::vector<bool> dones(static_cast<size_t>(n));
+  batch.obs.resize(rows, env::kObsSize);
+  batch.actions.resize(rows, a_dim);
+  std::vector<double> rewards(static_cast<size_t>(rows)), values(static_cast<size_t>(rows));
+  std::vector<bool> dones(static_cast<size_t>(rows));
   RolloutResult out;
   const int log_std = model_.policy_params();
-  float eps[env::kActionSize];
+  double sd[env::kActionSize];
+  for (int k = 0; k < a_dim; ++k) sd[k] = std::exp(params[static_cast<size_t>(log_std + k)]);
+  std::vector<float> eps(static_cast<size_t>(e_count * a_dim));
+  Eigen::MatrixXd step_obs(e_count, env::kObsSize), mean, final_obs;
+  Eigen::VectorXd value, final_value;
+  env::Observation normed{};
   for (int t = 0; t < n; ++t) {
-    stats_.Add(obs_.data());
-    batch.obs.row(t) = Normalized(obs_);
-    Eigen::MatrixXd mean;
-    Eigen::VectorXd value;
-    model_.Forward(params, batch.obs.row(t), &mean, &value);
-    noise_.Fill(index_, steps_++, eps, a_dim);
-    env::Action a{};
-    for (int k = 0; k < a_dim; ++k) {
-      const double sd = std::exp(params[static_cast<size_t>(log_std + k)]);
-      batch.actions(t, k) = mean(0, k) + sd * eps[k];
-      a[k] = batch.actions(t, k);
+    for (int e = 0; e < e_count; ++e) {
+      stats_.Add(envs_[static_cast<size_t>(e)]->obs.data());
+      normalizer_.Apply(envs_[static_cast<size_t>(e)]->obs.data(), normed.data());
+      for (int k = 0; k < env::kObsSize; ++k) step_obs(e, k) = normed[static_cast<size_t>(k)];
     }
-    const auto r = walker_.Step(a);  // finite: mean and sd are finite for finite params
-    values[static_cast<size_t>(t)] = value(0);
-    rewards[static_cast<size_t>(t)] = options_.reward_scale * r->reward;
-    episode_return_ += r->reward;
-    ++episode_length_;
-    dones[static_cast<size_t>(t)] = r->terminated || r->truncated;
-    obs_ = r->obs;
-    ++out.steps;
-    if (dones[static_cast<size_t>(t)]) {
-      out.finished_returns.push_back(episode_return_);
-      out.finished_lengths.push_back(episode_length_);
-      StartEpisode();
+    model_.Forward(params, step_obs, &mean, &value);
+    noise_.Fill(index_, steps_++, eps.data(), eps.size());
+    for (int e = 0; e < e_count; ++e) {
+      Env& env = *envs_[static_cast<size_t>(e)];
+      const int row = e * n + t;
+      batch.obs.row(row) = step_obs.row(e);
+      env::Action a{};
+      for (int k = 0; k < a_dim; ++k) {
+        batch.actions(row, k) = mean(e, k) + sd[k] * eps[static_cast<size_t>(e * a_dim + k)];
+        a[static_cast<size_t>(k)] = batch.actions(row, k);
+      }
+      const auto r = env.walker.Step(a);  // finite: mean and sd are finite for finite params
+      values[static_cast<size_t>(row)] = value(e);
+      double reward = ScaleReward(env, r->reward);
+      env.episode_return += r->reward;
+      ++env.episode_length;
+      ++out.steps;
+      dones[static_cast<size_t>(row)] = r->terminated || r->truncated;
+      if (r->truncated && !r->terminated) {
+        // A time limit is not an end: bootstrap from the value of the state it cut at.
+        Eigen::MatrixXd cut(1, env::kObsSize);
+        normalizer_.Apply(r->obs.data(), normed.data());
+        for (int k = 0; k < env::kObsSize; ++k) cut(0, k) = normed[static_cast<size_t>(k)];
+        model_.Forward(params, cut, nullptr, &final_value);
+        reward += config_.gamma * final_value(0);
+      }
+      rewards[static_cast<size_t>(row)] = reward;
+      env.obs = r->obs;
+      if (dones[static_cast<size_t>(row)]) {
+        out.finished_returns.push_back(env.episode_return);
+        out.finished_lengths.push_back(env.episode_length);
+        StartEpisode(env);
+      }
     }
   }
-  Eigen::VectorXd last_value;
-  model_.Forward(params, Normalized(obs_), nullptr, &last_value);
-  common::Advantages adv =
-      common::ComputeAdvantages(rewards, values, dones, last_value(0), options_.advantages);
-  if (options_.normalize_advantages) common::NormalizeAdvantages(adv.advantages);
-  batch.advantages = Eigen::Map<const Eigen::VectorXd>(adv.advantages.data(), n);
-  batch.returns = Eigen::Map<const Eigen::VectorXd>(adv.returns.data(), n);
-  out.loss = model_.LossAndGradient(params, batch, options_.loss, &out.gradient);
-  normalizer_.Update(stats_);
+  // Bootstrap values of the states after the last step, then GAE per environment.
+  for (int e = 0; e < e_count; ++e) {
+    normalizer_.Apply(envs_[static_cast<size_t>(e)]->obs.data(), normed.data());
+    for (int k = 0; k < env::kObsSize; ++k) step_obs(e, k) = normed[static_cast<size_t>(k)];
+  }
+  model_.Forward(params, step_obs, nullptr, &final_value);
+  batch.advantages.resize(rows);
+  batch.returns.resize(rows);
+  const common::AdvantageOptions ao{.gamma = config_.gamma, .lambda = config_.gae_lambda};
+  std::vector<double> adv_all(static_cast<size_t>(rows));
+  for (int e = 0; e < e_count; ++e) {
+    const auto b = static_cast<size_t>(e * n), end = b + static_cast<size_t>(n);
+    const common::Advantages adv = common::ComputeAdvantages(
+        {rewards.begin() + b, rewards.begin() + end}, {values.begin() + b, values.begin() + end},
+        {dones.begin() + b, dones.begin() + end}, final_value(e), ao);
+    for (int t = 0; t < n; ++t) {
+      adv_all[b + static_cast<size_t>(t)] = adv.advantages[static_cast<size_t>(t)];
+      batch.returns(e * n + t) = adv.returns[static_cast<size_t>(t)];
+    }
+  }
+  if (config_.normalize_advantages) common::NormalizeAdvantages(adv_all);
+  batch.advantages = Eigen::Map<const Eigen::VectorXd>(adv_all.data(), rows);
+  const common::ActorCriticLossOptions lo{.value_coeff = config_.value_coeff,
+                                          .entropy_coeff = config_.entropy_coeff};
+  out.loss = model_.LossAndGradient(params, batch, lo, &out.gradient);
   return out;
 }
 
 double A3cLearner::EvaluateDeterministic(const std::vector<double>& params,
                                          uint64_t env_seed) const {
-  env::BipedalWalker walker(env::WalkerOptions{.hardcore = options_.hardcore});
-  env::Observation obs = walker.Reset(env_seed);
+  env::BipedalWalker walker(env::WalkerOptions{.hardcore = config_.hardcore});
+  env::Observation obs = walker.Reset(env_seed), normed{};
+  Eigen::MatrixXd row(1, env::kObsSize), mean;
   double ret = 0;
   for (;;) {
-    Eigen::MatrixXd mean;
-    model_.Forward(params, Normalized(obs), &mean, nullptr);
+    normalizer_.Apply(obs.data(), normed.data());
+    for (int k = 0; k < env::kObsSize; ++k) row(0, k) = normed[static_cast<size_t>(k)];
+    model_.Forward(params, row, &mean, nullptr);
     const env::Action a{mean(0, 0), mean(0, 1), mean(0, 2), mean(0, 3)};
     const auto r = walker.Step(a);
     ret += r->reward;

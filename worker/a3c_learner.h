@@ -1,31 +1,33 @@
-// An A3C learner's rollouts: n steps of the walker with the actor-critic's
-// Gaussian policy (episodes continue across rollouts), then GAE advantages
-// and the gradient of the A2C loss on those steps. Observations are
-// normalised with the learner's own running statistics (sharing them through
-// the server is still to come). Owned by one thread: it owns its walker.
+// An A3C learner's rollouts: `envs_per_learner` walkers stepped side by side
+// for n steps with the actor-critic's Gaussian policy (episodes continue
+// across rollouts), then GAE advantages and the gradient of the A2C loss on
+// all those steps: one push's worth. Observations are normalised with the
+// normaliser the parameter server publishes (SetNormalizer); the raw
+// observations seen are summed for the server to merge (TakeObsStats).
+// Rewards are scaled by the running standard deviation of each environment's
+// discounted return (VecNormalize's scheme), kept by the learner itself.
+//
+// Determinism: the action noise is counter-based on (learner index, step),
+// environment seeds follow (run seed, learner index, episode): the same
+// parameters and normaliser give the same rollout, bit for bit.
+//
+// Owned by one thread: it owns its walkers.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "common/a3c_config.h"
 #include "common/actor_critic.h"
-#include "common/advantages.h"
 #include "common/noise.h"
 #include "common/normalizer.h"
 #include "env/walker.h"
 
 namespace strider::worker {
 
-struct A3cOptions {
-  std::vector<int> hidden = {64, 64};  // policy and value networks alike
-  int n_steps = 8;                     // steps per rollout (one gradient push)
-  common::AdvantageOptions advantages{.gamma = 0.99, .lambda = 0.9};
-  common::ActorCriticLossOptions loss{.value_coeff = 0.4, .entropy_coeff = 0.0};
-  double reward_scale = 0.1;  // rewards are multiplied by this for the returns
-  bool normalize_advantages = true;
-  bool hardcore = false;
-  uint64_t seed = 1;  // episodes' environment seeds and the action noise
-};
+// The actor-critic network an A3C config describes.
+common::ActorCriticShape A3cShape(const common::A3cConfig& config);
 
 struct RolloutResult {
   std::vector<double> gradient;
@@ -37,28 +39,38 @@ struct RolloutResult {
 
 class A3cLearner {
  public:
-  A3cLearner(const A3cOptions& options, uint64_t learner_index);
+  A3cLearner(const common::A3cConfig& config, uint64_t learner_index);
+  ~A3cLearner();
   const common::ActorCritic& model() const { return model_; }
+  uint64_t index() const { return index_; }
+
   RolloutResult Rollout(const std::vector<double>& params);
+  // The normaliser to apply from now on (the server's, published with the
+  // parameters). Sizes are 24 (validated by the caller).
+  void SetNormalizer(std::vector<float> mean, std::vector<float> std);
+  // Sums of the raw observations seen since the last call.
+  common::ObsStats TakeObsStats();
+
   // The true return of one episode of the policy's mean action (no noise) on
-  // `env_seed`, with this learner's current observation normaliser.
+  // `env_seed`, with the current normaliser.
   double EvaluateDeterministic(const std::vector<double>& params, uint64_t env_seed) const;
 
  private:
-  void StartEpisode();
-  Eigen::RowVectorXd Normalized(const env::Observation& obs) const;
+  struct Env;
+  void StartEpisode(Env& e);
+  double ScaleReward(Env& e, double reward);
 
-  A3cOptions options_;
+  common::A3cConfig config_;
   uint64_t index_;
   common::ActorCritic model_;
-  env::BipedalWalker walker_;
+  std::vector<std::unique_ptr<Env>> envs_;
   common::NoiseSource noise_;
   common::ObsStats stats_;
   common::ObsNormalizer normalizer_;
-  env::Observation obs_{};
   uint64_t episodes_ = 0, steps_ = 0;
-  double episode_return_ = 0;
-  int episode_length_ = 0;
+  // Running variance of the discounted returns (parallel Welford), for the
+  // reward scaling; starts at mean 0, variance 1, count 1e-4 like VecNormalize.
+  double ret_mean_ = 0, ret_var_ = 1, ret_count_ = 1e-4;
 };
 
 }  // namespace strider::worker

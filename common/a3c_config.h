@@ -1,0 +1,88 @@
+// The configuration of an A3C run: every field with its default and meaning.
+// The defaults follow RL Zoo's tuned A2C for BipedalWalker-v3 where it
+// applies (8-step rollouts over 16 environments in all, GAE lambda 0.9, gamma
+// 0.99, RMSProp from 9.6e-4 decayed linearly to 0, clip 0.5, value
+// coefficient 0.4, no entropy bonus, observation and reward normalisation),
+// with the environments split over asynchronous learners. Parsed once at the
+// edge (TOML plus flags, app/), validated by ValidateA3cConfig.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace strider::common {
+
+struct A3cConfig {
+  // --- Environment ---
+  bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
+  // --- Model: policy mean and value MLPs (tanh), separate ---
+  std::vector<int> hidden = {64, 64};
+  double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
+  // --- Rollouts (each learner) ---
+  uint64_t seed = 1;           // run seed: initial parameters, environment seeds, action noise
+  int envs_per_learner = 8;    // environments a learner steps side by side
+  int n_steps = 8;             // steps per environment per rollout (one push)
+  double gamma = 0.99;         // discount
+  double gae_lambda = 0.9;     // GAE; 1 = n-step returns
+  double value_coeff = 0.4;    // weight of the value loss
+  double entropy_coeff = 0.0;  // weight of the entropy bonus
+  bool normalize_advantages = false;
+  // Rewards divided by the running standard deviation of each environment's
+  // discounted return (VecNormalize's scheme), then clipped to +-reward_clip.
+  bool normalize_rewards = true;
+  double reward_clip = 10.0;
+  // --- Parameter server ---
+  double learning_rate = 9.6e-4;  // RMSProp step size at the start
+  bool lr_decay = true;           // linearly to 0 at total_steps
+  double rmsprop_rho = 0.99;
+  double rmsprop_epsilon = 1e-5;
+  double max_grad_norm = 0.5;            // each push clipped to this L2 norm (0 = off)
+  int max_staleness = 8;                 // pushes computed on older parameters are dropped
+  bool stale_inverse_weighting = false;  // else applied with weight 1
+  // --- Run length, evaluation, run folder ---
+  uint64_t total_steps = 10'000'000;    // env steps of training, then the run ends
+  uint64_t eval_every_steps = 250'000;  // evaluate the noise-free policy this often (0 = never)
+  int eval_episodes = 16;               // held-out episodes per evaluation
+  int checkpoint_every_s = 60;          // seconds between checkpoints (and on SIGINT/SIGTERM)
+  int heartbeat_ms = 1000;              // heartbeat interval; a peer silent for 3 is dead
+};
+
+// Checks ranges and consistency; the error names the field and the fix.
+inline Status ValidateA3cConfig(const A3cConfig& c) {
+  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
+  for (int h : c.hidden)
+    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
+  if (!(c.initial_log_std > -10 && c.initial_log_std < 2))
+    return bad("initial_log_std must be in (-10, 2)");
+  if (c.envs_per_learner < 1 || c.envs_per_learner > 1024)
+    return bad("envs_per_learner must be in [1, 1024]");
+  if (c.n_steps < 1 || c.n_steps > 10000) return bad("n_steps must be in [1, 10000]");
+  if (!(c.gamma > 0 && c.gamma <= 1)) return bad("gamma must be in (0, 1]");
+  if (!(c.gae_lambda >= 0 && c.gae_lambda <= 1)) return bad("gae_lambda must be in [0, 1]");
+  if (!(c.value_coeff >= 0 && c.value_coeff < 100)) return bad("value_coeff must be in [0, 100)");
+  if (!(c.entropy_coeff >= 0 && c.entropy_coeff < 10))
+    return bad("entropy_coeff must be in [0, 10)");
+  if (!(c.reward_clip > 0 && c.reward_clip <= 1e6)) return bad("reward_clip must be in (0, 1e6]");
+  if (!(c.learning_rate > 0 && c.learning_rate < 1)) return bad("learning_rate must be in (0, 1)");
+  if (!(c.rmsprop_rho > 0 && c.rmsprop_rho < 1)) return bad("rmsprop_rho must be in (0, 1)");
+  if (!(c.rmsprop_epsilon > 0 && c.rmsprop_epsilon < 1))
+    return bad("rmsprop_epsilon must be in (0, 1)");
+  if (!(c.max_grad_norm >= 0 && c.max_grad_norm < 1e6))
+    return bad("max_grad_norm must be in [0, 1e6) (0 = no clipping)");
+  if (c.max_staleness < 0 || c.max_staleness > 1000)
+    return bad("max_staleness must be in [0, 1000]");
+  if (c.total_steps < 1 || c.total_steps > 100'000'000'000ull)
+    return bad("total_steps must be in [1, 1e11]");
+  if (c.eval_episodes < 1 || c.eval_episodes > 100000)
+    return bad("eval_episodes must be in [1, 100000]");
+  if (c.checkpoint_every_s < 1) return bad("checkpoint_every_s must be >= 1");
+  if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
+    return bad("heartbeat_ms must be in [10, 60000]");
+  return Status::Ok();
+}
+
+}  // namespace strider::common
