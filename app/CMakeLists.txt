@@ -5,11 +5,13 @@ add_executable(strider
   cmd_bench.cc
   cmd_es.cc
   cmd_evaluate.cc
+  cmd_keygen.cc
   cmd_parity.cc
   cmd_plot.cc
   cmd_render.cc
   cmd_rollout.cc
   config_file.cc
+  curve_flags.cc
   es_flags.cc
   local_workers.cc
   seed_range.cc

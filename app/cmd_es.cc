@@ -10,9 +10,11 @@
 #include <spdlog/spdlog.h>
 
 #include "app/commands.h"
+#include "app/curve_flags.h"
 #include "app/es_flags.h"
 #include "app/local_workers.h"
 #include "coordinator/es_coordinator.h"
+#include "proto/security.h"
 #include "worker/es_worker.h"
 
 namespace strider::app {
@@ -24,6 +26,7 @@ struct TrainOptions {
   int threads = 1;  // evaluation threads per worker
   std::string bind = "tcp://127.0.0.1:*";
   bool quiet = false;
+  bool insecure = false;  // allow a non-loopback --bind (the local workers have no CURVE)
 };
 
 int RunTrain(const TrainOptions& o) {
@@ -35,6 +38,16 @@ int RunTrain(const TrainOptions& o) {
   coordinator::CoordinatorOptions co = *options;
   co.bind = o.bind;
   co.quiet = o.quiet;
+  co.insecure = o.insecure;
+  if (Status s = proto::CheckBindSecurity(co.bind, false, o.insecure); !s.ok()) {
+    std::fprintf(stderr,
+                 "strider train: refusing to bind %s: its local workers connect without CURVE. "
+                 "Bind a loopback address (the default, tcp://127.0.0.1:*), or run `strider "
+                 "coordinator` with --curve-secret/--curve-allow for workers on other machines, "
+                 "or pass --insecure on a network you trust.\n",
+                 co.bind.c_str());
+    return 2;
+  }
   const int workers =
       o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
   LocalWorkers local;
@@ -63,18 +76,35 @@ void RegisterEs(CLI::App& app) {
     cmd->add_option("--bind", o->bind, "Coordinator endpoint (port * = any free port)")
         ->capture_default_str();
     cmd->add_flag("--quiet", o->quiet, "No status line per generation");
+    cmd->add_flag("--insecure", o->insecure,
+                  "Allow a non-loopback --bind without CURVE (only on a trusted network)");
     cmd->callback([o] { ExitCode() = RunTrain(*o); });
   }
   {
     auto f = std::make_shared<EsFlags>();
     auto bind = std::make_shared<std::string>("tcp://127.0.0.1:5555");
     auto quiet = std::make_shared<bool>(false);
+    auto curve = std::make_shared<CurveServerFlags>();
     CLI::App* cmd = app.add_subcommand(
         "coordinator", "Run the ES coordinator alone; workers on any machine connect to it");
     AddEsFlags(cmd, f.get());
-    cmd->add_option("--bind", *bind, "ZeroMQ endpoint to bind")->capture_default_str();
+    cmd->add_option("--bind", *bind,
+                    "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
+        ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
-    cmd->callback([f, bind, quiet] {
+    AddCurveServerFlags(cmd, curve.get());
+    cmd->callback([f, bind, quiet, curve] {
+      auto keys = LoadCurveServerKeys(*curve);
+      if (!keys.ok()) {
+        std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
+        ExitCode() = 2;
+        return;
+      }
+      if (Status s = proto::CheckBindSecurity(*bind, keys->has_value(), curve->insecure); !s.ok()) {
+        std::fprintf(stderr, "strider coordinator: %s\n", s.message().c_str());
+        ExitCode() = 2;
+        return;
+      }
       auto options = CoordinatorOptionsFromFlags(*f);
       if (!options.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
@@ -84,11 +114,14 @@ void RegisterEs(CLI::App& app) {
       coordinator::CoordinatorOptions co = *options;
       co.bind = *bind;
       co.quiet = *quiet;
+      co.curve = *keys;
+      co.insecure = curve->insecure;
       ExitCode() = coordinator::RunEsCoordinator(co);
     });
   }
   {
     auto o = std::make_shared<worker::WorkerOptions>();
+    auto curve = std::make_shared<CurveClientFlags>();
     CLI::App* cmd = app.add_subcommand(
         "worker", "Run an ES worker: connects to a coordinator, evaluates episodes");
     cmd->add_option("--connect", o->connect, "The coordinator's endpoint")->capture_default_str();
@@ -99,7 +132,17 @@ void RegisterEs(CLI::App& app) {
     cmd->add_option("--give-up-after-ms", o->give_up_after_ms,
                     "Exit after this long without a coordinator (0 = keep trying)")
         ->capture_default_str();
-    cmd->callback([o] { ExitCode() = worker::RunEsWorker(*o); });
+    AddCurveClientFlags(cmd, curve.get());
+    cmd->callback([o, curve] {
+      auto keys = LoadCurveClientKeys(*curve);
+      if (!keys.ok()) {
+        std::fprintf(stderr, "strider worker: %s\n", keys.status().message().c_str());
+        ExitCode() = 2;
+        return;
+      }
+      o->curve = *keys;
+      ExitCode() = worker::RunEsWorker(*o);
+    });
   }
 }
 

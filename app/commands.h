@@ -17,5 +17,6 @@ void RegisterEs(CLI::App& app);  // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app);
 void RegisterRender(CLI::App& app);  // render (render/)
 void RegisterPlot(CLI::App& app);    // plot (gnuplot)
+void RegisterKeygen(CLI::App& app);  // keygen (CURVE key pairs)
 
 }  // namespace strider::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterEvaluate(app);
   strider::app::RegisterRender(app);
   strider::app::RegisterPlot(app);
+  strider::app::RegisterKeygen(app);
   CLI11_PARSE(app, argc, argv);
   return strider::app::ExitCode();
 }

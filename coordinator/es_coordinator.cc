@@ -20,6 +20,7 @@
 #include "coordinator/unit_scheduler.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "proto/security.h"
 #include "proto/transport.h"
 
 namespace strider::coordinator {
@@ -65,6 +66,7 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
+  void LogAuthFailures(int64_t now, bool force = false);
   void ServeWaiting();
   void FinishGeneration();
   void Checkpoint();
@@ -80,6 +82,10 @@ class Coordinator {
   UnitScheduler scheduler_;
   zmq::context_t context_{1};
   zmq::socket_t socket_;
+  // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
+  std::unique_ptr<proto::ZapAuthenticator> zap_;
+  proto::ZapAuthenticator::Counts zap_logged_;  // counts already logged
+  int64_t zap_logged_ms_ = 0;
   proto::WireLimits limits_;
   proto::RejectCounters rejects_;
   std::map<std::string, WorkerInfo> workers_;
@@ -133,6 +139,12 @@ void Coordinator::Reject(proto::Reject kind, const std::string& identity, const 
 
 bool Coordinator::Start() {
   const auto& c = options_.config;
+  if (Status s =
+          proto::CheckBindSecurity(options_.bind, options_.curve.has_value(), options_.insecure);
+      !s.ok()) {
+    spdlog::error("{}", s.message());
+    return false;
+  }
   if (options_.resume) {
     auto ckpt = LoadCheckpoint(options_.run_dir);
     if (!ckpt.ok()) {
@@ -183,6 +195,15 @@ bool Coordinator::Start() {
     }
   }
   proto::ConfigureSocket(socket_, limits_);
+  if (options_.curve) {
+    auto zap = proto::SecureServer(context_, socket_, *options_.curve);
+    if (!zap.ok()) {
+      spdlog::error("cannot turn CURVE on: {}", zap.status().message());
+      return false;
+    }
+    zap_ = std::move(*zap);
+    spdlog::info("CURVE on: {} worker key(s) allowed", options_.curve->allowed.size());
+  }
   try {
     socket_.bind(options_.bind);
   } catch (const zmq::error_t& e) {
@@ -314,6 +335,29 @@ void Coordinator::Tick() {
   if (const int n = scheduler_.ExpireLeases(now); n > 0) {
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
+  LogAuthFailures(now);
+}
+
+// Refused connections, at most every 5 s: a client without CURVE retries ~10
+// times a second.
+void Coordinator::LogAuthFailures(int64_t now, bool force) {
+  if (!zap_ || (!force && now - zap_logged_ms_ < 5000)) return;
+  const proto::ZapAuthenticator::Counts c = zap_->counts();
+  if (c.denied == zap_logged_.denied && c.handshake_failed == zap_logged_.handshake_failed) return;
+  if (c.denied != zap_logged_.denied) {
+    spdlog::warn("CURVE denied {} connection(s) since the last report ({} in all); latest: {}",
+                 c.denied - zap_logged_.denied, c.denied, zap_->last_denial());
+  }
+  if (c.handshake_failed != zap_logged_.handshake_failed) {
+    spdlog::warn(
+        "CURVE: {} failed handshake(s) since the last report ({} in all: {} without CURVE, {} "
+        "with a wrong server key, {} other); latest: {}",
+        c.handshake_failed - zap_logged_.handshake_failed, c.handshake_failed, c.no_curve,
+        c.wrong_server_key, c.handshake_failed - c.no_curve - c.wrong_server_key,
+        zap_->last_handshake_failure());
+  }
+  zap_logged_ = c;
+  zap_logged_ms_ = now;
 }
 
 void Coordinator::ServeWaiting() {
@@ -413,6 +457,11 @@ void Coordinator::FinishGeneration() {
         rejects_.count(static_cast<proto::Reject>(k));
   }
   j["rejected"] = rej;
+  const proto::ZapAuthenticator::Counts auth =
+      zap_ ? zap_->counts() : proto::ZapAuthenticator::Counts{};
+  j["auth"] = {{"curve", zap_ != nullptr},  {"allowed", auth.allowed},
+               {"denied", auth.denied},     {"handshake_failed", auth.handshake_failed},
+               {"no_curve", auth.no_curve}, {"wrong_server_key", auth.wrong_server_key}};
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     spdlog::error("metrics: {}", st.message());
   }
@@ -502,6 +551,12 @@ int Coordinator::Run() {
   }
   spdlog::info("run {} {} after generation {}; rejected messages: {}", run_id_,
                state_.finished() ? "finished" : "stopped", state_.generation(), rejects_.Summary());
+  if (zap_) {
+    LogAuthFailures(NowMs(), true);
+    const auto c = zap_->counts();
+    spdlog::info("CURVE: {} connection(s) allowed, {} denied by key, {} failed handshakes",
+                 c.allowed, c.denied, c.handshake_failed);
+  }
   return 0;
 }
 

@@ -7,9 +7,11 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "common/es_config.h"
+#include "proto/curve_keys.h"
 
 namespace strider::coordinator {
 
@@ -20,6 +22,11 @@ struct CoordinatorOptions {
   common::EsConfig config;                    // ignored on resume (the checkpoint's is used)
   std::string init_from;                      // checkpoint to warm-start from (new runs only)
   bool quiet = false;                         // no status line per generation
+  // CURVE: the coordinator's key pair and the workers' public keys it lets in
+  // (proto/security.h). Without it, only a loopback bind is allowed, unless
+  // `insecure`.
+  std::optional<proto::CurveServerKeys> curve;
+  bool insecure = false;  // allow a non-loopback bind without CURVE (trusted network)
   // Called once the socket is bound, with the actual endpoint (a bind to
   // port * picks a free one): how `strider train` tells its workers.
   std::function<void(const std::string& endpoint)> on_listening;

@@ -18,6 +18,7 @@
 
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "proto/security.h"
 #include "proto/transport.h"
 #include "worker/unit_evaluator.h"
 
@@ -126,6 +127,13 @@ class Worker {
   void HandleWelcome(const wire::Welcome& w);
   void HandleUnit(wire::WorkUnit& unit);
   void RequestWork(int n);
+  // Why a CURVE worker may never have heard from its coordinator.
+  const char* CurveHint() const {
+    return o_.curve && run_id_.empty()
+               ? " (CURVE: if the coordinator runs, check that --curve-server-key is its .pub and "
+                 "that this worker's .pub is in its --curve-allow)"
+               : "";
+  }
 
   WorkerOptions o_;
   zmq::context_t context_{1};
@@ -158,6 +166,7 @@ void Worker::Send(wire::Kind kind, const M& body) {
 void Worker::Connect() {
   socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
   proto::ConfigureSocket(*socket_, limits_);
+  if (o_.curve) proto::ApplyCurveClient(*socket_, *o_.curve);
   socket_->connect(o_.connect);  // a new socket resolves the host name again
   registered_ = false;
   wire::Hello hello;
@@ -297,12 +306,12 @@ int Worker::Run() {
     if (now - last_sent_ms_ >= hb) Send(wire::HEARTBEAT, wire::Heartbeat{});
     if (now - last_heard_ms_ > 3 * hb) {
       if (o_.give_up_after_ms > 0 && now - last_contact_ms_ > o_.give_up_after_ms) {
-        spdlog::error("no coordinator at {} for {} ms: giving up", o_.connect,
-                      now - last_contact_ms_);
+        spdlog::error("no coordinator at {} for {} ms: giving up{}", o_.connect,
+                      now - last_contact_ms_, CurveHint());
         return 1;
       }
-      spdlog::warn("coordinator at {} silent for {} ms: reconnecting in {} ms", o_.connect,
-                   now - last_heard_ms_, backoff_ms_);
+      spdlog::warn("coordinator at {} silent for {} ms: reconnecting in {} ms{}", o_.connect,
+                   now - last_heard_ms_, backoff_ms_, CurveHint());
       std::this_thread::sleep_for(std::chrono::milliseconds(backoff_ms_));
       backoff_ms_ = std::min(backoff_ms_ * 2, o_.max_backoff_ms);
       Connect();

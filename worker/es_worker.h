@@ -8,7 +8,10 @@
 // name) and registers again.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "proto/curve_keys.h"
 
 namespace strider::worker {
 
@@ -19,6 +22,9 @@ struct WorkerOptions {
   int max_backoff_ms = 5000;                     // reconnect back-off ceiling
   // Exit after this long without reaching any coordinator (0 = keep trying).
   int give_up_after_ms = 0;
+  // CURVE: this worker's key pair and the coordinator's public key
+  // (proto/security.h); none = plain TCP.
+  std::optional<proto::CurveClientKeys> curve;
 };
 
 // Runs until the coordinator says BYE (the run is over), a signal stops it,
