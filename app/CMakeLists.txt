@@ -6,6 +6,7 @@ add_executable(strider
   cmd_es.cc
   cmd_evaluate.cc
   cmd_keygen.cc
+  cmd_inspect.cc
   cmd_parity.cc
   cmd_plot.cc
   cmd_render.cc

@@ -15,6 +15,7 @@ void RegisterParity(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterEs(CLI::App& app);  // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app);
+void RegisterInspect(CLI::App& app);
 void RegisterRender(CLI::App& app);  // render (render/)
 void RegisterPlot(CLI::App& app);    // plot (gnuplot)
 void RegisterKeygen(CLI::App& app);  // keygen (CURVE key pairs)

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterBench(app);
   strider::app::RegisterEs(app);
   strider::app::RegisterEvaluate(app);
+  strider::app::RegisterInspect(app);
   strider::app::RegisterRender(app);
   strider::app::RegisterPlot(app);
   strider::app::RegisterKeygen(app);

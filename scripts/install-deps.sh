@@ -21,6 +21,14 @@ PACKAGES=(
   libgif-dev                         # render/: animated GIF encoding (giflib)
   gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)
 )
+# tests/container/: real containers through the compose file, without a
+# Docker engine or a registry. Rootful podman (its Docker-compatible API
+# serves docker-compose), runc (crun refuses hybrid cgroups), netavark and
+# aardvark-dns (networks, service names; they need iptables), debootstrap
+# (the base image), docker-compose 1.29 (honours --scale). The Dockerfile's
+# build stage runs this script with STRIDER_DEPS=build: without them.
+CONTAINER_TEST_PACKAGES=(podman runc netavark aardvark-dns iptables debootstrap docker-compose)
+[ "${STRIDER_DEPS:-all}" = build ] || PACKAGES+=("${CONTAINER_TEST_PACKAGES[@]}")
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -74,6 +74,16 @@ target_link_libraries(render_test PRIVATE strider_render)
 strider_test(plot_test plot_test.cc)
 add_dependencies(plot_test strider)
 
+# Real containers (tests/container/): the image through docker-compose.yml on
+# podman, a coordinator and 3 -> 5 workers with one killed, bit-identical to a
+# local run. Needs root and the container packages; skipped (77) otherwise.
+# The first run on a machine also makes the base image (debootstrap, minutes).
+add_test(NAME ContainerTest.ComposeClusterMatchesLocalRun
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/container/compose_cluster_test.sh
+                 $<TARGET_FILE:strider>)
+set_tests_properties(ContainerTest.ComposeClusterMatchesLocalRun PROPERTIES
+                     LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77)
+
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
