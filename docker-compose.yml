@@ -14,9 +14,10 @@
 #   STRIDER_RUN     the run folder's name under it (default es)
 #   STRIDER_ARGS    more coordinator flags: --config /runs/my.toml, --seed 3,
 #                   --generations 300, --resume, ... (`strider coordinator --help`)
-#   STRIDER_SECURITY  the coordinator's security flags (default none: plain
-#                   TCP, acceptable only because the compose network is
-#                   private to these containers and no port is published)
+#   STRIDER_SECURITY  the coordinator's security flags. Default --insecure
+#                   (plain TCP on a non-loopback bind): acceptable only because
+#                   the compose network is private to these containers and no
+#                   port is published. CURVE: docker-compose.curve.yml.
 #   STRIDER_THREADS evaluation threads per worker container (default 1)
 #   STRIDER_WORKER_ARGS  more worker flags
 #   STRIDER_USER    uid:gid the containers run as (default 10001:10001, the
@@ -44,7 +45,7 @@ services:
     # A container must bind a non-loopback address for the workers to reach it.
     command: >-
       coordinator --bind tcp://0.0.0.0:5555 --out /runs/${STRIDER_RUN:-es}
-      ${STRIDER_SECURITY:-} ${STRIDER_ARGS:-}
+      ${STRIDER_SECURITY:---insecure} ${STRIDER_ARGS:-}
     volumes:
       - ${STRIDER_RUNS:-runs}:/runs
     # SIGTERM (docker compose stop) checkpoints; then STRIDER_ARGS=--resume continues.
