@@ -17,6 +17,15 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off -fno-fast-math)
 
+# STRIDER_FUZZ: only the fuzz targets (fuzz/) and the libraries they need,
+# instrumented for libFuzzer with ASan and UBSan; needs clang (scripts/fuzz.sh).
+option(STRIDER_FUZZ "Build the libFuzzer targets in fuzz/ only (clang)" OFF)
+if(STRIDER_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every library comes from a Debian 12 package (scripts/install-deps.sh).
 find_package(box2d 2.4.1 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
@@ -38,6 +47,10 @@ add_subdirectory(env)
 add_subdirectory(proto)
 add_subdirectory(worker)
 add_subdirectory(coordinator)
+if(STRIDER_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(tools)
 add_subdirectory(render)
 add_subdirectory(app)
@@ -45,3 +58,4 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)  # the fuzz targets replaying their corpus

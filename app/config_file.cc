@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -18,8 +19,11 @@ Setter Int(T common::EsConfig::*field) {
   return [field](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
     const auto v = n.value<int64_t>();
     if (!v) return "must be an integer";
-    c.*field = static_cast<T>(*v);
     if (*v < 0) return "must not be negative";
+    // Not narrowed: 4294967298 must not become population 2.
+    if (static_cast<uint64_t>(*v) > static_cast<uint64_t>(std::numeric_limits<T>::max()))
+      return "must be at most " + std::to_string(std::numeric_limits<T>::max());
+    c.*field = static_cast<T>(*v);
     return std::nullopt;
   };
 }
@@ -87,9 +91,18 @@ StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsC
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
+  return ParseEsConfig(text.str(), path, std::move(c));
+}
+
+StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
+                                         common::EsConfig c) {
+  if (text.size() > kMaxConfigBytes) {
+    return Status::Error("config " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
+                         " bytes");
+  }
   toml::table table;
   try {  // this toml++ build reports syntax errors by exception; none escapes here
-    table = toml::parse(text.str(), path);
+    table = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << "config " << path << ":" << e.source().begin.line << ": " << e.description();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "common/es_config.h"
 #include "common/status.h"
@@ -14,6 +15,9 @@ inline constexpr size_t kMaxConfigBytes = 1u << 20;
 
 // Applies the keys of `path` on top of `base`.
 StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsConfig base);
+// The same on a file's text; `name` labels the errors.
+StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::string& name,
+                                         common::EsConfig base);
 
 // The TOML text of a config (what `strider train` saves as RUN_DIR/config.toml).
 std::string EsConfigToToml(const common::EsConfig& c);

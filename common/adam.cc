@@ -46,6 +46,21 @@ Status Adam::Restore(int64_t t, std::vector<double> m, std::vector<double> v) {
       return Status::Error("adam: moment " + std::to_string(i) + " is not finite (or v < 0)");
     }
   }
+  // Moments that Step made satisfy m^2 <= C v with C = (1 - b1)^2 / ((1 - b2)
+  // (1 - b1^2 / b2)) (Cauchy-Schwarz over the gradients' weights; 52.9 for
+  // 0.9 and 0.999), which bounds every step by step_size * sqrt(C) / (1 - b1^t).
+  // A pair far beyond that (a first moment with no second one) would make a
+  // step of any size, up to infinite parameters: refused, with room for rounding.
+  const double b1 = options_.beta1, b2 = options_.beta2;
+  if (b1 * b1 < b2) {
+    const double c = (1 - b1) * (1 - b1) / ((1 - b2) * (1 - b1 * b1 / b2));
+    for (size_t i = 0; i < m.size(); ++i) {
+      if (m[i] * m[i] > 2 * c * v[i] + 1e-300) {
+        return Status::Error("adam: moment " + std::to_string(i) +
+                             " is larger than its second moment allows (not Adam's state)");
+      }
+    }
+  }
   // The same multiplications Step made. The products decay into the
   // subnormals and then stop changing (p * beta rounds back to p), after
   // which more steps cannot change them: stop there, so the loop is short

@@ -9,6 +9,10 @@ namespace strider::common {
 
 inline constexpr int kPolicyObsSize = 24;  // env::kObsSize; common/ does not include env/
 inline constexpr int kPolicyActionSize = 4;
+// The largest parameter magnitude taken from a peer or a file. Beyond about
+// 1e34, W x overflows to infinities of both signs on inputs clipped to +-5 and
+// the action is NaN (which the walker refuses); trained policies stay below 100.
+inline constexpr float kMaxAbsParam = 1e6f;
 
 inline MlpShape PolicyShape(const EsConfig& config) {
   MlpShape s;

@@ -195,7 +195,8 @@ std::optional<std::string> EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
            " parameters, this config's network has " + std::to_string(num_params_);
   }
   for (float p : c.params()) {
-    if (!std::isfinite(p)) return "warm-start parameters are not finite";
+    if (!(std::abs(p) <= common::kMaxAbsParam))
+      return "warm-start parameters are not finite or beyond +-1e6";
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
   if (!stats.ok()) return "warm-start checkpoint " + stats.status().message();
@@ -212,7 +213,8 @@ std::optional<std::string> EsState::RestoreFrom(const wire::EsCheckpoint& c) {
            "network has " + std::to_string(n);
   }
   for (float p : c.params()) {
-    if (!std::isfinite(p)) return "checkpoint parameters are not finite";
+    if (!(std::abs(p) <= common::kMaxAbsParam))
+      return "checkpoint parameters are not finite or beyond +-1e6";
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
   if (!stats.ok()) return "checkpoint " + stats.status().message();

@@ -72,14 +72,22 @@ StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir) 
   }
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  wire::EsCheckpoint ckpt;
   if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
-  if (!ckpt.ParseFromString(bytes)) {
-    return Status::Error("checkpoint " + path.string() +
+  return ParseCheckpoint(bytes, path.string());
+}
+
+StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name) {
+  if (bytes.size() > kMaxCheckpointBytes) {
+    return Status::Error("checkpoint " + name + " is " + std::to_string(bytes.size()) +
+                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+  }
+  wire::EsCheckpoint ckpt;
+  if (!ckpt.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return Status::Error("checkpoint " + name +
                          " does not parse (truncated or not a strider checkpoint)");
   }
   if (ckpt.format_version() != kCheckpointFormat) {
-    return Status::Error("checkpoint " + path.string() + " has format version " +
+    return Status::Error("checkpoint " + name + " has format version " +
                          std::to_string(ckpt.format_version()) + ", this build reads " +
                          std::to_string(kCheckpointFormat));
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "common/status.h"
 #include "proto/checkpoint.pb.h"
@@ -21,6 +22,8 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
 Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt);
 // Reads a checkpoint file (or a run folder's latest) with limits and checks.
 StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir);
+// The same checks on a checkpoint's bytes; `name` labels the errors.
+StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name);
 
 // Appends one JSON line to run_dir/metrics.jsonl with a single write().
 Status AppendMetricsLine(const std::string& run_dir, const std::string& json_line);

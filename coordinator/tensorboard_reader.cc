@@ -40,7 +40,15 @@ StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path) {
   if (static_cast<size_t>(in.gcount()) != bytes.size()) {
     return Status::Error("cannot read " + path + ": short read");
   }
+  return ParseEventRecords(bytes, path);
+}
 
+StatusOr<std::vector<tb::Event>> ParseEventRecords(std::string_view bytes,
+                                                   const std::string& path) {
+  if (bytes.size() > kMaxEventFileBytes) {
+    return Status::Error(path + ": " + std::to_string(bytes.size()) + " bytes, over the limit of " +
+                         std::to_string(kMaxEventFileBytes));
+  }
   std::vector<tb::Event> events;
   size_t pos = 0;
   for (size_t index = 0; pos < bytes.size(); ++index) {

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/status.h"
@@ -23,5 +24,7 @@ inline constexpr size_t kMaxEventRecordBytes = 16u << 20;
 inline constexpr size_t kMaxEventFileBytes = 1u << 30;
 
 StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path);
+// The same on a file's bytes; `name` labels the errors.
+StatusOr<std::vector<tb::Event>> ParseEventRecords(std::string_view bytes, const std::string& name);
 
 }  // namespace strider::coordinator

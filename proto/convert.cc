@@ -73,14 +73,23 @@ StatusOr<common::ObsStats> FromWire(const wire::ObsStatsMsg& m, int dim) {
                          std::to_string(m.sumsq_size()) + " entries, expected " +
                          std::to_string(dim));
   }
-  if (!std::isfinite(m.count()) || m.count() < 0) {
-    return Status::Error("observation statistics count is not a finite non-negative number");
+  const double count = m.count();
+  if (!std::isfinite(count) || count < 0 || count > 0x1p53 || std::floor(count) != count) {
+    return Status::Error("observation statistics count is not a whole number in [0, 2^53]");
   }
   common::ObsStats s(dim);
   for (int k = 0; k < dim; ++k) {
     if (!std::isfinite(m.sum(k)) || !std::isfinite(m.sumsq(k)) || m.sumsq(k) < 0) {
       return Status::Error("observation statistics entry " + std::to_string(k) +
                            " is not finite (or its sum of squares is negative)");
+    }
+    // Bounded as sums of `count` observations within +-kMaxAbsObservation
+    // are, so that the normaliser built from them (and from any merge of
+    // them) is finite in float.
+    if (std::abs(m.sum(k)) > count * kMaxAbsObservation ||
+        m.sumsq(k) > count * kMaxAbsObservation * kMaxAbsObservation) {
+      return Status::Error("observation statistics entry " + std::to_string(k) +
+                           " is too large for " + std::to_string(count) + " observations");
     }
     s.sum[k] = m.sum(k);
     s.sumsq[k] = m.sumsq(k);

@@ -17,8 +17,10 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m);
 bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b);
 
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out);
-// Fails unless the sums have `dim` entries, are finite, and the count is a
-// non-negative finite number.
+// Fails unless the sums have `dim` entries, are finite, the count is a whole
+// number in [0, 2^53], and the sums are no larger than `count` observations
+// of magnitude kMaxAbsObservation give (the walker's stay far below).
+inline constexpr double kMaxAbsObservation = 1e6;
 StatusOr<common::ObsStats> FromWire(const wire::ObsStatsMsg& m, int dim);
 
 }  // namespace strider::proto

@@ -21,6 +21,11 @@ PACKAGES=(
   libgif-dev                         # render/: animated GIF encoding (giflib)
   gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)
 )
+# fuzz/ under libFuzzer (scripts/fuzz.sh, run by scripts/test.sh): clang 14;
+# libclang-rt-14-dev holds libFuzzer (libclang_rt.fuzzer-x86_64.a) and the
+# ASan/UBSan runtimes. Not needed to build strider (STRIDER_DEPS=build).
+FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
+[ "${STRIDER_DEPS:-all}" = build ] || PACKAGES+=("${FUZZ_PACKAGES[@]}")
 # tests/container/: real containers through the compose file, without a
 # Docker engine or a registry. Rootful podman (its Docker-compatible API
 # serves docker-compose), runc (crun refuses hybrid cgroups), netavark and

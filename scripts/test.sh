@@ -4,4 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
+# Every fuzz target under libFuzzer + ASan/UBSan for a fixed number of seeded
+# runs (clang, its own build folder of only the libraries they need); their
+# corpus replays are CTest tests of the build above.
+bash scripts/fuzz.sh --ci 20000
 ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j"$(nproc)" --timeout 600

@@ -77,5 +77,21 @@ TEST(Adam, RestoreRejectsBadState) {
   EXPECT_NE(s.message().find("2 parameters"), std::string::npos) << s.message();
 }
 
+// Found by fuzz/checkpoint_fuzz.cc: a first moment of 8e283 with v = 0 made
+// the next step infinite. Moments Step made always pass.
+TEST(Adam, RestoreRejectsAFirstMomentItsSecondCannotExplain) {
+  Adam a(1, AdamOptions{});
+  const Status s = a.Restore(3, {8e283}, {0});
+  EXPECT_NE(s.message().find("larger than its second moment allows"), std::string::npos)
+      << s.message();
+  EXPECT_FALSE(a.Restore(3, {1.0}, {0.001}).ok());
+  Adam b(1, AdamOptions{});
+  std::vector<float> x = {0.0f};
+  for (double g : {1e-3, -5.0, 1e6, 0.0, 0.0, 3.0}) {
+    b.Step({g}, x);
+    EXPECT_TRUE(a.Restore(b.t(), b.m(), b.v()).ok()) << b.m()[0] << " " << b.v()[0];
+  }
+}
+
 }  // namespace
 }  // namespace strider::common

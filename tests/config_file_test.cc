@@ -37,6 +37,14 @@ TEST(ConfigFile, WrongTypeAndInvalidValueAreErrors) {
   EXPECT_NE(odd.status().message().find("population must be even"), std::string::npos);
 }
 
+// Found by fuzz/config_fuzz.cc: 2^32 + 2 used to be narrowed to population 2.
+TEST(ConfigFile, IntegerBeyondTheFieldsRangeIsAnErrorNotNarrowed) {
+  const auto big = LoadEsConfigFile(Write("big.toml", "population = 4294967298\n"), {});
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.status().message().find("population must be at most 2147483647"), std::string::npos)
+      << big.status().message();
+}
+
 TEST(ConfigFile, SyntaxErrorNamesTheLine) {
   const auto c = LoadEsConfigFile(Write("syntax.toml", "sigma = 0.1\npopulation = = 3\n"), {});
   ASSERT_FALSE(c.ok());

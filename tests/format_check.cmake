@@ -3,7 +3,8 @@
 file(GLOB_RECURSE sources RELATIVE ${ROOT}
      ${ROOT}/app/*.cc ${ROOT}/app/*.h ${ROOT}/bench/*.cc ${ROOT}/bench/*.h
      ${ROOT}/common/*.cc ${ROOT}/common/*.h ${ROOT}/coordinator/*.cc ${ROOT}/coordinator/*.h
-     ${ROOT}/env/*.cc ${ROOT}/env/*.h ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
+     ${ROOT}/env/*.cc ${ROOT}/env/*.h ${ROOT}/fuzz/*.cc ${ROOT}/fuzz/*.h
+     ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
      ${ROOT}/render/*.cc ${ROOT}/render/*.h ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
      ${ROOT}/tools/*.cc ${ROOT}/tools/*.h ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)
 set(bad "")

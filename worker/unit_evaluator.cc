@@ -70,8 +70,10 @@ std::optional<std::string> ValidateGenerationData(const wire::GenerationData& d,
   if (d.obs_mean_size() != common::kPolicyObsSize || d.obs_std_size() != common::kPolicyObsSize) {
     return "generation data's normaliser does not have 24 entries";
   }
-  for (float p : d.params())
-    if (!std::isfinite(p)) return "generation data's parameters are not finite";
+  for (float p : d.params()) {
+    if (!(std::abs(p) <= common::kMaxAbsParam))
+      return "generation data's parameters are not finite or beyond +-1e6";
+  }
   for (int k = 0; k < common::kPolicyObsSize; ++k) {
     if (!std::isfinite(d.obs_mean(k)) || !std::isfinite(d.obs_std(k)) || !(d.obs_std(k) > 0))
       return "generation data's normaliser is not finite or has a zero std";

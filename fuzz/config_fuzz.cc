@@ -1,0 +1,100 @@
+// Fuzz target: a run configuration file's text, through ParseEsConfig (what
+// `--config F.toml` applies). Invariants: no exception escapes, a refusal is
+// a Status with a message; an accepted configuration is valid, holds exactly
+// the values the file gives its keys (no silent narrowing), and reads back
+// the same from the TOML that `strider train` saves (EsConfigToToml).
+#include <cstring>
+#include <functional>
+#include <map>
+#include <optional>
+
+#include <toml++/toml.h>
+
+#include "app/config_file.h"
+#include "fuzz/fuzz_support.h"
+#include "proto/convert.h"
+
+namespace strider::fuzz {
+namespace {
+
+// Whether the field `key` of `c` holds the file's value `n`.
+bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& n) {
+  using I = std::function<int64_t(const common::EsConfig&)>;
+  using D = std::function<double(const common::EsConfig&)>;
+  using B = std::function<bool(const common::EsConfig&)>;
+  static const std::map<std::string, I> ints = {
+      {"history", [](const common::EsConfig& x) { return x.history; }},
+      {"max_episode_steps", [](const common::EsConfig& x) { return x.max_episode_steps; }},
+      {"seed", [](const common::EsConfig& x) { return static_cast<int64_t>(x.seed); }},
+      {"population", [](const common::EsConfig& x) { return x.population; }},
+      {"pairs_per_unit", [](const common::EsConfig& x) { return x.pairs_per_unit; }},
+      {"generations", [](const common::EsConfig& x) { return x.generations; }},
+      {"eval_every", [](const common::EsConfig& x) { return x.eval_every; }},
+      {"eval_episodes", [](const common::EsConfig& x) { return x.eval_episodes; }},
+      {"checkpoint_every", [](const common::EsConfig& x) { return x.checkpoint_every; }},
+      {"lease_ms", [](const common::EsConfig& x) { return x.lease_ms; }},
+      {"heartbeat_ms", [](const common::EsConfig& x) { return x.heartbeat_ms; }},
+  };
+  static const std::map<std::string, D> reals = {
+      {"sigma", [](const common::EsConfig& x) { return x.sigma; }},
+      {"step_size", [](const common::EsConfig& x) { return x.step_size; }},
+      {"l2_coeff", [](const common::EsConfig& x) { return x.l2_coeff; }},
+  };
+  static const std::map<std::string, B> bools = {
+      {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},
+      {"fall_penalty", [](const common::EsConfig& x) { return x.fall_penalty; }},
+      {"adaptive_episode_cap", [](const common::EsConfig& x) { return x.adaptive_episode_cap; }},
+  };
+  if (auto it = ints.find(key); it != ints.end()) {
+    const auto v = n.value<int64_t>();
+    return v && *v == it->second(c);
+  }
+  if (auto it = reals.find(key); it != reals.end()) {
+    const auto v = n.value<double>();
+    const double field = it->second(c);
+    return v && std::memcmp(&*v, &field, sizeof field) == 0;  // the same bits
+  }
+  if (auto it = bools.find(key); it != bools.end()) {
+    return n.is_boolean() && *n.value<bool>() == it->second(c);
+  }
+  if (key == "hidden") {
+    const toml::array* a = n.as_array();
+    if (a == nullptr || a->size() != c.hidden.size()) return false;
+    for (size_t k = 0; k < a->size(); ++k) {
+      const auto v = (*a)[k].value<int64_t>();
+      if (!v || *v != c.hidden[k]) return false;
+    }
+    return true;
+  }
+  return false;  // an unknown key was accepted
+}
+
+}  // namespace
+}  // namespace strider::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace strider;
+  static const bool quiet = fuzz::QuietProtobuf();
+  (void)quiet;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto config = app::ParseEsConfig(text, "fuzz.toml", common::EsConfig{});
+  if (!config.ok()) {
+    STRIDER_FUZZ_CHECK(!config.status().message().empty());
+    return 0;
+  }
+  STRIDER_FUZZ_CHECK(common::ValidateEsConfig(*config).ok());
+  const toml::table table =
+      toml::parse(text, std::string("fuzz.toml"));  // it parsed once: no throw
+  for (const auto& [key, node] : table) {
+    const bool holds = fuzz::Holds(*config, std::string(key.str()), node);
+    if (!holds)
+      std::fprintf(stderr, "key '%s' not held as written\n", std::string(key.str()).c_str());
+    STRIDER_FUZZ_CHECK(holds);
+  }
+  common::EsConfig other;
+  other.population = 2;
+  other.hidden = {1};
+  const auto back = app::ParseEsConfig(app::EsConfigToToml(*config), "saved.toml", other);
+  STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
+  return 0;
+}

@@ -1,0 +1,60 @@
+// Fuzz target: a TensorBoard event file's bytes, through ParseEventRecords
+// (what ReadEventFile applies). The first input byte picks a mode: odd, the
+// records' CRCs are first recomputed over the rest (as far as their lengths
+// reach), so that the fuzzer gets past the framing into the Events; even,
+// the rest is read as it is. Invariants: a refusal names the record
+// ("NAME: record N (at byte B)"); accepted events, framed again, read back
+// as the same events.
+#include <string>
+
+#include "coordinator/tensorboard_reader.h"
+#include "coordinator/tfrecord.h"
+#include "fuzz/fuzz_support.h"
+
+namespace strider::fuzz {
+namespace {
+
+// Rewrites each record's two CRCs so that they match, where the bytes reach.
+std::string FixCrcs(std::string b) {
+  size_t pos = 0;
+  while (b.size() - pos >= coordinator::kTfRecordHeaderBytes) {
+    char* p = b.data() + pos;
+    std::string crc;
+    coordinator::AppendFixed32(&crc, coordinator::MaskedCrc32c(std::string_view(p, 8)));
+    b.replace(pos + 8, 4, crc);
+    const uint64_t n = coordinator::DecodeFixed64(p);
+    const size_t left = b.size() - pos - coordinator::kTfRecordHeaderBytes;
+    if (n > left || left - n < coordinator::kTfRecordFooterBytes) break;
+    crc.clear();
+    coordinator::AppendFixed32(&crc, coordinator::MaskedCrc32c(std::string_view(
+                                         p + coordinator::kTfRecordHeaderBytes, n)));
+    b.replace(pos + coordinator::kTfRecordHeaderBytes + n, 4, crc);
+    pos += coordinator::kTfRecordHeaderBytes + n + coordinator::kTfRecordFooterBytes;
+  }
+  return b;
+}
+
+}  // namespace
+}  // namespace strider::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace strider;
+  static const bool quiet = fuzz::QuietProtobuf();
+  (void)quiet;
+  if (size == 0) return 0;
+  std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
+  if (data[0] & 1) bytes = fuzz::FixCrcs(std::move(bytes));
+  const auto events = coordinator::ParseEventRecords(bytes, "fuzz.tfevents");
+  if (!events.ok()) {
+    STRIDER_FUZZ_CHECK(events.status().message().rfind("fuzz.tfevents: record ", 0) == 0);
+    return 0;
+  }
+  std::string again;
+  for (const tb::Event& e : *events) again += coordinator::FrameTfRecord(e.SerializeAsString());
+  const auto back = coordinator::ParseEventRecords(again, "again");
+  STRIDER_FUZZ_CHECK(back.ok() && back->size() == events->size());
+  for (size_t k = 0; k < events->size(); ++k) {
+    STRIDER_FUZZ_CHECK((*back)[k].SerializeAsString() == (*events)[k].SerializeAsString());
+  }
+  return 0;
+}

@@ -1,0 +1,114 @@
+// Fuzz target: a message as a worker receives it from its coordinator (header
+// + body frames, fuzz_support.h), through the decoders and checks the worker
+// applies (DecodeHeader, DecodeBody, FromWire for WELCOME's configuration,
+// ValidateGenerationData and SnapshotFromWire for a WORK_UNIT's data), as
+// Worker::HandleMessage does. Invariants: a refusal has a kind and a message;
+// an accepted configuration is valid and survives a round trip through the
+// wire form; accepted generation data makes a snapshot of the right sizes
+// whose policy gives finite actions in [-1, 1] (so an episode's Step cannot
+// fail on it).
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "common/mlp.h"
+#include "common/policy_shape.h"
+#include "fuzz/fuzz_support.h"
+#include "proto/codec.h"
+#include "proto/convert.h"
+#include "worker/unit_evaluator.h"
+
+namespace strider::fuzz {
+namespace {
+
+void CheckRejection(const std::optional<proto::Rejection>& rej) {
+  STRIDER_FUZZ_CHECK(static_cast<int>(rej->kind) >= 0 && rej->kind < proto::Reject::kCount);
+  STRIDER_FUZZ_CHECK(!rej->message.empty());
+}
+
+void HandleWelcome(std::string_view body) {
+  wire::Welcome w;
+  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &w)) return CheckRejection(rej);
+  const auto config = proto::FromWire(w.config());
+  if (!config.ok()) {
+    STRIDER_FUZZ_CHECK(!config.status().message().empty());
+    return;
+  }
+  STRIDER_FUZZ_CHECK(common::ValidateEsConfig(*config).ok());
+  wire::EsConfigMsg again;
+  proto::ToWire(*config, &again);
+  const auto back = proto::FromWire(again);
+  STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
+}
+
+void CheckPolicy(const worker::PolicySnapshot& snap, const common::EsConfig& config) {
+  const common::Mlp mlp(common::PolicyShape(config));
+  STRIDER_FUZZ_CHECK(static_cast<int>(snap.params.size()) == mlp.num_params());
+  // Observations as extreme as the walker's and beyond, normalised and clipped.
+  std::vector<float> obs(common::kPolicyObsSize), input(common::kPolicyObsSize * config.history);
+  for (float scale : {0.0f, 1.0f, -1.0f, 1e30f, -1e30f}) {
+    for (int k = 0; k < common::kPolicyObsSize; ++k) obs[k] = scale * static_cast<float>(k % 3 - 1);
+    snap.normalizer.Apply(obs.data(), input.data());
+    for (int h = 1; h < config.history; ++h) {
+      std::copy(input.begin(), input.begin() + common::kPolicyObsSize,
+                input.begin() + h * common::kPolicyObsSize);
+    }
+    float action[common::kPolicyActionSize];
+    mlp.Forward(snap.params.data(), input.data(), action);
+    for (float a : action) STRIDER_FUZZ_CHECK(std::isfinite(a) && a >= -1.0f && a <= 1.0f);
+  }
+}
+
+void HandleUnit(std::string_view body) {
+  wire::WorkUnit u;
+  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &u)) return CheckRejection(rej);
+  if (!u.has_data()) return;
+  const common::EsConfig config = WorkerConfig();
+  if (auto err = worker::ValidateGenerationData(u.data(), config)) {
+    STRIDER_FUZZ_CHECK(!err->empty());
+    return;
+  }
+  const worker::PolicySnapshot snap = worker::SnapshotFromWire(u.data());
+  STRIDER_FUZZ_CHECK(snap.generation == u.data().generation());
+  STRIDER_FUZZ_CHECK(snap.normalizer.dim() == common::kPolicyObsSize);
+  for (int k = 0; k < common::kPolicyObsSize; ++k) {
+    STRIDER_FUZZ_CHECK(std::isfinite(snap.normalizer.mean()[k]));
+    STRIDER_FUZZ_CHECK(std::isfinite(snap.normalizer.std()[k]) && snap.normalizer.std()[k] > 0);
+  }
+  CheckPolicy(snap, config);
+}
+
+}  // namespace
+}  // namespace strider::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace strider;
+  static const bool quiet = fuzz::QuietProtobuf();
+  (void)quiet;
+  const fuzz::Frames frames = fuzz::SplitFrames(data, size);
+  const proto::WireLimits limits;
+  wire::Header h;
+  // A worker accepts any run id in the header and compares it itself.
+  if (auto rej = proto::DecodeHeader(frames.header, limits, "", &h)) {
+    fuzz::CheckRejection(rej);
+    return 0;
+  }
+  STRIDER_FUZZ_CHECK(h.protocol_version() == proto::kProtocolVersion);
+  STRIDER_FUZZ_CHECK(wire::Kind_IsValid(h.kind()) && h.kind() != wire::KIND_UNSPECIFIED);
+  switch (h.kind()) {
+    case wire::WELCOME:
+      fuzz::HandleWelcome(frames.body);
+      break;
+    case wire::WORK_UNIT:
+      fuzz::HandleUnit(frames.body);
+      break;
+    case wire::REJECT: {
+      wire::Reject r;
+      if (auto rej = proto::DecodeBody(frames.body, limits, &r)) fuzz::CheckRejection(rej);
+      break;
+    }
+    default:  // HEARTBEAT and BYE carry nothing; the rest is counted as unexpected
+      break;
+  }
+  return 0;
+}
