@@ -54,6 +54,7 @@ done
 unshare --pid --mount --net --uts --ipc --fork true 2>/dev/null ||
   skip "this machine cannot create namespaces (inside an unprivileged container?)"
 
+exec 3>&1 4>&2 # the test's own output, for cleanup()
 tmp=$(mktemp -d /var/tmp/strider-container-test.XXXXXX)
 project=strider-ctest-$$
 image=localhost/strider-ctest:$$
@@ -76,6 +77,7 @@ cleanup() {
   local rc=$?
   set +e
   trap - EXIT INT TERM
+  exec 1>&3 2>&4 # a signal may arrive while a command's output goes to a log
   say "cleaning up (exit status $rc)"
   if [ "$compose_up" = 1 ]; then
     compose down --volumes --remove-orphans --timeout 3 >"$tmp/down.log" 2>&1 ||
