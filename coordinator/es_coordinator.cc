@@ -195,6 +195,10 @@ bool Coordinator::Start() {
     }
   }
   proto::ConfigureSocket(socket_, limits_);
+  // ZMTP pings close connections whose peer went silent (a cut link, a
+  // SIGKILLed host), so that dead peers do not pile up in the socket.
+  socket_.set(zmq::sockopt::heartbeat_ivl, options_.config.heartbeat_ms);
+  socket_.set(zmq::sockopt::heartbeat_timeout, 3 * options_.config.heartbeat_ms);
   if (options_.curve) {
     auto zap = proto::SecureServer(context_, socket_, *options_.curve);
     if (!zap.ok()) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -149,6 +150,8 @@ class Worker {
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
   int backoff_ms_ = 100;
+  int64_t reconnect_at_ms_ = 0;  // when to replace the socket; 0 = not planned
+  std::minstd_rand rng_{static_cast<uint32_t>(std::random_device{}())};
   uint64_t units_done_ = 0;
 };
 
@@ -233,6 +236,7 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
     return true;
   }
   last_heard_ms_ = last_contact_ms_ = NowMs();
+  reconnect_at_ms_ = 0;
   switch (h.kind()) {
     case wire::WELCOME: {
       wire::Welcome w;
@@ -304,15 +308,25 @@ int Worker::Run() {
     const int64_t now = NowMs();
     const int64_t hb = config_ ? config_->heartbeat_ms : 1000;
     if (now - last_sent_ms_ >= hb) Send(wire::HEARTBEAT, wire::Heartbeat{});
-    if (now - last_heard_ms_ > 3 * hb) {
+    if (reconnect_at_ms_ == 0 && now - last_heard_ms_ > 3 * hb) {
       if (o_.give_up_after_ms > 0 && now - last_contact_ms_ > o_.give_up_after_ms) {
         spdlog::error("no coordinator at {} for {} ms: giving up{}", o_.connect,
                       now - last_contact_ms_, CurveHint());
         return 1;
       }
+      // Half to all of the back-off, so that workers that lost the same
+      // coordinator do not all come back in the same millisecond.
+      const int64_t delay =
+          backoff_ms_ / 2 +
+          static_cast<int64_t>(rng_() % static_cast<uint32_t>(backoff_ms_ / 2 + 1));
       spdlog::warn("coordinator at {} silent for {} ms: reconnecting in {} ms{}", o_.connect,
-                   now - last_heard_ms_, backoff_ms_, CurveHint());
-      std::this_thread::sleep_for(std::chrono::milliseconds(backoff_ms_));
+                   now - last_heard_ms_, delay, CurveHint());
+      reconnect_at_ms_ = now + delay;
+    }
+    // The loop keeps polling while it waits: if the old socket gets through
+    // (ZeroMQ reconnects it by itself), the new one is not needed.
+    if (reconnect_at_ms_ != 0 && now >= reconnect_at_ms_) {
+      reconnect_at_ms_ = 0;
       backoff_ms_ = std::min(backoff_ms_ * 2, o_.max_backoff_ms);
       Connect();
     }
