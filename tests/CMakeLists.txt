@@ -54,6 +54,16 @@ strider_test(liveness_test liveness_test.cc)
 target_link_libraries(liveness_test PRIVATE strider_coordinator nlohmann_json::nlohmann_json)
 target_compile_definitions(liveness_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(liveness_test strider)
+# Needs root and iproute2; reported SKIPPED (not passed) where it cannot run.
+add_executable(netns_test netns_test.cc)
+target_include_directories(netns_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(netns_test PRIVATE strider_coordinator nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(netns_test PRIVATE STRIDER_BINARY="$<TARGET_FILE:strider>"
+                           STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(netns_test strider)
+gtest_discover_tests(netns_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 strider_test(trained_policy_test trained_policy_test.cc)
 target_compile_definitions(trained_policy_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(trained_policy_test strider)

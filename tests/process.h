@@ -22,9 +22,13 @@ namespace strider::testing {
 
 class Process {
  public:
-  // Runs STRIDER_BINARY with `args`; output goes to `log` (appended).
-  Process(const std::vector<std::string>& args, const std::string& log) {
-    std::vector<std::string> full = {STRIDER_BINARY};
+  // Runs STRIDER_BINARY with `args`; output goes to `log` (appended). A
+  // `prefix` runs it through another program that then execs it (so the pid
+  // is still strider's), e.g. {"/usr/sbin/ip", "netns", "exec", "ns1"}.
+  Process(const std::vector<std::string>& args, const std::string& log,
+          const std::vector<std::string>& prefix = {}) {
+    std::vector<std::string> full = prefix;
+    full.push_back(STRIDER_BINARY);
     full.insert(full.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& a : full) argv.push_back(a.data());
