@@ -11,6 +11,7 @@
 #include "app/local_workers.h"
 #include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
+#include "bench/load_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
 
@@ -133,6 +134,37 @@ int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
   return 0;
 }
 
+// The coordinator as its own process under many simulated workers.
+int RunLoad(bench::LoadBenchOptions o) {
+  o.strider_binary = std::filesystem::read_symlink("/proc/self/exe").string();
+  const auto r = bench::RunLoadBench(o);
+  if (!r.ok()) {
+    std::fprintf(stderr, "strider bench load: %s\n", r.status().message().c_str());
+    return 1;
+  }
+  using ull = unsigned long long;
+  const ull backups = r->units_sent - static_cast<ull>(r->units_per_generation) *
+                                          static_cast<ull>(r->generations_completed);
+  std::printf(
+      "load: one coordinator process, %d simulated workers on %d threads, population %d "
+      "(%d units of %d pairs), %d parameters, %d of %d generations completed\n"
+      "  coordinator per generation (median): busy %.1f ms, wall %.1f ms\n"
+      "  coordinator peak RSS: %.1f MB\n"
+      "  per generation: messages in %.0f, out %.0f; bytes in %.2f MB, out %.2f MB (median)\n"
+      "  units sent %llu (%llu of them backup copies), received %llu, answered %llu; "
+      "rejected %llu, reassigned %llu\n",
+      o.workers, o.threads, o.population, r->units_per_generation, o.pairs_per_unit, r->num_params,
+      r->generations_completed, o.generations, 1e3 * r->busy_seconds_median,
+      1e3 * r->generation_seconds_median, static_cast<double>(r->peak_rss_kb) / 1024.0,
+      r->messages_in_per_generation, r->messages_out_per_generation, r->bytes_in_median / 1e6,
+      r->bytes_out_median / 1e6, static_cast<ull>(r->units_sent), backups,
+      static_cast<ull>(r->units_received), static_cast<ull>(r->results_sent),
+      static_cast<ull>(r->rejected), static_cast<ull>(r->reassigned));
+  for (const std::string& p : r->problems) std::printf("  DROPPED: %s\n", p.c_str());
+  if (r->problems.empty()) std::printf("  nothing dropped\n");
+  return r->problems.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 void RegisterBench(CLI::App& app) {
@@ -179,6 +211,23 @@ void RegisterBench(CLI::App& app) {
       ->capture_default_str();
   coord->add_option("--out", bopts->run_dir, "Run folder")->capture_default_str();
   coord->callback([bopts] { ExitCode() = RunCoordinator(*bopts); });
+
+  auto lopts = std::make_shared<bench::LoadBenchOptions>();
+  CLI::App* load = bench->add_subcommand(
+      "load", "A coordinator process against many simulated workers: time, memory, messages");
+  load->add_option("--workers", lopts->workers, "Simulated worker connections")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  load->add_option("--threads", lopts->threads, "Threads serving them")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  load->add_option("--population", lopts->population, "Episodes per generation")
+      ->capture_default_str();
+  load->add_option("--generations", lopts->generations, "Generations (all measured)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  load->add_option("--out", lopts->run_dir, "Run folder")->capture_default_str();
+  load->callback([lopts] { ExitCode() = RunLoad(*lopts); });
 }
 
 }  // namespace strider::app

@@ -157,5 +157,135 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   }
 }
 
+// What a flood sent, by the kind of rejection each message must get.
+struct FloodCounts {
+  int garbage = 0, truncated = 0, oversized = 0, wrong_version = 0, wrong_run = 0, unexpected = 0;
+  int results = 0;  // NaN-carrying and replayed results: invalid, stale, duplicate or late
+};
+
+// One burst of `rounds` rounds of every kind of bad message from a registered
+// rogue and a new, unregistered stranger; `truth` is a true result to replay.
+// Ends with a HELLO from each: its WELCOME proves that the coordinator has
+// handled the whole burst (it handles one connection's messages in order).
+void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& truth, int rounds,
+           FloodCounts* n) {
+  Rogue stranger(endpoint);
+  const std::string bad_varint(11, '\xff');  // parses as no message at all
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_run_id(rogue.run_id());
+  h.set_kind(wire::UNIT_RESULT);
+  wire::Header unknown = h;
+  unknown.set_kind(static_cast<wire::Kind>(99));
+  wire::UnitResult poisoned = truth;
+  poisoned.mutable_outcomes(0)->set_ret(std::nan(""));
+  wire::UnitResult infinite = truth;
+  infinite.mutable_obs_stats()->set_sum(3, INFINITY);
+  const std::string other_run = "not-this-run";
+  for (int r = 0; r < rounds; ++r) {
+    rogue.Raw({bad_varint, "x"});                                       // garbage header
+    rogue.Raw({unknown.SerializeAsString(), ""});                       // garbage: unknown kind
+    rogue.Raw({h.SerializeAsString(), bad_varint});                     // garbage body
+    rogue.Raw({h.SerializeAsString()});                                 // truncated: 1 frame
+    rogue.Raw({h.SerializeAsString(), truth.SerializeAsString(), ""});  // truncated: 3 frames
+    rogue.Raw({std::string(4096, '\x08'), truth.SerializeAsString()});  // oversized header
+    rogue.Send(wire::UNIT_RESULT, truth, 7);                            // wrong version
+    rogue.Send(wire::UNIT_RESULT, truth, 1, &other_run);                // wrong run
+    rogue.Send(wire::WORK_UNIT, wire::WorkUnit{});                      // unexpected kind
+    stranger.Send(wire::UNIT_RESULT, truth, 1, &rogue.run_id());        // unexpected: unregistered
+    rogue.Send(wire::UNIT_RESULT, poisoned);                            // NaN return
+    rogue.Send(wire::UNIT_RESULT, infinite);                            // infinite statistics
+    rogue.Send(wire::UNIT_RESULT, truth);                               // replayed
+    n->garbage += 3, n->truncated += 2, n->oversized += 1, n->wrong_version += 1;
+    n->wrong_run += 1, n->unexpected += 2, n->results += 3;
+  }
+  wire::Hello hello;
+  hello.set_worker_name("rogue");
+  std::string body;
+  rogue.Send(wire::HELLO, hello);
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
+  stranger.Send(wire::HELLO, hello);
+  ASSERT_TRUE(stranger.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
+}
+
+const std::vector<std::string> kFloodRun = {
+    "--seed", "5", "--generations", "10", "--population", "48", "--eval-every", "0", "--quiet"};
+
+TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind) {
+  const std::string clean = FreshDir("flood-clean");
+  {
+    std::vector<std::string> args = {"train", "--workers", "1", "--out", clean};
+    args.insert(args.end(), kFloodRun.begin(), kFloodRun.end());
+    Process p(args, clean + "/log");
+    ASSERT_EQ(p.Wait(120s), 0);
+  }
+  const std::string dir = FreshDir("flood");
+  std::vector<std::string> args = {"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir};
+  args.insert(args.end(), kFloodRun.begin(), kFloodRun.end());
+  Process coordinator(args, dir + "/coordinator.log");
+  const std::string endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  ASSERT_FALSE(endpoint.empty());
+
+  // Register, take a real unit and compute its true result, to replay it.
+  Rogue rogue(endpoint);
+  wire::Hello hello;
+  hello.set_worker_name("rogue");
+  rogue.Send(wire::HELLO, hello);
+  std::string body;
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
+  wire::Welcome welcome;
+  ASSERT_TRUE(welcome.ParseFromString(body));
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
+  wire::WorkUnit unit;
+  ASSERT_TRUE(unit.ParseFromString(body));
+  ASSERT_TRUE(unit.has_data());
+  const auto config = proto::FromWire(welcome.config());
+  ASSERT_TRUE(config.ok());
+  worker::UnitEvaluator evaluator(*config);
+  const wire::UnitResult truth = evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
+
+  // A first burst while generation 0 waits for its workers, a second while
+  // two real workers train.
+  FloodCounts sent;
+  Flood(rogue, endpoint, truth, 200, &sent);
+  std::vector<std::unique_ptr<Process>> workers;
+  for (const char* name : {"honest-1", "honest-2"}) {
+    workers.push_back(std::make_unique<Process>(
+        std::vector<std::string>{"worker", "--connect", endpoint, "--name", name},
+        dir + "/" + name + ".log"));
+  }
+  const auto end = std::chrono::steady_clock::now() + 60s;
+  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
+         std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(5ms);
+  Flood(rogue, endpoint, truth, 200, &sent);
+  ASSERT_EQ(coordinator.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+
+  EXPECT_EQ(Params(dir), Params(clean));
+  std::ifstream metrics(dir + "/metrics.jsonl");
+  std::string line, last;
+  int rows = 0;
+  while (std::getline(metrics, line)) last = line, ++rows;
+  ASSERT_EQ(rows, 10);
+  const auto j = nlohmann::json::parse(last);
+  const auto& rej = j["rejected"];
+  // Kinds that only the rogues send: exactly what was sent.
+  EXPECT_EQ(rej["garbage"].get<int>(), sent.garbage) << rej.dump();
+  EXPECT_EQ(rej["truncated"].get<int>(), sent.truncated) << rej.dump();
+  EXPECT_EQ(rej["oversized"].get<int>(), sent.oversized) << rej.dump();
+  EXPECT_EQ(rej["wrong_version"].get<int>(), sent.wrong_version) << rej.dump();
+  EXPECT_EQ(rej["wrong_run"].get<int>(), sent.wrong_run) << rej.dump();
+  EXPECT_EQ(rej["unexpected"].get<int>(), sent.unexpected) << rej.dump();
+  // Results: each rogue result is refused (invalid while its generation runs,
+  // stale after, duplicate once its unit is in) or counted as the late copy
+  // of a backed-up unit, but for the one replay that may be the first
+  // result of its unit. Honest workers may add duplicates and late copies.
+  const int refused = rej["invalid"].get<int>() + rej["stale"].get<int>() +
+                      rej["duplicate"].get<int>() + j["late_backup_results"].get<int>();
+  EXPECT_GE(refused, sent.results - 1) << j.dump();
+  EXPECT_GE(rej["invalid"].get<int>(), 2 * 200) << "the first burst's NaN and infinite results";
+}
+
 }  // namespace
 }  // namespace strider

@@ -1,0 +1,60 @@
+// The coordinator under load (`strider bench load`): one real coordinator,
+// run as its own process, against many simulated workers, one DEALER
+// connection each, served by a few threads of this process. A simulated
+// worker behaves as an honest one (HELLO, two units in flight, heartbeats
+// when idle) but answers every unit at once with synthetic, valid results:
+// returns and step counts hashed from (generation, pair, sign), observation
+// sums of plausible size. Measures the coordinator's time per generation,
+// its peak memory (the child's ru_maxrss, i.e. VmHWM at exit), and the
+// messages and bytes per generation; checks that nothing was dropped.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace strider::bench {
+
+struct LoadBenchOptions {
+  std::string strider_binary;          // the `strider` program that runs the coordinator
+  int workers = 200;                   // simulated worker connections
+  int threads = 4;                     // threads serving them (workers split evenly)
+  int population = 10000;              // episodes per generation: population/2 pairs
+  int pairs_per_unit = 2;              // pairs per work unit
+  int generations = 5;                 // generations to run (all are measured)
+  std::vector<int> hidden = {40, 40};  // the policy network (2,804 parameters)
+  std::string run_dir = "runs/bench-load";
+  int timeout_seconds = 600;  // the coordinator is killed after this
+};
+
+struct LoadBenchReport {
+  int num_params = 0;
+  int units_per_generation = 0;
+  int generations_completed = 0;           // rows in metrics.jsonl
+  double busy_seconds_median = 0;          // the coordinator's work per generation
+  double generation_seconds_median = 0;    // wall time per generation
+  long peak_rss_kb = 0;                    // the coordinator process's peak resident memory
+  double bytes_in_median = 0;              // per generation, workers -> coordinator
+  double bytes_out_median = 0;             // per generation, coordinator -> workers
+  double messages_in_per_generation = 0;   // all messages the simulated workers sent / generations
+  double messages_out_per_generation = 0;  // all messages they received / generations
+  uint64_t units_sent = 0;      // work units the coordinator reports (units + backup copies)
+  uint64_t units_received = 0;  // work units the simulated workers received
+  uint64_t results_sent = 0;    // unit results they sent
+  uint64_t rejected = 0;        // messages the coordinator rejected, all kinds
+  uint64_t reassigned = 0;      // units given to another worker (lease or death)
+  uint64_t late_copies = 0;     // slower copies of backed-up units (expected, not dropped)
+  uint64_t refused_by_coordinator = 0;  // REJECTs the simulated workers received
+  int coordinator_exit = -1;
+  // What went wrong, if anything: empty when every generation completed,
+  // every unit sent was received and answered, and nothing was rejected,
+  // reassigned or refused.
+  std::vector<std::string> problems;
+};
+
+// Fails only if the benchmark could not run (no binary, no endpoint).
+StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& options);
+
+}  // namespace strider::bench
