@@ -17,7 +17,9 @@ using Setter = std::function<std::optional<std::string>(const toml::node&, commo
 template <typename T>
 Setter Int(T common::EsConfig::*field) {
   return [field](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
-    const auto v = n.value<int64_t>();
+    // Integers only: toml++ converts a float like 4e22 to int64_t without a
+    // range check (undefined behaviour; found by fuzz/config_fuzz.cc).
+    const auto v = n.is_integer() ? n.value<int64_t>() : std::nullopt;
     if (!v) return "must be an integer";
     if (*v < 0) return "must not be negative";
     // Not narrowed: 4294967298 must not become population 2.
@@ -54,7 +56,7 @@ const std::map<std::string, Setter>& Keys() {
          if (a == nullptr || a->empty() || a->size() > 8) return "must be a list of 1 to 8 sizes";
          c.hidden.clear();
          for (const auto& e : *a) {
-           const auto v = e.value<int64_t>();
+           const auto v = e.is_integer() ? e.value<int64_t>() : std::nullopt;
            if (!v || *v < 1 || *v > 4096) return "sizes must be integers in [1, 4096]";
            c.hidden.push_back(static_cast<int>(*v));
          }

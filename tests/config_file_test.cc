@@ -43,6 +43,10 @@ TEST(ConfigFile, IntegerBeyondTheFieldsRangeIsAnErrorNotNarrowed) {
   ASSERT_FALSE(big.ok());
   EXPECT_NE(big.status().message().find("population must be at most 2147483647"), std::string::npos)
       << big.status().message();
+  // A float is not an integer, however whole (4e22 once reached an unchecked cast).
+  EXPECT_FALSE(LoadEsConfigFile(Write("float.toml", "seed = 4e22\n"), {}).ok());
+  EXPECT_FALSE(LoadEsConfigFile(Write("float2.toml", "population = 64.0\n"), {}).ok());
+  EXPECT_FALSE(LoadEsConfigFile(Write("float3.toml", "hidden = [4e22]\n"), {}).ok());
 }
 
 TEST(ConfigFile, SyntaxErrorNamesTheLine) {
