@@ -1,12 +1,17 @@
 # The one command-line program, with a subcommand per job.
 add_executable(strider
   main.cc
+  a3c_config_file.cc
+  a3c_evaluator.cc
+  a3c_flags.cc
   checkpoint_policy.cc
   cmd_bench.cc
+  cmd_bench_a3c.cc
+  cmd_compare.cc
   cmd_es.cc
   cmd_evaluate.cc
-  cmd_keygen.cc
   cmd_inspect.cc
+  cmd_keygen.cc
   cmd_parity.cc
   cmd_plot.cc
   cmd_render.cc

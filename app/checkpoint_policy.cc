@@ -1,13 +1,44 @@
 #include "app/checkpoint_policy.h"
 
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "common/a3c_shape.h"
 #include "common/mlp.h"
+#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "worker/episode_runner.h"
 
 namespace strider::app {
 
+namespace {
+
+// An A3C checkpoint's noise-free policy: its mean network is an ES policy.
+StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
+  auto ckpt = coordinator::ParseA3cCheckpoint(file.bytes, file.path);
+  if (!ckpt.ok()) return ckpt.status();
+  CheckpointPolicy p;
+  p.algorithm = "a3c";
+  p.config = common::PolicyConfigOf(ckpt->config);
+  const int n = common::ActorCritic(common::A3cShape(ckpt->config)).policy_params();
+  p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
+  p.normalizer.Update(ckpt->obs_totals);
+  p.generation = ckpt->message.env_steps();
+  return p;
+}
+
+}  // namespace
+
 StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
-  auto ckpt = coordinator::LoadCheckpoint(path);
+  auto file = coordinator::ReadCheckpointBytes(path);
+  if (!file.ok()) return file.status();
+  auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+  if (!kind.ok()) return kind.status();
+  if (*kind == coordinator::CheckpointKind::kA3c) return FromA3c(*file);
+  auto ckpt = coordinator::LoadCheckpoint(file->path);  // an ES checkpoint
   if (!ckpt.ok()) return ckpt.status();
   auto config = proto::FromWire(ckpt->config());
   if (!config.ok()) return Status::Error("checkpoint " + path + ": " + config.status().message());
@@ -24,6 +55,32 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
                          " parameters, its configuration's network has " + std::to_string(want));
   }
   return p;
+}
+
+std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
+                                      const std::vector<uint64_t>& seeds, int threads,
+                                      const std::function<void(size_t done)>& progress) {
+  worker::PolicySnapshot snap;
+  snap.params = policy.params;
+  snap.normalizer = policy.normalizer;
+  std::vector<double> returns(seeds.size());
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex mu;
+  auto work = [&] {
+    worker::EpisodeRunner runner(policy.config);
+    for (size_t k; (k = next.fetch_add(1)) < seeds.size();) {
+      returns[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr).ret;
+      const size_t d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> l(mu);
+        progress(d);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  return returns;
 }
 
 }  // namespace strider::app

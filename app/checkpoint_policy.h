@@ -1,10 +1,12 @@
 // A checkpoint read as a policy to run: its configuration, parameters and the
 // observation normaliser built from its statistics, all validated (the
 // parameters must fit the configuration's network). Shared by `evaluate` and
-// `render`.
+// `render`. An A3C checkpoint gives its noise-free policy: the tanh mean
+// network, which is an ES policy network.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,10 +21,18 @@ struct CheckpointPolicy {
   common::EsConfig config;
   std::vector<float> params;
   common::ObsNormalizer normalizer{common::kPolicyObsSize};
-  uint64_t generation = 0;
+  uint64_t generation = 0;       // ES: the generation; A3C: the env steps trained
+  std::string algorithm = "es";  // "es" or "a3c" (its noise-free mean network)
 };
 
 // `path_or_run_dir`: a checkpoint file, or a run folder (its latest).
 StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path_or_run_dir);
+
+// The true return of one noise-free episode per seed, on `threads` threads
+// (returns[k] is seeds[k]'s). `progress` (may be empty) is called with the
+// number of episodes done so far, from one thread at a time.
+std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
+                                      const std::vector<uint64_t>& seeds, int threads,
+                                      const std::function<void(size_t done)>& progress);
 
 }  // namespace strider::app

@@ -9,12 +9,15 @@
 
 #include <spdlog/spdlog.h>
 
+#include "app/a3c_flags.h"
 #include "app/commands.h"
 #include "app/curve_flags.h"
 #include "app/es_flags.h"
 #include "app/local_workers.h"
+#include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
 #include "proto/security.h"
+#include "worker/a3c_worker.h"
 #include "worker/es_worker.h"
 
 namespace strider::app {
@@ -27,9 +30,51 @@ struct TrainOptions {
   std::string bind = "tcp://127.0.0.1:*";
   bool quiet = false;
   bool insecure = false;  // allow a non-loopback --bind (the local workers have no CURVE)
+  std::string algo = "es";
+  A3cFlags a3c;
+  const CLI::App* cmd = nullptr;  // which flags were given
 };
 
+// The local workers connect without CURVE: a non-loopback bind needs --insecure.
+bool LocalBindAllowed(const TrainOptions& o) {
+  if (Status s = proto::CheckBindSecurity(o.bind, false, o.insecure); !s.ok()) {
+    std::fprintf(stderr,
+                 "strider train: refusing to bind %s: its local workers connect without CURVE. "
+                 "Bind a loopback address (the default, tcp://127.0.0.1:*), or run `strider "
+                 "coordinator` with --curve-secret/--curve-allow for workers on other machines, "
+                 "or pass --insecure on a network you trust.\n",
+                 o.bind.c_str());
+    return false;
+  }
+  return true;
+}
+
+int LocalWorkerCount(const TrainOptions& o) {
+  return o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
+}
+
+int RunA3cTrain(const TrainOptions& o) {
+  auto options = A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c);
+  if (!options.ok()) {
+    std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
+    return 2;
+  }
+  if (!LocalBindAllowed(o)) return 2;
+  coordinator::A3cServerOptions so = *options;
+  so.bind = o.bind;
+  so.quiet = o.quiet;
+  const int workers = LocalWorkerCount(o);
+  LocalWorkers local;
+  so.on_listening = [&](const std::string& endpoint) {
+    local.Start(endpoint, workers, o.threads, {"--algo", "a3c"});
+  };
+  const int rc = coordinator::RunA3cServer(so);
+  local.Reap(coordinator::LastA3cRunFinished() ? 5000 : 0);
+  return rc;
+}
+
 int RunTrain(const TrainOptions& o) {
+  if (o.algo == "a3c") return RunA3cTrain(o);
   auto options = CoordinatorOptionsFromFlags(o.es);
   if (!options.ok()) {
     std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
@@ -39,17 +84,8 @@ int RunTrain(const TrainOptions& o) {
   co.bind = o.bind;
   co.quiet = o.quiet;
   co.insecure = o.insecure;
-  if (Status s = proto::CheckBindSecurity(co.bind, false, o.insecure); !s.ok()) {
-    std::fprintf(stderr,
-                 "strider train: refusing to bind %s: its local workers connect without CURVE. "
-                 "Bind a loopback address (the default, tcp://127.0.0.1:*), or run `strider "
-                 "coordinator` with --curve-secret/--curve-allow for workers on other machines, "
-                 "or pass --insecure on a network you trust.\n",
-                 co.bind.c_str());
-    return 2;
-  }
-  const int workers =
-      o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
+  if (!LocalBindAllowed(o)) return 2;
+  const int workers = LocalWorkerCount(o);
   LocalWorkers local;
   co.on_listening = [&](const std::string& endpoint) { local.Start(endpoint, workers, o.threads); };
   const int rc = coordinator::RunEsCoordinator(co);
@@ -65,7 +101,9 @@ void RegisterEs(CLI::App& app) {
   {
     auto o = std::make_shared<TrainOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "train", "Train with ES: a coordinator plus N local worker processes, live progress");
+        "train",
+        "Train with ES (or A3C with --algo a3c): a coordinator plus N local worker processes, "
+        "live progress");
     AddEsFlags(cmd, &o->es);
     cmd->add_option("--workers", o->workers, "Local worker processes (0 = one per core)")
         ->check(CLI::Range(0, 1024))
@@ -78,6 +116,11 @@ void RegisterEs(CLI::App& app) {
     cmd->add_flag("--quiet", o->quiet, "No status line per generation");
     cmd->add_flag("--insecure", o->insecure,
                   "Allow a non-loopback --bind without CURVE (only on a trusted network)");
+    cmd->add_option("--algo", o->algo, "Algorithm: es or a3c")
+        ->check(CLI::IsMember({"es", "a3c"}))
+        ->capture_default_str();
+    AddA3cFlags(cmd, &o->a3c);
+    o->cmd = cmd;
     cmd->callback([o] { ExitCode() = RunTrain(*o); });
   }
   {
@@ -85,15 +128,23 @@ void RegisterEs(CLI::App& app) {
     auto bind = std::make_shared<std::string>("tcp://127.0.0.1:5555");
     auto quiet = std::make_shared<bool>(false);
     auto curve = std::make_shared<CurveServerFlags>();
+    auto algo = std::make_shared<std::string>("es");
+    auto a3c = std::make_shared<A3cFlags>();
     CLI::App* cmd = app.add_subcommand(
-        "coordinator", "Run the ES coordinator alone; workers on any machine connect to it");
+        "coordinator",
+        "Run the ES coordinator (or, with --algo a3c, the A3C parameter server) alone; workers "
+        "on any machine connect to it");
     AddEsFlags(cmd, f.get());
+    cmd->add_option("--algo", *algo, "Algorithm: es or a3c")
+        ->check(CLI::IsMember({"es", "a3c"}))
+        ->capture_default_str();
+    AddA3cFlags(cmd, a3c.get());
     cmd->add_option("--bind", *bind,
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
     AddCurveServerFlags(cmd, curve.get());
-    cmd->callback([f, bind, quiet, curve] {
+    cmd->callback([f, bind, quiet, curve, algo, a3c, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -103,6 +154,21 @@ void RegisterEs(CLI::App& app) {
       if (Status s = proto::CheckBindSecurity(*bind, keys->has_value(), curve->insecure); !s.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", s.message().c_str());
         ExitCode() = 2;
+        return;
+      }
+      if (*algo == "a3c") {
+        auto options = A3cServerOptionsFromFlags(*cmd, *f, *a3c);
+        if (!options.ok()) {
+          std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
+          ExitCode() = 2;
+          return;
+        }
+        coordinator::A3cServerOptions so = *options;
+        so.bind = *bind;
+        so.quiet = *quiet;
+        so.curve = *keys;
+        so.insecure = curve->insecure;
+        ExitCode() = coordinator::RunA3cServer(so);
         return;
       }
       auto options = CoordinatorOptionsFromFlags(*f);
@@ -122,10 +188,18 @@ void RegisterEs(CLI::App& app) {
   {
     auto o = std::make_shared<worker::WorkerOptions>();
     auto curve = std::make_shared<CurveClientFlags>();
+    auto algo = std::make_shared<std::string>("es");
     CLI::App* cmd = app.add_subcommand(
-        "worker", "Run an ES worker: connects to a coordinator, evaluates episodes");
+        "worker",
+        "Run a worker: connects to a coordinator; ES: evaluates episodes, A3C (--algo a3c): "
+        "learns and pushes gradients");
+    cmd->add_option("--algo", *algo, "Algorithm of the run: es or a3c")
+        ->check(CLI::IsMember({"es", "a3c"}))
+        ->capture_default_str();
     cmd->add_option("--connect", o->connect, "The coordinator's endpoint")->capture_default_str();
-    cmd->add_option("--threads", o->threads, "Evaluation threads (one environment each)")
+    cmd->add_option("--threads", o->threads,
+                    "Evaluation threads (ES, one environment each) or learner threads (A3C, one "
+                    "connection each)")
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
     cmd->add_option("--name", o->name, "Name in the coordinator's logs (default host:pid)");
@@ -133,7 +207,7 @@ void RegisterEs(CLI::App& app) {
                     "Exit after this long without a coordinator (0 = keep trying)")
         ->capture_default_str();
     AddCurveClientFlags(cmd, curve.get());
-    cmd->callback([o, curve] {
+    cmd->callback([o, curve, algo] {
       auto keys = LoadCurveClientKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider worker: %s\n", keys.status().message().c_str());
@@ -141,6 +215,17 @@ void RegisterEs(CLI::App& app) {
         return;
       }
       o->curve = *keys;
+      if (*algo == "a3c") {
+        worker::A3cWorkerOptions a;
+        a.connect = o->connect;
+        a.learners = o->threads;
+        a.name = o->name;
+        a.max_backoff_ms = o->max_backoff_ms;
+        a.give_up_after_ms = o->give_up_after_ms;
+        a.curve = o->curve;
+        ExitCode() = worker::RunA3cWorker(a);
+        return;
+      }
       ExitCode() = worker::RunEsWorker(*o);
     });
   }

@@ -44,37 +44,21 @@ int RunEvaluate(const EvaluateOptions& o) {
   } else {
     for (int j = 0; j < o.episodes; ++j) seeds.push_back(common::EvalEnvSeed(j));
   }
-  worker::PolicySnapshot snap;
-  snap.params = ckpt->params;
-  snap.normalizer = ckpt->normalizer;
-
   const int threads = std::max(
       1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
-  std::printf("evaluating %s (generation %llu, %s) on %zu episodes, %d thread(s)\n",
-              o.checkpoint.c_str(), static_cast<unsigned long long>(ckpt->generation),
+  std::printf("evaluating %s (%s %s %llu, %s) on %zu episodes, %d thread(s)\n",
+              o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
+              ckpt->algorithm == "a3c" ? "after env steps" : "generation",
+              static_cast<unsigned long long>(ckpt->generation),
               config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),
               threads);
-  std::vector<double> returns(seeds.size());
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  std::mutex print_mu;
   const auto t0 = std::chrono::steady_clock::now();
-  auto work = [&] {
-    worker::EpisodeRunner runner(config);
-    for (size_t k; (k = next.fetch_add(1)) < seeds.size();) {
-      returns[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr).ret;
-      const size_t d = ++done;
-      if (d % 10 == 0 || d == seeds.size()) {
-        std::lock_guard<std::mutex> l(print_mu);
-        std::fprintf(stderr, "  %zu/%zu episodes (%.1f s)\n", d, seeds.size(),
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
+  const std::vector<double> returns = RunPolicyEpisodes(*ckpt, seeds, threads, [&](size_t d) {
+    if (d % 10 == 0 || d == seeds.size()) {
+      std::fprintf(stderr, "  %zu/%zu episodes (%.1f s)\n", d, seeds.size(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-
+  });
   double sum = 0, sq = 0;
   for (double r : returns) {
     sum += r;

@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/plot.h"
 #include "common/status.h"
 
 extern char** environ;
@@ -103,6 +104,10 @@ StatusOr<Run> ReadRun(const std::string& dir) {
     run.rows.push_back(r);
   }
   if (run.rows.empty()) return Status::Error(path.string() + " has no rows; nothing to plot yet");
+  // In step order: an A3C run writes each evaluation's row when it finishes,
+  // a little after the progress rows of the steps it was taken at.
+  std::stable_sort(run.rows.begin(), run.rows.end(),
+                   [](const MetricsRow& a, const MetricsRow& b) { return a.steps < b.steps; });
   return run;
 }
 
@@ -237,6 +242,10 @@ int RunPlot(const PlotOptions& o) {
 }
 
 }  // namespace
+
+int PlotRuns(const std::vector<std::string>& runs, const std::string& out, const std::string& x) {
+  return RunPlot(PlotOptions{runs, out, x});
+}
 
 void RegisterPlot(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();

@@ -13,11 +13,13 @@ int& ExitCode();
 void RegisterRollout(CLI::App& app);
 void RegisterParity(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterEs(CLI::App& app);  // train, coordinator, worker
+void RegisterBenchA3c(CLI::App* bench);  // bench a3c-server, bench a3c (under `bench`)
+void RegisterEs(CLI::App& app);          // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app);
 void RegisterInspect(CLI::App& app);
-void RegisterRender(CLI::App& app);  // render (render/)
-void RegisterPlot(CLI::App& app);    // plot (gnuplot)
-void RegisterKeygen(CLI::App& app);  // keygen (CURVE key pairs)
+void RegisterRender(CLI::App& app);   // render (render/)
+void RegisterPlot(CLI::App& app);     // plot (gnuplot)
+void RegisterCompare(CLI::App& app);  // compare (ES versus A3C)
+void RegisterKeygen(CLI::App& app);   // keygen (CURVE key pairs)
 
 }  // namespace strider::app

@@ -16,7 +16,8 @@ extern char** environ;
 
 namespace strider::app {
 
-void LocalWorkers::Start(const std::string& endpoint, int count, int threads) {
+void LocalWorkers::Start(const std::string& endpoint, int count, int threads,
+                         const std::vector<std::string>& extra_args) {
   std::error_code ec;
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
   for (int k = 0; k < count; ++k) {
@@ -30,6 +31,7 @@ void LocalWorkers::Start(const std::string& endpoint, int count, int threads) {
                                      "local-" + std::to_string(k),
                                      "--give-up-after-ms",
                                      "30000"};
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterInspect(app);
   strider::app::RegisterRender(app);
   strider::app::RegisterPlot(app);
+  strider::app::RegisterCompare(app);
   strider::app::RegisterKeygen(app);
   CLI11_PARSE(app, argc, argv);
   return strider::app::ExitCode();

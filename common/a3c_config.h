@@ -1,9 +1,10 @@
 // The configuration of an A3C run: every field with its default and meaning.
-// The defaults follow RL Zoo's tuned A2C for BipedalWalker-v3 where it
-// applies (8-step rollouts over 16 environments in all, GAE lambda 0.9, gamma
-// 0.99, RMSProp from 9.6e-4 decayed linearly to 0, clip 0.5, value
-// coefficient 0.4, no entropy bonus, observation and reward normalisation),
-// with the environments split over asynchronous learners. Parsed once at the
+// The defaults follow RL Zoo's tuned A2C for BipedalWalker-v3 (updates of
+// 16 environments x 8 steps, GAE lambda 0.9, gamma 0.99, RMSProp from 9.6e-4
+// decayed linearly to 0, clip 0.5, value coefficient 0.4, no entropy bonus,
+// observation and reward normalisation): here each asynchronous learner's
+// push is one such update. With 2 learners they train BipedalWalker-v3 to a
+// 100-episode mean above 320 in 10M steps (README, "A3C"). Parsed once at the
 // edge (TOML plus flags, app/), validated by ValidateA3cConfig.
 #pragma once
 

@@ -1,6 +1,8 @@
 # strider_coordinator: the ES coordinator (scheduling, leases, updates,
-# checkpoints, metrics) and the A3C parameter server's rules.
+# checkpoints, metrics) and the A3C parameter server (its rules, its loop).
 add_library(strider_coordinator
+  a3c_checkpoint.cc
+  a3c_server.cc
   es_coordinator.cc
   es_state.cc
   param_server.cc

@@ -248,6 +248,13 @@ void Coordinator::Handle(proto::RawMessage& m) {
     if (auto rej = proto::DecodeBody(m.body, limits_, &hello)) {
       return Reject(rej->kind, m.identity, rej->message);
     }
+    if (hello.algorithm() != wire::ALGO_ES) {
+      wire::Reject r;
+      r.set_reason("this coordinator runs ES; start the worker without --algo a3c");
+      r.set_fatal(true);
+      rejects_.Add(proto::Reject::kUnexpected);
+      return SendTo(m.identity, wire::REJECT, r);
+    }
     WorkerInfo& w = workers_[m.identity];
     w = WorkerInfo{};
     w.name = hello.worker_name().substr(0, 128);

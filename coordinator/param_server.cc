@@ -52,4 +52,21 @@ PushOutcome ParamServer::Apply(const Push& push, double step_scale) {
   return outcome(PushOutcome::kApplied);
 }
 
+Status ParamServer::Restore(uint64_t version, std::vector<double> optimizer_state,
+                            const std::vector<uint64_t>& histogram,
+                            const std::vector<uint64_t>& counts) {
+  if (histogram.size() != histogram_.size()) {
+    return Status::Error("the staleness histogram has " + std::to_string(histogram.size()) +
+                         " bins, the configuration gives " + std::to_string(histogram_.size()));
+  }
+  if (counts.size() != 4) return Status::Error("the push counts must have 4 entries");
+  common::RmsProp restored = optimizer_;
+  if (Status s = restored.Restore(std::move(optimizer_state)); !s.ok()) return s;
+  optimizer_ = std::move(restored);
+  version_ = version;
+  histogram_ = histogram;
+  for (int k = 0; k < 4; ++k) outcomes_[k] = counts[static_cast<size_t>(k)];
+  return Status::Ok();
+}
+
 }  // namespace strider::coordinator

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/rmsprop.h"
+#include "common/status.h"
 
 namespace strider::coordinator {
 
@@ -48,6 +49,13 @@ class ParamServer {
   // A worker that left or died: its sequence numbers are forgotten, so a new
   // connection under the same name starts from 1 again.
   void ForgetWorker(const std::string& worker) { last_seq_.erase(worker); }
+
+  // Resume from a checkpoint: the version, the optimizer's state, the
+  // histogram and the outcome counts. Fails, changing nothing, on a size
+  // mismatch or a bad optimizer state.
+  Status Restore(uint64_t version, std::vector<double> optimizer_state,
+                 const std::vector<uint64_t>& histogram, const std::vector<uint64_t>& counts);
+  const std::vector<double>& optimizer_state() const { return optimizer_.v(); }
 
   uint64_t version() const { return version_; }
   const std::vector<float>& params() const { return params_; }

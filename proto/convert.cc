@@ -61,6 +61,76 @@ bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b) {
   return ma.SerializeAsString() == mb.SerializeAsString();
 }
 
+void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
+  out->set_hardcore(c.hardcore);
+  out->clear_hidden();
+  for (int h : c.hidden) out->add_hidden(static_cast<uint32_t>(h));
+  out->set_initial_log_std(c.initial_log_std);
+  out->set_seed(c.seed);
+  out->set_envs_per_learner(static_cast<uint32_t>(c.envs_per_learner));
+  out->set_n_steps(static_cast<uint32_t>(c.n_steps));
+  out->set_gamma(c.gamma);
+  out->set_gae_lambda(c.gae_lambda);
+  out->set_value_coeff(c.value_coeff);
+  out->set_entropy_coeff(c.entropy_coeff);
+  out->set_normalize_advantages(c.normalize_advantages);
+  out->set_normalize_rewards(c.normalize_rewards);
+  out->set_reward_clip(c.reward_clip);
+  out->set_learning_rate(c.learning_rate);
+  out->set_lr_decay(c.lr_decay);
+  out->set_rmsprop_rho(c.rmsprop_rho);
+  out->set_rmsprop_epsilon(c.rmsprop_epsilon);
+  out->set_max_grad_norm(c.max_grad_norm);
+  out->set_max_staleness(static_cast<uint32_t>(c.max_staleness));
+  out->set_stale_inverse_weighting(c.stale_inverse_weighting);
+  out->set_total_steps(c.total_steps);
+  out->set_eval_every_steps(c.eval_every_steps);
+  out->set_eval_episodes(static_cast<uint32_t>(c.eval_episodes));
+  out->set_checkpoint_every_s(static_cast<uint32_t>(c.checkpoint_every_s));
+  out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+}
+
+StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
+  auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
+  common::A3cConfig c;
+  c.hardcore = m.hardcore();
+  if (m.hidden_size() > 8) return Status::Error("config: hidden must list 1 to 8 layer sizes");
+  c.hidden.clear();
+  for (uint32_t h : m.hidden()) c.hidden.push_back(i(h));
+  c.initial_log_std = m.initial_log_std();
+  c.seed = m.seed();
+  c.envs_per_learner = i(m.envs_per_learner());
+  c.n_steps = i(m.n_steps());
+  c.gamma = m.gamma();
+  c.gae_lambda = m.gae_lambda();
+  c.value_coeff = m.value_coeff();
+  c.entropy_coeff = m.entropy_coeff();
+  c.normalize_advantages = m.normalize_advantages();
+  c.normalize_rewards = m.normalize_rewards();
+  c.reward_clip = m.reward_clip();
+  c.learning_rate = m.learning_rate();
+  c.lr_decay = m.lr_decay();
+  c.rmsprop_rho = m.rmsprop_rho();
+  c.rmsprop_epsilon = m.rmsprop_epsilon();
+  c.max_grad_norm = m.max_grad_norm();
+  c.max_staleness = i(m.max_staleness());
+  c.stale_inverse_weighting = m.stale_inverse_weighting();
+  c.total_steps = m.total_steps();
+  c.eval_every_steps = m.eval_every_steps();
+  c.eval_episodes = i(m.eval_episodes());
+  c.checkpoint_every_s = i(m.checkpoint_every_s());
+  c.heartbeat_ms = i(m.heartbeat_ms());
+  if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
+  return c;
+}
+
+bool SameA3cConfig(const common::A3cConfig& a, const common::A3cConfig& b) {
+  wire::A3cConfigMsg ma, mb;
+  ToWire(a, &ma);
+  ToWire(b, &mb);
+  return ma.SerializeAsString() == mb.SerializeAsString();
+}
+
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out) {
   out->mutable_sum()->Assign(s.sum.begin(), s.sum.end());
   out->mutable_sumsq()->Assign(s.sumsq.begin(), s.sumsq.end());

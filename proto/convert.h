@@ -2,6 +2,7 @@
 // From-wire conversions validate what they read.
 #pragma once
 
+#include "common/a3c_config.h"
 #include "common/es_config.h"
 #include "common/normalizer.h"
 #include "common/status.h"
@@ -15,6 +16,11 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m);
 
 // Equal configurations (compared through their wire form).
 bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b);
+
+void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out);
+// Fails if the message holds an invalid configuration.
+StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m);
+bool SameA3cConfig(const common::A3cConfig& a, const common::A3cConfig& b);
 
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out);
 // Fails unless the sums have `dim` entries, are finite, the count is a whole

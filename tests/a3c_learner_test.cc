@@ -51,7 +51,8 @@ TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
 // server's normaliser is emulated: merged statistics published after every
 // push, as the parameter server does.
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
-  common::A3cConfig c;  // the defaults: 8 environments x 8 steps per push
+  common::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
+  c.envs_per_learner = 8;
   A3cLearner learner(c, 0);
   coordinator::ParamServerOptions po;
   po.max_grad_norm = c.max_grad_norm;

@@ -1,4 +1,4 @@
-// The committed ES policy still walks: `strider evaluate` on it, as a user
+// The committed ES and A3C policies still walk: `strider evaluate` on it, as a user
 // would run it, over held-out seeds. A change to the environment, the policy
 // network or the checkpoint format that breaks it fails here.
 #include <cstdio>
@@ -25,6 +25,19 @@ TEST(TrainedPolicy, CommittedEsWalkerScoresAboveThreeHundred) {
                                          "/policies/es_bipedal_walker.pb --episodes 10 --threads 2",
                                      &status);
   ASSERT_EQ(status, 0) << out;
+  const size_t at = out.find(" mean=");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_GE(std::stod(out.substr(at + 6)), 300.0) << out;
+}
+
+TEST(TrainedPolicy, CommittedA3cWalkerScoresAboveThreeHundred) {
+  int status = 0;
+  const std::string out =
+      RunStrider("evaluate " + std::string(STRIDER_SOURCE_DIR) +
+                     "/policies/a3c_bipedal_walker.pb --episodes 10 --threads 2",
+                 &status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("A3C"), std::string::npos) << out;
   const size_t at = out.find(" mean=");
   ASSERT_NE(at, std::string::npos) << out;
   EXPECT_GE(std::stod(out.substr(at + 6)), 300.0) << out;

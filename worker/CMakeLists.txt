@@ -1,7 +1,8 @@
-# strider_worker: the ES evaluator (episodes with an MLP policy) and the
-# worker process's connection loop.
+# strider_worker: the ES evaluator (episodes with an MLP policy), the A3C
+# learner, and the worker processes' connection loops.
 add_library(strider_worker
   a3c_learner.cc
+  a3c_worker.cc
   episode_runner.cc
   es_worker.cc
   unit_evaluator.cc

@@ -3,21 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/a3c_shape.h"
 #include "common/advantages.h"
 #include "common/es_seeds.h"
 
 namespace strider::worker {
-
-common::ActorCriticShape A3cShape(const common::A3cConfig& c) {
-  common::ActorCriticShape s;
-  s.obs_dim = env::kObsSize;
-  s.action_dim = env::kActionSize;
-  s.policy_hidden = c.hidden;
-  s.value_hidden = c.hidden;
-  s.initial_log_std = c.initial_log_std;
-  s.squash_mean = true;
-  return s;
-}
 
 struct A3cLearner::Env {
   explicit Env(bool hardcore) : walker(env::WalkerOptions{.hardcore = hardcore}) {}
@@ -31,7 +21,7 @@ struct A3cLearner::Env {
 A3cLearner::A3cLearner(const common::A3cConfig& c, uint64_t learner_index)
     : config_(c),
       index_(learner_index),
-      model_(A3cShape(c)),
+      model_(common::A3cShape(c)),
       noise_(common::SplitMix64(c.seed ^ 0xa3c)),
       stats_(env::kObsSize),
       normalizer_(env::kObsSize) {
@@ -86,7 +76,10 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
   RolloutResult out;
   const int log_std = model_.policy_params();
   double sd[env::kActionSize];
-  for (int k = 0; k < a_dim; ++k) sd[k] = std::exp(params[static_cast<size_t>(log_std + k)]);
+  // Clamped, so that any finite parameters give finite actions.
+  for (int k = 0; k < a_dim; ++k) {
+    sd[k] = std::exp(std::clamp(params[static_cast<size_t>(log_std + k)], -20.0, 2.0));
+  }
   std::vector<float> eps(static_cast<size_t>(e_count * a_dim));
   Eigen::MatrixXd step_obs(e_count, env::kObsSize), mean, final_obs;
   Eigen::VectorXd value, final_value;
@@ -108,7 +101,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
         batch.actions(row, k) = mean(e, k) + sd[k] * eps[static_cast<size_t>(e * a_dim + k)];
         a[static_cast<size_t>(k)] = batch.actions(row, k);
       }
-      const auto r = env.walker.Step(a);  // finite: mean and sd are finite for finite params
+      const auto r = env.walker.Step(a);  // finite: tanh mean, clamped sd
       values[static_cast<size_t>(row)] = value(e);
       double reward = ScaleReward(env, r->reward);
       env.episode_return += r->reward;

@@ -26,9 +26,6 @@
 
 namespace strider::worker {
 
-// The actor-critic network an A3C config describes.
-common::ActorCriticShape A3cShape(const common::A3cConfig& config);
-
 struct RolloutResult {
   std::vector<double> gradient;
   common::ActorCriticLoss loss;

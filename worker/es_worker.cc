@@ -147,6 +147,7 @@ class Worker {
   std::shared_ptr<const PolicySnapshot> snapshot_;
   int in_flight_ = 0;
   bool registered_ = false;
+  bool refused_ = false;  // for good (REJECT marked fatal): exit 2
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
   int backoff_ms_ = 100;
@@ -255,6 +256,11 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
     case wire::REJECT: {
       wire::Reject r;
       (void)proto::DecodeBody(m.body, limits_, &r);
+      if (r.fatal()) {
+        spdlog::error("the coordinator refuses this worker: {}", r.reason());
+        refused_ = true;
+        return false;
+      }
       spdlog::warn("coordinator refused a message ({}); registering again", r.reason());
       wire::Hello hello;
       hello.set_worker_name(o_.name);
@@ -291,7 +297,7 @@ int Worker::Run() {
         rejects_.Add(proto::Reject::kTruncated);
         continue;
       }
-      if (!HandleMessage(m)) return 0;
+      if (!HandleMessage(m)) return refused_ ? 2 : 0;
     }
     if (pool_) {
       int dropped = 0;

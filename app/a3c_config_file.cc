@@ -1,0 +1,101 @@
+#include "app/a3c_config_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/config_file.h"
+#include "app/toml_keys.h"
+
+namespace strider::app {
+namespace {
+
+using C = common::A3cConfig;
+namespace tk = toml_keys;
+
+const tk::Keys<C>& Keys() {
+  static const tk::Keys<C> keys = {
+      {"hardcore", tk::Bool(&C::hardcore)},
+      {"hidden", tk::Layers(&C::hidden)},
+      {"initial_log_std",
+       [](const toml::node& n, C& c) -> std::optional<std::string> {
+         const auto v = n.value<double>();
+         if (!v) return "must be a number";
+         c.initial_log_std = *v;
+         return std::nullopt;
+       }},
+      {"seed", tk::Int(&C::seed)},
+      {"envs_per_learner", tk::Int(&C::envs_per_learner)},
+      {"n_steps", tk::Int(&C::n_steps)},
+      {"gamma", tk::Real(&C::gamma)},
+      {"gae_lambda", tk::Real(&C::gae_lambda)},
+      {"value_coeff", tk::Real(&C::value_coeff)},
+      {"entropy_coeff", tk::Real(&C::entropy_coeff)},
+      {"normalize_advantages", tk::Bool(&C::normalize_advantages)},
+      {"normalize_rewards", tk::Bool(&C::normalize_rewards)},
+      {"reward_clip", tk::Real(&C::reward_clip)},
+      {"learning_rate", tk::Real(&C::learning_rate)},
+      {"lr_decay", tk::Bool(&C::lr_decay)},
+      {"rmsprop_rho", tk::Real(&C::rmsprop_rho)},
+      {"rmsprop_epsilon", tk::Real(&C::rmsprop_epsilon)},
+      {"max_grad_norm", tk::Real(&C::max_grad_norm)},
+      {"max_staleness", tk::Int(&C::max_staleness)},
+      {"stale_inverse_weighting", tk::Bool(&C::stale_inverse_weighting)},
+      {"total_steps", tk::Int(&C::total_steps)},
+      {"eval_every_steps", tk::Int(&C::eval_every_steps)},
+      {"eval_episodes", tk::Int(&C::eval_episodes)},
+      {"checkpoint_every_s", tk::Int(&C::checkpoint_every_s)},
+      {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
+  };
+  return keys;
+}
+
+}  // namespace
+
+StatusOr<C> ParseA3cConfig(std::string_view text, const std::string& name, C base) {
+  auto c = tk::Apply(text, name, Keys(), std::move(base), kMaxConfigBytes);
+  if (!c.ok()) return c;
+  if (Status s = common::ValidateA3cConfig(*c); !s.ok()) {
+    return Status::Error(s.message() + " (in " + name + ")");
+  }
+  return c;
+}
+
+StatusOr<C> LoadA3cConfigFile(const std::string& path, C base) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return Status::Error("cannot read config " + path + ": " + ec.message());
+  if (size > kMaxConfigBytes) {
+    return Status::Error("config " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
+                         " bytes");
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseA3cConfig(text.str(), path, std::move(base));
+}
+
+std::string A3cConfigToToml(const C& c) {
+  std::ostringstream o;
+  o.precision(17);
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  o << "# strider A3C run configuration (keys: see common/a3c_config.h)\n";
+  o << "hardcore = " << b(c.hardcore) << "\nhidden = [";
+  for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];
+  o << "]\ninitial_log_std = " << c.initial_log_std << "\nseed = " << c.seed
+    << "\nenvs_per_learner = " << c.envs_per_learner << "\nn_steps = " << c.n_steps
+    << "\ngamma = " << c.gamma << "\ngae_lambda = " << c.gae_lambda
+    << "\nvalue_coeff = " << c.value_coeff << "\nentropy_coeff = " << c.entropy_coeff
+    << "\nnormalize_advantages = " << b(c.normalize_advantages)
+    << "\nnormalize_rewards = " << b(c.normalize_rewards) << "\nreward_clip = " << c.reward_clip
+    << "\nlearning_rate = " << c.learning_rate << "\nlr_decay = " << b(c.lr_decay)
+    << "\nrmsprop_rho = " << c.rmsprop_rho << "\nrmsprop_epsilon = " << c.rmsprop_epsilon
+    << "\nmax_grad_norm = " << c.max_grad_norm << "\nmax_staleness = " << c.max_staleness
+    << "\nstale_inverse_weighting = " << b(c.stale_inverse_weighting)
+    << "\ntotal_steps = " << c.total_steps << "\neval_every_steps = " << c.eval_every_steps
+    << "\neval_episodes = " << c.eval_episodes << "\ncheckpoint_every_s = " << c.checkpoint_every_s
+    << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
+  return o.str();
+}
+
+}  // namespace strider::app

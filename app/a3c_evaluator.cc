@@ -1,0 +1,35 @@
+#include "app/a3c_evaluator.h"
+
+#include <cmath>
+
+#include "common/a3c_shape.h"
+#include "common/es_seeds.h"
+#include "worker/episode_runner.h"
+
+namespace strider::app {
+
+coordinator::A3cEvaluator MakeA3cEvaluator() {
+  return [](const common::A3cConfig& config, const std::vector<float>& policy,
+            const std::vector<float>& obs_mean, const std::vector<float>& obs_std) {
+    worker::EpisodeRunner runner(common::PolicyConfigOf(config));
+    worker::PolicySnapshot snap;
+    snap.params = policy;
+    snap.normalizer.Set(obs_mean, obs_std);
+    double sum = 0, sumsq = 0;
+    coordinator::A3cEvalResult r;
+    for (int j = 0; j < config.eval_episodes; ++j) {
+      const worker::EpisodeOutcome e =
+          runner.Run(snap.params.data(), snap, common::EvalEnvSeed(static_cast<uint64_t>(j)), 0,
+                     /*fall_penalty=*/true, nullptr);
+      sum += e.ret;
+      sumsq += e.ret * e.ret;
+      r.steps += static_cast<uint64_t>(e.steps);
+    }
+    const double n = config.eval_episodes;
+    r.mean = sum / n;
+    r.std = std::sqrt(std::max(0.0, sumsq / n - r.mean * r.mean));
+    return r;
+  };
+}
+
+}  // namespace strider::app

@@ -1,0 +1,13 @@
+// The A3C parameter server's evaluation: the noise-free policy (the tanh mean
+// network, run as an ES policy by worker::EpisodeRunner) on the held-out
+// seeds EvalEnvSeed(0..eval_episodes-1) with the true reward, exactly as
+// `strider evaluate` runs a checkpoint.
+#pragma once
+
+#include "coordinator/a3c_server.h"
+
+namespace strider::app {
+
+coordinator::A3cEvaluator MakeA3cEvaluator();
+
+}  // namespace strider::app

@@ -1,0 +1,75 @@
+#include "app/a3c_flags.h"
+
+#include "app/a3c_config_file.h"
+#include "app/a3c_evaluator.h"
+#include "coordinator/run_files.h"
+
+namespace strider::app {
+
+void AddA3cFlags(CLI::App* cmd, A3cFlags* f) {
+  const std::string g = "A3C (with --algo a3c)";
+  cmd->add_option("--total-steps", f->total_steps, "A3C: env steps of training")->group(g);
+  cmd->add_option("--envs-per-learner", f->envs_per_learner,
+                  "A3C: environments each learner steps side by side")
+      ->group(g);
+  cmd->add_option("--n-steps", f->n_steps, "A3C: steps per environment per push")->group(g);
+  cmd->add_option("--learning-rate", f->learning_rate, "A3C: RMSProp step size at the start")
+      ->group(g);
+  cmd->add_option("--eval-every-steps", f->eval_every_steps,
+                  "A3C: evaluate every this many env steps (0 = never)")
+      ->group(g);
+  cmd->add_option("--max-staleness", f->max_staleness,
+                  "A3C: drop pushes computed on parameters this many versions old")
+      ->group(g);
+}
+
+StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
+  common::A3cConfig c;
+  if (!es.config_file.empty()) {
+    auto loaded = LoadA3cConfigFile(es.config_file, c);
+    if (!loaded.ok()) return loaded.status();
+    c = *loaded;
+  }
+  if (es.seed) c.seed = *es.seed;
+  if (es.hardcore) c.hardcore = true;
+  if (es.eval_episodes) c.eval_episodes = *es.eval_episodes;
+  if (f.total_steps) c.total_steps = *f.total_steps;
+  if (f.eval_every_steps) c.eval_every_steps = *f.eval_every_steps;
+  if (f.envs_per_learner) c.envs_per_learner = *f.envs_per_learner;
+  if (f.n_steps) c.n_steps = *f.n_steps;
+  if (f.max_staleness) c.max_staleness = *f.max_staleness;
+  if (f.learning_rate) c.learning_rate = *f.learning_rate;
+  if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
+  return c;
+}
+
+StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
+                                                                  const EsFlags& es,
+                                                                  const A3cFlags& f) {
+  for (const char* flag : {"--generations", "--population", "--history", "--eval-every", "--sigma",
+                           "--step-size", "--init-from"}) {
+    if (cmd.count(flag) > 0) {
+      return Status::Error(std::string(flag) +
+                           " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
+                           "--n-steps, --learning-rate, --eval-every-steps, --max-staleness (or "
+                           "a --config file with the keys of common/a3c_config.h)");
+    }
+  }
+  coordinator::A3cServerOptions o;
+  o.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
+  o.resume = es.resume;
+  o.evaluate = MakeA3cEvaluator();
+  if (!es.resume) {
+    auto config = ResolveA3cConfig(es, f);
+    if (!config.ok()) return config.status();
+    o.config = *config;
+    if (Status s =
+            coordinator::WriteFileAtomically(o.run_dir + "/config.toml", A3cConfigToToml(o.config));
+        !s.ok()) {
+      return s;
+    }
+  }
+  return o;
+}
+
+}  // namespace strider::app

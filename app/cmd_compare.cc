@@ -1,0 +1,258 @@
+// strider compare: ES and A3C for the same wall-clock budget and the same
+// number of local worker processes, one after the other on this machine,
+// then a table (env steps/s, updates/s, bytes/s on the wire, best and final
+// evaluation return, time to evaluation returns of 100, 200 and 300) and a
+// PNG plot of evaluation return against wall-clock time.
+//
+// Each run is the algorithm's defaults (the same seed), stopped by the
+// budget exactly as SIGINT would stop it (a checkpoint is written). The
+// final evaluation runs each run's last parameters on the same held-out
+// seeds (2^30 + j) with the true reward; "best" is the best of the runs' own
+// periodic evaluations (16 episodes each, by default).
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "app/a3c_evaluator.h"
+#include "app/checkpoint_policy.h"
+#include "app/commands.h"
+#include "app/local_workers.h"
+#include "app/plot.h"
+#include "common/es_seeds.h"
+#include "coordinator/a3c_checkpoint.h"
+#include "coordinator/a3c_server.h"
+#include "coordinator/es_coordinator.h"
+#include "coordinator/run_files.h"
+
+namespace strider::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareOptions {
+  double seconds = 600;  // wall-clock budget of each run
+  int workers = 2;
+  uint64_t seed = 1;
+  int final_episodes = 100;
+  std::string out = "runs/compare";
+};
+
+struct RunSummary {
+  std::string name;
+  double seconds = 0;  // the run's own elapsed time
+  uint64_t env_steps = 0, updates = 0, bytes = 0;
+  double best_eval = NAN, final_eval = NAN;
+  std::optional<double> time_to[3];  // 100, 200, 300
+  std::optional<uint64_t> steps_to[3];
+};
+
+// Runs `run` (a coordinator or server in this thread's process) and stops it
+// after `seconds` with `stop`.
+template <typename RunFn, typename StopFn>
+void RunFor(double seconds, RunFn run, StopFn stop) {
+  std::atomic<bool> done{false};
+  std::thread t([&] {
+    run();
+    done.store(true);
+  });
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  // The run may end on its own (all generations / steps done) before the budget.
+  while (!done.load() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  stop();
+  t.join();
+}
+
+void ReadEvalRows(const std::string& dir, RunSummary* s) {
+  std::ifstream in(dir + "/metrics.jsonl");
+  const double marks[3] = {100, 200, 300};
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_object() || !j.contains("eval_return") || !j["eval_return"].is_number()) continue;
+    const double e = j["eval_return"];
+    if (std::isnan(s->best_eval) || e > s->best_eval) s->best_eval = e;
+    for (int k = 0; k < 3; ++k) {
+      if (e >= marks[k] && !s->time_to[k]) {
+        s->time_to[k] = j.value("elapsed_seconds", 0.0);
+        s->steps_to[k] = j.value("env_steps_total", uint64_t{0});
+      }
+    }
+  }
+}
+
+double FinalEvaluation(const std::string& dir, int episodes) {
+  auto policy = LoadCheckpointPolicy(dir);
+  if (!policy.ok()) {
+    std::fprintf(stderr, "strider compare: %s\n", policy.status().message().c_str());
+    return NAN;
+  }
+  std::vector<uint64_t> seeds;
+  for (int j = 0; j < episodes; ++j) seeds.push_back(common::EvalEnvSeed(j));
+  const auto returns = RunPolicyEpisodes(
+      *policy, seeds, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), {});
+  double sum = 0;
+  for (double r : returns) sum += r;
+  return sum / static_cast<double>(returns.size());
+}
+
+RunSummary RunEs(const CompareOptions& o) {
+  RunSummary s{.name = "ES"};
+  coordinator::CoordinatorOptions co;
+  co.bind = "tcp://127.0.0.1:*";
+  co.run_dir = o.out + "/es";
+  co.quiet = true;
+  co.config.seed = o.seed;
+  co.config.generations = 1000000;  // the budget ends the run
+  fs::remove_all(co.run_dir);
+  LocalWorkers local;
+  co.on_listening = [&](const std::string& ep) { local.Start(ep, o.workers, 1); };
+  RunFor(
+      o.seconds, [&] { coordinator::RunEsCoordinator(co); },
+      [] { coordinator::RequestCoordinatorStop(); });
+  local.Reap(0);
+  auto ckpt = coordinator::LoadCheckpoint(co.run_dir);
+  if (ckpt.ok()) {
+    s.seconds = ckpt->elapsed_seconds();
+    s.env_steps = ckpt->env_steps();
+    s.updates = ckpt->generation();
+    s.bytes = ckpt->wire_bytes_in() + ckpt->wire_bytes_out();
+  }
+  ReadEvalRows(co.run_dir, &s);
+  s.final_eval = FinalEvaluation(co.run_dir, o.final_episodes);
+  return s;
+}
+
+RunSummary RunA3c(const CompareOptions& o) {
+  RunSummary s{.name = "A3C"};
+  coordinator::A3cServerOptions so;
+  so.bind = "tcp://127.0.0.1:*";
+  so.run_dir = o.out + "/a3c";
+  so.quiet = true;
+  so.config.seed = o.seed;
+  so.evaluate = MakeA3cEvaluator();
+  fs::remove_all(so.run_dir);
+  LocalWorkers local;
+  so.on_listening = [&](const std::string& ep) {
+    local.Start(ep, o.workers, 1, {"--algo", "a3c"});
+  };
+  RunFor(
+      o.seconds, [&] { coordinator::RunA3cServer(so); },
+      [] { coordinator::RequestA3cServerStop(); });
+  local.Reap(0);
+  auto ckpt = coordinator::LoadA3cCheckpoint(so.run_dir);
+  if (ckpt.ok()) {
+    s.seconds = ckpt->message.elapsed_seconds();
+    s.env_steps = ckpt->message.env_steps();
+    s.updates = ckpt->message.version();
+    s.bytes = ckpt->message.wire_bytes_in() + ckpt->message.wire_bytes_out();
+  }
+  ReadEvalRows(so.run_dir, &s);
+  s.final_eval = FinalEvaluation(so.run_dir, o.final_episodes);
+  return s;
+}
+
+std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o) {
+  std::ostringstream t;
+  char buf[256];
+  auto to = [&](const RunSummary& r, int k) {
+    if (!r.time_to[k]) return std::string("not reached");
+    std::snprintf(buf, sizeof buf, "%.0f s (%.2fM steps)", *r.time_to[k],
+                  static_cast<double>(*r.steps_to[k]) / 1e6);
+    return std::string(buf);
+  };
+  t << "| | " << runs[0].name << " | " << runs[1].name << " |\n|---|---|---|\n";
+  auto row = [&](const char* what, auto cell) {
+    t << "| " << what << " | " << cell(runs[0]) << " | " << cell(runs[1]) << " |\n";
+  };
+  auto num = [&](double v, const char* fmt) {
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return std::string(buf);
+  };
+  row("wall-clock time", [&](const RunSummary& r) { return num(r.seconds, "%.0f s"); });
+  row("env steps",
+      [&](const RunSummary& r) { return num(static_cast<double>(r.env_steps) / 1e6, "%.2fM"); });
+  row("env steps/s", [&](const RunSummary& r) {
+    return num(static_cast<double>(r.env_steps) / r.seconds, "%.0f");
+  });
+  row("updates/s (ES: generations, A3C: applied pushes)",
+      [&](const RunSummary& r) { return num(static_cast<double>(r.updates) / r.seconds, "%.2f"); });
+  row("wire bytes/s (in + out)", [&](const RunSummary& r) {
+    return num(static_cast<double>(r.bytes) / r.seconds / 1e6, "%.2f MB/s");
+  });
+  row("best evaluation return (16 episodes)",
+      [&](const RunSummary& r) { return num(r.best_eval, "%.2f"); });
+  std::snprintf(buf, sizeof buf, "final evaluation return (%d episodes)", o.final_episodes);
+  const std::string final_label = buf;
+  row(final_label.c_str(), [&](const RunSummary& r) { return num(r.final_eval, "%.2f"); });
+  row("time to evaluation return 100", [&](const RunSummary& r) { return to(r, 0); });
+  row("time to evaluation return 200", [&](const RunSummary& r) { return to(r, 1); });
+  row("time to evaluation return 300", [&](const RunSummary& r) { return to(r, 2); });
+  return t.str();
+}
+
+int RunCompare(const CompareOptions& o) {
+  std::printf(
+      "comparing ES and A3C: %.0f s each, %d local worker process(es), seed %llu, "
+      "results in %s\n",
+      o.seconds, o.workers, static_cast<unsigned long long>(o.seed), o.out.c_str());
+  std::printf("[1/2] ES for %.0f s ...\n", o.seconds);
+  std::fflush(stdout);
+  const RunSummary es = RunEs(o);
+  std::printf("      ES: %.2fM env steps, best evaluation %.2f, final %.2f\n",
+              static_cast<double>(es.env_steps) / 1e6, es.best_eval, es.final_eval);
+  std::printf("[2/2] A3C for %.0f s ...\n", o.seconds);
+  std::fflush(stdout);
+  const RunSummary a3c = RunA3c(o);
+  std::printf("      A3C: %.2fM env steps, best evaluation %.2f, final %.2f\n",
+              static_cast<double>(a3c.env_steps) / 1e6, a3c.best_eval, a3c.final_eval);
+  const std::string table = Table({es, a3c}, o);
+  std::printf("\n%s\n", table.c_str());
+  std::ostringstream md;
+  md << "# ES versus A3C on this machine\n\n"
+     << "`strider compare --seconds " << o.seconds << " --workers " << o.workers << " --seed "
+     << o.seed << "`: each algorithm's defaults, " << o.workers
+     << " local worker process(es), one run after the other.\n\n"
+     << table << "\n![evaluation return against wall-clock time](comparison.png)\n";
+  if (Status s = coordinator::WriteFileAtomically(o.out + "/comparison.md", md.str()); !s.ok()) {
+    std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
+    return 1;
+  }
+  const int rc = PlotRuns({o.out + "/es", o.out + "/a3c"}, o.out + "/comparison.png", "time");
+  std::printf("table: %s/comparison.md, plot: %s/comparison.png\n", o.out.c_str(), o.out.c_str());
+  return rc;
+}
+
+}  // namespace
+
+void RegisterCompare(CLI::App& app) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "ES versus A3C: the same wall-clock budget and local workers each; a table and a plot");
+  cmd->add_option("--seconds", o->seconds, "Wall-clock budget of each run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--workers", o->workers, "Local worker processes of each run")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Run seed of both")->capture_default_str();
+  cmd->add_option("--final-episodes", o->final_episodes,
+                  "Held-out episodes of the final evaluation")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder: es/, a3c/, comparison.md, comparison.png")
+      ->capture_default_str();
+  cmd->callback([o] { ExitCode() = RunCompare(*o); });
+}
+
+}  // namespace strider::app

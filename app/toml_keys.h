@@ -1,0 +1,103 @@
+// Reading a flat TOML run configuration into a config struct: a table of
+// known keys, each with a setter that checks the value's type, and one
+// function that parses the text within a size limit and applies the keys.
+// Unknown keys are errors, so a typo never silently trains with a default.
+// Shared by the ES and A3C configuration files.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include <toml++/toml.h>
+
+#include "common/status.h"
+
+namespace strider::app::toml_keys {
+
+template <typename C>
+using Setter = std::function<std::optional<std::string>(const toml::node&, C&)>;
+template <typename C>
+using Keys = std::map<std::string, Setter<C>>;
+
+template <typename C, typename T>
+Setter<C> Int(T C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    const auto v = n.value<int64_t>();
+    if (!v) return "must be an integer";
+    if (*v < 0) return "must not be negative";
+    c.*field = static_cast<T>(*v);
+    return std::nullopt;
+  };
+}
+
+template <typename C>
+Setter<C> Real(double C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    const auto v = n.value<double>();
+    if (!v) return "must be a number";
+    c.*field = *v;
+    return std::nullopt;
+  };
+}
+
+template <typename C>
+Setter<C> Bool(bool C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    if (!n.is_boolean()) return "must be true or false";
+    c.*field = *n.value<bool>();
+    return std::nullopt;
+  };
+}
+
+// A list of 1 to 8 layer sizes in [1, 4096].
+template <typename C>
+Setter<C> Layers(std::vector<int> C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    const toml::array* a = n.as_array();
+    if (a == nullptr || a->empty() || a->size() > 8) return "must be a list of 1 to 8 sizes";
+    (c.*field).clear();
+    for (const auto& e : *a) {
+      const auto v = e.value<int64_t>();
+      if (!v || *v < 1 || *v > 4096) return "sizes must be integers in [1, 4096]";
+      (c.*field).push_back(static_cast<int>(*v));
+    }
+    return std::nullopt;
+  };
+}
+
+// Parses `text` (at most max_bytes) and applies its keys on top of `c`;
+// `name` labels the errors.
+template <typename C>
+StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>& keys, C c,
+                  size_t max_bytes) {
+  if (text.size() > max_bytes) {
+    return Status::Error("config " + name + " is larger than " + std::to_string(max_bytes) +
+                         " bytes");
+  }
+  toml::table table;
+  try {  // this toml++ build reports syntax errors by exception; none escapes here
+    table = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << "config " << name << ":" << e.source().begin.line << ": " << e.description();
+    return Status::Error(msg.str());
+  }
+  for (const auto& [key, node] : table) {
+    const std::string k(key.str());
+    auto it = keys.find(k);
+    if (it == keys.end()) {
+      std::string known;
+      for (const auto& [known_key, setter] : keys) known += (known.empty() ? "" : ", ") + known_key;
+      return Status::Error("config " + name + ": unknown key '" + k + "'; known keys: " + known);
+    }
+    if (auto err = it->second(node, c))
+      return Status::Error("config " + name + ": " + k + " " + *err);
+  }
+  return c;
+}
+
+}  // namespace strider::app::toml_keys

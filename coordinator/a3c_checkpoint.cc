@@ -1,0 +1,138 @@
+#include "coordinator/a3c_checkpoint.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/a3c_shape.h"
+#include "coordinator/run_files.h"
+#include "proto/convert.h"
+
+namespace strider::coordinator {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Only field 1 of either checkpoint message.
+StatusOr<uint32_t> FormatVersion(std::string_view bytes, const std::string& name) {
+  wire::CheckpointProbe probe;  // field 1 is format_version in both messages
+  if (bytes.size() > kMaxCheckpointBytes) {
+    return Status::Error("checkpoint " + name + " is " + std::to_string(bytes.size()) +
+                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+  }
+  if (!probe.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return Status::Error("checkpoint " + name +
+                         " does not parse (truncated or not a strider checkpoint)");
+  }
+  return probe.format_version();
+}
+
+}  // namespace
+
+StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::string& name) {
+  auto v = FormatVersion(bytes, name);
+  if (!v.ok()) return v.status();
+  if (*v == kCheckpointFormat) return CheckpointKind::kEs;
+  if (*v == kA3cCheckpointFormat) return CheckpointKind::kA3c;
+  return Status::Error("checkpoint " + name + " has format version " + std::to_string(*v) +
+                       "; this build reads " + std::to_string(kCheckpointFormat) + " (ES) and " +
+                       std::to_string(kA3cCheckpointFormat) + " (A3C)");
+}
+
+StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir) {
+  fs::path path = path_or_run_dir;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) path = path / "checkpoints" / "latest.pb";
+  const auto size = fs::file_size(path, ec);
+  if (ec) {
+    return Status::Error("cannot read checkpoint " + path.string() + ": " + ec.message() +
+                         "; pass a checkpoint file or a run folder holding checkpoints/latest.pb");
+  }
+  if (size > kMaxCheckpointBytes) {
+    return Status::Error("checkpoint " + path.string() + " is " + std::to_string(size) +
+                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+  }
+  std::ifstream in(path, std::ios::binary);
+  CheckpointBytes out{path.string(), std::string((std::istreambuf_iterator<char>(in)),
+                                                 std::istreambuf_iterator<char>())};
+  if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
+  return out;
+}
+
+StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name) {
+  auto v = FormatVersion(bytes, name);
+  if (!v.ok()) return v.status();
+  auto bad = [&](const std::string& what) {
+    return Status::Error("checkpoint " + name + ": " + what);
+  };
+  if (*v != kA3cCheckpointFormat) {
+    return bad("format version " + std::to_string(*v) + " is not an A3C checkpoint's (" +
+               std::to_string(kA3cCheckpointFormat) + ")");
+  }
+  A3cCheckpointData d;
+  if (!d.message.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return bad("does not parse");
+  }
+  const wire::A3cCheckpoint& m = d.message;
+  auto config = proto::FromWire(m.config());
+  if (!config.ok()) return bad(config.status().message());
+  d.config = *config;
+  const int n = common::ActorCritic(common::A3cShape(d.config)).num_params();
+  if (m.params_size() != n) {
+    return bad("holds " + std::to_string(m.params_size()) +
+               " parameters, its configuration's network has " + std::to_string(n));
+  }
+  for (float p : m.params()) {
+    if (!std::isfinite(p) || std::abs(p) > common::kMaxAbsParam) {
+      return bad("a parameter is not finite or beyond +-1e6");
+    }
+  }
+  if (m.rmsprop_v_size() != n) return bad("the optimizer state does not match the parameters");
+  auto stats = proto::FromWire(m.obs_totals(), 24);
+  if (!stats.ok()) return bad(stats.status().message());
+  d.obs_totals = *stats;
+  if (static_cast<uint32_t>(m.staleness_histogram_size()) != d.config.max_staleness + 2u) {
+    return bad("the staleness histogram has the wrong number of bins");
+  }
+  if (!std::isfinite(m.elapsed_seconds()) || m.elapsed_seconds() < 0) {
+    return bad("elapsed_seconds is not a finite non-negative number");
+  }
+  return d;
+}
+
+StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir) {
+  auto file = ReadCheckpointBytes(path_or_run_dir);
+  if (!file.ok()) return file.status();
+  return ParseA3cCheckpoint(file->bytes, file->path);
+}
+
+Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt) {
+  const std::string bytes = ckpt.SerializeAsString();
+  char name[64];
+  std::snprintf(name, sizeof name, "steps-%010llu.pb",
+                static_cast<unsigned long long>(ckpt.env_steps()));
+  const fs::path dir = fs::path(run_dir) / "checkpoints";
+  if (Status s = WriteFileAtomically((dir / name).string(), bytes); !s.ok()) return s;
+  return WriteFileAtomically((dir / "latest.pb").string(), bytes);
+}
+
+Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps) {
+  const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
+  std::ifstream in(path);
+  if (!in) return Status::Ok();
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("env_steps_total") && j["env_steps_total"].is_number() &&
+        j["env_steps_total"].get<double>() > static_cast<double>(env_steps)) {
+      continue;
+    }
+    kept += line + "\n";
+  }
+  return WriteFileAtomically(path, kept);
+}
+
+}  // namespace strider::coordinator

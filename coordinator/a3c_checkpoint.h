@@ -1,0 +1,54 @@
+// The A3C run's checkpoint files: checkpoints/latest.pb plus
+// checkpoints/steps-NNNNNNNNNN.pb kept alongside, written atomically, read
+// back with a size limit and validated. An A3C checkpoint's format_version
+// is 101 and an ES checkpoint's 1, so a reader tells them apart from the
+// bytes (CheckpointAlgorithm).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "common/a3c_config.h"
+#include "common/normalizer.h"
+#include "common/status.h"
+#include "proto/checkpoint.pb.h"
+
+namespace strider::coordinator {
+
+inline constexpr uint32_t kA3cCheckpointFormat = 101;
+
+enum class CheckpointKind { kEs, kA3c };
+
+// Which algorithm's checkpoint `bytes` hold (from the format version alone;
+// full validation is the matching Parse*'s job).
+StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::string& name);
+
+// Reads a checkpoint file, or a run folder's checkpoints/latest.pb, with the
+// size limit: its path and bytes.
+struct CheckpointBytes {
+  std::string path;
+  std::string bytes;
+};
+StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir);
+
+// An A3C checkpoint, parsed and checked for consistency: a valid config,
+// parameters of the config's network size, finite values, a normaliser of 24
+// dimensions, an optimizer state of the parameters' size.
+struct A3cCheckpointData {
+  wire::A3cCheckpoint message;
+  common::A3cConfig config;
+  common::ObsStats obs_totals{24};
+};
+StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name);
+StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir);
+
+// checkpoints/latest.pb and checkpoints/steps-<env steps>.pb of `run_dir`.
+Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt);
+
+// Drops the metrics rows past `env_steps` (on resume, so that redone progress
+// is not listed twice). Rewrites run_dir/metrics.jsonl atomically; keeps
+// lines it cannot read as they are.
+Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps);
+
+}  // namespace strider::coordinator

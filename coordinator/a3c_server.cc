@@ -1,0 +1,735 @@
+#include "coordinator/a3c_server.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <map>
+#include <optional>
+#include <random>
+
+#include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
+#include <zmq.hpp>
+
+#include "common/a3c_shape.h"
+#include "common/normalizer.h"
+#include "coordinator/a3c_checkpoint.h"
+#include "coordinator/param_server.h"
+#include "coordinator/run_files.h"
+#include "coordinator/tensorboard_writer.h"
+#include "proto/codec.h"
+#include "proto/convert.h"
+#include "proto/security.h"
+#include "proto/transport.h"
+
+namespace strider::coordinator {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<bool> g_finished{false};
+void OnSignal(int) { g_stop.store(true); }
+
+using Clock = std::chrono::steady_clock;
+constexpr int kObs = common::kPolicyObsSize;
+constexpr double kReportSeconds = 2.0;
+constexpr size_t kReturnWindow = 100;  // training episodes in the running mean
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+std::string NewRunId() {
+  std::random_device rd;
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
+  return buf;
+}
+
+ParamServerOptions ServerRules(const common::A3cConfig& c) {
+  ParamServerOptions o;
+  o.max_staleness = c.max_staleness;
+  o.weighting = c.stale_inverse_weighting ? StaleWeighting::kInverse : StaleWeighting::kNone;
+  o.max_grad_norm = c.max_grad_norm;
+  o.optimizer.step_size = c.learning_rate;
+  o.optimizer.rho = c.rmsprop_rho;
+  o.optimizer.epsilon = c.rmsprop_epsilon;
+  return o;
+}
+
+struct Learner {
+  std::string name;
+  uint64_t learner_id = 0;
+  int64_t last_seen_ms = 0;
+  int64_t last_sent_ms = 0;
+  uint64_t pushes = 0;
+};
+
+// What an evaluation ran on, kept until it reports.
+struct EvalSnapshot {
+  uint64_t env_steps = 0;
+  uint64_t version = 0;
+  double elapsed = 0;
+  double train_return = 0;
+  std::vector<float> params;  // the whole actor-critic vector
+  common::ObsStats obs_totals{kObs};
+  std::vector<float> obs_mean, obs_std;  // the normaliser built from obs_totals
+};
+
+// Sums over one report interval.
+struct Interval {
+  uint64_t steps = 0, pushes = 0, bytes_in = 0, bytes_out = 0;
+  double policy_loss = 0, value_loss = 0, entropy = 0;
+  Clock::time_point start = Clock::now();
+};
+
+class Server {
+ public:
+  explicit Server(const A3cServerOptions& o)
+      : options_(o),
+        config_(o.config),
+        model_(common::A3cShape(o.config)),
+        ps_(model_.InitParams(o.config.seed), ServerRules(o.config)),
+        socket_(context_, zmq::socket_type::router) {}
+
+  int Run();
+
+ private:
+  bool Start();
+  void Poll(int timeout_ms);
+  void Handle(proto::RawMessage& m);
+  void HandleHello(const std::string& identity, const wire::Hello& hello);
+  void HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push);
+  void SendParams(const std::string& identity, uint64_t push_seq, bool applied);
+  void Tick();
+  void MaybeSnapshotForEvaluation();
+  void MaybeStartEvaluation();
+  void CollectEvaluation(bool wait);
+  void FinishEvaluations();
+  void Report();
+  void WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r);
+  void Checkpoint();
+  wire::A3cCheckpoint MakeCheckpoint() const;
+  void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
+              bool fatal = false);
+  template <typename M>
+  void SendTo(const std::string& identity, wire::Kind kind, const M& body);
+  double Elapsed() const {
+    return elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
+  }
+  double TrainReturn() const {
+    if (recent_returns_.empty()) return 0;
+    double s = 0;
+    for (double r : recent_returns_) s += r;
+    return s / static_cast<double>(recent_returns_.size());
+  }
+  double LrScale() const {
+    if (!config_.lr_decay) return 1.0;
+    return std::max(
+        0.0, 1.0 - static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps));
+  }
+  bool Done() const { return env_steps_ >= config_.total_steps; }
+  void AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v);
+
+  A3cServerOptions options_;
+  common::A3cConfig config_;
+  common::ActorCritic model_;
+  ParamServer ps_;
+  common::ObsStats obs_totals_{kObs};
+  common::ObsNormalizer normalizer_{kObs};
+  zmq::context_t context_{1};
+  zmq::socket_t socket_;
+  // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
+  std::unique_ptr<proto::ZapAuthenticator> zap_;
+  proto::WireLimits limits_;
+  proto::RejectCounters rejects_;
+  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  std::map<std::string, Learner> learners_;
+  std::string run_id_, endpoint_;
+  uint64_t seq_ = 0;
+  std::vector<double> gradient_;  // scratch for a push's gradient in double
+
+  // Counters (checkpointed).
+  uint64_t env_steps_ = 0, episodes_ = 0, bytes_in_ = 0, bytes_out_ = 0, pushes_total_ = 0;
+  uint64_t next_eval_steps_ = 0, next_learner_id_ = 0;
+  double elapsed_before_ = 0, best_eval_ = -1e300;
+
+  std::deque<double> recent_returns_;
+  Clock::time_point started_ = Clock::now();
+  Clock::time_point last_checkpoint_ = Clock::now();
+  Interval interval_;
+  std::optional<double> last_eval_;
+  std::optional<uint64_t> last_snapshot_steps_;  // of the last snapshot taken for evaluation
+  std::future<A3cEvalResult> eval_future_;
+  EvalSnapshot eval_snapshot_;              // the one being evaluated
+  std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
+  std::optional<TensorBoardWriter> tensorboard_;
+};
+
+template <typename M>
+void Server::SendTo(const std::string& identity, wire::Kind kind, const M& body) {
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_run_id(run_id_);
+  h.set_kind(kind);
+  h.set_seq(++seq_);
+  const size_t n = proto::Send(socket_, &identity, h, body);
+  bytes_out_ += n;
+  interval_.bytes_out += n;
+  auto it = learners_.find(identity);
+  if (it != learners_.end()) it->second.last_sent_ms = NowMs();
+}
+
+void Server::Reject(proto::Reject kind, const std::string& identity, const std::string& why,
+                    bool fatal) {
+  rejects_.Add(kind);
+  const uint64_t n = ++logged_[static_cast<int>(kind)];
+  if (n <= 5 || n % 1000 == 0) {
+    spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
+  }
+  if (fatal || kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
+    wire::Reject r;
+    r.set_reason(why);
+    r.set_fatal(fatal);
+    SendTo(identity, wire::REJECT, r);
+  }
+}
+
+bool Server::Start() {
+  if (Status s =
+          proto::CheckBindSecurity(options_.bind, options_.curve.has_value(), options_.insecure);
+      !s.ok()) {
+    spdlog::error("{}", s.message());
+    return false;
+  }
+  if (options_.resume) {
+    auto ckpt = LoadA3cCheckpoint(options_.run_dir);
+    if (!ckpt.ok()) {
+      spdlog::error("cannot resume: {}", ckpt.status().message());
+      return false;
+    }
+    const wire::A3cCheckpoint& m = ckpt->message;
+    config_ = ckpt->config;
+    model_ = common::ActorCritic(common::A3cShape(config_));
+    ps_ = ParamServer({m.params().begin(), m.params().end()}, ServerRules(config_));
+    const std::vector<uint64_t> counts = {m.pushes_applied(), m.pushes_stale(),
+                                          m.pushes_duplicate(), m.pushes_invalid()};
+    if (Status s =
+            ps_.Restore(m.version(), {m.rmsprop_v().begin(), m.rmsprop_v().end()},
+                        {m.staleness_histogram().begin(), m.staleness_histogram().end()}, counts);
+        !s.ok()) {
+      spdlog::error("cannot resume from {}: {}", options_.run_dir, s.message());
+      return false;
+    }
+    obs_totals_ = ckpt->obs_totals;
+    normalizer_.Update(obs_totals_);
+    run_id_ = m.run_id();
+    env_steps_ = m.env_steps();
+    episodes_ = m.episodes();
+    bytes_in_ = m.wire_bytes_in();
+    bytes_out_ = m.wire_bytes_out();
+    pushes_total_ = m.pushes_total();
+    next_eval_steps_ = m.next_eval_steps();
+    next_learner_id_ = m.next_learner_id();
+    elapsed_before_ = m.elapsed_seconds();
+    best_eval_ = m.best_eval_return();
+    if (Status s = TruncateA3cMetrics(options_.run_dir, env_steps_); !s.ok()) {
+      spdlog::error("cannot resume: {}", s.message());
+      return false;
+    }
+    spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", run_id_, env_steps_,
+                 ps_.version(), options_.run_dir);
+  } else {
+    if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
+      spdlog::error("{}", s.message());
+      return false;
+    }
+    run_id_ = NewRunId();
+  }
+  proto::ConfigureSocket(socket_, limits_);
+  // ZMTP pings close connections whose peer went silent (a cut link, a
+  // SIGKILLed host), so that dead peers do not pile up in the socket.
+  socket_.set(zmq::sockopt::heartbeat_ivl, config_.heartbeat_ms);
+  socket_.set(zmq::sockopt::heartbeat_timeout, 3 * config_.heartbeat_ms);
+  if (options_.curve) {
+    auto zap = proto::SecureServer(context_, socket_, *options_.curve);
+    if (!zap.ok()) {
+      spdlog::error("cannot turn CURVE on: {}", zap.status().message());
+      return false;
+    }
+    zap_ = std::move(*zap);
+    spdlog::info("CURVE on: {} learner key(s) allowed", options_.curve->allowed.size());
+  }
+  try {
+    socket_.bind(options_.bind);
+  } catch (const zmq::error_t& e) {
+    spdlog::error("cannot bind {}: {}; pick a free port with --bind", options_.bind, e.what());
+    return false;
+  }
+  if (!options_.resume) Checkpoint();  // the initial state, so a run can always resume
+  if (auto tb = TensorBoardWriter::Open(options_.run_dir); tb.ok()) {
+    tensorboard_.emplace(std::move(*tb));
+  } else {
+    spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
+  }
+  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  (void)WriteFileAtomically(options_.run_dir + "/endpoint", endpoint_ + "\n");
+  if (options_.on_listening) options_.on_listening(endpoint_);
+  gradient_.resize(static_cast<size_t>(model_.num_params()));
+  return true;
+}
+
+void Server::Handle(proto::RawMessage& m) {
+  bytes_in_ += m.bytes;
+  interval_.bytes_in += m.bytes;
+  wire::Header h;
+  if (auto rej = proto::DecodeHeader(m.header, limits_, run_id_, &h)) {
+    return Reject(rej->kind, m.identity, rej->message);
+  }
+  if (h.kind() == wire::HELLO) {
+    wire::Hello hello;
+    if (auto rej = proto::DecodeBody(m.body, limits_, &hello)) {
+      return Reject(rej->kind, m.identity, rej->message);
+    }
+    return HandleHello(m.identity, hello);
+  }
+  auto it = learners_.find(m.identity);
+  if (it == learners_.end()) {
+    return Reject(proto::Reject::kUnexpected, m.identity,
+                  "message from an unregistered peer; send HELLO first");
+  }
+  it->second.last_seen_ms = NowMs();
+  switch (h.kind()) {
+    case wire::HEARTBEAT:
+      return;
+    case wire::A3C_PULL:
+      return SendParams(m.identity, 0, false);
+    case wire::A3C_PUSH: {
+      wire::A3cPush push;
+      if (auto rej = proto::DecodeBody(m.body, limits_, &push)) {
+        return Reject(rej->kind, m.identity, rej->message);
+      }
+      return HandlePush(m.identity, it->second, push);
+    }
+    case wire::BYE:
+      spdlog::info("learner {} left", it->second.name);
+      ps_.ForgetWorker(m.identity);
+      learners_.erase(it);
+      return;
+    default:
+      return Reject(
+          proto::Reject::kUnexpected, m.identity,
+          "an A3C parameter server does not take messages of kind " + wire::Kind_Name(h.kind()));
+  }
+}
+
+void Server::HandleHello(const std::string& identity, const wire::Hello& hello) {
+  if (hello.algorithm() != wire::ALGO_A3C) {
+    return Reject(proto::Reject::kUnexpected, identity,
+                  "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
+                  /*fatal=*/true);
+  }
+  auto [it, inserted] = learners_.try_emplace(identity);
+  Learner& l = it->second;
+  if (inserted) {
+    l.learner_id = next_learner_id_++;
+  } else {
+    ps_.ForgetWorker(identity);  // registering again restarts its push numbers
+  }
+  l.name = hello.worker_name().substr(0, 128);
+  l.last_seen_ms = NowMs();
+  l.pushes = 0;
+  spdlog::info("learner {} joined as learner {} ({} connected)", l.name, l.learner_id,
+               learners_.size());
+  wire::Welcome welcome;
+  welcome.set_run_id(run_id_);
+  proto::ToWire(config_, welcome.mutable_a3c_config());
+  welcome.set_learner_id(l.learner_id);
+  SendTo(identity, wire::WELCOME, welcome);
+}
+
+void Server::SendParams(const std::string& identity, uint64_t push_seq, bool applied) {
+  wire::A3cParams p;
+  p.set_version(ps_.version());
+  p.mutable_params()->Assign(ps_.params().begin(), ps_.params().end());
+  p.mutable_obs_mean()->Assign(normalizer_.mean().begin(), normalizer_.mean().end());
+  p.mutable_obs_std()->Assign(normalizer_.std().begin(), normalizer_.std().end());
+  p.set_push_seq(push_seq);
+  p.set_applied(applied);
+  SendTo(identity, wire::A3C_PARAMS, p);
+}
+
+void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push) {
+  ++pushes_total_;
+  const int n = model_.num_params();
+  const uint64_t max_steps =
+      static_cast<uint64_t>(config_.envs_per_learner) * static_cast<uint64_t>(config_.n_steps);
+  auto invalid = [&](const std::string& why) {
+    Reject(proto::Reject::kInvalid, identity, "push from " + l.name + ": " + why);
+    SendParams(identity, push.push_seq(), false);  // the learner goes on from the current state
+  };
+  if (push.gradient_size() != n) {
+    return invalid("gradient has " + std::to_string(push.gradient_size()) + " entries, expected " +
+                   std::to_string(n));
+  }
+  if (push.steps() == 0 || push.steps() > max_steps) {
+    return invalid("steps " + std::to_string(push.steps()) + " outside [1, " +
+                   std::to_string(max_steps) + "]");
+  }
+  auto stats = proto::FromWire(push.obs_stats(), kObs);
+  if (!stats.ok()) return invalid(stats.status().message());
+  if (stats->count != static_cast<double>(push.steps())) {
+    return invalid("observation count differs from the steps");
+  }
+  for (const auto& e : push.episodes()) {
+    if (!std::isfinite(e.ret()) || e.steps() == 0 || e.steps() > 100000) {
+      return invalid("an episode outcome is not finite or has no steps");
+    }
+  }
+  if (push.episodes_size() > static_cast<int>(max_steps)) return invalid("too many episodes");
+  for (int k = 0; k < n; ++k) gradient_[static_cast<size_t>(k)] = push.gradient(k);
+  const PushOutcome outcome =
+      ps_.Apply(Push{identity, push.push_seq(), push.version(), gradient_}, LrScale());
+  switch (outcome) {
+    case PushOutcome::kInvalid:
+      return invalid("gradient not finite, or computed on version " +
+                     std::to_string(push.version()) + " (the server is at " +
+                     std::to_string(ps_.version()) + ")");
+    case PushOutcome::kDuplicate:
+      Reject(proto::Reject::kDuplicate, identity,
+             "push " + std::to_string(push.push_seq()) + " from " + l.name + " seen already");
+      return SendParams(identity, push.push_seq(), false);
+    case PushOutcome::kApplied:
+    case PushOutcome::kDroppedStale:
+      break;
+  }
+  // The rollout's steps and observations are real either way; only the
+  // gradient of a too-stale push is dropped.
+  ++l.pushes;
+  obs_totals_.Merge(*stats);
+  normalizer_.Update(obs_totals_);
+  env_steps_ += push.steps();
+  interval_.steps += push.steps();
+  ++interval_.pushes;
+  interval_.policy_loss += push.policy_loss();
+  interval_.value_loss += push.value_loss();
+  interval_.entropy += push.entropy();
+  for (const auto& e : push.episodes()) {
+    ++episodes_;
+    recent_returns_.push_back(e.ret());
+    if (recent_returns_.size() > kReturnWindow) recent_returns_.pop_front();
+  }
+  MaybeSnapshotForEvaluation();
+  SendParams(identity, push.push_seq(), outcome == PushOutcome::kApplied);
+}
+
+void Server::Tick() {
+  const int64_t now = NowMs();
+  const int64_t hb = config_.heartbeat_ms;
+  for (auto it = learners_.begin(); it != learners_.end();) {
+    if (now - it->second.last_seen_ms > 3 * hb) {
+      spdlog::warn("learner {} is silent for {} ms: presumed dead", it->second.name,
+                   now - it->second.last_seen_ms);
+      ps_.ForgetWorker(it->first);
+      it = learners_.erase(it);
+      continue;
+    }
+    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
+    ++it;
+  }
+  CollectEvaluation(false);
+  MaybeStartEvaluation();
+  if (std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
+    Report();
+  }
+  if (std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >=
+      config_.checkpoint_every_s) {
+    Checkpoint();
+  }
+}
+
+// Snapshots are taken by the push that crosses each eval_every_steps mark,
+// so what is evaluated does not depend on timing; they are evaluated in
+// order, one at a time, while pushes go on.
+void Server::MaybeSnapshotForEvaluation() {
+  if (!options_.evaluate || config_.eval_every_steps == 0 || env_steps_ < next_eval_steps_) return;
+  while (next_eval_steps_ <= env_steps_) next_eval_steps_ += config_.eval_every_steps;
+  EvalSnapshot snap;
+  snap.env_steps = env_steps_;
+  snap.version = ps_.version();
+  snap.elapsed = Elapsed();
+  snap.train_return = TrainReturn();
+  snap.params = ps_.params();
+  snap.obs_totals = obs_totals_;
+  snap.obs_mean = normalizer_.mean();
+  snap.obs_std = normalizer_.std();
+  pending_evals_.push_back(std::move(snap));
+  last_snapshot_steps_ = env_steps_;
+}
+
+void Server::MaybeStartEvaluation() {
+  if (eval_future_.valid() || pending_evals_.empty()) return;
+  eval_snapshot_ = std::move(pending_evals_.front());
+  pending_evals_.pop_front();
+  std::vector<float> policy(eval_snapshot_.params.begin(),
+                            eval_snapshot_.params.begin() + model_.policy_params());
+  eval_future_ = std::async(std::launch::async, options_.evaluate, config_, std::move(policy),
+                            eval_snapshot_.obs_mean, eval_snapshot_.obs_std);
+}
+
+void Server::CollectEvaluation(bool wait) {
+  if (!eval_future_.valid()) return;
+  if (!wait && eval_future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  const A3cEvalResult r = eval_future_.get();
+  last_eval_ = r.mean;
+  WriteEvalRow(eval_snapshot_, r);
+  if (r.mean > best_eval_) {
+    best_eval_ = r.mean;
+    wire::A3cCheckpoint c = MakeCheckpoint();
+    c.mutable_params()->Assign(eval_snapshot_.params.begin(), eval_snapshot_.params.end());
+    proto::ToWire(eval_snapshot_.obs_totals, c.mutable_obs_totals());
+    c.set_env_steps(eval_snapshot_.env_steps);
+    c.set_version(eval_snapshot_.version);
+    if (Status s =
+            WriteFileAtomically(options_.run_dir + "/checkpoints/best.pb", c.SerializeAsString());
+        !s.ok()) {
+      spdlog::error("best checkpoint failed: {}", s.message());
+    }
+  }
+}
+
+void Server::FinishEvaluations() {
+  for (;;) {
+    CollectEvaluation(true);
+    if (pending_evals_.empty()) return;
+    MaybeStartEvaluation();
+  }
+}
+
+void Server::AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v) {
+  if (!tensorboard_) return;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  Status st = tensorboard_->AddScalars(step, wall, v);
+  if (st.ok()) st = tensorboard_->Flush();
+  if (!st.ok()) spdlog::error("tensorboard: {}", st.message());
+}
+
+void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
+  nlohmann::ordered_json j;
+  j["row"] = "eval";
+  j["env_steps_total"] = s.env_steps;
+  j["elapsed_seconds"] = s.elapsed;
+  j["version"] = s.version;
+  j["mean_return"] = s.train_return;
+  j["eval_return"] = r.mean;
+  j["eval_std"] = r.std;
+  j["eval_steps"] = r.steps;
+  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+    spdlog::error("metrics: {}", st.message());
+  }
+  AddScalars(static_cast<int64_t>(s.env_steps), {{"eval/return", static_cast<float>(r.mean)}});
+  if (!options_.quiet) {
+    std::printf("eval at %llu steps: %.2f +- %.2f over %d episodes (best %.2f)\n",
+                static_cast<unsigned long long>(s.env_steps), r.mean, r.std, config_.eval_episodes,
+                std::max(best_eval_, r.mean));
+    std::fflush(stdout);
+  }
+}
+
+void Server::Report() {
+  const double secs = std::chrono::duration<double>(Clock::now() - interval_.start).count();
+  const double sps = static_cast<double>(interval_.steps) / secs;
+  const double pps = static_cast<double>(interval_.pushes) / secs;
+  const double np = std::max<double>(1.0, static_cast<double>(interval_.pushes));
+  const auto& hist = ps_.staleness_histogram();
+  double stale_sum = 0, stale_n = 0;
+  for (size_t s = 0; s < hist.size(); ++s) {
+    stale_sum += static_cast<double>(s) * static_cast<double>(hist[s]);
+    stale_n += static_cast<double>(hist[s]);
+  }
+  double log_std = 0;
+  for (int k = 0; k < common::kPolicyActionSize; ++k) {
+    log_std += ps_.params()[static_cast<size_t>(model_.policy_params() + k)];
+  }
+  log_std /= common::kPolicyActionSize;
+  const double elapsed = Elapsed();
+
+  nlohmann::ordered_json j;
+  j["row"] = "progress";
+  j["env_steps_total"] = env_steps_;
+  j["elapsed_seconds"] = elapsed;
+  j["version"] = ps_.version();
+  j["mean_return"] = TrainReturn();
+  j["eval_return"] = nullptr;
+  j["episodes"] = episodes_;
+  j["steps_per_second"] = sps;
+  j["pushes_per_second"] = pps;
+  j["pushes_applied"] = ps_.count(PushOutcome::kApplied);
+  j["pushes_stale"] = ps_.count(PushOutcome::kDroppedStale);
+  j["pushes_duplicate"] = ps_.count(PushOutcome::kDuplicate);
+  j["pushes_invalid"] = ps_.count(PushOutcome::kInvalid);
+  j["staleness_histogram"] = hist;
+  j["staleness_mean"] = stale_n > 0 ? stale_sum / stale_n : 0.0;
+  j["lr_scale"] = LrScale();
+  j["policy_loss"] = interval_.policy_loss / np;
+  j["value_loss"] = interval_.value_loss / np;
+  j["entropy"] = interval_.entropy / np;
+  j["log_std"] = log_std;
+  j["workers"] = learners_.size();
+  j["bytes_in"] = interval_.bytes_in;
+  j["bytes_out"] = interval_.bytes_out;
+  j["bytes_in_per_second"] = static_cast<double>(interval_.bytes_in) / secs;
+  j["bytes_out_per_second"] = static_cast<double>(interval_.bytes_out) / secs;
+  nlohmann::ordered_json rej;
+  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
+    rej[proto::RejectName(static_cast<proto::Reject>(k))] =
+        rejects_.count(static_cast<proto::Reject>(k));
+  }
+  j["rejected"] = rej;
+  const proto::ZapAuthenticator::Counts auth =
+      zap_ ? zap_->counts() : proto::ZapAuthenticator::Counts{};
+  j["auth"] = {{"curve", zap_ != nullptr},
+               {"allowed", auth.allowed},
+               {"denied", auth.denied},
+               {"handshake_failed", auth.handshake_failed}};
+  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+    spdlog::error("metrics: {}", st.message());
+  }
+  AddScalars(static_cast<int64_t>(env_steps_),
+             {{"train/mean_return", static_cast<float>(TrainReturn())},
+              {"train/policy_loss", static_cast<float>(interval_.policy_loss / np)},
+              {"train/value_loss", static_cast<float>(interval_.value_loss / np)},
+              {"train/log_std", static_cast<float>(log_std)},
+              {"perf/env_steps_per_second", static_cast<float>(sps)},
+              {"perf/pushes_per_second", static_cast<float>(pps)},
+              {"perf/staleness_mean", static_cast<float>(stale_n > 0 ? stale_sum / stale_n : 0)},
+              {"run/workers", static_cast<float>(learners_.size())}});
+  if (!options_.quiet) {
+    char eval[32] = "       -";
+    if (last_eval_) std::snprintf(eval, sizeof eval, "%8.2f", *last_eval_);
+    const double left =
+        static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
+    std::printf(
+        "steps %11llu / %llu (%5.1f%%) %6.0f/s | pushes %5.0f/s stale %llu dup %llu | "
+        "return %8.2f | eval %s | workers %2zu | wire %6.1f/%6.1f MB/s | %7.1f s, ETA %5.0f s\n",
+        static_cast<unsigned long long>(env_steps_),
+        static_cast<unsigned long long>(config_.total_steps),
+        100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps,
+        pps, static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
+        static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
+        learners_.size(), static_cast<double>(interval_.bytes_in) / secs / 1e6,
+        static_cast<double>(interval_.bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
+    std::fflush(stdout);
+  }
+  interval_ = Interval{};
+}
+
+wire::A3cCheckpoint Server::MakeCheckpoint() const {
+  wire::A3cCheckpoint c;
+  c.set_format_version(kA3cCheckpointFormat);
+  c.set_run_id(run_id_);
+  proto::ToWire(config_, c.mutable_config());
+  c.set_version(ps_.version());
+  c.mutable_params()->Assign(ps_.params().begin(), ps_.params().end());
+  c.mutable_rmsprop_v()->Assign(ps_.optimizer_state().begin(), ps_.optimizer_state().end());
+  proto::ToWire(obs_totals_, c.mutable_obs_totals());
+  c.set_env_steps(env_steps_);
+  c.set_episodes(episodes_);
+  c.set_elapsed_seconds(Elapsed());
+  c.set_best_eval_return(best_eval_);
+  c.set_wire_bytes_in(bytes_in_);
+  c.set_wire_bytes_out(bytes_out_);
+  c.set_next_eval_steps(next_eval_steps_);
+  c.set_next_learner_id(next_learner_id_);
+  const auto& hist = ps_.staleness_histogram();
+  c.mutable_staleness_histogram()->Assign(hist.begin(), hist.end());
+  c.set_pushes_applied(ps_.count(PushOutcome::kApplied));
+  c.set_pushes_stale(ps_.count(PushOutcome::kDroppedStale));
+  c.set_pushes_duplicate(ps_.count(PushOutcome::kDuplicate));
+  c.set_pushes_invalid(ps_.count(PushOutcome::kInvalid));
+  c.set_pushes_total(pushes_total_);
+  return c;
+}
+
+void Server::Checkpoint() {
+  last_checkpoint_ = Clock::now();
+  if (Status s = SaveA3cCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
+    spdlog::error("checkpoint failed: {}", s.message());
+  }
+}
+
+void Server::Poll(int timeout_ms) {
+  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+  proto::PollIn(items[0], timeout_ms);
+  proto::RawMessage m;
+  for (int k = 0; k < 1000; ++k) {
+    m = proto::RawMessage{};
+    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
+    if (st == proto::RecvStatus::kNone) break;
+    if (st == proto::RecvStatus::kBadFrames) {
+      bytes_in_ += m.bytes;
+      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
+      continue;
+    }
+    Handle(m);
+    if (Done()) break;
+  }
+}
+
+int Server::Run() {
+  if (!Start()) return 1;
+  g_stop.store(false);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
+               run_id_, endpoint_, options_.run_dir, model_.num_params());
+  MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
+  while (!Done() && !g_stop.load()) {
+    Poll(5);
+    Tick();
+  }
+  const bool finished = Done();
+  if (finished) {
+    // The run is over: learners leave, then the final evaluation.
+    for (const auto& [identity, l] : learners_) SendTo(identity, wire::BYE, wire::Bye{});
+    Report();
+    if (last_snapshot_steps_ != env_steps_) {
+      next_eval_steps_ = env_steps_;  // a final evaluation of the final parameters
+      MaybeSnapshotForEvaluation();
+    }
+    FinishEvaluations();
+  } else {
+    spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume", env_steps_);
+    FinishEvaluations();
+  }
+  Checkpoint();
+  g_finished.store(finished);
+  spdlog::info(
+      "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
+      "{} invalid); rejected messages: {}",
+      run_id_, finished ? "finished" : "stopped", env_steps_, pushes_total_,
+      ps_.count(PushOutcome::kApplied), ps_.count(PushOutcome::kDroppedStale),
+      ps_.count(PushOutcome::kDuplicate), ps_.count(PushOutcome::kInvalid), rejects_.Summary());
+  return 0;
+}
+
+}  // namespace
+
+void RequestA3cServerStop() { g_stop.store(true); }
+bool LastA3cRunFinished() { return g_finished.load(); }
+
+int RunA3cServer(const A3cServerOptions& options) {
+  Server s(options);
+  return s.Run();
+}
+
+}  // namespace strider::coordinator

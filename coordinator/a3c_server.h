@@ -1,0 +1,69 @@
+// The A3C parameter server: a ROUTER socket on the same transport as the ES
+// coordinator. Learners register with HELLO (algorithm A3C), pull the
+// parameters, then push gradients; each push is applied on its own by the
+// ParamServer's rules (versions, staleness bound and histogram, duplicates,
+// clipping, RMSProp with the learning-rate decay) and answered with the
+// current parameters and observation normaliser. The normaliser is built
+// from every learner's observation sums, merged here in push order.
+//
+// It finds dead learners by heartbeat, evaluates the noise-free policy every
+// eval_every_steps in a thread of its own (on a snapshot, while pushes go
+// on), writes a metrics row every 2 s and one per evaluation, TensorBoard
+// scalars, checkpoints every checkpoint_every_s and on SIGINT/SIGTERM, and
+// resumes from its latest checkpoint.
+//
+// Reproducibility: with one learner the run is a pure function of the config
+// (the learner always computes on the version its last push produced); with
+// several it depends on the order pushes arrive in, as A3C does.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/a3c_config.h"
+#include "proto/curve_keys.h"
+
+namespace strider::coordinator {
+
+struct A3cEvalResult {
+  double mean = 0, std = 0;
+  uint64_t steps = 0;  // env steps the evaluation took
+};
+
+// Runs eval_episodes noise-free episodes of the policy (the mean network's
+// parameters, common::Mlp layout) under the given normaliser. Called from the
+// server's evaluation thread; supplied by app/ (the episode runner lives in
+// worker/, which the coordinator does not depend on).
+using A3cEvaluator = std::function<A3cEvalResult(
+    const common::A3cConfig& config, const std::vector<float>& policy_params,
+    const std::vector<float>& obs_mean, const std::vector<float>& obs_std)>;
+
+struct A3cServerOptions {
+  std::string bind = "tcp://127.0.0.1:5555";
+  std::string run_dir = "runs/a3c";
+  bool resume = false;       // continue from run_dir's latest checkpoint
+  common::A3cConfig config;  // ignored on resume (the checkpoint's is used)
+  bool quiet = false;        // no status line
+  A3cEvaluator evaluate;     // none: no evaluations
+  // CURVE: the server's key pair and the learners' public keys it lets in
+  // (proto/security.h). Without it, only a loopback bind is allowed, unless
+  // `insecure`.
+  std::optional<proto::CurveServerKeys> curve;
+  bool insecure = false;
+  // Called once the socket is bound, with the actual endpoint.
+  std::function<void(const std::string& endpoint)> on_listening;
+};
+
+// Runs until total_steps env steps are done or a signal stops it. Returns
+// the process exit code (0 when done or stopped cleanly).
+int RunA3cServer(const A3cServerOptions& options);
+
+// Whether the last RunA3cServer in this process ran to the end.
+bool LastA3cRunFinished();
+
+// Asks a running server in this process to checkpoint and stop.
+void RequestA3cServerStop();
+
+}  // namespace strider::coordinator

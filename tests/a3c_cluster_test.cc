@@ -1,0 +1,209 @@
+// A3C end to end, with real processes over real ZeroMQ sockets: a one-learner
+// run is a pure function of its config and seed; a learner killed mid-run is
+// noticed and the run goes on with a learner that joins; a stopped parameter
+// server resumes from its checkpoint and its learners rejoin by themselves;
+// a seeded one-learner run's evaluation return improves; `strider evaluate`
+// runs an A3C checkpoint; an ES worker is refused with a clear message.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "coordinator/a3c_checkpoint.h"
+#include "tests/process.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::FreshDir;
+using testing::Process;
+
+std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// Small learners (2 environments x 8 steps per push), one-episode evaluations.
+std::vector<std::string> Run(uint64_t total_steps, uint64_t eval_every) {
+  return {"--algo",
+          "a3c",
+          "--seed",
+          "5",
+          "--total-steps",
+          std::to_string(total_steps),
+          "--envs-per-learner",
+          "2",
+          "--eval-every-steps",
+          std::to_string(eval_every),
+          "--eval-episodes",
+          "1"};
+}
+
+// A config file with fast failure detection and frequent checkpoints.
+std::string FastConfig(const std::string& dir) {
+  std::ofstream(dir + "/fast.toml") << "heartbeat_ms = 100\ncheckpoint_every_s = 1\n";
+  return dir + "/fast.toml";
+}
+
+coordinator::A3cCheckpointData Final(const std::string& dir) {
+  auto c = coordinator::LoadA3cCheckpoint(dir);
+  EXPECT_TRUE(c.ok()) << c.status().message();
+  return c.ok() ? *c : coordinator::A3cCheckpointData{};
+}
+
+std::string ParamBytes(const coordinator::A3cCheckpointData& c) {
+  return c.message.params().empty()
+             ? std::string("no parameters")
+             : std::string(reinterpret_cast<const char*>(c.message.params().data()),
+                           sizeof(float) * static_cast<size_t>(c.message.params_size()));
+}
+
+std::vector<nlohmann::json> Rows(const std::string& dir, const std::string& kind) {
+  std::ifstream in(dir + "/metrics.jsonl");
+  std::vector<nlohmann::json> rows;
+  for (std::string line; std::getline(in, line);) {
+    auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_object() && j.value("row", "") == kind) rows.push_back(j);
+  }
+  return rows;
+}
+
+std::string Train(const std::string& name, uint64_t total_steps, uint64_t eval_every) {
+  const std::string dir = FreshDir(name);
+  Process p(
+      With({"train", "--workers", "1", "--quiet", "--out", dir}, Run(total_steps, eval_every)),
+      dir + "/log");
+  EXPECT_EQ(p.Wait(180s), 0) << testing::ReadFile(dir + "/log");
+  return dir;
+}
+
+TEST(A3cCluster, OneLearnerRunIsAPureFunctionOfConfigAndSeed) {
+  const std::string a = Train("pure-a", 20000, 10000), b = Train("pure-b", 20000, 10000);
+  const auto ca = Final(a), cb = Final(b);
+  EXPECT_GE(ca.message.env_steps(), 20000u);
+  EXPECT_EQ(ca.message.env_steps(), cb.message.env_steps());
+  EXPECT_EQ(ca.message.version(), cb.message.version());
+  EXPECT_EQ(ParamBytes(ca), ParamBytes(cb));
+  // One learner: nothing is ever stale, every push is applied.
+  EXPECT_EQ(ca.message.pushes_applied(), ca.message.version());
+  EXPECT_EQ(ca.message.pushes_stale(), 0u);
+  EXPECT_EQ(ca.message.staleness_histogram(0), ca.message.pushes_applied());
+  // Evaluations at 0, 10,000 and 20,000 steps, the same in both runs.
+  const auto ea = Rows(a, "eval"), eb = Rows(b, "eval");
+  ASSERT_EQ(ea.size(), 3u);
+  ASSERT_EQ(eb.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(ea[k]["eval_return"], eb[k]["eval_return"]);
+  EXPECT_TRUE(std::filesystem::exists(a + "/checkpoints/best.pb"));
+  EXPECT_TRUE(std::filesystem::exists(a + "/config.toml"));
+}
+
+// Same seed, one learner: the noise-free policy after 150,000 steps walks
+// further than the initial one (deterministic, so the margin is not luck).
+TEST(A3cCluster, SeededOneLearnerRunImprovesItsEvaluation) {
+  const std::string dir = Train("improves", 150000, 150000);
+  const auto rows = Rows(dir, "eval");
+  ASSERT_EQ(rows.size(), 2u) << testing::ReadFile(dir + "/log");
+  const double before = rows[0]["eval_return"], after = rows[1]["eval_return"];
+  std::printf("evaluation return %.2f -> %.2f\n", before, after);
+  EXPECT_GT(after, before + 20);
+}
+
+// A parameter server alone, with learners started apart.
+struct Cluster {
+  std::string dir;
+  std::unique_ptr<Process> server;
+  std::string endpoint;
+  Cluster(const std::string& name, uint64_t total_steps) {
+    dir = FreshDir(name);
+    server = std::make_unique<Process>(With({"coordinator", "--bind", "tcp://127.0.0.1:*",
+                                             "--quiet", "--out", dir, "--config", FastConfig(dir)},
+                                            Run(total_steps, 0)),
+                                       dir + "/server.log");
+    endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  }
+  std::unique_ptr<Process> Learner(const std::string& name) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{"worker", "--algo", "a3c", "--connect", endpoint, "--name", name},
+        dir + "/" + name + ".log");
+  }
+  std::string Log() const { return testing::ReadFile(dir + "/server.log"); }
+  // Waits for a checkpoint past `steps` env steps.
+  bool WaitForSteps(uint64_t steps, std::chrono::milliseconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      auto c = coordinator::LoadA3cCheckpoint(dir);
+      if (c.ok() && c->message.env_steps() >= steps) return true;
+      std::this_thread::sleep_for(50ms);
+    }
+    return false;
+  }
+};
+
+TEST(A3cCluster, AKilledLearnerIsNoticedAndAJoiningOneCarriesOn) {
+  Cluster c("killed", 120000);
+  ASSERT_FALSE(c.endpoint.empty());
+  auto victim = c.Learner("victim");
+  auto survivor = c.Learner("survivor");
+  ASSERT_TRUE(c.WaitForSteps(10000, 60s)) << c.Log();
+  victim->Signal(SIGKILL);
+  std::this_thread::sleep_for(600ms);  // > 3 heartbeats of 100 ms
+  auto joiner = c.Learner("joiner");
+  ASSERT_EQ(c.server->Wait(180s), 0) << c.Log();
+  const std::string log = c.Log();
+  EXPECT_NE(log.find("learner victim is silent"), std::string::npos) << log;
+  EXPECT_NE(log.find("learner joiner joined as learner 2"), std::string::npos) << log;
+  EXPECT_EQ(survivor->Wait(10s), 0);  // left on the server's BYE
+  EXPECT_EQ(joiner->Wait(10s), 0);
+  const auto f = Final(c.dir);
+  EXPECT_GE(f.message.env_steps(), 120000u);
+  EXPECT_EQ(f.message.pushes_duplicate(), 0u);
+  EXPECT_EQ(f.message.pushes_invalid(), 0u);
+  EXPECT_NE(testing::ReadFile(c.dir + "/joiner.log").find("the server says the run is over"),
+            std::string::npos);
+
+  // The checkpoint is a policy `strider evaluate` runs.
+  Process eval({"evaluate", c.dir, "--episodes", "2", "--threads", "1"}, c.dir + "/eval.log");
+  EXPECT_EQ(eval.Wait(60s), 0) << testing::ReadFile(c.dir + "/eval.log");
+  EXPECT_NE(testing::ReadFile(c.dir + "/eval.log").find("A3C"), std::string::npos);
+}
+
+TEST(A3cCluster, AStoppedServerResumesAndItsLearnersRejoin) {
+  Cluster c("resume", 100000);
+  ASSERT_FALSE(c.endpoint.empty());
+  auto learner = c.Learner("learner");
+  ASSERT_TRUE(c.WaitForSteps(20000, 60s)) << c.Log();
+  c.server->Signal(SIGTERM);
+  ASSERT_EQ(c.server->Wait(30s), 0) << c.Log();
+  const auto stopped = Final(c.dir);
+  EXPECT_GE(stopped.message.env_steps(), 20000u);
+  EXPECT_LT(stopped.message.env_steps(), 100000u);
+  Process resumed(
+      {"coordinator", "--algo", "a3c", "--bind", c.endpoint, "--quiet", "--out", c.dir, "--resume"},
+      c.dir + "/server.log");
+  ASSERT_EQ(resumed.Wait(180s), 0) << c.Log();
+  EXPECT_EQ(learner->Wait(10s), 0) << testing::ReadFile(c.dir + "/learner.log");
+  const auto f = Final(c.dir);
+  EXPECT_GE(f.message.env_steps(), 100000u);
+  EXPECT_GT(f.message.version(), stopped.message.version());
+  EXPECT_EQ(f.message.run_id(), stopped.message.run_id());
+  EXPECT_NE(c.Log().find("resumed A3C run"), std::string::npos);
+  // No progress row lists more steps than a later one: the stopped tail was dropped.
+  const auto rows = Rows(c.dir, "progress");
+  for (size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_LE(rows[k - 1]["env_steps_total"].get<uint64_t>(),
+              rows[k]["env_steps_total"].get<uint64_t>());
+  }
+}
+
+TEST(A3cCluster, AnEsWorkerIsRefusedWithWhatToDo) {
+  Cluster c("refused", 1000000);
+  ASSERT_FALSE(c.endpoint.empty());
+  Process es({"worker", "--connect", c.endpoint, "--name", "es"}, c.dir + "/es.log");
+  EXPECT_EQ(es.Wait(30s), 2);
+  EXPECT_NE(testing::ReadFile(c.dir + "/es.log").find("--algo a3c"), std::string::npos);
+  c.server->Signal(SIGTERM);
+  EXPECT_EQ(c.server->Wait(30s), 0);
+}
+
+}  // namespace
+}  // namespace strider
