@@ -55,19 +55,46 @@ struct RunSummary {
   std::optional<uint64_t> steps_to[3];
 };
 
-// Runs `run` (a coordinator or server in this thread's process) and stops it
-// after `seconds` with `stop`.
+// The last metrics row's env steps and latest evaluation, for the progress line.
+std::string Progress(const std::string& dir) {
+  std::ifstream in(dir + "/metrics.jsonl");
+  double steps = 0;
+  std::optional<double> eval;
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_object()) continue;
+    steps = std::max(steps, j.value("env_steps_total", 0.0));
+    if (j.contains("eval_return") && j["eval_return"].is_number()) eval = j["eval_return"];
+  }
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.2fM env steps, last evaluation %s", steps / 1e6,
+                eval ? std::to_string(*eval).c_str() : "-");
+  return buf;
+}
+
+// Runs `run` (a coordinator or server in this process) and stops it after
+// `seconds` with `stop`, printing progress every 15 s.
 template <typename RunFn, typename StopFn>
-void RunFor(double seconds, RunFn run, StopFn stop) {
+void RunFor(const std::string& name, const std::string& dir, double seconds, RunFn run,
+            StopFn stop) {
   std::atomic<bool> done{false};
   std::thread t([&] {
     run();
     done.store(true);
   });
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto start = std::chrono::steady_clock::now();
+  const auto end = start + std::chrono::duration<double>(seconds);
+  auto next = start + std::chrono::seconds(15);
   // The run may end on its own (all generations / steps done) before the budget.
   while (!done.load() && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (std::chrono::steady_clock::now() >= next) {
+      next += std::chrono::seconds(15);
+      std::printf("      %s %3.0f/%.0f s: %s\n", name.c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                  seconds, Progress(dir).c_str());
+      std::fflush(stdout);
+    }
   }
   stop();
   t.join();
@@ -117,7 +144,7 @@ RunSummary RunEs(const CompareOptions& o) {
   LocalWorkers local;
   co.on_listening = [&](const std::string& ep) { local.Start(ep, o.workers, 1); };
   RunFor(
-      o.seconds, [&] { coordinator::RunEsCoordinator(co); },
+      "ES", co.run_dir, o.seconds, [&] { coordinator::RunEsCoordinator(co); },
       [] { coordinator::RequestCoordinatorStop(); });
   local.Reap(0);
   auto ckpt = coordinator::LoadCheckpoint(co.run_dir);
@@ -146,7 +173,7 @@ RunSummary RunA3c(const CompareOptions& o) {
     local.Start(ep, o.workers, 1, {"--algo", "a3c"});
   };
   RunFor(
-      o.seconds, [&] { coordinator::RunA3cServer(so); },
+      "A3C", so.run_dir, o.seconds, [&] { coordinator::RunA3cServer(so); },
       [] { coordinator::RequestA3cServerStop(); });
   local.Reap(0);
   auto ckpt = coordinator::LoadA3cCheckpoint(so.run_dir);

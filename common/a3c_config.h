@@ -24,7 +24,7 @@ struct A3cConfig {
   double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
   // --- Rollouts (each learner) ---
   uint64_t seed = 1;           // run seed: initial parameters, environment seeds, action noise
-  int envs_per_learner = 8;    // environments a learner steps side by side
+  int envs_per_learner = 16;   // environments a learner steps side by side
   int n_steps = 8;             // steps per environment per rollout (one push)
   double gamma = 0.99;         // discount
   double gae_lambda = 0.9;     // GAE; 1 = n-step returns

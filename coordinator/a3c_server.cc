@@ -25,6 +25,7 @@
 #include "coordinator/param_server.h"
 #include "coordinator/run_files.h"
 #include "coordinator/tensorboard_writer.h"
+#include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/security.h"
@@ -370,31 +371,12 @@ void Server::SendParams(const std::string& identity, uint64_t push_seq, bool app
 void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push) {
   ++pushes_total_;
   const int n = model_.num_params();
-  const uint64_t max_steps =
-      static_cast<uint64_t>(config_.envs_per_learner) * static_cast<uint64_t>(config_.n_steps);
   auto invalid = [&](const std::string& why) {
     Reject(proto::Reject::kInvalid, identity, "push from " + l.name + ": " + why);
     SendParams(identity, push.push_seq(), false);  // the learner goes on from the current state
   };
-  if (push.gradient_size() != n) {
-    return invalid("gradient has " + std::to_string(push.gradient_size()) + " entries, expected " +
-                   std::to_string(n));
-  }
-  if (push.steps() == 0 || push.steps() > max_steps) {
-    return invalid("steps " + std::to_string(push.steps()) + " outside [1, " +
-                   std::to_string(max_steps) + "]");
-  }
-  auto stats = proto::FromWire(push.obs_stats(), kObs);
+  auto stats = proto::ValidateA3cPush(config_, n, push);
   if (!stats.ok()) return invalid(stats.status().message());
-  if (stats->count != static_cast<double>(push.steps())) {
-    return invalid("observation count differs from the steps");
-  }
-  for (const auto& e : push.episodes()) {
-    if (!std::isfinite(e.ret()) || e.steps() == 0 || e.steps() > 100000) {
-      return invalid("an episode outcome is not finite or has no steps");
-    }
-  }
-  if (push.episodes_size() > static_cast<int>(max_steps)) return invalid("too many episodes");
   for (int k = 0; k < n; ++k) gradient_[static_cast<size_t>(k)] = push.gradient(k);
   const PushOutcome outcome =
       ps_.Apply(Push{identity, push.push_seq(), push.version(), gradient_}, LrScale());

@@ -1,13 +1,15 @@
 # fuzz/: one fuzz target per decoder of untrusted input (the coordinator's and
-# the workers' messages, checkpoints, config files, TensorBoard event files).
+# the workers' messages, checkpoints, config files, TensorBoard event files,
+# and A3C's: fuzz/a3c_fuzz.cc).
 # With STRIDER_FUZZ=ON (clang; scripts/fuzz.sh) they are libFuzzer programs
 # under ASan and UBSan. Otherwise they are linked with a replay driver
 # (replay_main.cc) and replay their seed corpus as CTest tests: the seeds that
 # fuzz_seeds writes from the current schemas, plus fuzz/corpus/<target>/
 # (checked-in text seeds and every input that once found a bug).
-set(STRIDER_FUZZ_TARGETS wire_coordinator wire_worker checkpoint config tfrecord)
+set(STRIDER_FUZZ_TARGETS wire_coordinator wire_worker checkpoint config tfrecord a3c)
 
-add_executable(fuzz_seeds make_seeds.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc)
+add_executable(fuzz_seeds make_seeds.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc
+               ${PROJECT_SOURCE_DIR}/app/a3c_config_file.cc)
 target_link_libraries(fuzz_seeds PRIVATE strider_coordinator tomlplusplus::tomlplusplus)
 
 set(all fuzz_seeds)
@@ -23,6 +25,8 @@ foreach(t ${STRIDER_FUZZ_TARGETS})
 endforeach()
 target_sources(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/app/config_file.cc)
 target_link_libraries(fuzz_config PRIVATE tomlplusplus::tomlplusplus)
+target_sources(fuzz_a3c PRIVATE ${PROJECT_SOURCE_DIR}/app/a3c_config_file.cc)
+target_link_libraries(fuzz_a3c PRIVATE tomlplusplus::tomlplusplus)
 add_custom_target(fuzz_all DEPENDS ${all})
 
 if(NOT STRIDER_FUZZ)

@@ -8,8 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include "app/a3c_config_file.h"
 #include "app/config_file.h"
+#include "common/a3c_shape.h"
 #include "common/policy_shape.h"
+#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
 #include "coordinator/tfrecord.h"
@@ -166,6 +169,51 @@ void TfRecordSeeds(Writer& w) {
   w.Put("tfrecord", "torn-last-record", std::string(1, '\0') + file.substr(0, file.size() - 3));
 }
 
+// fuzz/a3c_fuzz.cc's inputs: a mode byte, then a checkpoint, a config, a
+// push or parameters of its small run (hidden {4}, 1 walker, 4 steps).
+void A3cSeeds(Writer& w) {
+  common::A3cConfig c;
+  c.hidden = {4};
+  c.envs_per_learner = 1;
+  c.n_steps = 4;
+  const common::ActorCritic model(common::A3cShape(c));
+  const std::vector<float> params = model.InitParams(1);
+  wire::A3cCheckpoint ckpt;
+  ckpt.set_format_version(coordinator::kA3cCheckpointFormat);
+  ckpt.set_run_id(kRunId);
+  proto::ToWire(c, ckpt.mutable_config());
+  ckpt.mutable_params()->Assign(params.begin(), params.end());
+  for (size_t k = 0; k < params.size(); ++k) ckpt.add_rmsprop_v(1e-6);
+  common::ObsStats stats(common::kPolicyObsSize);
+  std::vector<float> obs(common::kPolicyObsSize, 0.25f);
+  for (int k = 0; k < 4; ++k) stats.Add(obs.data());
+  proto::ToWire(stats, ckpt.mutable_obs_totals());
+  for (int k = 0; k < c.max_staleness + 2; ++k) ckpt.add_staleness_histogram(k == 0 ? 3 : 0);
+  ckpt.set_version(3);
+  ckpt.set_pushes_applied(3);
+  w.Put("a3c", "checkpoint", std::string(1, '\0') + ckpt.SerializeAsString());
+  w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + app::A3cConfigToToml({}));
+  w.Put("a3c", "config-small.toml", std::string(1, '\1') + app::A3cConfigToToml(c));
+  wire::A3cPush push;
+  push.set_push_seq(1);
+  push.set_version(0);
+  for (size_t k = 0; k < params.size(); ++k) push.add_gradient(0.01f * ((k % 5) - 2.0f));
+  push.set_steps(4);
+  proto::ToWire(stats, push.mutable_obs_stats());
+  auto* e = push.add_episodes();
+  e->set_ret(-101.5);
+  e->set_steps(3);
+  w.Put("a3c", "push", std::string(1, '\2') + push.SerializeAsString());
+  wire::A3cParams p;
+  p.set_version(1);
+  p.mutable_params()->Assign(params.begin(), params.end());
+  for (int k = 0; k < common::kPolicyObsSize; ++k) {
+    p.add_obs_mean(0.1f * k);
+    p.add_obs_std(1.0f + 0.01f * k);
+  }
+  w.Put("a3c", "params", std::string(1, '\3') + p.SerializeAsString());
+}
+
 }  // namespace
 }  // namespace strider::fuzz
 
@@ -180,6 +228,7 @@ int main(int argc, char** argv) {
   strider::fuzz::CheckpointSeeds(w);
   strider::fuzz::ConfigSeeds(w);
   strider::fuzz::TfRecordSeeds(w);
+  strider::fuzz::A3cSeeds(w);
   std::printf("wrote %d seed inputs under %s\n", w.files(), argv[1]);
   return 0;
 }

@@ -13,7 +13,7 @@
 # fuzz/corpus/TARGET/ so that the CTest replay keeps it fixed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-TARGETS=(wire_coordinator wire_worker checkpoint config tfrecord)
+TARGETS=(wire_coordinator wire_worker checkpoint config tfrecord a3c)
 if [ "${1:-}" = "--list" ]; then printf '%s\n' "${TARGETS[@]}"; exit 0; fi
 if [ $# -lt 1 ]; then
   echo "usage: scripts/fuzz.sh TARGET [SECONDS] | --ci [RUNS] | --list" >&2

@@ -8,7 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <zmq.hpp>
+
+#include "common/a3c_shape.h"
+#include "common/normalizer.h"
 #include "coordinator/a3c_checkpoint.h"
+#include "proto/codec.h"
+#include "proto/convert.h"
 #include "tests/process.h"
 
 namespace strider {
@@ -24,7 +30,7 @@ std::vector<std::string> With(std::vector<std::string> a, const std::vector<std:
 }
 
 // Small learners (2 environments x 8 steps per push), one-episode evaluations.
-std::vector<std::string> Run(uint64_t total_steps, uint64_t eval_every) {
+std::vector<std::string> RunFlags(uint64_t total_steps, uint64_t eval_every) {
   return {"--algo",
           "a3c",
           "--seed",
@@ -71,7 +77,7 @@ std::vector<nlohmann::json> Rows(const std::string& dir, const std::string& kind
 std::string Train(const std::string& name, uint64_t total_steps, uint64_t eval_every) {
   const std::string dir = FreshDir(name);
   Process p(
-      With({"train", "--workers", "1", "--quiet", "--out", dir}, Run(total_steps, eval_every)),
+      With({"train", "--workers", "1", "--quiet", "--out", dir}, RunFlags(total_steps, eval_every)),
       dir + "/log");
   EXPECT_EQ(p.Wait(180s), 0) << testing::ReadFile(dir + "/log");
   return dir;
@@ -117,7 +123,7 @@ struct Cluster {
     dir = FreshDir(name);
     server = std::make_unique<Process>(With({"coordinator", "--bind", "tcp://127.0.0.1:*",
                                              "--quiet", "--out", dir, "--config", FastConfig(dir)},
-                                            Run(total_steps, 0)),
+                                            RunFlags(total_steps, 0)),
                                        dir + "/server.log");
     endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
   }
@@ -193,6 +199,155 @@ TEST(A3cCluster, AStoppedServerResumesAndItsLearnersRejoin) {
     EXPECT_LE(rows[k - 1]["env_steps_total"].get<uint64_t>(),
               rows[k]["env_steps_total"].get<uint64_t>());
   }
+}
+
+// CURVE applies to A3C as to ES: an allowed learner trains to the end; a
+// learner with an unknown key and one without CURVE never register and give up.
+TEST(A3cCluster, CurveLetsAllowedLearnersInAndNoOneElse) {
+  const std::string dir = FreshDir("curve");
+  for (const char* name : {"server", "allowed", "rogue"}) {
+    Process keygen({"keygen", "--out", dir + "/" + name}, dir + "/keygen.log");
+    ASSERT_EQ(keygen.Wait(10s), 0) << testing::ReadFile(dir + "/keygen.log");
+  }
+  Process server(
+      With({"coordinator", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out", dir + "/run",
+            "--curve-secret", dir + "/server.key", "--curve-allow", dir + "/allowed.pub"},
+           RunFlags(30000, 0)),
+      dir + "/server.log");
+  const std::string endpoint = testing::WaitForFile(dir + "/run/endpoint", 10s);
+  ASSERT_FALSE(endpoint.empty()) << testing::ReadFile(dir + "/server.log");
+  auto learner = [&](const std::string& name, const std::vector<std::string>& keys) {
+    return std::make_unique<Process>(With({"worker", "--algo", "a3c", "--connect", endpoint,
+                                           "--name", name, "--give-up-after-ms", "3000"},
+                                          keys),
+                                     dir + "/" + name + ".log");
+  };
+  auto rogue = learner(
+      "rogue", {"--curve-secret", dir + "/rogue.key", "--curve-server-key", dir + "/server.pub"});
+  auto plain = learner("plain", {});
+  auto allowed = learner("allowed", {"--curve-secret", dir + "/allowed.key", "--curve-server-key",
+                                     dir + "/server.pub"});
+  ASSERT_EQ(server.Wait(120s), 0) << testing::ReadFile(dir + "/server.log");
+  EXPECT_EQ(allowed->Wait(20s), 0) << testing::ReadFile(dir + "/allowed.log");
+  EXPECT_EQ(rogue->Wait(20s), 1) << testing::ReadFile(dir + "/rogue.log");
+  EXPECT_EQ(plain->Wait(20s), 1) << testing::ReadFile(dir + "/plain.log");
+  const std::string log = testing::ReadFile(dir + "/server.log");
+  EXPECT_NE(log.find("learner allowed joined"), std::string::npos) << log;
+  EXPECT_EQ(log.find("learner rogue joined"), std::string::npos) << log;
+  EXPECT_EQ(log.find("learner plain joined"), std::string::npos) << log;
+  EXPECT_GE(Final(dir + "/run").message.env_steps(), 30000u);
+  // The refusals are counted in the metrics.
+  const auto rows = Rows(dir + "/run", "progress");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_TRUE(rows.back()["auth"]["curve"].get<bool>());
+  EXPECT_GE(rows.back()["auth"]["denied"].get<uint64_t>(), 1u);
+}
+
+// A rogue client floods the parameter server during a one-learner run with
+// garbage, truncated, oversized, wrong-version, wrong-run and unexpected
+// messages, and (registered) pushes with a NaN gradient, from the future,
+// of the wrong size and replayed sequence numbers. The run's parameters end
+// bit-identical to an undisturbed run's, and every kind is counted.
+class Rogue {
+ public:
+  explicit Rogue(const std::string& endpoint) : socket_(ctx_, zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+  }
+  void Frames(const std::vector<std::string>& frames) {
+    for (size_t k = 0; k < frames.size(); ++k) {
+      socket_.send(zmq::buffer(frames[k]),
+                   k + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+    }
+  }
+  std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
+    wire::Header h;
+    h.set_protocol_version(version);
+    h.set_run_id(run_id);
+    h.set_kind(kind);
+    h.set_seq(++seq_);
+    return h.SerializeAsString();
+  }
+  // Registers as an A3C learner; returns the run id from WELCOME.
+  std::string Register() {
+    wire::Hello hello;
+    hello.set_worker_name("rogue");
+    hello.set_algorithm(wire::ALGO_A3C);
+    Frames({Header(wire::HELLO, ""), hello.SerializeAsString()});
+    for (int tries = 0; tries < 200; ++tries) {
+      zmq::message_t header, body;
+      if (!socket_.recv(header, zmq::recv_flags::dontwait)) {
+        std::this_thread::sleep_for(10ms);
+        continue;
+      }
+      (void)socket_.recv(body, zmq::recv_flags::dontwait);
+      wire::Header h;
+      wire::Welcome w;
+      if (h.ParseFromArray(header.data(), static_cast<int>(header.size())) &&
+          h.kind() == wire::WELCOME && w.ParseFromArray(body.data(), static_cast<int>(body.size())))
+        return w.run_id();
+    }
+    return "";
+  }
+
+ private:
+  zmq::context_t ctx_{1};
+  zmq::socket_t socket_;
+  uint64_t seq_ = 0;
+};
+
+TEST(A3cCluster, AFloodOfHostileMessagesChangesNothingAndIsCountedByKind) {
+  const uint64_t total = 40000;
+  const auto reference = Final(Train("flood-reference", total, 0));
+  Cluster c("flood", total);
+  ASSERT_FALSE(c.endpoint.empty());
+  auto learner = c.Learner("learner");
+  for (int k = 0; k < 500 && c.Log().find("joined as learner 0") == std::string::npos; ++k) {
+    std::this_thread::sleep_for(10ms);
+  }
+  Rogue rogue(c.endpoint);
+  const std::string run_id = rogue.Register();  // after the learner: it is learner 1
+  ASSERT_FALSE(run_id.empty()) << c.Log();
+  common::A3cConfig config;
+  config.hidden = {64, 64};
+  const int n = common::ActorCritic(common::A3cShape(config)).num_params();
+  auto push = [&](uint64_t seq, uint64_t version, float g0, int size) {
+    wire::A3cPush p;
+    p.set_push_seq(seq);
+    p.set_version(version);
+    for (int k = 0; k < size; ++k) p.add_gradient(k == 0 ? g0 : 0.0f);
+    p.set_steps(4);
+    common::ObsStats s(24);
+    s.count = 4;
+    proto::ToWire(s, p.mutable_obs_stats());
+    return p.SerializeAsString();
+  };
+  const int rounds = 50;
+  for (int r = 0; r < rounds; ++r) {
+    rogue.Frames({"\x01\x02garbage", "body"});                                      // garbage
+    rogue.Frames({"one frame only"});                                               // truncated
+    rogue.Frames({std::string(4096, 'x'), "body"});                                 // oversized
+    rogue.Frames({rogue.Header(wire::A3C_PULL, run_id, 99), ""});                   // wrong_version
+    rogue.Frames({rogue.Header(wire::A3C_PULL, "another-run"), ""});                // wrong_run
+    rogue.Frames({rogue.Header(wire::WORK_REQUEST, run_id), ""});                   // unexpected
+    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(1, 0, NAN, n)});       // invalid: NaN
+    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(2, 1u << 30, 0, n)});  // future
+    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(3, 0, 0, 7)});         // invalid: size
+    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(0, 0, 1e-3f, n)});     // duplicate
+  }
+  ASSERT_EQ(c.server->Wait(120s), 0) << c.Log();
+  const auto f = Final(c.dir);
+  EXPECT_EQ(ParamBytes(f), ParamBytes(reference));
+  EXPECT_EQ(f.message.env_steps(), reference.message.env_steps());
+  const auto rows = Rows(c.dir, "progress");
+  ASSERT_FALSE(rows.empty());
+  const auto& rej = rows.back()["rejected"];
+  for (const char* kind : {"garbage", "truncated", "oversized", "wrong_version", "wrong_run",
+                           "unexpected", "duplicate"}) {
+    EXPECT_GE(rej[kind].get<uint64_t>(), static_cast<uint64_t>(rounds)) << kind;
+  }
+  EXPECT_GE(rej["invalid"].get<uint64_t>(), 3u * rounds);
+  EXPECT_GE(f.message.pushes_duplicate(), static_cast<uint64_t>(rounds));
 }
 
 TEST(A3cCluster, AnEsWorkerIsRefusedWithWhatToDo) {

@@ -17,6 +17,7 @@
 #include <zmq.hpp>
 
 #include "common/a3c_shape.h"
+#include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/security.h"
@@ -124,20 +125,9 @@ void LearnerLoop::HandleWelcome(const wire::Welcome& w) {
 }
 
 void LearnerLoop::HandleParams(const wire::A3cParams& p) {
-  const int n = learner_->model().num_params();
-  bool ok = p.params_size() == n && p.obs_mean_size() == env::kObsSize &&
-            p.obs_std_size() == env::kObsSize;
-  for (int k = 0; ok && k < p.params_size(); ++k) {
-    ok = std::isfinite(p.params(k)) && std::abs(p.params(k)) <= common::kMaxAbsParam;
-  }
-  for (int k = 0; ok && k < p.obs_std_size(); ++k) {
-    ok = std::isfinite(p.obs_mean(k)) && std::isfinite(p.obs_std(k)) && p.obs_std(k) > 0;
-  }
-  if (!ok) {
+  if (auto err = proto::ValidateA3cParams(p, learner_->model().num_params())) {
     rejects_.Add(proto::Reject::kInvalid);
-    spdlog::warn(
-        "dropped parameters from the server (wrong sizes or non-finite values); pulling "
-        "again");
+    spdlog::warn("dropped parameters from the server ({}); pulling again", *err);
     return Send(wire::A3C_PULL, wire::A3cPull{});
   }
   params_.assign(p.params().begin(), p.params().end());
