@@ -1,7 +1,5 @@
 #include "app/a3c_config_file.h"
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "app/config_file.h"
@@ -17,13 +15,7 @@ const tk::Keys<C>& Keys() {
   static const tk::Keys<C> keys = {
       {"hardcore", tk::Bool(&C::hardcore)},
       {"hidden", tk::Layers(&C::hidden)},
-      {"initial_log_std",
-       [](const toml::node& n, C& c) -> std::optional<std::string> {
-         const auto v = n.value<double>();
-         if (!v) return "must be a number";
-         c.initial_log_std = *v;
-         return std::nullopt;
-       }},
+      {"initial_log_std", tk::Real(&C::initial_log_std)},
       {"seed", tk::Int(&C::seed)},
       {"envs_per_learner", tk::Int(&C::envs_per_learner)},
       {"n_steps", tk::Int(&C::n_steps)},
@@ -62,17 +54,9 @@ StatusOr<C> ParseA3cConfig(std::string_view text, const std::string& name, C bas
 }
 
 StatusOr<C> LoadA3cConfigFile(const std::string& path, C base) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return Status::Error("cannot read config " + path + ": " + ec.message());
-  if (size > kMaxConfigBytes) {
-    return Status::Error("config " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
-                         " bytes");
-  }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseA3cConfig(text.str(), path, std::move(base));
+  auto text = tk::ReadConfigText(path, kMaxConfigBytes);
+  if (!text.ok()) return text.status();
+  return ParseA3cConfig(*text, path, std::move(base));
 }
 
 std::string A3cConfigToToml(const C& c) {

@@ -38,7 +38,7 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
   if (!kind.ok()) return kind.status();
   if (*kind == coordinator::CheckpointKind::kA3c) return FromA3c(*file);
-  auto ckpt = coordinator::LoadCheckpoint(file->path);  // an ES checkpoint
+  auto ckpt = coordinator::ParseCheckpoint(file->bytes, file->path);
   if (!ckpt.ok()) return ckpt.status();
   auto config = proto::FromWire(ckpt->config());
   if (!config.ok()) return Status::Error("checkpoint " + path + ": " + config.status().message());

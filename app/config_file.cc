@@ -1,81 +1,35 @@
 #include "app/config_file.h"
 
-#include <filesystem>
-#include <fstream>
-#include <functional>
-#include <limits>
-#include <map>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include "app/toml_keys.h"
 
 namespace strider::app {
 namespace {
 
-using Setter = std::function<std::optional<std::string>(const toml::node&, common::EsConfig&)>;
+using C = common::EsConfig;
+namespace tk = toml_keys;
 
-template <typename T>
-Setter Int(T common::EsConfig::*field) {
-  return [field](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
-    // Integers only: toml++ converts a float like 4e22 to int64_t without a
-    // range check (undefined behaviour; found by fuzz/config_fuzz.cc).
-    const auto v = n.is_integer() ? n.value<int64_t>() : std::nullopt;
-    if (!v) return "must be an integer";
-    if (*v < 0) return "must not be negative";
-    // Not narrowed: 4294967298 must not become population 2.
-    if (static_cast<uint64_t>(*v) > static_cast<uint64_t>(std::numeric_limits<T>::max()))
-      return "must be at most " + std::to_string(std::numeric_limits<T>::max());
-    c.*field = static_cast<T>(*v);
-    return std::nullopt;
-  };
-}
-Setter Real(double common::EsConfig::*field) {
-  return [field](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
-    const auto v = n.value<double>();
-    if (!v) return "must be a number";
-    c.*field = *v;
-    return std::nullopt;
-  };
-}
-Setter Bool(bool common::EsConfig::*field) {
-  return [field](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
-    if (!n.is_boolean()) return "must be true or false";
-    c.*field = *n.value<bool>();
-    return std::nullopt;
-  };
-}
-
-const std::map<std::string, Setter>& Keys() {
-  static const std::map<std::string, Setter> keys = {
-      {"hardcore", Bool(&common::EsConfig::hardcore)},
-      {"history", Int(&common::EsConfig::history)},
-      {"max_episode_steps", Int(&common::EsConfig::max_episode_steps)},
-      {"hidden",
-       [](const toml::node& n, common::EsConfig& c) -> std::optional<std::string> {
-         const toml::array* a = n.as_array();
-         if (a == nullptr || a->empty() || a->size() > 8) return "must be a list of 1 to 8 sizes";
-         c.hidden.clear();
-         for (const auto& e : *a) {
-           const auto v = e.is_integer() ? e.value<int64_t>() : std::nullopt;
-           if (!v || *v < 1 || *v > 4096) return "sizes must be integers in [1, 4096]";
-           c.hidden.push_back(static_cast<int>(*v));
-         }
-         return std::nullopt;
-       }},
-      {"seed", Int(&common::EsConfig::seed)},
-      {"population", Int(&common::EsConfig::population)},
-      {"pairs_per_unit", Int(&common::EsConfig::pairs_per_unit)},
-      {"sigma", Real(&common::EsConfig::sigma)},
-      {"step_size", Real(&common::EsConfig::step_size)},
-      {"l2_coeff", Real(&common::EsConfig::l2_coeff)},
-      {"fall_penalty", Bool(&common::EsConfig::fall_penalty)},
-      {"adaptive_episode_cap", Bool(&common::EsConfig::adaptive_episode_cap)},
-      {"generations", Int(&common::EsConfig::generations)},
-      {"eval_every", Int(&common::EsConfig::eval_every)},
-      {"eval_episodes", Int(&common::EsConfig::eval_episodes)},
-      {"checkpoint_every", Int(&common::EsConfig::checkpoint_every)},
-      {"lease_ms", Int(&common::EsConfig::lease_ms)},
-      {"heartbeat_ms", Int(&common::EsConfig::heartbeat_ms)},
+const tk::Keys<C>& Keys() {
+  static const tk::Keys<C> keys = {
+      {"hardcore", tk::Bool(&C::hardcore)},
+      {"history", tk::Int(&C::history)},
+      {"max_episode_steps", tk::Int(&C::max_episode_steps)},
+      {"hidden", tk::Layers(&C::hidden)},
+      {"seed", tk::Int(&C::seed)},
+      {"population", tk::Int(&C::population)},
+      {"pairs_per_unit", tk::Int(&C::pairs_per_unit)},
+      {"sigma", tk::Real(&C::sigma)},
+      {"step_size", tk::Real(&C::step_size)},
+      {"l2_coeff", tk::Real(&C::l2_coeff)},
+      {"fall_penalty", tk::Bool(&C::fall_penalty)},
+      {"adaptive_episode_cap", tk::Bool(&C::adaptive_episode_cap)},
+      {"generations", tk::Int(&C::generations)},
+      {"eval_every", tk::Int(&C::eval_every)},
+      {"eval_episodes", tk::Int(&C::eval_episodes)},
+      {"checkpoint_every", tk::Int(&C::checkpoint_every)},
+      {"lease_ms", tk::Int(&C::lease_ms)},
+      {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
   };
   return keys;
 }
@@ -83,49 +37,19 @@ const std::map<std::string, Setter>& Keys() {
 }  // namespace
 
 StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsConfig c) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return Status::Error("cannot read config " + path + ": " + ec.message());
-  if (size > kMaxConfigBytes) {
-    return Status::Error("config " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
-                         " bytes");
-  }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseEsConfig(text.str(), path, std::move(c));
+  auto text = tk::ReadConfigText(path, kMaxConfigBytes);
+  if (!text.ok()) return text.status();
+  return ParseEsConfig(*text, path, std::move(c));
 }
 
 StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
                                          common::EsConfig c) {
-  if (text.size() > kMaxConfigBytes) {
-    return Status::Error("config " + path + " is larger than " + std::to_string(kMaxConfigBytes) +
-                         " bytes");
-  }
-  toml::table table;
-  try {  // this toml++ build reports syntax errors by exception; none escapes here
-    table = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << "config " << path << ":" << e.source().begin.line << ": " << e.description();
-    return Status::Error(msg.str());
-  }
-  for (const auto& [key, node] : table) {
-    const std::string k(key.str());
-    auto it = Keys().find(k);
-    if (it == Keys().end()) {
-      std::string known;
-      for (const auto& [name, setter] : Keys()) known += (known.empty() ? "" : ", ") + name;
-      return Status::Error("config " + path + ": unknown key '" + k + "'; known keys: " + known);
-    }
-    if (auto err = it->second(node, c)) {
-      return Status::Error("config " + path + ": " + k + " " + *err);
-    }
-  }
-  if (Status s = common::ValidateEsConfig(c); !s.ok()) {
+  auto parsed = tk::Apply(text, path, Keys(), std::move(c), kMaxConfigBytes);
+  if (!parsed.ok()) return parsed;
+  if (Status s = common::ValidateEsConfig(*parsed); !s.ok()) {
     return Status::Error(s.message() + " (in " + path + ")");
   }
-  return c;
+  return parsed;
 }
 
 std::string EsConfigToToml(const common::EsConfig& c) {

@@ -5,12 +5,16 @@
 // Shared by the ES and A3C configuration files.
 #pragma once
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -26,9 +30,14 @@ using Keys = std::map<std::string, Setter<C>>;
 template <typename C, typename T>
 Setter<C> Int(T C::*field) {
   return [field](const toml::node& n, C& c) -> std::optional<std::string> {
-    const auto v = n.value<int64_t>();
+    // Integers only: toml++ converts a float like 4e22 to int64_t without a
+    // range check (undefined behaviour; found by fuzz/config_fuzz.cc).
+    const auto v = n.is_integer() ? n.value<int64_t>() : std::nullopt;
     if (!v) return "must be an integer";
     if (*v < 0) return "must not be negative";
+    // Not narrowed: 4294967298 must not become population 2.
+    if (static_cast<uint64_t>(*v) > static_cast<uint64_t>(std::numeric_limits<T>::max()))
+      return "must be at most " + std::to_string(std::numeric_limits<T>::max());
     c.*field = static_cast<T>(*v);
     return std::nullopt;
   };
@@ -61,7 +70,7 @@ Setter<C> Layers(std::vector<int> C::*field) {
     if (a == nullptr || a->empty() || a->size() > 8) return "must be a list of 1 to 8 sizes";
     (c.*field).clear();
     for (const auto& e : *a) {
-      const auto v = e.value<int64_t>();
+      const auto v = e.is_integer() ? e.value<int64_t>() : std::nullopt;
       if (!v || *v < 1 || *v > 4096) return "sizes must be integers in [1, 4096]";
       (c.*field).push_back(static_cast<int>(*v));
     }
@@ -98,6 +107,21 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
       return Status::Error("config " + name + ": " + k + " " + *err);
   }
   return c;
+}
+
+// A config file's text, read with the size limit (errors name the file).
+inline StatusOr<std::string> ReadConfigText(const std::string& path, size_t max_bytes) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return Status::Error("cannot read config " + path + ": " + ec.message());
+  if (size > max_bytes) {
+    return Status::Error("config " + path + " is larger than " + std::to_string(max_bytes) +
+                         " bytes");
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace strider::app::toml_keys

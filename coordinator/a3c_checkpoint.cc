@@ -42,26 +42,6 @@ StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::
                        std::to_string(kA3cCheckpointFormat) + " (A3C)");
 }
 
-StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir) {
-  fs::path path = path_or_run_dir;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) path = path / "checkpoints" / "latest.pb";
-  const auto size = fs::file_size(path, ec);
-  if (ec) {
-    return Status::Error("cannot read checkpoint " + path.string() + ": " + ec.message() +
-                         "; pass a checkpoint file or a run folder holding checkpoints/latest.pb");
-  }
-  if (size > kMaxCheckpointBytes) {
-    return Status::Error("checkpoint " + path.string() + " is " + std::to_string(size) +
-                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  CheckpointBytes out{path.string(), std::string((std::istreambuf_iterator<char>(in)),
-                                                 std::istreambuf_iterator<char>())};
-  if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
-  return out;
-}
-
 StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name) {
   auto v = FormatVersion(bytes, name);
   if (!v.ok()) return v.status();

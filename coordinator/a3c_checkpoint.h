@@ -12,6 +12,7 @@
 #include "common/a3c_config.h"
 #include "common/normalizer.h"
 #include "common/status.h"
+#include "coordinator/run_files.h"
 #include "proto/checkpoint.pb.h"
 
 namespace strider::coordinator {
@@ -23,14 +24,6 @@ enum class CheckpointKind { kEs, kA3c };
 // Which algorithm's checkpoint `bytes` hold (from the format version alone;
 // full validation is the matching Parse*'s job).
 StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::string& name);
-
-// Reads a checkpoint file, or a run folder's checkpoints/latest.pb, with the
-// size limit: its path and bytes.
-struct CheckpointBytes {
-  std::string path;
-  std::string bytes;
-};
-StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir);
 
 // An A3C checkpoint, parsed and checked for consistency: a valid config,
 // parameters of the config's network size, finite values, a normaliser of 24

@@ -57,7 +57,7 @@ Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt
   return WriteFileAtomically((dir / "latest.pb").string(), bytes);
 }
 
-StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir) {
+StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir) {
   fs::path path = path_or_run_dir;
   std::error_code ec;
   if (fs::is_directory(path, ec)) path = path / "checkpoints" / "latest.pb";
@@ -71,9 +71,16 @@ StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir) 
                          " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
   }
   std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CheckpointBytes out{path.string(), std::string((std::istreambuf_iterator<char>(in)),
+                                                 std::istreambuf_iterator<char>())};
   if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
-  return ParseCheckpoint(bytes, path.string());
+  return out;
+}
+
+StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir) {
+  auto file = ReadCheckpointBytes(path_or_run_dir);
+  if (!file.ok()) return file.status();
+  return ParseCheckpoint(file->bytes, file->path);
 }
 
 StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name) {

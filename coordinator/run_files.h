@@ -20,7 +20,15 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
 
 // checkpoints/latest.pb, plus checkpoints/gen-NNNNNN.pb kept alongside.
 Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt);
-// Reads a checkpoint file (or a run folder's latest) with limits and checks.
+// Reads a checkpoint file, or a run folder's checkpoints/latest.pb, with the
+// size limit: its path and bytes (of either algorithm).
+struct CheckpointBytes {
+  std::string path;
+  std::string bytes;
+};
+StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir);
+
+// Reads an ES checkpoint file (or a run folder's latest) with limits and checks.
 StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir);
 // The same checks on a checkpoint's bytes; `name` labels the errors.
 StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name);

@@ -204,12 +204,18 @@ TEST(Netns, CutWorkerIsReplacedRejoinsAndTheRunIsBitIdentical) {
   // its link is cut (it keeps two in flight, and a unit takes ~0.3 s).
   start_worker("w3");
   ASSERT_GE(WaitFor(log, "worker w3 joined", 1, 30s), 0) << ReadFile(log);
-  std::this_thread::sleep_for(100ms);
+  // Its WELCOME handled (it asks for units right then), and time for them to
+  // arrive: on a quiet machine 100 ms after the join was sometimes too soon.
+  ASSERT_GE(WaitFor(dir + "/w3.log", "joined run", 1, 30s), 0) << ReadFile(dir + "/w3.log");
+  std::this_thread::sleep_for(150ms);
   ASSERT_TRUE(lab.SetLink("w3", false)) << ReadFile(ip_log);
   const auto cut = Clock::now();
+  // The others start once w3 is presumed dead: started at once, they took
+  // w3's units as backup copies at the generation's tail and finished them
+  // before the coordinator noticed (a quiet machine), leaving none to redo.
+  const double presumed_dead = WaitFor(log, "worker w3 is silent", 1, kCut);
   start_worker("w1");
   start_worker("w2");
-  const double presumed_dead = WaitFor(log, "worker w3 is silent", 1, kCut);
   std::this_thread::sleep_until(cut + kCut);
   ASSERT_TRUE(lab.SetLink("w3", true)) << ReadFile(ip_log);
   const double rejoined = WaitFor(log, "worker w3 joined", 2, 30s);

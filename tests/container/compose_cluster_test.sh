@@ -37,9 +37,9 @@ binary=$(readlink -f "$1")
 [ -x "$binary" ] || fail "no strider binary at $1: build it first (scripts/build.sh)"
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 
-# The run: a walking policy's episodes are long enough (about 3 s per
+# The run: a walking policy's episodes are long enough (about 1-3 s per
 # generation here) to scale and kill mid-run.
-generations=10
+generations=30
 run_flags=(--seed 11 --population 48 --generations "$generations" --eval-every 5)
 base_image=localhost/strider-base:bookworm
 
