@@ -133,7 +133,8 @@ double FinalEvaluation(const std::string& dir, int episodes) {
 }
 
 RunSummary RunEs(const CompareOptions& o) {
-  RunSummary s{.name = "ES"};
+  RunSummary s;
+  s.name = "ES";
   coordinator::CoordinatorOptions co;
   co.bind = "tcp://127.0.0.1:*";
   co.run_dir = o.out + "/es";
@@ -160,7 +161,8 @@ RunSummary RunEs(const CompareOptions& o) {
 }
 
 RunSummary RunA3c(const CompareOptions& o) {
-  RunSummary s{.name = "A3C"};
+  RunSummary s;
+  s.name = "A3C";
   coordinator::A3cServerOptions so;
   so.bind = "tcp://127.0.0.1:*";
   so.run_dir = o.out + "/a3c";

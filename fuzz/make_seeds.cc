@@ -197,7 +197,8 @@ void A3cSeeds(Writer& w) {
   wire::A3cPush push;
   push.set_push_seq(1);
   push.set_version(0);
-  for (size_t k = 0; k < params.size(); ++k) push.add_gradient(0.01f * ((k % 5) - 2.0f));
+  for (size_t k = 0; k < params.size(); ++k)
+    push.add_gradient(0.01f * (static_cast<float>(k % 5) - 2.0f));
   push.set_steps(4);
   proto::ToWire(stats, push.mutable_obs_stats());
   auto* e = push.add_episodes();
@@ -208,8 +209,8 @@ void A3cSeeds(Writer& w) {
   p.set_version(1);
   p.mutable_params()->Assign(params.begin(), params.end());
   for (int k = 0; k < common::kPolicyObsSize; ++k) {
-    p.add_obs_mean(0.1f * k);
-    p.add_obs_std(1.0f + 0.01f * k);
+    p.add_obs_mean(0.1f * static_cast<float>(k));
+    p.add_obs_std(1.0f + 0.01f * static_cast<float>(k));
   }
   w.Put("a3c", "params", std::string(1, '\3') + p.SerializeAsString());
 }
