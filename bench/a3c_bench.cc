@@ -193,10 +193,8 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
 
 double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps) {
   worker::A3cLearner learner(config, 0);
-  coordinator::ParamServerOptions po;
-  po.max_grad_norm = config.max_grad_norm;
-  po.optimizer.step_size = config.learning_rate;
-  coordinator::ParamServer server(learner.model().InitParams(config.seed), po);
+  coordinator::ParamServer server(learner.model().InitParams(config.seed),
+                                  coordinator::RulesOf(config));
   common::ObsStats total(common::kPolicyObsSize);
   common::ObsNormalizer norm(common::kPolicyObsSize);
   std::vector<double> params(server.params().begin(), server.params().end());

@@ -55,17 +55,6 @@ std::string NewRunId() {
   return buf;
 }
 
-ParamServerOptions ServerRules(const common::A3cConfig& c) {
-  ParamServerOptions o;
-  o.max_staleness = c.max_staleness;
-  o.weighting = c.stale_inverse_weighting ? StaleWeighting::kInverse : StaleWeighting::kNone;
-  o.max_grad_norm = c.max_grad_norm;
-  o.optimizer.step_size = c.learning_rate;
-  o.optimizer.rho = c.rmsprop_rho;
-  o.optimizer.epsilon = c.rmsprop_epsilon;
-  return o;
-}
-
 struct Learner {
   std::string name;
   uint64_t learner_id = 0;
@@ -98,7 +87,7 @@ class Server {
       : options_(o),
         config_(o.config),
         model_(common::A3cShape(o.config)),
-        ps_(model_.InitParams(o.config.seed), ServerRules(o.config)),
+        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)),
         socket_(context_, zmq::socket_type::router) {}
 
   int Run();
@@ -220,7 +209,7 @@ bool Server::Start() {
     const wire::A3cCheckpoint& m = ckpt->message;
     config_ = ckpt->config;
     model_ = common::ActorCritic(common::A3cShape(config_));
-    ps_ = ParamServer({m.params().begin(), m.params().end()}, ServerRules(config_));
+    ps_ = ParamServer({m.params().begin(), m.params().end()}, RulesOf(config_));
     const std::vector<uint64_t> counts = {m.pushes_applied(), m.pushes_stale(),
                                           m.pushes_duplicate(), m.pushes_invalid()};
     if (Status s =

@@ -4,6 +4,17 @@
 
 namespace strider::coordinator {
 
+ParamServerOptions RulesOf(const common::A3cConfig& c) {
+  ParamServerOptions o;
+  o.max_staleness = c.max_staleness;
+  o.weighting = c.stale_inverse_weighting ? StaleWeighting::kInverse : StaleWeighting::kNone;
+  o.max_grad_norm = c.max_grad_norm;
+  o.optimizer.step_size = c.learning_rate;
+  o.optimizer.rho = c.rmsprop_rho;
+  o.optimizer.epsilon = c.rmsprop_epsilon;
+  return o;
+}
+
 ParamServer::ParamServer(std::vector<float> params, ParamServerOptions options)
     : options_(options),
       params_(std::move(params)),

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/a3c_config.h"
 #include "common/rmsprop.h"
 #include "common/status.h"
 
@@ -30,6 +31,10 @@ struct ParamServerOptions {
   double max_grad_norm = 0.5;                        // clip each push to this L2 norm (0 = off)
   common::RmsPropOptions optimizer;
 };
+
+// The rules an A3C run's configuration sets (staleness bound and weighting,
+// clipping, RMSProp's step size, rho and epsilon).
+ParamServerOptions RulesOf(const common::A3cConfig& config);
 
 struct Push {
   std::string worker;

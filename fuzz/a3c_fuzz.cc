@@ -37,16 +37,6 @@ common::A3cConfig SmallRun() {
   return c;
 }
 
-coordinator::ParamServerOptions Rules(const common::A3cConfig& c) {
-  coordinator::ParamServerOptions o;
-  o.max_staleness = c.max_staleness;
-  o.max_grad_norm = c.max_grad_norm;
-  o.optimizer.step_size = c.learning_rate;
-  o.optimizer.rho = c.rmsprop_rho;
-  o.optimizer.epsilon = c.rmsprop_epsilon;
-  return o;
-}
-
 void CheckFinite(const std::vector<float>& v) {
   for (float x : v) STRIDER_FUZZ_CHECK(std::isfinite(x));
 }
@@ -61,7 +51,8 @@ void Checkpoint(std::string_view bytes) {
   const int n = common::ActorCritic(common::A3cShape(ckpt->config)).num_params();
   STRIDER_FUZZ_CHECK(m.params_size() == n);
   if (n > 200000) return;  // legitimate, only slow
-  coordinator::ParamServer ps({m.params().begin(), m.params().end()}, Rules(ckpt->config));
+  coordinator::ParamServer ps({m.params().begin(), m.params().end()},
+                              coordinator::RulesOf(ckpt->config));
   const Status s =
       ps.Restore(m.version(), {m.rmsprop_v().begin(), m.rmsprop_v().end()},
                  {m.staleness_histogram().begin(), m.staleness_histogram().end()},
@@ -115,7 +106,8 @@ void Push(std::string_view body) {
   CheckFinite(norm.std());
   // The rules: a non-finite gradient is refused; anything applied keeps the
   // parameters finite (pushes are clipped).
-  coordinator::ParamServer ps(common::ActorCritic(common::A3cShape(run)).InitParams(1), Rules(run));
+  coordinator::ParamServer ps(common::ActorCritic(common::A3cShape(run)).InitParams(1),
+                              coordinator::RulesOf(run));
   const std::vector<double> g(push.gradient().begin(), push.gradient().end());
   bool finite = true;
   for (double x : g) finite = finite && std::isfinite(x);
