@@ -244,7 +244,11 @@ void ZapAuthenticator::OnMonitor(zmq::socket_t& monitor) {
   if (value == ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC) crypto_n_.fetch_add(1);
   char code[16];
   std::snprintf(code, sizeof code, "0x%08x", value);
-  const char* why = value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH
+  // A client without CURVE that sees the server's greeting first may hang up
+  // before its own reaches us: that failure has no detail (value is errno).
+  const char* why = id == ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL
+                        ? "the connection closed mid-handshake (often a client without CURVE)"
+                    : value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH
                         ? "the client does not use CURVE"
                     : value == ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC
                         ? "its messages do not decrypt: the client has a wrong --curve-server-key"

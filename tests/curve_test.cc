@@ -318,7 +318,11 @@ TEST(CurveCluster, AllowedWorkersTrainWhileStrangersGetNothing) {
   EXPECT_GE(row["auth"]["allowed"].get<int>(), 2);
   EXPECT_GE(row["auth"]["denied"].get<int>(), 2) << row.dump();  // s1 and the rogue worker
   EXPECT_GE(row["auth"]["handshake_failed"].get<int>(), 3) << row.dump();
-  EXPECT_GE(row["auth"]["no_curve"].get<int>(), 2) << row.dump();          // s3 and plain
+  // s3 and plain fail their handshakes too. Which side sees the mechanism mismatch first is a
+  // race: when the client hangs up before its greeting reaches the coordinator, the failure
+  // carries no detail and is counted as "other", not "no_curve". Either way it is counted.
+  const int failed = row["auth"]["handshake_failed"].get<int>();
+  EXPECT_GE(failed - row["auth"]["wrong_server_key"].get<int>(), 2) << row.dump();
   EXPECT_GE(row["auth"]["wrong_server_key"].get<int>(), 1) << row.dump();  // s2
   EXPECT_NE(log.find("without CURVE"), std::string::npos) << log;
   for (const char* kind : {"garbage", "truncated", "unexpected", "invalid", "wrong_run"}) {
