@@ -7,6 +7,7 @@ add_library(strider_coordinator
   es_state.cc
   param_server.cc
   run_files.cc
+  server_socket.cc
   tensorboard_reader.cc
   tensorboard_writer.cc
   tfrecord.cc

@@ -13,23 +13,21 @@
 #include <future>
 #include <map>
 #include <optional>
-#include <random>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
-#include <zmq.hpp>
 
 #include "common/a3c_shape.h"
+#include "common/clock.h"
 #include "common/normalizer.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/param_server.h"
 #include "coordinator/run_files.h"
+#include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
-#include "proto/security.h"
-#include "proto/transport.h"
 
 namespace strider::coordinator {
 namespace {
@@ -43,17 +41,7 @@ constexpr int kObs = common::kPolicyObsSize;
 constexpr double kReportSeconds = 2.0;
 constexpr size_t kReturnWindow = 100;  // training episodes in the running mean
 
-int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
-      .count();
-}
-
-std::string NewRunId() {
-  std::random_device rd;
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
-  return buf;
-}
+using common::NowMs;
 
 struct Learner {
   std::string name;
@@ -76,7 +64,8 @@ struct EvalSnapshot {
 
 // Sums over one report interval.
 struct Interval {
-  uint64_t steps = 0, pushes = 0, bytes_in = 0, bytes_out = 0;
+  uint64_t steps = 0, pushes = 0;
+  uint64_t bytes_in0 = 0, bytes_out0 = 0;  // the socket's totals at its start
   double policy_loss = 0, value_loss = 0, entropy = 0;
   Clock::time_point start = Clock::now();
 };
@@ -87,8 +76,7 @@ class Server {
       : options_(o),
         config_(o.config),
         model_(common::A3cShape(o.config)),
-        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)),
-        socket_(context_, zmq::socket_type::router) {}
+        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)) {}
 
   int Run();
 
@@ -109,9 +97,16 @@ class Server {
   void Checkpoint();
   wire::A3cCheckpoint MakeCheckpoint() const;
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
-              bool fatal = false);
-  template <typename M>
-  void SendTo(const std::string& identity, wire::Kind kind, const M& body);
+              bool fatal = false) {
+    socket_.Reject(kind, identity, why, fatal);
+  }
+  void SendTo(const std::string& identity, wire::Kind kind,
+              const google::protobuf::MessageLite& body);
+  void StartInterval() {
+    interval_ = Interval{};
+    interval_.bytes_in0 = socket_.bytes_in();
+    interval_.bytes_out0 = socket_.bytes_out();
+  }
   double Elapsed() const {
     return elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
   }
@@ -135,20 +130,13 @@ class Server {
   ParamServer ps_;
   common::ObsStats obs_totals_{kObs};
   common::ObsNormalizer normalizer_{kObs};
-  zmq::context_t context_{1};
-  zmq::socket_t socket_;
-  // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
-  std::unique_ptr<proto::ZapAuthenticator> zap_;
-  proto::WireLimits limits_;
-  proto::RejectCounters rejects_;
-  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  ServerSocket socket_;
+  const proto::WireLimits& limits_ = socket_.limits();
   std::map<std::string, Learner> learners_;
-  std::string run_id_, endpoint_;
-  uint64_t seq_ = 0;
   std::vector<double> gradient_;  // scratch for a push's gradient in double
 
   // Counters (checkpointed).
-  uint64_t env_steps_ = 0, episodes_ = 0, bytes_in_ = 0, bytes_out_ = 0, pushes_total_ = 0;
+  uint64_t env_steps_ = 0, episodes_ = 0, pushes_total_ = 0;
   uint64_t next_eval_steps_ = 0, next_learner_id_ = 0;
   double elapsed_before_ = 0, best_eval_ = -1e300;
 
@@ -164,42 +152,14 @@ class Server {
   std::optional<TensorBoardWriter> tensorboard_;
 };
 
-template <typename M>
-void Server::SendTo(const std::string& identity, wire::Kind kind, const M& body) {
-  wire::Header h;
-  h.set_protocol_version(proto::kProtocolVersion);
-  h.set_run_id(run_id_);
-  h.set_kind(kind);
-  h.set_seq(++seq_);
-  const size_t n = proto::Send(socket_, &identity, h, body);
-  bytes_out_ += n;
-  interval_.bytes_out += n;
+void Server::SendTo(const std::string& identity, wire::Kind kind,
+                    const google::protobuf::MessageLite& body) {
+  socket_.Send(identity, kind, body);
   auto it = learners_.find(identity);
   if (it != learners_.end()) it->second.last_sent_ms = NowMs();
 }
 
-void Server::Reject(proto::Reject kind, const std::string& identity, const std::string& why,
-                    bool fatal) {
-  rejects_.Add(kind);
-  const uint64_t n = ++logged_[static_cast<int>(kind)];
-  if (n <= 5 || n % 1000 == 0) {
-    spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
-  }
-  if (fatal || kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
-    wire::Reject r;
-    r.set_reason(why);
-    r.set_fatal(fatal);
-    SendTo(identity, wire::REJECT, r);
-  }
-}
-
 bool Server::Start() {
-  if (Status s =
-          proto::CheckBindSecurity(options_.bind, options_.curve.has_value(), options_.insecure);
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
   if (options_.resume) {
     auto ckpt = LoadA3cCheckpoint(options_.run_dir);
     if (!ckpt.ok()) {
@@ -221,11 +181,10 @@ bool Server::Start() {
     }
     obs_totals_ = ckpt->obs_totals;
     normalizer_.Update(obs_totals_);
-    run_id_ = m.run_id();
+    socket_.set_run_id(m.run_id());
     env_steps_ = m.env_steps();
     episodes_ = m.episodes();
-    bytes_in_ = m.wire_bytes_in();
-    bytes_out_ = m.wire_bytes_out();
+    socket_.RestoreTraffic(m.wire_bytes_in(), m.wire_bytes_out());
     pushes_total_ = m.pushes_total();
     next_eval_steps_ = m.next_eval_steps();
     next_learner_id_ = m.next_learner_id();
@@ -235,33 +194,19 @@ bool Server::Start() {
       spdlog::error("cannot resume: {}", s.message());
       return false;
     }
-    spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", run_id_, env_steps_,
-                 ps_.version(), options_.run_dir);
+    spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket_.run_id(),
+                 env_steps_, ps_.version(), options_.run_dir);
   } else {
     if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
       spdlog::error("{}", s.message());
       return false;
     }
-    run_id_ = NewRunId();
+    socket_.set_run_id(NewRunId());
   }
-  proto::ConfigureSocket(socket_, limits_);
-  // ZMTP pings close connections whose peer went silent (a cut link, a
-  // SIGKILLed host), so that dead peers do not pile up in the socket.
-  socket_.set(zmq::sockopt::heartbeat_ivl, config_.heartbeat_ms);
-  socket_.set(zmq::sockopt::heartbeat_timeout, 3 * config_.heartbeat_ms);
-  if (options_.curve) {
-    auto zap = proto::SecureServer(context_, socket_, *options_.curve);
-    if (!zap.ok()) {
-      spdlog::error("cannot turn CURVE on: {}", zap.status().message());
-      return false;
-    }
-    zap_ = std::move(*zap);
-    spdlog::info("CURVE on: {} learner key(s) allowed", options_.curve->allowed.size());
-  }
-  try {
-    socket_.bind(options_.bind);
-  } catch (const zmq::error_t& e) {
-    spdlog::error("cannot bind {}: {}; pick a free port with --bind", options_.bind, e.what());
+  if (Status s = socket_.Bind(
+          {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"});
+      !s.ok()) {
+    spdlog::error("{}", s.message());
     return false;
   }
   if (!options_.resume) Checkpoint();  // the initial state, so a run can always resume
@@ -270,18 +215,15 @@ bool Server::Start() {
   } else {
     spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
   }
-  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
-  (void)WriteFileAtomically(options_.run_dir + "/endpoint", endpoint_ + "\n");
-  if (options_.on_listening) options_.on_listening(endpoint_);
+  socket_.Announce(options_.run_dir, options_.on_listening);
   gradient_.resize(static_cast<size_t>(model_.num_params()));
+  StartInterval();
   return true;
 }
 
 void Server::Handle(proto::RawMessage& m) {
-  bytes_in_ += m.bytes;
-  interval_.bytes_in += m.bytes;
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, limits_, run_id_, &h)) {
+  if (auto rej = proto::DecodeHeader(m.header, limits_, socket_.run_id(), &h)) {
     return Reject(rej->kind, m.identity, rej->message);
   }
   if (h.kind() == wire::HELLO) {
@@ -340,7 +282,7 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
   spdlog::info("learner {} joined as learner {} ({} connected)", l.name, l.learner_id,
                learners_.size());
   wire::Welcome welcome;
-  welcome.set_run_id(run_id_);
+  welcome.set_run_id(socket_.run_id());
   proto::ToWire(config_, welcome.mutable_a3c_config());
   welcome.set_learner_id(l.learner_id);
   SendTo(identity, wire::WELCOME, welcome);
@@ -416,6 +358,7 @@ void Server::Tick() {
     if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
     ++it;
   }
+  socket_.LogAuthFailures(now);
   CollectEvaluation(false);
   MaybeStartEvaluation();
   if (std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
@@ -533,6 +476,8 @@ void Server::Report() {
   }
   log_std /= common::kPolicyActionSize;
   const double elapsed = Elapsed();
+  const uint64_t bytes_in = socket_.bytes_in() - interval_.bytes_in0;
+  const uint64_t bytes_out = socket_.bytes_out() - interval_.bytes_out0;
 
   nlohmann::ordered_json j;
   j["row"] = "progress";
@@ -556,22 +501,12 @@ void Server::Report() {
   j["entropy"] = interval_.entropy / np;
   j["log_std"] = log_std;
   j["workers"] = learners_.size();
-  j["bytes_in"] = interval_.bytes_in;
-  j["bytes_out"] = interval_.bytes_out;
-  j["bytes_in_per_second"] = static_cast<double>(interval_.bytes_in) / secs;
-  j["bytes_out_per_second"] = static_cast<double>(interval_.bytes_out) / secs;
-  nlohmann::ordered_json rej;
-  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
-    rej[proto::RejectName(static_cast<proto::Reject>(k))] =
-        rejects_.count(static_cast<proto::Reject>(k));
-  }
-  j["rejected"] = rej;
-  const proto::ZapAuthenticator::Counts auth =
-      zap_ ? zap_->counts() : proto::ZapAuthenticator::Counts{};
-  j["auth"] = {{"curve", zap_ != nullptr},
-               {"allowed", auth.allowed},
-               {"denied", auth.denied},
-               {"handshake_failed", auth.handshake_failed}};
+  j["bytes_in"] = bytes_in;
+  j["bytes_out"] = bytes_out;
+  j["bytes_in_per_second"] = static_cast<double>(bytes_in) / secs;
+  j["bytes_out_per_second"] = static_cast<double>(bytes_out) / secs;
+  j["rejected"] = socket_.RejectsJson();
+  j["auth"] = socket_.AuthJson();
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     spdlog::error("metrics: {}", st.message());
   }
@@ -597,17 +532,17 @@ void Server::Report() {
         100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps,
         pps, static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
         static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
-        learners_.size(), static_cast<double>(interval_.bytes_in) / secs / 1e6,
-        static_cast<double>(interval_.bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
+        learners_.size(), static_cast<double>(bytes_in) / secs / 1e6,
+        static_cast<double>(bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
     std::fflush(stdout);
   }
-  interval_ = Interval{};
+  StartInterval();
 }
 
 wire::A3cCheckpoint Server::MakeCheckpoint() const {
   wire::A3cCheckpoint c;
   c.set_format_version(kA3cCheckpointFormat);
-  c.set_run_id(run_id_);
+  c.set_run_id(socket_.run_id());
   proto::ToWire(config_, c.mutable_config());
   c.set_version(ps_.version());
   c.mutable_params()->Assign(ps_.params().begin(), ps_.params().end());
@@ -617,8 +552,8 @@ wire::A3cCheckpoint Server::MakeCheckpoint() const {
   c.set_episodes(episodes_);
   c.set_elapsed_seconds(Elapsed());
   c.set_best_eval_return(best_eval_);
-  c.set_wire_bytes_in(bytes_in_);
-  c.set_wire_bytes_out(bytes_out_);
+  c.set_wire_bytes_in(socket_.bytes_in());
+  c.set_wire_bytes_out(socket_.bytes_out());
   c.set_next_eval_steps(next_eval_steps_);
   c.set_next_learner_id(next_learner_id_);
   const auto& hist = ps_.staleness_histogram();
@@ -639,21 +574,11 @@ void Server::Checkpoint() {
 }
 
 void Server::Poll(int timeout_ms) {
-  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
-  proto::PollIn(items[0], timeout_ms);
-  proto::RawMessage m;
-  for (int k = 0; k < 1000; ++k) {
-    m = proto::RawMessage{};
-    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
-    if (st == proto::RecvStatus::kNone) break;
-    if (st == proto::RecvStatus::kBadFrames) {
-      bytes_in_ += m.bytes;
-      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
-      continue;
-    }
+  socket_.Wait(timeout_ms);
+  socket_.Drain(1000, [this](proto::RawMessage& m) {
     Handle(m);
-    if (Done()) break;
-  }
+    return !Done();
+  });
 }
 
 int Server::Run() {
@@ -662,7 +587,7 @@ int Server::Run() {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
-               run_id_, endpoint_, options_.run_dir, model_.num_params());
+               socket_.run_id(), socket_.endpoint(), options_.run_dir, model_.num_params());
   MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
   while (!Done() && !g_stop.load()) {
     Poll(5);
@@ -687,9 +612,11 @@ int Server::Run() {
   spdlog::info(
       "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
       "{} invalid); rejected messages: {}",
-      run_id_, finished ? "finished" : "stopped", env_steps_, pushes_total_,
+      socket_.run_id(), finished ? "finished" : "stopped", env_steps_, pushes_total_,
       ps_.count(PushOutcome::kApplied), ps_.count(PushOutcome::kDroppedStale),
-      ps_.count(PushOutcome::kDuplicate), ps_.count(PushOutcome::kInvalid), rejects_.Summary());
+      ps_.count(PushOutcome::kDuplicate), ps_.count(PushOutcome::kInvalid),
+      socket_.rejects().Summary());
+  socket_.LogAuthSummary();
   return 0;
 }
 

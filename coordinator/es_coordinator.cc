@@ -1,27 +1,23 @@
 #include "coordinator/es_coordinator.h"
 
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <random>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
-#include <zmq.hpp>
 
+#include "common/clock.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
+#include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
 #include "coordinator/unit_scheduler.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
-#include "proto/security.h"
-#include "proto/transport.h"
 
 namespace strider::coordinator {
 namespace {
@@ -31,18 +27,7 @@ std::atomic<bool> g_finished{false};
 void OnSignal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
-
-int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
-      .count();
-}
-
-std::string NewRunId() {
-  std::random_device rd;
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
-  return buf;
-}
+using common::NowMs;
 
 struct WorkerInfo {
   std::string name;
@@ -54,8 +39,7 @@ struct WorkerInfo {
 
 class Coordinator {
  public:
-  explicit Coordinator(const CoordinatorOptions& o)
-      : options_(o), state_(o.config), socket_(context_, zmq::socket_type::router) {}
+  explicit Coordinator(const CoordinatorOptions& o) : options_(o), state_(o.config) {}
 
   int Run();
 
@@ -66,85 +50,49 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
-  void LogAuthFailures(int64_t now, bool force = false);
   void ServeWaiting();
   void FinishGeneration();
   void Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
   void SaveBest(const GenerationStats& s);
-  void Reject(proto::Reject kind, const std::string& identity, const std::string& why);
-  template <typename M>
-  void SendTo(const std::string& identity, wire::Kind kind, const M& body);
+  void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
+    socket_.Reject(kind, identity, why);
+  }
+  void SendTo(const std::string& identity, wire::Kind kind,
+              const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
 
   CoordinatorOptions options_;
   EsState state_;
   UnitScheduler scheduler_;
-  zmq::context_t context_{1};
-  zmq::socket_t socket_;
-  // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
-  std::unique_ptr<proto::ZapAuthenticator> zap_;
-  proto::ZapAuthenticator::Counts zap_logged_;  // counts already logged
-  int64_t zap_logged_ms_ = 0;
-  proto::WireLimits limits_;
-  proto::RejectCounters rejects_;
+  ServerSocket socket_;
+  const proto::WireLimits& limits_ = socket_.limits();
   std::map<std::string, WorkerInfo> workers_;
-  std::string run_id_;
-  std::string endpoint_;
-  uint64_t seq_ = 0;
 
   // Counters (checkpointed).
-  uint64_t env_steps_ = 0, episodes_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+  uint64_t env_steps_ = 0, episodes_ = 0;
   double elapsed_before_ = 0;  // seconds from earlier sessions of this run
   double best_eval_ = -1e300;
 
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
-  uint64_t generation_bytes_in_ = 0, generation_bytes_out_ = 0;
-  uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
-  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
+  uint64_t late_backup_results_ = 0;       // slower copies of backed-up units, dropped as expected
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
   std::optional<TensorBoardWriter> tensorboard_;  // none if its file could not be opened
 };
 
-template <typename M>
-void Coordinator::SendTo(const std::string& identity, wire::Kind kind, const M& body) {
-  wire::Header h;
-  h.set_protocol_version(proto::kProtocolVersion);
-  h.set_run_id(run_id_);
-  h.set_kind(kind);
-  h.set_seq(++seq_);
-  const size_t n = proto::Send(socket_, &identity, h, body);
-  bytes_out_ += n;
-  generation_bytes_out_ += n;
+void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
+                         const google::protobuf::MessageLite& body) {
+  socket_.Send(identity, kind, body);
   auto it = workers_.find(identity);
   if (it != workers_.end()) it->second.last_sent_ms = NowMs();
 }
 
-void Coordinator::Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
-  rejects_.Add(kind);
-  // The first few of each kind, then every 1000th: a flood must not flood the log.
-  const uint64_t n = ++logged_[static_cast<int>(kind)];
-  if (n <= 5 || n % 1000 == 0) {
-    spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
-  }
-  if (kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
-    wire::Reject r;
-    r.set_reason(why);
-    SendTo(identity, wire::REJECT, r);
-  }
-}
-
 bool Coordinator::Start() {
   const auto& c = options_.config;
-  if (Status s =
-          proto::CheckBindSecurity(options_.bind, options_.curve.has_value(), options_.insecure);
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
   if (options_.resume) {
     auto ckpt = LoadCheckpoint(options_.run_dir);
     if (!ckpt.ok()) {
@@ -162,25 +110,24 @@ bool Coordinator::Start() {
       spdlog::error("cannot resume: {}", *err);
       return false;
     }
-    run_id_ = ckpt->run_id();
+    socket_.set_run_id(ckpt->run_id());
     env_steps_ = ckpt->env_steps();
     episodes_ = ckpt->episodes();
     elapsed_before_ = ckpt->elapsed_seconds();
     best_eval_ = ckpt->best_eval_return();
-    bytes_in_ = ckpt->wire_bytes_in();
-    bytes_out_ = ckpt->wire_bytes_out();
+    socket_.RestoreTraffic(ckpt->wire_bytes_in(), ckpt->wire_bytes_out());
     if (Status s = TruncateMetrics(options_.run_dir, state_.generation()); !s.ok()) {
       spdlog::error("cannot resume: {}", s.message());
       return false;
     }
-    spdlog::info("resumed run {} at generation {} from {}", run_id_, state_.generation(),
+    spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
                  options_.run_dir);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
       return false;
     }
-    run_id_ = NewRunId();
+    socket_.set_run_id(NewRunId());
     if (!options_.init_from.empty()) {
       auto init = LoadCheckpoint(options_.init_from);
       if (!init.ok()) {
@@ -194,24 +141,10 @@ bool Coordinator::Start() {
       spdlog::info("warm start from {}", options_.init_from);
     }
   }
-  proto::ConfigureSocket(socket_, limits_);
-  // ZMTP pings close connections whose peer went silent (a cut link, a
-  // SIGKILLed host), so that dead peers do not pile up in the socket.
-  socket_.set(zmq::sockopt::heartbeat_ivl, options_.config.heartbeat_ms);
-  socket_.set(zmq::sockopt::heartbeat_timeout, 3 * options_.config.heartbeat_ms);
-  if (options_.curve) {
-    auto zap = proto::SecureServer(context_, socket_, *options_.curve);
-    if (!zap.ok()) {
-      spdlog::error("cannot turn CURVE on: {}", zap.status().message());
-      return false;
-    }
-    zap_ = std::move(*zap);
-    spdlog::info("CURVE on: {} worker key(s) allowed", options_.curve->allowed.size());
-  }
-  try {
-    socket_.bind(options_.bind);
-  } catch (const zmq::error_t& e) {
-    spdlog::error("cannot bind {}: {}; pick a free port with --bind", options_.bind, e.what());
+  if (Status s = socket_.Bind({options_.bind, options_.curve, options_.insecure,
+                               options_.config.heartbeat_ms, "worker"});
+      !s.ok()) {
+    spdlog::error("{}", s.message());
     return false;
   }
   if (!options_.resume) Checkpoint();  // generation 0's state, so a run can always resume
@@ -221,25 +154,21 @@ bool Coordinator::Start() {
   } else {
     spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
   }
-  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
-  // The actual endpoint, for scripts and tests that bind port *.
-  (void)WriteFileAtomically(options_.run_dir + "/endpoint", endpoint_ + "\n");
-  if (options_.on_listening) options_.on_listening(endpoint_);
+  socket_.Announce(options_.run_dir, options_.on_listening);
   return true;
 }
 
 void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
   generation_started_ = Clock::now();
-  generation_bytes_in_ = generation_bytes_out_ = 0;
+  generation_bytes_in0_ = socket_.bytes_in();
+  generation_bytes_out0_ = socket_.bytes_out();
   busy_seconds_ = 0;
 }
 
 void Coordinator::Handle(proto::RawMessage& m) {
-  bytes_in_ += m.bytes;
-  generation_bytes_in_ += m.bytes;
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, limits_, run_id_, &h)) {
+  if (auto rej = proto::DecodeHeader(m.header, limits_, socket_.run_id(), &h)) {
     return Reject(rej->kind, m.identity, rej->message);
   }
   auto it = workers_.find(m.identity);
@@ -249,11 +178,9 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return Reject(rej->kind, m.identity, rej->message);
     }
     if (hello.algorithm() != wire::ALGO_ES) {
-      wire::Reject r;
-      r.set_reason("this coordinator runs ES; start the worker without --algo a3c");
-      r.set_fatal(true);
-      rejects_.Add(proto::Reject::kUnexpected);
-      return SendTo(m.identity, wire::REJECT, r);
+      return socket_.Reject(proto::Reject::kUnexpected, m.identity,
+                            "this coordinator runs ES; start the worker without --algo a3c",
+                            /*fatal=*/true);
     }
     WorkerInfo& w = workers_[m.identity];
     w = WorkerInfo{};
@@ -261,7 +188,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
     w.last_seen_ms = NowMs();
     spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
     wire::Welcome welcome;
-    welcome.set_run_id(run_id_);
+    welcome.set_run_id(socket_.run_id());
     proto::ToWire(options_.config, welcome.mutable_config());
     return SendTo(m.identity, wire::WELCOME, welcome);
   }
@@ -346,29 +273,7 @@ void Coordinator::Tick() {
   if (const int n = scheduler_.ExpireLeases(now); n > 0) {
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
-  LogAuthFailures(now);
-}
-
-// Refused connections, at most every 5 s: a client without CURVE retries ~10
-// times a second.
-void Coordinator::LogAuthFailures(int64_t now, bool force) {
-  if (!zap_ || (!force && now - zap_logged_ms_ < 5000)) return;
-  const proto::ZapAuthenticator::Counts c = zap_->counts();
-  if (c.denied == zap_logged_.denied && c.handshake_failed == zap_logged_.handshake_failed) return;
-  if (c.denied != zap_logged_.denied) {
-    spdlog::warn("CURVE denied {} connection(s) since the last report ({} in all); latest: {}",
-                 c.denied - zap_logged_.denied, c.denied, zap_->last_denial());
-  }
-  if (c.handshake_failed != zap_logged_.handshake_failed) {
-    spdlog::warn(
-        "CURVE: {} failed handshake(s) since the last report ({} in all: {} without CURVE, {} "
-        "with a wrong server key, {} other); latest: {}",
-        c.handshake_failed - zap_logged_.handshake_failed, c.handshake_failed, c.no_curve,
-        c.wrong_server_key, c.handshake_failed - c.no_curve - c.wrong_server_key,
-        zap_->last_handshake_failure());
-  }
-  zap_logged_ = c;
-  zap_logged_ms_ = now;
+  socket_.LogAuthFailures(now);
 }
 
 void Coordinator::ServeWaiting() {
@@ -394,15 +299,15 @@ void Coordinator::ServeWaiting() {
 wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   wire::EsCheckpoint c;
   c.set_format_version(kCheckpointFormat);
-  c.set_run_id(run_id_);
+  c.set_run_id(socket_.run_id());
   state_.SaveTo(&c);
   c.set_env_steps(env_steps_);
   c.set_episodes(episodes_);
   c.set_elapsed_seconds(elapsed_before_ +
                         std::chrono::duration<double>(Clock::now() - started_).count());
   c.set_best_eval_return(best_eval_);
-  c.set_wire_bytes_in(bytes_in_);
-  c.set_wire_bytes_out(bytes_out_);
+  c.set_wire_bytes_in(socket_.bytes_in());
+  c.set_wire_bytes_out(socket_.bytes_out());
   return c;
 }
 
@@ -439,6 +344,8 @@ void Coordinator::FinishGeneration() {
       elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
   const double sps = static_cast<double>(s.train_steps + s.eval_steps) / gen_seconds;
   const bool new_best = s.eval_return && *s.eval_return > best_eval_;
+  const uint64_t bytes_in = socket_.bytes_in() - generation_bytes_in0_;
+  const uint64_t bytes_out = socket_.bytes_out() - generation_bytes_out0_;
   if (new_best) best_eval_ = *s.eval_return;
 
   nlohmann::ordered_json j;
@@ -457,22 +364,13 @@ void Coordinator::FinishGeneration() {
   j["units_reassigned"] = scheduler_.reassigned();
   j["units_backed_up"] = scheduler_.backups();
   j["late_backup_results"] = late_backup_results_;
-  j["bytes_in"] = generation_bytes_in_;
-  j["bytes_out"] = generation_bytes_out_;
+  j["bytes_in"] = bytes_in;
+  j["bytes_out"] = bytes_out;
   j["generation_seconds"] = gen_seconds;
   j["coordinator_busy_seconds"] = busy_seconds_;
   j["elapsed_seconds"] = elapsed;
-  nlohmann::ordered_json rej;
-  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
-    rej[proto::RejectName(static_cast<proto::Reject>(k))] =
-        rejects_.count(static_cast<proto::Reject>(k));
-  }
-  j["rejected"] = rej;
-  const proto::ZapAuthenticator::Counts auth =
-      zap_ ? zap_->counts() : proto::ZapAuthenticator::Counts{};
-  j["auth"] = {{"curve", zap_ != nullptr},  {"allowed", auth.allowed},
-               {"denied", auth.denied},     {"handshake_failed", auth.handshake_failed},
-               {"no_curve", auth.no_curve}, {"wrong_server_key", auth.wrong_server_key}};
+  j["rejected"] = socket_.RejectsJson();
+  j["auth"] = socket_.AuthJson();
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     spdlog::error("metrics: {}", st.message());
   }
@@ -484,9 +382,9 @@ void Coordinator::FinishGeneration() {
     if (s.eval_return) v.emplace_back("eval/return", static_cast<float>(*s.eval_return));
     v.emplace_back("perf/env_steps_per_second", static_cast<float>(sps));
     v.emplace_back("perf/bytes_in_per_second",
-                   static_cast<float>(static_cast<double>(generation_bytes_in_) / gen_seconds));
+                   static_cast<float>(static_cast<double>(bytes_in) / gen_seconds));
     v.emplace_back("perf/bytes_out_per_second",
-                   static_cast<float>(static_cast<double>(generation_bytes_out_) / gen_seconds));
+                   static_cast<float>(static_cast<double>(bytes_out) / gen_seconds));
     v.emplace_back("perf/generation_seconds", static_cast<float>(gen_seconds));
     v.emplace_back("run/env_steps_total", static_cast<float>(env_steps_));
     v.emplace_back("run/workers", static_cast<float>(AliveWorkers()));
@@ -504,8 +402,8 @@ void Coordinator::FinishGeneration() {
         "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
         static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return, s.min_return,
         s.eval_return ? eval : "              ", static_cast<unsigned long long>(env_steps_), sps,
-        AliveWorkers(), static_cast<double>(generation_bytes_in_) / 1e3,
-        static_cast<double>(generation_bytes_out_) / 1e3, elapsed);
+        AliveWorkers(), static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3,
+        elapsed);
     std::fflush(stdout);
   }
   if (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
@@ -516,21 +414,12 @@ void Coordinator::FinishGeneration() {
 }
 
 void Coordinator::Poll(int timeout_ms) {
-  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
-  proto::PollIn(items[0], timeout_ms);
+  socket_.Wait(timeout_ms);
   const auto t0 = Clock::now();
-  proto::RawMessage m;
-  for (int k = 0; k < 1000; ++k) {
-    m = proto::RawMessage{};
-    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
-    if (st == proto::RecvStatus::kNone) break;
-    if (st == proto::RecvStatus::kBadFrames) {
-      bytes_in_ += m.bytes;
-      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
-      continue;
-    }
+  socket_.Drain(1000, [this](proto::RawMessage& m) {
     Handle(m);
-  }
+    return true;
+  });
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
@@ -539,8 +428,8 @@ int Coordinator::Run() {
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  spdlog::info("coordinator of run {} listening on {}; run folder {}", run_id_, endpoint_,
-               options_.run_dir);
+  spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
+               socket_.endpoint(), options_.run_dir);
   while (!state_.finished() && !g_stop.load()) {
     StartGeneration();
     while (!scheduler_.done() && !g_stop.load()) {
@@ -560,14 +449,10 @@ int Coordinator::Run() {
   if (state_.finished()) {
     for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
   }
-  spdlog::info("run {} {} after generation {}; rejected messages: {}", run_id_,
-               state_.finished() ? "finished" : "stopped", state_.generation(), rejects_.Summary());
-  if (zap_) {
-    LogAuthFailures(NowMs(), true);
-    const auto c = zap_->counts();
-    spdlog::info("CURVE: {} connection(s) allowed, {} denied by key, {} failed handshakes",
-                 c.allowed, c.denied, c.handshake_failed);
-  }
+  spdlog::info("run {} {} after generation {}; rejected messages: {}", socket_.run_id(),
+               state_.finished() ? "finished" : "stopped", state_.generation(),
+               socket_.rejects().Summary());
+  socket_.LogAuthSummary();
   return 0;
 }
 

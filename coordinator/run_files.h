@@ -15,6 +15,10 @@ namespace strider::coordinator {
 inline constexpr uint32_t kCheckpointFormat = 1;
 inline constexpr size_t kMaxCheckpointBytes = 256u << 20;
 
+// A new run's id: 16 random hex digits. Workers send it with every message,
+// so that messages of another run (or an earlier one) are told apart.
+std::string NewRunId();
+
 // Writes `contents` to `path` atomically; creates the parent folder.
 Status WriteFileAtomically(const std::string& path, const std::string& contents);
 

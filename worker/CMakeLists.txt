@@ -5,6 +5,7 @@ add_library(strider_worker
   a3c_worker.cc
   episode_runner.cc
   es_worker.cc
+  server_link.cc
   unit_evaluator.cc
 )
 target_include_directories(strider_worker PUBLIC ${PROJECT_SOURCE_DIR})

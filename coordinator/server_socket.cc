@@ -1,0 +1,137 @@
+#include "coordinator/server_socket.h"
+
+#include <spdlog/spdlog.h>
+
+#include "common/clock.h"
+#include "coordinator/run_files.h"
+
+namespace strider::coordinator {
+
+ServerSocket::ServerSocket(const proto::WireLimits& limits)
+    : limits_(limits), socket_(context_, zmq::socket_type::router) {}
+
+Status ServerSocket::Bind(const ServerSocketOptions& o) {
+  if (Status s = proto::CheckBindSecurity(o.bind, o.curve.has_value(), o.insecure); !s.ok()) {
+    return s;
+  }
+  proto::ConfigureSocket(socket_, limits_);
+  // ZMTP pings close connections whose peer went silent (a cut link, a
+  // SIGKILLed host), so that dead peers do not pile up in the socket.
+  socket_.set(zmq::sockopt::heartbeat_ivl, static_cast<int>(o.heartbeat_ms));
+  socket_.set(zmq::sockopt::heartbeat_timeout, static_cast<int>(3 * o.heartbeat_ms));
+  if (o.curve) {
+    auto zap = proto::SecureServer(context_, socket_, *o.curve);
+    if (!zap.ok()) return Status::Error("cannot turn CURVE on: " + zap.status().message());
+    zap_ = std::move(*zap);
+    spdlog::info("CURVE on: {} {} key(s) allowed", o.curve->allowed.size(), o.peers);
+  }
+  try {
+    socket_.bind(o.bind);
+  } catch (const zmq::error_t& e) {
+    return Status::Error("cannot bind " + o.bind + ": " + e.what() +
+                         "; pick a free port with --bind");
+  }
+  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  return Status::Ok();
+}
+
+void ServerSocket::Announce(const std::string& run_dir,
+                            const std::function<void(const std::string&)>& on_listening) {
+  (void)WriteFileAtomically(run_dir + "/endpoint", endpoint_ + "\n");
+  if (on_listening) on_listening(endpoint_);
+}
+
+size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
+                          const google::protobuf::MessageLite& body) {
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_run_id(run_id_);
+  h.set_kind(kind);
+  h.set_seq(++seq_);
+  const size_t n = proto::Send(socket_, &identity, h, body);
+  bytes_out_ += n;
+  return n;
+}
+
+void ServerSocket::Reject(proto::Reject kind, const std::string& identity, const std::string& why,
+                          bool fatal) {
+  rejects_.Add(kind);
+  // The first few of each kind, then every 1000th: a flood must not flood the log.
+  const uint64_t n = ++logged_[static_cast<int>(kind)];
+  if (n <= 5 || n % 1000 == 0) {
+    spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
+  }
+  if (fatal || kind == proto::Reject::kUnexpected || kind == proto::Reject::kWrongRun) {
+    wire::Reject r;
+    r.set_reason(why);
+    r.set_fatal(fatal);
+    Send(identity, wire::REJECT, r);
+  }
+}
+
+void ServerSocket::Wait(int timeout_ms) {
+  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+  proto::PollIn(item, timeout_ms);
+}
+
+void ServerSocket::Drain(int max, const std::function<bool(proto::RawMessage&)>& handle) {
+  for (int k = 0; k < max; ++k) {
+    proto::RawMessage m;
+    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
+    if (st == proto::RecvStatus::kNone) return;
+    bytes_in_ += m.bytes;
+    if (st == proto::RecvStatus::kBadFrames) {
+      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
+      continue;
+    }
+    if (!handle(m)) return;
+  }
+}
+
+nlohmann::ordered_json ServerSocket::RejectsJson() const {
+  nlohmann::ordered_json j;
+  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
+    j[proto::RejectName(static_cast<proto::Reject>(k))] =
+        rejects_.count(static_cast<proto::Reject>(k));
+  }
+  return j;
+}
+
+nlohmann::ordered_json ServerSocket::AuthJson() const {
+  const proto::ZapAuthenticator::Counts c =
+      zap_ ? zap_->counts() : proto::ZapAuthenticator::Counts{};
+  return {{"curve", zap_ != nullptr}, {"allowed", c.allowed},
+          {"denied", c.denied},       {"handshake_failed", c.handshake_failed},
+          {"no_curve", c.no_curve},   {"wrong_server_key", c.wrong_server_key}};
+}
+
+// A client without CURVE retries ~10 times a second: hence the 5 s.
+void ServerSocket::LogAuthFailures(int64_t now, bool force) {
+  if (!zap_ || (!force && now - zap_logged_ms_ < 5000)) return;
+  const proto::ZapAuthenticator::Counts c = zap_->counts();
+  if (c.denied == zap_logged_.denied && c.handshake_failed == zap_logged_.handshake_failed) return;
+  if (c.denied != zap_logged_.denied) {
+    spdlog::warn("CURVE denied {} connection(s) since the last report ({} in all); latest: {}",
+                 c.denied - zap_logged_.denied, c.denied, zap_->last_denial());
+  }
+  if (c.handshake_failed != zap_logged_.handshake_failed) {
+    spdlog::warn(
+        "CURVE: {} failed handshake(s) since the last report ({} in all: {} without CURVE, {} "
+        "with a wrong server key, {} other); latest: {}",
+        c.handshake_failed - zap_logged_.handshake_failed, c.handshake_failed, c.no_curve,
+        c.wrong_server_key, c.handshake_failed - c.no_curve - c.wrong_server_key,
+        zap_->last_handshake_failure());
+  }
+  zap_logged_ = c;
+  zap_logged_ms_ = now;
+}
+
+void ServerSocket::LogAuthSummary() {
+  if (!zap_) return;
+  LogAuthFailures(common::NowMs(), /*force=*/true);
+  const auto c = zap_->counts();
+  spdlog::info("CURVE: {} connection(s) allowed, {} denied by key, {} failed handshakes", c.allowed,
+               c.denied, c.handshake_failed);
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,100 @@
+// The coordinator's end of the transport, one for the ES coordinator and the
+// A3C parameter server: a ROUTER socket bound under the bind-security rule,
+// with ZMTP pings and optional CURVE; messages framed with the run's header;
+// byte totals; rejected messages counted by kind (and a reply where the peer
+// can act on it) and logged without letting a flood flood the log.
+//
+//   ServerSocket s(limits);
+//   if (Status st = s.Bind({bind, curve, insecure, heartbeat_ms, "worker"}); !st.ok()) ...
+//   ... write the initial checkpoint ...
+//   s.Announce(run_dir, on_listening);         // run_dir/endpoint: the actual endpoint
+//   while (...) { s.Wait(5); s.Drain(1000, [&](proto::RawMessage& m) { ...; return true; }); }
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <zmq.hpp>
+
+#include "common/status.h"
+#include "proto/codec.h"
+#include "proto/curve_keys.h"
+#include "proto/security.h"
+#include "proto/transport.h"
+
+namespace strider::coordinator {
+
+struct ServerSocketOptions {
+  std::string bind;
+  std::optional<proto::CurveServerKeys> curve;
+  bool insecure = false;  // allow a non-loopback bind without CURVE
+  int64_t heartbeat_ms = 1000;
+  std::string peers = "worker";  // what the clients are called in log lines
+};
+
+class ServerSocket {
+ public:
+  explicit ServerSocket(const proto::WireLimits& limits = {});
+
+  // Checks the bind against the security rule, turns CURVE on if asked, binds.
+  // The error says what was wrong and how to fix it.
+  Status Bind(const ServerSocketOptions& options);
+  // Writes the actual endpoint (a bind to port * picks one) to
+  // run_dir/endpoint, for scripts and tests, and calls on_listening with it.
+  void Announce(const std::string& run_dir,
+                const std::function<void(const std::string&)>& on_listening);
+  const std::string& endpoint() const { return endpoint_; }
+
+  void set_run_id(std::string id) { run_id_ = std::move(id); }
+  const std::string& run_id() const { return run_id_; }
+  const proto::WireLimits& limits() const { return limits_; }
+
+  // Sends a message with the run's header; returns the bytes sent (0: dropped).
+  size_t Send(const std::string& identity, wire::Kind kind,
+              const google::protobuf::MessageLite& body);
+  // Counts a rejected message by kind and logs the first few of each kind, then
+  // every 1000th. Unexpected and wrong-run messages (and `fatal` ones) get a
+  // REJECT reply: the peer can register again, or must stop.
+  void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
+              bool fatal = false);
+
+  // Waits up to timeout_ms for input (a signal ends the wait early).
+  void Wait(int timeout_ms);
+  // Hands up to `max` received messages to `handle`, which returns false to
+  // stop early; wrongly framed ones are rejected as truncated.
+  void Drain(int max, const std::function<bool(proto::RawMessage&)>& handle);
+
+  // Traffic totals; they go into checkpoints and come back on resume.
+  uint64_t bytes_in() const { return bytes_in_; }
+  uint64_t bytes_out() const { return bytes_out_; }
+  void RestoreTraffic(uint64_t in, uint64_t out) { bytes_in_ = in, bytes_out_ = out; }
+
+  const proto::RejectCounters& rejects() const { return rejects_; }
+  // For a metrics row: {"garbage": n, ...} and {"curve": bool, "allowed": n, ...}.
+  nlohmann::ordered_json RejectsJson() const;
+  nlohmann::ordered_json AuthJson() const;
+  // Refused connections (CURVE only): at once, then at most every 5 s unless forced.
+  void LogAuthFailures(int64_t now_ms, bool force = false);
+  // The run's last words on refused connections (CURVE only).
+  void LogAuthSummary();
+
+ private:
+  proto::WireLimits limits_;
+  zmq::context_t context_{1};
+  zmq::socket_t socket_;
+  // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
+  std::unique_ptr<proto::ZapAuthenticator> zap_;
+  proto::ZapAuthenticator::Counts zap_logged_;  // counts already logged
+  int64_t zap_logged_ms_ = 0;
+  proto::RejectCounters rejects_;
+  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  std::string run_id_, endpoint_;
+  uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+};
+
+}  // namespace strider::coordinator

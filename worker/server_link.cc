@@ -1,0 +1,125 @@
+#include "worker/server_link.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include <spdlog/spdlog.h>
+
+#include "common/clock.h"
+#include "proto/security.h"
+
+namespace strider::worker {
+
+using common::NowMs;
+
+std::string DefaultWorkerName() {
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + ":" + std::to_string(getpid());
+}
+
+ServerLink::ServerLink(ServerLinkOptions options, std::function<void()> hello)
+    : o_(std::move(options)), hello_(std::move(hello)) {
+  last_contact_ms_ = NowMs();
+}
+
+void ServerLink::Connect() {
+  socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
+  proto::ConfigureSocket(*socket_, limits_);
+  if (o_.curve) proto::ApplyCurveClient(*socket_, *o_.curve);
+  socket_->connect(o_.connect);  // a new socket resolves the host name again
+  last_heard_ms_ = NowMs();
+  hello_();
+}
+
+void ServerLink::Send(wire::Kind kind, const google::protobuf::MessageLite& body) {
+  wire::Header h;
+  h.set_protocol_version(proto::kProtocolVersion);
+  h.set_run_id(run_id_);
+  h.set_kind(kind);
+  h.set_seq(++seq_);
+  proto::Send(*socket_, nullptr, h, body);
+  last_sent_ms_ = NowMs();
+}
+
+void ServerLink::Welcomed(const std::string& run_id) {
+  run_id_ = run_id;
+  backoff_ms_ = 100;
+}
+
+bool ServerLink::Drain(int timeout_ms, const std::function<bool(proto::RawMessage&)>& handle) {
+  zmq::pollitem_t item{socket_->handle(), 0, ZMQ_POLLIN, 0};
+  proto::PollIn(item, timeout_ms);
+  for (;;) {
+    proto::RawMessage m;
+    const auto st = proto::Receive(*socket_, false, &m);
+    if (st == proto::RecvStatus::kNone) return true;
+    if (st == proto::RecvStatus::kBadFrames) {
+      rejects_.Add(proto::Reject::kTruncated);
+      continue;
+    }
+    if (!handle(m)) return false;
+  }
+}
+
+ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Header* h) {
+  if (auto rej = proto::DecodeHeader(m.header, limits_, "", h)) {
+    rejects_.Add(rej->kind);
+    if (rej->kind == proto::Reject::kWrongVersion) {
+      spdlog::error("the {} speaks another protocol: {}", o_.server, rej->message);
+      return Header::kFatal;
+    }
+    spdlog::warn("dropped a message from the {}: {}", o_.server, rej->message);
+    return Header::kDropped;
+  }
+  last_heard_ms_ = last_contact_ms_ = NowMs();
+  reconnect_at_ms_ = 0;
+  return Header::kOk;
+}
+
+bool ServerLink::OnReject(const std::string& body) {
+  wire::Reject r;
+  (void)proto::DecodeBody(body, limits_, &r);
+  if (r.fatal()) {
+    spdlog::error("the {} refuses this worker: {}", o_.server, r.reason());
+    return true;
+  }
+  spdlog::warn("{} refused a message ({}); registering again", o_.server, r.reason());
+  hello_();
+  return false;
+}
+
+std::string ServerLink::CurveHint() const {
+  if (!o_.curve || !run_id_.empty()) return "";
+  return " (CURVE: if the " + o_.server +
+         " runs, check that --curve-server-key is its .pub and that this worker's .pub is in "
+         "its --curve-allow)";
+}
+
+bool ServerLink::Tick(int64_t hb) {
+  const int64_t now = NowMs();
+  if (now - last_sent_ms_ >= hb) Send(wire::HEARTBEAT, wire::Heartbeat{});
+  if (reconnect_at_ms_ == 0 && now - last_heard_ms_ > 3 * hb) {
+    if (o_.give_up_after_ms > 0 && now - last_contact_ms_ > o_.give_up_after_ms) {
+      spdlog::error("no {} at {} for {} ms: giving up{}", o_.server, o_.connect,
+                    now - last_contact_ms_, CurveHint());
+      return false;
+    }
+    // Half to all of the back-off, so that workers that lost the same server
+    // do not all come back in the same millisecond.
+    const int64_t delay =
+        backoff_ms_ / 2 + static_cast<int64_t>(rng_() % static_cast<uint32_t>(backoff_ms_ / 2 + 1));
+    spdlog::warn("{} at {} silent for {} ms: reconnecting in {} ms{}", o_.server, o_.connect,
+                 now - last_heard_ms_, delay, CurveHint());
+    reconnect_at_ms_ = now + delay;
+  }
+  if (reconnect_at_ms_ != 0 && now >= reconnect_at_ms_) {
+    reconnect_at_ms_ = 0;
+    backoff_ms_ = std::min(backoff_ms_ * 2, o_.max_backoff_ms);
+    Connect();
+  }
+  return true;
+}
+
+}  // namespace strider::worker

@@ -1,0 +1,94 @@
+// A worker's end of the transport, one for the ES worker and the A3C learner:
+// a DEALER connection to the coordinator (or parameter server) that sends
+// with the run's header and heartbeats; when the server goes silent for three
+// heartbeats it plans a new socket after a jittered exponential back-off (a
+// new socket resolves the host name again), and keeps listening on the old
+// one meanwhile: if ZeroMQ gets that one through by itself, no new one is made.
+//
+//   ServerLink link({connect, curve, max_backoff_ms, give_up_after_ms, "coordinator"},
+//                   [&] { link.Send(wire::HELLO, hello); });
+//   link.Connect();
+//   while (...) {
+//     if (!link.Drain(5, [&](proto::RawMessage& m) { ...; return true; })) break;
+//     if (!link.Tick(heartbeat_ms)) return 1;  // no server for give_up_after_ms
+//   }
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+
+#include <zmq.hpp>
+
+#include "proto/codec.h"
+#include "proto/curve_keys.h"
+#include "proto/transport.h"
+
+namespace strider::worker {
+
+struct ServerLinkOptions {
+  std::string connect;
+  std::optional<proto::CurveClientKeys> curve;  // none = plain TCP
+  int max_backoff_ms = 5000;                    // reconnect back-off ceiling
+  int give_up_after_ms = 0;                     // 0 = keep trying
+  std::string server = "coordinator";           // what the other end is called in log lines
+};
+
+// host:pid, the default name a worker gives itself in HELLO.
+std::string DefaultWorkerName();
+
+class ServerLink {
+ public:
+  // `hello` registers over a new socket: it sends HELLO through Send().
+  ServerLink(ServerLinkOptions options, std::function<void()> hello);
+
+  // A new socket, then hello().
+  void Connect();
+  void Send(wire::Kind kind, const google::protobuf::MessageLite& body);
+  const std::string& run_id() const { return run_id_; }
+  // On WELCOME: the run it names, and the back-off starts again from its floor.
+  void Welcomed(const std::string& run_id);
+
+  // Waits up to timeout_ms for input, then hands each message that arrived to
+  // `handle`; wrongly framed ones are counted and dropped. Returns false as
+  // soon as `handle` does.
+  bool Drain(int timeout_ms, const std::function<bool(proto::RawMessage&)>& handle);
+
+  enum class Header { kOk, kDropped, kFatal };
+  // Decodes a message's header; kOk also notes that the server is alive.
+  // kDropped: counted and logged; kFatal: a protocol version this worker does
+  // not speak (it should exit).
+  Header ReadHeader(const proto::RawMessage& m, wire::Header* header);
+  // A REJECT: logged; true if it is for good (the worker must exit 2),
+  // otherwise the worker registers again (hello()).
+  bool OnReject(const std::string& body);
+
+  // Heartbeats when nothing else was sent for heartbeat_ms, and plans and
+  // makes reconnects. False once give_up_after_ms passed without the server.
+  bool Tick(int64_t heartbeat_ms);
+
+  proto::RejectCounters& rejects() { return rejects_; }
+  const proto::WireLimits& limits() const { return limits_; }
+
+ private:
+  // Why a CURVE worker may never have heard from its server.
+  std::string CurveHint() const;
+
+  ServerLinkOptions o_;
+  std::function<void()> hello_;
+  zmq::context_t context_{1};
+  std::unique_ptr<zmq::socket_t> socket_;
+  proto::WireLimits limits_;
+  proto::RejectCounters rejects_;
+  std::string run_id_;
+  uint64_t seq_ = 0;
+  int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
+  int backoff_ms_ = 100;
+  int64_t reconnect_at_ms_ = 0;  // when to replace the socket; 0 = not planned
+  std::minstd_rand rng_{static_cast<uint32_t>(std::random_device{}())};
+};
+
+}  // namespace strider::worker
