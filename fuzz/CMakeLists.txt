@@ -1,6 +1,7 @@
 # fuzz/: one fuzz target per decoder of untrusted input (the coordinator's and
 # the workers' messages, checkpoints, config files, TensorBoard event files,
-# and A3C's: fuzz/a3c_fuzz.cc).
+# and A3C's: fuzz/a3c_fuzz.cc). Each defines fuzz::OneInput (fuzz_support.h);
+# fuzz_entry.cc is the entry point of them all.
 # With STRIDER_FUZZ=ON (clang; scripts/fuzz.sh) they are libFuzzer programs
 # under ASan and UBSan. Otherwise they are linked with a replay driver
 # (replay_main.cc) and replay their seed corpus as CTest tests: the seeds that
@@ -15,10 +16,10 @@ target_link_libraries(fuzz_seeds PRIVATE strider_coordinator tomlplusplus::tomlp
 set(all fuzz_seeds)
 foreach(t ${STRIDER_FUZZ_TARGETS})
   if(STRIDER_FUZZ)
-    add_executable(fuzz_${t} ${t}_fuzz.cc)
+    add_executable(fuzz_${t} ${t}_fuzz.cc fuzz_entry.cc)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(fuzz_${t} ${t}_fuzz.cc replay_main.cc)
+    add_executable(fuzz_${t} ${t}_fuzz.cc fuzz_entry.cc replay_main.cc)
   endif()
   target_link_libraries(fuzz_${t} PRIVATE strider_coordinator strider_worker)
   list(APPEND all fuzz_${t})

@@ -136,27 +136,24 @@ void Params(std::string_view body) {
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
-  if (size == 0) return 0;
+void OneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return;
   const std::string_view rest(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (data[0] % 4) {
     case 0:
-      fuzz::Checkpoint(rest);
+      Checkpoint(rest);
       break;
     case 1:
-      fuzz::Config(rest);
+      Config(rest);
       break;
     case 2:
-      fuzz::Push(rest);
+      Push(rest);
       break;
     default:
-      fuzz::Params(rest);
+      Params(rest);
       break;
   }
-  return 0;
 }
+
+}  // namespace strider::fuzz

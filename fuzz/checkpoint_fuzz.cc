@@ -79,41 +79,38 @@ void CheckRestored(const EsState& state, const wire::EsCheckpoint& ckpt) {
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
+void OneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const auto ckpt = coordinator::ParseCheckpoint(bytes, "fuzz.pb");
   if (!ckpt.ok()) {
     STRIDER_FUZZ_CHECK(!ckpt.status().message().empty());
-    return 0;
+    return;
   }
   STRIDER_FUZZ_CHECK(ckpt->format_version() == coordinator::kCheckpointFormat);
   const auto config = proto::FromWire(ckpt->config());
-  if (!config.ok()) return 0;
+  if (!config.ok()) return;
   // Valid but huge networks and populations are legitimate; they only cost
   // memory and time here, not coverage.
   const int n = common::Mlp(common::PolicyShape(*config)).num_params();
-  if (n > 100000 || config->population > 20000) return 0;
+  if (n > 100000 || config->population > 20000) return;
   const bool update = static_cast<int64_t>(n) * config->population <= 4000000;
 
   coordinator::EsState restored(*config);
   if (auto err = restored.RestoreFrom(*ckpt)) {
     STRIDER_FUZZ_CHECK(!err->empty());
   } else {
-    fuzz::CheckRestored(restored, *ckpt);
-    if (update && !restored.finished()) fuzz::CheckUpdate(restored);
+    CheckRestored(restored, *ckpt);
+    if (update && !restored.finished()) CheckUpdate(restored);
   }
   coordinator::EsState warm(*config);
   if (auto err = warm.WarmStartFrom(*ckpt)) {
     STRIDER_FUZZ_CHECK(!err->empty());
   } else {
     STRIDER_FUZZ_CHECK(warm.generation() == 0);
-    fuzz::CheckServes(warm);
-    if (update && !warm.finished()) fuzz::CheckUpdate(warm);
+    CheckServes(warm);
+    if (update && !warm.finished()) CheckUpdate(warm);
   }
-  return 0;
 }
+
+}  // namespace strider::fuzz

@@ -70,23 +70,19 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
+void OneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto config = app::ParseEsConfig(text, "fuzz.toml", common::EsConfig{});
   if (!config.ok()) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
-    return 0;
+    return;
   }
   STRIDER_FUZZ_CHECK(common::ValidateEsConfig(*config).ok());
   const toml::table table =
       toml::parse(text, std::string("fuzz.toml"));  // it parsed once: no throw
   for (const auto& [key, node] : table) {
-    const bool holds = fuzz::Holds(*config, std::string(key.str()), node);
+    const bool holds = Holds(*config, std::string(key.str()), node);
     if (!holds)
       std::fprintf(stderr, "key '%s' not held as written\n", std::string(key.str()).c_str());
     STRIDER_FUZZ_CHECK(holds);
@@ -96,5 +92,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   other.hidden = {1};
   const auto back = app::ParseEsConfig(app::EsConfigToToml(*config), "saved.toml", other);
   STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
-  return 0;
 }
+
+}  // namespace strider::fuzz

@@ -1,19 +1,20 @@
-// What the fuzz targets, their replay driver and the seed generator share:
-// the fixtures the targets decode against, the one-input layout of a
-// two-frame message, and the check that turns a broken invariant into a
-// crash (which libFuzzer reports with the input that caused it).
+// What the fuzz targets, their entry point, their replay driver and the seed
+// generator share: the function each target defines, the fixtures the
+// targets decode against, the one-input layout of a two-frame message, and
+// the checks that turn a broken invariant into a crash (which libFuzzer
+// reports with the input that caused it).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 
-#include <google/protobuf/stubs/logging.h>
-
 #include "common/es_config.h"
+#include "proto/codec.h"
 
 // Aborts when an invariant of an accepted or refused input does not hold.
 #define STRIDER_FUZZ_CHECK(cond)                                                        \
@@ -26,10 +27,14 @@
 
 namespace strider::fuzz {
 
-// Protobuf logs every string field that is not UTF-8; a fuzzer makes many.
-inline bool QuietProtobuf() {
-  google::protobuf::SetLogHandler(nullptr);
-  return true;
+// The target: one input, all of it (empty too). Each fuzz/*_fuzz.cc defines
+// it; fuzz_entry.cc is the libFuzzer entry point that calls it.
+void OneInput(const uint8_t* data, size_t size);
+
+// A wire decoder's refusal: a known kind, and a message.
+inline void CheckRejection(const std::optional<proto::Rejection>& rej) {
+  STRIDER_FUZZ_CHECK(static_cast<int>(rej->kind) >= 0 && rej->kind < proto::Reject::kCount);
+  STRIDER_FUZZ_CHECK(!rej->message.empty());
 }
 
 // The run id the coordinator target belongs to.

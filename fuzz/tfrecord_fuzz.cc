@@ -35,19 +35,15 @@ std::string FixCrcs(std::string b) {
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
-  if (size == 0) return 0;
+void OneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return;
   std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) bytes = fuzz::FixCrcs(std::move(bytes));
+  if (data[0] & 1) bytes = FixCrcs(std::move(bytes));
   const auto events = coordinator::ParseEventRecords(bytes, "fuzz.tfevents");
   if (!events.ok()) {
     STRIDER_FUZZ_CHECK(events.status().message().rfind("fuzz.tfevents: record ", 0) == 0);
-    return 0;
+    return;
   }
   std::string again;
   for (const tb::Event& e : *events) again += coordinator::FrameTfRecord(e.SerializeAsString());
@@ -56,5 +52,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (size_t k = 0; k < events->size(); ++k) {
     STRIDER_FUZZ_CHECK((*back)[k].SerializeAsString() == (*events)[k].SerializeAsString());
   }
-  return 0;
 }
+
+}  // namespace strider::fuzz

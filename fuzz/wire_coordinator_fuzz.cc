@@ -62,11 +62,6 @@ const Fixture& F() {
   return f;
 }
 
-void CheckRejection(const std::optional<proto::Rejection>& rej) {
-  STRIDER_FUZZ_CHECK(static_cast<int>(rej->kind) >= 0 && rej->kind < proto::Reject::kCount);
-  STRIDER_FUZZ_CHECK(!rej->message.empty());
-}
-
 void CheckAcceptedResult(const UnitSpec& unit, const wire::UnitResult& r,
                          const common::EsConfig& config) {
   const int per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
@@ -116,33 +111,30 @@ void HandleResult(std::string_view body) {
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
-  const fuzz::Frames frames = fuzz::SplitFrames(data, size);
+void OneInput(const uint8_t* data, size_t size) {
+  const Frames frames = SplitFrames(data, size);
   const proto::WireLimits limits;
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(frames.header, limits, fuzz::kRunId, &h)) {
-    fuzz::CheckRejection(rej);
-    return 0;
+  if (auto rej = proto::DecodeHeader(frames.header, limits, kRunId, &h)) {
+    CheckRejection(rej);
+    return;
   }
   STRIDER_FUZZ_CHECK(h.protocol_version() == proto::kProtocolVersion);
   STRIDER_FUZZ_CHECK(wire::Kind_IsValid(h.kind()) && h.kind() != wire::KIND_UNSPECIFIED);
-  STRIDER_FUZZ_CHECK(h.kind() == wire::HELLO || h.run_id() == fuzz::kRunId);
+  STRIDER_FUZZ_CHECK(h.kind() == wire::HELLO || h.run_id() == kRunId);
   switch (h.kind()) {
     case wire::HELLO: {
       wire::Hello hello;
-      if (auto rej = proto::DecodeBody(frames.body, limits, &hello)) fuzz::CheckRejection(rej);
+      if (auto rej = proto::DecodeBody(frames.body, limits, &hello)) CheckRejection(rej);
       break;
     }
     case wire::UNIT_RESULT:
-      fuzz::HandleResult(frames.body);
+      HandleResult(frames.body);
       break;
     default:  // HEARTBEAT, WORK_REQUEST and BYE carry nothing; the rest is refused
       break;
   }
-  return 0;
 }
+
+}  // namespace strider::fuzz

@@ -21,11 +21,6 @@
 namespace strider::fuzz {
 namespace {
 
-void CheckRejection(const std::optional<proto::Rejection>& rej) {
-  STRIDER_FUZZ_CHECK(static_cast<int>(rej->kind) >= 0 && rej->kind < proto::Reject::kCount);
-  STRIDER_FUZZ_CHECK(!rej->message.empty());
-}
-
 void HandleWelcome(std::string_view body) {
   wire::Welcome w;
   if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &w)) return CheckRejection(rej);
@@ -79,36 +74,33 @@ void HandleUnit(std::string_view body) {
 }
 
 }  // namespace
-}  // namespace strider::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace strider;
-  static const bool quiet = fuzz::QuietProtobuf();
-  (void)quiet;
-  const fuzz::Frames frames = fuzz::SplitFrames(data, size);
+void OneInput(const uint8_t* data, size_t size) {
+  const Frames frames = SplitFrames(data, size);
   const proto::WireLimits limits;
   wire::Header h;
   // A worker accepts any run id in the header and compares it itself.
   if (auto rej = proto::DecodeHeader(frames.header, limits, "", &h)) {
-    fuzz::CheckRejection(rej);
-    return 0;
+    CheckRejection(rej);
+    return;
   }
   STRIDER_FUZZ_CHECK(h.protocol_version() == proto::kProtocolVersion);
   STRIDER_FUZZ_CHECK(wire::Kind_IsValid(h.kind()) && h.kind() != wire::KIND_UNSPECIFIED);
   switch (h.kind()) {
     case wire::WELCOME:
-      fuzz::HandleWelcome(frames.body);
+      HandleWelcome(frames.body);
       break;
     case wire::WORK_UNIT:
-      fuzz::HandleUnit(frames.body);
+      HandleUnit(frames.body);
       break;
     case wire::REJECT: {
       wire::Reject r;
-      if (auto rej = proto::DecodeBody(frames.body, limits, &r)) fuzz::CheckRejection(rej);
+      if (auto rej = proto::DecodeBody(frames.body, limits, &r)) CheckRejection(rej);
       break;
     }
     default:  // HEARTBEAT and BYE carry nothing; the rest is counted as unexpected
       break;
   }
-  return 0;
 }
+
+}  // namespace strider::fuzz
