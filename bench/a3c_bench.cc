@@ -15,11 +15,10 @@
 #include "common/a3c_shape.h"
 #include "common/normalizer.h"
 #include "coordinator/a3c_server.h"
-#include "coordinator/param_server.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/transport.h"
-#include "worker/a3c_learner.h"
+#include "worker/local_a3c.h"
 
 namespace strider::bench {
 namespace {
@@ -192,23 +191,10 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
 }
 
 double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps) {
-  worker::A3cLearner learner(config, 0);
-  coordinator::ParamServer server(learner.model().InitParams(config.seed),
-                                  coordinator::RulesOf(config));
-  common::ObsStats total(common::kPolicyObsSize);
-  common::ObsNormalizer norm(common::kPolicyObsSize);
-  std::vector<double> params(server.params().begin(), server.params().end());
-  uint64_t done = 0, seq = 0;
+  worker::LocalA3c local(config);
+  uint64_t done = 0;
   const auto t0 = Clock::now();
-  while (done < steps) {
-    const auto r = learner.Rollout(params);
-    done += static_cast<uint64_t>(r.steps);
-    server.Apply(coordinator::Push{"baseline", ++seq, server.version(), r.gradient});
-    total.Merge(learner.TakeObsStats());
-    norm.Update(total);
-    learner.SetNormalizer(norm.mean(), norm.std());
-    params.assign(server.params().begin(), server.params().end());
-  }
+  while (done < steps) done += static_cast<uint64_t>(local.Step().rollout.steps);
   return static_cast<double>(done) / std::chrono::duration<double>(Clock::now() - t0).count();
 }
 

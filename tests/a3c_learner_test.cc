@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "common/es_seeds.h"
-#include "coordinator/param_server.h"
+#include "worker/local_a3c.h"
 
 namespace strider::worker {
 namespace {
@@ -48,27 +48,19 @@ TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
 // The first thing A2C learns on the walker is to stop falling at once: the
 // early episodes last about 100-200 steps, those after 200,000 steps many
 // hundreds. The bound (3x) leaves room for the run's ups and downs. The
-// server's normaliser is emulated: merged statistics published after every
+// learner pushes to the parameter server's rules in the same process
+// (LocalA3c), which publishes the merged statistics' normaliser after every
 // push, as the parameter server does.
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
   common::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
   c.envs_per_learner = 8;
-  A3cLearner learner(c, 0);
-  coordinator::ParamServerOptions po;
-  po.max_grad_norm = c.max_grad_norm;
-  po.optimizer.step_size = c.learning_rate;
-  coordinator::ParamServer server(learner.model().InitParams(1), po);
-  common::ObsStats total(24);
-  common::ObsNormalizer norm(24);
+  LocalA3c local(c);
   std::vector<int> lengths;
   for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
-    const auto r = learner.Rollout({server.params().begin(), server.params().end()});
+    const auto step = local.Step();
+    const auto& r = step.rollout;
     lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
-    ASSERT_EQ(server.Apply(coordinator::Push{"learner", u, server.version(), r.gradient}),
-              coordinator::PushOutcome::kApplied);
-    total.Merge(learner.TakeObsStats());
-    norm.Update(total);
-    learner.SetNormalizer(norm.mean(), norm.std());
+    ASSERT_EQ(step.outcome, coordinator::PushOutcome::kApplied);
   }
   ASSERT_GE(lengths.size(), 30u);
   auto mean = [](auto begin, auto end) {

@@ -1,0 +1,45 @@
+// One A3C learner and the parameter server's rules in one process, without
+// sockets: push by push what a one-learner run does (a rollout on the
+// server's current parameters, its gradient applied, the learner's
+// observation statistics merged into the server's totals and their
+// normaliser published back to the learner), without the run's learning-rate
+// schedule, evaluations or checkpoints. For tests and the A3C benchmark's
+// in-process baseline.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/a3c_config.h"
+#include "common/normalizer.h"
+#include "coordinator/param_server.h"
+#include "worker/a3c_learner.h"
+
+namespace strider::worker {
+
+class LocalA3c {
+ public:
+  // Learner 0 of `config`; the server starts from the model's
+  // InitParams(config.seed) under RulesOf(config).
+  explicit LocalA3c(const common::A3cConfig& config);
+
+  struct StepResult {
+    RolloutResult rollout;
+    coordinator::PushOutcome outcome;  // of its push
+  };
+  // One rollout and its push, then the normaliser published after it.
+  StepResult Step();
+
+  const A3cLearner& learner() const { return learner_; }
+  const coordinator::ParamServer& server() const { return server_; }
+
+ private:
+  A3cLearner learner_;
+  coordinator::ParamServer server_;
+  common::ObsStats total_;
+  common::ObsNormalizer norm_;
+  std::vector<double> params_;  // the server's, as the learner takes them
+  uint64_t seq_ = 0;
+};
+
+}  // namespace strider::worker
