@@ -45,12 +45,8 @@ const tk::Keys<C>& Keys() {
 }  // namespace
 
 StatusOr<C> ParseA3cConfig(std::string_view text, const std::string& name, C base) {
-  auto c = tk::Apply(text, name, Keys(), std::move(base), kMaxConfigBytes);
-  if (!c.ok()) return c;
-  if (Status s = common::ValidateA3cConfig(*c); !s.ok()) {
-    return Status::Error(s.message() + " (in " + name + ")");
-  }
-  return c;
+  return tk::ApplyValidated(text, name, Keys(), std::move(base), kMaxConfigBytes,
+                            common::ValidateA3cConfig);
 }
 
 StatusOr<C> LoadA3cConfigFile(const std::string& path, C base) {

@@ -44,12 +44,8 @@ StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsC
 
 StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
                                          common::EsConfig c) {
-  auto parsed = tk::Apply(text, path, Keys(), std::move(c), kMaxConfigBytes);
-  if (!parsed.ok()) return parsed;
-  if (Status s = common::ValidateEsConfig(*parsed); !s.ok()) {
-    return Status::Error(s.message() + " (in " + path + ")");
-  }
-  return parsed;
+  return tk::ApplyValidated(text, path, Keys(), std::move(c), kMaxConfigBytes,
+                            common::ValidateEsConfig);
 }
 
 std::string EsConfigToToml(const common::EsConfig& c) {

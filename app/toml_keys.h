@@ -109,6 +109,18 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
   return c;
 }
 
+// Apply, then `validate` on the result; a validation error names the file.
+template <typename C>
+StatusOr<C> ApplyValidated(std::string_view text, const std::string& name, const Keys<C>& keys, C c,
+                           size_t max_bytes, Status (*validate)(const C&)) {
+  auto parsed = Apply(text, name, keys, std::move(c), max_bytes);
+  if (!parsed.ok()) return parsed;
+  if (Status s = validate(*parsed); !s.ok()) {
+    return Status::Error(s.message() + " (in " + name + ")");
+  }
+  return parsed;
+}
+
 // A config file's text, read with the size limit (errors name the file).
 inline StatusOr<std::string> ReadConfigText(const std::string& path, size_t max_bytes) {
   std::error_code ec;
