@@ -2,7 +2,7 @@
 
 #include "app/a3c_config_file.h"
 #include "app/a3c_evaluator.h"
-#include "coordinator/run_files.h"
+#include "app/run_config.h"
 
 namespace strider::app {
 
@@ -24,23 +24,15 @@ void AddA3cFlags(CLI::App* cmd, A3cFlags* f) {
 }
 
 StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
-  common::A3cConfig c;
-  if (!es.config_file.empty()) {
-    auto loaded = LoadA3cConfigFile(es.config_file, c);
-    if (!loaded.ok()) return loaded.status();
-    c = *loaded;
-  }
-  if (es.seed) c.seed = *es.seed;
-  if (es.hardcore) c.hardcore = true;
-  if (es.eval_episodes) c.eval_episodes = *es.eval_episodes;
-  if (f.total_steps) c.total_steps = *f.total_steps;
-  if (f.eval_every_steps) c.eval_every_steps = *f.eval_every_steps;
-  if (f.envs_per_learner) c.envs_per_learner = *f.envs_per_learner;
-  if (f.n_steps) c.n_steps = *f.n_steps;
-  if (f.max_staleness) c.max_staleness = *f.max_staleness;
-  if (f.learning_rate) c.learning_rate = *f.learning_rate;
-  if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
-  return c;
+  return ResolveRunConfig(es, LoadA3cConfigFile, common::ValidateA3cConfig,
+                          [&f](common::A3cConfig& c) {
+                            if (f.total_steps) c.total_steps = *f.total_steps;
+                            if (f.eval_every_steps) c.eval_every_steps = *f.eval_every_steps;
+                            if (f.envs_per_learner) c.envs_per_learner = *f.envs_per_learner;
+                            if (f.n_steps) c.n_steps = *f.n_steps;
+                            if (f.max_staleness) c.max_staleness = *f.max_staleness;
+                            if (f.learning_rate) c.learning_rate = *f.learning_rate;
+                          });
 }
 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
@@ -60,14 +52,9 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
   o.resume = es.resume;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
-    auto config = ResolveA3cConfig(es, f);
+    auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, A3cConfigToToml);
     if (!config.ok()) return config.status();
     o.config = *config;
-    if (Status s =
-            coordinator::WriteFileAtomically(o.run_dir + "/config.toml", A3cConfigToToml(o.config));
-        !s.ok()) {
-      return s;
-    }
   }
   return o;
 }

@@ -1,7 +1,7 @@
 #include "app/es_flags.h"
 
 #include "app/config_file.h"
-#include "coordinator/run_files.h"
+#include "app/run_config.h"
 
 namespace strider::app {
 
@@ -30,36 +30,22 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
 }
 
 StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
-  common::EsConfig c;
-  if (!f.config_file.empty()) {
-    auto loaded = LoadEsConfigFile(f.config_file, c);
-    if (!loaded.ok()) return loaded.status();
-    c = *loaded;
-  }
-  if (f.seed) c.seed = *f.seed;
-  if (f.generations) c.generations = *f.generations;
-  if (f.population) c.population = *f.population;
-  if (f.history) c.history = *f.history;
-  if (f.eval_every) c.eval_every = *f.eval_every;
-  if (f.eval_episodes) c.eval_episodes = *f.eval_episodes;
-  if (f.sigma) c.sigma = *f.sigma;
-  if (f.step_size) c.step_size = *f.step_size;
-  if (f.hardcore) c.hardcore = true;
-  if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
-  return c;
+  return ResolveRunConfig(f, LoadEsConfigFile, common::ValidateEsConfig, [&f](common::EsConfig& c) {
+    if (f.generations) c.generations = *f.generations;
+    if (f.population) c.population = *f.population;
+    if (f.history) c.history = *f.history;
+    if (f.eval_every) c.eval_every = *f.eval_every;
+    if (f.sigma) c.sigma = *f.sigma;
+    if (f.step_size) c.step_size = *f.step_size;
+  });
 }
 
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& f) {
   coordinator::CoordinatorOptions co;
   if (!f.resume) {
-    auto config = ResolveEsConfig(f);
+    auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, EsConfigToToml);
     if (!config.ok()) return config.status();
     co.config = *config;
-    if (Status s =
-            coordinator::WriteFileAtomically(f.out + "/config.toml", EsConfigToToml(co.config));
-        !s.ok()) {
-      return s;
-    }
   }
   co.init_from = f.init_from;
   co.run_dir = f.out;

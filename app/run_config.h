@@ -1,0 +1,47 @@
+// A run's configuration as `strider train` and `strider coordinator` resolve
+// it, for ES (common::EsConfig) and A3C (common::A3cConfig) alike: the
+// defaults, then the --config file's keys, then the flags, validated; on a new
+// run also saved as RUN_DIR/config.toml.
+#pragma once
+
+#include <string>
+
+#include "app/es_flags.h"
+#include "common/status.h"
+#include "coordinator/run_files.h"
+
+namespace strider::app {
+
+// Defaults <- `load(shared.config_file, defaults)` <- the flags both
+// algorithms take (--seed, --hardcore, --eval-episodes) <- `apply_own_flags`,
+// then `validate`.
+template <typename Config, typename LoadFn, typename ApplyFn>
+StatusOr<Config> ResolveRunConfig(const EsFlags& shared, LoadFn load,
+                                  Status (*validate)(const Config&), ApplyFn apply_own_flags) {
+  Config c;
+  if (!shared.config_file.empty()) {
+    auto loaded = load(shared.config_file, c);
+    if (!loaded.ok()) return loaded.status();
+    c = *loaded;
+  }
+  if (shared.seed) c.seed = *shared.seed;
+  if (shared.hardcore) c.hardcore = true;
+  if (shared.eval_episodes) c.eval_episodes = *shared.eval_episodes;
+  apply_own_flags(c);
+  if (Status s = validate(c); !s.ok()) return s;
+  return c;
+}
+
+// A new run's resolved `config`, saved as RUN_DIR/config.toml; or its error.
+template <typename Config>
+StatusOr<Config> SaveNewRunConfig(StatusOr<Config> config, const std::string& run_dir,
+                                  std::string (*to_toml)(const Config&)) {
+  if (!config.ok()) return config;
+  if (Status s = coordinator::WriteFileAtomically(run_dir + "/config.toml", to_toml(*config));
+      !s.ok()) {
+    return s;
+  }
+  return config;
+}
+
+}  // namespace strider::app
