@@ -87,17 +87,11 @@ int RunCluster(const BenchClusterOptions& o) {
     const double base_seconds = TotalSeconds(base, 2);
     for (int workers : {1, 2}) {
       coordinator::CoordinatorOptions co;
-      co.bind = "tcp://127.0.0.1:*";
-      co.run_dir = o.out + "/workers-" + std::to_string(workers);
-      std::filesystem::remove_all(co.run_dir);
-      co.quiet = true;
       co.config = config;
       co.init_from = o.init_from;
-      LocalWorkers local;
-      co.on_listening = [&](const std::string& ep) { local.Start(ep, workers, 1); };
-      coordinator::RunEsCoordinator(co);
-      local.Reap();
-      const auto rows = bench::ReadGenerationFigures(co.run_dir, 0);
+      const std::string dir = o.out + "/workers-" + std::to_string(workers);
+      RunLocalCluster(co, dir, workers, {}, 5000, coordinator::RunEsCoordinator);
+      const auto rows = bench::ReadGenerationFigures(dir, 0);
       const auto f = bench::MedianFigures({rows.begin() + 2, rows.end()});
       eff[workers].push_back(base_seconds / (workers * TotalSeconds(rows, 2)));
       sps[workers].push_back(f.steps_per_second);

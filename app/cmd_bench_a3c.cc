@@ -76,18 +76,10 @@ int RunThroughput(const ThroughputOptions& o) {
     std::printf("  rep %d: one learner, no transport: %.0f steps/s\n", rep + 1, base.back());
     for (int workers : {1, 2}) {
       coordinator::A3cServerOptions so;
-      so.bind = "tcp://127.0.0.1:*";
-      so.run_dir = o.out + "/workers-" + std::to_string(workers);
-      std::filesystem::remove_all(so.run_dir);
-      so.quiet = true;
       so.config = config;
-      LocalWorkers local;
-      so.on_listening = [&](const std::string& ep) {
-        local.Start(ep, workers, 1, {"--algo", "a3c"});
-      };
-      coordinator::RunA3cServer(so);
-      local.Reap();
-      sps[workers].push_back(bench::A3cRunStepsPerSecond(so.run_dir));
+      const std::string dir = o.out + "/workers-" + std::to_string(workers);
+      RunLocalCluster(so, dir, workers, {"--algo", "a3c"}, 5000, coordinator::RunA3cServer);
+      sps[workers].push_back(bench::A3cRunStepsPerSecond(dir));
       eff[workers].push_back(sps[workers].back() / (workers * base.back()));
       std::printf("  rep %d, %d worker(s): %.0f steps/s, efficiency %5.1f%%\n", rep + 1, workers,
                   sps[workers].back(), 100.0 * eff[workers].back());

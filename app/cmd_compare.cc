@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -35,8 +34,6 @@
 
 namespace strider::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct CompareOptions {
   double seconds = 600;  // wall-clock budget of each run
@@ -132,62 +129,57 @@ double FinalEvaluation(const std::string& dir, int episodes) {
   return sum / static_cast<double>(returns.size());
 }
 
-RunSummary RunEs(const CompareOptions& o) {
+// One algorithm's run for the budget and its figures: `so` (its options,
+// with the seed set here) in OUT/`folder`, served by `run` and stopped by
+// `stop`; `totals` reads the time, steps, updates and bytes from the run's
+// checkpoint.
+template <typename ServerOptions, typename RunFn, typename StopFn, typename TotalsFn>
+RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const std::string& folder,
+                        ServerOptions so, const std::vector<std::string>& worker_args, RunFn run,
+                        StopFn stop, TotalsFn totals) {
   RunSummary s;
-  s.name = "ES";
-  coordinator::CoordinatorOptions co;
-  co.bind = "tcp://127.0.0.1:*";
-  co.run_dir = o.out + "/es";
-  co.quiet = true;
-  co.config.seed = o.seed;
-  co.config.generations = 1000000;  // the budget ends the run
-  fs::remove_all(co.run_dir);
-  LocalWorkers local;
-  co.on_listening = [&](const std::string& ep) { local.Start(ep, o.workers, 1); };
-  RunFor(
-      "ES", co.run_dir, o.seconds, [&] { coordinator::RunEsCoordinator(co); },
-      [] { coordinator::RequestCoordinatorStop(); });
-  local.Reap(0);
-  auto ckpt = coordinator::LoadCheckpoint(co.run_dir);
-  if (ckpt.ok()) {
-    s.seconds = ckpt->elapsed_seconds();
-    s.env_steps = ckpt->env_steps();
-    s.updates = ckpt->generation();
-    s.bytes = ckpt->wire_bytes_in() + ckpt->wire_bytes_out();
-  }
-  ReadEvalRows(co.run_dir, &s);
-  s.final_eval = FinalEvaluation(co.run_dir, o.final_episodes);
+  s.name = name;
+  const std::string dir = o.out + "/" + folder;
+  so.config.seed = o.seed;
+  RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, [&](const ServerOptions& options) {
+    RunFor(
+        name, dir, o.seconds, [&] { run(options); }, stop);
+  });
+  totals(dir, &s);
+  ReadEvalRows(dir, &s);
+  s.final_eval = FinalEvaluation(dir, o.final_episodes);
   return s;
 }
 
+// A run's totals from its checkpoint message (ES's or A3C's); `updates` is
+// its generation or parameter version.
+template <typename CheckpointMessage>
+void SetTotals(const CheckpointMessage& c, uint64_t updates, RunSummary* s) {
+  s->seconds = c.elapsed_seconds();
+  s->env_steps = c.env_steps();
+  s->updates = updates;
+  s->bytes = c.wire_bytes_in() + c.wire_bytes_out();
+}
+
+RunSummary RunEs(const CompareOptions& o) {
+  coordinator::CoordinatorOptions co;
+  co.config.generations = 1000000;  // the budget ends the run
+  return RunForBudget(o, "ES", "es", co, {}, coordinator::RunEsCoordinator,
+                      coordinator::RequestCoordinatorStop,
+                      [](const std::string& dir, RunSummary* s) {
+                        auto c = coordinator::LoadCheckpoint(dir);
+                        if (c.ok()) SetTotals(*c, c->generation(), s);
+                      });
+}
+
 RunSummary RunA3c(const CompareOptions& o) {
-  RunSummary s;
-  s.name = "A3C";
   coordinator::A3cServerOptions so;
-  so.bind = "tcp://127.0.0.1:*";
-  so.run_dir = o.out + "/a3c";
-  so.quiet = true;
-  so.config.seed = o.seed;
   so.evaluate = MakeA3cEvaluator();
-  fs::remove_all(so.run_dir);
-  LocalWorkers local;
-  so.on_listening = [&](const std::string& ep) {
-    local.Start(ep, o.workers, 1, {"--algo", "a3c"});
-  };
-  RunFor(
-      "A3C", so.run_dir, o.seconds, [&] { coordinator::RunA3cServer(so); },
-      [] { coordinator::RequestA3cServerStop(); });
-  local.Reap(0);
-  auto ckpt = coordinator::LoadA3cCheckpoint(so.run_dir);
-  if (ckpt.ok()) {
-    s.seconds = ckpt->message.elapsed_seconds();
-    s.env_steps = ckpt->message.env_steps();
-    s.updates = ckpt->message.version();
-    s.bytes = ckpt->message.wire_bytes_in() + ckpt->message.wire_bytes_out();
-  }
-  ReadEvalRows(so.run_dir, &s);
-  s.final_eval = FinalEvaluation(so.run_dir, o.final_episodes);
-  return s;
+  return RunForBudget(o, "A3C", "a3c", so, {"--algo", "a3c"}, coordinator::RunA3cServer,
+                      coordinator::RequestA3cServerStop, [](const std::string& dir, RunSummary* s) {
+                        auto c = coordinator::LoadA3cCheckpoint(dir);
+                        if (c.ok()) SetTotals(c->message, c->message.version(), s);
+                      });
 }
 
 std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o) {

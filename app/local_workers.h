@@ -1,9 +1,11 @@
-// Local worker processes for `strider train` and the cluster benchmark: this
-// same executable started as `strider worker --connect ENDPOINT`.
+// Local worker processes for `strider train`, the cluster benchmarks and
+// `strider compare`: this same executable started as `strider worker
+// --connect ENDPOINT`.
 #pragma once
 
 #include <sys/types.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,5 +26,27 @@ class LocalWorkers {
  private:
   std::vector<pid_t> pids_;
 };
+
+// A measured run on this machine (`strider bench cluster`, `bench a3c`,
+// `compare`): `options` (coordinator::CoordinatorOptions or
+// coordinator::A3cServerOptions) in the folder `run_dir`, emptied first,
+// bound to a free loopback port and quiet, served by `run(options)` (which
+// returns when the run is over) while `count` local workers of one thread
+// each, with `worker_args`, connect; then the workers are reaped with
+// `grace_ms`.
+template <typename ServerOptions, typename RunFn>
+void RunLocalCluster(ServerOptions options, const std::string& run_dir, int count,
+                     const std::vector<std::string>& worker_args, int grace_ms, RunFn run) {
+  options.bind = "tcp://127.0.0.1:*";
+  options.run_dir = run_dir;
+  options.quiet = true;
+  std::filesystem::remove_all(run_dir);
+  LocalWorkers local;
+  options.on_listening = [&](const std::string& endpoint) {
+    local.Start(endpoint, count, 1, worker_args);
+  };
+  run(options);
+  local.Reap(grace_ms);
+}
 
 }  // namespace strider::app
