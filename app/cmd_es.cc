@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -53,46 +54,60 @@ int LocalWorkerCount(const TrainOptions& o) {
   return o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
 }
 
-int RunA3cTrain(const TrainOptions& o) {
-  auto options = A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c);
+// `strider train`'s run: `options` (what the flags resolve to, or their
+// error) served by `run` on --bind with the local workers (`worker_args`
+// appended). After a finished run (`finished()`) the workers leave on BYE;
+// after a stop (SIGINT or SIGTERM) they would wait for a resume, so they are
+// ended at once.
+template <typename ServerOptions, typename RunFn, typename FinishedFn>
+int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& options,
+                          const std::vector<std::string>& worker_args, RunFn run,
+                          FinishedFn finished) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
     return 2;
   }
   if (!LocalBindAllowed(o)) return 2;
-  coordinator::A3cServerOptions so = *options;
+  ServerOptions so = *options;
   so.bind = o.bind;
   so.quiet = o.quiet;
   const int workers = LocalWorkerCount(o);
   LocalWorkers local;
   so.on_listening = [&](const std::string& endpoint) {
-    local.Start(endpoint, workers, o.threads, {"--algo", "a3c"});
+    local.Start(endpoint, workers, o.threads, worker_args);
   };
-  const int rc = coordinator::RunA3cServer(so);
-  local.Reap(coordinator::LastA3cRunFinished() ? 5000 : 0);
+  const int rc = run(so);
+  local.Reap(finished() ? 5000 : 0);
   return rc;
 }
 
 int RunTrain(const TrainOptions& o) {
-  if (o.algo == "a3c") return RunA3cTrain(o);
+  if (o.algo == "a3c") {
+    return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c),
+                                 {"--algo", "a3c"}, coordinator::RunA3cServer,
+                                 coordinator::LastA3cRunFinished);
+  }
   auto options = CoordinatorOptionsFromFlags(o.es);
+  if (options.ok()) options->insecure = o.insecure;
+  return TrainWithLocalWorkers(o, options, {}, coordinator::RunEsCoordinator,
+                               coordinator::LastRunFinished);
+}
+
+// `strider coordinator`'s run: `options` (what the flags resolve to, or
+// their error) served by `run` on --bind with the CURVE keys.
+template <typename ServerOptions, typename RunFn>
+int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool quiet,
+          const std::optional<proto::CurveServerKeys>& keys, bool insecure, RunFn run) {
   if (!options.ok()) {
-    std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
+    std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
     return 2;
   }
-  coordinator::CoordinatorOptions co = *options;
-  co.bind = o.bind;
-  co.quiet = o.quiet;
-  co.insecure = o.insecure;
-  if (!LocalBindAllowed(o)) return 2;
-  const int workers = LocalWorkerCount(o);
-  LocalWorkers local;
-  co.on_listening = [&](const std::string& endpoint) { local.Start(endpoint, workers, o.threads); };
-  const int rc = coordinator::RunEsCoordinator(co);
-  // After a finished run the workers leave on BYE; after a stop (SIGINT or
-  // SIGTERM) they would wait for a resume, so they are ended at once.
-  local.Reap(coordinator::LastRunFinished() ? 5000 : 0);
-  return rc;
+  ServerOptions so = *options;
+  so.bind = bind;
+  so.quiet = quiet;
+  so.curve = keys;
+  so.insecure = insecure;
+  return run(so);
 }
 
 }  // namespace
@@ -157,32 +172,12 @@ void RegisterEs(CLI::App& app) {
         return;
       }
       if (*algo == "a3c") {
-        auto options = A3cServerOptionsFromFlags(*cmd, *f, *a3c);
-        if (!options.ok()) {
-          std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
-          ExitCode() = 2;
-          return;
-        }
-        coordinator::A3cServerOptions so = *options;
-        so.bind = *bind;
-        so.quiet = *quiet;
-        so.curve = *keys;
-        so.insecure = curve->insecure;
-        ExitCode() = coordinator::RunA3cServer(so);
-        return;
+        ExitCode() = Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
+                           curve->insecure, coordinator::RunA3cServer);
+      } else {
+        ExitCode() = Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
+                           coordinator::RunEsCoordinator);
       }
-      auto options = CoordinatorOptionsFromFlags(*f);
-      if (!options.ok()) {
-        std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
-        ExitCode() = 2;
-        return;
-      }
-      coordinator::CoordinatorOptions co = *options;
-      co.bind = *bind;
-      co.quiet = *quiet;
-      co.curve = *keys;
-      co.insecure = curve->insecure;
-      ExitCode() = coordinator::RunEsCoordinator(co);
     });
   }
   {
