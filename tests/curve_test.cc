@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
-#include "coordinator/run_files.h"
 #include "proto/curve_keys.h"
 #include "proto/security.h"
 #include "proto/transport.h"
+#include "tests/es_params.h"
 #include "tests/process.h"
 
 namespace strider {
@@ -24,21 +24,10 @@ using namespace std::chrono_literals;
 using testing::FreshDir;
 using testing::Process;
 using testing::ReadFile;
+using testing::With;
 
 const std::vector<std::string> kRun = {"--seed",       "5",  "--generations", "4",
                                        "--population", "16", "--eval-every",  "0"};
-
-std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-std::string Params(const std::string& dir) {
-  auto c = coordinator::LoadCheckpoint(dir);
-  return c.ok() ? std::string(reinterpret_cast<const char*>(c->params().data()),
-                              4 * static_cast<size_t>(c->params_size()))
-                : "missing: " + c.status().message();
-}
 
 // Runs `strider args...` to the end; returns its exit code, output in *out.
 int Strider(const std::vector<std::string>& args, const std::string& dir, std::string* out) {
@@ -297,7 +286,8 @@ TEST(CurveCluster, AllowedWorkersTrainWhileStrangersGetNothing) {
         dir + "/" + w + ".log"));
   }
   ASSERT_EQ(coordinator.Wait(120s), 0) << ReadFile(dir + "/coordinator.log");
-  EXPECT_EQ(Params(run), Params(dir + "/plain"));  // CURVE changes nothing in the result
+  EXPECT_EQ(testing::EsParams(run),
+            testing::EsParams(dir + "/plain"));  // CURVE changes nothing in the result
   EXPECT_EQ(rogue.Wait(20s), 1) << ReadFile(dir + "/rogue.log");
   EXPECT_EQ(plain.Wait(20s), 1) << ReadFile(dir + "/plain.log");
   EXPECT_NE(ReadFile(dir + "/rogue.log").find("--curve-allow"), std::string::npos);

@@ -6,34 +6,22 @@
 
 #include <gtest/gtest.h>
 
-#include "coordinator/run_files.h"
+#include "tests/es_params.h"
 #include "tests/process.h"
 
 namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::EsParams;
 using testing::FreshDir;
 using testing::Process;
+using testing::With;
 
 // A short run: 4 generations of 24 episodes, evaluation on generation 0 and 3.
 const std::vector<std::string> kRun = {"--seed",          "7",  "--generations", "4",
                                        "--population",    "24", "--eval-every",  "3",
                                        "--eval-episodes", "2"};
-
-std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-// The final parameters' bytes (and the generation they belong to).
-std::string FinalParams(const std::string& run_dir, uint64_t* generation = nullptr) {
-  auto ckpt = coordinator::LoadCheckpoint(run_dir);
-  if (!ckpt.ok()) return "no checkpoint: " + ckpt.status().message();
-  if (generation) *generation = ckpt->generation();
-  return std::string(reinterpret_cast<const char*>(ckpt->params().data()),
-                     sizeof(float) * static_cast<size_t>(ckpt->params_size()));
-}
 
 std::string Train(const std::string& name, int workers) {
   const std::string dir = FreshDir(name);
@@ -45,7 +33,7 @@ std::string Train(const std::string& name, int workers) {
 
 class EsCluster : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { reference_ = new std::string(FinalParams(Train("reference", 1))); }
+  static void SetUpTestSuite() { reference_ = new std::string(EsParams(Train("reference", 1))); }
   static void TearDownTestSuite() { delete reference_; }
   static const std::string& Reference() { return *reference_; }
   static std::string* reference_;
@@ -57,15 +45,15 @@ TEST_F(EsCluster, ReferenceRunFinishesAllGenerations) {
   const std::string dir = FreshDir("finishes");
   Process p(With({"train", "--workers", "1", "--quiet", "--out", dir}, kRun), dir + "/log");
   ASSERT_EQ(p.Wait(120s), 0);
-  EXPECT_EQ(FinalParams(dir, &g), Reference());
+  EXPECT_EQ(EsParams(dir, &g), Reference());
   EXPECT_EQ(g, 4u);
   const std::string metrics = testing::ReadFile(dir + "/metrics.jsonl");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);
 }
 
 TEST_F(EsCluster, SameParametersWithTwoAndFourWorkers) {
-  EXPECT_EQ(FinalParams(Train("two", 2)), Reference());
-  EXPECT_EQ(FinalParams(Train("four", 4)), Reference());
+  EXPECT_EQ(EsParams(Train("two", 2)), Reference());
+  EXPECT_EQ(EsParams(Train("four", 4)), Reference());
 }
 
 // A coordinator alone, with fast failure detection, and workers started apart.
@@ -93,13 +81,7 @@ struct Cluster {
 
 // Waits until metrics.jsonl lists at least `n` generations.
 bool WaitForGenerations(const std::string& dir, int n, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    const std::string m = testing::ReadFile(dir + "/metrics.jsonl");
-    if (std::count(m.begin(), m.end(), '\n') >= n) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return false;
+  return testing::WaitFor(dir + "/metrics.jsonl", "\n", static_cast<size_t>(n), timeout) >= 0;
 }
 
 TEST_F(EsCluster, SameParametersWhenAWorkerIsKilledMidGeneration) {
@@ -111,7 +93,7 @@ TEST_F(EsCluster, SameParametersWhenAWorkerIsKilledMidGeneration) {
   std::this_thread::sleep_for(100ms);  // inside generation 1
   victim->Signal(SIGKILL);
   ASSERT_EQ(c.coordinator->Wait(120s), 0) << testing::ReadFile(c.dir + "/coordinator.log");
-  EXPECT_EQ(FinalParams(c.dir), Reference());
+  EXPECT_EQ(EsParams(c.dir), Reference());
   EXPECT_NE(testing::ReadFile(c.dir + "/coordinator.log").find("presumed dead"), std::string::npos);
 }
 
@@ -123,7 +105,7 @@ TEST_F(EsCluster, SameParametersWhenWorkersJoinMidRun) {
   auto second = c.Worker("second");
   auto third = c.Worker("third");
   ASSERT_EQ(c.coordinator->Wait(120s), 0);
-  EXPECT_EQ(FinalParams(c.dir), Reference());
+  EXPECT_EQ(EsParams(c.dir), Reference());
 }
 
 TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
@@ -134,7 +116,7 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
   c.coordinator->Signal(SIGTERM);
   ASSERT_EQ(c.coordinator->Wait(30s), 0);
   uint64_t stopped_at = 0;
-  FinalParams(c.dir, &stopped_at);
+  EsParams(c.dir, &stopped_at);
   EXPECT_GE(stopped_at, 2u);
   EXPECT_LT(stopped_at, 4u);
   // Resume on the same folder; the worker reconnects by itself.
@@ -142,7 +124,7 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
                   c.dir + "/coordinator.log");
   ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(c.dir + "/coordinator.log");
   uint64_t g = 0;
-  EXPECT_EQ(FinalParams(c.dir, &g), Reference());
+  EXPECT_EQ(EsParams(c.dir, &g), Reference());
   EXPECT_EQ(g, 4u);
   const std::string metrics = testing::ReadFile(c.dir + "/metrics.jsonl");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // no generation twice

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coordinator/run_files.h"
+#include "tests/es_params.h"
 #include "tests/process.h"
 
 namespace strider {
@@ -16,9 +16,12 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
+using testing::EsParams;
 using testing::FreshDir;
 using testing::Process;
 using testing::ReadFile;
+using testing::WaitFor;
+using testing::With;
 
 // From the committed walking policy, so that episodes run long (~0.5 s a
 // generation on 2 cores) and a kill lands mid-run; run.toml checkpoints every
@@ -29,39 +32,6 @@ const std::vector<std::string> kRun = {
     "--init-from",   STRIDER_SOURCE_DIR "/policies/es_bipedal_walker.pb",
     "--population",  "16",
     "--eval-every",  "0"};
-
-std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-std::string Params(const std::string& dir, uint64_t* generation = nullptr) {
-  auto c = coordinator::LoadCheckpoint(dir);
-  if (!c.ok()) return "missing: " + c.status().message();
-  if (generation != nullptr) *generation = c->generation();
-  return std::string(reinterpret_cast<const char*>(c->params().data()),
-                     4 * static_cast<size_t>(c->params_size()));
-}
-
-size_t Count(const std::string& text, const std::string& needle) {
-  size_t n = 0;
-  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
-  return n;
-}
-
-// Waits until `path` holds `needle` at least `n` times; the seconds waited,
-// or -1 on timeout.
-double WaitFor(const std::string& path, const std::string& needle, size_t n,
-               std::chrono::milliseconds timeout) {
-  const auto start = Clock::now();
-  while (Clock::now() - start < timeout) {
-    if (Count(ReadFile(path), needle) >= n) {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  return -1;
-}
 
 // The time of day (s) in the spdlog stamp "[YYYY-mm-dd HH:MM:SS.mmm]" of the
 // n-th line (from 1) holding `needle`; -1 if there is none.
@@ -96,7 +66,7 @@ class Liveness : public ::testing::Test {
         With({"train", "--workers", "1", "--quiet", "--out", dir, "--config", Config(dir)}, kRun),
         dir + "/log");
     EXPECT_EQ(ref.Wait(120s), 0) << ReadFile(dir + "/log");
-    reference_ = new std::string(Params(dir));
+    reference_ = new std::string(EsParams(dir));
   }
   static void TearDownTestSuite() { delete reference_; }
   void SetUp() override {
@@ -137,7 +107,7 @@ TEST_F(Liveness, KilledWorkerIsPresumedDeadWithinSecondsAndItsUnitsRedone) {
   RecordProperty("worker_death_detected_ms", static_cast<int>(detected * 1000));
   EXPECT_GT(detected, 2.0);  // three silent heartbeat intervals of 1 s...
   EXPECT_LT(detected, 5.0);  // ...and not much more
-  EXPECT_EQ(Params(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), *reference_);
 }
 
 TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
@@ -151,7 +121,7 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   EXPECT_EQ(c->Wait(5s), -1);  // killed, not exited
   const size_t rows_at_kill = Lines(run() + "/metrics.jsonl");
   uint64_t resumed_from = 0;
-  Params(run(), &resumed_from);
+  EsParams(run(), &resumed_from);
   EXPECT_LT(resumed_from, 8u);
   // Down long enough for the workers to notice (3 heartbeats) and back off.
   std::this_thread::sleep_for(5s);
@@ -181,7 +151,7 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   EXPECT_EQ(a->Wait(20s), 0);                // the original processes finished the run
   EXPECT_EQ(b->Wait(20s), 0);
   uint64_t g = 0;
-  EXPECT_EQ(Params(run(), &g), *reference_);
+  EXPECT_EQ(EsParams(run(), &g), *reference_);
   EXPECT_EQ(g, 8u);
   EXPECT_EQ(Lines(run() + "/metrics.jsonl"), 8u);  // no generation listed twice
 }

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coordinator/run_files.h"
+#include "tests/es_params.h"
 #include "tests/process.h"
 
 namespace strider {
@@ -27,6 +27,8 @@ using Clock = std::chrono::steady_clock;
 using testing::FreshDir;
 using testing::Process;
 using testing::ReadFile;
+using testing::WaitFor;
+using testing::With;
 
 std::string IpBinary() {
   for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
@@ -116,32 +118,6 @@ class Lab {
   bool ok_ = false;
 };
 
-size_t Count(const std::string& text, const std::string& needle) {
-  size_t n = 0;
-  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
-  return n;
-}
-
-// Seconds until `path` holds `needle` `n` times, or -1 after `timeout`.
-double WaitFor(const std::string& path, const std::string& needle, size_t n,
-               std::chrono::milliseconds timeout) {
-  const auto start = Clock::now();
-  while (Clock::now() - start < timeout) {
-    if (Count(ReadFile(path), needle) >= n) {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  return -1;
-}
-
-std::string Params(const std::string& dir) {
-  auto c = coordinator::LoadCheckpoint(dir);
-  return c.ok() ? std::string(reinterpret_cast<const char*>(c->params().data()),
-                              4 * static_cast<size_t>(c->params_size()))
-                : "missing: " + c.status().message();
-}
-
 // From the committed walking policy, so that episodes run long (~0.5 s a
 // generation on 2 cores) and the run outlasts the cut and the rejoin.
 const std::vector<std::string> kRun = {
@@ -152,11 +128,6 @@ const std::vector<std::string> kRun = {
     "--eval-every",  "0",
     "--quiet"};
 constexpr auto kCut = 4s;  // longer than the lease (1.5 s) and 3 heartbeats (0.75 s)
-
-std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 TEST(Netns, CutWorkerIsReplacedRejoinsAndTheRunIsBitIdentical) {
   const std::string dir = FreshDir("netns");
@@ -228,7 +199,7 @@ TEST(Netns, CutWorkerIsReplacedRejoinsAndTheRunIsBitIdentical) {
   RecordProperty("heal_to_rejoin_ms", static_cast<int>(rejoined * 1000));
   EXPECT_GE(presumed_dead, 0) << ReadFile(log);
   EXPECT_GE(rejoined, 0) << ReadFile(log);
-  EXPECT_EQ(Params(run_dir), Params(dir + "/reference"));
+  EXPECT_EQ(testing::EsParams(run_dir), testing::EsParams(dir + "/reference"));
 
   // The cut worker's units were redone elsewhere; the run went on with two
   // workers, then three again.
@@ -253,8 +224,8 @@ TEST(Netns, CutWorkerIsReplacedRejoinsAndTheRunIsBitIdentical) {
   EXPECT_GT(reassigned, 0);
   EXPECT_GT(rows_with_two, 0);
   EXPECT_GT(rows_with_three_after, 0);
-  EXPECT_EQ(Count(ReadFile(log), "worker w1 joined"), 1u);  // the others never lost theirs
-  EXPECT_EQ(Count(ReadFile(log), "worker w2 joined"), 1u);
+  EXPECT_EQ(testing::Count(ReadFile(log), "worker w1 joined"), 1u);  // the others never lost theirs
+  EXPECT_EQ(testing::Count(ReadFile(log), "worker w2 joined"), 1u);
 }
 
 }  // namespace

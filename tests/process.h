@@ -1,6 +1,7 @@
 // Real child processes for the cluster tests: spawn `strider` subcommands,
-// signal them, wait with a deadline. Children that are still alive when the
-// Process is destroyed are killed, so a failing test leaves nothing behind.
+// signal them, wait with a deadline (for them, or for what they write).
+// Children that are still alive when the Process is destroyed are killed, so
+// a failing test leaves nothing behind.
 #pragma once
 
 #include <fcntl.h>
@@ -71,6 +72,34 @@ class Process {
 inline std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A command line `a` with the flags `b` after it.
+inline std::vector<std::string> With(std::vector<std::string> a,
+                                     const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// How many times `needle` stands in `text` (overlapping ones counted).
+inline size_t Count(const std::string& text, const std::string& needle) {
+  size_t n = 0;
+  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
+  return n;
+}
+
+// Waits until `path` holds `needle` at least `n` times; the seconds waited,
+// or -1 on timeout.
+inline double WaitFor(const std::string& path, const std::string& needle, size_t n,
+                      std::chrono::milliseconds timeout) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < timeout) {
+    if (Count(ReadFile(path), needle) >= n) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return -1;
 }
 
 // Waits until `path` exists and is non-empty; returns its contents (trimmed).
