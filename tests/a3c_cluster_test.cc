@@ -8,14 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include <zmq.hpp>
-
 #include "common/a3c_shape.h"
 #include "common/normalizer.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "tests/process.h"
+#include "tests/raw_dealer.h"
 
 namespace strider {
 namespace {
@@ -23,11 +22,7 @@ namespace {
 using namespace std::chrono_literals;
 using testing::FreshDir;
 using testing::Process;
-
-std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
+using testing::With;
 
 // Small learners (2 environments x 8 steps per push), one-episode evaluations.
 std::vector<std::string> RunFlags(uint64_t total_steps, uint64_t eval_every) {
@@ -248,18 +243,9 @@ TEST(A3cCluster, CurveLetsAllowedLearnersInAndNoOneElse) {
 // messages, and (registered) pushes with a NaN gradient, from the future,
 // of the wrong size and replayed sequence numbers. The run's parameters end
 // bit-identical to an undisturbed run's, and every kind is counted.
-class Rogue {
+class Rogue : public testing::RawDealer {
  public:
-  explicit Rogue(const std::string& endpoint) : socket_(ctx_, zmq::socket_type::dealer) {
-    socket_.set(zmq::sockopt::linger, 0);
-    socket_.connect(endpoint);
-  }
-  void Frames(const std::vector<std::string>& frames) {
-    for (size_t k = 0; k < frames.size(); ++k) {
-      socket_.send(zmq::buffer(frames[k]),
-                   k + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
-    }
-  }
+  using RawDealer::RawDealer;
   std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
     wire::Header h;
     h.set_protocol_version(version);
@@ -273,7 +259,7 @@ class Rogue {
     wire::Hello hello;
     hello.set_worker_name("rogue");
     hello.set_algorithm(wire::ALGO_A3C);
-    Frames({Header(wire::HELLO, ""), hello.SerializeAsString()});
+    Raw({Header(wire::HELLO, ""), hello.SerializeAsString()});
     for (int tries = 0; tries < 200; ++tries) {
       zmq::message_t header, body;
       if (!socket_.recv(header, zmq::recv_flags::dontwait)) {
@@ -291,8 +277,6 @@ class Rogue {
   }
 
  private:
-  zmq::context_t ctx_{1};
-  zmq::socket_t socket_;
   uint64_t seq_ = 0;
 };
 
@@ -324,16 +308,16 @@ TEST(A3cCluster, AFloodOfHostileMessagesChangesNothingAndIsCountedByKind) {
   };
   const int rounds = 50;
   for (int r = 0; r < rounds; ++r) {
-    rogue.Frames({"\x01\x02garbage", "body"});                                      // garbage
-    rogue.Frames({"one frame only"});                                               // truncated
-    rogue.Frames({std::string(4096, 'x'), "body"});                                 // oversized
-    rogue.Frames({rogue.Header(wire::A3C_PULL, run_id, 99), ""});                   // wrong_version
-    rogue.Frames({rogue.Header(wire::A3C_PULL, "another-run"), ""});                // wrong_run
-    rogue.Frames({rogue.Header(wire::WORK_REQUEST, run_id), ""});                   // unexpected
-    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(1, 0, NAN, n)});       // invalid: NaN
-    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(2, 1u << 30, 0, n)});  // future
-    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(3, 0, 0, 7)});         // invalid: size
-    rogue.Frames({rogue.Header(wire::A3C_PUSH, run_id), push(0, 0, 1e-3f, n)});     // duplicate
+    rogue.Raw({"\x01\x02garbage", "body"});                                      // garbage
+    rogue.Raw({"one frame only"});                                               // truncated
+    rogue.Raw({std::string(4096, 'x'), "body"});                                 // oversized
+    rogue.Raw({rogue.Header(wire::A3C_PULL, run_id, 99), ""});                   // wrong_version
+    rogue.Raw({rogue.Header(wire::A3C_PULL, "another-run"), ""});                // wrong_run
+    rogue.Raw({rogue.Header(wire::WORK_REQUEST, run_id), ""});                   // unexpected
+    rogue.Raw({rogue.Header(wire::A3C_PUSH, run_id), push(1, 0, NAN, n)});       // invalid: NaN
+    rogue.Raw({rogue.Header(wire::A3C_PUSH, run_id), push(2, 1u << 30, 0, n)});  // future
+    rogue.Raw({rogue.Header(wire::A3C_PUSH, run_id), push(3, 0, 0, 7)});         // invalid: size
+    rogue.Raw({rogue.Header(wire::A3C_PUSH, run_id), push(0, 0, 1e-3f, n)});     // duplicate
   }
   ASSERT_EQ(c.server->Wait(120s), 0) << c.Log();
   const auto f = Final(c.dir);

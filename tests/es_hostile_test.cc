@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <zmq.hpp>
 
-#include "coordinator/run_files.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/transport.h"
+#include "tests/es_params.h"
 #include "tests/process.h"
+#include "tests/raw_dealer.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider {
@@ -25,25 +25,9 @@ using testing::Process;
 const std::vector<std::string> kRun = {
     "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};
 
-std::string Params(const std::string& dir) {
-  auto c = coordinator::LoadCheckpoint(dir);
-  return c.ok() ? std::string(reinterpret_cast<const char*>(c->params().data()),
-                              4 * static_cast<size_t>(c->params_size()))
-                : "missing";
-}
-
-class Rogue {
+class Rogue : public testing::RawDealer {
  public:
-  explicit Rogue(const std::string& endpoint) : socket_(ctx_, zmq::socket_type::dealer) {
-    socket_.set(zmq::sockopt::linger, 0);
-    socket_.connect(endpoint);
-  }
-  void Raw(const std::vector<std::string>& frames) {
-    for (size_t k = 0; k < frames.size(); ++k) {
-      socket_.send(zmq::buffer(frames[k]),
-                   k + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
-    }
-  }
+  using RawDealer::RawDealer;
   void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = 1,
             const std::string* run = nullptr) {
     wire::Header h;
@@ -75,25 +59,76 @@ class Rogue {
   const std::string& run_id() const { return run_id_; }
 
  private:
-  zmq::context_t ctx_{1};
-  zmq::socket_t socket_;
   std::string run_id_;
 };
 
+// The undisturbed run of `flags`, with one worker, into `dir`.
+void TrainClean(const std::string& dir, const std::vector<std::string>& flags) {
+  Process p(testing::With({"train", "--workers", "1", "--out", dir}, flags), dir + "/log");
+  ASSERT_EQ(p.Wait(120s), 0);
+}
+
+// A coordinator of `flags` on a loopback port, into `dir`; *endpoint is where
+// it listens (empty if it did not say within 10 s).
+std::unique_ptr<Process> StartCoordinator(const std::string& dir,
+                                          const std::vector<std::string>& flags,
+                                          std::string* endpoint) {
+  auto p = std::make_unique<Process>(
+      testing::With({"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir}, flags),
+      dir + "/coordinator.log");
+  *endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  return p;
+}
+
+// Registers the rogue as a worker (HELLO, WELCOME).
+void Register(Rogue& rogue, wire::Welcome* welcome) {
+  wire::Hello hello;
+  hello.set_worker_name("rogue");
+  rogue.Send(wire::HELLO, hello);
+  std::string body;
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
+  ASSERT_TRUE(welcome->ParseFromString(body));
+}
+
+// Takes one real unit and computes its true result, to replay it.
+void TakeUnitAndComputeTruth(Rogue& rogue, const wire::Welcome& welcome, wire::UnitResult* truth) {
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+  std::string body;
+  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
+  wire::WorkUnit unit;
+  ASSERT_TRUE(unit.ParseFromString(body));
+  ASSERT_TRUE(unit.has_data());
+  const auto config = proto::FromWire(welcome.config());
+  ASSERT_TRUE(config.ok());
+  worker::UnitEvaluator evaluator(*config);
+  *truth = evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
+}
+
+// Waits (up to 60 s) for the run's first metrics row, looking every `poll`.
+void AwaitFirstRow(const std::string& dir, std::chrono::milliseconds poll) {
+  const auto end = std::chrono::steady_clock::now() + 60s;
+  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
+         std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(poll);
+}
+
+// The last row of the run's metrics (and how many there are).
+nlohmann::json LastRow(const std::string& dir, int* rows = nullptr) {
+  std::ifstream metrics(dir + "/metrics.jsonl");
+  std::string line, last;
+  int n = 0;
+  while (std::getline(metrics, line)) last = line, ++n;
+  if (rows != nullptr) *rows = n;
+  return nlohmann::json::parse(last);
+}
+
 TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   const std::string clean = FreshDir("hostile-clean");
-  {
-    std::vector<std::string> args = {"train", "--workers", "1", "--out", clean};
-    args.insert(args.end(), kRun.begin(), kRun.end());
-    Process p(args, clean + "/log");
-    ASSERT_EQ(p.Wait(120s), 0);
-  }
+  ASSERT_NO_FATAL_FAILURE(TrainClean(clean, kRun));
 
   const std::string dir = FreshDir("hostile");
-  std::vector<std::string> args = {"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir};
-  args.insert(args.end(), kRun.begin(), kRun.end());
-  Process coordinator(args, dir + "/coordinator.log");
-  const std::string endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  std::string endpoint;
+  const auto coordinator = StartCoordinator(dir, kRun, &endpoint);
   ASSERT_FALSE(endpoint.empty());
 
   Rogue rogue(endpoint);
@@ -104,29 +139,15 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   rogue.Raw({h.SerializeAsString()});                       // truncated
   rogue.Raw({std::string(4096, '\x08'), ""});               // oversized header
   rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 99);  // wrong version
-  wire::Hello hello;
-  hello.set_worker_name("rogue");
-  rogue.Send(wire::HELLO, hello);
-  std::string body;
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
   wire::Welcome welcome;
-  ASSERT_TRUE(welcome.ParseFromString(body));
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
   const std::string other_run = "not-this-run";
   rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &other_run);  // wrong run
   Rogue stranger(endpoint);  // knows the run id, never registered
   stranger.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &rogue.run_id());  // unexpected
 
-  // Take one real unit and compute its true result, to replay it.
-  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
-  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
-  wire::WorkUnit unit;
-  ASSERT_TRUE(unit.ParseFromString(body));
-  ASSERT_TRUE(unit.has_data());
-  const auto config = proto::FromWire(welcome.config());
-  ASSERT_TRUE(config.ok());
-  const worker::PolicySnapshot snap = worker::SnapshotFromWire(unit.data());
-  worker::UnitEvaluator evaluator(*config);
-  const wire::UnitResult truth = evaluator.Evaluate(unit, snap);
+  wire::UnitResult truth;
+  ASSERT_NO_FATAL_FAILURE(TakeUnitAndComputeTruth(rogue, welcome, &truth));
 
   wire::UnitResult poisoned = truth;  // NaN return: invalid
   poisoned.mutable_outcomes(0)->set_ret(std::nan(""));
@@ -138,18 +159,12 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   auto worker = std::make_unique<Process>(
       std::vector<std::string>{"worker", "--connect", endpoint, "--name", "honest"},
       dir + "/worker.log");
-  const auto end = std::chrono::steady_clock::now() + 60s;
-  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
-         std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(10ms);
+  AwaitFirstRow(dir, 10ms);
   rogue.Send(wire::UNIT_RESULT, truth);  // stale
-  ASSERT_EQ(coordinator.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
 
-  EXPECT_EQ(Params(dir), Params(clean));
-  std::ifstream metrics(dir + "/metrics.jsonl");
-  std::string line, last;
-  while (std::getline(metrics, line)) last = line;
-  const auto j = nlohmann::json::parse(last);
+  EXPECT_EQ(testing::EsParams(dir), testing::EsParams(clean));
+  const auto j = LastRow(dir);
   const auto& rejected = j["rejected"];
   for (const char* kind : {"garbage", "truncated", "oversized", "wrong_version", "wrong_run",
                            "unexpected", "invalid", "duplicate", "stale"}) {
@@ -213,37 +228,18 @@ const std::vector<std::string> kFloodRun = {
 
 TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind) {
   const std::string clean = FreshDir("flood-clean");
-  {
-    std::vector<std::string> args = {"train", "--workers", "1", "--out", clean};
-    args.insert(args.end(), kFloodRun.begin(), kFloodRun.end());
-    Process p(args, clean + "/log");
-    ASSERT_EQ(p.Wait(120s), 0);
-  }
+  ASSERT_NO_FATAL_FAILURE(TrainClean(clean, kFloodRun));
   const std::string dir = FreshDir("flood");
-  std::vector<std::string> args = {"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir};
-  args.insert(args.end(), kFloodRun.begin(), kFloodRun.end());
-  Process coordinator(args, dir + "/coordinator.log");
-  const std::string endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  std::string endpoint;
+  const auto coordinator = StartCoordinator(dir, kFloodRun, &endpoint);
   ASSERT_FALSE(endpoint.empty());
 
   // Register, take a real unit and compute its true result, to replay it.
   Rogue rogue(endpoint);
-  wire::Hello hello;
-  hello.set_worker_name("rogue");
-  rogue.Send(wire::HELLO, hello);
-  std::string body;
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
   wire::Welcome welcome;
-  ASSERT_TRUE(welcome.ParseFromString(body));
-  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
-  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
-  wire::WorkUnit unit;
-  ASSERT_TRUE(unit.ParseFromString(body));
-  ASSERT_TRUE(unit.has_data());
-  const auto config = proto::FromWire(welcome.config());
-  ASSERT_TRUE(config.ok());
-  worker::UnitEvaluator evaluator(*config);
-  const wire::UnitResult truth = evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
+  wire::UnitResult truth;
+  ASSERT_NO_FATAL_FAILURE(TakeUnitAndComputeTruth(rogue, welcome, &truth));
 
   // A first burst while generation 0 waits for its workers, a second while
   // two real workers train.
@@ -255,20 +251,14 @@ TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind)
         std::vector<std::string>{"worker", "--connect", endpoint, "--name", name},
         dir + "/" + name + ".log"));
   }
-  const auto end = std::chrono::steady_clock::now() + 60s;
-  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
-         std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(5ms);
+  AwaitFirstRow(dir, 5ms);
   Flood(rogue, endpoint, truth, 200, &sent);
-  ASSERT_EQ(coordinator.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
 
-  EXPECT_EQ(Params(dir), Params(clean));
-  std::ifstream metrics(dir + "/metrics.jsonl");
-  std::string line, last;
+  EXPECT_EQ(testing::EsParams(dir), testing::EsParams(clean));
   int rows = 0;
-  while (std::getline(metrics, line)) last = line, ++rows;
+  const auto j = LastRow(dir, &rows);
   ASSERT_EQ(rows, 10);
-  const auto j = nlohmann::json::parse(last);
   const auto& rej = j["rejected"];
   // Kinds that only the rogues send: exactly what was sent.
   EXPECT_EQ(rej["garbage"].get<int>(), sent.garbage) << rej.dump();
