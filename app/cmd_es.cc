@@ -71,6 +71,7 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
   ServerOptions so = *options;
   so.bind = o.bind;
   so.quiet = o.quiet;
+  so.insecure = o.insecure;
   const int workers = LocalWorkerCount(o);
   LocalWorkers local;
   so.on_listening = [&](const std::string& endpoint) {
@@ -87,10 +88,8 @@ int RunTrain(const TrainOptions& o) {
                                  {"--algo", "a3c"}, coordinator::RunA3cServer,
                                  coordinator::LastA3cRunFinished);
   }
-  auto options = CoordinatorOptionsFromFlags(o.es);
-  if (options.ok()) options->insecure = o.insecure;
-  return TrainWithLocalWorkers(o, options, {}, coordinator::RunEsCoordinator,
-                               coordinator::LastRunFinished);
+  return TrainWithLocalWorkers(o, CoordinatorOptionsFromFlags(o.es), {},
+                               coordinator::RunEsCoordinator, coordinator::LastRunFinished);
 }
 
 // `strider coordinator`'s run: `options` (what the flags resolve to, or

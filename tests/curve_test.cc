@@ -6,6 +6,9 @@
 // server key get nothing, cannot submit results, and are counted.
 #include <sys/stat.h>
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -195,6 +198,26 @@ TEST(CurveBind, CoordinatorRefusesANonLoopbackBindWithoutCurve) {
   EXPECT_NE(endpoint.find("tcp://0.0.0.0:"), std::string::npos) << ReadFile(dir + "/insecure.log");
   p.Signal(SIGTERM);
   EXPECT_EQ(p.Wait(10s), 0);
+}
+
+TEST(CurveBind, TrainWithInsecureBindsAnyAddressAndItsLocalWorkersJoin) {
+  const std::string dir = FreshDir("curve-bind-train");
+  for (const std::string algo : {"es", "a3c"}) {
+    const std::string run = dir + "/" + algo, log = run + ".log";
+    Process p({"train", "--algo", algo, "--bind", "tcp://0.0.0.0:*", "--insecure", "--workers", "1",
+               "--quiet", "--out", run},
+              log);
+    const std::string endpoint = testing::WaitForFile(run + "/endpoint", 20s);
+    EXPECT_NE(endpoint.find("tcp://0.0.0.0:"), std::string::npos) << algo << ": " << ReadFile(log);
+    const auto end = std::chrono::steady_clock::now() + 30s;
+    while (ReadFile(log).find(" joined") == std::string::npos &&
+           std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(20ms);
+    }
+    EXPECT_NE(ReadFile(log).find(" joined"), std::string::npos) << algo << ": " << ReadFile(log);
+    p.Signal(SIGTERM);
+    EXPECT_EQ(p.Wait(30s), 0) << algo << ": " << ReadFile(log);
+  }
 }
 
 // A DEALER on a real socket that tries to register and submit a result, and
