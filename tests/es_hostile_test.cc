@@ -184,6 +184,14 @@ struct FloodCounts {
 // handled the whole burst (it handles one connection's messages in order).
 void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& truth, int rounds,
            FloodCounts* n) {
+  // The rogue registers again first: on a loaded machine a generation can
+  // outlast three heartbeats, and a rogue silent that long is presumed dead,
+  // which would make every message of the burst "unexpected".
+  wire::Hello hello;
+  hello.set_worker_name("rogue");
+  std::string body;
+  rogue.Send(wire::HELLO, hello);
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
   Rogue stranger(endpoint);
   const std::string bad_varint(11, '\xff');  // parses as no message at all
   wire::Header h;
@@ -214,9 +222,6 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
     n->garbage += 3, n->truncated += 2, n->oversized += 1, n->wrong_version += 1;
     n->wrong_run += 1, n->unexpected += 2, n->results += 3;
   }
-  wire::Hello hello;
-  hello.set_worker_name("rogue");
-  std::string body;
   rogue.Send(wire::HELLO, hello);
   ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
   stranger.Send(wire::HELLO, hello);
@@ -244,7 +249,7 @@ TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind)
   // A first burst while generation 0 waits for its workers, a second while
   // two real workers train.
   FloodCounts sent;
-  Flood(rogue, endpoint, truth, 200, &sent);
+  ASSERT_NO_FATAL_FAILURE(Flood(rogue, endpoint, truth, 200, &sent));
   std::vector<std::unique_ptr<Process>> workers;
   for (const char* name : {"honest-1", "honest-2"}) {
     workers.push_back(std::make_unique<Process>(
@@ -252,7 +257,7 @@ TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind)
         dir + "/" + name + ".log"));
   }
   AwaitFirstRow(dir, 5ms);
-  Flood(rogue, endpoint, truth, 200, &sent);
+  ASSERT_NO_FATAL_FAILURE(Flood(rogue, endpoint, truth, 200, &sent));
   ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
 
   EXPECT_EQ(testing::EsParams(dir), testing::EsParams(clean));
