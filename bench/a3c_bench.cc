@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "bench/local_a3c.h"
 #include "bench/median.h"
 #include "common/a3c_shape.h"
 #include "common/normalizer.h"
@@ -18,7 +19,6 @@
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/transport.h"
-#include "worker/local_a3c.h"
 
 namespace strider::bench {
 namespace {
@@ -191,7 +191,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
 }
 
 double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps) {
-  worker::LocalA3c local(config);
+  LocalA3c local(config);
   uint64_t done = 0;
   const auto t0 = Clock::now();
   while (done < steps) done += static_cast<uint64_t>(local.Step().rollout.steps);
@@ -200,7 +200,11 @@ double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t 
 
 double A3cRunStepsPerSecond(const std::string& run_dir) {
   const auto rows = ProgressRows(run_dir);
-  if (rows.size() < 2) return 0;
+  if (rows.empty()) return 0;
+  if (rows.size() == 1) {
+    const double secs = rows[0].value("elapsed_seconds", 0.0);
+    return secs > 0 ? rows[0].value("env_steps_total", 0.0) / secs : 0;
+  }
   const auto& a = rows.front();
   const auto& b = rows.back();
   const double steps = b.value("env_steps_total", 0.0) - a.value("env_steps_total", 0.0);

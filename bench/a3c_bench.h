@@ -41,7 +41,9 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o);
 double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps);
 
 // The env steps/s of a finished A3C run: total steps over the time from the
-// first progress row to the last (the start-up excluded).
+// first progress row to the last (the start-up excluded). A run too short for
+// two rows (one every 2 s) gets its steps over its whole time, start-up
+// included; 0 if it wrote no row.
 double A3cRunStepsPerSecond(const std::string& run_dir);
 
 }  // namespace strider::bench

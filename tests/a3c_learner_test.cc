@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bench/local_a3c.h"
 #include "common/es_seeds.h"
-#include "worker/local_a3c.h"
 
 namespace strider::worker {
 namespace {
@@ -54,7 +54,7 @@ TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
   common::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
   c.envs_per_learner = 8;
-  LocalA3c local(c);
+  bench::LocalA3c local(c);
   std::vector<int> lengths;
   for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
     const auto step = local.Step();

@@ -4,7 +4,8 @@
 // observation statistics merged into the server's totals and their
 // normaliser published back to the learner), without the run's learning-rate
 // schedule, evaluations or checkpoints. For tests and the A3C benchmark's
-// in-process baseline.
+// in-process baseline. It lives in bench/ because it joins the two sides
+// (worker/ and coordinator/ never include each other).
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,7 @@
 #include "coordinator/param_server.h"
 #include "worker/a3c_learner.h"
 
-namespace strider::worker {
+namespace strider::bench {
 
 class LocalA3c {
  public:
@@ -24,17 +25,17 @@ class LocalA3c {
   explicit LocalA3c(const common::A3cConfig& config);
 
   struct StepResult {
-    RolloutResult rollout;
+    worker::RolloutResult rollout;
     coordinator::PushOutcome outcome;  // of its push
   };
   // One rollout and its push, then the normaliser published after it.
   StepResult Step();
 
-  const A3cLearner& learner() const { return learner_; }
+  const worker::A3cLearner& learner() const { return learner_; }
   const coordinator::ParamServer& server() const { return server_; }
 
  private:
-  A3cLearner learner_;
+  worker::A3cLearner learner_;
   coordinator::ParamServer server_;
   common::ObsStats total_;
   common::ObsNormalizer norm_;
@@ -42,4 +43,4 @@ class LocalA3c {
   uint64_t seq_ = 0;
 };
 
-}  // namespace strider::worker
+}  // namespace strider::bench

@@ -1,8 +1,8 @@
-#include "worker/local_a3c.h"
+#include "bench/local_a3c.h"
 
 #include "common/policy_shape.h"
 
-namespace strider::worker {
+namespace strider::bench {
 
 LocalA3c::LocalA3c(const common::A3cConfig& config)
     : learner_(config, 0),
@@ -22,4 +22,4 @@ LocalA3c::StepResult LocalA3c::Step() {
   return p;
 }
 
-}  // namespace strider::worker
+}  // namespace strider::bench
