@@ -70,12 +70,7 @@ class Pusher {
  private:
   template <typename M>
   void Send(wire::Kind kind, const M& body) {
-    wire::Header h;
-    h.set_protocol_version(proto::kProtocolVersion);
-    h.set_run_id(run_id_);
-    h.set_kind(kind);
-    h.set_seq(++seq_);
-    proto::Send(socket_, nullptr, h, body);
+    proto::Send(socket_, nullptr, proto::MakeHeader(kind, run_id_, ++seq_), body);
   }
   // Waits for a message of `kind` (skipping heartbeats); false on stop.
   bool Await(wire::Kind kind, const std::atomic<bool>& stop) {

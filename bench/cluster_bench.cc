@@ -34,12 +34,7 @@ void FakeWorker(const std::string& endpoint, int index, const std::atomic<bool>&
   std::string run_id;
   uint64_t seq = 0;
   auto send = [&](wire::Kind kind, const google::protobuf::MessageLite& body) {
-    wire::Header h;
-    h.set_protocol_version(proto::kProtocolVersion);
-    h.set_run_id(run_id);
-    h.set_kind(kind);
-    h.set_seq(++seq);
-    proto::Send(s, nullptr, h, body);
+    proto::Send(s, nullptr, proto::MakeHeader(kind, run_id, ++seq), body);
   };
   wire::Hello hello;
   hello.set_worker_name("fake-" + std::to_string(index));

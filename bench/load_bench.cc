@@ -107,12 +107,7 @@ class SimWorker {
  private:
   template <typename M>
   void Send(wire::Kind kind, const M& body, SimCounts* n) {
-    wire::Header h;
-    h.set_protocol_version(proto::kProtocolVersion);
-    h.set_run_id(run_id_);
-    h.set_kind(kind);
-    h.set_seq(++seq_);
-    proto::Send(socket_, nullptr, h, body);
+    proto::Send(socket_, nullptr, proto::MakeHeader(kind, run_id_, ++seq_), body);
     last_sent_ms_ = NowMs();
     if (n != nullptr) ++n->messages_out;
   }

@@ -43,12 +43,7 @@ void ServerSocket::Announce(const std::string& run_dir,
 
 size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
                           const google::protobuf::MessageLite& body) {
-  wire::Header h;
-  h.set_protocol_version(proto::kProtocolVersion);
-  h.set_run_id(run_id_);
-  h.set_kind(kind);
-  h.set_seq(++seq_);
-  const size_t n = proto::Send(socket_, &identity, h, body);
+  const size_t n = proto::Send(socket_, &identity, proto::MakeHeader(kind, run_id_, ++seq_), body);
   bytes_out_ += n;
   return n;
 }

@@ -20,6 +20,7 @@
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/tensorboard.pb.h"
+#include "proto/transport.h"
 
 namespace strider::fuzz {
 namespace {
@@ -44,12 +45,7 @@ class Writer {
 };
 
 std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
-  wire::Header h;
-  h.set_protocol_version(version);
-  h.set_run_id(run_id);
-  h.set_kind(kind);
-  h.set_seq(3);
-  return h.SerializeAsString();
+  return proto::MakeHeader(kind, run_id, 3, version).SerializeAsString();
 }
 
 std::string Message(wire::Kind kind, const google::protobuf::MessageLite& body,

@@ -6,6 +6,16 @@
 
 namespace strider::proto {
 
+wire::Header MakeHeader(wire::Kind kind, const std::string& run_id, uint64_t seq,
+                        uint32_t version) {
+  wire::Header h;
+  h.set_protocol_version(version);
+  h.set_run_id(run_id);
+  h.set_kind(kind);
+  h.set_seq(seq);
+  return h;
+}
+
 void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits) {
   socket.set(zmq::sockopt::linger, 0);
   socket.set(zmq::sockopt::maxmsgsize,

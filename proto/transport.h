@@ -23,6 +23,11 @@ struct RawMessage {
 
 enum class RecvStatus { kNone, kOk, kBadFrames };
 
+// The header every message starts with (`version` other than
+// kProtocolVersion only to test that it is refused).
+wire::Header MakeHeader(wire::Kind kind, const std::string& run_id, uint64_t seq,
+                        uint32_t version = kProtocolVersion);
+
 // Applies the limits and the options every strider socket uses (no linger on
 // close, inbound size cap).
 void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits);

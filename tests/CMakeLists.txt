@@ -102,8 +102,10 @@ add_dependencies(plot_test strider)
 add_test(NAME ContainerTest.ComposeClusterMatchesLocalRun
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/container/compose_cluster_test.sh
                  $<TARGET_FILE:strider>)
+# COST: the longest test starts first, so that the others fill the other core
+# meanwhile (a fresh clone has no timings for CTest to order by).
 set_tests_properties(ContainerTest.ComposeClusterMatchesLocalRun PROPERTIES
-                     LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77)
+                     LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77 COST 1000)
 
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)

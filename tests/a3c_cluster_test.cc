@@ -13,6 +13,7 @@
 #include "coordinator/a3c_checkpoint.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "proto/transport.h"
 #include "tests/process.h"
 #include "tests/raw_dealer.h"
 
@@ -247,12 +248,7 @@ class Rogue : public testing::RawDealer {
  public:
   using RawDealer::RawDealer;
   std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
-    wire::Header h;
-    h.set_protocol_version(version);
-    h.set_run_id(run_id);
-    h.set_kind(kind);
-    h.set_seq(++seq_);
-    return h.SerializeAsString();
+    return proto::MakeHeader(kind, run_id, ++seq_, version).SerializeAsString();
   }
   // Registers as an A3C learner; returns the run id from WELCOME.
   std::string Register() {

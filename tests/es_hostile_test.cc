@@ -30,11 +30,8 @@ class Rogue : public testing::RawDealer {
   using RawDealer::RawDealer;
   void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = 1,
             const std::string* run = nullptr) {
-    wire::Header h;
-    h.set_protocol_version(version);
-    h.set_run_id(run ? *run : run_id_);
-    h.set_kind(kind);
-    Raw({h.SerializeAsString(), body.SerializeAsString()});
+    Raw({proto::MakeHeader(kind, run ? *run : run_id_, 0, version).SerializeAsString(),
+         body.SerializeAsString()});
   }
   // Waits for a message of `kind`, answering nothing; false on timeout.
   bool Expect(wire::Kind kind, std::string* body, std::chrono::milliseconds timeout) {
@@ -194,10 +191,7 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
   ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
   Rogue stranger(endpoint);
   const std::string bad_varint(11, '\xff');  // parses as no message at all
-  wire::Header h;
-  h.set_protocol_version(proto::kProtocolVersion);
-  h.set_run_id(rogue.run_id());
-  h.set_kind(wire::UNIT_RESULT);
+  const wire::Header h = proto::MakeHeader(wire::UNIT_RESULT, rogue.run_id(), 0);
   wire::Header unknown = h;
   unknown.set_kind(static_cast<wire::Kind>(99));
   wire::UnitResult poisoned = truth;

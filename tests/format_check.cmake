@@ -7,14 +7,23 @@ file(GLOB_RECURSE sources RELATIVE ${ROOT}
      ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
      ${ROOT}/render/*.cc ${ROOT}/render/*.h ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
      ${ROOT}/tools/*.cc ${ROOT}/tools/*.h ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)
+# One clang-format for all the files (a process per file took 40 s on 2
+# cores); only if some file differs, one per file to name them.
+execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}
+                WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE all_rc OUTPUT_QUIET ERROR_QUIET)
 set(bad "")
-foreach(f ${sources})
-  execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${ROOT}/${f}
-                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-  if(NOT rc EQUAL 0)
-    list(APPEND bad ${f})
+if(NOT all_rc EQUAL 0)
+  foreach(f ${sources})
+    execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${ROOT}/${f}
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(NOT rc EQUAL 0)
+      list(APPEND bad ${f})
+    endif()
+  endforeach()
+  if(NOT bad)
+    message(FATAL_ERROR "clang-format failed (exit ${all_rc}) on the whole tree; run it by hand")
   endif()
-endforeach()
+endif()
 if(bad)
   string(REPLACE ";" "\n  " list "${bad}")
   message(FATAL_ERROR "not formatted (run clang-format -i on them):\n  ${list}")
