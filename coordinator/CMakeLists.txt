@@ -2,17 +2,19 @@
 # checkpoints, metrics) and the A3C parameter server (its rules, its loop).
 add_library(strider_coordinator
   a3c_checkpoint.cc
-  a3c_server.cc
-  es_coordinator.cc
   es_state.cc
   param_server.cc
   run_files.cc
-  server_socket.cc
   tensorboard_reader.cc
   tensorboard_writer.cc
   tfrecord.cc
   unit_scheduler.cc
 )
+# The server loops; the fuzz build (STRIDER_FUZZ) tests the decoders and the
+# rules above and does not compile them.
+if(NOT STRIDER_FUZZ)
+  target_sources(strider_coordinator PRIVATE a3c_server.cc es_coordinator.cc server_socket.cc)
+endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto spdlog::spdlog
                       nlohmann_json::nlohmann_json)

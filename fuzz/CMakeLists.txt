@@ -20,6 +20,7 @@ foreach(t ${STRIDER_FUZZ_TARGETS})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   else()
     add_executable(fuzz_${t} ${t}_fuzz.cc fuzz_entry.cc replay_main.cc)
+    target_compile_options(fuzz_${t} PRIVATE -O1)  # it only replays the corpus
   endif()
   target_link_libraries(fuzz_${t} PRIVATE strider_coordinator strider_worker)
   list(APPEND all fuzz_${t})

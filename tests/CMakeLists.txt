@@ -12,6 +12,9 @@ function(strider_test name)
     STRIDER_SHARED_DIR="${STRIDER_SHARED_DIR}"
     STRIDER_BINARY="$<TARGET_FILE:strider>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # The tests' own code is glue around the libraries, which keep -O3: -O1
+  # compiles it a quarter faster.
+  target_compile_options(${name} PRIVATE -O1)
 endfunction()
 
 strider_test(rng_test rng_test.cc)

@@ -2,12 +2,13 @@
 # learner, and the worker processes' connection loops.
 add_library(strider_worker
   a3c_learner.cc
-  a3c_worker.cc
   episode_runner.cc
-  es_worker.cc
-  server_link.cc
   unit_evaluator.cc
 )
+# The connection loops; the fuzz build (STRIDER_FUZZ) does not compile them.
+if(NOT STRIDER_FUZZ)
+  target_sources(strider_worker PRIVATE a3c_worker.cc es_worker.cc server_link.cc)
+endif()
 target_include_directories(strider_worker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_worker PUBLIC strider_env strider_common strider_proto
                       spdlog::spdlog Threads::Threads)
