@@ -131,7 +131,6 @@ class Server {
   common::ObsStats obs_totals_{kObs};
   common::ObsNormalizer normalizer_{kObs};
   ServerSocket socket_;
-  const proto::WireLimits& limits_ = socket_.limits();
   std::map<std::string, Learner> learners_;
   std::vector<double> gradient_;  // scratch for a push's gradient in double
 
@@ -223,12 +222,12 @@ bool Server::Start() {
 
 void Server::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, limits_, socket_.run_id(), &h)) {
+  if (auto rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h)) {
     return Reject(rej->kind, m.identity, rej->message);
   }
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (auto rej = proto::DecodeBody(m.body, limits_, &hello)) {
+    if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
       return Reject(rej->kind, m.identity, rej->message);
     }
     return HandleHello(m.identity, hello);
@@ -246,7 +245,7 @@ void Server::Handle(proto::RawMessage& m) {
       return SendParams(m.identity, 0, false);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
-      if (auto rej = proto::DecodeBody(m.body, limits_, &push)) {
+      if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &push)) {
         return Reject(rej->kind, m.identity, rej->message);
       }
       return HandlePush(m.identity, it->second, push);

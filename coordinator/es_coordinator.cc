@@ -66,7 +66,6 @@ class Coordinator {
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
-  const proto::WireLimits& limits_ = socket_.limits();
   std::map<std::string, WorkerInfo> workers_;
 
   // Counters (checkpointed).
@@ -168,13 +167,13 @@ void Coordinator::StartGeneration() {
 
 void Coordinator::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, limits_, socket_.run_id(), &h)) {
+  if (auto rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h)) {
     return Reject(rej->kind, m.identity, rej->message);
   }
   auto it = workers_.find(m.identity);
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (auto rej = proto::DecodeBody(m.body, limits_, &hello)) {
+    if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
       return Reject(rej->kind, m.identity, rej->message);
     }
     if (hello.algorithm() != wire::ALGO_ES) {
@@ -205,7 +204,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
-      if (auto rej = proto::DecodeBody(m.body, limits_, &r)) {
+      if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &r)) {
         return Reject(rej->kind, m.identity, rej->message);
       }
       return HandleResult(m.identity, r);

@@ -78,12 +78,12 @@ std::unique_ptr<Process> StartCoordinator(const std::string& dir,
 }
 
 // Registers the rogue as a worker (HELLO, WELCOME).
-void Register(Rogue& rogue, wire::Welcome* welcome) {
+void Register(Rogue& rogue, wire::Welcome* welcome, std::chrono::milliseconds timeout = 10s) {
   wire::Hello hello;
   hello.set_worker_name("rogue");
   rogue.Send(wire::HELLO, hello);
   std::string body;
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 10s));
+  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, timeout));
   ASSERT_TRUE(welcome->ParseFromString(body));
 }
 
@@ -184,11 +184,8 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
   // The rogue registers again first: on a loaded machine a generation can
   // outlast three heartbeats, and a rogue silent that long is presumed dead,
   // which would make every message of the burst "unexpected".
-  wire::Hello hello;
-  hello.set_worker_name("rogue");
-  std::string body;
-  rogue.Send(wire::HELLO, hello);
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
+  wire::Welcome welcome;
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome, 20s)) << "the run ended before the flood";
   Rogue stranger(endpoint);
   const std::string bad_varint(11, '\xff');  // parses as no message at all
   const wire::Header h = proto::MakeHeader(wire::UNIT_RESULT, rogue.run_id(), 0);
@@ -216,10 +213,8 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
     n->garbage += 3, n->truncated += 2, n->oversized += 1, n->wrong_version += 1;
     n->wrong_run += 1, n->unexpected += 2, n->results += 3;
   }
-  rogue.Send(wire::HELLO, hello);
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
-  stranger.Send(wire::HELLO, hello);
-  ASSERT_TRUE(stranger.Expect(wire::WELCOME, &body, 20s)) << "the run ended before the flood";
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome, 20s)) << "the run ended before the flood";
+  ASSERT_NO_FATAL_FAILURE(Register(stranger, &welcome, 20s)) << "the run ended before the flood";
 }
 
 const std::vector<std::string> kFloodRun = {
