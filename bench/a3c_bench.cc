@@ -35,7 +35,8 @@ class Pusher {
     proto::ConfigureSocket(socket_, limits_);
     socket_.connect(endpoint);
     gradient_.assign(static_cast<size_t>(num_params), 0.0f);
-    for (size_t k = 0; k < gradient_.size(); ++k) gradient_[k] = 1e-6f * ((k % 7) - 3.0f);
+    for (size_t k = 0; k < gradient_.size(); ++k)
+      gradient_[k] = 1e-6f * (static_cast<float>(k % 7) - 3.0f);
     name_ = "pusher-" + std::to_string(index);
   }
 

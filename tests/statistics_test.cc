@@ -49,7 +49,8 @@ double Var(const std::vector<double>& v) {
   return s / static_cast<double>(v.size() - 1);
 }
 double WelchZ(const std::vector<double>& a, const std::vector<double>& b) {
-  const double se = std::sqrt(Var(a) / a.size() + Var(b) / b.size());
+  const double se =
+      std::sqrt(Var(a) / static_cast<double>(a.size()) + Var(b) / static_cast<double>(b.size()));
   return se == 0 ? 0 : (Mean(a) - Mean(b)) / se;
 }
 double ProportionZ(int ka, int kb, int n) {
