@@ -38,8 +38,8 @@ StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
                                                                   const EsFlags& es,
                                                                   const A3cFlags& f) {
-  for (const char* flag : {"--generations", "--population", "--history", "--eval-every", "--sigma",
-                           "--step-size", "--init-from"}) {
+  for (const char* flag :
+       {"--generations", "--population", "--history", "--eval-every", "--sigma", "--step-size"}) {
     if (cmd.count(flag) > 0) {
       return Status::Error(std::string(flag) +
                            " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
@@ -50,6 +50,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
   coordinator::A3cServerOptions o;
   o.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
   o.resume = es.resume;
+  o.init_from = es.init_from;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
     auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, A3cConfigToToml);

@@ -4,15 +4,17 @@
 // evaluation return, time to evaluation returns of 100, 200 and 300) and a
 // PNG plot of evaluation return against wall-clock time.
 //
-// Each run is the algorithm's defaults (the same seed), stopped by the
+// Each run is the algorithm's defaults or its --es-config / --a3c-config
+// (which must agree on the terrain), optionally warm-started, stopped by the
 // budget exactly as SIGINT would stop it (a checkpoint is written). The
 // final evaluation runs each run's last parameters on the same held-out
-// seeds (2^30 + j) with the true reward; "best" is the best of the runs' own
-// periodic evaluations (16 episodes each, by default).
+// seeds with the true reward; "best" is the best of the runs' own periodic
+// evaluations (on the validation seeds).
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -21,9 +23,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/a3c_config_file.h"
 #include "app/a3c_evaluator.h"
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/config_file.h"
 #include "app/local_workers.h"
 #include "app/plot.h"
 #include "common/es_seeds.h"
@@ -38,10 +42,19 @@ namespace {
 struct CompareOptions {
   double seconds = 600;  // wall-clock budget of each run
   int workers = 2;
-  uint64_t seed = 1;
+  std::optional<uint64_t> seed;  // both runs' seed; unset: each config's own (default 1)
   int final_episodes = 100;
   std::string out = "runs/compare";
+  // Each algorithm's run configuration (TOML; empty = its defaults) and warm
+  // start (a checkpoint of that algorithm; empty = none).
+  std::string es_config, a3c_config;
+  std::string es_init_from, a3c_init_from;
 };
+
+int Fail(const Status& s) {
+  std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
+  return 2;
+}
 
 struct RunSummary {
   std::string name;
@@ -135,13 +148,20 @@ double FinalEvaluation(const std::string& dir, int episodes) {
 // checkpoint.
 template <typename ServerOptions, typename RunFn, typename StopFn, typename TotalsFn>
 RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const std::string& folder,
-                        ServerOptions so, const std::vector<std::string>& worker_args, RunFn run,
-                        StopFn stop, TotalsFn totals) {
+                        ServerOptions so, std::string (*to_toml)(const decltype(so.config)&),
+                        const std::vector<std::string>& worker_args, RunFn run, StopFn stop,
+                        TotalsFn totals) {
   RunSummary s;
   s.name = name;
   const std::string dir = o.out + "/" + folder;
-  so.config.seed = o.seed;
+  if (o.seed) so.config.seed = *o.seed;
   RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, [&](const ServerOptions& options) {
+    // The folder is a run folder like any other: its config beside its checkpoints.
+    std::filesystem::create_directories(dir);
+    if (Status st = coordinator::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
+        !st.ok()) {
+      std::fprintf(stderr, "strider compare: %s\n", st.message().c_str());
+    }
     RunFor(
         name, dir, o.seconds, [&] { run(options); }, stop);
   });
@@ -161,10 +181,12 @@ void SetTotals(const CheckpointMessage& c, uint64_t updates, RunSummary* s) {
   s->bytes = c.wire_bytes_in() + c.wire_bytes_out();
 }
 
-RunSummary RunEs(const CompareOptions& o) {
+RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
   coordinator::CoordinatorOptions co;
+  co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
-  return RunForBudget(o, "ES", "es", co, {}, coordinator::RunEsCoordinator,
+  co.init_from = o.es_init_from;
+  return RunForBudget(o, "ES", "es", co, EsConfigToToml, {}, coordinator::RunEsCoordinator,
                       coordinator::RequestCoordinatorStop,
                       [](const std::string& dir, RunSummary* s) {
                         auto c = coordinator::LoadCheckpoint(dir);
@@ -172,17 +194,21 @@ RunSummary RunEs(const CompareOptions& o) {
                       });
 }
 
-RunSummary RunA3c(const CompareOptions& o) {
+RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
   coordinator::A3cServerOptions so;
+  so.config = config;
+  so.init_from = o.a3c_init_from;
   so.evaluate = MakeA3cEvaluator();
-  return RunForBudget(o, "A3C", "a3c", so, {"--algo", "a3c"}, coordinator::RunA3cServer,
-                      coordinator::RequestA3cServerStop, [](const std::string& dir, RunSummary* s) {
+  return RunForBudget(o, "A3C", "a3c", so, A3cConfigToToml, {"--algo", "a3c"},
+                      coordinator::RunA3cServer, coordinator::RequestA3cServerStop,
+                      [](const std::string& dir, RunSummary* s) {
                         auto c = coordinator::LoadA3cCheckpoint(dir);
                         if (c.ok()) SetTotals(c->message, c->message.version(), s);
                       });
 }
 
-std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o) {
+std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o,
+                  const common::EsConfig& es, const common::A3cConfig& a3c) {
   std::ostringstream t;
   char buf[256];
   auto to = [&](const RunSummary& r, int k) {
@@ -210,8 +236,11 @@ std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o) 
   row("wire bytes/s (in + out)", [&](const RunSummary& r) {
     return num(static_cast<double>(r.bytes) / r.seconds / 1e6, "%.2f MB/s");
   });
-  row("best evaluation return (16 episodes)",
-      [&](const RunSummary& r) { return num(r.best_eval, "%.2f"); });
+  std::snprintf(buf, sizeof buf,
+                "best in-run evaluation return (validation seeds, %d / %d episodes)",
+                es.eval_episodes, a3c.eval_episodes);
+  const std::string best_label = buf;
+  row(best_label.c_str(), [&](const RunSummary& r) { return num(r.best_eval, "%.2f"); });
   std::snprintf(buf, sizeof buf, "final evaluation return (%d episodes)", o.final_episodes);
   const std::string final_label = buf;
   row(final_label.c_str(), [&](const RunSummary& r) { return num(r.final_eval, "%.2f"); });
@@ -221,28 +250,58 @@ std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o) 
   return t.str();
 }
 
+// The command line that reproduces this comparison, for comparison.md.
+std::string CommandLine(const CompareOptions& o) {
+  std::ostringstream c;
+  c << "strider compare --seconds " << o.seconds << " --workers " << o.workers;
+  if (o.seed) c << " --seed " << *o.seed;
+  if (!o.es_config.empty()) c << " --es-config " << o.es_config;
+  if (!o.a3c_config.empty()) c << " --a3c-config " << o.a3c_config;
+  if (!o.es_init_from.empty()) c << " --es-init-from " << o.es_init_from;
+  if (!o.a3c_init_from.empty()) c << " --a3c-init-from " << o.a3c_init_from;
+  return c.str();
+}
+
 int RunCompare(const CompareOptions& o) {
+  common::EsConfig es_config;
+  common::A3cConfig a3c_config;
+  if (!o.es_config.empty()) {
+    auto c = LoadEsConfigFile(o.es_config, es_config);
+    if (!c.ok()) return Fail(c.status());
+    es_config = *c;
+  }
+  if (!o.a3c_config.empty()) {
+    auto c = LoadA3cConfigFile(o.a3c_config, a3c_config);
+    if (!c.ok()) return Fail(c.status());
+    a3c_config = *c;
+  }
+  if (es_config.hardcore != a3c_config.hardcore) {
+    return Fail(Status::Error(
+        "the ES config trains on " + std::string(es_config.hardcore ? "hardcore" : "normal") +
+        " terrain and the A3C config on " + (a3c_config.hardcore ? "hardcore" : "normal") +
+        ": set `hardcore` the same in both, so that they are compared on one task"));
+  }
+  const char* task = es_config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3";
   std::printf(
-      "comparing ES and A3C: %.0f s each, %d local worker process(es), seed %llu, "
-      "results in %s\n",
-      o.seconds, o.workers, static_cast<unsigned long long>(o.seed), o.out.c_str());
+      "comparing ES and A3C on %s: %.0f s each, %d local worker process(es), results in %s\n", task,
+      o.seconds, o.workers, o.out.c_str());
   std::printf("[1/2] ES for %.0f s ...\n", o.seconds);
   std::fflush(stdout);
-  const RunSummary es = RunEs(o);
+  const RunSummary es = RunEs(o, es_config);
   std::printf("      ES: %.2fM env steps, best evaluation %.2f, final %.2f\n",
               static_cast<double>(es.env_steps) / 1e6, es.best_eval, es.final_eval);
   std::printf("[2/2] A3C for %.0f s ...\n", o.seconds);
   std::fflush(stdout);
-  const RunSummary a3c = RunA3c(o);
+  const RunSummary a3c = RunA3c(o, a3c_config);
   std::printf("      A3C: %.2fM env steps, best evaluation %.2f, final %.2f\n",
               static_cast<double>(a3c.env_steps) / 1e6, a3c.best_eval, a3c.final_eval);
-  const std::string table = Table({es, a3c}, o);
+  const std::string table = Table({es, a3c}, o, es_config, a3c_config);
   std::printf("\n%s\n", table.c_str());
   std::ostringstream md;
-  md << "# ES versus A3C on this machine\n\n"
-     << "`strider compare --seconds " << o.seconds << " --workers " << o.workers << " --seed "
-     << o.seed << "`: each algorithm's defaults, " << o.workers
-     << " local worker process(es), one run after the other.\n\n"
+  md << "# ES versus A3C on " << task << ", on this machine\n\n`" << CommandLine(o) << "`: "
+     << (o.es_config.empty() && o.a3c_config.empty() ? "each algorithm's defaults, "
+                                                     : "each algorithm's config, ")
+     << o.workers << " local worker process(es), one run after the other.\n\n"
      << table << "\n![evaluation return against wall-clock time](comparison.png)\n";
   if (Status s = coordinator::WriteFileAtomically(o.out + "/comparison.md", md.str()); !s.ok()) {
     std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
@@ -266,7 +325,16 @@ void RegisterCompare(CLI::App& app) {
   cmd->add_option("--workers", o->workers, "Local worker processes of each run")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Run seed of both")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Run seed of both (default: each config's own)");
+  cmd->add_option("--es-config", o->es_config, "ES run configuration (TOML, common/es_config.h)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--a3c-config", o->a3c_config,
+                  "A3C run configuration (TOML, common/a3c_config.h)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--es-init-from", o->es_init_from, "Warm-start ES from this ES checkpoint")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--a3c-init-from", o->a3c_init_from, "Warm-start A3C from this A3C checkpoint")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--final-episodes", o->final_episodes,
                   "Held-out episodes of the final evaluation")
       ->check(CLI::Range(1, 100000))

@@ -82,6 +82,7 @@ class Server {
 
  private:
   bool Start();
+  Status WarmStart(const std::string& path);
   void Poll(int timeout_ms);
   void Handle(proto::RawMessage& m);
   void HandleHello(const std::string& identity, const wire::Hello& hello);
@@ -158,6 +159,22 @@ void Server::SendTo(const std::string& identity, wire::Kind kind,
   if (it != learners_.end()) it->second.last_sent_ms = NowMs();
 }
 
+Status Server::WarmStart(const std::string& path) {
+  auto init = LoadA3cCheckpoint(path);
+  if (!init.ok()) return init.status();
+  const common::ActorCritic theirs(common::A3cShape(init->config));
+  if (theirs.num_params() != model_.num_params() || init->config.hidden != config_.hidden) {
+    return Status::Error("its network has " + std::to_string(theirs.num_params()) +
+                         " parameters, this run's " + std::to_string(model_.num_params()) +
+                         "; warm-start from a run with the same model keys (hidden)");
+  }
+  const auto& p = init->message.params();
+  ps_ = ParamServer({p.begin(), p.end()}, RulesOf(config_));
+  obs_totals_ = init->obs_totals;
+  normalizer_.Update(obs_totals_);
+  return Status::Ok();
+}
+
 bool Server::Start() {
   if (options_.resume) {
     auto ckpt = LoadA3cCheckpoint(options_.run_dir);
@@ -201,6 +218,13 @@ bool Server::Start() {
       return false;
     }
     socket_.set_run_id(NewRunId());
+    if (!options_.init_from.empty()) {
+      if (Status s = WarmStart(options_.init_from); !s.ok()) {
+        spdlog::error("cannot warm-start from {}: {}", options_.init_from, s.message());
+        return false;
+      }
+      spdlog::info("warm start from {}", options_.init_from);
+    }
   }
   if (Status s = socket_.Bind(
           {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"});

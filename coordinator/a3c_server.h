@@ -45,8 +45,12 @@ struct A3cServerOptions {
   std::string run_dir = "runs/a3c";
   bool resume = false;       // continue from run_dir's latest checkpoint
   common::A3cConfig config;  // ignored on resume (the checkpoint's is used)
-  bool quiet = false;        // no status line
-  A3cEvaluator evaluate;     // none: no evaluations
+  // Warm start (new runs only): begin from this A3C checkpoint's parameters
+  // (policy, log-std and value network) and observation statistics, with a
+  // fresh optimizer; its network must be the config's.
+  std::string init_from;
+  bool quiet = false;     // no status line
+  A3cEvaluator evaluate;  // none: no evaluations
   // CURVE: the server's key pair and the learners' public keys it lets in
   // (proto/security.h). Without it, only a loopback bind is allowed, unless
   // `insecure`.

@@ -86,6 +86,7 @@ strider_test(a3c_learner_test a3c_learner_test.cc)
 target_link_libraries(a3c_learner_test PRIVATE strider_bench)
 strider_test(a3c_cluster_test a3c_cluster_test.cc)
 target_link_libraries(a3c_cluster_test PRIVATE strider_coordinator)
+target_compile_definitions(a3c_cluster_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(a3c_cluster_test strider)
 strider_test(es_state_test es_state_test.cc)
 target_link_libraries(es_state_test PRIVATE strider_coordinator)
@@ -97,6 +98,9 @@ strider_test(render_test render_test.cc)
 target_link_libraries(render_test PRIVATE strider_render)
 strider_test(plot_test plot_test.cc)
 add_dependencies(plot_test strider)
+strider_test(compare_test compare_test.cc)
+add_dependencies(compare_test strider)
+target_compile_definitions(compare_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Real containers (tests/container/): the image through docker-compose.yml on
 # podman, a coordinator and 3 -> 5 workers with one killed, bit-identical to a

@@ -342,3 +342,42 @@ TEST(A3cCluster, AnEsWorkerIsRefusedWithWhatToDo) {
 
 }  // namespace
 }  // namespace strider
+
+namespace strider {
+namespace {
+
+const std::string kA3cWalker = std::string(STRIDER_SOURCE_DIR) + "/policies/a3c_bipedal_walker.pb";
+
+// --init-from: the run starts from the checkpoint's parameters and
+// observation statistics (the initial checkpoint holds them exactly), on the
+// run's own terrain (hardcore here); another network is refused by name.
+TEST(A3cCluster, WarmStartBeginsFromTheCheckpointsPolicy) {
+  const std::string dir = FreshDir("a3c-warm");
+  Process p(With({"train", "--workers", "1", "--quiet", "--hardcore", "--out", dir, "--init-from",
+                  kA3cWalker},
+                 RunFlags(2000, 0)),
+            dir + "/log");
+  ASSERT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
+  auto start = coordinator::LoadA3cCheckpoint(dir + "/checkpoints/steps-0000000000.pb");
+  ASSERT_TRUE(start.ok()) << start.status().message();
+  const auto from = Final(kA3cWalker);
+  EXPECT_EQ(ParamBytes(*start), ParamBytes(from));
+  EXPECT_EQ(start->message.obs_totals().SerializeAsString(),
+            from.message.obs_totals().SerializeAsString());
+  EXPECT_TRUE(start->config.hardcore);
+  EXPECT_NE(ParamBytes(Final(dir)), ParamBytes(from));  // and it trained on from there
+
+  const std::string other = FreshDir("a3c-warm-other");
+  std::ofstream(other + "/small.toml") << "hidden = [32]\n";
+  Process q({"train", "--algo", "a3c", "--workers", "1", "--quiet", "--config",
+             other + "/small.toml", "--out", other, "--init-from", kA3cWalker},
+            other + "/log");
+  EXPECT_NE(q.Wait(60s), 0);
+  EXPECT_NE(
+      testing::ReadFile(other + "/log").find("warm-start from a run with the same model keys"),
+      std::string::npos)
+      << testing::ReadFile(other + "/log");
+}
+
+}  // namespace
+}  // namespace strider
