@@ -1,7 +1,9 @@
 // strider inspect CHECKPOINT|RUN_DIR: what a checkpoint holds, as lines of
 // `key value`, with FNV-1a hashes of the bits of its vectors. Two runs of the
-// same configuration and seed print the same lines from `generation` on,
-// whatever their workers did; `run_id` and `elapsed_seconds` differ.
+// same configuration and seed print the same lines after `run_id` and
+// `elapsed_seconds`, whatever their workers did. ES and A3C checkpoints alike
+// (`algorithm es|a3c`).
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +11,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
 
 namespace strider::app {
@@ -39,32 +42,83 @@ class Fnv1a {
 
 unsigned long long U(uint64_t v) { return static_cast<unsigned long long>(v); }
 
-int RunInspect(const std::string& path) {
-  auto ckpt = coordinator::LoadCheckpoint(path);
-  if (!ckpt.ok()) {
-    std::fprintf(stderr, "strider inspect: %s\n", ckpt.status().message().c_str());
-    return 2;
-  }
-  const wire::EsCheckpoint& c = *ckpt;
-  Fnv1a params, adam, obs;
+// The lines both algorithms' checkpoints share, after run_id and elapsed_seconds.
+template <typename Stats>
+void PrintObsTotals(const Stats& t) {
+  Fnv1a obs;
+  obs.AddAll(t.sum());
+  obs.AddAll(t.sumsq());
+  obs.Add(t.count());
+  std::printf("obs_totals count %.17g fnv1a64 %016llx\n", t.count(), U(obs.value()));
+}
+
+std::string Layers(const google::protobuf::RepeatedField<uint32_t>& hidden) {
+  std::string s;
+  for (uint32_t h : hidden) s += (s.empty() ? "" : ",") + std::to_string(h);
+  return s;
+}
+
+int InspectEs(const wire::EsCheckpoint& c) {
+  Fnv1a params, adam;
   params.AddAll(c.params());
   adam.AddAll(c.adam_m());
   adam.AddAll(c.adam_v());
-  obs.AddAll(c.obs_totals().sum());
-  obs.AddAll(c.obs_totals().sumsq());
-  obs.Add(c.obs_totals().count());
   std::printf("run_id %s\n", c.run_id().c_str());
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
+  std::printf("algorithm es\n");
+  std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
+  std::printf("network history %u hidden %s\n", std::max(1u, c.config().history()),
+              Layers(c.config().hidden()).c_str());
   std::printf("generation %llu\n", U(c.generation()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("adam t %lld m,v fnv1a64 %016llx\n", static_cast<long long>(c.adam_t()),
               U(adam.value()));
-  std::printf("obs_totals count %.17g fnv1a64 %016llx\n", c.obs_totals().count(), U(obs.value()));
+  PrintObsTotals(c.obs_totals());
   std::printf("episode_step_cap %u\n", c.episode_step_cap());
   std::printf("env_steps %llu\n", U(c.env_steps()));
   std::printf("episodes %llu\n", U(c.episodes()));
   std::printf("best_eval_return %.17g\n", c.best_eval_return());
   return 0;
+}
+
+int InspectA3c(const wire::A3cCheckpoint& c) {
+  Fnv1a params, rmsprop;
+  params.AddAll(c.params());
+  rmsprop.AddAll(c.rmsprop_v());
+  std::printf("run_id %s\n", c.run_id().c_str());
+  std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
+  std::printf("algorithm a3c\n");
+  std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
+  std::printf("network hidden %s\n", Layers(c.config().hidden()).c_str());
+  std::printf("version %llu\n", U(c.version()));
+  std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
+  std::printf("rmsprop v fnv1a64 %016llx\n", U(rmsprop.value()));
+  PrintObsTotals(c.obs_totals());
+  std::printf("env_steps %llu\n", U(c.env_steps()));
+  std::printf("episodes %llu\n", U(c.episodes()));
+  std::printf("pushes applied %llu stale %llu duplicate %llu invalid %llu\n", U(c.pushes_applied()),
+              U(c.pushes_stale()), U(c.pushes_duplicate()), U(c.pushes_invalid()));
+  std::printf("best_eval_return %.17g\n", c.best_eval_return());
+  return 0;
+}
+
+int RunInspect(const std::string& path) {
+  auto fail = [](const Status& s) {
+    std::fprintf(stderr, "strider inspect: %s\n", s.message().c_str());
+    return 2;
+  };
+  auto file = coordinator::ReadCheckpointBytes(path);
+  if (!file.ok()) return fail(file.status());
+  auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+  if (!kind.ok()) return fail(kind.status());
+  if (*kind == coordinator::CheckpointKind::kA3c) {
+    auto c = coordinator::ParseA3cCheckpoint(file->bytes, file->path);
+    if (!c.ok()) return fail(c.status());
+    return InspectA3c(c->message);
+  }
+  auto c = coordinator::ParseCheckpoint(file->bytes, file->path);
+  if (!c.ok()) return fail(c.status());
+  return InspectEs(*c);
 }
 
 }  // namespace
