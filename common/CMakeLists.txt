@@ -4,8 +4,8 @@
 add_library(strider_status INTERFACE)
 target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 
-# strider_common: the transport-free training maths (ES noise, policy network,
-# ranks, Adam, observation statistics). Random123 is header-only from
+# strider_common: the transport-free training maths (ES noise, the policy
+# networks, ranks, Adam, observation statistics). Random123 is header-only from
 # /usr/include (librandom123-dev), so it needs no target.
 add_library(strider_common
   actor_critic.cc
@@ -13,6 +13,7 @@ add_library(strider_common
   advantages.cc
   detmath.cc
   es.cc
+  lstm_policy.cc
   mlp.cc
   noise.cc
   normalizer.cc
