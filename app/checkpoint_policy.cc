@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "common/a3c_shape.h"
-#include "common/mlp.h"
+#include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
 #include "proto/convert.h"
@@ -49,7 +49,7 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   p.params.assign(ckpt->params().begin(), ckpt->params().end());
   p.normalizer.Update(*stats);
   p.generation = ckpt->generation();
-  const int want = common::Mlp(common::PolicyShape(p.config)).num_params();
+  const int want = common::PolicyNumParams(p.config);
   if (static_cast<int>(p.params.size()) != want) {
     return Status::Error("checkpoint " + path + " holds " + std::to_string(p.params.size()) +
                          " parameters, its configuration's network has " + std::to_string(want));

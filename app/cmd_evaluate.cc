@@ -14,6 +14,7 @@
 #include "app/commands.h"
 #include "app/seed_range.h"
 #include "common/es_seeds.h"
+#include "common/policy_network.h"
 #include "worker/episode_runner.h"
 
 namespace strider::app {
@@ -46,12 +47,12 @@ int RunEvaluate(const EvaluateOptions& o) {
   }
   const int threads = std::max(
       1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
-  std::printf("evaluating %s (%s %s %llu, %s) on %zu episodes, %d thread(s)\n",
+  std::printf("evaluating %s (%s %s %llu, %s, policy %s) on %zu episodes, %d thread(s)\n",
               o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
               ckpt->algorithm == "a3c" ? "after env steps" : "generation",
               static_cast<unsigned long long>(ckpt->generation),
-              config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),
-              threads);
+              config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3",
+              common::DescribePolicy(config).c_str(), seeds.size(), threads);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<double> returns = RunPolicyEpisodes(*ckpt, seeds, threads, [&](size_t d) {
     if (d % 10 == 0 || d == seeds.size()) {

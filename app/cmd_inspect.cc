@@ -1,5 +1,6 @@
 // strider inspect CHECKPOINT|RUN_DIR: what a checkpoint holds, as lines of
-// `key value`, with FNV-1a hashes of the bits of its vectors. Two runs of the
+// `key value` (the policy network, counters), with FNV-1a hashes of the bits
+// of its vectors. Two runs of the
 // same configuration and seed print the same lines from `generation` on,
 // whatever their workers did; `run_id` and `elapsed_seconds` differ.
 #include <cstdint>
@@ -9,7 +10,9 @@
 #include <string>
 
 #include "app/commands.h"
+#include "common/policy_network.h"
 #include "coordinator/run_files.h"
+#include "proto/convert.h"
 
 namespace strider::app {
 namespace {
@@ -56,6 +59,9 @@ int RunInspect(const std::string& path) {
   std::printf("run_id %s\n", c.run_id().c_str());
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("generation %llu\n", U(c.generation()));
+  const auto config = proto::FromWire(c.config());
+  std::printf("policy %s\n", config.ok() ? common::DescribePolicy(*config).c_str()
+                                         : ("unreadable: " + config.status().message()).c_str());
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("adam t %lld m,v fnv1a64 %016llx\n", static_cast<long long>(c.adam_t()),
               U(adam.value()));

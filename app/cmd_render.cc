@@ -42,8 +42,8 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
   walker->hardcore = o.hardcore || ckpt->config.hardcore;
   walker->max_episode_steps = ckpt->config.max_episode_steps;
   auto p =
-      render::MlpEpisodePolicy::Create(std::filesystem::path(o.checkpoint).filename().string(),
-                                       ckpt->config, std::move(ckpt->params), ckpt->normalizer);
+      render::TrainedEpisodePolicy::Create(std::filesystem::path(o.checkpoint).filename().string(),
+                                           ckpt->config, std::move(ckpt->params), ckpt->normalizer);
   if (!p.ok()) return Status::Error("checkpoint " + o.checkpoint + ": " + p.status().message());
   return std::unique_ptr<render::EpisodePolicy>(std::move(*p));
 }

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
-#include "common/mlp.h"
+#include "common/policy_network.h"
 #include "common/policy_shape.h"
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
@@ -155,7 +155,7 @@ std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions
   co.config.generations = o.generations;
   co.config.eval_every = 0;
   co.config.checkpoint_every = 1000000;
-  *num_params = common::Mlp(common::PolicyShape(co.config)).num_params();
+  *num_params = common::PolicyNumParams(co.config);
   std::atomic<bool> stop{false};
   std::vector<std::thread> fakes;
   co.on_listening = [&](const std::string& endpoint) {

@@ -5,8 +5,8 @@ add_library(strider_status INTERFACE)
 target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 
 # strider_common: the transport-free training maths (ES noise, the policy
-# networks, ranks, Adam, observation statistics). Random123 is header-only from
-# /usr/include (librandom123-dev), so it needs no target.
+# networks and their runner, ranks, Adam, observation statistics). Random123
+# is header-only from /usr/include (librandom123-dev), so it needs no target.
 add_library(strider_common
   actor_critic.cc
   adam.cc
@@ -17,6 +17,9 @@ add_library(strider_common
   mlp.cc
   noise.cc
   normalizer.cc
+  obs_history.cc
+  policy_network.cc
+  policy_runner.cc
   ranks.cc
   rmsprop.cc
 )

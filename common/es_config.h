@@ -7,12 +7,29 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/status.h"
 
 namespace strider::common {
+
+// The policy network's kind (common/policy_network.h).
+enum class PolicyKind {
+  kMlp,   // common/mlp.h: feed-forward; memory only through `history`
+  kLstm,  // common/lstm_policy.h: an LSTM cell, its state reset at episode start, then an MLP head
+};
+
+// "mlp" / "lstm": the names of config files and flags.
+inline const char* PolicyKindName(PolicyKind k) { return k == PolicyKind::kLstm ? "lstm" : "mlp"; }
+inline std::optional<PolicyKind> ParsePolicyKind(std::string_view name) {
+  if (name == "mlp") return PolicyKind::kMlp;
+  if (name == "lstm") return PolicyKind::kLstm;
+  return std::nullopt;
+}
+inline constexpr const char* kPolicyKindChoices = "\"mlp\" or \"lstm\"";
 
 struct EsConfig {
   // --- Environment ---
@@ -20,8 +37,10 @@ struct EsConfig {
   int history = 1;            // observations stacked as the policy's input (1 = none)
   int max_episode_steps = 0;  // TimeLimit; 0 = the registered 1600 / 2000
 
-  // --- Policy: an MLP with tanh units, input 24*history, output 4 ---
-  std::vector<int> hidden = {40, 40};
+  // --- Policy: input 24*history, output 4, tanh units ---
+  PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
+  std::vector<int> hidden = {40, 40};    // the MLP's hidden layers (for kLstm: the head's)
+  int lstm_size = 32;                    // kLstm: H, floats in the cell's h and c; else unused
 
   // --- Evolution Strategies ---
   uint64_t seed = 1;        // run seed: noise, environment seeds, initial parameters
@@ -57,6 +76,9 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
+  if (c.policy != PolicyKind::kMlp && c.policy != PolicyKind::kLstm)
+    return bad(std::string("policy must be ") + kPolicyKindChoices);
+  if (c.lstm_size < 1 || c.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
   if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
     return bad("population must be even and in [2, 1000000] (antithetic pairs)");
   if (c.pairs_per_unit < 1 || c.pairs_per_unit > 1024)

@@ -1,8 +1,11 @@
-// The network an ES config implies: input 24 * history, the configured hidden
-// layers, output 4 (one torque command per joint).
+// The network an ES config implies: input 24 * history, output 4 (one torque
+// command per joint); for policy = mlp an MLP with the configured hidden
+// layers, for policy = lstm an LSTM cell of lstm_size then a head with them.
+// common/policy_network.h runs either.
 #pragma once
 
 #include "common/es_config.h"
+#include "common/lstm_policy.h"
 #include "common/mlp.h"
 
 namespace strider::common {
@@ -14,10 +17,20 @@ inline constexpr int kPolicyActionSize = 4;
 // the action is NaN (which the walker refuses); trained policies stay below 100.
 inline constexpr float kMaxAbsParam = 1e6f;
 
+// The MLP of policy = mlp (whatever config.policy says).
 inline MlpShape PolicyShape(const EsConfig& config) {
   MlpShape s;
   s.input = kPolicyObsSize * config.history;
   s.hidden = config.hidden;
+  s.output = kPolicyActionSize;
+  return s;
+}
+
+inline LstmShape PolicyLstmShape(const EsConfig& config) {
+  LstmShape s;
+  s.input = kPolicyObsSize * config.history;
+  s.cell = config.lstm_size;
+  s.head_hidden = config.hidden;
   s.output = kPolicyActionSize;
   return s;
 }

@@ -6,7 +6,7 @@
 
 #include "common/es.h"
 #include "common/es_seeds.h"
-#include "common/mlp.h"
+#include "common/policy_network.h"
 #include "common/policy_shape.h"
 #include "env/constants.h"
 #include "env/observation.h"
@@ -28,10 +28,10 @@ int MaxSteps(const common::EsConfig& c) {
 EsState::EsState(const common::EsConfig& config)
     : config_(config),
       noise_(config.seed),
-      num_params_(common::Mlp(common::PolicyShape(config)).num_params()),
+      num_params_(common::PolicyNumParams(config)),
       // A seed apart from the noise's, so that the initial weights are not
       // perturbation 0 of generation 0 in disguise.
-      params_(common::Mlp(common::PolicyShape(config)).InitParams(common::SplitMix64(config.seed))),
+      params_(common::PolicyNetwork(config).InitParams(common::SplitMix64(config.seed))),
       adam_(num_params_, common::AdamOptions{.step_size = config.step_size}),
       obs_totals_(kObsDim),
       normalizer_(kObsDim) {
@@ -190,17 +190,18 @@ void EsState::SaveTo(wire::EsCheckpoint* c) const {
 }
 
 std::optional<std::string> EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
-  if (c.params_size() != num_params_) {
-    return "warm-start checkpoint holds " + std::to_string(c.params_size()) +
-           " parameters, this config's network has " + std::to_string(num_params_);
-  }
+  const auto from = proto::FromWire(c.config());
+  if (!from.ok()) return "warm-start checkpoint's " + from.status().message();
   for (float p : c.params()) {
     if (!(std::abs(p) <= common::kMaxAbsParam))
       return "warm-start parameters are not finite or beyond +-1e6";
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
   if (!stats.ok()) return "warm-start checkpoint " + stats.status().message();
-  params_.assign(c.params().begin(), c.params().end());
+  auto params = common::WarmStartParams(
+      *from, std::vector<float>(c.params().begin(), c.params().end()), config_, params_);
+  if (!params.ok()) return "warm-start checkpoint: " + params.status().message();
+  params_ = std::move(*params);
   obs_totals_ = *stats;
   normalizer_.Update(obs_totals_);
   return std::nullopt;

@@ -65,7 +65,9 @@ class EsState {
   // Restores from a checkpoint whose config equals this state's.
   std::optional<std::string> RestoreFrom(const wire::EsCheckpoint& ckpt);
   // A warm start: takes another run's parameters and observation statistics
-  // (same network shape), keeps generation 0 and a fresh optimizer.
+  // (the same network, or an MLP into an LSTM with the same history and
+  // hidden layers: common::WarmStartParams), keeps generation 0 and a fresh
+  // optimizer. On an error the state is unchanged.
   std::optional<std::string> WarmStartFrom(const wire::EsCheckpoint& ckpt);
 
  private:

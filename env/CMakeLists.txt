@@ -5,7 +5,6 @@ add_library(strider_env
   contact_detector.cc
   episode.cc
   heuristic.cc
-  history.cc
   lidar.cc
   observation.cc
   rng.cc

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "common/mlp.h"
+#include "common/policy_network.h"
 #include "common/policy_shape.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
@@ -92,7 +92,7 @@ void OneInput(const uint8_t* data, size_t size) {
   if (!config.ok()) return;
   // Valid but huge networks and populations are legitimate; they only cost
   // memory and time here, not coverage.
-  const int n = common::Mlp(common::PolicyShape(*config)).num_params();
+  const int n = common::PolicyNumParams(*config);
   if (n > 100000 || config->population > 20000) return;
   const bool update = static_cast<int64_t>(n) * config->population <= 4000000;
 

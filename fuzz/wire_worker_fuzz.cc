@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "common/mlp.h"
+#include "common/policy_runner.h"
 #include "common/policy_shape.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/codec.h"
@@ -37,19 +37,18 @@ void HandleWelcome(std::string_view body) {
 }
 
 void CheckPolicy(const worker::PolicySnapshot& snap, const common::EsConfig& config) {
-  const common::Mlp mlp(common::PolicyShape(config));
-  STRIDER_FUZZ_CHECK(static_cast<int>(snap.params.size()) == mlp.num_params());
-  // Observations as extreme as the walker's and beyond, normalised and clipped.
-  std::vector<float> obs(common::kPolicyObsSize), input(common::kPolicyObsSize * config.history);
+  common::PolicyRunner runner(config);
+  STRIDER_FUZZ_CHECK(static_cast<int>(snap.params.size()) == runner.num_params());
+  // Observations as extreme as the walker's and beyond, normalised, clipped
+  // and stacked as in an episode.
+  std::vector<float> obs(common::kPolicyObsSize);
+  bool first = true;
   for (float scale : {0.0f, 1.0f, -1.0f, 1e30f, -1e30f}) {
     for (int k = 0; k < common::kPolicyObsSize; ++k) obs[k] = scale * static_cast<float>(k % 3 - 1);
-    snap.normalizer.Apply(obs.data(), input.data());
-    for (int h = 1; h < config.history; ++h) {
-      std::copy(input.begin(), input.begin() + common::kPolicyObsSize,
-                input.begin() + h * common::kPolicyObsSize);
-    }
-    float action[common::kPolicyActionSize];
-    mlp.Forward(snap.params.data(), input.data(), action);
+    const common::PolicyAction action =
+        first ? runner.Reset(snap.params.data(), snap.normalizer, obs.data())
+              : runner.Act(obs.data());
+    first = false;
     for (float a : action) STRIDER_FUZZ_CHECK(std::isfinite(a) && a >= -1.0f && a <= 1.0f);
   }
 }

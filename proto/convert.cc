@@ -24,6 +24,8 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
   out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
+  out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -50,6 +52,21 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.checkpoint_every = i(m.checkpoint_every());
   c.lease_ms = i(m.lease_ms());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  switch (m.policy()) {  // an open enum: any number may arrive
+    case wire::POLICY_MLP:
+      c.policy = common::PolicyKind::kMlp;
+      break;
+    case wire::POLICY_LSTM:
+      c.policy = common::PolicyKind::kLstm;
+      break;
+    default:
+      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
+                           common::kPolicyKindChoices +
+                           " are); the peer or file is from a newer strider");
+  }
+  // Older writers sent no lstm_size: theirs are MLP configs, and the field is
+  // then unused; an LSTM config must carry it.
+  if (m.lstm_size() != 0 || c.policy == common::PolicyKind::kLstm) c.lstm_size = i(m.lstm_size());
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

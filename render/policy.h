@@ -1,6 +1,6 @@
 // What drives a rendered episode: a scripted policy (zero, random, heuristic)
-// or a trained MLP (raw observation -> normaliser -> history stack -> MLP), one
-// action per step, exactly as `strider rollout` and `strider evaluate` run them.
+// or a trained one (MLP or LSTM, through common::PolicyRunner), one action per
+// step, exactly as `strider rollout` and `strider evaluate` run them.
 #pragma once
 
 #include <memory>
@@ -8,10 +8,9 @@
 #include <vector>
 
 #include "common/es_config.h"
-#include "common/mlp.h"
 #include "common/normalizer.h"
+#include "common/policy_runner.h"
 #include "common/status.h"
-#include "env/history.h"
 #include "env/scripted_policy.h"
 
 namespace strider::render {
@@ -40,28 +39,28 @@ class ScriptedEpisodePolicy : public EpisodePolicy {
   env::ScriptedPolicy policy_;
 };
 
-class MlpEpisodePolicy : public EpisodePolicy {
+// A trained policy (the network `config` describes: MLP or LSTM) with its
+// parameters and observation normaliser.
+class TrainedEpisodePolicy : public EpisodePolicy {
  public:
   // Fails if `params` does not fit the network `config` implies.
-  static StatusOr<std::unique_ptr<MlpEpisodePolicy>> Create(std::string name,
-                                                            const common::EsConfig& config,
-                                                            std::vector<float> params,
-                                                            common::ObsNormalizer normalizer);
+  static StatusOr<std::unique_ptr<TrainedEpisodePolicy>> Create(std::string name,
+                                                                const common::EsConfig& config,
+                                                                std::vector<float> params,
+                                                                common::ObsNormalizer normalizer);
   const std::string& name() const override { return name_; }
   void Reset(uint64_t seed) override;
   env::Action Act(const env::Observation& obs) override;
 
  private:
-  MlpEpisodePolicy(std::string name, const common::EsConfig& config, std::vector<float> params,
-                   common::ObsNormalizer normalizer);
+  TrainedEpisodePolicy(std::string name, const common::EsConfig& config, std::vector<float> params,
+                       common::ObsNormalizer normalizer);
 
   std::string name_;
-  common::Mlp mlp_;
-  std::vector<float> params_;
-  common::ObsNormalizer normalizer_;
-  env::ObservationHistory history_;
-  std::vector<float> action_;
-  bool first_ = true;
+  std::vector<float> params_;         // borrowed by runner_
+  common::ObsNormalizer normalizer_;  // borrowed by runner_
+  common::PolicyRunner runner_;
+  bool first_ = true;  // the next Act sees the reset observation
 };
 
 }  // namespace strider::render

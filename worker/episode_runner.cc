@@ -3,36 +3,26 @@
 namespace strider::worker {
 
 EpisodeRunner::EpisodeRunner(const common::EsConfig& config)
-    : mlp_(common::PolicyShape(config)),
+    : policy_(config),
       walker_(env::WalkerOptions{.hardcore = config.hardcore,
-                                 .max_episode_steps = config.max_episode_steps}),
-      history_(config.history),
-      normalized_(env::kObsSize),
-      action_(env::kActionSize) {}
+                                 .max_episode_steps = config.max_episode_steps}) {}
 
 EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& snapshot,
                                   uint64_t env_seed, int step_cap, bool fall_penalty,
                                   common::ObsStats* stats) {
-  auto observe = [&](const env::Observation& obs, bool reset) {
-    if (stats != nullptr) stats->Add(obs.data());
-    env::Observation n{};
-    snapshot.normalizer.Apply(obs.data(), n.data());
-    if (reset) {
-      history_.Reset(n);
-    } else {
-      history_.Push(n);
-    }
-  };
+  static_assert(env::kObsSize == common::kPolicyObsSize);
+  static_assert(env::kActionSize == common::kPolicyActionSize);
   EpisodeOutcome out;
-  observe(walker_.Reset(env_seed), true);
+  const env::Observation first = walker_.Reset(env_seed);
+  if (stats != nullptr) stats->Add(first.data());
+  common::PolicyAction a = policy_.Reset(params, snapshot.normalizer, first.data());
   for (;;) {
-    mlp_.Forward(params, history_.stacked().data(), action_.data());
-    const env::Action a{action_[0], action_[1], action_[2], action_[3]};
-    const auto r = walker_.Step(a);  // tanh outputs are finite: Step cannot fail
+    const auto r = walker_.Step(env::Action{a[0], a[1], a[2], a[3]});  // tanh: Step cannot fail
     ++out.steps;
     out.ret += (!fall_penalty && r->reward == -100) ? 0.0 : r->reward;
     if (r->terminated || r->truncated || (step_cap > 0 && out.steps >= step_cap)) break;
-    observe(r->obs, false);
+    if (stats != nullptr) stats->Add(r->obs.data());
+    a = policy_.Act(r->obs.data());
   }
   return out;
 }

@@ -1,16 +1,15 @@
-// Runs walker episodes with an MLP policy: raw observation -> normaliser ->
-// history stack -> MLP -> action. One runner per thread: it owns its
-// environment, network scratch space and history buffer.
+// Runs walker episodes with a trained policy (MLP or LSTM, common/policy_runner.h:
+// raw observation -> normaliser -> history stack -> network -> action). One
+// runner per thread: it owns its environment and its policy runner.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "common/es_config.h"
-#include "common/mlp.h"
 #include "common/normalizer.h"
+#include "common/policy_runner.h"
 #include "common/policy_shape.h"
-#include "env/history.h"
 #include "env/walker.h"
 
 namespace strider::worker {
@@ -32,7 +31,7 @@ class EpisodeRunner {
  public:
   explicit EpisodeRunner(const common::EsConfig& config);
 
-  int num_params() const { return mlp_.num_params(); }
+  int num_params() const { return policy_.num_params(); }
 
   // One episode of `params` (num_params() floats) on environment `env_seed`.
   // `step_cap` > 0 cuts it after that many steps. `fall_penalty` false counts
@@ -41,11 +40,8 @@ class EpisodeRunner {
                      int step_cap, bool fall_penalty, common::ObsStats* stats);
 
  private:
-  common::Mlp mlp_;
+  common::PolicyRunner policy_;
   env::BipedalWalker walker_;
-  env::ObservationHistory history_;
-  std::vector<float> normalized_;
-  std::vector<float> action_;
 };
 
 }  // namespace strider::worker

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/es_seeds.h"
+#include "common/policy_network.h"
 #include "common/policy_shape.h"
 #include "proto/convert.h"
 
@@ -62,7 +63,7 @@ PolicySnapshot SnapshotFromWire(const wire::GenerationData& d) {
 
 std::optional<std::string> ValidateGenerationData(const wire::GenerationData& d,
                                                   const common::EsConfig& config) {
-  const int n = common::Mlp(common::PolicyShape(config)).num_params();
+  const int n = common::PolicyNumParams(config);
   if (d.params_size() != n) {
     return "generation data holds " + std::to_string(d.params_size()) +
            " parameters, the config's network has " + std::to_string(n);

@@ -1,0 +1,66 @@
+#include "common/policy_network.h"
+
+#include <string>
+
+#include "common/policy_shape.h"
+
+namespace strider::common {
+
+PolicyNetwork::PolicyNetwork(const EsConfig& config)
+    : input_size_(kPolicyObsSize * config.history) {
+  if (config.policy == PolicyKind::kLstm) {
+    lstm_.emplace(PolicyLstmShape(config));
+  } else {
+    mlp_.emplace(PolicyShape(config));
+  }
+}
+
+std::vector<float> PolicyNetwork::InitParams(uint64_t seed) const {
+  return lstm_ ? lstm_->InitParams(seed) : mlp_->InitParams(seed);
+}
+
+void PolicyNetwork::Step(const float* params, const float* input, float* state,
+                         float* action) const {
+  if (lstm_) {
+    lstm_->Step(params, input, state, action);
+  } else {
+    mlp_->Forward(params, input, action);
+  }
+}
+
+int PolicyNumParams(const EsConfig& config) { return PolicyNetwork(config).num_params(); }
+
+std::string DescribePolicy(const EsConfig& c) {
+  std::string s = PolicyKindName(c.policy);
+  if (c.policy == PolicyKind::kLstm) s += " " + std::to_string(c.lstm_size);
+  s += ", history " + std::to_string(c.history) + ", hidden [";
+  for (size_t k = 0; k < c.hidden.size(); ++k) s += (k ? ", " : "") + std::to_string(c.hidden[k]);
+  return s + "]";
+}
+
+StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
+                                             const std::vector<float>& from_params,
+                                             const EsConfig& to,
+                                             const std::vector<float>& to_init) {
+  if (static_cast<int>(from_params.size()) != PolicyNumParams(from)) {
+    return Status::Error("it holds " + std::to_string(from_params.size()) +
+                         " parameters, its configuration's network has " +
+                         std::to_string(PolicyNumParams(from)) + "; the checkpoint is damaged");
+  }
+  const bool same_stack = from.history == to.history && from.hidden == to.hidden;
+  if (same_stack && from.policy == to.policy &&
+      (to.policy == PolicyKind::kMlp || from.lstm_size == to.lstm_size)) {
+    return from_params;
+  }
+  if (same_stack && from.policy == PolicyKind::kMlp && to.policy == PolicyKind::kLstm) {
+    const PolicyNetwork mlp(from), lstm(to);
+    std::vector<float> p = LstmFromMlp(*lstm.lstm(), to_init, *mlp.mlp(), from_params.data());
+    if (!p.empty()) return p;
+  }
+  return Status::Error("its policy (" + DescribePolicy(from) + ") does not fit this run's (" +
+                       DescribePolicy(to) +
+                       "); warm starts need the same network, or an MLP into an LSTM with the "
+                       "same history and hidden layers");
+}
+
+}  // namespace strider::common

@@ -1,0 +1,71 @@
+// The policy network an ES config describes (policy_shape.h), whichever its
+// kind: an Mlp, or an LstmPolicy with its recurrent state. What every caller
+// that sizes, initialises or steps "the policy" uses, so none of them
+// switches on the kind itself.
+//
+// Thread-safety: as the network it wraps: Step writes per-object scratch, so
+// one PolicyNetwork per thread; everything else is const-safe.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/es_config.h"
+#include "common/lstm_policy.h"
+#include "common/mlp.h"
+#include "common/status.h"
+
+namespace strider::common {
+
+class PolicyNetwork {
+ public:
+  // `config` is valid (ValidateEsConfig).
+  explicit PolicyNetwork(const EsConfig& config);
+
+  PolicyKind kind() const { return lstm_ ? PolicyKind::kLstm : PolicyKind::kMlp; }
+  int num_params() const { return lstm_ ? lstm_->num_params() : mlp_->num_params(); }
+  // Floats of the network's input: 24 * history.
+  int input_size() const { return input_size_; }
+  // Floats of the recurrent state carried from step to step (0 for an MLP;
+  // [h | c] for an LSTM), zero at an episode's start.
+  int state_size() const { return lstm_ ? lstm_->state_size() : 0; }
+  // The network of either kind; the other is null.
+  const Mlp* mlp() const { return mlp_ ? &*mlp_ : nullptr; }
+  const LstmPolicy* lstm() const { return lstm_ ? &*lstm_ : nullptr; }
+
+  // Mlp::InitParams or LstmPolicy::InitParams of `seed`.
+  std::vector<float> InitParams(uint64_t seed) const;
+  // One step: params num_params() floats, input input_size(), state
+  // state_size() (read and replaced; ignored for an MLP), action 4 floats.
+  // For an MLP exactly Mlp::Forward. Allocates nothing.
+  void Step(const float* params, const float* input, float* state, float* action) const;
+
+ private:
+  int input_size_;
+  std::optional<Mlp> mlp_;
+  std::optional<LstmPolicy> lstm_;
+};
+
+// PolicyNetwork(config).num_params().
+int PolicyNumParams(const EsConfig& config);
+
+// "mlp, history 1, hidden [40, 40]" / "lstm 32, history 1, hidden [40, 40]":
+// the network of a config, for messages.
+std::string DescribePolicy(const EsConfig& config);
+
+// The parameters a run of config `to` starts from when warm-started from a
+// policy of config `from` with parameters `from_params` (PolicyNumParams(from)
+// floats), given the run's own initial parameters `to_init`:
+//  - the same network (kind, history, hidden, and lstm_size for an LSTM):
+//    from_params as they are;
+//  - an MLP into an LSTM with the same history and hidden layers: LstmFromMlp
+//    (lstm_policy.h) with the cell's weights from to_init, which acts exactly
+//    as the MLP until training changes it;
+//  - anything else: an error naming both networks.
+StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
+                                             const std::vector<float>& from_params,
+                                             const EsConfig& to, const std::vector<float>& to_init);
+
+}  // namespace strider::common

@@ -1,0 +1,37 @@
+#include "common/policy_runner.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace strider::common {
+
+PolicyRunner::PolicyRunner(const EsConfig& config)
+    : network_(config),
+      history_(config.history),
+      state_(static_cast<size_t>(network_.state_size()), 0.0f) {}
+
+PolicyAction PolicyRunner::Reset(const float* params, const ObsNormalizer& normalizer,
+                                 const float* obs) {
+  assert(normalizer.dim() == kPolicyObsSize);
+  params_ = params;
+  normalizer_ = &normalizer;
+  std::fill(state_.begin(), state_.end(), 0.0f);
+  normalizer.Apply(obs, normalized_.data());
+  history_.Reset(normalized_.data());
+  return Forward();
+}
+
+PolicyAction PolicyRunner::Act(const float* obs) {
+  assert(params_ != nullptr);
+  normalizer_->Apply(obs, normalized_.data());
+  history_.Push(normalized_.data());
+  return Forward();
+}
+
+PolicyAction PolicyRunner::Forward() {
+  PolicyAction a;
+  network_.Step(params_, history_.stacked().data(), state_.data(), a.data());
+  return a;
+}
+
+}  // namespace strider::common
