@@ -39,7 +39,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
                                                                   const EsFlags& es,
                                                                   const A3cFlags& f) {
   for (const char* flag : {"--generations", "--population", "--history", "--eval-every", "--sigma",
-                           "--step-size", "--init-from"}) {
+                           "--step-size", "--init-from", "--policy", "--lstm-size"}) {
     if (cmd.count(flag) > 0) {
       return Status::Error(std::string(flag) +
                            " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "

@@ -15,7 +15,9 @@ const tk::Keys<C>& Keys() {
       {"hardcore", tk::Bool(&C::hardcore)},
       {"history", tk::Int(&C::history)},
       {"max_episode_steps", tk::Int(&C::max_episode_steps)},
+      {"policy", tk::Choice(&C::policy, common::ParsePolicyKind, common::kPolicyKindChoices)},
       {"hidden", tk::Layers(&C::hidden)},
+      {"lstm_size", tk::Int(&C::lstm_size)},
       {"seed", tk::Int(&C::seed)},
       {"population", tk::Int(&C::population)},
       {"pairs_per_unit", tk::Int(&C::pairs_per_unit)},
@@ -54,11 +56,12 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   o << "# strider ES run configuration (keys: see common/es_config.h)\n";
   o << "hardcore = " << (c.hardcore ? "true" : "false") << "\n";
   o << "history = " << c.history << "\nmax_episode_steps = " << c.max_episode_steps << "\n";
+  o << "policy = \"" << common::PolicyKindName(c.policy) << "\"\n";
   o << "hidden = [";
   for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];
-  o << "]\nseed = " << c.seed << "\npopulation = " << c.population
-    << "\npairs_per_unit = " << c.pairs_per_unit << "\nsigma = " << c.sigma
-    << "\nstep_size = " << c.step_size << "\nl2_coeff = " << c.l2_coeff
+  o << "]\nlstm_size = " << c.lstm_size << "\nseed = " << c.seed
+    << "\npopulation = " << c.population << "\npairs_per_unit = " << c.pairs_per_unit
+    << "\nsigma = " << c.sigma << "\nstep_size = " << c.step_size << "\nl2_coeff = " << c.l2_coeff
     << "\nfall_penalty = " << (c.fall_penalty ? "true" : "false")
     << "\nadaptive_episode_cap = " << (c.adaptive_episode_cap ? "true" : "false")
     << "\ngenerations = " << c.generations << "\neval_every = " << c.eval_every

@@ -13,6 +13,9 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--population", f->population, "Episodes per generation (even)");
   cmd->add_option("--history", f->history, "Observations stacked as the policy's input");
+  cmd->add_option("--policy", f->policy, "Policy network: mlp, or lstm (an LSTM cell, then an MLP)")
+      ->check(CLI::IsMember({"mlp", "lstm"}));
+  cmd->add_option("--lstm-size", f->lstm_size, "LSTM cell size (with --policy lstm)");
   cmd->add_option("--eval-every", f->eval_every, "Evaluate every K generations (0 = never)");
   cmd->add_option("--eval-episodes", f->eval_episodes, "Held-out episodes per evaluation");
   cmd->add_option("--sigma", f->sigma, "Noise standard deviation");
@@ -22,7 +25,8 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
       ->capture_default_str();
   cmd->add_option("--init-from", f->init_from,
                   "Warm start: begin from this checkpoint's policy and observation statistics "
-                  "(same network), with a fresh optimizer")
+                  "(the same network, or an MLP into an LSTM with the same history and hidden "
+                  "layers), with a fresh optimizer")
       ->check(CLI::ExistingPath);
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "
@@ -34,6 +38,8 @@ StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
     if (f.generations) c.generations = *f.generations;
     if (f.population) c.population = *f.population;
     if (f.history) c.history = *f.history;
+    if (f.policy) c.policy = *common::ParsePolicyKind(*f.policy);  // checked by CLI11
+    if (f.lstm_size) c.lstm_size = *f.lstm_size;
     if (f.eval_every) c.eval_every = *f.eval_every;
     if (f.sigma) c.sigma = *f.sigma;
     if (f.step_size) c.step_size = *f.step_size;

@@ -18,7 +18,8 @@ namespace strider::app {
 struct EsFlags {
   std::string config_file;  // TOML; empty = built-in defaults
   std::optional<uint64_t> seed;
-  std::optional<int> generations, population, history, eval_every, eval_episodes;
+  std::optional<int> generations, population, history, eval_every, eval_episodes, lstm_size;
+  std::optional<std::string> policy;  // "mlp" | "lstm"
   std::optional<double> sigma, step_size;
   bool hardcore = false;
   std::string out = "runs/es";

@@ -62,6 +62,19 @@ Setter<C> Bool(bool C::*field) {
   };
 }
 
+// A string naming an enum value: `parse` maps a name to its value (nullopt
+// for an unknown one); `choices` lists the names for the error.
+template <typename C, typename E>
+Setter<C> Choice(E C::*field, std::optional<E> (*parse)(std::string_view), const char* choices) {
+  return [field, parse, choices](const toml::node& n, C& c) -> std::optional<std::string> {
+    const auto v = n.value<std::string>();
+    const auto e = (v && n.is_string()) ? parse(*v) : std::nullopt;
+    if (!e) return std::string("must be ") + choices;
+    c.*field = *e;
+    return std::nullopt;
+  };
+}
+
 // A list of 1 to 8 layer sizes in [1, 4096].
 template <typename C>
 Setter<C> Layers(std::vector<int> C::*field) {

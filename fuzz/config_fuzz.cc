@@ -34,6 +34,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"checkpoint_every", [](const common::EsConfig& x) { return x.checkpoint_every; }},
       {"lease_ms", [](const common::EsConfig& x) { return x.lease_ms; }},
       {"heartbeat_ms", [](const common::EsConfig& x) { return x.heartbeat_ms; }},
+      {"lstm_size", [](const common::EsConfig& x) { return x.lstm_size; }},
   };
   static const std::map<std::string, D> reals = {
       {"sigma", [](const common::EsConfig& x) { return x.sigma; }},
@@ -56,6 +57,10 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
   }
   if (auto it = bools.find(key); it != bools.end()) {
     return n.is_boolean() && *n.value<bool>() == it->second(c);
+  }
+  if (key == "policy") {
+    const auto v = n.value<std::string>();
+    return n.is_string() && v && common::ParsePolicyKind(*v) == c.policy;
   }
   if (key == "hidden") {
     const toml::array* a = n.as_array();

@@ -95,6 +95,10 @@ void WorkerSeeds(Writer& w) {
   welcome.set_run_id(kRunId);
   proto::ToWire(config, welcome.mutable_config());
   w.Put(t, "welcome", Message(wire::WELCOME, welcome));
+  common::EsConfig lstm = config;
+  lstm.policy = common::PolicyKind::kLstm;
+  proto::ToWire(lstm, welcome.mutable_config());
+  w.Put(t, "welcome-lstm", Message(wire::WELCOME, welcome));
   coordinator::EsState state(config);
   for (bool data : {true, false}) {
     wire::WorkUnit u;
@@ -133,6 +137,14 @@ void CheckpointSeeds(Writer& w) {
     c.set_env_steps(1000);
     w.Put("checkpoint", "gen-" + std::to_string(g) + ".pb", c.SerializeAsString());
   }
+  config.policy = common::PolicyKind::kLstm;
+  config.lstm_size = 4;
+  coordinator::EsState lstm(config);
+  wire::EsCheckpoint c;
+  c.set_format_version(coordinator::kCheckpointFormat);
+  c.set_run_id(kRunId);
+  lstm.SaveTo(&c);
+  w.Put("checkpoint", "lstm-gen-0.pb", c.SerializeAsString());
 }
 
 void ConfigSeeds(Writer& w) {
@@ -140,6 +152,9 @@ void ConfigSeeds(Writer& w) {
   c.l2_coeff = 0.0001;
   w.Put("config", "saved-small.toml", app::EsConfigToToml(c));
   w.Put("config", "saved-defaults.toml", app::EsConfigToToml(common::EsConfig{}));
+  c.policy = common::PolicyKind::kLstm;
+  c.lstm_size = 3;
+  w.Put("config", "saved-lstm.toml", app::EsConfigToToml(c));
 }
 
 // Event files as TensorBoardWriter writes them; the first byte is the

@@ -60,11 +60,35 @@ TEST(ConfigFile, WrittenConfigReadsBackEqual) {
   c.population = 32;
   c.sigma = 0.123456789;
   c.hidden = {7, 9, 11};
+  c.policy = common::PolicyKind::kLstm;
+  c.lstm_size = 19;
   const auto back = LoadEsConfigFile(Write("round.toml", EsConfigToToml(c)), {});
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->population, 32);
   EXPECT_EQ(back->sigma, 0.123456789);
   EXPECT_EQ(back->hidden, c.hidden);
+  EXPECT_EQ(back->policy, common::PolicyKind::kLstm);
+  EXPECT_EQ(back->lstm_size, 19);
+}
+
+TEST(ConfigFile, PolicyIsMlpOrLstmAndAnythingElseListsTheChoices) {
+  EXPECT_EQ(common::EsConfig{}.policy, common::PolicyKind::kMlp);
+  const auto lstm = LoadEsConfigFile(Write("lstm.toml", "policy = \"lstm\"\nlstm_size = 16\n"), {});
+  ASSERT_TRUE(lstm.ok()) << lstm.status().message();
+  EXPECT_EQ(lstm->policy, common::PolicyKind::kLstm);
+  EXPECT_EQ(lstm->lstm_size, 16);
+  for (const char* bad : {"policy = \"gru\"\n", "policy = 1\n", "policy = [\"lstm\"]\n"}) {
+    const auto c = LoadEsConfigFile(Write("bad-policy.toml", bad), {});
+    ASSERT_FALSE(c.ok()) << bad;
+    EXPECT_NE(c.status().message().find("policy must be \"mlp\" or \"lstm\""), std::string::npos)
+        << c.status().message();
+  }
+  for (const char* bad : {"lstm_size = 0\n", "lstm_size = 1025\n"}) {
+    const auto c = LoadEsConfigFile(Write("bad-size.toml", bad), {});
+    ASSERT_FALSE(c.ok()) << bad;
+    EXPECT_NE(c.status().message().find("lstm_size must be in [1, 1024]"), std::string::npos)
+        << c.status().message();
+  }
 }
 
 }  // namespace
