@@ -1,4 +1,4 @@
-# strider_worker: the ES evaluator (episodes with an MLP policy), the A3C
+# strider_worker: the ES evaluator (episodes with an MLP or LSTM policy), the A3C
 # learner, and the worker processes' connection loops.
 add_library(strider_worker
   a3c_learner.cc
