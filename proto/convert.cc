@@ -62,7 +62,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
     default:
       return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
                            common::kPolicyKindChoices +
-                           " are); the peer or file is from a newer strider");
+                           " are); the peer or file is from a newer strider: upgrade this one");
   }
   // Older writers sent no lstm_size: theirs are MLP configs, and the field is
   // then unused; an LSTM config must carry it.
