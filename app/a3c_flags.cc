@@ -38,8 +38,8 @@ StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
                                                                   const EsFlags& es,
                                                                   const A3cFlags& f) {
-  for (const char* flag :
-       {"--generations", "--population", "--history", "--eval-every", "--sigma", "--step-size"}) {
+  for (const char* flag : {"--generations", "--population", "--history", "--eval-every", "--sigma",
+                           "--step-size", "--policy", "--lstm-size"}) {
     if (cmd.count(flag) > 0) {
       return Status::Error(std::string(flag) +
                            " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "

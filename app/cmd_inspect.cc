@@ -1,9 +1,8 @@
 // strider inspect CHECKPOINT|RUN_DIR: what a checkpoint holds, as lines of
-// `key value`, with FNV-1a hashes of the bits of its vectors. Two runs of the
-// same configuration and seed print the same lines after `run_id` and
-// `elapsed_seconds`, whatever their workers did. ES and A3C checkpoints alike
-// (`algorithm es|a3c`).
-#include <algorithm>
+// `key value` (the algorithm, terrain, policy network, counters), with FNV-1a
+// hashes of the bits of its vectors. Two runs of the same configuration and
+// seed print the same lines after `run_id` and `elapsed_seconds`, whatever
+// their workers did. ES and A3C checkpoints alike (`algorithm es|a3c`).
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -11,8 +10,10 @@
 #include <string>
 
 #include "app/commands.h"
+#include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
+#include "proto/convert.h"
 
 namespace strider::app {
 namespace {
@@ -67,8 +68,9 @@ int InspectEs(const wire::EsCheckpoint& c) {
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("algorithm es\n");
   std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
-  std::printf("network history %u hidden %s\n", std::max(1u, c.config().history()),
-              Layers(c.config().hidden()).c_str());
+  const auto config = proto::FromWire(c.config());
+  std::printf("policy %s\n", config.ok() ? common::DescribePolicy(*config).c_str()
+                                         : ("unreadable: " + config.status().message()).c_str());
   std::printf("generation %llu\n", U(c.generation()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("adam t %lld m,v fnv1a64 %016llx\n", static_cast<long long>(c.adam_t()),

@@ -30,7 +30,7 @@ TEST(Inspect, BothAlgorithmsCheckpoints) {
   int rc = -1;
   const std::string es = Inspect(kPolicies + "es_bipedal_walker.pb", dir + "/es.log", &rc);
   ASSERT_EQ(rc, 0) << es;
-  EXPECT_NE(es.find("algorithm es\nenv BipedalWalker-v3\nnetwork history 1 hidden 40,40\n"),
+  EXPECT_NE(es.find("algorithm es\nenv BipedalWalker-v3\npolicy mlp, history 1, hidden [40, 40]\n"),
             std::string::npos)
       << es;
   EXPECT_NE(es.find("params 2804 fnv1a64 "), std::string::npos) << es;
