@@ -14,6 +14,10 @@ namespace tk = toml_keys;
 const tk::Keys<C>& Keys() {
   static const tk::Keys<C> keys = {
       {"hardcore", tk::Bool(&C::hardcore)},
+      {"history", tk::Int(&C::history)},
+      {"policy", tk::Choice(&C::policy, {{"mlp", common::A3cPolicyKind::kMlp},
+                                         {"lstm", common::A3cPolicyKind::kLstm}})},
+      {"lstm_size", tk::Int(&C::lstm_size)},
       {"hidden", tk::Layers(&C::hidden)},
       {"initial_log_std", tk::Real(&C::initial_log_std)},
       {"seed", tk::Int(&C::seed)},
@@ -60,7 +64,9 @@ std::string A3cConfigToToml(const C& c) {
   o.precision(17);
   auto b = [](bool v) { return v ? "true" : "false"; };
   o << "# strider A3C run configuration (keys: see common/a3c_config.h)\n";
-  o << "hardcore = " << b(c.hardcore) << "\nhidden = [";
+  o << "hardcore = " << b(c.hardcore) << "\nhistory = " << c.history << "\npolicy = \""
+    << (c.policy == common::A3cPolicyKind::kLstm ? "lstm" : "mlp")
+    << "\"\nlstm_size = " << c.lstm_size << "\nhidden = [";
   for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];
   o << "]\ninitial_log_std = " << c.initial_log_std << "\nseed = " << c.seed
     << "\nenvs_per_learner = " << c.envs_per_learner << "\nn_steps = " << c.n_steps

@@ -25,7 +25,8 @@ void AddA3cFlags(CLI::App* cmd, A3cFlags* f) {
 
 StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
   return ResolveRunConfig(es, LoadA3cConfigFile, common::ValidateA3cConfig,
-                          [&f](common::A3cConfig& c) {
+                          [&es, &f](common::A3cConfig& c) {
+                            if (es.history) c.history = *es.history;
                             if (f.total_steps) c.total_steps = *f.total_steps;
                             if (f.eval_every_steps) c.eval_every_steps = *f.eval_every_steps;
                             if (f.envs_per_learner) c.envs_per_learner = *f.envs_per_learner;
@@ -38,13 +39,13 @@ StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
                                                                   const EsFlags& es,
                                                                   const A3cFlags& f) {
-  for (const char* flag : {"--generations", "--population", "--history", "--eval-every", "--sigma",
-                           "--step-size", "--init-from"}) {
+  for (const char* flag :
+       {"--generations", "--population", "--eval-every", "--sigma", "--step-size", "--init-from"}) {
     if (cmd.count(flag) > 0) {
       return Status::Error(std::string(flag) +
                            " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
-                           "--n-steps, --learning-rate, --eval-every-steps, --max-staleness (or "
-                           "a --config file with the keys of common/a3c_config.h)");
+                           "--n-steps, --learning-rate, --eval-every-steps, --max-staleness, "
+                           "--history (or a --config file with the keys of common/a3c_config.h)");
     }
   }
   coordinator::A3cServerOptions o;

@@ -1,5 +1,5 @@
 // The A3C side of `strider train --algo a3c` and `strider coordinator --algo
-// a3c`: flags of A3C's own, plus the ones shared with ES (--config, --seed,
+// a3c`: flags of A3C's own, plus the ones shared with ES (--config, --seed, --history,
 // --hardcore, --eval-episodes, --out, --resume), resolved once into the
 // parameter server's options. ES-only flags given with --algo a3c are errors,
 // never silently ignored.

@@ -78,6 +78,24 @@ Setter<C> Layers(std::vector<int> C::*field) {
   };
 }
 
+// A string naming one of `choices`; any other value is an error that lists them.
+template <typename C, typename E>
+Setter<C> Choice(E C::*field, std::vector<std::pair<std::string, E>> choices) {
+  return [field, choices](const toml::node& n, C& c) -> std::optional<std::string> {
+    const auto v = n.value<std::string>();
+    for (const auto& [name, value] : choices) {
+      if (v && *v == name) {
+        c.*field = value;
+        return std::nullopt;
+      }
+    }
+    std::string names;
+    for (const auto& [name, value] : choices)
+      names += (names.empty() ? "\"" : ", \"") + name + "\"";
+    return "must be one of " + names;
+  };
+}
+
 // Parses `text` (at most max_bytes) and applies its keys on top of `c`;
 // `name` labels the errors.
 template <typename C>

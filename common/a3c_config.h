@@ -16,12 +16,21 @@
 
 namespace strider::common {
 
+// The actor's policy network (the TOML key policy = "mlp" | "lstm").
+enum class A3cPolicyKind {
+  kMlp,   // the mean is an MLP of the (history-stacked) observation
+  kLstm,  // an LSTM cell, then an MLP head over [observation ; cell output]
+};
+
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
-  // --- Model: policy mean and value MLPs (tanh), separate ---
-  std::vector<int> hidden = {64, 64};
-  double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
+  int history = 1;        // normalised observations stacked as the input (1 = none), as ES's
+  // --- Model: policy mean and value networks (tanh), separate (common/actor_critic.h) ---
+  A3cPolicyKind policy = A3cPolicyKind::kMlp;
+  int lstm_size = 32;                  // the LSTM's state size H (policy = lstm only)
+  std::vector<int> hidden = {64, 64};  // the mean MLP's (or the LSTM head's) and the value net's
+  double initial_log_std = -0.5;       // the policy's standard deviation starts at exp(this)
   // --- Rollouts (each learner) ---
   uint64_t seed = 1;           // run seed: initial parameters, environment seeds, action noise
   int envs_per_learner = 16;   // environments a learner steps side by side
@@ -54,6 +63,10 @@ struct A3cConfig {
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
+  if (c.policy != A3cPolicyKind::kMlp && c.policy != A3cPolicyKind::kLstm)
+    return bad("policy must be \"mlp\" or \"lstm\"");
+  if (c.lstm_size < 1 || c.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");

@@ -88,6 +88,12 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_eval_episodes(static_cast<uint32_t>(c.eval_episodes));
   out->set_checkpoint_every_s(static_cast<uint32_t>(c.checkpoint_every_s));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  // Defaults stay unset, so that a config without memory has the bytes it had
+  // before these fields existed.
+  const common::A3cConfig defaults;
+  out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
+  out->set_policy(c.policy == common::A3cPolicyKind::kLstm ? 1 : 0);
+  out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
 }
 
 StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
@@ -120,6 +126,13 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.eval_episodes = i(m.eval_episodes());
   c.checkpoint_every_s = i(m.checkpoint_every_s());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  if (m.history() != 0) c.history = i(m.history());
+  if (m.policy() > 1) {
+    return Status::Error("config: policy " + std::to_string(m.policy()) +
+                         " is not a policy this build knows (0 = mlp, 1 = lstm)");
+  }
+  c.policy = m.policy() == 1 ? common::A3cPolicyKind::kLstm : common::A3cPolicyKind::kMlp;
+  if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }

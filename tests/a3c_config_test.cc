@@ -1,0 +1,117 @@
+// The A3C configuration's memory keys (history, policy, lstm_size): read from
+// TOML, saved and read back, refused out of range, and on the wire, where the
+// defaults stay unset so that a config without memory keeps its old bytes.
+#include <gtest/gtest.h>
+
+#include "app/a3c_config_file.h"
+#include "common/a3c_shape.h"
+#include "proto/convert.h"
+
+namespace strider::app {
+namespace {
+
+using common::A3cConfig;
+using common::A3cPolicyKind;
+
+TEST(A3cConfigFile, ReadsTheMemoryKeys) {
+  const auto c = ParseA3cConfig("history = 3\npolicy = \"lstm\"\nlstm_size = 16\n", "m.toml", {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->history, 3);
+  EXPECT_EQ(c->policy, A3cPolicyKind::kLstm);
+  EXPECT_EQ(c->lstm_size, 16);
+  const auto d = ParseA3cConfig("", "empty.toml", {});
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->history, 1);
+  EXPECT_EQ(d->policy, A3cPolicyKind::kMlp);
+  EXPECT_EQ(d->lstm_size, 32);
+}
+
+TEST(A3cConfigFile, SavedConfigReadsBackTheSame) {
+  A3cConfig c;
+  c.history = 4;
+  c.policy = A3cPolicyKind::kLstm;
+  c.lstm_size = 7;
+  c.hidden = {8};
+  const auto back = ParseA3cConfig(A3cConfigToToml(c), "saved.toml", {});
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_TRUE(proto::SameA3cConfig(c, *back));
+  EXPECT_EQ(back->policy, A3cPolicyKind::kLstm);
+  EXPECT_EQ(back->lstm_size, 7);
+  EXPECT_EQ(back->history, 4);
+}
+
+TEST(A3cConfigFile, BadMemoryValuesAreErrorsThatSayWhatIsAllowed) {
+  const auto policy = ParseA3cConfig("policy = \"gru\"\n", "p.toml", {});
+  ASSERT_FALSE(policy.ok());
+  EXPECT_NE(policy.status().message().find("policy must be one of \"mlp\", \"lstm\""),
+            std::string::npos)
+      << policy.status().message();
+  const auto history = ParseA3cConfig("history = 65\n", "h.toml", {});
+  ASSERT_FALSE(history.ok());
+  EXPECT_NE(history.status().message().find("history must be in [1, 64]"), std::string::npos);
+  const auto size = ParseA3cConfig("lstm_size = 0\n", "s.toml", {});
+  ASSERT_FALSE(size.ok());
+  EXPECT_NE(size.status().message().find("lstm_size must be in [1, 1024]"), std::string::npos);
+}
+
+// A config without memory serialises as before these fields existed (no
+// field 26..28), so old checkpoints, peers and hashes are unchanged; 0 reads
+// as the default.
+TEST(A3cConfigWire, DefaultsStayUnsetAndRoundTrip) {
+  wire::A3cConfigMsg m;
+  proto::ToWire(A3cConfig{}, &m);
+  EXPECT_EQ(m.history(), 0u);
+  EXPECT_EQ(m.policy(), 0u);
+  EXPECT_EQ(m.lstm_size(), 0u);
+  wire::A3cConfigMsg old = m;  // what a build without the fields wrote
+  old.clear_history();
+  old.clear_policy();
+  old.clear_lstm_size();
+  EXPECT_EQ(m.SerializeAsString(), old.SerializeAsString());
+  auto back = proto::FromWire(old);
+  ASSERT_TRUE(back.ok());
+  EXPECT_TRUE(proto::SameA3cConfig(*back, A3cConfig{}));
+
+  A3cConfig lstm;
+  lstm.history = 2;
+  lstm.policy = A3cPolicyKind::kLstm;
+  lstm.lstm_size = 48;
+  proto::ToWire(lstm, &m);
+  EXPECT_EQ(m.policy(), 1u);
+  back = proto::FromWire(m);
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->history, 2);
+  EXPECT_EQ(back->policy, A3cPolicyKind::kLstm);
+  EXPECT_EQ(back->lstm_size, 48);
+}
+
+TEST(A3cConfigWire, AnUnknownPolicyOrABadSizeIsRefused) {
+  wire::A3cConfigMsg m;
+  proto::ToWire(A3cConfig{}, &m);
+  m.set_policy(2);
+  auto c = proto::FromWire(m);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("policy 2"), std::string::npos) << c.status().message();
+  m.set_policy(1);
+  m.set_lstm_size(5000);
+  EXPECT_FALSE(proto::FromWire(m).ok());
+  m.set_lstm_size(0);
+  m.set_history(1u << 31);
+  EXPECT_FALSE(proto::FromWire(m).ok());
+}
+
+// The network a memory config describes: input 24 * history, an LSTM of
+// lstm_size only for policy = lstm.
+TEST(A3cConfigShape, HistoryAndPolicyShapeTheNetwork) {
+  A3cConfig c;
+  c.history = 3;
+  EXPECT_EQ(common::A3cShape(c).obs_dim, 72);
+  EXPECT_EQ(common::A3cShape(c).lstm_size, 0);
+  c.policy = A3cPolicyKind::kLstm;
+  c.lstm_size = 5;
+  EXPECT_EQ(common::A3cShape(c).lstm_size, 5);
+  EXPECT_EQ(common::PolicyConfigOf(c).history, 3);
+}
+
+}  // namespace
+}  // namespace strider::app
