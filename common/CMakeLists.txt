@@ -11,8 +11,10 @@ add_library(strider_common
   actor_critic.cc
   adam.cc
   advantages.cc
+  dense_net.cc
   detmath.cc
   es.cc
+  lstm_cell.cc
   mlp.cc
   noise.cc
   normalizer.cc

@@ -2,114 +2,85 @@
 
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 #include "common/noise.h"
 
 namespace strider::common {
 namespace {
 
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 
-int NetSize(const std::vector<int>& widths) {
-  int n = 0;
-  for (size_t l = 0; l + 1 < widths.size(); ++l) n += widths[l + 1] * widths[l] + widths[l + 1];
-  return n;
+std::vector<int> Widths(int input, const std::vector<int>& hidden, int output) {
+  std::vector<int> w{input};
+  w.insert(w.end(), hidden.begin(), hidden.end());
+  w.push_back(output);
+  return w;
 }
 
 }  // namespace
 
 ActorCritic::ActorCritic(ActorCriticShape shape) : shape_(std::move(shape)) {
-  policy_.widths.push_back(shape_.obs_dim);
-  for (int h : shape_.policy_hidden) policy_.widths.push_back(h);
-  policy_.widths.push_back(shape_.action_dim);
-  policy_.offset = 0;
-  policy_.size = NetSize(policy_.widths);
-  policy_params_ = policy_.size;
-  value_.widths.push_back(shape_.obs_dim);
-  for (int h : shape_.value_hidden) value_.widths.push_back(h);
-  value_.widths.push_back(1);
-  value_.offset = policy_params_ + shape_.action_dim;
-  value_.size = NetSize(value_.widths);
-  num_params_ = value_.offset + value_.size;
+  const int h = shape_.lstm_size;
+  int offset = 0;
+  if (h > 0) {
+    cell_ = LstmCell(shape_.obs_dim, h, 0);
+    offset = cell_.num_params();
+  }
+  policy_ = DenseNet(Widths(shape_.obs_dim + h, shape_.policy_hidden, shape_.action_dim), offset);
+  policy_params_ = offset + policy_.size();
+  value_ = DenseNet(Widths(shape_.obs_dim + h, shape_.value_hidden, 1),
+                    policy_params_ + shape_.action_dim);
+  num_params_ = value_.offset() + value_.size();
 }
 
 std::vector<float> ActorCritic::InitParams(uint64_t seed) const {
   std::vector<float> p(static_cast<size_t>(num_params_), 0.0f);
   const NoiseSource noise(seed);
   uint64_t block = 0;
-  for (const Net* net : {&policy_, &value_}) {
-    int off = net->offset;
-    for (size_t l = 0; l + 1 < net->widths.size(); ++l) {
-      const int in = net->widths[l], out = net->widths[l + 1];
-      noise.Fill(0, block++, &p[static_cast<size_t>(off)], static_cast<size_t>(out * in));
-      double scale = 1.0 / std::sqrt(static_cast<double>(in));
-      if (net == &policy_ && l + 2 == net->widths.size()) scale *= 0.01;
-      for (int k = 0; k < out * in; ++k) {
-        p[static_cast<size_t>(off + k)] =
-            static_cast<float>(p[static_cast<size_t>(off + k)] * scale);
-      }
-      off += out * in + out;  // biases stay 0
-    }
-  }
+  if (recurrent()) cell_.Init(noise, &block, p.data());
+  policy_.Init(noise, &block, 0.01, p.data());
+  value_.Init(noise, &block, 1.0, p.data());
   for (int k = 0; k < shape_.action_dim; ++k) {
     p[static_cast<size_t>(policy_params_ + k)] = static_cast<float>(shape_.initial_log_std);
   }
   return p;
 }
 
-void ActorCritic::NetForward(const Net& net, const std::vector<double>& p, const Eigen::MatrixXd& x,
-                             bool tanh_output, std::vector<Eigen::MatrixXd>* acts) const {
-  acts->resize(net.widths.size());
-  (*acts)[0] = x;
-  int off = net.offset;
-  const size_t layers = net.widths.size() - 1;
-  for (size_t l = 0; l < layers; ++l) {
-    const int in = net.widths[l], out = net.widths[l + 1];
-    Eigen::Map<const RowMajor> w(p.data() + off, out, in);
-    Eigen::Map<const Eigen::VectorXd> b(p.data() + off + out * in, out);
-    Eigen::MatrixXd z = (*acts)[l] * w.transpose();
-    z.rowwise() += b.transpose();
-    (*acts)[l + 1] = l + 1 < layers || tanh_output ? Eigen::MatrixXd(z.array().tanh()) : z;
-    off += out * in + out;
-  }
-}
-
-void ActorCritic::NetBackward(const Net& net, const std::vector<double>& p,
-                              const std::vector<Eigen::MatrixXd>& acts, Eigen::MatrixXd d,
-                              std::vector<double>* grad) const {
-  const size_t layers = net.widths.size() - 1;
-  std::vector<int> offsets(layers);
-  int off = net.offset;
-  for (size_t l = 0; l < layers; ++l) {
-    offsets[l] = off;
-    off += net.widths[l + 1] * net.widths[l] + net.widths[l + 1];
-  }
-  for (size_t l = layers; l-- > 0;) {
-    const int in = net.widths[l], out = net.widths[l + 1];
-    Eigen::Map<RowMajor> gw(grad->data() + offsets[l], out, in);
-    Eigen::Map<Eigen::VectorXd> gb(grad->data() + offsets[l] + out * in, out);
-    gw += d.transpose() * acts[l];
-    gb += d.colwise().sum().transpose();
-    if (l == 0) break;
-    Eigen::Map<const RowMajor> w(p.data() + offsets[l], out, in);
-    const Eigen::MatrixXd da = d * w;  // through the layer's input, a tanh output
-    d = (da.array() * (1.0 - acts[l].array().square())).matrix();
-  }
-}
-
 void ActorCritic::Forward(const std::vector<double>& params, const Eigen::MatrixXd& obs,
                           Eigen::MatrixXd* mean, Eigen::VectorXd* value) const {
   assert(static_cast<int>(params.size()) == num_params_);
+  assert(!recurrent());
   std::vector<Eigen::MatrixXd> acts;
   if (mean != nullptr) {
-    NetForward(policy_, params, obs, shape_.squash_mean, &acts);
+    policy_.Forward(params, obs, shape_.squash_mean, &acts);
     *mean = acts.back();
   }
   if (value != nullptr) {
-    NetForward(value_, params, obs, false, &acts);
+    value_.Forward(params, obs, false, &acts);
     *value = acts.back().col(0);
   }
+}
+
+void ActorCritic::Step(const std::vector<double>& params, const Eigen::MatrixXd& obs,
+                       LstmState* state, Eigen::MatrixXd* mean, Eigen::VectorXd* value) const {
+  if (!recurrent()) return Forward(params, obs, mean, value);
+  assert(static_cast<int>(params.size()) == num_params_);
+  Eigen::MatrixXd h, c;
+  cell_.Step(params, obs, state->h, state->c, &h, &c, nullptr);
+  Eigen::MatrixXd in(obs.rows(), shape_.obs_dim + shape_.lstm_size);
+  in << obs, h;
+  std::vector<Eigen::MatrixXd> acts;
+  if (mean != nullptr) {
+    policy_.Forward(params, in, shape_.squash_mean, &acts);
+    *mean = acts.back();
+  }
+  if (value != nullptr) {
+    value_.Forward(params, in, false, &acts);
+    *value = acts.back().col(0);
+  }
+  state->h = std::move(h);
+  state->c = std::move(c);
 }
 
 Eigen::VectorXd ActorCritic::LogProb(const std::vector<double>& params, const Eigen::MatrixXd& obs,
@@ -123,19 +94,12 @@ Eigen::VectorXd ActorCritic::LogProb(const std::vector<double>& params, const Ei
          Eigen::VectorXd::Constant(obs.rows(), log_std.sum() + 0.5 * kLog2Pi * shape_.action_dim);
 }
 
-ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
-                                             const ActorCriticBatch& batch,
-                                             const ActorCriticLossOptions& o,
-                                             std::vector<double>* grad) const {
-  assert(static_cast<int>(params.size()) == num_params_);
+Eigen::MatrixXd ActorCritic::PolicyLoss(const std::vector<double>& params,
+                                        const Eigen::MatrixXd& mean, const ActorCriticBatch& batch,
+                                        const ActorCriticLossOptions& o, ActorCriticLoss* loss,
+                                        std::vector<double>* grad) const {
+  // -mean(log pi * A), and the entropy bonus.
   const auto t_count = static_cast<double>(batch.obs.rows());
-  grad->assign(static_cast<size_t>(num_params_), 0.0);
-  ActorCriticLoss loss;
-
-  // Policy: -mean(log pi * A), and the entropy bonus.
-  std::vector<Eigen::MatrixXd> acts;
-  NetForward(policy_, params, batch.obs, shape_.squash_mean, &acts);
-  const Eigen::MatrixXd& mean = acts.back();
   Eigen::Map<const Eigen::VectorXd> log_std(params.data() + policy_params_, shape_.action_dim);
   const Eigen::ArrayXd inv_std = (-log_std.array()).exp();
   const Eigen::ArrayXXd z = (batch.actions - mean).array().rowwise() * inv_std.transpose();
@@ -143,27 +107,110 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
       (-0.5 * z.square().rowwise().sum()).matrix() -
       Eigen::VectorXd::Constant(batch.obs.rows(),
                                 log_std.sum() + 0.5 * kLog2Pi * shape_.action_dim);
-  loss.policy = -(logp.array() * batch.advantages.array()).sum() / t_count;
-  loss.entropy = log_std.sum() + 0.5 * (kLog2Pi + 1.0) * shape_.action_dim;
+  loss->policy = -(logp.array() * batch.advantages.array()).sum() / t_count;
+  loss->entropy = log_std.sum() + 0.5 * (kLog2Pi + 1.0) * shape_.action_dim;
 
   // d policy / d mean = -(A / T) (a - mu) / sigma^2.
   Eigen::ArrayXXd d_mean =
       (z.rowwise() * inv_std.transpose()).colwise() * (-batch.advantages.array() / t_count);
   if (shape_.squash_mean) d_mean *= 1.0 - mean.array().square();  // through the output tanh
-  NetBackward(policy_, params, acts, d_mean.matrix(), grad);
   // d policy / d log_std_k = -(1/T) sum_t A_t (z_tk^2 - 1); d entropy / d log_std_k = 1.
   for (int k = 0; k < shape_.action_dim; ++k) {
     const double g =
         -((z.col(k).square() - 1.0) * batch.advantages.array()).sum() / t_count - o.entropy_coeff;
     (*grad)[static_cast<size_t>(policy_params_ + k)] += g;
   }
+  return d_mean.matrix();
+}
+
+ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
+                                             const ActorCriticBatch& batch,
+                                             const ActorCriticLossOptions& o,
+                                             std::vector<double>* grad) const {
+  assert(static_cast<int>(params.size()) == num_params_);
+  grad->assign(static_cast<size_t>(num_params_), 0.0);
+  if (recurrent()) return RecurrentLossAndGradient(params, batch, o, grad);
+  const auto t_count = static_cast<double>(batch.obs.rows());
+  ActorCriticLoss loss;
+
+  std::vector<Eigen::MatrixXd> acts;
+  policy_.Forward(params, batch.obs, shape_.squash_mean, &acts);
+  const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
+  policy_.Backward(params, acts, d_mean, grad, nullptr);
 
   // Value: mean((V - R)^2).
-  NetForward(value_, params, batch.obs, false, &acts);
+  value_.Forward(params, batch.obs, false, &acts);
   const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
   loss.value = err.squaredNorm() / t_count;
   const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
-  NetBackward(value_, params, acts, d_value, grad);
+  value_.Backward(params, acts, d_value, grad, nullptr);
+
+  loss.total = loss.policy + o.value_coeff * loss.value - o.entropy_coeff * loss.entropy;
+  return loss;
+}
+
+ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>& params,
+                                                      const ActorCriticBatch& batch,
+                                                      const ActorCriticLossOptions& o,
+                                                      std::vector<double>* grad) const {
+  const int rows = static_cast<int>(batch.obs.rows()), steps = batch.steps;
+  const int hs = shape_.lstm_size, n = shape_.obs_dim;
+  assert(steps > 0 && rows % steps == 0 && static_cast<int>(batch.ends.size()) == rows);
+  const int envs = rows / steps;
+  assert(batch.initial.h.rows() == envs && batch.initial.h.cols() == hs);
+  assert(batch.initial.c.rows() == envs && batch.initial.c.cols() == hs);
+  const auto t_count = static_cast<double>(rows);
+  auto row = [steps](int e, int t) { return e * steps + t; };
+  ActorCriticLoss loss;
+
+  // Forward through time, all sequences side by side: in = [x ; h'] per row.
+  Eigen::MatrixXd in(rows, n + hs);
+  in.leftCols(n) = batch.obs;
+  std::vector<LstmCell::Cache> caches(static_cast<size_t>(steps));
+  Eigen::MatrixXd h = batch.initial.h, c = batch.initial.c, h_next, c_next, x(envs, n);
+  for (int t = 0; t < steps; ++t) {
+    for (int e = 0; e < envs; ++e) x.row(e) = batch.obs.row(row(e, t));
+    cell_.Step(params, x, h, c, &h_next, &c_next, &caches[static_cast<size_t>(t)]);
+    for (int e = 0; e < envs; ++e) {
+      in.row(row(e, t)).tail(hs) = h_next.row(e);
+      if (batch.ends[static_cast<size_t>(row(e, t))]) {  // the next episode starts at 0
+        h_next.row(e).setZero();
+        c_next.row(e).setZero();
+      }
+    }
+    std::swap(h, h_next);
+    std::swap(c, c_next);
+  }
+
+  std::vector<Eigen::MatrixXd> acts;
+  policy_.Forward(params, in, shape_.squash_mean, &acts);
+  const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
+  Eigen::MatrixXd d_in;
+  policy_.Backward(params, acts, d_mean, grad, &d_in);
+
+  // Value: mean((V - R)^2), with h' a constant (no gradient into the cell).
+  value_.Forward(params, in, false, &acts);
+  const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
+  loss.value = err.squaredNorm() / t_count;
+  const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
+  value_.Backward(params, acts, d_value, grad, nullptr);
+
+  // Backward through time: d h'_t = the Head's + the next step's (unless an
+  // episode ended at t: the next step started from a constant 0).
+  Eigen::MatrixXd dh = Eigen::MatrixXd::Zero(envs, hs), dc = dh, dh_out(envs, hs), dh_prev, dc_prev;
+  for (int t = steps; t-- > 0;) {
+    for (int e = 0; e < envs; ++e) dh_out.row(e) = d_in.row(row(e, t)).tail(hs) + dh.row(e);
+    cell_.Backward(params, caches[static_cast<size_t>(t)], dh_out, dc, grad, &dh_prev, &dc_prev);
+    if (t == 0) break;  // the initial state is a constant
+    for (int e = 0; e < envs; ++e) {
+      if (batch.ends[static_cast<size_t>(row(e, t - 1))]) {
+        dh_prev.row(e).setZero();
+        dc_prev.row(e).setZero();
+      }
+    }
+    std::swap(dh, dh_prev);
+    std::swap(dc, dc_prev);
+  }
 
   loss.total = loss.policy + o.value_coeff * loss.value - o.entropy_coeff * loss.entropy;
   return loss;

@@ -1,14 +1,25 @@
 // The actor-critic model for A3C, forward and backward by hand on Eigen:
-// a Gaussian policy whose mean comes from an MLP (tanh hidden layers, and a
-// tanh output unless squash_mean is off) with a learned, state-independent log
-// standard deviation per action, and a value function from a separate MLP
-// (tanh hidden, linear output).
+// a Gaussian policy whose mean comes from a network of the observation x
+// (tanh hidden layers, and a tanh output unless squash_mean is off) with a
+// learned, state-independent log standard deviation per action, and a value
+// function from a separate MLP (tanh hidden, linear output). Two kinds:
 //
-// With the tanh output, the policy's mean network is exactly common::Mlp
-// (same layout, tanh on every layer): the noise-free A3C policy is an ES
-// policy, so `strider evaluate`, `render` and the ES evaluation path run it
-// unchanged. The mean lies in [-1, 1], the action space; samples outside it
-// saturate in the environment.
+// - Feed-forward (lstm_size 0): mean = MLP(x), V = MLP_v(x).
+// - Recurrent (lstm_size H > 0): an LSTM cell (common/lstm_cell.h) carries a
+//   state (h, c) through an episode, zero at its start;
+//   h' = cell(x, h, c), mean = Head([x ; h']) with Head an MLP over n + H
+//   inputs, V = MLP_v([x ; h']). The value loss treats h' as a constant
+//   (stop-gradient): the cell learns from the policy loss only, for the same
+//   reason as the separate nets below. The gradient goes back through time
+//   over each sequence of a batch, truncated at its start (the initial state
+//   is a constant) and at the episode ends inside it.
+//
+// With the tanh output, the policy's mean network is exactly the ES policy
+// network of the same layout (common::Mlp, or the ES LSTM policy: the cell,
+// then the Head as an Mlp): the noise-free A3C policy is an ES policy, so
+// `strider evaluate`, `render` and the ES evaluation path run it unchanged.
+// The mean lies in [-1, 1], the action space; samples outside it saturate in
+// the environment.
 //
 // Separate networks rather than a shared trunk: the value loss has a scale
 // (returns in the hundreds) unrelated to the policy's, and with a shared
@@ -18,12 +29,15 @@
 // for continuous control.
 //
 // Flat parameter layout (floats on the wire, doubles inside):
-//   [policy MLP][log_std (action_dim)][value MLP]
-// where each MLP is, layer by layer, W (out x in, row-major) then b.
+//   feed-forward: [policy MLP][log_std (action_dim)][value MLP]
+//   recurrent:    [Wx 4H x n][Wh 4H x H][b 4H][Head MLP][log_std][value MLP]
+// where each MLP is, layer by layer, W (out x in, row-major) then b, and the
+// cell's blocks are as common/lstm_cell.h lays them out (the gates [i|f|g|o]).
 //
 // Computation in double; not bit-reproducible across machines (A3C is
-// asynchronous anyway). Thread-safety: const methods are safe to call from
-// several threads on one object; scratch lives in the caller's Workspace.
+// asynchronous anyway), but the same inputs give the same bits on one
+// machine. Thread-safety: const methods are safe to call from several
+// threads on one object; scratch lives in the caller's objects.
 #pragma once
 
 #include <cstdint>
@@ -31,15 +45,29 @@
 
 #include <Eigen/Dense>
 
+#include "common/dense_net.h"
+#include "common/lstm_cell.h"
+
 namespace strider::common {
 
 struct ActorCriticShape {
-  int obs_dim = 24;
+  int obs_dim = 24;  // n: the (history-stacked) observation's size
   int action_dim = 4;
-  std::vector<int> policy_hidden = {64, 64};
+  std::vector<int> policy_hidden = {64, 64};  // the mean MLP's, or the LSTM Head's
   std::vector<int> value_hidden = {64, 64};
   double initial_log_std = -0.5;  // sigma about 0.6 at the start
   bool squash_mean = true;        // tanh on the mean's output layer
+  int lstm_size = 0;              // H: 0 = feed-forward, else the LSTM cell's state size
+};
+
+// The recurrent model's state for E environments: rows are environments,
+// E x lstm_size each (E x 0 for the feed-forward model). Zero at an episode's
+// start.
+struct LstmState {
+  Eigen::MatrixXd h, c;
+  static LstmState Zero(int envs, int size) {
+    return {Eigen::MatrixXd::Zero(envs, size), Eigen::MatrixXd::Zero(envs, size)};
+  }
 };
 
 // Loss coefficients of one update (A2C form).
@@ -48,12 +76,18 @@ struct ActorCriticLossOptions {
   double entropy_coeff = 0.0;  // weight of the policy entropy bonus
 };
 
-// A batch of transitions: row t of each matrix is one step.
+// A batch of transitions: row r of each matrix is one step.
 struct ActorCriticBatch {
-  Eigen::MatrixXd obs;         // T x obs_dim (already normalised)
-  Eigen::MatrixXd actions;     // T x action_dim (as sampled, before any clipping)
-  Eigen::VectorXd advantages;  // T
-  Eigen::VectorXd returns;     // T: targets for the value function
+  Eigen::MatrixXd obs;         // rows x obs_dim (already normalised and stacked)
+  Eigen::MatrixXd actions;     // rows x action_dim (as sampled, before any clipping)
+  Eigen::VectorXd advantages;  // rows
+  Eigen::VectorXd returns;     // rows: targets for the value function
+  // Recurrent models only: the rows are E = rows / steps sequences of
+  // `steps` consecutive steps, environment-major (step t of sequence e at row
+  // e * steps + t); the feed-forward model ignores these.
+  int steps = 0;
+  std::vector<bool> ends;  // per row: an episode ended at this step (the next starts at state 0)
+  LstmState initial;       // E x lstm_size: the state before each sequence's first step
 };
 
 struct ActorCriticLoss {
@@ -71,44 +105,52 @@ class ActorCritic {
   int num_params() const { return num_params_; }
   int policy_params() const { return policy_params_; }  // offset of log_std
   int value_offset() const { return policy_params_ + shape_.action_dim; }
+  bool recurrent() const { return shape_.lstm_size > 0; }
+  int state_size() const { return shape_.lstm_size; }  // H (0: feed-forward)
 
   // Weights ~ N(0, 1/fan_in) from a counter-based generator, biases 0,
   // log_std = initial_log_std; the policy's output layer scaled by 0.01 so
-  // that the initial mean is near 0.
+  // that the initial mean is near 0. Recurrent: the cell as LstmCell::Init.
   std::vector<float> InitParams(uint64_t seed) const;
 
-  // Policy mean (T x action_dim) and values (T) for a batch of observations.
+  // Feed-forward models: policy mean (rows x action_dim) and values (rows)
+  // for a batch of observations.
   void Forward(const std::vector<double>& params, const Eigen::MatrixXd& obs, Eigen::MatrixXd* mean,
                Eigen::VectorXd* value) const;
 
+  // One step of E environments (rows of obs), either kind: the mean and the
+  // value (either may be null) of each, and, recurrent, the state advanced
+  // (state: E x H each, updated in place; the feed-forward model leaves it
+  // alone and computes exactly Forward).
+  void Step(const std::vector<double>& params, const Eigen::MatrixXd& obs, LstmState* state,
+            Eigen::MatrixXd* mean, Eigen::VectorXd* value) const;
+
   // Loss of a batch and its gradient with respect to every parameter
-  // (`grad` is resized to num_params()).
+  // (`grad` is resized to num_params()). Recurrent models read the batch's
+  // sequences (steps, ends, initial).
   ActorCriticLoss LossAndGradient(const std::vector<double>& params, const ActorCriticBatch& batch,
                                   const ActorCriticLossOptions& options,
                                   std::vector<double>* grad) const;
 
-  // log pi(a|s) of each row, for tests and diagnostics.
+  // Feed-forward models: log pi(a|s) of each row, for tests and diagnostics.
   Eigen::VectorXd LogProb(const std::vector<double>& params, const Eigen::MatrixXd& obs,
                           const Eigen::MatrixXd& actions) const;
 
  private:
-  struct Net {
-    std::vector<int> widths;  // input, hidden..., output
-    int offset = 0;           // first parameter
-    int size = 0;
-  };
-  // Activations of every layer (input, then each layer's output).
-  // tanh_output: also the last layer (the policy's mean when squash_mean).
-  void NetForward(const Net& net, const std::vector<double>& p, const Eigen::MatrixXd& x,
-                  bool tanh_output, std::vector<Eigen::MatrixXd>* acts) const;
-  // Accumulates d loss / d params of `net` into grad, given d loss / d the
-  // last layer's pre-activation.
-  void NetBackward(const Net& net, const std::vector<double>& p,
-                   const std::vector<Eigen::MatrixXd>& acts, Eigen::MatrixXd d_out,
-                   std::vector<double>* grad) const;
+  // The policy part of the loss (and the entropy) given the mean network's
+  // output: adds the log_std gradient to grad and returns d loss / d the
+  // mean network's output pre-activation.
+  Eigen::MatrixXd PolicyLoss(const std::vector<double>& params, const Eigen::MatrixXd& mean,
+                             const ActorCriticBatch& batch, const ActorCriticLossOptions& o,
+                             ActorCriticLoss* loss, std::vector<double>* grad) const;
+  ActorCriticLoss RecurrentLossAndGradient(const std::vector<double>& params,
+                                           const ActorCriticBatch& batch,
+                                           const ActorCriticLossOptions& o,
+                                           std::vector<double>* grad) const;
 
   ActorCriticShape shape_;
-  Net policy_, value_;
+  LstmCell cell_;            // recurrent only: at offset 0
+  DenseNet policy_, value_;  // the mean MLP (or Head), the value MLP
   int policy_params_ = 0;
   int num_params_ = 0;
 };

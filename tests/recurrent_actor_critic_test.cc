@@ -1,0 +1,254 @@
+// The recurrent (LSTM) actor-critic: its parameter layout against a naive
+// cell and common::Mlp as the head, the step-by-step forward against the
+// loss's, and the hand-written gradient through time against central finite
+// differences block by block (Wx, Wh, b, the head's layers, log_std, the
+// value net's layers) over sequences with an episode end inside and a
+// nonzero initial state.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/actor_critic.h"
+#include "common/mlp.h"
+#include "common/noise.h"
+
+namespace strider::common {
+namespace {
+
+constexpr int kN = 5, kH = 4, kA = 3;  // input, LSTM state, actions
+
+ActorCriticShape Shape() {
+  ActorCriticShape s;
+  s.obs_dim = kN;
+  s.action_dim = kA;
+  s.policy_hidden = {6};
+  s.value_hidden = {4};
+  s.lstm_size = kH;
+  return s;
+}
+
+Eigen::MatrixXd Random(int rows, int cols, uint64_t index, double scale) {
+  std::vector<float> v(static_cast<size_t>(rows * cols));
+  NoiseSource(17).Fill(1, index, v.data(), v.size());
+  Eigen::MatrixXd m(rows, cols);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) m(r, c) = scale * v[static_cast<size_t>(r * cols + c)];
+  return m;
+}
+
+// E sequences of T steps; environment 0's episode ends at step 2, 1's at 4.
+ActorCriticBatch Sequences(int envs, int steps) {
+  ActorCriticBatch b;
+  const int rows = envs * steps;
+  b.obs = Random(rows, kN, 0, 1.0);
+  b.actions = Random(rows, kA, 1, 0.8);
+  b.advantages = Random(rows, 1, 2, 2.0).col(0);
+  b.returns = Random(rows, 1, 3, 3.0).col(0);
+  b.steps = steps;
+  b.ends.assign(static_cast<size_t>(rows), false);
+  b.ends[2] = true;
+  if (envs > 1) b.ends[static_cast<size_t>(steps + 4)] = true;
+  b.initial = {Random(envs, kH, 4, 0.5), Random(envs, kH, 5, 0.5)};
+  return b;
+}
+
+// Initial parameters moved off their special start (the forget bias, the
+// head's small output layer, equal log-stds).
+std::vector<double> Params(const ActorCritic& ac) {
+  const std::vector<float> f = ac.InitParams(3);
+  std::vector<double> p(f.begin(), f.end());
+  const Eigen::MatrixXd jitter = Random(1, ac.num_params(), 6, 0.2);
+  for (int k = 0; k < ac.policy_params(); ++k) p[static_cast<size_t>(k)] += jitter(0, k);
+  for (int k = 0; k < kA; ++k) p[static_cast<size_t>(ac.policy_params() + k)] = -0.3 + 0.2 * k;
+  return p;
+}
+
+double Sig(double v) { return 0.5 + 0.5 * std::tanh(0.5 * v); }
+
+TEST(RecurrentActorCritic, ParameterCountAndInitialisation) {
+  const ActorCritic ac(Shape());
+  const int cell = 4 * kH * (kN + kH + 1);
+  const int head = (6 * (kN + kH) + 6) + (kA * 6 + kA);
+  const int value = (4 * (kN + kH) + 4) + (1 * 4 + 1);
+  EXPECT_TRUE(ac.recurrent());
+  EXPECT_EQ(ac.policy_params(), cell + head);
+  EXPECT_EQ(ac.value_offset(), cell + head + kA);
+  EXPECT_EQ(ac.num_params(), cell + head + kA + value);
+  const auto p = ac.InitParams(1);
+  const int b = 4 * kH * (kN + kH);
+  for (int k = 0; k < 4 * kH; ++k) {
+    EXPECT_EQ(p[static_cast<size_t>(b + k)], k >= kH && k < 2 * kH ? 1.0f : 0.0f) << k;
+  }
+  for (int k = 0; k < kA; ++k) EXPECT_EQ(p[static_cast<size_t>(cell + head + k)], -0.5f);
+  // The head's output layer starts small: the initial mean is near 0.
+  LstmState s = LstmState::Zero(8, kH);
+  Eigen::MatrixXd mean;
+  const std::vector<double> pd(p.begin(), p.end());
+  for (int t = 0; t < 5; ++t) {
+    ac.Step(pd, Random(8, kN, 10 + static_cast<uint64_t>(t), 3.0), &s, &mean, nullptr);
+    EXPECT_LT(mean.cwiseAbs().maxCoeff(), 0.1);
+  }
+}
+
+// The layout contract with the ES LSTM policy: a naive cell over
+// [Wx][Wh][b] (gates i, f, g, o), then common::Mlp (float) as the head over
+// [x ; h'], gives Step's means over a few steps with the state carried.
+TEST(RecurrentActorCritic, MeanIsANaiveCellThenTheMlpHead) {
+  const ActorCritic ac(Shape());
+  const std::vector<double> p = Params(ac);
+  const Mlp head(MlpShape{.input = kN + kH, .hidden = {6}, .output = kA});
+  const int cell = 4 * kH * (kN + kH + 1);
+  ASSERT_EQ(cell + head.num_params(), ac.policy_params());
+  std::vector<float> head_params(p.begin() + cell, p.begin() + ac.policy_params());
+  LstmState s = LstmState::Zero(1, kH);
+  std::vector<double> h(kH, 0.0), c(kH, 0.0);
+  Eigen::MatrixXd mean;
+  for (int t = 0; t < 6; ++t) {
+    const Eigen::MatrixXd x = Random(1, kN, 20 + static_cast<uint64_t>(t), 1.5);
+    ac.Step(p, x, &s, &mean, nullptr);
+    std::vector<double> z(4 * kH);
+    for (int j = 0; j < 4 * kH; ++j) {
+      z[j] = p[static_cast<size_t>(4 * kH * (kN + kH) + j)];
+      for (int k = 0; k < kN; ++k) z[j] += p[static_cast<size_t>(j * kN + k)] * x(0, k);
+      for (int k = 0; k < kH; ++k) z[j] += p[static_cast<size_t>(4 * kH * kN + j * kH + k)] * h[k];
+    }
+    std::vector<float> in(kN + kH), out(kA);
+    for (int k = 0; k < kN; ++k) in[static_cast<size_t>(k)] = static_cast<float>(x(0, k));
+    for (int j = 0; j < kH; ++j) {
+      const double i = Sig(z[j]), f = Sig(z[kH + j]), g = std::tanh(z[2 * kH + j]);
+      const double o = Sig(z[3 * kH + j]);
+      c[j] = f * c[j] + i * g;
+      h[j] = o * std::tanh(c[j]);
+      in[static_cast<size_t>(kN + j)] = static_cast<float>(h[j]);
+      EXPECT_NEAR(s.h(0, j), h[j], 1e-12);
+      EXPECT_NEAR(s.c(0, j), c[j], 1e-12);
+    }
+    head.Forward(head_params.data(), in.data(), out.data());
+    for (int k = 0; k < kA; ++k) EXPECT_NEAR(mean(0, k), out[static_cast<size_t>(k)], 1e-5);
+  }
+}
+
+// Step by step (state reset after an episode end, as the learner does) gives
+// the values the loss computes on the same sequences.
+TEST(RecurrentActorCritic, StepwiseForwardIsTheLossForward) {
+  const ActorCritic ac(Shape());
+  const std::vector<double> p = Params(ac);
+  const int envs = 2, steps = 7;
+  const ActorCriticBatch b = Sequences(envs, steps);
+  LstmState s = b.initial;
+  Eigen::MatrixXd mean, x(envs, kN);
+  Eigen::VectorXd value;
+  double sq = 0;
+  for (int t = 0; t < steps; ++t) {
+    for (int e = 0; e < envs; ++e) x.row(e) = b.obs.row(e * steps + t);
+    ac.Step(p, x, &s, &mean, &value);
+    for (int e = 0; e < envs; ++e) {
+      const double err = value(e) - b.returns(e * steps + t);
+      sq += err * err;
+      if (b.ends[static_cast<size_t>(e * steps + t)]) {
+        s.h.row(e).setZero();
+        s.c.row(e).setZero();
+      }
+    }
+  }
+  std::vector<double> grad;
+  const ActorCriticLoss loss = ac.LossAndGradient(p, b, {}, &grad);
+  EXPECT_NEAR(loss.value, sq / (envs * steps), 1e-12);
+}
+
+TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
+  const ActorCritic ac(Shape());
+  const std::vector<double> p = Params(ac);
+  const ActorCriticBatch batch = Sequences(2, 7);
+  const ActorCriticLossOptions o{.value_coeff = 0.4, .entropy_coeff = 0.01};
+  std::vector<double> grad;
+  ac.LossAndGradient(p, batch, o, &grad);
+
+  const int wx = 4 * kH * kN, wh = wx + 4 * kH * kH, b = wh + 4 * kH;
+  const int w1 = b + 6 * (kN + kH), b1 = w1 + 6, w2 = b1 + kA * 6, b2 = w2 + kA;
+  const int ls = ac.policy_params(), vo = ac.value_offset();
+  const int v1 = vo + 4 * (kN + kH), vb1 = v1 + 4, v2 = vb1 + 4, vb2 = v2 + 1;
+  ASSERT_EQ(b2, ls);
+  ASSERT_EQ(vb2, ac.num_params());
+  // The cell learns from the policy loss only (h' is a constant in the value
+  // loss): its blocks are checked against the loss without the value term.
+  const struct {
+    const char* name;
+    int begin, end;
+    bool cell;
+  } blocks[] = {{"Wx", 0, wx, true},          {"Wh", wx, wh, true},
+                {"b", wh, b, true},           {"head W1", b, w1, false},
+                {"head b1", w1, b1, false},   {"head W2", b1, w2, false},
+                {"head b2", w2, b2, false},   {"log_std", ls, ls + kA, false},
+                {"value W1", vo, v1, false},  {"value b1", v1, vb1, false},
+                {"value W2", vb1, v2, false}, {"value b2", v2, vb2, false}};
+  auto objective = [&](const std::vector<double>& q, bool cell) {
+    std::vector<double> unused;
+    const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
+    return cell ? l.total - o.value_coeff * l.value : l.total;
+  };
+  const double h = 1e-6;
+  for (const auto& blk : blocks) {
+    // The largest error relative to the block's largest gradient entry:
+    // central differences with h = 1e-6 carry about 1e-10 of rounding.
+    double worst = 0, scale = 1e-8;
+    for (int k = blk.begin; k < blk.end; ++k)
+      scale = std::max(scale, std::abs(grad[static_cast<size_t>(k)]));
+    for (int k = blk.begin; k < blk.end; ++k) {
+      std::vector<double> up = p, down = p;
+      up[static_cast<size_t>(k)] += h;
+      down[static_cast<size_t>(k)] -= h;
+      const double fd = (objective(up, blk.cell) - objective(down, blk.cell)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - grad[static_cast<size_t>(k)]) / scale);
+    }
+    EXPECT_LT(worst, 1e-6) << blk.name << " (largest entry " << scale << ")";
+    EXPECT_GT(scale, 1e-6) << blk.name << " has no gradient to check";
+  }
+}
+
+// The value loss reaches neither the cell nor the head: their gradient is
+// the same bits with and without it.
+TEST(RecurrentActorCritic, ValueLossLeavesThePolicyGradientAlone) {
+  const ActorCritic ac(Shape());
+  const std::vector<double> p = Params(ac);
+  const ActorCriticBatch batch = Sequences(2, 5);
+  std::vector<double> with, without;
+  ac.LossAndGradient(p, batch, {.value_coeff = 0.4}, &with);
+  ac.LossAndGradient(p, batch, {.value_coeff = 0.0}, &without);
+  const int n = ac.policy_params();
+  EXPECT_EQ(std::vector<double>(with.begin(), with.begin() + n),
+            std::vector<double>(without.begin(), without.begin() + n));
+  EXPECT_NE(with, without);  // the value net's own gradient
+}
+
+// No gradient crosses an episode end: a sequence with an episode end in it
+// is, in loss and gradient, the two sequences either side of the end (the
+// second from state 0).
+TEST(RecurrentActorCritic, AnEpisodeEndIsAsTwoSequences) {
+  const ActorCritic ac(Shape());
+  const std::vector<double> p = Params(ac);
+  const int steps = 6, cut = 3;  // the episode ends at step cut - 1
+  ActorCriticBatch one = Sequences(1, steps);
+  one.ends.assign(steps, false);
+  one.ends[cut - 1] = true;
+  // Two sequences of `cut` steps each: steps 0..cut-1, then cut..steps-1 from 0.
+  ActorCriticBatch two;
+  two.steps = cut;
+  two.obs = one.obs;
+  two.actions = one.actions;
+  two.advantages = one.advantages;
+  two.returns = one.returns;
+  two.ends = one.ends;
+  two.initial = LstmState::Zero(2, kH);
+  two.initial.h.row(0) = one.initial.h.row(0);
+  two.initial.c.row(0) = one.initial.c.row(0);
+  std::vector<double> g1, g2;
+  const ActorCriticLoss l1 = ac.LossAndGradient(p, one, {.value_coeff = 0.4}, &g1);
+  const ActorCriticLoss l2 = ac.LossAndGradient(p, two, {.value_coeff = 0.4}, &g2);
+  EXPECT_NEAR(l1.total, l2.total, 1e-12);
+  ASSERT_EQ(g1.size(), g2.size());
+  for (size_t k = 0; k < g1.size(); ++k) EXPECT_NEAR(g1[k], g2[k], 1e-12) << k;
+}
+
+}  // namespace
+}  // namespace strider::common
