@@ -1,6 +1,6 @@
 // The A3C learner on its own (and with the parameter server's rules in one
-// process, no sockets): rollout shapes, determinism, and a short seeded run
-// that learns.
+// process, no sockets): rollout shapes, determinism, the observation history
+// and the LSTM state it carries, and short seeded runs that learn.
 #include "worker/a3c_learner.h"
 
 #include <cmath>
@@ -10,6 +10,7 @@
 
 #include "bench/local_a3c.h"
 #include "common/es_seeds.h"
+#include "common/normalizer.h"
 
 namespace strider::worker {
 namespace {
@@ -33,8 +34,22 @@ TEST(A3cLearner, RolloutGradientHasTheModelsSizeAndCountsSteps) {
   EXPECT_EQ(learner.TakeObsStats().count, 0);  // taken
 }
 
-TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
-  const common::A3cConfig c = SmallConfig();
+common::A3cConfig LstmConfig() {
+  common::A3cConfig c = SmallConfig();
+  c.policy = common::A3cPolicyKind::kLstm;
+  c.lstm_size = 8;
+  c.history = 2;
+  c.hidden = {16};
+  return c;
+}
+
+class A3cLearnerKinds : public ::testing::TestWithParam<bool> {
+ protected:
+  common::A3cConfig Config() const { return GetParam() ? LstmConfig() : SmallConfig(); }
+};
+
+TEST_P(A3cLearnerKinds, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
+  const common::A3cConfig c = Config();
   A3cLearner a(c, 0), b(c, 0), other(c, 1);
   const auto init = a.model().InitParams(1);
   const std::vector<double> p(init.begin(), init.end());
@@ -43,6 +58,116 @@ TEST(A3cLearner, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
     ASSERT_EQ(ra.gradient, rb.gradient) << "rollout " << k;
     ASSERT_NE(ra.gradient, ro.gradient) << "rollout " << k;
   }
+  for (uint64_t seed : {3u, 4u}) {
+    EXPECT_EQ(a.EvaluateDeterministic(p, seed), b.EvaluateDeterministic(p, seed));
+  }
+}
+
+TEST_P(A3cLearnerKinds, RolloutGradientIsFiniteAndOfTheModelsSize) {
+  A3cLearner learner(Config(), 0);
+  const auto init = learner.model().InitParams(1);
+  EXPECT_EQ(learner.model().recurrent(), GetParam());
+  EXPECT_EQ(learner.model().shape().obs_dim, 24 * Config().history);
+  for (int k = 0; k < 3; ++k) {
+    const auto r = learner.Rollout({init.begin(), init.end()});
+    EXPECT_EQ(r.steps, 32);
+    ASSERT_EQ(static_cast<int>(r.gradient.size()), learner.model().num_params());
+    for (double g : r.gradient) ASSERT_TRUE(std::isfinite(g));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(MlpAndLstm, A3cLearnerKinds, ::testing::Bool(),
+                         [](const auto& kind) { return kind.param ? "Lstm" : "Mlp"; });
+
+// Each environment's rows, rollout after rollout, as one sequence: the input
+// of a step is the previous step's shifted by one observation with the new
+// one last, and an episode's first step is its reset observation after
+// zeros (env::ObservationHistory, as ES's runner stacks).
+TEST(A3cLearner, StacksTheLastHistoryNormalisedObservations) {
+  common::A3cConfig c = SmallConfig();
+  c.history = 3;
+  c.envs_per_learner = 2;
+  A3cLearner learner(c, 0);
+  const auto init = learner.model().InitParams(1);
+  const std::vector<double> p(init.begin(), init.end());
+  const int n = c.n_steps, o = 24, k = 3 * 24;
+  std::vector<std::vector<Eigen::RowVectorXd>> rows(2);
+  std::vector<std::vector<bool>> ends(2);
+  for (int r = 0; r < 30; ++r) {  // 240 steps per environment: several episodes
+    const auto out = learner.Rollout(p);
+    ASSERT_EQ(out.batch.obs.cols(), k);
+    for (int e = 0; e < 2; ++e) {
+      for (int t = 0; t < n; ++t) {
+        rows[e].push_back(out.batch.obs.row(e * n + t));
+        ends[e].push_back(out.batch.ends[static_cast<size_t>(e * n + t)]);
+      }
+    }
+  }
+  // The first input: the normalised reset observation of the environment's
+  // first episode, after two slots of zeros.
+  const common::ObsNormalizer identity(24);
+  int episodes = 0;
+  for (int e = 0; e < 2; ++e) {
+    env::BipedalWalker walker(env::WalkerOptions{});
+    const env::Observation first = walker.Reset(common::TrainEnvSeed(c.seed, 0, e));
+    env::Observation normed{};
+    identity.Apply(first.data(), normed.data());
+    for (int j = 0; j < o; ++j) EXPECT_EQ(rows[e][0](2 * o + j), normed[static_cast<size_t>(j)]);
+    for (size_t t = 0; t < rows[e].size(); ++t) {
+      const bool start = t == 0 || ends[e][t - 1];
+      episodes += start;
+      if (start) {
+        ASSERT_TRUE(rows[e][t].head(2 * o).isZero()) << "env " << e << " step " << t;
+      } else {
+        ASSERT_EQ(rows[e][t].head(2 * o), rows[e][t - 1].tail(2 * o))
+            << "env " << e << " step " << t;
+      }
+    }
+  }
+  EXPECT_GE(episodes, 4);  // the boundaries were exercised
+}
+
+// The LSTM state a rollout starts from is the one the previous rollout's
+// steps ended in (stepping the model over its inputs, reset to 0 after each
+// episode end), and 0 before the first.
+TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
+  const common::A3cConfig c = LstmConfig();
+  A3cLearner learner(c, 0);
+  const common::ActorCritic& model = learner.model();
+  const auto init = model.InitParams(1);
+  const std::vector<double> p(init.begin(), init.end());
+  const int n = c.n_steps, e_count = c.envs_per_learner;
+  auto previous = learner.Rollout(p);
+  EXPECT_TRUE(previous.batch.initial.h.isZero());
+  EXPECT_TRUE(previous.batch.initial.c.isZero());
+  int carried = 0, reset = 0;
+  for (int r = 0; r < 25; ++r) {
+    common::LstmState s = previous.batch.initial;
+    Eigen::MatrixXd x(e_count, model.shape().obs_dim), mean;
+    Eigen::VectorXd value;
+    std::vector<bool> ended(static_cast<size_t>(e_count), false);
+    for (int t = 0; t < n; ++t) {
+      for (int e = 0; e < e_count; ++e) x.row(e) = previous.batch.obs.row(e * n + t);
+      model.Step(p, x, &s, &mean, &value);
+      for (int e = 0; e < e_count; ++e) {
+        if (previous.batch.ends[static_cast<size_t>(e * n + t)]) {
+          s.h.row(e).setZero();
+          s.c.row(e).setZero();
+          ended[static_cast<size_t>(e)] = true;
+        }
+      }
+    }
+    const auto next = learner.Rollout(p);
+    ASSERT_EQ(next.batch.initial.h, s.h) << "rollout " << r;
+    ASSERT_EQ(next.batch.initial.c, s.c) << "rollout " << r;
+    for (int e = 0; e < e_count; ++e) {
+      carried += !next.batch.initial.h.row(e).isZero();
+      reset += ended[static_cast<size_t>(e)];
+    }
+    previous = next;
+  }
+  EXPECT_GT(carried, 50);
+  EXPECT_GT(reset, 0);
 }
 
 // The first thing A2C learns on the walker is to stop falling at once: the
@@ -71,6 +196,33 @@ TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
   const double first = mean(lengths.begin(), lengths.begin() + 20);
   const double last = mean(lengths.end() - 10, lengths.end());
   std::printf("episode length: first 20 %.0f, last 10 %.0f\n", first, last);
+  EXPECT_GT(last, 3 * first);
+}
+
+// The same for the LSTM policy (history 1, H = 16), shorter: its first
+// lesson too is not to fall at once.
+TEST(A3cLearner, ShortSeededLstmRunLearnsToStayUp) {
+  common::A3cConfig c;
+  c.envs_per_learner = 8;
+  c.policy = common::A3cPolicyKind::kLstm;
+  c.lstm_size = 16;
+  bench::LocalA3c local(c);
+  std::vector<int> lengths;
+  for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
+    const auto step = local.Step();
+    const auto& r = step.rollout;
+    lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
+    ASSERT_EQ(step.outcome, coordinator::PushOutcome::kApplied);
+  }
+  ASSERT_GE(lengths.size(), 30u);
+  auto mean = [](auto begin, auto end) {
+    double s = 0;
+    for (auto it = begin; it != end; ++it) s += *it;
+    return s / static_cast<double>(end - begin);
+  };
+  const double first = mean(lengths.begin(), lengths.begin() + 20);
+  const double last = mean(lengths.end() - 10, lengths.end());
+  std::printf("LSTM episode length: first 20 %.0f, last 10 %.0f\n", first, last);
   EXPECT_GT(last, 3 * first);
 }
 

@@ -8,12 +8,31 @@
 #include "common/es_seeds.h"
 
 namespace strider::worker {
+namespace {
+
+// Pushes `normed` into h (an episode's first observation restarts it, as in
+// ES's runner) and writes the stacked input to row r of `rows`.
+void Stack(env::ObservationHistory& h, bool restart, const env::Observation& normed,
+           Eigen::MatrixXd* rows, int r) {
+  if (restart) {
+    h.Reset(normed);
+  } else {
+    h.Push(normed);
+  }
+  const std::vector<float>& s = h.stacked();
+  for (int k = 0; k < h.size(); ++k) (*rows)(r, k) = s[static_cast<size_t>(k)];
+}
+
+}  // namespace
 
 struct A3cLearner::Env {
-  explicit Env(bool hardcore) : walker(env::WalkerOptions{.hardcore = hardcore}) {}
+  Env(bool hardcore, int history)
+      : walker(env::WalkerOptions{.hardcore = hardcore}), history(history) {}
   env::BipedalWalker walker;
-  env::Observation obs{};
-  double episode_return = 0;  // true reward
+  env::Observation obs{};           // raw: the next step's
+  env::ObservationHistory history;  // normalised: the inputs of the episode's steps so far
+  bool fresh = true;                // obs is the episode's reset observation
+  double episode_return = 0;        // true reward
   int episode_length = 0;
   double discounted = 0;  // of the true reward, for the reward scaling
 };
@@ -24,9 +43,10 @@ A3cLearner::A3cLearner(const common::A3cConfig& c, uint64_t learner_index)
       model_(common::A3cShape(c)),
       noise_(common::SplitMix64(c.seed ^ 0xa3c)),
       stats_(env::kObsSize),
-      normalizer_(env::kObsSize) {
+      normalizer_(env::kObsSize),
+      state_(common::LstmState::Zero(c.envs_per_learner, model_.state_size())) {
   for (int k = 0; k < c.envs_per_learner; ++k) {
-    envs_.push_back(std::make_unique<Env>(c.hardcore));
+    envs_.push_back(std::make_unique<Env>(c.hardcore, c.history));
     StartEpisode(*envs_.back());
   }
 }
@@ -35,6 +55,7 @@ A3cLearner::~A3cLearner() = default;
 
 void A3cLearner::StartEpisode(Env& e) {
   e.obs = e.walker.Reset(common::TrainEnvSeed(config_.seed, index_, episodes_++));
+  e.fresh = true;
   e.episode_return = 0;
   e.episode_length = 0;
   e.discounted = 0;
@@ -66,14 +87,16 @@ double A3cLearner::ScaleReward(Env& e, double reward) {
 
 RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
   const int n = config_.n_steps, e_count = static_cast<int>(envs_.size());
-  const int a_dim = env::kActionSize, rows = n * e_count;
-  // Row (env e, step t) at e * n + t, so each environment's steps are contiguous.
-  common::ActorCriticBatch batch;
-  batch.obs.resize(rows, env::kObsSize);
-  batch.actions.resize(rows, a_dim);
-  std::vector<double> rewards(static_cast<size_t>(rows)), values(static_cast<size_t>(rows));
-  std::vector<bool> dones(static_cast<size_t>(rows));
+  const int a_dim = env::kActionSize, rows = n * e_count, in_dim = model_.shape().obs_dim;
   RolloutResult out;
+  // Row (env e, step t) at e * n + t, so each environment's steps are contiguous.
+  common::ActorCriticBatch& batch = out.batch;
+  batch.obs.resize(rows, in_dim);
+  batch.actions.resize(rows, a_dim);
+  batch.steps = n;
+  batch.ends.assign(static_cast<size_t>(rows), false);
+  batch.initial = state_;  // constants of the recurrent gradient
+  std::vector<double> rewards(static_cast<size_t>(rows)), values(static_cast<size_t>(rows));
   const int log_std = model_.policy_params();
   double sd[env::kActionSize];
   // Clamped, so that any finite parameters give finite actions.
@@ -81,16 +104,18 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
     sd[k] = std::exp(std::clamp(params[static_cast<size_t>(log_std + k)], -20.0, 2.0));
   }
   std::vector<float> eps(static_cast<size_t>(e_count * a_dim));
-  Eigen::MatrixXd step_obs(e_count, env::kObsSize), mean, final_obs;
+  Eigen::MatrixXd step_obs(e_count, in_dim), mean, cut(1, in_dim);
   Eigen::VectorXd value, final_value;
   env::Observation normed{};
   for (int t = 0; t < n; ++t) {
     for (int e = 0; e < e_count; ++e) {
-      stats_.Add(envs_[static_cast<size_t>(e)]->obs.data());
-      normalizer_.Apply(envs_[static_cast<size_t>(e)]->obs.data(), normed.data());
-      for (int k = 0; k < env::kObsSize; ++k) step_obs(e, k) = normed[static_cast<size_t>(k)];
+      Env& env = *envs_[static_cast<size_t>(e)];
+      stats_.Add(env.obs.data());
+      normalizer_.Apply(env.obs.data(), normed.data());
+      Stack(env.history, env.fresh, normed, &step_obs, e);
+      env.fresh = false;
     }
-    model_.Forward(params, step_obs, &mean, &value);
+    model_.Step(params, step_obs, &state_, &mean, &value);
     noise_.Fill(index_, steps_++, eps.data(), eps.size());
     for (int e = 0; e < e_count; ++e) {
       Env& env = *envs_[static_cast<size_t>(e)];
@@ -107,34 +132,44 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
       env.episode_return += r->reward;
       ++env.episode_length;
       ++out.steps;
-      dones[static_cast<size_t>(row)] = r->terminated || r->truncated;
+      const bool done = r->terminated || r->truncated;
+      batch.ends[static_cast<size_t>(row)] = done;
       if (r->truncated && !r->terminated) {
-        // A time limit is not an end: bootstrap from the value of the state it cut at.
-        Eigen::MatrixXd cut(1, env::kObsSize);
+        // A time limit is not an end: bootstrap from the value of the state it
+        // cut at (the episode's input history and LSTM state carried on to it).
         normalizer_.Apply(r->obs.data(), normed.data());
-        for (int k = 0; k < env::kObsSize; ++k) cut(0, k) = normed[static_cast<size_t>(k)];
-        model_.Forward(params, cut, nullptr, &final_value);
+        env::ObservationHistory h = env.history;
+        Stack(h, false, normed, &cut, 0);
+        common::LstmState s{state_.h.row(e), state_.c.row(e)};
+        model_.Step(params, cut, &s, nullptr, &final_value);
         reward += config_.gamma * final_value(0);
       }
       rewards[static_cast<size_t>(row)] = reward;
       env.obs = r->obs;
-      if (dones[static_cast<size_t>(row)]) {
+      if (done) {
         out.finished_returns.push_back(env.episode_return);
         out.finished_lengths.push_back(env.episode_length);
         StartEpisode(env);
+        state_.h.row(e).setZero();
+        state_.c.row(e).setZero();
       }
     }
   }
-  // Bootstrap values of the states after the last step, then GAE per environment.
+  // Bootstrap values of the states after the last step (the carried state
+  // stays as it is for the next rollout), then GAE per environment.
   for (int e = 0; e < e_count; ++e) {
-    normalizer_.Apply(envs_[static_cast<size_t>(e)]->obs.data(), normed.data());
-    for (int k = 0; k < env::kObsSize; ++k) step_obs(e, k) = normed[static_cast<size_t>(k)];
+    const Env& env = *envs_[static_cast<size_t>(e)];
+    normalizer_.Apply(env.obs.data(), normed.data());
+    env::ObservationHistory h = env.history;
+    Stack(h, env.fresh, normed, &step_obs, e);
   }
-  model_.Forward(params, step_obs, nullptr, &final_value);
+  common::LstmState after = state_;
+  model_.Step(params, step_obs, &after, nullptr, &final_value);
   batch.advantages.resize(rows);
   batch.returns.resize(rows);
   const common::AdvantageOptions ao{.gamma = config_.gamma, .lambda = config_.gae_lambda};
   std::vector<double> adv_all(static_cast<size_t>(rows));
+  const std::vector<bool>& dones = batch.ends;
   for (int e = 0; e < e_count; ++e) {
     const auto b = static_cast<size_t>(e * n), end = b + static_cast<size_t>(n);
     const common::Advantages adv = common::ComputeAdvantages(
@@ -153,17 +188,20 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
   return out;
 }
 
-double A3cLearner::EvaluateDeterministic(const std::vector<double>& params,
-                                         uint64_t env_seed) const {
+double A3cLearner::EvaluateDeterministic(const std::vector<double>& params, uint64_t env_seed,
+                                         std::vector<env::Action>* actions) const {
   env::BipedalWalker walker(env::WalkerOptions{.hardcore = config_.hardcore});
   env::Observation obs = walker.Reset(env_seed), normed{};
-  Eigen::MatrixXd row(1, env::kObsSize), mean;
+  env::ObservationHistory history(config_.history);
+  common::LstmState state = common::LstmState::Zero(1, model_.state_size());
+  Eigen::MatrixXd row(1, model_.shape().obs_dim), mean;
   double ret = 0;
-  for (;;) {
+  for (bool first = true;; first = false) {
     normalizer_.Apply(obs.data(), normed.data());
-    for (int k = 0; k < env::kObsSize; ++k) row(0, k) = normed[static_cast<size_t>(k)];
-    model_.Forward(params, row, &mean, nullptr);
+    Stack(history, first, normed, &row, 0);
+    model_.Step(params, row, &state, &mean, nullptr);
     const env::Action a{mean(0, 0), mean(0, 1), mean(0, 2), mean(0, 3)};
+    if (actions != nullptr) actions->push_back(a);
     const auto r = walker.Step(a);
     ret += r->reward;
     obs = r->obs;

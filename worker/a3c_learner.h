@@ -2,10 +2,18 @@
 // for n steps with the actor-critic's Gaussian policy (episodes continue
 // across rollouts), then GAE advantages and the gradient of the A2C loss on
 // all those steps: one push's worth. Observations are normalised with the
-// normaliser the parameter server publishes (SetNormalizer); the raw
-// observations seen are summed for the server to merge (TakeObsStats).
-// Rewards are scaled by the running standard deviation of each environment's
-// discounted return (VecNormalize's scheme), kept by the learner itself.
+// normaliser the parameter server publishes (SetNormalizer) when the policy
+// uses them, and the last `history` normalised ones are stacked as its input
+// (env::ObservationHistory, as ES does: restarted at each episode's reset
+// observation); the raw observations seen are summed for the server to merge
+// (TakeObsStats). Rewards are scaled by the running standard deviation of
+// each environment's discounted return (VecNormalize's scheme), kept by the
+// learner itself.
+//
+// Recurrent policies: each environment's LSTM state is carried across the
+// rollouts of one episode and reset to 0 at its start; a rollout's gradient
+// goes back through its own steps only (its initial states are constants),
+// and the value at its end bootstraps from the state after its last step.
 //
 // Determinism: the action noise is counter-based on (learner index, step),
 // environment seeds follow (run seed, learner index, episode): the same
@@ -22,6 +30,7 @@
 #include "common/actor_critic.h"
 #include "common/noise.h"
 #include "common/normalizer.h"
+#include "env/history.h"
 #include "env/walker.h"
 
 namespace strider::worker {
@@ -32,6 +41,9 @@ struct RolloutResult {
   int steps = 0;
   std::vector<double> finished_returns;  // true (unscaled) returns of episodes that ended
   std::vector<int> finished_lengths;     // and their lengths in steps
+  // What the gradient was computed on (rows e * n_steps + t: environment e's
+  // step t), for tests and diagnostics.
+  common::ActorCriticBatch batch;
 };
 
 class A3cLearner {
@@ -49,8 +61,10 @@ class A3cLearner {
   common::ObsStats TakeObsStats();
 
   // The true return of one episode of the policy's mean action (no noise) on
-  // `env_seed`, with the current normaliser.
-  double EvaluateDeterministic(const std::vector<double>& params, uint64_t env_seed) const;
+  // `env_seed`, with the current normaliser (and the LSTM state carried
+  // through the episode). `actions`, if non-null, receives every step's.
+  double EvaluateDeterministic(const std::vector<double>& params, uint64_t env_seed,
+                               std::vector<env::Action>* actions = nullptr) const;
 
  private:
   struct Env;
@@ -64,6 +78,7 @@ class A3cLearner {
   common::NoiseSource noise_;
   common::ObsStats stats_;
   common::ObsNormalizer normalizer_;
+  common::LstmState state_;  // row k: environment k's (E x H; E x 0 for the MLP)
   uint64_t episodes_ = 0, steps_ = 0;
   // Running variance of the discounted returns (parallel Welford), for the
   // reward scaling; starts at mean 0, variance 1, count 1e-4 like VecNormalize.
