@@ -1,7 +1,8 @@
 // strider inspect CHECKPOINT|RUN_DIR: what a checkpoint holds, as lines of
 // `key value`, with FNV-1a hashes of the bits of its vectors. Two runs of the
-// same configuration and seed print the same lines from `generation` on,
-// whatever their workers did; `run_id` and `elapsed_seconds` differ.
+// same configuration and seed print the same lines from `generation` (ES) or
+// `env_steps` (A3C) on, whatever their workers did (for A3C: with one
+// learner); `run_id` and `elapsed_seconds` differ.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
 
 namespace strider::app {
@@ -39,7 +41,44 @@ class Fnv1a {
 
 unsigned long long U(uint64_t v) { return static_cast<unsigned long long>(v); }
 
+int InspectA3c(const coordinator::CheckpointBytes& file) {
+  auto ckpt = coordinator::ParseA3cCheckpoint(file.bytes, file.path);
+  if (!ckpt.ok()) {
+    std::fprintf(stderr, "strider inspect: %s\n", ckpt.status().message().c_str());
+    return 2;
+  }
+  const wire::A3cCheckpoint& c = ckpt->message;
+  const common::A3cConfig& config = ckpt->config;
+  Fnv1a params, rmsprop, obs;
+  params.AddAll(c.params());
+  rmsprop.AddAll(c.rmsprop_v());
+  obs.AddAll(c.obs_totals().sum());
+  obs.AddAll(c.obs_totals().sumsq());
+  obs.Add(c.obs_totals().count());
+  std::printf("algorithm a3c\n");
+  std::printf("run_id %s\n", c.run_id().c_str());
+  std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
+  std::printf("env_steps %llu\n", U(c.env_steps()));
+  std::printf("policy %s history %d lstm_size %d\n",
+              config.policy == common::A3cPolicyKind::kLstm ? "lstm" : "mlp", config.history,
+              config.policy == common::A3cPolicyKind::kLstm ? config.lstm_size : 0);
+  std::printf("version %llu\n", U(c.version()));
+  std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
+  std::printf("rmsprop v fnv1a64 %016llx\n", U(rmsprop.value()));
+  std::printf("obs_totals count %.17g fnv1a64 %016llx\n", c.obs_totals().count(), U(obs.value()));
+  std::printf("episodes %llu\n", U(c.episodes()));
+  std::printf("pushes applied %llu stale %llu duplicate %llu invalid %llu\n", U(c.pushes_applied()),
+              U(c.pushes_stale()), U(c.pushes_duplicate()), U(c.pushes_invalid()));
+  std::printf("best_eval_return %.17g\n", c.best_eval_return());
+  return 0;
+}
+
 int RunInspect(const std::string& path) {
+  auto file = coordinator::ReadCheckpointBytes(path);
+  if (file.ok()) {
+    auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+    if (kind.ok() && *kind == coordinator::CheckpointKind::kA3c) return InspectA3c(*file);
+  }
   auto ckpt = coordinator::LoadCheckpoint(path);
   if (!ckpt.ok()) {
     std::fprintf(stderr, "strider inspect: %s\n", ckpt.status().message().c_str());
