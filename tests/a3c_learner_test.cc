@@ -170,6 +170,27 @@ TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
   EXPECT_GT(reset, 0);
 }
 
+// Episode lengths of a one-learner run of `pushes` pushes: the mean of the
+// first 20 and of the last 10 that ended.
+std::pair<double, double> FirstAndLastLengths(const common::A3cConfig& c, int pushes) {
+  bench::LocalA3c local(c);
+  std::vector<int> lengths;
+  for (int u = 1; u <= pushes; ++u) {
+    const auto step = local.Step();
+    const auto& r = step.rollout;
+    lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
+    EXPECT_EQ(step.outcome, coordinator::PushOutcome::kApplied);
+  }
+  EXPECT_GE(lengths.size(), 30u);
+  if (lengths.size() < 30) return {0, 0};
+  auto mean = [](auto begin, auto end) {
+    double s = 0;
+    for (auto it = begin; it != end; ++it) s += *it;
+    return s / static_cast<double>(end - begin);
+  };
+  return {mean(lengths.begin(), lengths.begin() + 20), mean(lengths.end() - 10, lengths.end())};
+}
+
 // The first thing A2C learns on the walker is to stop falling at once: the
 // early episodes last about 100-200 steps, those after 200,000 steps many
 // hundreds. The bound (3x) leaves room for the run's ups and downs. The
@@ -179,49 +200,19 @@ TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
   common::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
   c.envs_per_learner = 8;
-  bench::LocalA3c local(c);
-  std::vector<int> lengths;
-  for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
-    const auto step = local.Step();
-    const auto& r = step.rollout;
-    lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
-    ASSERT_EQ(step.outcome, coordinator::PushOutcome::kApplied);
-  }
-  ASSERT_GE(lengths.size(), 30u);
-  auto mean = [](auto begin, auto end) {
-    double s = 0;
-    for (auto it = begin; it != end; ++it) s += *it;
-    return s / static_cast<double>(end - begin);
-  };
-  const double first = mean(lengths.begin(), lengths.begin() + 20);
-  const double last = mean(lengths.end() - 10, lengths.end());
+  const auto [first, last] = FirstAndLastLengths(c, 3125);  // 200,000 env steps
   std::printf("episode length: first 20 %.0f, last 10 %.0f\n", first, last);
   EXPECT_GT(last, 3 * first);
 }
 
-// The same for the LSTM policy (history 1, H = 16), shorter: its first
-// lesson too is not to fall at once.
+// The same for the LSTM policy (H = 16, no history) in half the steps (it
+// gets there by about 80,000; 40,000 are not enough).
 TEST(A3cLearner, ShortSeededLstmRunLearnsToStayUp) {
   common::A3cConfig c;
   c.envs_per_learner = 8;
   c.policy = common::A3cPolicyKind::kLstm;
   c.lstm_size = 16;
-  bench::LocalA3c local(c);
-  std::vector<int> lengths;
-  for (uint64_t u = 1; u <= 3125; ++u) {  // 200,000 env steps
-    const auto step = local.Step();
-    const auto& r = step.rollout;
-    lengths.insert(lengths.end(), r.finished_lengths.begin(), r.finished_lengths.end());
-    ASSERT_EQ(step.outcome, coordinator::PushOutcome::kApplied);
-  }
-  ASSERT_GE(lengths.size(), 30u);
-  auto mean = [](auto begin, auto end) {
-    double s = 0;
-    for (auto it = begin; it != end; ++it) s += *it;
-    return s / static_cast<double>(end - begin);
-  };
-  const double first = mean(lengths.begin(), lengths.begin() + 20);
-  const double last = mean(lengths.end() - 10, lengths.end());
+  const auto [first, last] = FirstAndLastLengths(c, 1563);  // 100,032 env steps
   std::printf("LSTM episode length: first 20 %.0f, last 10 %.0f\n", first, last);
   EXPECT_GT(last, 3 * first);
 }
