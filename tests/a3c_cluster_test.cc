@@ -1,5 +1,6 @@
 // A3C end to end, with real processes over real ZeroMQ sockets: a one-learner
-// run is a pure function of its config and seed; a learner killed mid-run is
+// run is a pure function of its config and seed (with the MLP, and with the
+// LSTM and an observation history); a learner killed mid-run is
 // noticed and the run goes on with a learner that joins; a stopped parameter
 // server resumes from its checkpoint and its learners rejoin by themselves;
 // a seeded one-learner run's evaluation return improves; `strider evaluate`
@@ -70,11 +71,16 @@ std::vector<nlohmann::json> Rows(const std::string& dir, const std::string& kind
   return rows;
 }
 
-std::string Train(const std::string& name, uint64_t total_steps, uint64_t eval_every) {
+// `config`: the text of a --config file (none if empty).
+std::string Train(const std::string& name, uint64_t total_steps, uint64_t eval_every,
+                  const std::string& config = "") {
   const std::string dir = FreshDir(name);
-  Process p(
-      With({"train", "--workers", "1", "--quiet", "--out", dir}, RunFlags(total_steps, eval_every)),
-      dir + "/log");
+  std::vector<std::string> flags = RunFlags(total_steps, eval_every);
+  if (!config.empty()) {
+    std::ofstream(dir + "/memory.toml") << config;
+    flags.insert(flags.end(), {"--config", dir + "/memory.toml"});
+  }
+  Process p(With({"train", "--workers", "1", "--quiet", "--out", dir}, flags), dir + "/log");
   EXPECT_EQ(p.Wait(180s), 0) << testing::ReadFile(dir + "/log");
   return dir;
 }
@@ -97,6 +103,38 @@ TEST(A3cCluster, OneLearnerRunIsAPureFunctionOfConfigAndSeed) {
   for (size_t k = 0; k < 3; ++k) EXPECT_EQ(ea[k]["eval_return"], eb[k]["eval_return"]);
   EXPECT_TRUE(std::filesystem::exists(a + "/checkpoints/best.pb"));
   EXPECT_TRUE(std::filesystem::exists(a + "/config.toml"));
+}
+
+// The same for a recurrent policy with an observation history: an LSTM
+// learner's run (its state carried across rollouts, the gradient through
+// time) is as reproducible, and its checkpoint is a policy `strider
+// evaluate` and `inspect` run.
+TEST(A3cCluster, OneLearnerLstmRunIsAPureFunctionOfConfigAndSeed) {
+  const std::string memory = "policy = \"lstm\"\nlstm_size = 8\nhistory = 2\nhidden = [16]\n";
+  const std::string a = Train("lstm-a", 20000, 10000, memory),
+                    b = Train("lstm-b", 20000, 10000, memory);
+  const auto ca = Final(a), cb = Final(b);
+  EXPECT_EQ(ca.config.policy, common::A3cPolicyKind::kLstm);
+  EXPECT_EQ(ca.config.history, 2);
+  EXPECT_EQ(ca.message.params_size(),
+            common::ActorCritic(common::A3cShape(ca.config)).num_params());
+  EXPECT_GE(ca.message.env_steps(), 20000u);
+  EXPECT_EQ(ca.message.env_steps(), cb.message.env_steps());
+  EXPECT_EQ(ca.message.version(), cb.message.version());
+  EXPECT_EQ(ParamBytes(ca), ParamBytes(cb));
+  const auto ea = Rows(a, "eval"), eb = Rows(b, "eval");
+  ASSERT_EQ(ea.size(), 3u);
+  ASSERT_EQ(eb.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(ea[k]["eval_return"], eb[k]["eval_return"]);
+
+  Process inspect({"inspect", a}, a + "/inspect.log");
+  EXPECT_EQ(inspect.Wait(30s), 0) << testing::ReadFile(a + "/inspect.log");
+  EXPECT_NE(testing::ReadFile(a + "/inspect.log").find("policy lstm history 2 lstm_size 8"),
+            std::string::npos)
+      << testing::ReadFile(a + "/inspect.log");
+  Process eval({"evaluate", a, "--episodes", "2", "--threads", "1"}, a + "/eval.log");
+  EXPECT_EQ(eval.Wait(60s), 0) << testing::ReadFile(a + "/eval.log");
+  EXPECT_NE(testing::ReadFile(a + "/eval.log").find("A3C"), std::string::npos);
 }
 
 // Same seed, one learner: the noise-free policy after 150,000 steps walks
