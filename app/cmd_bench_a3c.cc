@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "app/a3c_config_file.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "bench/a3c_bench.h"
@@ -60,12 +61,22 @@ struct ThroughputOptions {
   uint64_t steps = 400000;  // env steps per cluster run
   int repetitions = 3;
   std::string out = "runs/bench-a3c";
+  std::string config_file;     // an A3C config to measure (e.g. policy = "lstm"); empty = defaults
+  bool baseline_only = false;  // only the one learner without transport
 };
 
 // Interleaved repetitions: the one-learner baseline with no transport, then
 // 1 and 2 learner processes against a real server.
 int RunThroughput(const ThroughputOptions& o) {
   common::A3cConfig config;
+  if (!o.config_file.empty()) {
+    auto loaded = LoadA3cConfigFile(o.config_file, config);
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "strider bench a3c: %s\n", loaded.status().message().c_str());
+      return 2;
+    }
+    config = *loaded;
+  }
   config.total_steps = o.steps;
   config.eval_every_steps = 0;
   config.checkpoint_every_s = 1000000;
@@ -74,6 +85,8 @@ int RunThroughput(const ThroughputOptions& o) {
   for (int rep = 0; rep < o.repetitions; ++rep) {
     base.push_back(bench::A3cLocalBaselineStepsPerSecond(config, o.steps / 2));
     std::printf("  rep %d: one learner, no transport: %.0f steps/s\n", rep + 1, base.back());
+    std::fflush(stdout);
+    if (o.baseline_only) continue;
     for (int workers : {1, 2}) {
       coordinator::A3cServerOptions so;
       so.config = config;
@@ -89,6 +102,7 @@ int RunThroughput(const ThroughputOptions& o) {
   std::printf("one learner without transport: %.0f env steps/s (median of %d)\n",
               bench::Median(base), o.repetitions);
   for (int workers : {1, 2}) {
+    if (o.baseline_only) break;
     std::printf(
         "%d A3C worker(s): %8.0f env steps/s, efficiency %5.1f%% of %d x the baseline "
         "(median of %d)\n",
@@ -131,6 +145,10 @@ void RegisterBenchA3c(CLI::App* bench) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   a3c->add_option("--out", to->out, "Folder of the runs")->capture_default_str();
+  a3c->add_option("--config", to->config_file,
+                  "A3C config file to measure (keys of common/a3c_config.h); default: defaults");
+  a3c->add_flag("--baseline-only", to->baseline_only,
+                "Only the one learner without transport (no cluster runs)");
   a3c->callback([to] { ExitCode() = RunThroughput(*to); });
 }
 
