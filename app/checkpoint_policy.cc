@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <mutex>
 #include <thread>
 
 #include "common/a3c_shape.h"
-#include "common/mlp.h"
+#include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
 #include "proto/convert.h"
@@ -16,7 +17,9 @@ namespace strider::app {
 
 namespace {
 
-// An A3C checkpoint's noise-free policy: its mean network is an ES policy.
+// An A3C checkpoint's noise-free policy: its mean network (an MLP, or the
+// LSTM cell and its head) is an ES policy of the same layout, the first
+// policy_params() parameters.
 StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
   auto ckpt = coordinator::ParseA3cCheckpoint(file.bytes, file.path);
   if (!ckpt.ok()) return ckpt.status();
@@ -24,6 +27,7 @@ StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
   p.algorithm = "a3c";
   p.config = common::PolicyConfigOf(ckpt->config);
   const int n = common::ActorCritic(common::A3cShape(ckpt->config)).policy_params();
+  assert(n == common::PolicyNumParams(p.config));
   p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
   p.normalizer.Update(ckpt->obs_totals);
   p.generation = ckpt->message.env_steps();
@@ -49,7 +53,7 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   p.params.assign(ckpt->params().begin(), ckpt->params().end());
   p.normalizer.Update(*stats);
   p.generation = ckpt->generation();
-  const int want = common::Mlp(common::PolicyShape(p.config)).num_params();
+  const int want = common::PolicyNumParams(p.config);
   if (static_cast<int>(p.params.size()) != want) {
     return Status::Error("checkpoint " + path + " holds " + std::to_string(p.params.size()) +
                          " parameters, its configuration's network has " + std::to_string(want));

@@ -1,8 +1,9 @@
 // strider inspect CHECKPOINT|RUN_DIR: what a checkpoint holds, as lines of
-// `key value`, with FNV-1a hashes of the bits of its vectors. Two runs of the
-// same configuration and seed print the same lines from `generation` (ES) or
-// `env_steps` (A3C) on, whatever their workers did (for A3C: with one
-// learner); `run_id` and `elapsed_seconds` differ.
+// `key value` (the policy network, counters), with FNV-1a hashes of the bits
+// of its vectors. Two runs of the same configuration and seed print the same
+// lines from `generation` (ES) or `env_steps` (A3C) on, whatever their
+// workers did (for A3C: with one learner); `run_id` and `elapsed_seconds`
+// differ.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -10,8 +11,11 @@
 #include <string>
 
 #include "app/commands.h"
+#include "common/a3c_shape.h"
+#include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
+#include "proto/convert.h"
 
 namespace strider::app {
 namespace {
@@ -59,9 +63,7 @@ int InspectA3c(const coordinator::CheckpointBytes& file) {
   std::printf("run_id %s\n", c.run_id().c_str());
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("env_steps %llu\n", U(c.env_steps()));
-  std::printf("policy %s history %d lstm_size %d\n",
-              config.policy == common::A3cPolicyKind::kLstm ? "lstm" : "mlp", config.history,
-              config.policy == common::A3cPolicyKind::kLstm ? config.lstm_size : 0);
+  std::printf("policy %s\n", common::DescribePolicy(common::PolicyConfigOf(config)).c_str());
   std::printf("version %llu\n", U(c.version()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("rmsprop v fnv1a64 %016llx\n", U(rmsprop.value()));
@@ -95,6 +97,9 @@ int RunInspect(const std::string& path) {
   std::printf("run_id %s\n", c.run_id().c_str());
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("generation %llu\n", U(c.generation()));
+  const auto config = proto::FromWire(c.config());
+  std::printf("policy %s\n", config.ok() ? common::DescribePolicy(*config).c_str()
+                                         : ("unreadable: " + config.status().message()).c_str());
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("adam t %lld m,v fnv1a64 %016llx\n", static_cast<long long>(c.adam_t()),
               U(adam.value()));

@@ -4,9 +4,9 @@
 add_library(strider_status INTERFACE)
 target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 
-# strider_common: the transport-free training maths (ES noise, policy network,
-# ranks, Adam, observation statistics). Random123 is header-only from
-# /usr/include (librandom123-dev), so it needs no target.
+# strider_common: the transport-free training maths (ES noise, the policy
+# networks and their runner, ranks, Adam, observation statistics). Random123
+# is header-only from /usr/include (librandom123-dev), so it needs no target.
 add_library(strider_common
   actor_critic.cc
   adam.cc
@@ -15,9 +15,13 @@ add_library(strider_common
   detmath.cc
   es.cc
   lstm_cell.cc
+  lstm_policy.cc
   mlp.cc
   noise.cc
   normalizer.cc
+  obs_history.cc
+  policy_network.cc
+  policy_runner.cc
   ranks.cc
   rmsprop.cc
 )

@@ -12,22 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "common/es_config.h"
 #include "common/status.h"
 
 namespace strider::common {
-
-// The actor's policy network (the TOML key policy = "mlp" | "lstm").
-enum class A3cPolicyKind {
-  kMlp,   // the mean is an MLP of the (history-stacked) observation
-  kLstm,  // an LSTM cell, then an MLP head over [observation ; cell output]
-};
 
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
   int history = 1;        // normalised observations stacked as the input (1 = none), as ES's
   // --- Model: policy mean and value networks (tanh), separate (common/actor_critic.h) ---
-  A3cPolicyKind policy = A3cPolicyKind::kMlp;
+  // mlp: the mean is an MLP of the input; lstm: an LSTM cell, then an MLP
+  // head over [input ; cell output] (common/actor_critic.h).
+  PolicyKind policy = PolicyKind::kMlp;
   int lstm_size = 32;                  // the LSTM's state size H (policy = lstm only)
   std::vector<int> hidden = {64, 64};  // the mean MLP's (or the LSTM head's) and the value net's
   double initial_log_std = -0.5;       // the policy's standard deviation starts at exp(this)
@@ -64,8 +61,8 @@ struct A3cConfig {
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
-  if (c.policy != A3cPolicyKind::kMlp && c.policy != A3cPolicyKind::kLstm)
-    return bad("policy must be \"mlp\" or \"lstm\"");
+  if (c.policy != PolicyKind::kMlp && c.policy != PolicyKind::kLstm)
+    return bad(std::string("policy must be ") + kPolicyKindChoices);
   if (c.lstm_size < 1 || c.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)

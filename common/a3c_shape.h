@@ -18,7 +18,7 @@ inline ActorCriticShape A3cShape(const A3cConfig& c) {
   s.value_hidden = c.hidden;
   s.initial_log_std = c.initial_log_std;
   s.squash_mean = true;
-  s.lstm_size = c.policy == A3cPolicyKind::kLstm ? c.lstm_size : 0;
+  s.lstm_size = c.policy == PolicyKind::kLstm ? c.lstm_size : 0;
   return s;
 }
 
@@ -28,7 +28,9 @@ inline EsConfig PolicyConfigOf(const A3cConfig& c) {
   EsConfig e;
   e.hardcore = c.hardcore;
   e.history = c.history;
+  e.policy = c.policy;
   e.hidden = c.hidden;
+  e.lstm_size = c.lstm_size;
   return e;
 }
 

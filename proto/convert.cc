@@ -24,6 +24,8 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
   out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
+  out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -50,6 +52,21 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.checkpoint_every = i(m.checkpoint_every());
   c.lease_ms = i(m.lease_ms());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  switch (m.policy()) {  // an open enum: any number may arrive
+    case wire::POLICY_MLP:
+      c.policy = common::PolicyKind::kMlp;
+      break;
+    case wire::POLICY_LSTM:
+      c.policy = common::PolicyKind::kLstm;
+      break;
+    default:
+      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
+                           common::kPolicyKindChoices +
+                           " are); the peer or file is from a newer strider");
+  }
+  // Older writers sent no lstm_size: theirs are MLP configs, and the field is
+  // then unused; an LSTM config must carry it.
+  if (m.lstm_size() != 0 || c.policy == common::PolicyKind::kLstm) c.lstm_size = i(m.lstm_size());
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
@@ -92,7 +109,7 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   // before these fields existed.
   const common::A3cConfig defaults;
   out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
-  out->set_policy(c.policy == common::A3cPolicyKind::kLstm ? 1 : 0);
+  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
 }
 
@@ -127,11 +144,18 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.checkpoint_every_s = i(m.checkpoint_every_s());
   c.heartbeat_ms = i(m.heartbeat_ms());
   if (m.history() != 0) c.history = i(m.history());
-  if (m.policy() > 1) {
-    return Status::Error("config: policy " + std::to_string(m.policy()) +
-                         " is not a policy this build knows (0 = mlp, 1 = lstm)");
+  switch (m.policy()) {  // an open enum: any number may arrive
+    case wire::POLICY_MLP:
+      c.policy = common::PolicyKind::kMlp;
+      break;
+    case wire::POLICY_LSTM:
+      c.policy = common::PolicyKind::kLstm;
+      break;
+    default:
+      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
+                           common::kPolicyKindChoices +
+                           " are); the peer or file is from a newer strider");
   }
-  c.policy = m.policy() == 1 ? common::A3cPolicyKind::kLstm : common::A3cPolicyKind::kMlp;
   if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;

@@ -108,13 +108,13 @@ TEST(A3cCluster, OneLearnerRunIsAPureFunctionOfConfigAndSeed) {
 // The same for a recurrent policy with an observation history: an LSTM
 // learner's run (its state carried across rollouts, the gradient through
 // time) is as reproducible, and its checkpoint is a policy `strider
-// evaluate` and `inspect` run.
+// inspect`, `evaluate` and `render` run.
 TEST(A3cCluster, OneLearnerLstmRunIsAPureFunctionOfConfigAndSeed) {
   const std::string memory = "policy = \"lstm\"\nlstm_size = 8\nhistory = 2\nhidden = [16]\n";
   const std::string a = Train("lstm-a", 20000, 10000, memory),
                     b = Train("lstm-b", 20000, 10000, memory);
   const auto ca = Final(a), cb = Final(b);
-  EXPECT_EQ(ca.config.policy, common::A3cPolicyKind::kLstm);
+  EXPECT_EQ(ca.config.policy, common::PolicyKind::kLstm);
   EXPECT_EQ(ca.config.history, 2);
   EXPECT_EQ(ca.message.params_size(),
             common::ActorCritic(common::A3cShape(ca.config)).num_params());
@@ -129,12 +129,17 @@ TEST(A3cCluster, OneLearnerLstmRunIsAPureFunctionOfConfigAndSeed) {
 
   Process inspect({"inspect", a}, a + "/inspect.log");
   EXPECT_EQ(inspect.Wait(30s), 0) << testing::ReadFile(a + "/inspect.log");
-  EXPECT_NE(testing::ReadFile(a + "/inspect.log").find("policy lstm history 2 lstm_size 8"),
+  EXPECT_NE(testing::ReadFile(a + "/inspect.log").find("policy lstm 8, history 2, hidden [16]"),
             std::string::npos)
       << testing::ReadFile(a + "/inspect.log");
   Process eval({"evaluate", a, "--episodes", "2", "--threads", "1"}, a + "/eval.log");
   EXPECT_EQ(eval.Wait(60s), 0) << testing::ReadFile(a + "/eval.log");
   EXPECT_NE(testing::ReadFile(a + "/eval.log").find("A3C"), std::string::npos);
+  Process render({"render", a, "--max-steps", "20", "--every", "10", "--scale", "0.2", "--out",
+                  a + "/episode.gif"},
+                 a + "/render.log");
+  EXPECT_EQ(render.Wait(60s), 0) << testing::ReadFile(a + "/render.log");
+  EXPECT_TRUE(std::filesystem::exists(a + "/episode.gif"));
 }
 
 // Same seed, one learner: the noise-free policy after 150,000 steps walks

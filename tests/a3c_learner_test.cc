@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "bench/local_a3c.h"
+#include "common/a3c_shape.h"
 #include "common/es_seeds.h"
 #include "common/normalizer.h"
+#include "common/policy_runner.h"
 
 namespace strider::worker {
 namespace {
@@ -36,7 +38,7 @@ TEST(A3cLearner, RolloutGradientHasTheModelsSizeAndCountsSteps) {
 
 common::A3cConfig LstmConfig() {
   common::A3cConfig c = SmallConfig();
-  c.policy = common::A3cPolicyKind::kLstm;
+  c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 8;
   c.history = 2;
   c.hidden = {16};
@@ -79,10 +81,62 @@ TEST_P(A3cLearnerKinds, RolloutGradientIsFiniteAndOfTheModelsSize) {
 INSTANTIATE_TEST_SUITE_P(MlpAndLstm, A3cLearnerKinds, ::testing::Bool(),
                          [](const auto& kind) { return kind.param ? "Lstm" : "Mlp"; });
 
+// The noise-free A3C policy is an ES policy: over a whole episode the
+// learner's deterministic evaluation (double precision, its own stacking and
+// LSTM state) and the ES policy runner on PolicyConfigOf (float, DetTanh)
+// given the first policy_params() parameters take the same actions to 1e-5.
+TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
+  common::A3cConfig c = Config();
+  c.history = 3;
+  A3cLearner learner(c, 0);
+  std::vector<float> init = learner.model().InitParams(2);
+  // Away from the initial near-zero mean: actions of order 1.
+  std::vector<float> jitter(init.size());
+  common::NoiseSource(9).Fill(0, 0, jitter.data(), jitter.size());
+  for (size_t k = 0; k < init.size(); ++k) init[k] += 0.15f * jitter[k];
+  const std::vector<double> p(init.begin(), init.end());
+  std::vector<float> mean(24), sd(24);
+  for (int k = 0; k < 24; ++k) {
+    mean[static_cast<size_t>(k)] = 0.1f * static_cast<float>(k % 5);
+    sd[static_cast<size_t>(k)] = 0.5f + 0.1f * static_cast<float>(k % 3);
+  }
+  learner.SetNormalizer(mean, sd);
+  std::vector<env::Action> actions;
+  learner.EvaluateDeterministic(p, 7, &actions);
+  ASSERT_GT(actions.size(), 20u);
+
+  common::PolicyRunner runner(common::PolicyConfigOf(c));
+  ASSERT_EQ(runner.num_params(), learner.model().policy_params());
+  ASSERT_EQ(runner.network().kind(), c.policy);
+  const std::vector<float> policy(init.begin(), init.begin() + runner.num_params());
+  common::ObsNormalizer normalizer(24);
+  normalizer.Set(mean, sd);
+  // The same episode: the walker replays the learner's actions.
+  env::BipedalWalker walker(env::WalkerOptions{});
+  env::Observation obs = walker.Reset(7);
+  double worst = 0, largest = 0;
+  for (size_t t = 0; t < actions.size(); ++t) {
+    const common::PolicyAction a =
+        t == 0 ? runner.Reset(policy.data(), normalizer, obs.data()) : runner.Act(obs.data());
+    for (int k = 0; k < 4; ++k) {
+      worst =
+          std::max(worst, std::abs(a[static_cast<size_t>(k)] - actions[t][static_cast<size_t>(k)]));
+      largest = std::max(largest, std::abs(actions[t][static_cast<size_t>(k)]));
+    }
+    const auto r = walker.Step(actions[t]);
+    ASSERT_TRUE(r.ok());
+    obs = r->obs;
+  }
+  std::printf("%zu steps: largest difference %.2g, largest action %.2f\n", actions.size(), worst,
+              largest);
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(largest, 0.3);  // the actions were not all near 0
+}
+
 // Each environment's rows, rollout after rollout, as one sequence: the input
 // of a step is the previous step's shifted by one observation with the new
 // one last, and an episode's first step is its reset observation after
-// zeros (env::ObservationHistory, as ES's runner stacks).
+// zeros (common::ObservationHistory, as ES's runner stacks).
 TEST(A3cLearner, StacksTheLastHistoryNormalisedObservations) {
   common::A3cConfig c = SmallConfig();
   c.history = 3;
@@ -210,7 +264,7 @@ TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
 TEST(A3cLearner, ShortSeededLstmRunLearnsToStayUp) {
   common::A3cConfig c;
   c.envs_per_learner = 8;
-  c.policy = common::A3cPolicyKind::kLstm;
+  c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 16;
   const auto [first, last] = FirstAndLastLengths(c, 1563);  // 100,032 env steps
   std::printf("LSTM episode length: first 20 %.0f, last 10 %.0f\n", first, last);

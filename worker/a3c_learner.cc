@@ -12,12 +12,12 @@ namespace {
 
 // Pushes `normed` into h (an episode's first observation restarts it, as in
 // ES's runner) and writes the stacked input to row r of `rows`.
-void Stack(env::ObservationHistory& h, bool restart, const env::Observation& normed,
+void Stack(common::ObservationHistory& h, bool restart, const env::Observation& normed,
            Eigen::MatrixXd* rows, int r) {
   if (restart) {
-    h.Reset(normed);
+    h.Reset(normed.data());
   } else {
-    h.Push(normed);
+    h.Push(normed.data());
   }
   const std::vector<float>& s = h.stacked();
   for (int k = 0; k < h.size(); ++k) (*rows)(r, k) = s[static_cast<size_t>(k)];
@@ -29,10 +29,10 @@ struct A3cLearner::Env {
   Env(bool hardcore, int history)
       : walker(env::WalkerOptions{.hardcore = hardcore}), history(history) {}
   env::BipedalWalker walker;
-  env::Observation obs{};           // raw: the next step's
-  env::ObservationHistory history;  // normalised: the inputs of the episode's steps so far
-  bool fresh = true;                // obs is the episode's reset observation
-  double episode_return = 0;        // true reward
+  env::Observation obs{};              // raw: the next step's
+  common::ObservationHistory history;  // normalised: the inputs of the episode's steps so far
+  bool fresh = true;                   // obs is the episode's reset observation
+  double episode_return = 0;           // true reward
   int episode_length = 0;
   double discounted = 0;  // of the true reward, for the reward scaling
 };
@@ -138,7 +138,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
         // A time limit is not an end: bootstrap from the value of the state it
         // cut at (the episode's input history and LSTM state carried on to it).
         normalizer_.Apply(r->obs.data(), normed.data());
-        env::ObservationHistory h = env.history;
+        common::ObservationHistory h = env.history;
         Stack(h, false, normed, &cut, 0);
         common::LstmState s{state_.h.row(e), state_.c.row(e)};
         model_.Step(params, cut, &s, nullptr, &final_value);
@@ -160,7 +160,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
   for (int e = 0; e < e_count; ++e) {
     const Env& env = *envs_[static_cast<size_t>(e)];
     normalizer_.Apply(env.obs.data(), normed.data());
-    env::ObservationHistory h = env.history;
+    common::ObservationHistory h = env.history;
     Stack(h, env.fresh, normed, &step_obs, e);
   }
   common::LstmState after = state_;
@@ -192,7 +192,7 @@ double A3cLearner::EvaluateDeterministic(const std::vector<double>& params, uint
                                          std::vector<env::Action>* actions) const {
   env::BipedalWalker walker(env::WalkerOptions{.hardcore = config_.hardcore});
   env::Observation obs = walker.Reset(env_seed), normed{};
-  env::ObservationHistory history(config_.history);
+  common::ObservationHistory history(config_.history);
   common::LstmState state = common::LstmState::Zero(1, model_.state_size());
   Eigen::MatrixXd row(1, model_.shape().obs_dim), mean;
   double ret = 0;

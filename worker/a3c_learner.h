@@ -4,7 +4,7 @@
 // all those steps: one push's worth. Observations are normalised with the
 // normaliser the parameter server publishes (SetNormalizer) when the policy
 // uses them, and the last `history` normalised ones are stacked as its input
-// (env::ObservationHistory, as ES does: restarted at each episode's reset
+// (common::ObservationHistory, as ES does: restarted at each episode's reset
 // observation); the raw observations seen are summed for the server to merge
 // (TakeObsStats). Rewards are scaled by the running standard deviation of
 // each environment's discounted return (VecNormalize's scheme), kept by the
@@ -30,7 +30,7 @@
 #include "common/actor_critic.h"
 #include "common/noise.h"
 #include "common/normalizer.h"
-#include "env/history.h"
+#include "common/obs_history.h"
 #include "env/walker.h"
 
 namespace strider::worker {
