@@ -165,8 +165,26 @@ void TfRecordSeeds(Writer& w) {
   w.Put("tfrecord", "torn-last-record", std::string(1, '\0') + file.substr(0, file.size() - 3));
 }
 
-// fuzz/a3c_fuzz.cc's inputs: a mode byte, then a checkpoint, a config, a
-// push or parameters of its small run (hidden {4}, 1 walker, 4 steps).
+// An A3C checkpoint of config c at its initial parameters, with a little
+// of everything else.
+std::string A3cCheckpointBytes(const common::A3cConfig& c, const common::ObsStats& stats) {
+  const std::vector<float> params = common::ActorCritic(common::A3cShape(c)).InitParams(1);
+  wire::A3cCheckpoint ckpt;
+  ckpt.set_format_version(coordinator::kA3cCheckpointFormat);
+  ckpt.set_run_id(kRunId);
+  proto::ToWire(c, ckpt.mutable_config());
+  ckpt.mutable_params()->Assign(params.begin(), params.end());
+  for (size_t k = 0; k < params.size(); ++k) ckpt.add_rmsprop_v(1e-6);
+  proto::ToWire(stats, ckpt.mutable_obs_totals());
+  for (int k = 0; k < c.max_staleness + 2; ++k) ckpt.add_staleness_histogram(k == 0 ? 3 : 0);
+  ckpt.set_version(3);
+  ckpt.set_pushes_applied(3);
+  return ckpt.SerializeAsString();
+}
+
+// fuzz/a3c_fuzz.cc's inputs: a mode byte, then a checkpoint (also of an LSTM
+// config with a history), a config, a push or parameters of its small run
+// (hidden {4}, 1 walker, 4 steps).
 void A3cSeeds(Writer& w) {
   common::A3cConfig c;
   c.hidden = {4};
@@ -174,20 +192,16 @@ void A3cSeeds(Writer& w) {
   c.n_steps = 4;
   const common::ActorCritic model(common::A3cShape(c));
   const std::vector<float> params = model.InitParams(1);
-  wire::A3cCheckpoint ckpt;
-  ckpt.set_format_version(coordinator::kA3cCheckpointFormat);
-  ckpt.set_run_id(kRunId);
-  proto::ToWire(c, ckpt.mutable_config());
-  ckpt.mutable_params()->Assign(params.begin(), params.end());
-  for (size_t k = 0; k < params.size(); ++k) ckpt.add_rmsprop_v(1e-6);
   common::ObsStats stats(common::kPolicyObsSize);
   std::vector<float> obs(common::kPolicyObsSize, 0.25f);
   for (int k = 0; k < 4; ++k) stats.Add(obs.data());
-  proto::ToWire(stats, ckpt.mutable_obs_totals());
-  for (int k = 0; k < c.max_staleness + 2; ++k) ckpt.add_staleness_histogram(k == 0 ? 3 : 0);
-  ckpt.set_version(3);
-  ckpt.set_pushes_applied(3);
-  w.Put("a3c", "checkpoint", std::string(1, '\0') + ckpt.SerializeAsString());
+  common::A3cConfig lstm = c;
+  lstm.policy = common::PolicyKind::kLstm;
+  lstm.lstm_size = 3;
+  lstm.history = 2;
+  w.Put("a3c", "checkpoint", std::string(1, '\0') + A3cCheckpointBytes(c, stats));
+  w.Put("a3c", "checkpoint-lstm", std::string(1, '\0') + A3cCheckpointBytes(lstm, stats));
+  w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + app::A3cConfigToToml(lstm));
   w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + app::A3cConfigToToml({}));
   w.Put("a3c", "config-small.toml", std::string(1, '\1') + app::A3cConfigToToml(c));
   wire::A3cPush push;
