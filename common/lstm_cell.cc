@@ -25,8 +25,10 @@ void LstmCell::Step(const std::vector<double>& p, const Eigen::MatrixXd& x,
   z.noalias() += h * wh.transpose();
   z.rowwise() += b.transpose();
   // sig(v) = 0.5 + 0.5 tanh(0.5 v) on the i, f and o blocks; tanh on g.
-  Eigen::MatrixXd gates = (0.5 + 0.5 * (0.5 * z.array()).tanh()).matrix();
+  Eigen::MatrixXd gates(x.rows(), g4);
+  gates.leftCols(2 * h_) = (0.5 + 0.5 * (0.5 * z.leftCols(2 * h_).array()).tanh()).matrix();
   gates.middleCols(2 * h_, h_) = z.middleCols(2 * h_, h_).array().tanh().matrix();
+  gates.rightCols(h_) = (0.5 + 0.5 * (0.5 * z.rightCols(h_).array()).tanh()).matrix();
   const auto i = gates.leftCols(h_).array(), f = gates.middleCols(h_, h_).array();
   const auto g = gates.middleCols(2 * h_, h_).array(), o = gates.rightCols(h_).array();
   *c_out = (f * c.array() + i * g).matrix();
