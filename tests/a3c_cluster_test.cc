@@ -73,9 +73,9 @@ std::vector<nlohmann::json> Rows(const std::string& dir, const std::string& kind
 
 // `config`: the text of a --config file (none if empty).
 std::string Train(const std::string& name, uint64_t total_steps, uint64_t eval_every,
-                  const std::string& config = "") {
+                  const std::string& config = "", const std::vector<std::string>& extra = {}) {
   const std::string dir = FreshDir(name);
-  std::vector<std::string> flags = RunFlags(total_steps, eval_every);
+  std::vector<std::string> flags = With(RunFlags(total_steps, eval_every), extra);
   if (!config.empty()) {
     std::ofstream(dir + "/memory.toml") << config;
     flags.insert(flags.end(), {"--config", dir + "/memory.toml"});
@@ -108,11 +108,13 @@ TEST(A3cCluster, OneLearnerRunIsAPureFunctionOfConfigAndSeed) {
 // The same for a recurrent policy with an observation history: an LSTM
 // learner's run (its state carried across rollouts, the gradient through
 // time) is as reproducible, and its checkpoint is a policy `strider
-// inspect`, `evaluate` and `render` run.
+// inspect`, `evaluate` and `render` run. The second run says the same with
+// the flags --policy, --lstm-size and --history instead of config keys.
 TEST(A3cCluster, OneLearnerLstmRunIsAPureFunctionOfConfigAndSeed) {
-  const std::string memory = "policy = \"lstm\"\nlstm_size = 8\nhistory = 2\nhidden = [16]\n";
-  const std::string a = Train("lstm-a", 20000, 10000, memory),
-                    b = Train("lstm-b", 20000, 10000, memory);
+  const std::string a = Train("lstm-a", 20000, 10000,
+                              "policy = \"lstm\"\nlstm_size = 8\nhistory = 2\nhidden = [16]\n");
+  const std::string b = Train("lstm-b", 20000, 10000, "hidden = [16]\n",
+                              {"--policy", "lstm", "--lstm-size", "8", "--history", "2"});
   const auto ca = Final(a), cb = Final(b);
   EXPECT_EQ(ca.config.policy, common::PolicyKind::kLstm);
   EXPECT_EQ(ca.config.history, 2);
