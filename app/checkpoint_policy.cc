@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <mutex>
 #include <thread>
 
@@ -16,7 +17,9 @@ namespace strider::app {
 
 namespace {
 
-// An A3C checkpoint's noise-free policy: its mean network is an ES policy.
+// An A3C checkpoint's noise-free policy: its mean network (an MLP, or the
+// LSTM cell and its head) is an ES policy of the same layout, the first
+// policy_params() parameters.
 StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
   auto ckpt = coordinator::ParseA3cCheckpoint(file.bytes, file.path);
   if (!ckpt.ok()) return ckpt.status();
@@ -24,6 +27,7 @@ StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
   p.algorithm = "a3c";
   p.config = common::PolicyConfigOf(ckpt->config);
   const int n = common::ActorCritic(common::A3cShape(ckpt->config)).policy_params();
+  assert(n == common::PolicyNumParams(p.config));
   p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
   p.normalizer.Update(ckpt->obs_totals);
   p.generation = ckpt->message.env_steps();

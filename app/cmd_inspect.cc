@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "common/a3c_shape.h"
 #include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/run_files.h"
@@ -53,12 +54,6 @@ void PrintObsTotals(const Stats& t) {
   std::printf("obs_totals count %.17g fnv1a64 %016llx\n", t.count(), U(obs.value()));
 }
 
-std::string Layers(const google::protobuf::RepeatedField<uint32_t>& hidden) {
-  std::string s;
-  for (uint32_t h : hidden) s += (s.empty() ? "" : ",") + std::to_string(h);
-  return s;
-}
-
 int InspectEs(const wire::EsCheckpoint& c) {
   Fnv1a params, adam;
   params.AddAll(c.params());
@@ -83,7 +78,7 @@ int InspectEs(const wire::EsCheckpoint& c) {
   return 0;
 }
 
-int InspectA3c(const wire::A3cCheckpoint& c) {
+int InspectA3c(const wire::A3cCheckpoint& c, const common::A3cConfig& config) {
   Fnv1a params, rmsprop;
   params.AddAll(c.params());
   rmsprop.AddAll(c.rmsprop_v());
@@ -91,7 +86,7 @@ int InspectA3c(const wire::A3cCheckpoint& c) {
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("algorithm a3c\n");
   std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
-  std::printf("network hidden %s\n", Layers(c.config().hidden()).c_str());
+  std::printf("policy %s\n", common::DescribePolicy(common::PolicyConfigOf(config)).c_str());
   std::printf("version %llu\n", U(c.version()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("rmsprop v fnv1a64 %016llx\n", U(rmsprop.value()));
@@ -116,7 +111,7 @@ int RunInspect(const std::string& path) {
   if (*kind == coordinator::CheckpointKind::kA3c) {
     auto c = coordinator::ParseA3cCheckpoint(file->bytes, file->path);
     if (!c.ok()) return fail(c.status());
-    return InspectA3c(c->message);
+    return InspectA3c(c->message, c->config);
   }
   auto c = coordinator::ParseCheckpoint(file->bytes, file->path);
   if (!c.ok()) return fail(c.status());

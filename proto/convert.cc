@@ -105,6 +105,12 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_eval_episodes(static_cast<uint32_t>(c.eval_episodes));
   out->set_checkpoint_every_s(static_cast<uint32_t>(c.checkpoint_every_s));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  // Defaults stay unset, so that a config without memory has the bytes it had
+  // before these fields existed.
+  const common::A3cConfig defaults;
+  out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
+  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
+  out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
 }
 
 StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
@@ -137,6 +143,20 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.eval_episodes = i(m.eval_episodes());
   c.checkpoint_every_s = i(m.checkpoint_every_s());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  if (m.history() != 0) c.history = i(m.history());
+  switch (m.policy()) {  // an open enum: any number may arrive
+    case wire::POLICY_MLP:
+      c.policy = common::PolicyKind::kMlp;
+      break;
+    case wire::POLICY_LSTM:
+      c.policy = common::PolicyKind::kLstm;
+      break;
+    default:
+      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
+                           common::kPolicyKindChoices +
+                           " are); the peer or file is from a newer strider");
+  }
+  if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }

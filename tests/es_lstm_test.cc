@@ -147,7 +147,9 @@ TEST(EsLstmWarmStart, MlpCheckpointInAnLstmRunEvaluatesExactlyAsTheMlp) {
   EXPECT_NE(out.find("does not fit this run's (lstm 32, history 2"), std::string::npos) << out;
 }
 
-TEST(EsLstmFlags, PolicyFlagsAreCheckedAndEsOnly) {
+// --policy and --lstm-size are model flags of both algorithms (A3C's run
+// tested in a3c_cluster_test); the ES-only flags stay refused with --algo a3c.
+TEST(EsLstmFlags, PolicyFlagsAreCheckedForBothAlgorithms) {
   const std::string dir = FreshDir("lstm-flags");
   std::string out;
   EXPECT_NE(Strider({"train", "--out", dir + "/a", "--policy", "gru"}, dir + "/a.log", &out), 0);
@@ -156,10 +158,15 @@ TEST(EsLstmFlags, PolicyFlagsAreCheckedAndEsOnly) {
                     dir + "/b.log", &out),
             0);
   EXPECT_NE(out.find("lstm_size must be in [1, 1024]"), std::string::npos) << out;
-  EXPECT_NE(Strider({"train", "--algo", "a3c", "--out", dir + "/c", "--policy", "lstm"},
+  EXPECT_NE(Strider({"train", "--algo", "a3c", "--out", dir + "/c", "--policy", "lstm",
+                     "--lstm-size", "2000"},
                     dir + "/c.log", &out),
             0);
-  EXPECT_NE(out.find("--policy is an ES flag"), std::string::npos) << out;
+  EXPECT_NE(out.find("lstm_size must be in [1, 1024]"), std::string::npos) << out;
+  EXPECT_NE(Strider({"train", "--algo", "a3c", "--out", dir + "/d", "--sigma", "0.1"},
+                    dir + "/d.log", &out),
+            0);
+  EXPECT_NE(out.find("--sigma is an ES flag"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -36,8 +36,9 @@ TEST(Inspect, BothAlgorithmsCheckpoints) {
   EXPECT_NE(es.find("params 2804 fnv1a64 "), std::string::npos) << es;
   const std::string a3c = Inspect(kPolicies + "a3c_bipedal_walker.pb", dir + "/a3c.log", &rc);
   ASSERT_EQ(rc, 0) << a3c;
-  EXPECT_NE(a3c.find("algorithm a3c\nenv BipedalWalker-v3\nnetwork hidden 64,64\n"),
-            std::string::npos)
+  EXPECT_NE(
+      a3c.find("algorithm a3c\nenv BipedalWalker-v3\npolicy mlp, history 1, hidden [64, 64]\n"),
+      std::string::npos)
       << a3c;
   EXPECT_NE(a3c.find("params 11849 fnv1a64 "), std::string::npos) << a3c;
   EXPECT_NE(a3c.find("pushes applied "), std::string::npos) << a3c;
