@@ -1,6 +1,7 @@
 #include "env/terrain.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace strider::env {
@@ -45,10 +46,32 @@ class TracedRng {
 
 double Sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
 
+// The kind of an obstacle slot: the reference's draw with every kind allowed,
+// else a uniform draw among the allowed ones (TerrainOptions).
+int DrawObstacleState(TracedRng& rng, uint32_t mask, int i) {
+  if (mask == kAllObstacles) return static_cast<int>(rng.Integers(1, kNumStates, "state", i));
+  std::array<int, kNumStates - 1> allowed{};
+  int count = 0;
+  for (int state = kStump; state < kNumStates; ++state) {
+    if (mask & (1u << (state - 1))) allowed[static_cast<size_t>(count++)] = state;
+  }
+  return allowed[static_cast<size_t>(rng.Integers(0, count, "state", i))];
+}
+
+// Whether obstacle slot k keeps its obstacle at this difficulty: a fraction
+// d of the slots, spread evenly (TerrainOptions).
+bool KeepSlot(int k, double difficulty) {
+  if (difficulty >= 1.0) return true;
+  return std::floor((k + 1) * difficulty) > std::floor(k * difficulty);
+}
+
 // Every expression below keeps the reference's evaluation order and int/double
 // mix (Python ints times doubles), so the doubles come out bit-identical.
-void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
+// At the default options every scale factor below is 1.0, and x * 1.0 == x
+// exactly, so the reference's values come out unchanged.
+void GenerateProfile(TracedRng& rng, bool hardcore, const TerrainOptions& options, Terrain& t) {
   constexpr double kStep = kTerrainStep;
+  const double size = options.difficulty;  // obstacle height, rise and depth factor
   int state = kGrass;
   double velocity = 0.0;
   double y = kTerrainHeight;
@@ -56,6 +79,8 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
   bool oneshot = false;
   int64_t stair_steps = 0, stair_width = 0, stair_height = 0;
   double original_y = 0;
+  double pit_depth = 0;
+  int slot = 0;  // obstacle slots so far
   auto add = [&t](ObstacleKind kind, int i, int step, std::array<Point, 4> v) {
     t.obstacles.push_back(Obstacle{kind, i, step, v});
   };
@@ -69,8 +94,12 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
       y += velocity;
     } else if (state == kPit && oneshot) {
       counter = rng.Integers(3, 5, "pit", i);
+      if (size < 1.0) {  // the gap between the walls is counter - 1 steps
+        counter = 1 + std::max<int64_t>(1, std::lround(static_cast<double>(counter - 1) * size));
+      }
+      pit_depth = 4 * kStep * size;
       const std::array<Point, 4> poly{Point{x, y}, Point{x + kStep, y},
-                                      Point{x + kStep, y - 4 * kStep}, Point{x, y - 4 * kStep}};
+                                      Point{x + kStep, y - pit_depth}, Point{x, y - pit_depth}};
       add(ObstacleKind::kPitLeftWall, i, 0, poly);
       std::array<Point, 4> right = poly;
       for (Point& p : right) p.x = p.x + kStep * static_cast<double>(counter);
@@ -79,13 +108,14 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
       original_y = y;
     } else if (state == kPit && !oneshot) {
       y = original_y;
-      if (counter > 1) y -= 4 * kStep;
+      if (counter > 1) y -= pit_depth;
     } else if (state == kStump && oneshot) {
       counter = rng.Integers(1, 3, "stump", i);
       const double c = static_cast<double>(counter);
+      const double height = c * kStep * size;
       add(ObstacleKind::kStump, i, 0,
-          {Point{x, y}, Point{x + c * kStep, y}, Point{x + c * kStep, y + c * kStep},
-           Point{x, y + c * kStep}});
+          {Point{x, y}, Point{x + c * kStep, y}, Point{x + c * kStep, y + height},
+           Point{x, y + height}});
     } else if (state == kStairs && oneshot) {
       stair_height = rng.Random("stair_dir", i) > 0.5 ? +1 : -1;
       stair_width = rng.Integers(4, 5, "stair_width", i);
@@ -94,8 +124,8 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
       for (int64_t s = 0; s < stair_steps; ++s) {
         const auto x0 = static_cast<double>(s * stair_width);
         const auto x1 = static_cast<double>((1 + s) * stair_width);
-        const auto y0 = static_cast<double>(s * stair_height);
-        const auto y1 = static_cast<double>(-1 + s * stair_height);
+        const double y0 = static_cast<double>(s * stair_height) * size;
+        const double y1 = size < 1.0 ? y0 - 1 : static_cast<double>(-1 + s * stair_height);
         add(ObstacleKind::kStair, i, static_cast<int>(s),
             {Point{x + x0 * kStep, y + y0 * kStep}, Point{x + x1 * kStep, y + y0 * kStep},
              Point{x + x1 * kStep, y + y1 * kStep}, Point{x + x0 * kStep, y + y1 * kStep}});
@@ -104,7 +134,7 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
     } else if (state == kStairs && !oneshot) {
       const auto s = static_cast<double>(stair_steps * stair_width - counter - stair_height);
       const double n = s / static_cast<double>(stair_width);
-      y = original_y + (n * static_cast<double>(stair_height)) * kStep;
+      y = original_y + (n * static_cast<double>(stair_height) * size) * kStep;
     }
     oneshot = false;
     t.y[i] = y;
@@ -112,7 +142,8 @@ void GenerateProfile(TracedRng& rng, bool hardcore, Terrain& t) {
     if (counter == 0) {
       counter = rng.Integers(kTerrainGrass / 2, kTerrainGrass, "counter", i);
       if (state == kGrass && hardcore) {
-        state = static_cast<int>(rng.Integers(1, kNumStates, "state", i));
+        state = DrawObstacleState(rng, options.obstacles, i);
+        if (!KeepSlot(slot++, options.difficulty)) state = kGrass;
       } else {
         state = kGrass;
       }
@@ -159,19 +190,84 @@ const char* ObstacleKindName(ObstacleKind kind) {
   return "unknown";
 }
 
+Status ValidateTerrainOptions(const TerrainOptions& o) {
+  if (!(o.difficulty >= 0.0 && o.difficulty <= 1.0)) {
+    return Status::Error("terrain difficulty must be in [0, 1] (1 = the reference's obstacles)");
+  }
+  if (o.obstacles == 0 || (o.obstacles & ~kAllObstacles) != 0) {
+    return Status::Error(
+        "terrain obstacles must name one or more of stump, stairs and pit (mask 1..7)");
+  }
+  return Status::Ok();
+}
+
+const char* ObstacleMaskName(uint32_t bit) {
+  switch (bit) {
+    case kStumpBit:
+      return "stump";
+    case kStairsBit:
+      return "stairs";
+    case kPitBit:
+      return "pit";
+  }
+  return "unknown";
+}
+
+std::optional<uint32_t> ObstacleBitFromName(std::string_view name) {
+  for (uint32_t bit : {kStumpBit, kStairsBit, kPitBit}) {
+    if (name == ObstacleMaskName(bit)) return bit;
+  }
+  return std::nullopt;
+}
+
+std::string ObstacleMaskToString(uint32_t mask) {
+  std::string out;
+  for (uint32_t bit : {kStumpBit, kStairsBit, kPitBit}) {
+    if ((mask & bit) == 0) continue;
+    if (!out.empty()) out += ',';
+    out += ObstacleMaskName(bit);
+  }
+  return out;
+}
+
+StatusOr<uint32_t> ParseObstacleMask(std::string_view csv) {
+  if (csv == "all") return kAllObstacles;
+  uint32_t mask = 0;
+  size_t begin = 0;
+  while (begin <= csv.size()) {
+    const size_t end = std::min(csv.find(',', begin), csv.size());
+    const std::string_view name = csv.substr(begin, end - begin);
+    const auto bit = ObstacleBitFromName(name);
+    if (!bit) {
+      return Status::Error("unknown obstacle kind '" + std::string(name) + "' in '" +
+                           std::string(csv) +
+                           "'; write stump, stairs, pit (comma-separated) or all");
+    }
+    mask |= *bit;
+    begin = end + 1;
+  }
+  return mask;
+}
+
 Terrain GenerateTerrain(Generator& rng, bool hardcore, std::vector<RngCall>* trace) {
+  return GenerateTerrain(rng, hardcore, TerrainOptions{}, trace);
+}
+
+Terrain GenerateTerrain(Generator& rng, bool hardcore, const TerrainOptions& options,
+                        std::vector<RngCall>* trace) {
+  assert(ValidateTerrainOptions(options).ok());
   Terrain t;
   t.hardcore = hardcore;
   TracedRng traced(rng, trace);
-  GenerateProfile(traced, hardcore, t);
+  GenerateProfile(traced, hardcore, options, t);
   GenerateClouds(traced, t);
   t.init_force_x = traced.Uniform(-kInitialRandom, kInitialRandom, "force", -1);
   return t;
 }
 
-Terrain GenerateTerrain(uint64_t seed, bool hardcore) {
+Terrain GenerateTerrain(uint64_t seed, bool hardcore, const TerrainOptions& options) {
   Generator rng(seed);
-  return GenerateTerrain(rng, hardcore);
+  return GenerateTerrain(rng, hardcore, options);
 }
 
 }  // namespace strider::env

@@ -42,7 +42,7 @@ Observation BipedalWalker::Reset(uint64_t seed) {
 }
 
 Observation BipedalWalker::Reset() {
-  terrain_ = GenerateTerrain(rng_, options_.hardcore);
+  terrain_ = GenerateTerrain(rng_, options_.hardcore, options_.terrain);
   return BuildEpisode();
 }
 

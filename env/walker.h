@@ -28,6 +28,9 @@ struct WalkerBodies;
 struct WalkerOptions {
   bool hardcore = false;      // stumps, stairs and pits (BipedalWalkerHardcore-v3)
   int max_episode_steps = 0;  // TimeLimit in user steps; 0 = 1600 normal, 2000 hardcore
+  // Hardcore only: how often, how big and which obstacles (validated; the
+  // default is the reference's terrain; see TerrainOptions).
+  TerrainOptions terrain{};
 };
 
 // Time spent inside b2World::Step, for the benchmarks (see set_profile).
@@ -64,6 +67,9 @@ class BipedalWalker {
   // infinite; out-of-range entries saturate the torque as in the reference.
   // Requires a previous Reset.
   StatusOr<StepResult> Step(const Action& action);
+
+  // The terrain options of the episodes from the next Reset on (validated).
+  void set_terrain_options(const TerrainOptions& terrain) { options_.terrain = terrain; }
 
   // --- State, for parity checks, rendering and tests. ---
   const WalkerOptions& options() const { return options_; }
