@@ -3,6 +3,7 @@
 add_library(strider_env
   bodies.cc
   contact_detector.cc
+  course.cc
   episode.cc
   heuristic.cc
   history.cc

@@ -19,6 +19,7 @@ endfunction()
 
 strider_test(rng_test rng_test.cc)
 strider_test(terrain_test terrain_test.cc)
+strider_test(course_test course_test.cc)
 strider_test(walker_test walker_test.cc)
 strider_test(determinism_test determinism_test.cc)
 add_dependencies(determinism_test strider)
