@@ -18,6 +18,7 @@ add_executable(strider
   cmd_rollout.cc
   config_file.cc
   curve_flags.cc
+  fall_table.cc
   es_flags.cc
   local_workers.cc
   seed_range.cc

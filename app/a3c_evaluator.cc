@@ -18,9 +18,9 @@ coordinator::A3cEvaluator MakeA3cEvaluator() {
     double sum = 0, sumsq = 0;
     coordinator::A3cEvalResult r;
     for (int j = 0; j < config.eval_episodes; ++j) {
-      const worker::EpisodeOutcome e =
-          runner.Run(snap.params.data(), snap, common::EvalEnvSeed(static_cast<uint64_t>(j)), 0,
-                     /*fall_penalty=*/true, nullptr);
+      const worker::EpisodeOutcome e = runner.Run(
+          snap.params.data(), snap, common::ValidationEnvSeed(static_cast<uint64_t>(j)), 0,
+          /*fall_penalty=*/true, nullptr);
       sum += e.ret;
       sumsq += e.ret * e.ret;
       r.steps += static_cast<uint64_t>(e.steps);

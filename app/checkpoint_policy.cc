@@ -60,16 +60,26 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
 std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
                                       const std::vector<uint64_t>& seeds, int threads,
                                       const std::function<void(size_t done)>& progress) {
+  std::vector<double> returns;
+  for (const auto& o : RunPolicyOutcomes(policy, seeds, threads, progress))
+    returns.push_back(o.ret);
+  return returns;
+}
+
+std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
+    const CheckpointPolicy& policy, const std::vector<uint64_t>& seeds, int threads,
+    const std::function<void(size_t done)>& progress, const env::TerrainOptions& terrain) {
   worker::PolicySnapshot snap;
   snap.params = policy.params;
   snap.normalizer = policy.normalizer;
-  std::vector<double> returns(seeds.size());
+  std::vector<worker::EpisodeOutcome> outcomes(seeds.size());
   std::atomic<size_t> next{0}, done{0};
   std::mutex mu;
   auto work = [&] {
     worker::EpisodeRunner runner(policy.config);
+    runner.set_terrain(terrain);
     for (size_t k; (k = next.fetch_add(1)) < seeds.size();) {
-      returns[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr).ret;
+      outcomes[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr);
       const size_t d = ++done;
       if (progress) {
         std::lock_guard<std::mutex> l(mu);
@@ -80,7 +90,7 @@ std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(work);
   for (auto& t : pool) t.join();
-  return returns;
+  return outcomes;
 }
 
 }  // namespace strider::app

@@ -14,6 +14,8 @@
 #include "common/normalizer.h"
 #include "common/policy_shape.h"
 #include "common/status.h"
+#include "env/terrain.h"
+#include "worker/episode_runner.h"
 
 namespace strider::app {
 
@@ -34,5 +36,11 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path_or_run_d
 std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
                                       const std::vector<uint64_t>& seeds, int threads,
                                       const std::function<void(size_t done)>& progress);
+
+// The same with each episode's whole outcome (return, steps, how it ended,
+// where the hull stopped), on `terrain` (validated; default the true task).
+std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
+    const CheckpointPolicy& policy, const std::vector<uint64_t>& seeds, int threads,
+    const std::function<void(size_t done)>& progress, const env::TerrainOptions& terrain = {});
 
 }  // namespace strider::app

@@ -6,9 +6,10 @@
 //
 // Each run is the algorithm's defaults (the same seed), stopped by the
 // budget exactly as SIGINT would stop it (a checkpoint is written). The
-// final evaluation runs each run's last parameters on the same held-out
-// seeds (2^30 + j) with the true reward; "best" is the best of the runs' own
-// periodic evaluations (16 episodes each, by default).
+// final evaluation runs each run's last parameters on the same test seeds
+// (TestEnvSeed(j) = 2^31 + j, which no run sees) with the true reward; "best"
+// is the best of the runs' own periodic evaluations on validation seeds (16
+// episodes each, by default).
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -121,7 +122,7 @@ double FinalEvaluation(const std::string& dir, int episodes) {
     return NAN;
   }
   std::vector<uint64_t> seeds;
-  for (int j = 0; j < episodes; ++j) seeds.push_back(common::EvalEnvSeed(j));
+  for (int j = 0; j < episodes; ++j) seeds.push_back(common::TestEnvSeed(static_cast<uint64_t>(j)));
   const auto returns = RunPolicyEpisodes(
       *policy, seeds, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), {});
   double sum = 0;

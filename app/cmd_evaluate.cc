@@ -1,77 +1,158 @@
-// strider evaluate CHECKPOINT: the noise-free policy on held-out seeds with
-// the true reward; mean, std, min, max, and whether it counts as solved.
+// strider evaluate CHECKPOINT: the noise-free policy on test seeds (which no
+// run ever sees; common/es_seeds.h) with the true reward; mean, std, min, max,
+// whether it counts as solved, and how the episodes ended (on hardcore, where
+// the walkers fell), optionally one JSON object per episode.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/fall_table.h"
 #include "app/seed_range.h"
 #include "common/es_seeds.h"
-#include "worker/episode_runner.h"
+#include "env/course.h"
+#include "env/terrain.h"
 
 namespace strider::app {
 namespace {
 
 struct EvaluateOptions {
   std::string checkpoint;  // file, or run folder (its latest checkpoint)
-  int episodes = 100;
-  std::string seeds;  // A:B; default the held-out evaluation seeds 2^30 + j
-  int threads = 0;    // 0 = one per core
+  int episodes = 100;      // test seeds TestEnvSeed(0 .. episodes-1)
+  std::string seeds;       // A:B instead; the output says which seed ranges they are in
+  int threads = 0;         // 0 = one per core
+  bool jsonl = false;      // one JSON object per episode on stdout; the rest on stderr
+  bool hardcore = false;   // BipedalWalkerHardcore-v3 whatever the checkpoint trained on
+  // A modified hardcore course (env::TerrainOptions), not the true task.
+  std::string obstacles;  // "stump,pit"; empty = all
+  double difficulty = 1.0;
 };
 
-int RunEvaluate(const EvaluateOptions& o) {
-  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
-  if (!ckpt.ok()) {
-    std::fprintf(stderr, "strider evaluate: %s\n", ckpt.status().message().c_str());
-    return 2;
-  }
-  const common::EsConfig& config = ckpt->config;
+// The seeds, and a line saying which ranges they are from.
+StatusOr<std::vector<uint64_t>> ChooseSeeds(const EvaluateOptions& o, std::string* where) {
   std::vector<uint64_t> seeds;
-  if (!o.seeds.empty()) {
-    auto r = ParseSeedRange(o.seeds);
-    if (!r.ok()) {
-      std::fprintf(stderr, "strider evaluate: %s\n", r.status().message().c_str());
-      return 2;
-    }
-    for (uint64_t s = r->begin; s < r->end; ++s) seeds.push_back(s);
-  } else {
-    for (int j = 0; j < o.episodes; ++j) seeds.push_back(common::EvalEnvSeed(j));
+  if (o.seeds.empty()) {
+    for (int j = 0; j < o.episodes; ++j)
+      seeds.push_back(common::TestEnvSeed(static_cast<uint64_t>(j)));
+    *where = "seeds 2^31 + 0.." + std::to_string(o.episodes - 1) + ": the test range " +
+             "[2^31, 2^32), which no run ever sees\n";
+    return seeds;
   }
+  auto r = ParseSeedRange(o.seeds);
+  if (!r.ok()) return r.status();
+  if (r->end - r->begin > 1000000) {
+    return Status::Error("seed range '" + o.seeds + "' holds more than 1000000 seeds; narrow it");
+  }
+  for (uint64_t s = r->begin; s < r->end; ++s) seeds.push_back(s);
+  std::string sets;
+  bool honest = true;
+  for (common::SeedSet set : SeedSetsOf(*r)) {
+    if (!sets.empty()) sets += " and ";
+    sets += common::SeedSetName(set);
+    honest = honest && set != common::SeedSet::kTraining && set != common::SeedSet::kValidation;
+  }
+  *where = "seeds " + o.seeds + ": in the " + sets + " range" +
+           (SeedSetsOf(*r).size() > 1 ? "s" : "") + "\n";
+  if (!honest) {
+    *where +=
+        "warning: these seeds overlap the training or validation range: not an honest "
+        "test score (runs train on training seeds and pick best.pb on validation seeds; "
+        "leave out --seeds for the test range)\n";
+  }
+  return seeds;
+}
+
+void PrintEpisodeJson(uint64_t seed, const worker::EpisodeOutcome& e) {
+  nlohmann::ordered_json j;
+  j["seed"] = seed;
+  j["ret"] = e.ret;
+  j["steps"] = e.steps;
+  j["end"] = env::EpisodeEndName(e.end);
+  j["obstacle"] = e.end == env::EpisodeEnd::kFinished
+                      ? nlohmann::ordered_json(nullptr)
+                      : nlohmann::ordered_json(env::CourseFeatureName(e.obstacle));
+  j["final_hull_x"] = static_cast<double>(e.final_hull_x);
+  j["course_share"] = env::CourseShare(e.final_hull_x);
+  std::printf("%s\n", j.dump().c_str());
+}
+
+int RunEvaluate(const EvaluateOptions& o) {
+  auto fail = [](const std::string& m) {
+    std::fprintf(stderr, "strider evaluate: %s\n", m.c_str());
+    return 2;
+  };
+  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
+  if (!ckpt.ok()) return fail(ckpt.status().message());
+  if (o.hardcore) ckpt->config.hardcore = true;
+  const common::EsConfig& config = ckpt->config;
+  env::TerrainOptions terrain{.difficulty = o.difficulty};
+  if (!o.obstacles.empty()) {
+    auto mask = env::ParseObstacleMask(o.obstacles);
+    if (!mask.ok()) return fail(mask.status().message());
+    terrain.obstacles = *mask;
+  }
+  if (Status s = env::ValidateTerrainOptions(terrain); !s.ok()) return fail(s.message());
+  if (!terrain.reference() && !config.hardcore) {
+    return fail("--obstacles and --difficulty change the hardcore course; add --hardcore");
+  }
+  std::string where;
+  auto seeds = ChooseSeeds(o, &where);
+  if (!seeds.ok()) return fail(seeds.status().message());
+  // With --jsonl stdout holds only the episodes' JSON Lines.
+  std::FILE* info = o.jsonl ? stderr : stdout;
   const int threads = std::max(
       1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
-  std::printf("evaluating %s (%s %s %llu, %s) on %zu episodes, %d thread(s)\n",
-              o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
-              ckpt->algorithm == "a3c" ? "after env steps" : "generation",
-              static_cast<unsigned long long>(ckpt->generation),
-              config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds.size(),
-              threads);
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<double> returns = RunPolicyEpisodes(*ckpt, seeds, threads, [&](size_t d) {
-    if (d % 10 == 0 || d == seeds.size()) {
-      std::fprintf(stderr, "  %zu/%zu episodes (%.1f s)\n", d, seeds.size(),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-  });
-  double sum = 0, sq = 0;
-  for (double r : returns) {
-    sum += r;
-    sq += r * r;
+  std::fprintf(info, "evaluating %s (%s %s %llu, %s) on %zu episodes, %d thread(s)\n%s",
+               o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
+               ckpt->algorithm == "a3c" ? "after env steps" : "generation",
+               static_cast<unsigned long long>(ckpt->generation),
+               config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3", seeds->size(),
+               threads, where.c_str());
+  if (!terrain.reference()) {
+    std::fprintf(info,
+                 "terrain: difficulty %g, obstacles %s: a modified course, not a "
+                 "BipedalWalkerHardcore-v3 score\n",
+                 terrain.difficulty, env::ObstacleMaskToString(terrain.obstacles).c_str());
   }
-  const double n = static_cast<double>(returns.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const size_t n_seeds = seeds->size();
+  const std::vector<worker::EpisodeOutcome> outcomes = RunPolicyOutcomes(
+      *ckpt, *seeds, threads,
+      [&](size_t d) {
+        if (d % 10 == 0 || d == n_seeds) {
+          std::fprintf(
+              stderr, "  %zu/%zu episodes (%.1f s)\n", d, n_seeds,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+      },
+      terrain);
+  if (o.jsonl) {
+    for (size_t k = 0; k < outcomes.size(); ++k) PrintEpisodeJson((*seeds)[k], outcomes[k]);
+    std::fflush(stdout);
+  }
+  double sum = 0, sq = 0, lo = INFINITY, hi = -INFINITY;
+  for (const auto& e : outcomes) {
+    sum += e.ret;
+    sq += e.ret * e.ret;
+    lo = std::min(lo, e.ret);
+    hi = std::max(hi, e.ret);
+  }
+  const double n = static_cast<double>(outcomes.size());
   const double mean = sum / n;
   const double sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
-  const auto [lo, hi] = std::minmax_element(returns.begin(), returns.end());
-  const bool solved = returns.size() >= 100 && mean >= 300.0;
-  std::printf("episodes=%zu mean=%.2f std=%.2f min=%.2f max=%.2f solved=%s%s\n", returns.size(),
-              mean, sd, *lo, *hi, solved ? "yes" : "no",
-              returns.size() < 100 ? " (solved needs >= 100 episodes)" : "");
+  const bool solved = outcomes.size() >= 100 && mean >= 300.0;
+  std::fprintf(info, "episodes=%zu mean=%.2f std=%.2f min=%.2f max=%.2f solved=%s%s\n",
+               outcomes.size(), mean, sd, lo, hi, solved ? "yes" : "no",
+               outcomes.size() < 100 ? " (solved needs >= 100 episodes)" : "");
+  std::fputs(FormatEndTally(TallyEnds(outcomes), config.hardcore).c_str(), info);
   return 0;
 }
 
@@ -80,13 +161,29 @@ int RunEvaluate(const EvaluateOptions& o) {
 void RegisterEvaluate(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evaluate", "Run a checkpoint's policy on held-out seeds; solved = mean >= 300 over 100");
+      "evaluate",
+      "Run a checkpoint's policy on test seeds (2^31 + j, never seen by a run): return "
+      "statistics, solved = mean >= 300 over 100, and how the episodes ended");
   cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder")->required();
-  cmd->add_option("--episodes", o->episodes, "Episodes (held-out seeds 2^30 + j)")
+  cmd->add_option("--episodes", o->episodes, "Episodes, on the test seeds 2^31 + 0, 1, ...")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "Environment seeds A:B instead of the held-out ones");
+  cmd->add_option("--seeds", o->seeds,
+                  "Environment seeds A:B instead of the test ones (the output says which ranges "
+                  "they are in: training [0, 2^30), validation [2^30, 2^31), test [2^31, 2^32))");
   cmd->add_option("--threads", o->threads, "Threads (0 = one per core)")->capture_default_str();
+  cmd->add_flag("--jsonl", o->jsonl,
+                "One JSON object per episode on stdout (keys seed, ret, steps, end, obstacle, "
+                "final_hull_x, course_share); the rest goes to stderr");
+  cmd->add_flag("--hardcore", o->hardcore,
+                "Evaluate on BipedalWalkerHardcore-v3, whatever the checkpoint was trained on");
+  cmd->add_option("--obstacles", o->obstacles,
+                  "With --hardcore: only these obstacle kinds (stump,stairs,pit), a modified "
+                  "course for diagnosis, not the true task");
+  cmd->add_option("--difficulty", o->difficulty,
+                  "With --hardcore: obstacles this often and this big, in [0, 1] (env/terrain.h); "
+                  "a modified course for diagnosis, not the true task")
+      ->capture_default_str();
   cmd->callback([o] { ExitCode() = RunEvaluate(*o); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "common/es_seeds.h"
 #include "common/policy_shape.h"
 #include "render/episode_render.h"
 #include "render/policy.h"
@@ -18,7 +19,7 @@ struct RenderCmdOptions {
   std::string checkpoint;  // file or run folder; or empty with --policy
   std::string policy;      // zero | random | heuristic
   bool hardcore = false;
-  uint64_t seed = 0;
+  uint64_t seed = common::TestEnvSeed(0);  // the first test seed, 2^31
   int max_steps = 0;
   std::string out;
   std::string frames;
@@ -92,7 +93,8 @@ void RegisterRender(CLI::App& app) {
   cmd->add_option("--policy", o->policy, "A scripted policy instead: heuristic | zero | random")
       ->check(CLI::IsMember({"zero", "random", "heuristic"}));
   cmd->add_flag("--hardcore", o->hardcore, "BipedalWalkerHardcore-v3 terrain");
-  cmd->add_option("--seed", o->seed, "Environment seed")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Environment seed (default the first test seed, 2^31)")
+      ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "Stop after N steps (0 = until the episode ends)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

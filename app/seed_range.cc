@@ -32,4 +32,14 @@ StatusOr<SeedRange> ParseSeedRange(const std::string& text) {
   return r;
 }
 
+std::vector<common::SeedSet> SeedSetsOf(const SeedRange& range) {
+  // The sets are consecutive intervals in kSeedSets' order: the range holds
+  // seeds of every set from its first seed's to its last seed's.
+  const auto first = static_cast<int>(common::SeedSetOf(range.begin));
+  const auto last = static_cast<int>(common::SeedSetOf(range.end - 1));
+  std::vector<common::SeedSet> out;
+  for (int k = first; k <= last; ++k) out.push_back(common::kSeedSets[k]);
+  return out;
+}
+
 }  // namespace strider::app

@@ -1,13 +1,27 @@
-// Which environment seed each ES episode runs on. Training seeds come from a
-// hash of (run seed, generation, pair) into [0, 2^30); evaluation seeds are
-// 2^30 + j, a disjoint held-out range that no training episode ever sees.
+// The environment seed of every episode strider runs, from three disjoint
+// ranges (docs/seeds.md):
+//
+//   training    [0, 2^30)      TrainEnvSeed: a hash of (run seed, generation,
+//                              pair) for ES, of (run seed, learner, episode)
+//                              for A3C; only training episodes use it.
+//   validation  [2^30, 2^31)   ValidationEnvSeed(j) = 2^30 + j: the
+//                              evaluations during a run (eval_return in
+//                              metrics.jsonl, which checkpoint is best.pb).
+//   test        [2^31, 2^32)   TestEnvSeed(j) = 2^31 + j: `strider evaluate`'s
+//                              default, `strider render`'s default seed,
+//                              `strider compare`'s final scores. No run ever
+//                              sees them, so a score on them is honest.
+//
+// Seeds from 2^32 on belong to no range (and no run uses them either).
 #pragma once
 
 #include <cstdint>
 
 namespace strider::common {
 
-inline constexpr uint64_t kEvalSeedBase = uint64_t{1} << 30;
+inline constexpr uint64_t kValidationSeedBase = uint64_t{1} << 30;
+inline constexpr uint64_t kTestSeedBase = uint64_t{1} << 31;
+inline constexpr uint64_t kTestSeedEnd = uint64_t{1} << 32;
 
 inline uint64_t SplitMix64(uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -16,13 +30,44 @@ inline uint64_t SplitMix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// Both members of antithetic pair `pair` of generation `generation` run here.
+// Both members of antithetic pair `pair` of generation `generation` run here
+// (A3C: learner `generation`'s episode `pair`).
 inline uint64_t TrainEnvSeed(uint64_t run_seed, uint64_t generation, uint64_t pair) {
   const uint64_t h = SplitMix64(SplitMix64(SplitMix64(run_seed) ^ generation) ^ pair);
-  return h & (kEvalSeedBase - 1);
+  return h & (kValidationSeedBase - 1);
 }
 
-// Held-out evaluation episode j.
-inline uint64_t EvalEnvSeed(uint64_t j) { return kEvalSeedBase + j; }
+// Validation episode j (j < 2^30): the evaluations during a run.
+inline uint64_t ValidationEnvSeed(uint64_t j) { return kValidationSeedBase + j; }
+
+// Test episode j (j < 2^31): what a run's result is reported on.
+inline uint64_t TestEnvSeed(uint64_t j) { return kTestSeedBase + j; }
+
+// The three ranges, and the seeds beyond them.
+enum class SeedSet { kTraining, kValidation, kTest, kUnassigned };
+inline constexpr SeedSet kSeedSets[] = {SeedSet::kTraining, SeedSet::kValidation, SeedSet::kTest,
+                                        SeedSet::kUnassigned};
+
+inline SeedSet SeedSetOf(uint64_t seed) {
+  if (seed < kValidationSeedBase) return SeedSet::kTraining;
+  if (seed < kTestSeedBase) return SeedSet::kValidation;
+  if (seed < kTestSeedEnd) return SeedSet::kTest;
+  return SeedSet::kUnassigned;
+}
+
+// "training [0, 2^30)", "validation [2^30, 2^31)", "test [2^31, 2^32)", "unassigned [2^32, 2^64)".
+inline const char* SeedSetName(SeedSet set) {
+  switch (set) {
+    case SeedSet::kTraining:
+      return "training [0, 2^30)";
+    case SeedSet::kValidation:
+      return "validation [2^30, 2^31)";
+    case SeedSet::kTest:
+      return "test [2^31, 2^32)";
+    case SeedSet::kUnassigned:
+      break;
+  }
+  return "unassigned [2^32, 2^64)";
+}
 
 }  // namespace strider::common

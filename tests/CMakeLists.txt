@@ -75,6 +75,13 @@ gtest_discover_tests(netns_test DISCOVERY_TIMEOUT 60
 strider_test(trained_policy_test trained_policy_test.cc)
 target_compile_definitions(trained_policy_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(trained_policy_test strider)
+# `strider evaluate` through the binary, and the outcomes and table under it.
+strider_test(evaluate_test evaluate_test.cc ${PROJECT_SOURCE_DIR}/app/checkpoint_policy.cc
+             ${PROJECT_SOURCE_DIR}/app/fall_table.cc)
+target_link_libraries(evaluate_test PRIVATE strider_worker strider_coordinator
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(evaluate_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(evaluate_test strider)
 strider_test(config_file_test config_file_test.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc)
 target_link_libraries(config_file_test PRIVATE tomlplusplus::tomlplusplus)
 strider_test(actor_critic_test actor_critic_test.cc)

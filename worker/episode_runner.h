@@ -10,6 +10,7 @@
 #include "common/mlp.h"
 #include "common/normalizer.h"
 #include "common/policy_shape.h"
+#include "env/course.h"
 #include "env/history.h"
 #include "env/walker.h"
 
@@ -26,6 +27,9 @@ struct PolicySnapshot {
 struct EpisodeOutcome {
   double ret = 0;  // true return, or shaped (no fall penalty) if asked for
   int steps = 0;
+  env::EpisodeEnd end = env::EpisodeEnd::kTimedOut;          // a step cap's cut counts as timed out
+  float final_hull_x = 0;                                    // after the last step (m)
+  env::CourseFeature obstacle = env::CourseFeature::kGrass;  // at the hull after the last step
 };
 
 class EpisodeRunner {
@@ -33,6 +37,9 @@ class EpisodeRunner {
   explicit EpisodeRunner(const common::EsConfig& config);
 
   int num_params() const { return mlp_.num_params(); }
+  // The terrain of the episodes from the next Run on (validated; the default
+  // is the reference's).
+  void set_terrain(const env::TerrainOptions& terrain) { walker_.set_terrain_options(terrain); }
 
   // One episode of `params` (num_params() floats) on environment `env_seed`.
   // `step_cap` > 0 cuts it after that many steps. `fall_penalty` false counts

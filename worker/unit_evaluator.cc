@@ -22,7 +22,7 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
   const float* theta = snapshot.params.data();
   if (unit.kind() == wire::EVAL) {
     for (uint32_t j : unit.items()) {
-      const EpisodeOutcome o = runner_.Run(theta, snapshot, common::EvalEnvSeed(j), 0,
+      const EpisodeOutcome o = runner_.Run(theta, snapshot, common::ValidationEnvSeed(j), 0,
                                            /*fall_penalty=*/true, nullptr);
       auto* w = out.add_outcomes();
       w->set_ret(o.ret);
