@@ -38,6 +38,9 @@ const tk::Keys<C>& Keys() {
       {"eval_episodes", tk::Int(&C::eval_episodes)},
       {"checkpoint_every_s", tk::Int(&C::checkpoint_every_s)},
       {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
+      {"curriculum_start", tk::Real(&C::curriculum_start)},
+      {"curriculum_steps", tk::Int(&C::curriculum_steps)},
+      {"obstacles", tk::Obstacles(&C::obstacles)},
   };
   return keys;
 }
@@ -75,6 +78,8 @@ std::string A3cConfigToToml(const C& c) {
     << "\ntotal_steps = " << c.total_steps << "\neval_every_steps = " << c.eval_every_steps
     << "\neval_episodes = " << c.eval_episodes << "\ncheckpoint_every_s = " << c.checkpoint_every_s
     << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
+  o << "curriculum_start = " << c.curriculum_start << "\ncurriculum_steps = " << c.curriculum_steps
+    << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
   return o.str();
 }
 

@@ -30,6 +30,9 @@ const tk::Keys<C>& Keys() {
       {"checkpoint_every", tk::Int(&C::checkpoint_every)},
       {"lease_ms", tk::Int(&C::lease_ms)},
       {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
+      {"curriculum_start", tk::Real(&C::curriculum_start)},
+      {"curriculum_generations", tk::Int(&C::curriculum_generations)},
+      {"obstacles", tk::Obstacles(&C::obstacles)},
   };
   return keys;
 }
@@ -64,6 +67,9 @@ std::string EsConfigToToml(const common::EsConfig& c) {
     << "\ngenerations = " << c.generations << "\neval_every = " << c.eval_every
     << "\neval_episodes = " << c.eval_episodes << "\ncheckpoint_every = " << c.checkpoint_every
     << "\nlease_ms = " << c.lease_ms << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
+  o << "curriculum_start = " << c.curriculum_start
+    << "\ncurriculum_generations = " << c.curriculum_generations
+    << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
   return o.str();
 }
 

@@ -19,6 +19,7 @@
 #include <toml++/toml.h>
 
 #include "common/status.h"
+#include "env/terrain.h"
 
 namespace strider::app::toml_keys {
 
@@ -76,6 +77,40 @@ Setter<C> Layers(std::vector<int> C::*field) {
     }
     return std::nullopt;
   };
+}
+
+// A non-empty list of obstacle kind names ("stump", "stairs", "pit"), each at
+// most once, as an env::TerrainOptions mask.
+template <typename C>
+Setter<C> Obstacles(uint32_t C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    const toml::array* a = n.as_array();
+    const std::string want = R"(must be a list of one or more of "stump", "stairs", "pit")";
+    if (a == nullptr || a->empty()) return want;
+    uint32_t mask = 0;
+    for (const auto& e : *a) {
+      const auto name = e.value<std::string>();
+      const auto bit = name ? env::ObstacleBitFromName(*name) : std::nullopt;
+      if (!bit) return want;
+      if (mask & *bit) return "names \"" + *name + "\" twice";
+      mask |= *bit;
+    }
+    c.*field = mask;
+    return std::nullopt;
+  };
+}
+
+// The TOML form of an obstacle mask: ["stump", "stairs", "pit"].
+inline std::string ObstaclesToToml(uint32_t mask) {
+  std::string out = "[";
+  for (uint32_t bit : {env::kStumpBit, env::kStairsBit, env::kPitBit}) {
+    if ((mask & bit) == 0) continue;
+    if (out.size() > 1) out += ", ";
+    out += '"';
+    out += env::ObstacleMaskName(bit);
+    out += '"';
+  }
+  return out + "]";
 }
 
 // Parses `text` (at most max_bytes) and applies its keys on top of `c`;

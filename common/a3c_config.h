@@ -13,12 +13,25 @@
 #include <vector>
 
 #include "common/status.h"
+#include "env/terrain.h"
 
 namespace strider::common {
 
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
+  // Curriculum over the hardcore terrain's difficulty, for training episodes
+  // only (the server's evaluations always run the true task): an episode a
+  // learner starts after s env steps of its own (all its walkers together)
+  // runs at difficulty curriculum_start + (1 - curriculum_start) * s /
+  // curriculum_steps, 1 from s = curriculum_steps on. Per learner, so that a
+  // learner's episodes do not depend on the others' timing: with L learners
+  // the run has taken about L * s steps (common/curriculum.h, env/terrain.h).
+  double curriculum_start = 1.0;  // difficulty at step 0, in [0, 1]; 1 = no curriculum
+  uint64_t curriculum_steps = 0;  // each learner's env steps of the ramp to 1; 0 = none
+  // Obstacle kinds of the training episodes (env::kStumpBit | kStairsBit | kPitBit;
+  // TOML: a list of "stump", "stairs", "pit"); evaluations have all three.
+  uint32_t obstacles = env::kAllObstacles;
   // --- Model: policy mean and value MLPs (tanh), separate ---
   std::vector<int> hidden = {64, 64};
   double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
@@ -54,6 +67,15 @@ struct A3cConfig {
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (!(c.curriculum_start >= 0 && c.curriculum_start <= 1))
+    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
+  if (c.curriculum_start < 1 && c.curriculum_steps == 0)
+    return bad("curriculum_start < 1 needs curriculum_steps > 0, the ramp's length");
+  if (c.obstacles == 0 || (c.obstacles & ~env::kAllObstacles) != 0)
+    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
+  if (!c.hardcore && (c.curriculum_start < 1 || c.obstacles != env::kAllObstacles))
+    return bad(
+        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "env/terrain.h"
 
 namespace strider::common {
 
@@ -19,6 +20,16 @@ struct EsConfig {
   bool hardcore = false;      // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
   int history = 1;            // observations stacked as the policy's input (1 = none)
   int max_episode_steps = 0;  // TimeLimit; 0 = the registered 1600 / 2000
+  // Curriculum over the hardcore terrain's difficulty, for training episodes
+  // only (validation always runs the true task): generation g's episodes run
+  // at difficulty curriculum_start + (1 - curriculum_start) * g /
+  // curriculum_generations, 1 from g = curriculum_generations on
+  // (common/curriculum.h; what a difficulty does: env/terrain.h).
+  double curriculum_start = 1.0;   // difficulty at generation 0, in [0, 1]; 1 = no curriculum
+  int curriculum_generations = 0;  // length of the ramp to 1; 0 = no curriculum
+  // Obstacle kinds of the training episodes (env::kStumpBit | kStairsBit | kPitBit;
+  // TOML: a list of "stump", "stairs", "pit"); validation has all three.
+  uint32_t obstacles = env::kAllObstacles;
 
   // --- Policy: an MLP with tanh units, input 24*history, output 4 ---
   std::vector<int> hidden = {40, 40};
@@ -54,6 +65,16 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
+  if (!(c.curriculum_start >= 0 && c.curriculum_start <= 1))
+    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
+  if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
+  if (c.curriculum_start < 1 && c.curriculum_generations == 0)
+    return bad("curriculum_start < 1 needs curriculum_generations > 0, the ramp's length");
+  if (c.obstacles == 0 || (c.obstacles & ~env::kAllObstacles) != 0)
+    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
+  if (!c.hardcore && (c.curriculum_start < 1 || c.obstacles != env::kAllObstacles))
+    return bad(
+        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");

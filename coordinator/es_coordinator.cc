@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/clock.h"
+#include "common/curriculum.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
@@ -359,6 +360,10 @@ void Coordinator::FinishGeneration() {
   j["env_steps_total"] = env_steps_;
   j["steps_per_second"] = sps;
   j["episode_step_cap"] = s.episode_step_cap;
+  if (options_.config.hardcore) {
+    // The terrain the workers ran this generation's training episodes on.
+    j["train_difficulty"] = common::EsTrainingTerrain(options_.config, s.generation).difficulty;
+  }
   j["workers"] = AliveWorkers();
   j["units_reassigned"] = scheduler_.reassigned();
   j["units_backed_up"] = scheduler_.backups();

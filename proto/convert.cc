@@ -3,6 +3,21 @@
 #include <cmath>
 
 namespace strider::proto {
+namespace {
+
+// The curriculum's fields stay unset at their defaults, so that a config
+// without a curriculum has the same wire bytes as before the fields existed.
+template <typename Msg>
+void SetCurriculum(double start, uint32_t obstacles, Msg* out) {
+  if (start != 1.0) {
+    out->set_curriculum_start(start);
+  } else {
+    out->clear_curriculum_start();
+  }
+  out->set_obstacles(obstacles == env::kAllObstacles ? 0 : obstacles);
+}
+
+}  // namespace
 
 void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_hardcore(c.hardcore);
@@ -24,6 +39,8 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
   out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  SetCurriculum(c.curriculum_start, c.obstacles, out);
+  out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -50,6 +67,9 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.checkpoint_every = i(m.checkpoint_every());
   c.lease_ms = i(m.lease_ms());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
+  c.curriculum_generations = i(m.curriculum_generations());
+  c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
@@ -88,6 +108,8 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_eval_episodes(static_cast<uint32_t>(c.eval_episodes));
   out->set_checkpoint_every_s(static_cast<uint32_t>(c.checkpoint_every_s));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  SetCurriculum(c.curriculum_start, c.obstacles, out);
+  out->set_curriculum_steps(c.curriculum_steps);
 }
 
 StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
@@ -120,6 +142,9 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.eval_episodes = i(m.eval_episodes());
   c.checkpoint_every_s = i(m.checkpoint_every_s());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
+  c.curriculum_steps = m.curriculum_steps();
+  c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }

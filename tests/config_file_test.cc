@@ -1,8 +1,11 @@
 #include "app/config_file.h"
 
 #include <fstream>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "app/a3c_config_file.h"
 
 namespace strider::app {
 namespace {
@@ -65,6 +68,76 @@ TEST(ConfigFile, WrittenConfigReadsBackEqual) {
   EXPECT_EQ(back->population, 32);
   EXPECT_EQ(back->sigma, 0.123456789);
   EXPECT_EQ(back->hidden, c.hidden);
+}
+
+TEST(ConfigFile, CurriculumKeysRead) {
+  const auto c = LoadEsConfigFile(Write("curriculum.toml",
+                                        "hardcore = true\ncurriculum_start = 0.25\n"
+                                        "curriculum_generations = 40\nobstacles = [\"pit\", "
+                                        "\"stump\"]\n"),
+                                  {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->curriculum_start, 0.25);
+  EXPECT_EQ(c->curriculum_generations, 40);
+  EXPECT_EQ(c->obstacles, env::kPitBit | env::kStumpBit);
+  // The defaults: no curriculum, every obstacle kind.
+  const auto d = LoadEsConfigFile(Write("plain.toml", "hardcore = true\n"), {});
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->curriculum_start, 1.0);
+  EXPECT_EQ(d->curriculum_generations, 0);
+  EXPECT_EQ(d->obstacles, env::kAllObstacles);
+}
+
+TEST(ConfigFile, BadCurriculumIsAnErrorThatNamesTheKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"hardcore = true\nobstacles = [\"grass\"]\n", "obstacles must be a list"},
+      {"hardcore = true\nobstacles = []\n", "obstacles must be a list"},
+      {"hardcore = true\nobstacles = \"stump\"\n", "obstacles must be a list"},
+      {"hardcore = true\nobstacles = [\"pit\", \"pit\"]\n", "obstacles names \"pit\" twice"},
+      {"hardcore = true\ncurriculum_start = 1.5\ncurriculum_generations = 5\n",
+       "curriculum_start must be in [0, 1]"},
+      {"hardcore = true\ncurriculum_start = 0.5\n", "needs curriculum_generations > 0"},
+      {"curriculum_start = 0.5\ncurriculum_generations = 5\n", "hardcore terrain only"},
+      {"obstacles = [\"stump\"]\n", "hardcore terrain only"},
+  };
+  for (const auto& [text, want] : cases) {
+    const auto c = LoadEsConfigFile(Write("bad_curriculum.toml", text), {});
+    ASSERT_FALSE(c.ok()) << text;
+    EXPECT_NE(c.status().message().find(want), std::string::npos) << c.status().message();
+  }
+}
+
+TEST(ConfigFile, WrittenCurriculumReadsBackEqual) {
+  common::EsConfig c;
+  c.hardcore = true;
+  c.curriculum_start = 0.123456789;
+  c.curriculum_generations = 77;
+  c.obstacles = env::kStairsBit | env::kPitBit;
+  const auto back = LoadEsConfigFile(Write("round_curriculum.toml", EsConfigToToml(c)), {});
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->curriculum_start, c.curriculum_start);
+  EXPECT_EQ(back->curriculum_generations, 77);
+  EXPECT_EQ(back->obstacles, c.obstacles);
+}
+
+TEST(A3cConfigFile, CurriculumKeysReadAndWriteBack) {
+  const auto c = ParseA3cConfig(
+      "hardcore = true\ncurriculum_start = 0.5\ncurriculum_steps = 3000000\n"
+      "obstacles = [\"stairs\"]\n",
+      "a3c.toml", {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->curriculum_start, 0.5);
+  EXPECT_EQ(c->curriculum_steps, 3000000u);
+  EXPECT_EQ(c->obstacles, env::kStairsBit);
+  const auto back = ParseA3cConfig(A3cConfigToToml(*c), "back.toml", {});
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->curriculum_start, 0.5);
+  EXPECT_EQ(back->curriculum_steps, 3000000u);
+  EXPECT_EQ(back->obstacles, env::kStairsBit);
+  const auto bad = ParseA3cConfig("hardcore = true\ncurriculum_start = 0.5\n", "bad.toml", {});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("needs curriculum_steps > 0"), std::string::npos)
+      << bad.status().message();
 }
 
 }  // namespace

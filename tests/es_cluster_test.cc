@@ -4,7 +4,11 @@
 // mid-run, and when the coordinator is stopped and resumed.
 #include <fcntl.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/es_params.h"
 #include "tests/process.h"
@@ -128,6 +132,39 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
   EXPECT_EQ(g, 4u);
   const std::string metrics = testing::ReadFile(c.dir + "/metrics.jsonl");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // no generation twice
+}
+
+// A hardcore run with a terrain curriculum, 3 generations from difficulty 0:
+// the workers compute each generation's terrain from (config, generation),
+// so one and two workers end bit-identical, and the run differs from the same
+// run without a curriculum. The coordinator reports the same difficulties.
+std::string TrainHardcore(const std::string& name, int workers, const std::string& toml) {
+  const std::string dir = FreshDir(name);
+  std::ofstream(dir + "/hardcore.toml") << "hardcore = true\n" << toml;
+  Process p(With({"train", "--workers", std::to_string(workers), "--quiet", "--out", dir,
+                  "--config", dir + "/hardcore.toml"},
+                 {"--seed", "7", "--generations", "3", "--population", "8", "--eval-every", "2",
+                  "--eval-episodes", "1"}),
+            dir + "/log");
+  EXPECT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
+  return dir;
+}
+
+TEST(EsClusterCurriculum, SameParametersWithOneAndTwoWorkers) {
+  const std::string curriculum = "curriculum_start = 0.0\ncurriculum_generations = 3\n";
+  const std::string one = TrainHardcore("curriculum1", 1, curriculum);
+  const std::string two = TrainHardcore("curriculum2", 2, curriculum);
+  const std::string none = TrainHardcore("no_curriculum", 1, "");
+  ASSERT_EQ(EsParams(one).rfind("missing", 0), std::string::npos) << EsParams(one);
+  EXPECT_EQ(EsParams(two), EsParams(one));
+  EXPECT_NE(EsParams(none), EsParams(one));
+  const std::string metrics = testing::ReadFile(one + "/metrics.jsonl");
+  std::vector<double> difficulty;
+  std::istringstream rows(metrics);
+  for (std::string row; std::getline(rows, row);) {
+    difficulty.push_back(nlohmann::json::parse(row)["train_difficulty"].get<double>());
+  }
+  EXPECT_EQ(difficulty, (std::vector<double>{0.0, 1.0 / 3, 2.0 / 3}));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "common/a3c_shape.h"
 #include "common/advantages.h"
+#include "common/curriculum.h"
 #include "common/es_seeds.h"
 
 namespace strider::worker {
@@ -34,6 +35,9 @@ A3cLearner::A3cLearner(const common::A3cConfig& c, uint64_t learner_index)
 A3cLearner::~A3cLearner() = default;
 
 void A3cLearner::StartEpisode(Env& e) {
+  // steps_ counts steps of all the walkers together: env steps / walkers.
+  e.walker.set_terrain_options(common::A3cTrainingTerrain(
+      config_, steps_ * static_cast<uint64_t>(config_.envs_per_learner)));
   e.obs = e.walker.Reset(common::TrainEnvSeed(config_.seed, index_, episodes_++));
   e.episode_return = 0;
   e.episode_length = 0;

@@ -8,8 +8,9 @@
 // discounted return (VecNormalize's scheme), kept by the learner itself.
 //
 // Determinism: the action noise is counter-based on (learner index, step),
-// environment seeds follow (run seed, learner index, episode): the same
-// parameters and normaliser give the same rollout, bit for bit.
+// environment seeds follow (run seed, learner index, episode), and so does
+// the terrain curriculum (the learner's own steps): the same parameters and
+// normaliser give the same rollout, bit for bit.
 //
 // Owned by one thread: it owns its walkers.
 #pragma once

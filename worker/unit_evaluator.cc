@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/curriculum.h"
 #include "common/es_seeds.h"
 #include "common/policy_shape.h"
 #include "proto/convert.h"
@@ -21,6 +22,7 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
   out.set_unit_id(unit.unit_id());
   const float* theta = snapshot.params.data();
   if (unit.kind() == wire::EVAL) {
+    runner_.set_terrain({});  // validation: always the true task
     for (uint32_t j : unit.items()) {
       const EpisodeOutcome o = runner_.Run(theta, snapshot, common::ValidationEnvSeed(j), 0,
                                            /*fall_penalty=*/true, nullptr);
@@ -30,6 +32,7 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
     }
     return out;
   }
+  runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation()));
   common::ObsStats stats(common::kPolicyObsSize);
   const auto sigma = static_cast<float>(config_.sigma);
   for (uint32_t pair : unit.items()) {

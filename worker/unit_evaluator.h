@@ -1,7 +1,8 @@
 // Evaluates one work unit: for a TRAIN unit, each antithetic pair's two
 // episodes (theta + sigma*eps, theta - sigma*eps) on the pair's environment
-// seed; for an EVAL unit, the noise-free policy on held-out seeds with the
-// true reward and no episode cap. Owned by one thread.
+// seed, on the generation's curriculum terrain (common/curriculum.h); for an
+// EVAL unit, the noise-free policy on validation seeds with the true reward,
+// no episode cap and the unmodified terrain. Owned by one thread.
 #pragma once
 
 #include <vector>
