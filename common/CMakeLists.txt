@@ -6,7 +6,8 @@ target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
 
 # strider_common: the transport-free training maths (ES noise, policy network,
 # ranks, Adam, observation statistics). Random123 is header-only from
-# /usr/include (librandom123-dev), so it needs no target.
+# /usr/include (librandom123-dev), so it needs no target. The configs name the
+# terrain options of env/ (the layer below), so it links strider_env.
 add_library(strider_common
   actor_critic.cc
   adam.cc
@@ -20,4 +21,4 @@ add_library(strider_common
   rmsprop.cc
 )
 target_include_directories(strider_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status)
+target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status strider_env)
