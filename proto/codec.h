@@ -13,7 +13,10 @@
 
 namespace strider::proto {
 
-inline constexpr uint32_t kProtocolVersion = 1;
+// 2: the run configs carry the policy kind (MLP or LSTM), the history and the
+// terrain curriculum; a version-1 peer would ignore them and run other
+// episodes than the coordinator's, so it is refused as wrong_version.
+inline constexpr uint32_t kProtocolVersion = 2;
 
 // Size limits, per frame. The socket-level cap (ZMQ_MAXMSGSIZE) is the sum.
 struct WireLimits {

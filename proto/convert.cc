@@ -3,6 +3,21 @@
 #include <cmath>
 
 namespace strider::proto {
+namespace {
+
+// The curriculum's fields stay unset at their defaults, so that a config
+// without a curriculum has the same wire bytes as before the fields existed.
+template <typename Msg>
+void SetCurriculum(double start, uint32_t obstacles, Msg* out) {
+  if (start != 1.0) {
+    out->set_curriculum_start(start);
+  } else {
+    out->clear_curriculum_start();
+  }
+  out->set_obstacles(obstacles == env::kAllObstacles ? 0 : obstacles);
+}
+
+}  // namespace
 
 void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_hardcore(c.hardcore);
@@ -26,6 +41,8 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
   out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
   out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
+  SetCurriculum(c.curriculum_start, c.obstacles, out);
+  out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -67,6 +84,9 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   // Older writers sent no lstm_size: theirs are MLP configs, and the field is
   // then unused; an LSTM config must carry it.
   if (m.lstm_size() != 0 || c.policy == common::PolicyKind::kLstm) c.lstm_size = i(m.lstm_size());
+  c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
+  c.curriculum_generations = i(m.curriculum_generations());
+  c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
@@ -111,6 +131,8 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
   out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
+  SetCurriculum(c.curriculum_start, c.obstacles, out);
+  out->set_curriculum_steps(c.curriculum_steps);
 }
 
 StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
@@ -157,6 +179,9 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
                            " are); the peer or file is from a newer strider");
   }
   if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
+  c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
+  c.curriculum_steps = m.curriculum_steps();
+  c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }

@@ -254,7 +254,7 @@ class Stranger {
  private:
   void Send(wire::Kind kind, const google::protobuf::MessageLite& body) {
     wire::Header h;
-    h.set_protocol_version(1);
+    h.set_protocol_version(proto::kProtocolVersion);
     h.set_kind(kind);
     proto::Send(socket_, nullptr, h, body);
   }

@@ -153,7 +153,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
   PolicyRunner mlp(*mlp_config), lstm(lstm_config);
   env::BipedalWalker w(env::WalkerOptions{});
-  const uint64_t seed = EvalEnvSeed(0);
+  const uint64_t seed = ValidationEnvSeed(0);
   env::Observation obs = w.Reset(seed);
   PolicyAction a = mlp.Reset(mlp_params.data(), norm, obs.data());
   PolicyAction b = lstm.Reset(state.params().data(), norm, obs.data());

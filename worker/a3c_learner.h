@@ -16,8 +16,9 @@
 // and the value at its end bootstraps from the state after its last step.
 //
 // Determinism: the action noise is counter-based on (learner index, step),
-// environment seeds follow (run seed, learner index, episode): the same
-// parameters and normaliser give the same rollout, bit for bit.
+// environment seeds follow (run seed, learner index, episode), and so does
+// the terrain curriculum (the learner's own steps): the same parameters and
+// normaliser give the same rollout, bit for bit.
 //
 // Owned by one thread: it owns its walkers.
 #pragma once

@@ -16,14 +16,19 @@ EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& sna
   const env::Observation first = walker_.Reset(env_seed);
   if (stats != nullptr) stats->Add(first.data());
   common::PolicyAction a = policy_.Reset(params, snapshot.normalizer, first.data());
+  bool terminated = false;
   for (;;) {
     const auto r = walker_.Step(env::Action{a[0], a[1], a[2], a[3]});  // tanh: Step cannot fail
     ++out.steps;
     out.ret += (!fall_penalty && r->reward == -100) ? 0.0 : r->reward;
+    terminated = r->terminated;
     if (r->terminated || r->truncated || (step_cap > 0 && out.steps >= step_cap)) break;
     if (stats != nullptr) stats->Add(r->obs.data());
     a = policy_.Act(r->obs.data());
   }
+  out.final_hull_x = walker_.body_states()[0].x;
+  out.end = env::EndOf(terminated, walker_.game_over(), out.final_hull_x);
+  out.obstacle = env::ObstacleAt(walker_.terrain(), out.final_hull_x);
   return out;
 }
 
