@@ -35,11 +35,14 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"lease_ms", [](const common::EsConfig& x) { return x.lease_ms; }},
       {"heartbeat_ms", [](const common::EsConfig& x) { return x.heartbeat_ms; }},
       {"lstm_size", [](const common::EsConfig& x) { return x.lstm_size; }},
+      {"curriculum_generations",
+       [](const common::EsConfig& x) { return x.curriculum_generations; }},
   };
   static const std::map<std::string, D> reals = {
       {"sigma", [](const common::EsConfig& x) { return x.sigma; }},
       {"step_size", [](const common::EsConfig& x) { return x.step_size; }},
       {"l2_coeff", [](const common::EsConfig& x) { return x.l2_coeff; }},
+      {"curriculum_start", [](const common::EsConfig& x) { return x.curriculum_start; }},
   };
   static const std::map<std::string, B> bools = {
       {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},
@@ -70,6 +73,18 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       if (!v || *v != c.hidden[k]) return false;
     }
     return true;
+  }
+  if (key == "obstacles") {  // names, each once, as the mask
+    const toml::array* a = n.as_array();
+    if (a == nullptr) return false;
+    uint32_t mask = 0;
+    for (const auto& e : *a) {
+      const auto name = e.value<std::string>();
+      const auto bit = name ? env::ObstacleBitFromName(*name) : std::nullopt;
+      if (!bit || (mask & *bit)) return false;
+      mask |= *bit;
+    }
+    return mask == c.obstacles;
   }
   return false;  // an unknown key was accepted
 }

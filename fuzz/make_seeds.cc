@@ -44,7 +44,8 @@ class Writer {
   int files_ = 0;
 };
 
-std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
+std::string Header(wire::Kind kind, const std::string& run_id,
+                   uint32_t version = proto::kProtocolVersion) {
   return proto::MakeHeader(kind, run_id, 3, version).SerializeAsString();
 }
 
@@ -155,6 +156,12 @@ void ConfigSeeds(Writer& w) {
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 3;
   w.Put("config", "saved-lstm.toml", app::EsConfigToToml(c));
+  c = common::EsConfig{};
+  c.hardcore = true;
+  c.curriculum_start = 0.25;
+  c.curriculum_generations = 30;
+  c.obstacles = env::kStumpBit | env::kPitBit;
+  w.Put("config", "saved-curriculum.toml", app::EsConfigToToml(c));
 }
 
 // Event files as TensorBoardWriter writes them; the first byte is the
@@ -219,6 +226,12 @@ void A3cSeeds(Writer& w) {
   w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + app::A3cConfigToToml(lstm));
   w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + app::A3cConfigToToml({}));
   w.Put("a3c", "config-small.toml", std::string(1, '\1') + app::A3cConfigToToml(c));
+  common::A3cConfig curriculum = c;
+  curriculum.hardcore = true;
+  curriculum.curriculum_start = 0.5;
+  curriculum.curriculum_steps = 100000;
+  curriculum.obstacles = env::kStairsBit;
+  w.Put("a3c", "config-curriculum.toml", std::string(1, '\1') + app::A3cConfigToToml(curriculum));
   wire::A3cPush push;
   push.set_push_seq(1);
   push.set_version(0);

@@ -292,7 +292,8 @@ TEST(A3cCluster, CurveLetsAllowedLearnersInAndNoOneElse) {
 class Rogue : public testing::RawDealer {
  public:
   using RawDealer::RawDealer;
-  std::string Header(wire::Kind kind, const std::string& run_id, uint32_t version = 1) {
+  std::string Header(wire::Kind kind, const std::string& run_id,
+                     uint32_t version = proto::kProtocolVersion) {
     return proto::MakeHeader(kind, run_id, ++seq_, version).SerializeAsString();
   }
   // Registers as an A3C learner; returns the run id from WELCOME.

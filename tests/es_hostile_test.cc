@@ -28,8 +28,8 @@ const std::vector<std::string> kRun = {
 class Rogue : public testing::RawDealer {
  public:
   using RawDealer::RawDealer;
-  void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = 1,
-            const std::string* run = nullptr) {
+  void Send(wire::Kind kind, const google::protobuf::MessageLite& body,
+            uint32_t version = proto::kProtocolVersion, const std::string* run = nullptr) {
     Raw({proto::MakeHeader(kind, run ? *run : run_id_, 0, version).SerializeAsString(),
          body.SerializeAsString()});
   }
@@ -139,9 +139,11 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   wire::Welcome welcome;
   ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
   const std::string other_run = "not-this-run";
-  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &other_run);  // wrong run
+  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, proto::kProtocolVersion,
+             &other_run);    // wrong run
   Rogue stranger(endpoint);  // knows the run id, never registered
-  stranger.Send(wire::WORK_REQUEST, wire::WorkRequest{}, 1, &rogue.run_id());  // unexpected
+  stranger.Send(wire::WORK_REQUEST, wire::WorkRequest{}, proto::kProtocolVersion,
+                &rogue.run_id());  // unexpected
 
   wire::UnitResult truth;
   ASSERT_NO_FATAL_FAILURE(TakeUnitAndComputeTruth(rogue, welcome, &truth));
@@ -204,12 +206,13 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
     rogue.Raw({h.SerializeAsString(), truth.SerializeAsString(), ""});  // truncated: 3 frames
     rogue.Raw({std::string(4096, '\x08'), truth.SerializeAsString()});  // oversized header
     rogue.Send(wire::UNIT_RESULT, truth, 7);                            // wrong version
-    rogue.Send(wire::UNIT_RESULT, truth, 1, &other_run);                // wrong run
-    rogue.Send(wire::WORK_UNIT, wire::WorkUnit{});                      // unexpected kind
-    stranger.Send(wire::UNIT_RESULT, truth, 1, &rogue.run_id());        // unexpected: unregistered
-    rogue.Send(wire::UNIT_RESULT, poisoned);                            // NaN return
-    rogue.Send(wire::UNIT_RESULT, infinite);                            // infinite statistics
-    rogue.Send(wire::UNIT_RESULT, truth);                               // replayed
+    rogue.Send(wire::UNIT_RESULT, truth, proto::kProtocolVersion, &other_run);  // wrong run
+    rogue.Send(wire::WORK_UNIT, wire::WorkUnit{});                              // unexpected kind
+    stranger.Send(wire::UNIT_RESULT, truth, proto::kProtocolVersion,
+                  &rogue.run_id());           // unexpected: unregistered
+    rogue.Send(wire::UNIT_RESULT, poisoned);  // NaN return
+    rogue.Send(wire::UNIT_RESULT, infinite);  // infinite statistics
+    rogue.Send(wire::UNIT_RESULT, truth);     // replayed
     n->garbage += 3, n->truncated += 2, n->oversized += 1, n->wrong_version += 1;
     n->wrong_run += 1, n->unexpected += 2, n->results += 3;
   }
