@@ -73,19 +73,11 @@ struct A3cConfig {
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
-  if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
-  if (c.policy != PolicyKind::kMlp && c.policy != PolicyKind::kLstm)
-    return bad(std::string("policy must be ") + kPolicyKindChoices);
-  if (c.lstm_size < 1 || c.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
-  if (!(c.curriculum_start >= 0 && c.curriculum_start <= 1))
-    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
-  if (c.curriculum_start < 1 && c.curriculum_steps == 0)
-    return bad("curriculum_start < 1 needs curriculum_steps > 0, the ramp's length");
-  if (c.obstacles == 0 || (c.obstacles & ~env::kAllObstacles) != 0)
-    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
-  if (!c.hardcore && (c.curriculum_start < 1 || c.obstacles != env::kAllObstacles))
-    return bad(
-        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
+  if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
+  if (Status s = ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_steps > 0,
+                                        "curriculum_steps", c.obstacles);
+      !s.ok())
+    return s;
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");

@@ -78,28 +78,49 @@ struct EsConfig {
   int heartbeat_ms = 1000;    // heartbeat interval; a peer silent for 3 is dead
 };
 
+// The memory keys both algorithms' configs share.
+inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) {
+  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (history < 1 || history > 64) return bad("history must be in [1, 64]");
+  if (policy != PolicyKind::kMlp && policy != PolicyKind::kLstm)
+    return bad(std::string("policy must be ") + kPolicyKindChoices);
+  if (lstm_size < 1 || lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
+  return Status::Ok();
+}
+
+// The terrain-curriculum keys both algorithms' configs share; `ramp_key`
+// names the ramp's length (generations for ES, steps for A3C), `has_ramp`
+// whether it is set.
+inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
+                                     const char* ramp_key, uint32_t obstacles) {
+  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (!(start >= 0 && start <= 1))
+    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
+  if (start < 1 && !has_ramp)
+    return bad(std::string("curriculum_start < 1 needs ") + ramp_key + " > 0, the ramp's length");
+  if (obstacles == 0 || (obstacles & ~env::kAllObstacles) != 0)
+    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
+  if (!hardcore && (start < 1 || obstacles != env::kAllObstacles))
+    return bad(
+        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
+  return Status::Ok();
+}
+
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateEsConfig(const EsConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
-  if (c.history < 1 || c.history > 64) return bad("history must be in [1, 64]");
+  if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
-  if (!(c.curriculum_start >= 0 && c.curriculum_start <= 1))
-    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
   if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
-  if (c.curriculum_start < 1 && c.curriculum_generations == 0)
-    return bad("curriculum_start < 1 needs curriculum_generations > 0, the ramp's length");
-  if (c.obstacles == 0 || (c.obstacles & ~env::kAllObstacles) != 0)
-    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
-  if (!c.hardcore && (c.curriculum_start < 1 || c.obstacles != env::kAllObstacles))
-    return bad(
-        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
+  if (Status s =
+          ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_generations > 0,
+                                 "curriculum_generations", c.obstacles);
+      !s.ok())
+    return s;
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
-  if (c.policy != PolicyKind::kMlp && c.policy != PolicyKind::kLstm)
-    return bad(std::string("policy must be ") + kPolicyKindChoices);
-  if (c.lstm_size < 1 || c.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
   if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
     return bad("population must be even and in [2, 1000000] (antithetic pairs)");
   if (c.pairs_per_unit < 1 || c.pairs_per_unit > 1024)

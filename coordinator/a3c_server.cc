@@ -20,6 +20,7 @@
 #include "common/a3c_shape.h"
 #include "common/clock.h"
 #include "common/normalizer.h"
+#include "common/policy_network.h"
 #include "coordinator/a3c_checkpoint.h"
 #include "coordinator/param_server.h"
 #include "coordinator/run_files.h"
@@ -162,11 +163,14 @@ void Server::SendTo(const std::string& identity, wire::Kind kind,
 Status Server::WarmStart(const std::string& path) {
   auto init = LoadA3cCheckpoint(path);
   if (!init.ok()) return init.status();
-  const common::ActorCritic theirs(common::A3cShape(init->config));
-  if (theirs.num_params() != model_.num_params() || init->config.hidden != config_.hidden) {
-    return Status::Error("its network has " + std::to_string(theirs.num_params()) +
-                         " parameters, this run's " + std::to_string(model_.num_params()) +
-                         "; warm-start from a run with the same model keys (hidden)");
+  // The same model keys give the same networks (A3cShape), so the
+  // parameters fit; the description names every key that shapes them.
+  const std::string theirs = common::DescribePolicy(common::PolicyConfigOf(init->config));
+  const std::string ours = common::DescribePolicy(common::PolicyConfigOf(config_));
+  if (theirs != ours) {
+    return Status::Error("its policy is " + theirs + ", this run's " + ours +
+                         "; warm-start from a run with the same model keys (history, policy, "
+                         "lstm_size, hidden)");
   }
   const auto& p = init->message.params();
   ps_ = ParamServer({p.begin(), p.end()}, RulesOf(config_));

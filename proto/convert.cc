@@ -17,6 +17,24 @@ void SetCurriculum(double start, uint32_t obstacles, Msg* out) {
   out->set_obstacles(obstacles == env::kAllObstacles ? 0 : obstacles);
 }
 
+wire::PolicyKind PolicyToWire(common::PolicyKind kind) {
+  return kind == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP;
+}
+
+// The wire's policy enum is open: any number may arrive.
+StatusOr<common::PolicyKind> PolicyFromWire(int kind) {
+  switch (kind) {
+    case wire::POLICY_MLP:
+      return common::PolicyKind::kMlp;
+    case wire::POLICY_LSTM:
+      return common::PolicyKind::kLstm;
+    default:
+      return Status::Error("config: policy " + std::to_string(kind) + " is unknown (" +
+                           common::kPolicyKindChoices +
+                           " are); the peer or file is from a newer strider: upgrade this one");
+  }
+}
+
 }  // namespace
 
 void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
@@ -39,7 +57,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
   out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
-  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
+  out->set_policy(PolicyToWire(c.policy));
   out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
@@ -69,18 +87,9 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.checkpoint_every = i(m.checkpoint_every());
   c.lease_ms = i(m.lease_ms());
   c.heartbeat_ms = i(m.heartbeat_ms());
-  switch (m.policy()) {  // an open enum: any number may arrive
-    case wire::POLICY_MLP:
-      c.policy = common::PolicyKind::kMlp;
-      break;
-    case wire::POLICY_LSTM:
-      c.policy = common::PolicyKind::kLstm;
-      break;
-    default:
-      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
-                           common::kPolicyKindChoices +
-                           " are); the peer or file is from a newer strider: upgrade this one");
-  }
+  auto policy = PolicyFromWire(m.policy());
+  if (!policy.ok()) return policy.status();
+  c.policy = *policy;
   // Older writers sent no lstm_size: theirs are MLP configs, and the field is
   // then unused; an LSTM config must carry it.
   if (m.lstm_size() != 0 || c.policy == common::PolicyKind::kLstm) c.lstm_size = i(m.lstm_size());
@@ -129,7 +138,7 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   // before these fields existed.
   const common::A3cConfig defaults;
   out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
-  out->set_policy(c.policy == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP);
+  out->set_policy(PolicyToWire(c.policy));
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_steps(c.curriculum_steps);
@@ -166,18 +175,9 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.checkpoint_every_s = i(m.checkpoint_every_s());
   c.heartbeat_ms = i(m.heartbeat_ms());
   if (m.history() != 0) c.history = i(m.history());
-  switch (m.policy()) {  // an open enum: any number may arrive
-    case wire::POLICY_MLP:
-      c.policy = common::PolicyKind::kMlp;
-      break;
-    case wire::POLICY_LSTM:
-      c.policy = common::PolicyKind::kLstm;
-      break;
-    default:
-      return Status::Error("config: policy " + std::to_string(m.policy()) + " is unknown (" +
-                           common::kPolicyKindChoices +
-                           " are); the peer or file is from a newer strider");
-  }
+  auto policy = PolicyFromWire(m.policy());
+  if (!policy.ok()) return policy.status();
+  c.policy = *policy;
   if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_steps = m.curriculum_steps();
