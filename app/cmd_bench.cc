@@ -11,6 +11,7 @@
 #include "app/local_workers.h"
 #include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
+#include "bench/hoard_bench.h"
 #include "bench/load_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
@@ -159,6 +160,41 @@ int RunLoad(bench::LoadBenchOptions o) {
   return r->problems.empty() ? 0 : 1;
 }
 
+// `strider bench load --hoarders N`: hoarding peers beside honest workers.
+int RunHoard(bench::HoardBenchOptions o) {
+  o.strider_binary = std::filesystem::read_symlink("/proc/self/exe").string();
+  const auto r = bench::RunHoardBench(o);
+  if (!r.ok()) {
+    std::fprintf(stderr, "strider bench load: %s\n", r.status().message().c_str());
+    return 1;
+  }
+  std::printf(
+      "hoarders: %d simulated peers that ask for %d units each and never answer, registered "
+      "before %d honest worker process(es); population %d, %d generations, seed %llu; %d "
+      "repetition(s), clean and hoarded alternating\n",
+      o.hoarders, o.units_each, o.honest_workers, o.population, o.generations,
+      static_cast<unsigned long long>(o.seed), o.repetitions);
+  for (size_t k = 0; k < r->hoarded.size(); ++k) {
+    const bench::HoardRun& c = r->clean[k];
+    const bench::HoardRun& h = r->hoarded[k];
+    std::printf(
+        "  rep %zu: clean %.2f s, %.1f MB | hoarded %.2f s (%.2fx), %.1f MB; %d hoarders got %llu "
+        "unit(s), %llu miss(es), %d left with no room\n",
+        k + 1, c.seconds, static_cast<double>(c.peak_rss_kb) / 1024, h.seconds,
+        h.seconds / std::max(c.seconds, 1e-9), static_cast<double>(h.peak_rss_kb) / 1024,
+        h.hoarders_registered, static_cast<unsigned long long>(h.units_to_hoarders),
+        static_cast<unsigned long long>(h.misses), h.no_room);
+  }
+  std::printf(
+      "  median: clean %.2f s, hoarded %.2f s (%.2fx the clean run); coordinator peak RSS "
+      "clean %.1f MB, hoarded %.1f MB; final parameters %s\n",
+      r->clean_seconds, r->hoarded_seconds, r->hoarded_seconds / std::max(r->clean_seconds, 1e-9),
+      r->clean_rss_mb, r->hoarded_rss_mb,
+      r->identical ? "bit-identical to the clean run's" : "DIFFERENT");
+  for (const std::string& p : r->problems) std::printf("  PROBLEM: %s\n", p.c_str());
+  return r->problems.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 void RegisterBench(CLI::App& app) {
@@ -222,7 +258,35 @@ void RegisterBench(CLI::App& app) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   load->add_option("--out", lopts->run_dir, "Run folder")->capture_default_str();
-  load->callback([lopts] { ExitCode() = RunLoad(*lopts); });
+  // --hoarders N: the hoarding benchmark instead (bench/hoard_bench.h), with
+  // its own defaults for --population (128) and --generations (20).
+  auto hopts = std::make_shared<bench::HoardBenchOptions>();
+  load->add_option("--hoarders", hopts->hoarders,
+                   "Instead: this many peers that take work and never answer, beside "
+                   "--honest-workers real workers, against a clean run")
+      ->check(CLI::Range(1, 100000));
+  load->add_option("--units-each", hopts->units_each, "Hoarders: units each one asks for")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  load->add_option("--honest-workers", hopts->honest_workers, "Hoarders: real worker processes")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  load->add_option("--repetitions", hopts->repetitions,
+                   "Hoarders: clean and hoarded runs each; medians are reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  load->callback([lopts, hopts, load] {
+    if (load->count("--hoarders") == 0) {
+      ExitCode() = RunLoad(*lopts);
+      return;
+    }
+    bench::HoardBenchOptions h = *hopts;
+    h.threads = lopts->threads;
+    if (load->count("--population") > 0) h.population = lopts->population;
+    if (load->count("--generations") > 0) h.generations = lopts->generations;
+    if (load->count("--out") > 0) h.run_dir = lopts->run_dir;
+    ExitCode() = RunHoard(h);
+  });
 }
 
 }  // namespace strider::app

@@ -1,5 +1,6 @@
 # strider_bench: the measurement code behind `strider bench ...`.
-add_library(strider_bench env_bench.cc cluster_bench.cc load_bench.cc a3c_bench.cc local_a3c.cc)
+add_library(strider_bench env_bench.cc cluster_bench.cc child_process.cc load_bench.cc hoard_bench.cc
+            a3c_bench.cc local_a3c.cc)
 target_include_directories(strider_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_worker strider_proto
                       nlohmann_json::nlohmann_json)

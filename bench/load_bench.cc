@@ -1,11 +1,7 @@
 #include "bench/load_bench.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "bench/child_process.h"
 #include "bench/median.h"
 #include "common/es_seeds.h"
 #include "common/mlp.h"
@@ -25,18 +22,13 @@
 #include "proto/codec.h"
 #include "proto/transport.h"
 
-extern char** environ;
-
 namespace strider::bench {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-int64_t NowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
-      .count();
-}
+int64_t NowMs() { return SteadyMs(); }
 
 // What the simulated workers of one thread counted.
 struct SimCounts {
@@ -182,28 +174,6 @@ void ServeSims(const std::string& endpoint, int first, int step, int total,
   }
 }
 
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> a = args;
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, a[0].c_str(), &fa, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
-}
-
-std::string ReadTrimmed(const std::string& path) {
-  std::ifstream in(path);
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
-}
-
 // The coordinator's rows: medians, totals, and what was dropped.
 void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
   std::ifstream in(run_dir + "/metrics.jsonl");
@@ -281,20 +251,13 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
                            o.run_dir, "--config", toml, "--quiet"},
                           o.run_dir + "/coordinator.log");
   if (pid <= 0) return Status::Error("cannot start " + o.strider_binary);
-  std::string endpoint;
   const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
-  while (endpoint.empty() && NowMs() < deadline) {
-    if (waitpid(pid, nullptr, WNOHANG) == pid) {
-      return Status::Error("the coordinator exited at start; see " + o.run_dir +
-                           "/coordinator.log");
-    }
-    endpoint = ReadTrimmed(o.run_dir + "/endpoint");
-    if (endpoint.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  const std::string endpoint = WaitForEndpoint(o.run_dir + "/endpoint", pid, deadline);
   if (endpoint.empty()) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
-    return Status::Error("the coordinator wrote no endpoint");
+    return Status::Error("the coordinator wrote no endpoint or exited at start; see " + o.run_dir +
+                         "/coordinator.log");
   }
 
   std::atomic<bool> stop{false};
@@ -305,20 +268,13 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
     pool.emplace_back(ServeSims, endpoint, t, threads, o.workers, std::cref(stop), &counts[t]);
   }
   // Waits for the coordinator with its resource usage (peak RSS).
-  int status = 0;
-  struct rusage ru {};
-  pid_t got = 0;
-  while ((got = wait4(pid, &status, WNOHANG, &ru)) == 0 && NowMs() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (got != pid) {
-    kill(pid, SIGKILL);
-    wait4(pid, &status, 0, &ru);
+  const ChildExit exit = WaitChild(pid, deadline);
+  if (exit.timed_out) {
     r.problems.push_back("the coordinator did not finish within " +
                          std::to_string(o.timeout_seconds) + " s");
   }
-  r.coordinator_exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.peak_rss_kb = ru.ru_maxrss;
+  r.coordinator_exit = exit.code;
+  r.peak_rss_kb = exit.peak_rss_kb;
   // Simulated workers leave on their BYE; give stragglers a moment.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   stop.store(true);

@@ -4,6 +4,7 @@ add_library(strider_coordinator
   a3c_checkpoint.cc
   es_state.cc
   param_server.cc
+  peer_standing.cc
   run_files.cc
   tensorboard_reader.cc
   tensorboard_writer.cc

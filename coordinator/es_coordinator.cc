@@ -12,6 +12,7 @@
 
 #include "common/clock.h"
 #include "coordinator/es_state.h"
+#include "coordinator/peer_standing.h"
 #include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
@@ -31,10 +32,12 @@ using common::NowMs;
 
 struct WorkerInfo {
   std::string name;
+  std::string key;  // its CURVE public key (Z85), if any
   int64_t last_seen_ms = 0;
   int64_t last_sent_ms = 0;
   int64_t generation_sent = -1;  // the generation whose data it holds
   int wants = 0;                 // outstanding work requests
+  PeerStanding standing;         // kept when it says HELLO again
 };
 
 class Coordinator {
@@ -51,6 +54,10 @@ class Coordinator {
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
   void ServeWaiting();
+  void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
+  void Miss(const std::string& identity, const char* why);
+  void JudgeSlackers();
+  nlohmann::ordered_json PeersJson() const;
   void FinishGeneration();
   void Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
@@ -76,7 +83,10 @@ class Coordinator {
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
-  uint64_t late_backup_results_ = 0;       // slower copies of backed-up units, dropped as expected
+  uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
+  uint64_t misses_ = 0;               // peers' misses (lease ran out, slacked), this session
+  uint64_t cut_off_ = 0;              // misses that left a peer with no room, this session
+  uint64_t logged_misses_ = 0;
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
@@ -182,7 +192,10 @@ void Coordinator::Handle(proto::RawMessage& m) {
                             /*fatal=*/true);
     }
     WorkerInfo& w = workers_[m.identity];
+    const PeerStanding standing = w.standing;  // saying HELLO again wipes no record
     w = WorkerInfo{};
+    w.standing = standing;
+    w.key = m.peer_key;
     w.name = hello.worker_name().substr(0, 128);
     w.last_seen_ms = NowMs();
     spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
@@ -221,8 +234,10 @@ void Coordinator::Handle(proto::RawMessage& m) {
 }
 
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
-  if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id())) {
+  WorkerInfo& w = workers_[identity];
+  if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
     ++late_backup_results_;  // the slower copy of a backed-up unit: expected
+    w.standing.Alive();
     return;
   }
   if (r.generation() != scheduler_.generation()) {
@@ -234,25 +249,74 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
     return Reject(proto::Reject::kInvalid, identity,
                   "unit id " + std::to_string(r.unit_id()) + " does not exist");
   }
+  if (scheduler_.Check(r.generation(), r.unit_id(), identity) == Completion::kNotHolder) {
+    return Reject(proto::Reject::kNotLeased, identity,
+                  "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
+                      ", which was not given it");
+  }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
   if (auto err = state_.ValidateResult(unit, r))
     return Reject(proto::Reject::kInvalid, identity, *err);
-  switch (scheduler_.Complete(r.generation(), r.unit_id())) {
+  switch (scheduler_.Complete(r.generation(), r.unit_id(), identity)) {
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
       ++late_backup_results_;
+      w.standing.Alive();
       return;
     case Completion::kDuplicate:
+      w.standing.Alive();
       return Reject(proto::Reject::kDuplicate, identity,
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
     case Completion::kStale:
     case Completion::kUnknownUnit:
+    case Completion::kNotHolder:
       return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
   }
+  w.standing.Accepted();
   state_.StoreResult(unit, r);
   for (const auto& o : r.outcomes()) env_steps_ += o.steps();
   episodes_ += static_cast<uint64_t>(r.outcomes_size());
+}
+
+// A peer held work and did not answer: it is given less, then nothing.
+void Coordinator::Miss(const std::string& identity, const char* why) {
+  auto it = workers_.find(identity);
+  if (it == workers_.end()) return;
+  WorkerInfo& w = it->second;
+  ++misses_;
+  const bool cut = w.standing.Miss();
+  if (cut) ++cut_off_;
+  // The first few, then every 100th: a thousand hoarders must not flood the log.
+  if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
+    spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
+                 w.key, why,
+                 cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
+                 misses_);
+  }
+}
+
+void Coordinator::JudgeSlackers() {
+  for (const std::string& identity : scheduler_.Slackers()) {
+    Miss(identity, "took units and returned nothing while the others did the generation");
+  }
+}
+
+nlohmann::ordered_json Coordinator::PeersJson() const {
+  int trusted = 0, probation = 0, no_room = 0, banned = 0;
+  for (const auto& [identity, w] : workers_) {
+    if (w.standing.banned()) {
+      ++banned;
+    } else if (w.standing.room() == 0) {
+      ++no_room;
+    } else if (w.standing.trusted()) {
+      ++trusted;
+    } else {
+      ++probation;
+    }
+  }
+  return {{"trusted", trusted}, {"probation", probation}, {"no_room", no_room},
+          {"banned", banned},   {"misses", misses_},      {"cut_off", cut_off_}};
 }
 
 void Coordinator::Tick() {
@@ -269,30 +333,57 @@ void Coordinator::Tick() {
     if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
     ++it;
   }
-  if (const int n = scheduler_.ExpireLeases(now); n > 0) {
+  std::vector<std::string> expired;
+  if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
+  for (const std::string& identity : expired) Miss(identity, "let a lease run out");
   socket_.LogAuthFailures(now);
 }
 
+// Every waiting peer that has room gets units, one per peer per round, trusted
+// peers first; probation peers get pending units only, or, while no trusted
+// peer is connected, copies of units no trusted peer holds (unit_scheduler.h).
 void Coordinator::ServeWaiting() {
-  for (auto& [identity, w] : workers_) {
-    while (w.wants > 0) {
-      const UnitSpec* unit = scheduler_.Assign(identity, NowMs(), options_.config.lease_ms);
-      if (unit == nullptr) return;
-      wire::WorkUnit msg;
-      msg.set_generation(scheduler_.generation());
-      msg.set_unit_id(unit->id);
-      msg.set_kind(unit->kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
-      msg.mutable_items()->Assign(unit->items.begin(), unit->items.end());
-      if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
-        state_.FillGenerationData(msg.mutable_data());
-        w.generation_sent = static_cast<int64_t>(scheduler_.generation());
+  bool any_trusted = false;
+  for (const auto& [identity, w] : workers_) any_trusted = any_trusted || w.standing.trusted();
+  for (const bool trusted : {true, false}) {
+    const Standing standing = trusted       ? Standing::kTrusted
+                              : any_trusted ? Standing::kProbation
+                                            : Standing::kProbationAlone;
+    std::vector<std::pair<const std::string*, WorkerInfo*>> waiting;
+    for (auto& [identity, w] : workers_) {
+      if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
+        waiting.emplace_back(&identity, &w);
       }
-      --w.wants;
-      SendTo(identity, wire::WORK_UNIT, msg);
+    }
+    while (!waiting.empty()) {
+      size_t kept = 0;
+      for (auto& [identity, w] : waiting) {
+        if (w->wants == 0 || scheduler_.Held(*identity) >= w->standing.room()) continue;
+        const UnitSpec* unit =
+            scheduler_.Assign(*identity, NowMs(), options_.config.lease_ms, standing);
+        if (unit == nullptr) continue;
+        SendUnit(*identity, *w, *unit);
+        waiting[kept++] = {identity, w};
+      }
+      waiting.resize(kept);
     }
   }
+}
+
+void Coordinator::SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit) {
+  wire::WorkUnit msg;
+  msg.set_generation(scheduler_.generation());
+  msg.set_unit_id(unit.id);
+  msg.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+  msg.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
+    state_.FillGenerationData(msg.mutable_data());
+    w.generation_sent = static_cast<int64_t>(scheduler_.generation());
+  }
+  --w.wants;
+  SendTo(identity, wire::WORK_UNIT, msg);
 }
 
 wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
@@ -330,6 +421,7 @@ void Coordinator::SaveBest(const GenerationStats& s) {
 }
 
 void Coordinator::FinishGeneration() {
+  JudgeSlackers();
   if (state_.evaluates_this_generation()) {  // kept in case the evaluation is a new best
     evaluated_params_ = state_.params();
     evaluated_obs_totals_ = state_.obs_totals();
@@ -370,6 +462,7 @@ void Coordinator::FinishGeneration() {
   j["elapsed_seconds"] = elapsed;
   j["rejected"] = socket_.RejectsJson();
   j["auth"] = socket_.AuthJson();
+  j["peers"] = PeersJson();
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     spdlog::error("metrics: {}", st.message());
   }

@@ -1,50 +1,130 @@
 #include "coordinator/unit_scheduler.h"
 
+#include <algorithm>
+
 namespace strider::coordinator {
 
 void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> units) {
-  previous_backed_up_.assign(slots_.size(), false);
-  for (size_t id = 0; id < slots_.size(); ++id) previous_backed_up_[id] = slots_[id].backed_up;
-  if (generation != generation_ + 1) previous_backed_up_.clear();
+  previous_copied_.assign(slots_.size(), {});
+  for (size_t id = 0; id < slots_.size(); ++id) {
+    if (!slots_[id].backed_up) continue;
+    for (const Copy& c : slots_[id].copies) previous_copied_[id].push_back(c.worker);
+  }
+  if (generation != generation_ + 1) previous_copied_.clear();
   generation_ = generation;
   units_ = std::move(units);
   slots_.assign(units_.size(), Slot{});
   pending_.clear();
   for (uint64_t id = 0; id < units_.size(); ++id) pending_.push_back(id);
+  load_.clear();
   completed_ = 0;
   reassigned_ = 0;
   backups_ = 0;
 }
 
-const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms, int64_t lease_ms) {
+void UnitScheduler::RequireTwoResults(uint64_t unit_id) {
+  if (unit_id < slots_.size()) slots_[unit_id].needed = 2;
+}
+
+bool UnitScheduler::HasCopy(const Slot& s, const std::string& worker) const {
+  return std::any_of(s.copies.begin(), s.copies.end(),
+                     [&](const Copy& c) { return c.worker == worker; });
+}
+
+const UnitSpec* UnitScheduler::Give(uint64_t id, const std::string& worker, int64_t now_ms,
+                                    int64_t lease_ms, bool trusted) {
+  Slot& s = slots_[id];
+  const bool live_copy = std::any_of(s.copies.begin(), s.copies.end(),
+                                     [](const Copy& c) { return c.state == CopyState::kLive; });
+  if (s.state != State::kPending) {
+    ++backups_;  // an extra copy of a unit someone else has
+    if (live_copy) s.backed_up = true;
+  }
+  s.state = State::kLeased;
+  s.copies.push_back(Copy{worker, now_ms + lease_ms, trusted, CopyState::kLive});
+  Load& l = load_[worker];
+  ++l.live;
+  if (l.unanswered_since < 0) l.unanswered_since = static_cast<int64_t>(completed_);
+  return &units_[id];
+}
+
+const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms, int64_t lease_ms,
+                                      Standing standing) {
+  const bool trusted = standing == Standing::kTrusted;
   while (!pending_.empty()) {
     const uint64_t id = pending_.front();
     pending_.pop_front();
-    Slot& s = slots_[id];
-    if (s.state != State::kPending) continue;  // completed while queued
-    s.state = State::kLeased;
-    s.worker = worker;
-    s.deadline_ms = now_ms + lease_ms;
-    return &units_[id];
+    if (slots_[id].state != State::kPending) continue;  // completed or covered while queued
+    return Give(id, worker, now_ms, lease_ms, trusted);
   }
-  return AssignBackup(worker);
+  if (standing == Standing::kProbation) return nullptr;
+  if (const UnitSpec* u = AssignWanting(worker, now_ms, lease_ms, trusted)) return u;
+  return trusted ? AssignBackup(worker, now_ms, lease_ms) : nullptr;
 }
 
-const UnitSpec* UnitScheduler::AssignBackup(const std::string& worker) {
-  const Slot* oldest = nullptr;
-  uint64_t oldest_id = 0;
-  for (uint64_t id = 0; id < slots_.size(); ++id) {
+// A leased unit short of trusted copies (one, or two when verified), the one
+// with the fewest copies first.
+const UnitSpec* UnitScheduler::AssignWanting(const std::string& worker, int64_t now_ms,
+                                             int64_t lease_ms, bool trusted) {
+  size_t best = slots_.size();
+  for (size_t id = 0; id < slots_.size(); ++id) {
     const Slot& s = slots_[id];
-    if (s.state != State::kLeased || s.backed_up || s.worker == worker) continue;
-    if (oldest == nullptr || s.deadline_ms < oldest->deadline_ms) {
-      oldest = &s;
-      oldest_id = id;
+    if (s.state != State::kLeased || HasCopy(s, worker)) continue;
+    int covered = 0;
+    for (const Copy& c : s.copies) covered += c.trusted && c.state != CopyState::kLost;
+    if (covered >= s.needed) continue;
+    if (best == slots_.size() || s.copies.size() < slots_[best].copies.size()) best = id;
+  }
+  if (best == slots_.size()) return nullptr;
+  return Give(best, worker, now_ms, lease_ms, trusted);
+}
+
+const UnitSpec* UnitScheduler::AssignBackup(const std::string& worker, int64_t now_ms,
+                                            int64_t lease_ms) {
+  size_t oldest = slots_.size();
+  int64_t oldest_deadline = 0;
+  for (size_t id = 0; id < slots_.size(); ++id) {
+    const Slot& s = slots_[id];
+    if (s.state != State::kLeased || s.backed_up || HasCopy(s, worker)) continue;
+    for (const Copy& c : s.copies) {
+      if (c.state != CopyState::kLive) continue;
+      if (oldest == slots_.size() || c.deadline_ms < oldest_deadline) {
+        oldest = id;
+        oldest_deadline = c.deadline_ms;
+      }
     }
   }
-  if (oldest == nullptr) return nullptr;
-  slots_[oldest_id].backed_up = true;
-  ++backups_;
-  return &units_[oldest_id];
+  if (oldest == slots_.size()) return nullptr;
+  return Give(oldest, worker, now_ms, lease_ms, true);
+}
+
+Completion UnitScheduler::Check(uint64_t generation, uint64_t unit_id,
+                                const std::string& worker) const {
+  if (generation != generation_) return Completion::kStale;
+  if (unit_id >= slots_.size()) return Completion::kUnknownUnit;
+  const Slot& s = slots_[unit_id];
+  if (!HasCopy(s, worker)) return Completion::kNotHolder;
+  if (s.state == State::kDone) {
+    return s.backed_up ? Completion::kBackupDuplicate : Completion::kDuplicate;
+  }
+  return Completion::kAccepted;
+}
+
+void UnitScheduler::Answered(const std::string& worker) {
+  Load& l = load_[worker];
+  l.unanswered_since = l.live > 0 ? static_cast<int64_t>(completed_) : -1;
+}
+
+void UnitScheduler::Returned(uint64_t unit_id, const std::string& worker) {
+  if (unit_id >= slots_.size()) return;
+  for (Copy& c : slots_[unit_id].copies) {
+    if (c.worker == worker && c.state == CopyState::kLive) {
+      c.state = CopyState::kReturned;
+      --load_[worker].live;
+      break;
+    }
+  }
+  Answered(worker);
 }
 
 Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
@@ -55,43 +135,131 @@ Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
     return s.backed_up ? Completion::kBackupDuplicate : Completion::kDuplicate;
   }
   s.state = State::kDone;
-  s.worker.clear();
   ++completed_;
   return Completion::kAccepted;
 }
 
-void UnitScheduler::Requeue(uint64_t id) {
-  slots_[id].state = State::kPending;
-  slots_[id].worker.clear();
+Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id,
+                                   const std::string& worker) {
+  const Completion c = Check(generation, unit_id, worker);
+  if (c == Completion::kAccepted || c == Completion::kDuplicate ||
+      c == Completion::kBackupDuplicate) {
+    Returned(unit_id, worker);
+  }
+  if (c == Completion::kAccepted) Complete(generation, unit_id);
+  return c;
+}
+
+void UnitScheduler::Hold(uint64_t unit_id) {
+  if (unit_id < slots_.size() && slots_[unit_id].state != State::kDone) {
+    slots_[unit_id].state = State::kHeld;
+  }
+}
+
+void UnitScheduler::Reopen(uint64_t unit_id) {
+  if (unit_id >= slots_.size() || slots_[unit_id].state != State::kDone) return;
+  --completed_;
+  slots_[unit_id].state = State::kLeased;
+  RequeueIfUncovered(unit_id);
+}
+
+void UnitScheduler::Lose(Copy& c) {
+  if (c.state == CopyState::kLive) --load_[c.worker].live;
+  c.state = CopyState::kLost;
+}
+
+// A leased unit with no live copy and no result in hand goes back to pending.
+void UnitScheduler::RequeueIfUncovered(uint64_t id) {
+  Slot& s = slots_[id];
+  if (s.state != State::kLeased) return;
+  for (const Copy& c : s.copies) {
+    if (c.state != CopyState::kLost) return;
+  }
+  s.state = State::kPending;
   pending_.push_front(id);
   ++reassigned_;
 }
 
+bool UnitScheduler::BackedUpInPreviousGeneration(uint64_t generation, uint64_t unit_id,
+                                                 const std::string& worker) const {
+  if (generation + 1 != generation_ || unit_id >= previous_copied_.size()) return false;
+  const auto& w = previous_copied_[unit_id];
+  return std::find(w.begin(), w.end(), worker) != w.end();
+}
+
 bool UnitScheduler::BackedUpInPreviousGeneration(uint64_t generation, uint64_t unit_id) const {
-  return generation + 1 == generation_ && unit_id < previous_backed_up_.size() &&
-         previous_backed_up_[unit_id];
+  return generation + 1 == generation_ && unit_id < previous_copied_.size() &&
+         !previous_copied_[unit_id].empty();
 }
 
 int UnitScheduler::ReleaseWorker(const std::string& worker) {
   int n = 0;
   for (uint64_t id = slots_.size(); id-- > 0;) {
-    if (slots_[id].state == State::kLeased && slots_[id].worker == worker) {
-      Requeue(id);
-      ++n;
+    Slot& s = slots_[id];
+    bool lost = false;
+    for (Copy& c : s.copies) {
+      if (c.worker == worker && c.state == CopyState::kLive) {
+        Lose(c);
+        lost = true;
+      }
     }
+    if (!lost) continue;
+    const int before = reassigned_;
+    RequeueIfUncovered(id);
+    n += reassigned_ - before;
   }
   return n;
 }
 
-int UnitScheduler::ExpireLeases(int64_t now_ms) {
+int UnitScheduler::Disown(const std::string& worker) {
+  const int n = ReleaseWorker(worker);
+  int requeued = 0;
+  for (uint64_t id = slots_.size(); id-- > 0;) {
+    Slot& s = slots_[id];
+    const auto end = std::remove_if(s.copies.begin(), s.copies.end(),
+                                    [&](const Copy& c) { return c.worker == worker; });
+    if (end == s.copies.end()) continue;
+    s.copies.erase(end, s.copies.end());
+    const int before = reassigned_;
+    RequeueIfUncovered(id);
+    requeued += reassigned_ - before;
+  }
+  load_.erase(worker);
+  return n + requeued;
+}
+
+int UnitScheduler::ExpireLeases(int64_t now_ms, std::vector<std::string>* whose) {
   int n = 0;
   for (uint64_t id = slots_.size(); id-- > 0;) {
-    if (slots_[id].state == State::kLeased && slots_[id].deadline_ms <= now_ms) {
-      Requeue(id);
-      ++n;
+    Slot& s = slots_[id];
+    bool lost = false;
+    for (Copy& c : s.copies) {
+      if (c.state == CopyState::kLive && c.deadline_ms <= now_ms) {
+        if (whose != nullptr) whose->push_back(c.worker);
+        Lose(c);
+        lost = true;
+      }
     }
+    if (!lost) continue;
+    const int before = reassigned_;
+    RequeueIfUncovered(id);
+    n += reassigned_ - before;
   }
   return n;
+}
+
+std::vector<std::string> UnitScheduler::Slackers() const {
+  std::vector<std::string> out;
+  const auto n = static_cast<int64_t>(units_.size());
+  for (const auto& [worker, l] : load_) {
+    if (l.unanswered_since >= 0 && 2 * (n - l.unanswered_since) >= n) out.push_back(worker);
+  }
+  return out;
+}
+
+int UnitScheduler::Held(const std::string& worker) const {
+  auto it = load_.find(worker);
+  return it == load_.end() ? 0 : it->second.live;
 }
 
 }  // namespace strider::coordinator

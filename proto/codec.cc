@@ -22,6 +22,8 @@ const char* RejectName(Reject r) {
       return "duplicate";
     case Reject::kStale:
       return "stale";
+    case Reject::kNotLeased:
+      return "not_leased";
     case Reject::kCount:
       break;
   }

@@ -32,6 +32,7 @@ enum class Reject : int {
   kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
   kDuplicate,     // a result for a unit that is already complete
   kStale,         // a result for an older generation
+  kNotLeased,     // a result for a unit that was never given to its sender
   kCount
 };
 const char* RejectName(Reject r);

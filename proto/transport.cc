@@ -63,6 +63,10 @@ RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out) {
   if (router && !frames.empty()) out->identity = frames[0].to_string();
   if (frames.size() != want) return RecvStatus::kBadFrames;
   const size_t h = router ? 1 : 0;
+  if (router) {
+    // zmq_msg_gets: NULL (EINVAL) when the connection carries no ZAP user id.
+    if (const char* key = zmq_msg_gets(frames[h].handle(), "User-Id")) out->peer_key = key;
+  }
   out->header = frames[h].to_string();
   out->body = frames[h + 1].to_string();
   return RecvStatus::kOk;

@@ -19,6 +19,9 @@ struct RawMessage {
   std::string header;
   std::string body;
   size_t bytes = 0;  // all frames
+  // ROUTER with CURVE: the sender's public key (Z85) as the ZAP handler
+  // allowed it; empty without CURVE.
+  std::string peer_key;
 };
 
 enum class RecvStatus { kNone, kOk, kBadFrames };

@@ -11,113 +11,27 @@
 #include "proto/convert.h"
 #include "proto/transport.h"
 #include "tests/es_params.h"
+#include "tests/es_run.h"
 #include "tests/process.h"
-#include "tests/raw_dealer.h"
+#include "tests/rogue_client.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::AwaitFirstRow;
 using testing::FreshDir;
+using testing::LastRow;
 using testing::Process;
+using testing::Register;
+using testing::Rogue;
+using testing::StartCoordinator;
+using testing::TakeUnitAndComputeTruth;
+using testing::TrainClean;
 
 const std::vector<std::string> kRun = {
     "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};
-
-class Rogue : public testing::RawDealer {
- public:
-  using RawDealer::RawDealer;
-  void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = 1,
-            const std::string* run = nullptr) {
-    Raw({proto::MakeHeader(kind, run ? *run : run_id_, 0, version).SerializeAsString(),
-         body.SerializeAsString()});
-  }
-  // Waits for a message of `kind`, answering nothing; false on timeout.
-  bool Expect(wire::Kind kind, std::string* body, std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-      if (!proto::PollIn(item, 20)) continue;
-      proto::RawMessage m;
-      while (proto::Receive(socket_, false, &m) == proto::RecvStatus::kOk) {
-        wire::Header h;
-        h.ParseFromString(m.header);
-        if (h.kind() == wire::WELCOME) run_id_ = h.run_id();
-        if (h.kind() == kind) {
-          *body = m.body;
-          return true;
-        }
-        m = proto::RawMessage{};
-      }
-    }
-    return false;
-  }
-  const std::string& run_id() const { return run_id_; }
-
- private:
-  std::string run_id_;
-};
-
-// The undisturbed run of `flags`, with one worker, into `dir`.
-void TrainClean(const std::string& dir, const std::vector<std::string>& flags) {
-  Process p(testing::With({"train", "--workers", "1", "--out", dir}, flags), dir + "/log");
-  ASSERT_EQ(p.Wait(120s), 0);
-}
-
-// A coordinator of `flags` on a loopback port, into `dir`; *endpoint is where
-// it listens (empty if it did not say within 10 s).
-std::unique_ptr<Process> StartCoordinator(const std::string& dir,
-                                          const std::vector<std::string>& flags,
-                                          std::string* endpoint) {
-  auto p = std::make_unique<Process>(
-      testing::With({"coordinator", "--bind", "tcp://127.0.0.1:*", "--out", dir}, flags),
-      dir + "/coordinator.log");
-  *endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
-  return p;
-}
-
-// Registers the rogue as a worker (HELLO, WELCOME).
-void Register(Rogue& rogue, wire::Welcome* welcome, std::chrono::milliseconds timeout = 10s) {
-  wire::Hello hello;
-  hello.set_worker_name("rogue");
-  rogue.Send(wire::HELLO, hello);
-  std::string body;
-  ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, timeout));
-  ASSERT_TRUE(welcome->ParseFromString(body));
-}
-
-// Takes one real unit and computes its true result, to replay it.
-void TakeUnitAndComputeTruth(Rogue& rogue, const wire::Welcome& welcome, wire::UnitResult* truth) {
-  rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
-  std::string body;
-  ASSERT_TRUE(rogue.Expect(wire::WORK_UNIT, &body, 10s));
-  wire::WorkUnit unit;
-  ASSERT_TRUE(unit.ParseFromString(body));
-  ASSERT_TRUE(unit.has_data());
-  const auto config = proto::FromWire(welcome.config());
-  ASSERT_TRUE(config.ok());
-  worker::UnitEvaluator evaluator(*config);
-  *truth = evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
-}
-
-// Waits (up to 60 s) for the run's first metrics row, looking every `poll`.
-void AwaitFirstRow(const std::string& dir, std::chrono::milliseconds poll) {
-  const auto end = std::chrono::steady_clock::now() + 60s;
-  while (testing::ReadFile(dir + "/metrics.jsonl").empty() &&
-         std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(poll);
-}
-
-// The last row of the run's metrics (and how many there are).
-nlohmann::json LastRow(const std::string& dir, int* rows = nullptr) {
-  std::ifstream metrics(dir + "/metrics.jsonl");
-  std::string line, last;
-  int n = 0;
-  while (std::getline(metrics, line)) last = line, ++n;
-  if (rows != nullptr) *rows = n;
-  return nlohmann::json::parse(last);
-}
 
 TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   const std::string clean = FreshDir("hostile-clean");

@@ -4,6 +4,7 @@
 // sent arrived and was answered, no message was rejected, no unit reassigned.
 #include <gtest/gtest.h>
 
+#include "bench/hoard_bench.h"
 #include "bench/load_bench.h"
 #include "tests/process.h"
 
@@ -34,6 +35,32 @@ TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
   EXPECT_GT(r->peak_rss_kb, 1000);               // the coordinator's, not zero
   EXPECT_GT(r->bytes_out_median, 20 * 11000.0);  // the parameters once per worker and generation
   EXPECT_GE(r->messages_in_per_generation, 2 * 250.0);  // a result and a request per unit
+}
+
+// `strider bench load --hoarders` in small: 50 peers that ask for 2 units
+// each and never answer, registered before 2 real workers. Each gets one
+// unit (on probation), holds it through generation 0 and gets nothing more;
+// the run ends bit-identical to the clean one, no lease (15 s) holds it up.
+TEST(LoadBench, FiftyHoardersBesideTwoWorkersGetOneUnitEachAndChangeNothing) {
+  bench::HoardBenchOptions o;
+  o.strider_binary = STRIDER_BINARY;
+  o.hoarders = 50;
+  o.threads = 2;
+  o.population = 64;
+  o.generations = 4;
+  o.run_dir = testing::FreshDir("hoard-bench");
+  o.timeout_seconds = 120;
+  const auto r = bench::RunHoardBench(o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->problems.empty()) << r->problems.front();
+  ASSERT_EQ(r->hoarded.size(), 1u);
+  const bench::HoardRun& h = r->hoarded[0];
+  EXPECT_TRUE(r->identical);
+  EXPECT_EQ(h.hoarders_registered, 50);
+  EXPECT_EQ(h.units_to_hoarders, 50u);
+  EXPECT_EQ(h.no_room, 50);
+  EXPECT_LT(h.seconds, r->clean[0].seconds + 10) << "clean " << r->clean[0].seconds << " s";
+  EXPECT_LT(h.peak_rss_kb, 100 * 1024);
 }
 
 }  // namespace
