@@ -7,6 +7,7 @@ add_executable(strider
   checkpoint_policy.cc
   cmd_bench.cc
   cmd_bench_a3c.cc
+  cmd_bench_verify.cc
   cmd_compare.cc
   cmd_es.cc
   cmd_evaluate.cc
@@ -19,6 +20,7 @@ add_executable(strider
   config_file.cc
   curve_flags.cc
   es_flags.cc
+  unit_referee.cc
   local_workers.cc
   seed_range.cc
 )

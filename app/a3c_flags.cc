@@ -50,6 +50,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
   coordinator::A3cServerOptions o;
   o.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
   o.resume = es.resume;
+  o.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
     auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, A3cConfigToToml);

@@ -37,7 +37,11 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   if (!file.ok()) return file.status();
   auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
   if (!kind.ok()) return kind.status();
-  if (*kind == coordinator::CheckpointKind::kA3c) return FromA3c(*file);
+  if (*kind == coordinator::CheckpointKind::kA3c) {
+    auto p = FromA3c(*file);
+    if (p.ok()) p->checksummed = file->checksummed;
+    return p;
+  }
   auto ckpt = coordinator::ParseCheckpoint(file->bytes, file->path);
   if (!ckpt.ok()) return ckpt.status();
   auto config = proto::FromWire(ckpt->config());
@@ -49,6 +53,7 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   p.params.assign(ckpt->params().begin(), ckpt->params().end());
   p.normalizer.Update(*stats);
   p.generation = ckpt->generation();
+  p.checksummed = file->checksummed;
   const int want = common::Mlp(common::PolicyShape(p.config)).num_params();
   if (static_cast<int>(p.params.size()) != want) {
     return Status::Error("checkpoint " + path + " holds " + std::to_string(p.params.size()) +

@@ -23,6 +23,7 @@ struct CheckpointPolicy {
   common::ObsNormalizer normalizer{common::kPolicyObsSize};
   uint64_t generation = 0;       // ES: the generation; A3C: the env steps trained
   std::string algorithm = "es";  // "es" or "a3c" (its noise-free mean network)
+  bool checksummed = true;       // false: written before checksums, unchecked
 };
 
 // `path_or_run_dir`: a checkpoint file, or a run folder (its latest).

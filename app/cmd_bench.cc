@@ -201,6 +201,7 @@ void RegisterBench(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Measure throughput (figures are printed)");
   bench->require_subcommand(1);
   RegisterBenchA3c(bench);
+  RegisterBenchVerify(bench);
   auto opts = std::make_shared<BenchEnvOptions>();
   CLI::App* env = bench->add_subcommand(
       "env", "Single-thread environment steps/s (normal, hardcore), resets apart, medians");

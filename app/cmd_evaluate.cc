@@ -32,6 +32,12 @@ int RunEvaluate(const EvaluateOptions& o) {
     std::fprintf(stderr, "strider evaluate: %s\n", ckpt.status().message().c_str());
     return 2;
   }
+  if (!ckpt->checksummed) {
+    std::fprintf(stderr,
+                 "strider evaluate: note: %s has no checksum (written by an older strider): it "
+                 "cannot be checked\n",
+                 o.checkpoint.c_str());
+  }
   const common::EsConfig& config = ckpt->config;
   std::vector<uint64_t> seeds;
   if (!o.seeds.empty()) {

@@ -40,10 +40,17 @@ class Fnv1a {
 unsigned long long U(uint64_t v) { return static_cast<unsigned long long>(v); }
 
 int RunInspect(const std::string& path) {
-  auto ckpt = coordinator::LoadCheckpoint(path);
+  bool checksummed = true;
+  auto ckpt = coordinator::LoadCheckpoint(path, &checksummed);
   if (!ckpt.ok()) {
     std::fprintf(stderr, "strider inspect: %s\n", ckpt.status().message().c_str());
     return 2;
+  }
+  if (!checksummed) {
+    std::fprintf(stderr,
+                 "strider inspect: note: %s has no checksum (written by an older strider): it "
+                 "cannot be checked\n",
+                 path.c_str());
   }
   const wire::EsCheckpoint& c = *ckpt;
   Fnv1a params, adam, obs;

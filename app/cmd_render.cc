@@ -39,6 +39,12 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
   }
   auto ckpt = LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) return ckpt.status();
+  if (!ckpt->checksummed) {
+    std::fprintf(stderr,
+                 "strider render: note: %s has no checksum (written by an older strider): it "
+                 "cannot be checked\n",
+                 o.checkpoint.c_str());
+  }
   walker->hardcore = o.hardcore || ckpt->config.hardcore;
   walker->max_episode_steps = ckpt->config.max_episode_steps;
   auto p =

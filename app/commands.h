@@ -13,8 +13,9 @@ int& ExitCode();
 void RegisterRollout(CLI::App& app);
 void RegisterParity(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterBenchA3c(CLI::App* bench);  // bench a3c-server, bench a3c (under `bench`)
-void RegisterEs(CLI::App& app);          // train, coordinator, worker
+void RegisterBenchA3c(CLI::App* bench);     // bench a3c-server, bench a3c (under `bench`)
+void RegisterBenchVerify(CLI::App* bench);  // bench verify (under `bench`)
+void RegisterEs(CLI::App& app);             // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app);
 void RegisterInspect(CLI::App& app);
 void RegisterRender(CLI::App& app);   // render (render/)

@@ -30,6 +30,7 @@ const tk::Keys<C>& Keys() {
       {"checkpoint_every", tk::Int(&C::checkpoint_every)},
       {"lease_ms", tk::Int(&C::lease_ms)},
       {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
+      {"verify", tk::Real(&C::verify)},
   };
   return keys;
 }
@@ -64,6 +65,8 @@ std::string EsConfigToToml(const common::EsConfig& c) {
     << "\ngenerations = " << c.generations << "\neval_every = " << c.eval_every
     << "\neval_episodes = " << c.eval_episodes << "\ncheckpoint_every = " << c.checkpoint_every
     << "\nlease_ms = " << c.lease_ms << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
+  // Only when set, so that the files of runs without it stay as they were.
+  if (c.verify != 0) o << "verify = " << c.verify << "\n";
   return o.str();
 }
 

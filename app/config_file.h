@@ -7,11 +7,12 @@
 #include <string_view>
 
 #include "common/es_config.h"
+#include "common/size_limits.h"
 #include "common/status.h"
 
 namespace strider::app {
 
-inline constexpr size_t kMaxConfigBytes = 1u << 20;
+inline constexpr size_t kMaxConfigBytes = common::kMaxConfigBytes;  // common/size_limits.h
 
 // Applies the keys of `path` on top of `base`.
 StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsConfig base);

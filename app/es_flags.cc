@@ -2,6 +2,7 @@
 
 #include "app/config_file.h"
 #include "app/run_config.h"
+#include "app/unit_referee.h"
 
 namespace strider::app {
 
@@ -27,6 +28,9 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "
                 "(its saved configuration is used)");
+  cmd->add_flag("--fall-back", f->fall_back,
+                "With --resume: if the latest checkpoint is damaged, resume from the newest good "
+                "one (with a warning) instead of refusing");
 }
 
 StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
@@ -48,8 +52,10 @@ StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFl
     co.config = *config;
   }
   co.init_from = f.init_from;
+  co.referee = MakeUnitReferee();
   co.run_dir = f.out;
   co.resume = f.resume;
+  co.fall_back = f.fall_back;
   return co;
 }
 

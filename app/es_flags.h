@@ -23,7 +23,8 @@ struct EsFlags {
   bool hardcore = false;
   std::string out = "runs/es";
   bool resume = false;
-  std::string init_from;  // warm start from another run's checkpoint
+  bool fall_back = false;  // --resume from the newest good checkpoint if latest.pb is damaged
+  std::string init_from;   // warm start from another run's checkpoint
 };
 
 void AddEsFlags(CLI::App* cmd, EsFlags* flags);

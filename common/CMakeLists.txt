@@ -18,6 +18,7 @@ add_library(strider_common
   normalizer.cc
   ranks.cc
   rmsprop.cc
+  size_limits.cc
 )
 target_include_directories(strider_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status)

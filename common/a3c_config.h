@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/size_limits.h"
 #include "common/status.h"
 
 namespace strider::common {
@@ -83,7 +84,7 @@ inline Status ValidateA3cConfig(const A3cConfig& c) {
   if (c.checkpoint_every_s < 1) return bad("checkpoint_every_s must be >= 1");
   if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
     return bad("heartbeat_ms must be in [10, 60000]");
-  return Status::Ok();
+  return CheckA3cSizes(c);  // the network against the message and checkpoint limits
 }
 
 }  // namespace strider::common

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/size_limits.h"
 #include "common/status.h"
 
 namespace strider::common {
@@ -46,6 +47,10 @@ struct EsConfig {
   int checkpoint_every = 10;  // generations between checkpoints (and on SIGINT/SIGTERM)
   int lease_ms = 15000;       // a unit not returned by then goes to another worker
   int heartbeat_ms = 1000;    // heartbeat interval; a peer silent for 3 is dead
+  // Share of units (0 to 1) also computed by a second, different worker and
+  // compared bit for bit; a mismatch is settled by the coordinator computing
+  // the unit itself, and the worker that lied gets no more work (docs/cluster.md).
+  double verify = 0;
 };
 
 // Checks ranges and consistency; the error names the field and the fix.
@@ -72,7 +77,9 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.lease_ms < 100) return bad("lease_ms must be >= 100");
   if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
     return bad("heartbeat_ms must be in [10, 60000]");
-  return Status::Ok();
+  if (!(c.verify >= 0 && c.verify <= 1))
+    return bad("verify must be in [0, 1] (the share of units computed twice)");
+  return CheckEsSizes(c);  // the network against the message and checkpoint limits
 }
 
 }  // namespace strider::common

@@ -2,6 +2,7 @@
 # checkpoints, metrics) and the A3C parameter server (its rules, its loop).
 add_library(strider_coordinator
   a3c_checkpoint.cc
+  checkpoint_file.cc
   es_state.cc
   param_server.cc
   peer_standing.cc
@@ -10,6 +11,7 @@ add_library(strider_coordinator
   tensorboard_writer.cc
   tfrecord.cc
   unit_scheduler.cc
+  verified_units.cc
 )
 # The server loops; the fuzz build (STRIDER_FUZZ) tests the decoders and the
 # rules above and does not compile them.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/a3c_shape.h"
+#include "coordinator/checkpoint_file.h"
 #include "coordinator/run_files.h"
 #include "proto/convert.h"
 
@@ -90,7 +91,7 @@ StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir
 }
 
 Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt) {
-  const std::string bytes = ckpt.SerializeAsString();
+  const std::string bytes = SealCheckpoint(ckpt.SerializeAsString());
   char name[64];
   std::snprintf(name, sizeof name, "steps-%010llu.pb",
                 static_cast<unsigned long long>(ckpt.env_steps()));

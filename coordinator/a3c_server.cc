@@ -25,6 +25,7 @@
 #include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
+#include "coordinator/token_bucket.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -43,12 +44,32 @@ constexpr size_t kReturnWindow = 100;  // training episodes in the running mean
 
 using common::NowMs;
 
+// Env steps a second that no learner thread can exceed (one walker steps at
+// about 26,000 a second on this project's machines): what bounds a learner's
+// pushes a second (PushRate).
+constexpr double kMaxLearnerStepsPerSecond = 200000;
+
+// Pushes a second a learner may make: no honest one gets near it.
+double PushRate(const common::A3cConfig& c) {
+  return kMaxLearnerStepsPerSecond / (static_cast<double>(c.envs_per_learner) * c.n_steps);
+}
+
 struct Learner {
+  explicit Learner(double push_rate) : rate(push_rate, std::max(4.0, push_rate)) {}
   std::string name;
   uint64_t learner_id = 0;
   int64_t last_seen_ms = 0;
   int64_t last_sent_ms = 0;
   uint64_t pushes = 0;
+  // The version of the parameters last sent to it, until it pushes: a push is
+  // taken only as the answer to them (one in flight, computed on them).
+  std::optional<uint64_t> sent_version;
+  int64_t params_sent_ms = 0;
+  // An answer held back by the rate limit (the push's sequence number, 0 for
+  // a pull), sent by Tick from deferred_until_ms on, as the rate allows.
+  std::optional<uint64_t> deferred_answer;
+  int64_t deferred_until_ms = 0;
+  TokenBucket rate;  // its pushes and pulls
 };
 
 // What an evaluation ran on, kept until it reports.
@@ -85,6 +106,7 @@ class Server {
   void Poll(int timeout_ms);
   void Handle(proto::RawMessage& m);
   void HandleHello(const std::string& identity, const wire::Hello& hello);
+  void HandlePull(const std::string& identity, Learner& l);
   void HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push);
   void SendParams(const std::string& identity, uint64_t push_seq, bool applied);
   void Tick();
@@ -94,8 +116,11 @@ class Server {
   void FinishEvaluations();
   void Report();
   void WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r);
-  void Checkpoint();
+  bool Checkpoint();
   wire::A3cCheckpoint MakeCheckpoint() const;
+  // A file write failed: the run stops with it (exit code kExitWriteFailed).
+  void Fail(const std::string& what, const Status& s);
+  bool failed() const { return !failure_.empty(); }
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
               bool fatal = false) {
     socket_.Reject(kind, identity, why, fatal);
@@ -149,6 +174,8 @@ class Server {
   EvalSnapshot eval_snapshot_;              // the one being evaluated
   std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
   std::optional<TensorBoardWriter> tensorboard_;
+  std::string failure_;                 // the write that failed and stopped the run; empty: none
+  std::optional<uint64_t> last_saved_;  // env steps of the last checkpoint written
 };
 
 void Server::SendTo(const std::string& identity, wire::Kind kind,
@@ -160,7 +187,16 @@ void Server::SendTo(const std::string& identity, wire::Kind kind,
 
 bool Server::Start() {
   if (options_.resume) {
-    auto ckpt = LoadA3cCheckpoint(options_.run_dir);
+    auto from = FindResumePoint(
+        options_.run_dir, "steps-",
+        [](const CheckpointBytes& f) { return ParseA3cCheckpoint(f.bytes, f.path).status(); },
+        options_.fall_back);
+    if (!from.ok()) {
+      spdlog::error("cannot resume: {}", from.status().message());
+      return false;
+    }
+    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
+    auto ckpt = LoadA3cCheckpoint(from->path);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -194,7 +230,7 @@ bool Server::Start() {
       return false;
     }
     spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket_.run_id(),
-                 env_steps_, ps_.version(), options_.run_dir);
+                 env_steps_, ps_.version(), from->path);
   } else {
     if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -208,12 +244,15 @@ bool Server::Start() {
     spdlog::error("{}", s.message());
     return false;
   }
-  if (!options_.resume) Checkpoint();  // the initial state, so a run can always resume
-  if (auto tb = TensorBoardWriter::Open(options_.run_dir); tb.ok()) {
-    tensorboard_.emplace(std::move(*tb));
-  } else {
-    spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
+  // The initial state, so a run can always resume.
+  if (!options_.resume && !Checkpoint()) return false;
+  auto tb = TensorBoardWriter::Open(options_.run_dir);
+  if (!tb.ok()) {
+    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
+                  tb.status().message());
+    return false;
   }
+  tensorboard_.emplace(std::move(*tb));
   socket_.Announce(options_.run_dir, options_.on_listening);
   gradient_.resize(static_cast<size_t>(model_.num_params()));
   StartInterval();
@@ -242,7 +281,7 @@ void Server::Handle(proto::RawMessage& m) {
     case wire::HEARTBEAT:
       return;
     case wire::A3C_PULL:
-      return SendParams(m.identity, 0, false);
+      return HandlePull(m.identity, it->second);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
       if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &push)) {
@@ -268,7 +307,7 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
                   "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
                   /*fatal=*/true);
   }
-  auto [it, inserted] = learners_.try_emplace(identity);
+  auto [it, inserted] = learners_.try_emplace(identity, PushRate(config_));
   Learner& l = it->second;
   if (inserted) {
     l.learner_id = next_learner_id_++;
@@ -278,6 +317,8 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
   l.name = hello.worker_name().substr(0, 128);
   l.last_seen_ms = NowMs();
   l.pushes = 0;
+  l.sent_version.reset();  // it pulls first
+  l.deferred_answer.reset();
   spdlog::info("learner {} joined as learner {} ({} connected)", l.name, l.learner_id,
                learners_.size());
   wire::Welcome welcome;
@@ -296,33 +337,86 @@ void Server::SendParams(const std::string& identity, uint64_t push_seq, bool app
   p.set_push_seq(push_seq);
   p.set_applied(applied);
   SendTo(identity, wire::A3C_PARAMS, p);
+  auto it = learners_.find(identity);
+  if (it != learners_.end()) {
+    it->second.sent_version = ps_.version();
+    it->second.params_sent_ms = NowMs();
+  }
 }
 
+// A learner pulls once per registration, and again only if the parameters
+// it was sent did not decode. A pull while it holds parameters sent less than
+// a heartbeat ago, or beyond its rate, is answered later (Tick), once: pulls
+// cannot make the server send a flood of parameters.
+void Server::HandlePull(const std::string& identity, Learner& l) {
+  const int64_t now = NowMs();
+  if (l.deferred_answer || (l.sent_version && now - l.params_sent_ms < config_.heartbeat_ms) ||
+      !l.rate.Take(now)) {
+    if (!l.deferred_answer) {
+      l.deferred_answer = 0;
+      l.deferred_until_ms = l.sent_version ? l.params_sent_ms + config_.heartbeat_ms : now;
+    }
+    return Reject(
+        proto::Reject::kRateLimited, identity,
+        "pull from " + l.name + " while it holds fresh parameters, or too often: answered later");
+  }
+  SendParams(identity, 0, false);
+}
+
+// A push is checked in this order: its contents (ValidateA3cPush) and the
+// parameter server's rules (finite, no future version, a new sequence
+// number), without applying it; then that it answers the parameters last sent
+// to the learner (one push in flight, computed on them); then the learner's
+// rate. A refused push is answered with the current parameters only when the
+// learner may have them (none fresher sent since, and its rate allows), so an
+// honest learner goes on and a flood of pushes gets no flood of answers.
 void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push) {
   ++pushes_total_;
   const int n = model_.num_params();
-  auto invalid = [&](const std::string& why) {
-    Reject(proto::Reject::kInvalid, identity, "push from " + l.name + ": " + why);
-    SendParams(identity, push.push_seq(), false);  // the learner goes on from the current state
+  const int64_t now = NowMs();
+  const std::string which = "push " + std::to_string(push.push_seq()) + " from " + l.name + ": ";
+  auto refuse = [&](proto::Reject kind, const std::string& why) {
+    Reject(kind, identity, which + why);
+    if (l.sent_version && l.rate.Take(now)) SendParams(identity, push.push_seq(), false);
   };
   auto stats = proto::ValidateA3cPush(config_, n, push);
-  if (!stats.ok()) return invalid(stats.status().message());
+  if (!stats.ok()) return refuse(proto::Reject::kInvalid, stats.status().message());
   for (int k = 0; k < n; ++k) gradient_[static_cast<size_t>(k)] = push.gradient(k);
-  const PushOutcome outcome =
-      ps_.Apply(Push{identity, push.push_seq(), push.version(), gradient_}, LrScale());
-  switch (outcome) {
+  const Push p{identity, push.push_seq(), push.version(), gradient_};
+  switch (ps_.Check(p)) {
     case PushOutcome::kInvalid:
-      return invalid("gradient not finite, or computed on version " +
-                     std::to_string(push.version()) + " (the server is at " +
-                     std::to_string(ps_.version()) + ")");
+      ps_.Apply(p);  // counted, not applied
+      return refuse(proto::Reject::kInvalid, "gradient not finite, or computed on version " +
+                                                 std::to_string(push.version()) +
+                                                 " (the server is at " +
+                                                 std::to_string(ps_.version()) + ")");
     case PushOutcome::kDuplicate:
-      Reject(proto::Reject::kDuplicate, identity,
-             "push " + std::to_string(push.push_seq()) + " from " + l.name + " seen already");
-      return SendParams(identity, push.push_seq(), false);
+      ps_.Apply(p);  // counted, not applied
+      return refuse(proto::Reject::kDuplicate, "seen already");
     case PushOutcome::kApplied:
     case PushOutcome::kDroppedStale:
       break;
   }
+  if (!l.sent_version) {  // the answer to its previous push (or pull) is on its way
+    return Reject(proto::Reject::kInFlight, identity,
+                  which + "before the answer to its previous push");
+  }
+  const uint64_t sent = *l.sent_version;
+  l.sent_version.reset();
+  if (!l.rate.Take(now)) {  // answered once the rate allows (Tick)
+    l.deferred_answer = push.push_seq();
+    l.deferred_until_ms = now;
+    return Reject(proto::Reject::kRateLimited, identity,
+                  which + "beyond " + std::to_string(PushRate(config_)) +
+                      " a second, the most an honest learner makes");
+  }
+  if (push.version() != sent) {
+    Reject(proto::Reject::kInvalid, identity,
+           which + "computed on version " + std::to_string(push.version()) +
+               ", but it was sent version " + std::to_string(sent));
+    return SendParams(identity, push.push_seq(), false);
+  }
+  const PushOutcome outcome = ps_.Apply(p, LrScale());
   // The rollout's steps and observations are real either way; only the
   // gradient of a too-stale push is dropped.
   ++l.pushes;
@@ -355,16 +449,23 @@ void Server::Tick() {
       continue;
     }
     if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
+    Learner& l = it->second;
+    if (l.deferred_answer && now >= l.deferred_until_ms && l.rate.Take(now)) {
+      const uint64_t seq = *l.deferred_answer;
+      l.deferred_answer.reset();
+      SendParams(it->first, seq, false);
+    }
     ++it;
   }
   socket_.LogAuthFailures(now);
   CollectEvaluation(false);
   MaybeStartEvaluation();
-  if (std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
+  if (!failed() &&
+      std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
     Report();
   }
-  if (std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >=
-      config_.checkpoint_every_s) {
+  if (!failed() && std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >=
+                       config_.checkpoint_every_s) {
     Checkpoint();
   }
 }
@@ -411,16 +512,18 @@ void Server::CollectEvaluation(bool wait) {
     proto::ToWire(eval_snapshot_.obs_totals, c.mutable_obs_totals());
     c.set_env_steps(eval_snapshot_.env_steps);
     c.set_version(eval_snapshot_.version);
-    if (Status s =
-            WriteFileAtomically(options_.run_dir + "/checkpoints/best.pb", c.SerializeAsString());
-        !s.ok()) {
-      spdlog::error("best checkpoint failed: {}", s.message());
+    if (Status s = WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c); !s.ok()) {
+      Fail("best checkpoint", s);
     }
   }
 }
 
 void Server::FinishEvaluations() {
   for (;;) {
+    if (failed()) {  // nothing more is written: only the running one is waited for
+      if (eval_future_.valid()) eval_future_.wait();
+      return;
+    }
     CollectEvaluation(true);
     if (pending_evals_.empty()) return;
     MaybeStartEvaluation();
@@ -428,12 +531,12 @@ void Server::FinishEvaluations() {
 }
 
 void Server::AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v) {
-  if (!tensorboard_) return;
+  if (!tensorboard_ || failed()) return;
   const double wall =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   Status st = tensorboard_->AddScalars(step, wall, v);
   if (st.ok()) st = tensorboard_->Flush();
-  if (!st.ok()) spdlog::error("tensorboard: {}", st.message());
+  if (!st.ok()) Fail("TensorBoard event at " + std::to_string(step) + " env steps", st);
 }
 
 void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
@@ -447,7 +550,7 @@ void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
   j["eval_std"] = r.std;
   j["eval_steps"] = r.steps;
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    spdlog::error("metrics: {}", st.message());
+    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
   }
   AddScalars(static_cast<int64_t>(s.env_steps), {{"eval/return", static_cast<float>(r.mean)}});
   if (!options_.quiet) {
@@ -507,7 +610,7 @@ void Server::Report() {
   j["rejected"] = socket_.RejectsJson();
   j["auth"] = socket_.AuthJson();
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    spdlog::error("metrics: {}", st.message());
+    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
   }
   AddScalars(static_cast<int64_t>(env_steps_),
              {{"train/mean_return", static_cast<float>(TrainReturn())},
@@ -565,11 +668,20 @@ wire::A3cCheckpoint Server::MakeCheckpoint() const {
   return c;
 }
 
-void Server::Checkpoint() {
+bool Server::Checkpoint() {
   last_checkpoint_ = Clock::now();
   if (Status s = SaveA3cCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
-    spdlog::error("checkpoint failed: {}", s.message());
+    Fail("checkpoint at " + std::to_string(env_steps_) + " env steps", s);
+    return false;
   }
+  last_saved_ = env_steps_;
+  return true;
+}
+
+void Server::Fail(const std::string& what, const Status& s) {
+  if (failed()) return;
+  failure_ = what + ": " + s.message();
+  spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
 void Server::Poll(int timeout_ms) {
@@ -581,18 +693,20 @@ void Server::Poll(int timeout_ms) {
 }
 
 int Server::Run() {
-  if (!Start()) return 1;
+  // Before Start: once it announces the endpoint, a signal must stop the
+  // run, not kill the process (the announcement's folder flush takes time).
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  if (!Start()) return 1;
   spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
                socket_.run_id(), socket_.endpoint(), options_.run_dir, model_.num_params());
   MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
-  while (!Done() && !g_stop.load()) {
+  while (!Done() && !g_stop.load() && !failed()) {
     Poll(5);
     Tick();
   }
-  const bool finished = Done();
+  const bool finished = Done() && !failed();
   if (finished) {
     // The run is over: learners leave, then the final evaluation.
     for (const auto& [identity, l] : learners_) SendTo(identity, wire::BYE, wire::Bye{});
@@ -603,11 +717,23 @@ int Server::Run() {
     }
     FinishEvaluations();
   } else {
-    spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume", env_steps_);
     FinishEvaluations();
   }
-  Checkpoint();
-  g_finished.store(finished);
+  if (!failed() && Checkpoint() && !finished) {
+    spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume", env_steps_);
+  }
+  g_finished.store(finished && !failed());
+  if (failed()) {
+    // What was saved before stays: the files are written atomically.
+    spdlog::error(
+        "A3C run {} stopped at {} env steps: writing the {}. Its last good checkpoint, {}/"
+        "checkpoints/latest.pb{}, is unchanged: free space on the disk or make the run folder "
+        "writable, then continue with --resume",
+        socket_.run_id(), env_steps_, failure_, options_.run_dir,
+        last_saved_ ? " (" + std::to_string(*last_saved_) + " env steps)" : "");
+    socket_.LogAuthSummary();
+    return kExitWriteFailed;
+  }
   spdlog::info(
       "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
       "{} invalid); rejected messages: {}",

@@ -43,7 +43,10 @@ using A3cEvaluator = std::function<A3cEvalResult(
 struct A3cServerOptions {
   std::string bind = "tcp://127.0.0.1:5555";
   std::string run_dir = "runs/a3c";
-  bool resume = false;       // continue from run_dir's latest checkpoint
+  bool resume = false;  // continue from run_dir's latest checkpoint
+  // With resume: if latest.pb is damaged, resume from the newest good
+  // checkpoint with a warning (else refuse, naming it).
+  bool fall_back = false;
   common::A3cConfig config;  // ignored on resume (the checkpoint's is used)
   bool quiet = false;        // no status line
   A3cEvaluator evaluate;     // none: no evaluations
@@ -57,7 +60,8 @@ struct A3cServerOptions {
 };
 
 // Runs until total_steps env steps are done or a signal stops it. Returns
-// the process exit code (0 when done or stopped cleanly).
+// the process exit code (0 when done or stopped cleanly, 1 when it could not
+// start, kExitWriteFailed (run_files.h) when a write failed).
 int RunA3cServer(const A3cServerOptions& options);
 
 // Whether the last RunA3cServer in this process ran to the end.

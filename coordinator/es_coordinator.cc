@@ -4,8 +4,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <deque>
+#include <future>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +20,7 @@
 #include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
 #include "coordinator/unit_scheduler.h"
+#include "coordinator/verified_units.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 
@@ -52,6 +56,21 @@ class Coordinator {
   void Poll(int timeout_ms);
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
+  void HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
+                      const wire::UnitResult& r);
+  // Takes `r` as unit's result: stored, its steps and episodes counted.
+  void Store(const UnitSpec& unit, const wire::UnitResult& r);
+  // Verification (verified_units.h): the coordinator computes a unit itself
+  // when two results disagree, or when no other peer could give a second.
+  struct RefereeJob {
+    uint64_t unit = 0;
+    std::vector<std::pair<std::string, wire::UnitResult>> votes;  // worker, its result
+  };
+  void QueueReferee(RefereeJob job);
+  void PollReferee();
+  void Settle(const RefereeJob& job, const wire::UnitResult& truth);
+  void Liar(const std::string& identity, uint64_t unit);
+  void RefereeUnansweredVerifications();
   void Tick();
   void ServeWaiting();
   void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
@@ -59,8 +78,11 @@ class Coordinator {
   void JudgeSlackers();
   nlohmann::ordered_json PeersJson() const;
   void FinishGeneration();
-  void Checkpoint();
+  bool Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
+  // A file write failed: the run stops with it (exit code kExitWriteFailed).
+  void Fail(const std::string& what, const Status& s);
+  bool failed() const { return !failure_.empty(); }
   void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
     socket_.Reject(kind, identity, why);
@@ -68,6 +90,10 @@ class Coordinator {
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
+  std::string NameOf(const std::string& identity) const {
+    auto it = workers_.find(identity);
+    return it == workers_.end() ? "(gone)" : it->second.name;
+  }
 
   CoordinatorOptions options_;
   EsState state_;
@@ -90,7 +116,23 @@ class Coordinator {
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
-  std::optional<TensorBoardWriter> tensorboard_;  // none if its file could not be opened
+  std::optional<TensorBoardWriter> tensorboard_;
+  std::string failure_;                 // the write that failed and stopped the run; empty: none
+  std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
+
+  // Verification and liars (this session).
+  VerifiedUnits verify_;
+  size_t verified_this_generation_ = 0;
+  std::deque<RefereeJob> referee_queue_;
+  std::optional<RefereeJob> refereeing_;
+  std::future<wire::UnitResult> referee_future_;
+  // This generation: units taken from one unverified result, and their worker
+  // (dropped if it turns out a liar); the steps and episodes each unit counted.
+  std::map<uint64_t, std::string> taken_from_;
+  std::map<uint64_t, std::pair<uint64_t, uint64_t>> counted_;
+  std::set<std::string> banned_keys_;  // CURVE keys of liars: refused at HELLO
+  uint64_t mismatches_ = 0, liars_ = 0, refereed_ = 0;
+  int64_t alone_since_ms_ = -1;  // since when at most one peer with room is connected
 };
 
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
@@ -103,7 +145,16 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto ckpt = LoadCheckpoint(options_.run_dir);
+    auto from = FindResumePoint(
+        options_.run_dir, "gen-",
+        [](const CheckpointBytes& f) { return ParseCheckpoint(f.bytes, f.path).status(); },
+        options_.fall_back);
+    if (!from.ok()) {
+      spdlog::error("cannot resume: {}", from.status().message());
+      return false;
+    }
+    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
+    auto ckpt = LoadCheckpoint(from->path);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -130,7 +181,7 @@ bool Coordinator::Start() {
       return false;
     }
     spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 options_.run_dir);
+                 from->path);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -138,10 +189,15 @@ bool Coordinator::Start() {
     }
     socket_.set_run_id(NewRunId());
     if (!options_.init_from.empty()) {
-      auto init = LoadCheckpoint(options_.init_from);
+      bool checksummed = true;
+      auto init = LoadCheckpoint(options_.init_from, &checksummed);
       if (!init.ok()) {
         spdlog::error("cannot warm-start: {}", init.status().message());
         return false;
+      }
+      if (!checksummed) {
+        spdlog::warn("{} has no checksum (written by an older strider): it cannot be checked",
+                     options_.init_from);
       }
       if (auto err = state_.WarmStartFrom(*init)) {
         spdlog::error("cannot warm-start from {}: {}", options_.init_from, *err);
@@ -150,25 +206,40 @@ bool Coordinator::Start() {
       spdlog::info("warm start from {}", options_.init_from);
     }
   }
+  if (options_.config.verify > 0 && !options_.referee) {
+    spdlog::error(
+        "config: verify = {} needs the coordinator's own evaluator, which this program "
+        "does not give it; run `strider coordinator` or `strider train`",
+        options_.config.verify);
+    return false;
+  }
   if (Status s = socket_.Bind({options_.bind, options_.curve, options_.insecure,
                                options_.config.heartbeat_ms, "worker"});
       !s.ok()) {
     spdlog::error("{}", s.message());
     return false;
   }
-  if (!options_.resume) Checkpoint();  // generation 0's state, so a run can always resume
+  // Generation 0's state, so a run can always resume.
+  if (!options_.resume && !Checkpoint()) return false;
   // A new event file per session (also on --resume): TensorBoard merges a folder's files.
-  if (auto tb = TensorBoardWriter::Open(options_.run_dir); tb.ok()) {
-    tensorboard_.emplace(std::move(*tb));
-  } else {
-    spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
+  auto tb = TensorBoardWriter::Open(options_.run_dir);
+  if (!tb.ok()) {
+    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
+                  tb.status().message());
+    return false;
   }
+  tensorboard_.emplace(std::move(*tb));
   socket_.Announce(options_.run_dir, options_.on_listening);
   return true;
 }
 
 void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
+  const auto verified = verify_.StartGeneration(scheduler_.num_units(), options_.config.verify);
+  for (uint64_t id : verified) scheduler_.RequireTwoResults(id);
+  verified_this_generation_ = verified.size();
+  taken_from_.clear();
+  counted_.clear();
   generation_started_ = Clock::now();
   generation_bytes_in0_ = socket_.bytes_in();
   generation_bytes_out0_ = socket_.bytes_out();
@@ -185,6 +256,12 @@ void Coordinator::Handle(proto::RawMessage& m) {
     wire::Hello hello;
     if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
       return Reject(rej->kind, m.identity, rej->message);
+    }
+    if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
+      return socket_.Reject(
+          proto::Reject::kUnexpected, m.identity,
+          "key " + m.peer_key + " returned false results in this run and gets no more work",
+          /*fatal=*/true);
     }
     if (hello.algorithm() != wire::ALGO_ES) {
       return socket_.Reject(proto::Reject::kUnexpected, m.identity,
@@ -257,6 +334,10 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
   if (auto err = state_.ValidateResult(unit, r))
     return Reject(proto::Reject::kInvalid, identity, *err);
+  if (verify_.verified(unit.id) &&
+      scheduler_.Check(r.generation(), unit.id, identity) == Completion::kAccepted) {
+    return HandleVerified(identity, w, unit, r);
+  }
   switch (scheduler_.Complete(r.generation(), r.unit_id(), identity)) {
     case Completion::kAccepted:
       break;
@@ -274,9 +355,158 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
       return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
   }
   w.standing.Accepted();
+  taken_from_[unit.id] = identity;
+  Store(unit, r);
+}
+
+void Coordinator::Store(const UnitSpec& unit, const wire::UnitResult& r) {
   state_.StoreResult(unit, r);
-  for (const auto& o : r.outcomes()) env_steps_ += o.steps();
+  uint64_t steps = 0;
+  for (const auto& o : r.outcomes()) steps += o.steps();
+  env_steps_ += steps;
   episodes_ += static_cast<uint64_t>(r.outcomes_size());
+  counted_[unit.id] = {steps, static_cast<uint64_t>(r.outcomes_size())};
+}
+
+// A result for a verified unit, open, from a worker that was given it.
+void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
+                                 const wire::UnitResult& r) {
+  const uint64_t id = unit.id;
+  switch (verify_.Add(id, identity, r)) {
+    case VerifiedUnits::Vote::kSameWorker:
+      return Reject(proto::Reject::kDuplicate, identity,
+                    "unit " + std::to_string(id) + " again from " + w.name);
+    case VerifiedUnits::Vote::kSettled:  // under a third computation: this one is not needed
+      scheduler_.Returned(id, identity);
+      ++late_backup_results_;
+      w.standing.Alive();
+      return;
+    case VerifiedUnits::Vote::kFirst:
+      scheduler_.Returned(id, identity);
+      w.standing.Alive();
+      return;
+    case VerifiedUnits::Vote::kAgree: {
+      scheduler_.Returned(id, identity);
+      verify_.Settle(id);
+      auto first = workers_.find(*verify_.first_worker(id));
+      if (first != workers_.end()) first->second.standing.Accepted();
+      w.standing.Accepted();
+      scheduler_.Complete(r.generation(), id);
+      return Store(unit, r);
+    }
+    case VerifiedUnits::Vote::kDisagree: {
+      ++mismatches_;
+      scheduler_.Returned(id, identity);
+      scheduler_.Hold(id);
+      verify_.Settle(id);
+      spdlog::warn("unit {} of generation {}: the results of {} and {} differ; computing it here",
+                   id, r.generation(), NameOf(*verify_.first_worker(id)), w.name);
+      return QueueReferee(
+          RefereeJob{id, {{*verify_.first_worker(id), *verify_.first(id)}, {identity, r}}});
+    }
+  }
+}
+
+void Coordinator::QueueReferee(RefereeJob job) {
+  ++refereed_;
+  referee_queue_.push_back(std::move(job));
+  PollReferee();
+}
+
+// One computation at a time, in a thread of its own, while the loop goes on.
+void Coordinator::PollReferee() {
+  if (refereeing_ && referee_future_.valid() &&
+      referee_future_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    const wire::UnitResult truth = referee_future_.get();
+    const RefereeJob job = std::move(*refereeing_);
+    refereeing_.reset();
+    Settle(job, truth);
+  }
+  if (refereeing_ || referee_queue_.empty()) return;
+  refereeing_ = std::move(referee_queue_.front());
+  referee_queue_.pop_front();
+  const UnitSpec& unit = scheduler_.unit(refereeing_->unit);
+  wire::WorkUnit work;
+  work.set_generation(scheduler_.generation());
+  work.set_unit_id(unit.id);
+  work.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+  work.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  state_.FillGenerationData(work.mutable_data());
+  referee_future_ =
+      std::async(std::launch::async, options_.referee, options_.config, std::move(work));
+}
+
+// The coordinator's own result is the truth: each vote that differs is a lie.
+void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
+  for (const auto& [identity, result] : job.votes) {
+    if (!SameResult(result, truth)) {
+      Liar(identity, job.unit);
+      continue;
+    }
+    auto it = workers_.find(identity);
+    if (it != workers_.end()) it->second.standing.Accepted();
+  }
+  if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
+    Store(scheduler_.unit(job.unit), truth);
+  }
+}
+
+// A worker returned a false result: its results of this generation are
+// dropped (their units are done again), it gets no more work, and its CURVE
+// key, if any, is refused from now on.
+void Coordinator::Liar(const std::string& identity, uint64_t unit) {
+  auto it = workers_.find(identity);
+  std::string name = "(gone)", key;
+  if (it != workers_.end()) {
+    if (it->second.standing.banned()) return;  // caught already
+    it->second.standing.Ban();
+    name = it->second.name;
+    key = it->second.key;
+  }
+  ++liars_;
+  if (!key.empty()) banned_keys_.insert(key);
+  scheduler_.Disown(identity);
+  verify_.Forget(identity);
+  int dropped = 0;
+  for (auto t = taken_from_.begin(); t != taken_from_.end();) {
+    if (t->second != identity) {
+      ++t;
+      continue;
+    }
+    const auto& [steps, episodes] = counted_[t->first];
+    env_steps_ -= steps;
+    episodes_ -= episodes;
+    scheduler_.Reopen(t->first);
+    t = taken_from_.erase(t);
+    ++dropped;
+  }
+  spdlog::error(
+      "worker {}{}{} returned a false result for unit {} of generation {}: its {} other "
+      "result(s) of this generation are dropped and done again, and it gets no more work",
+      name, key.empty() ? "" : " key ", key, unit, scheduler_.generation(), dropped);
+}
+
+// A first result whose unit no other peer could verify (none with room has
+// been connected for a heartbeat): the coordinator gives the second.
+void Coordinator::RefereeUnansweredVerifications() {
+  const std::vector<uint64_t> waiting = verify_.Waiting();
+  int with_room = 0;
+  for (const auto& [identity, w] : workers_) with_room += w.standing.room() > 0;
+  const int64_t now = NowMs();
+  if (with_room > 1) {
+    alone_since_ms_ = -1;
+    return;
+  }
+  if (alone_since_ms_ < 0) alone_since_ms_ = now;
+  if (now - alone_since_ms_ < options_.config.heartbeat_ms) return;
+  for (uint64_t id : waiting) {
+    const std::string first = *verify_.first_worker(id);
+    auto it = workers_.find(first);
+    if (with_room == 1 && (it == workers_.end() || it->second.standing.room() == 0)) continue;
+    scheduler_.Hold(id);
+    verify_.Settle(id);
+    QueueReferee(RefereeJob{id, {{first, *verify_.first(id)}}});
+  }
 }
 
 // A peer held work and did not answer: it is given less, then nothing.
@@ -338,6 +568,10 @@ void Coordinator::Tick() {
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
   for (const std::string& identity : expired) Miss(identity, "let a lease run out");
+  if (options_.config.verify > 0) {
+    RefereeUnansweredVerifications();
+    PollReferee();
+  }
   socket_.LogAuthFailures(now);
 }
 
@@ -401,10 +635,19 @@ wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   return c;
 }
 
-void Coordinator::Checkpoint() {
+bool Coordinator::Checkpoint() {
   if (Status s = SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
-    spdlog::error("checkpoint failed: {}", s.message());
+    Fail("checkpoint of generation " + std::to_string(state_.generation()), s);
+    return false;
   }
+  last_saved_ = state_.generation();
+  return true;
+}
+
+void Coordinator::Fail(const std::string& what, const Status& s) {
+  if (failed()) return;
+  failure_ = what + ": " + s.message();
+  spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
 // The parameters that were just evaluated (those of the finished generation)
@@ -415,9 +658,7 @@ void Coordinator::SaveBest(const GenerationStats& s) {
   c.mutable_params()->Assign(evaluated_params_.begin(), evaluated_params_.end());
   proto::ToWire(evaluated_obs_totals_, c.mutable_obs_totals());
   const std::string path = options_.run_dir + "/checkpoints/best.pb";
-  if (Status st = WriteFileAtomically(path, c.SerializeAsString()); !st.ok()) {
-    spdlog::error("best checkpoint failed: {}", st.message());
-  }
+  if (Status st = WriteCheckpointFile(path, c); !st.ok()) Fail("best checkpoint", st);
 }
 
 void Coordinator::FinishGeneration() {
@@ -463,10 +704,15 @@ void Coordinator::FinishGeneration() {
   j["rejected"] = socket_.RejectsJson();
   j["auth"] = socket_.AuthJson();
   j["peers"] = PeersJson();
+  j["verify"] = {{"share", options_.config.verify},
+                 {"units", verified_this_generation_},
+                 {"mismatches", mismatches_},
+                 {"liars", liars_},
+                 {"computed_here", refereed_}};
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    spdlog::error("metrics: {}", st.message());
+    Fail("metrics row of generation " + std::to_string(s.generation), st);
   }
-  if (tensorboard_) {
+  if (tensorboard_ && !failed()) {
     std::vector<std::pair<std::string, float>> v = {
         {"train/mean_return", static_cast<float>(s.mean_return)},
         {"train/max_return", static_cast<float>(s.max_return)},
@@ -484,7 +730,7 @@ void Coordinator::FinishGeneration() {
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     Status st = tensorboard_->AddScalars(static_cast<int64_t>(s.generation), wall, v);
     if (st.ok()) st = tensorboard_->Flush();
-    if (!st.ok()) spdlog::error("tensorboard: {}", st.message());
+    if (!st.ok()) Fail("TensorBoard event of generation " + std::to_string(s.generation), st);
   }
   if (!options_.quiet) {
     char eval[48] = "";
@@ -498,11 +744,12 @@ void Coordinator::FinishGeneration() {
         elapsed);
     std::fflush(stdout);
   }
-  if (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
-      state_.finished()) {
+  if (!failed() &&
+      (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
+       state_.finished())) {
     Checkpoint();
   }
-  if (new_best) SaveBest(s);
+  if (new_best && !failed()) SaveBest(s);
 }
 
 void Coordinator::Poll(int timeout_ms) {
@@ -516,13 +763,15 @@ void Coordinator::Poll(int timeout_ms) {
 }
 
 int Coordinator::Run() {
-  if (!Start()) return 1;
+  // Before Start: once it announces the endpoint, a signal must stop the
+  // run, not kill the process (the announcement's folder flush takes time).
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  if (!Start()) return 1;
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
-  while (!state_.finished() && !g_stop.load()) {
+  while (!state_.finished() && !g_stop.load() && !failed()) {
     StartGeneration();
     while (!scheduler_.done() && !g_stop.load()) {
       Poll(5);
@@ -531,10 +780,20 @@ int Coordinator::Run() {
     }
     if (scheduler_.done()) FinishGeneration();
   }
-  if (g_stop.load()) {
+  if (g_stop.load() && !failed() && Checkpoint()) {
     spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",
                  state_.generation());
-    Checkpoint();
+  }
+  if (failed()) {
+    // What was saved before stays: the files are written atomically.
+    spdlog::error(
+        "run {} stopped at generation {}: writing the {}. Its last good checkpoint, {}/"
+        "checkpoints/latest.pb{}, is unchanged: free space on the disk or make the run folder "
+        "writable, then continue with --resume",
+        socket_.run_id(), state_.generation(), failure_, options_.run_dir,
+        last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
+    socket_.LogAuthSummary();
+    return kExitWriteFailed;
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
   g_finished.store(state_.finished());

@@ -12,16 +12,23 @@
 
 #include "common/es_config.h"
 #include "proto/curve_keys.h"
+#include "proto/wire.pb.h"
 
 namespace strider::coordinator {
+
+using UnitReferee =
+    std::function<wire::UnitResult(const common::EsConfig& config, const wire::WorkUnit& unit)>;
 
 struct CoordinatorOptions {
   std::string bind = "tcp://127.0.0.1:5555";  // ZeroMQ endpoint to bind
   std::string run_dir = "runs/es";            // config, checkpoints/, metrics.jsonl
   bool resume = false;                        // continue from run_dir's latest checkpoint
-  common::EsConfig config;                    // ignored on resume (the checkpoint's is used)
-  std::string init_from;                      // checkpoint to warm-start from (new runs only)
-  bool quiet = false;                         // no status line per generation
+  // With resume: if latest.pb is damaged, resume from the newest good
+  // checkpoint with a warning (else refuse, naming it).
+  bool fall_back = false;
+  common::EsConfig config;  // ignored on resume (the checkpoint's is used)
+  std::string init_from;    // checkpoint to warm-start from (new runs only)
+  bool quiet = false;       // no status line per generation
   // CURVE: the coordinator's key pair and the workers' public keys it lets in
   // (proto/security.h). Without it, only a loopback bind is allowed, unless
   // `insecure`.
@@ -30,10 +37,16 @@ struct CoordinatorOptions {
   // Called once the socket is bound, with the actual endpoint (a bind to
   // port * picks a free one): how `strider train` tells its workers.
   std::function<void(const std::string& endpoint)> on_listening;
+  // Computes a unit as a worker would (a WorkUnit with its generation's
+  // data): what settles a disagreement when config.verify > 0. Supplied by
+  // app/ (the evaluator lives in worker/, which the coordinator does not
+  // include); called from a thread of the coordinator's.
+  UnitReferee referee;
 };
 
 // Runs until the configured generations are done or a signal stops it.
-// Returns the process exit code (0 when done or stopped cleanly).
+// Returns the process exit code (0 when done or stopped cleanly, 1 when it
+// could not start, kExitWriteFailed (run_files.h) when a write failed).
 int RunEsCoordinator(const CoordinatorOptions& options);
 
 // Whether the last RunEsCoordinator in this process ran all its generations

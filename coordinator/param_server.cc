@@ -21,6 +21,18 @@ ParamServer::ParamServer(std::vector<float> params, ParamServerOptions options)
       optimizer_(static_cast<int>(params_.size()), options.optimizer),
       histogram_(static_cast<size_t>(options.max_staleness) + 2, 0) {}
 
+PushOutcome ParamServer::Check(const Push& push) const {
+  if (push.gradient.size() != params_.size() || push.version > version_) {
+    return PushOutcome::kInvalid;
+  }
+  for (double g : push.gradient) {
+    if (!std::isfinite(g)) return PushOutcome::kInvalid;
+  }
+  auto it = last_seq_.find(push.worker);
+  if (push.seq <= (it == last_seq_.end() ? 0 : it->second)) return PushOutcome::kDuplicate;
+  return PushOutcome::kApplied;
+}
+
 PushOutcome ParamServer::Apply(const Push& push, double step_scale) {
   auto outcome = [this](PushOutcome o) {
     ++outcomes_[static_cast<int>(o)];

@@ -51,6 +51,9 @@ class ParamServer {
 
   // step_scale multiplies the optimizer's step (the learning-rate schedule).
   PushOutcome Apply(const Push& push, double step_scale = 1.0);
+  // What Apply would make of `push`, changing and counting nothing: kInvalid,
+  // kDuplicate, or kApplied for a push it would take (applied or too stale).
+  PushOutcome Check(const Push& push) const;
   // A worker that left or died: its sequence numbers are forgotten, so a new
   // connection under the same name starts from 1 again.
   void ForgetWorker(const std::string& worker) { last_seq_.erase(worker); }

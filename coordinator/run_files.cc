@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,8 +11,11 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "coordinator/checkpoint_file.h"
 
 namespace strider::coordinator {
 
@@ -40,24 +44,41 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Status::Error(Errno("cannot create", tmp));
+  // On any failure the temporary file goes and `path` keeps what it held.
+  auto fail = [&](const char* what, bool close_fd) {
+    const Status s = Status::Error(Errno(what, tmp));
+    if (close_fd) ::close(fd);
+    ::unlink(tmp.c_str());
+    return s;
+  };
   size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const Status s = Status::Error(Errno("cannot write", tmp));
-      ::close(fd);
-      return s;
+      return fail("cannot write", true);
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) return Status::Error(Errno("cannot flush", tmp));
-  if (::rename(tmp.c_str(), path.c_str()) != 0) return Status::Error(Errno("cannot rename", tmp));
+  if (::fsync(fd) != 0) return fail("cannot flush", true);
+  if (::close(fd) != 0) return fail("cannot flush", false);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot rename", false);
+  // The rename itself is durable once the folder is flushed.
+  const std::string dir = parent.empty() ? "." : parent.string();
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) return Status::Error(Errno("cannot open folder", dir));
+  const bool synced = ::fsync(dfd) == 0;
+  ::close(dfd);
+  if (!synced) return Status::Error(Errno("cannot flush folder", dir));
   return Status::Ok();
 }
 
+Status WriteCheckpointFile(const std::string& path, const google::protobuf::MessageLite& ckpt) {
+  return WriteFileAtomically(path, SealCheckpoint(ckpt.SerializeAsString()));
+}
+
 Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt) {
-  const std::string bytes = ckpt.SerializeAsString();
+  const std::string bytes = SealCheckpoint(ckpt.SerializeAsString());
   char name[64];
   std::snprintf(name, sizeof name, "gen-%06llu.pb",
                 static_cast<unsigned long long>(ckpt.generation()));
@@ -80,15 +101,60 @@ StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir
                          " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
   }
   std::ifstream in(path, std::ios::binary);
-  CheckpointBytes out{path.string(), std::string((std::istreambuf_iterator<char>(in)),
-                                                 std::istreambuf_iterator<char>())};
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
-  return out;
+  auto unsealed = UnsealCheckpoint(file, path.string());
+  if (!unsealed.ok()) return unsealed.status();
+  return CheckpointBytes{path.string(), std::string(unsealed->message), unsealed->checksummed};
 }
 
-StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir) {
+StatusOr<std::string> NewestGoodCheckpoint(
+    const std::string& run_dir, const std::string& prefix,
+    const std::function<Status(const CheckpointBytes&)>& check) {
+  const fs::path dir = fs::path(run_dir) / "checkpoints";
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && it->path().extension() == ".pb") names.push_back(name);
+  }
+  std::sort(names.rbegin(), names.rend());
+  for (const std::string& name : names) {
+    auto file = ReadCheckpointBytes((dir / name).string());
+    if (file.ok() && check(*file).ok()) return (dir / name).string();
+  }
+  return Status::Error("no good checkpoint in " + dir.string() + " (none of its " + prefix +
+                       "*.pb reads and checks)");
+}
+
+StatusOr<ResumePoint> FindResumePoint(const std::string& run_dir, const std::string& prefix,
+                                      const std::function<Status(const CheckpointBytes&)>& check,
+                                      bool fall_back) {
+  const std::string latest = (fs::path(run_dir) / "checkpoints" / "latest.pb").string();
+  auto file = ReadCheckpointBytes(latest);
+  Status bad = file.ok() ? check(*file) : file.status();
+  if (bad.ok()) {
+    return ResumePoint{latest, file->checksummed ? ""
+                                                 : latest +
+                                                       " has no checksum (written by an older "
+                                                       "strider): it cannot be checked"};
+  }
+  if (!fs::exists(latest)) return bad;  // not a damaged run: a folder without one
+  auto good = NewestGoodCheckpoint(run_dir, prefix, check);
+  if (!good.ok()) return Status::Error(bad.message() + "; and " + good.status().message());
+  if (!fall_back) {
+    return Status::Error(bad.message() + ". The newest good checkpoint is " + *good +
+                         ": pass --fall-back with --resume to resume from it (what came after "
+                         "it is done again)");
+  }
+  return ResumePoint{*good, bad.message() + "; resuming from " + *good +
+                                " instead (--fall-back): what came after it is done again"};
+}
+
+StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir, bool* checksummed) {
   auto file = ReadCheckpointBytes(path_or_run_dir);
   if (!file.ok()) return file.status();
+  if (checksummed != nullptr) *checksummed = file->checksummed;
   return ParseCheckpoint(file->bytes, file->path);
 }
 
@@ -114,10 +180,19 @@ Status AppendMetricsLine(const std::string& run_dir, const std::string& json_lin
   const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) return Status::Error(Errno("cannot open", path));
+  const off_t before = ::lseek(fd, 0, SEEK_END);
   const std::string line = json_line + "\n";
   const ssize_t n = ::write(fd, line.data(), line.size());  // one write: no torn lines
-  ::close(fd);
-  if (n != static_cast<ssize_t>(line.size())) return Status::Error(Errno("cannot append to", path));
+  if (n != static_cast<ssize_t>(line.size())) {
+    const Status s =
+        Status::Error(n < 0 ? Errno("cannot append to", path)
+                            : "cannot append to " + path + ": the disk took " + std::to_string(n) +
+                                  " of " + std::to_string(line.size()) + " bytes (full?)");
+    if (n > 0 && before >= 0) (void)::ftruncate(fd, before);  // no torn line left behind
+    ::close(fd);
+    return s;
+  }
+  if (::close(fd) != 0) return Status::Error(Errno("cannot append to", path));
   return Status::Ok();
 }
 

@@ -4,16 +4,23 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
+#include "common/size_limits.h"
 #include "common/status.h"
 #include "proto/checkpoint.pb.h"
 
 namespace strider::coordinator {
 
 inline constexpr uint32_t kCheckpointFormat = 1;
-inline constexpr size_t kMaxCheckpointBytes = 256u << 20;
+
+// The exit code of a run stopped because a checkpoint, metrics or event file
+// could not be written (disk full, read-only folder); what it had written
+// before, its last good checkpoint among it, is unchanged.
+inline constexpr int kExitWriteFailed = 3;
+inline constexpr size_t kMaxCheckpointBytes = common::kMaxCheckpointBytes;
 
 // A new run's id: 16 random hex digits. Workers send it with every message,
 // so that messages of another run (or an earlier one) are told apart.
@@ -22,18 +29,45 @@ std::string NewRunId();
 // Writes `contents` to `path` atomically; creates the parent folder.
 Status WriteFileAtomically(const std::string& path, const std::string& contents);
 
+// A checkpoint message of either algorithm, sealed with its checksum
+// (checkpoint_file.h), written atomically to `path`.
+Status WriteCheckpointFile(const std::string& path, const google::protobuf::MessageLite& ckpt);
 // checkpoints/latest.pb, plus checkpoints/gen-NNNNNN.pb kept alongside.
 Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt);
 // Reads a checkpoint file, or a run folder's checkpoints/latest.pb, with the
-// size limit: its path and bytes (of either algorithm).
+// size limit, and checks its checksum: its path and message bytes (of either
+// algorithm). A damaged file is an error naming the file and what to do.
 struct CheckpointBytes {
   std::string path;
-  std::string bytes;
+  std::string bytes;        // the message, without the file's header
+  bool checksummed = true;  // false: written before checksums, unchecked
 };
 StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir);
 
-// Reads an ES checkpoint file (or a run folder's latest) with limits and checks.
-StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir);
+// The newest of run_dir/checkpoints/<prefix>*.pb (by name, which sorts by
+// generation or env steps) that reads and passes `check`; an error if none
+// does. What --resume falls back to when latest.pb is damaged.
+StatusOr<std::string> NewestGoodCheckpoint(
+    const std::string& run_dir, const std::string& prefix,
+    const std::function<Status(const CheckpointBytes&)>& check);
+
+// Where --resume starts: run_dir's checkpoints/latest.pb if it reads and
+// passes `check`. If it does not, an error that names the newest good
+// checkpoint and the flag to resume from it (--fall-back); with `fall_back`,
+// that checkpoint, and a warning saying so. `prefix` is its files' (gen-,
+// steps-).
+struct ResumePoint {
+  std::string path;
+  std::string warning;  // empty when latest.pb is used and has its checksum
+};
+StatusOr<ResumePoint> FindResumePoint(const std::string& run_dir, const std::string& prefix,
+                                      const std::function<Status(const CheckpointBytes&)>& check,
+                                      bool fall_back);
+
+// Reads an ES checkpoint file (or a run folder's latest) with limits and
+// checks; *checksummed (if given) says whether it had a checksum.
+StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir,
+                                            bool* checksummed = nullptr);
 // The same checks on a checkpoint's bytes; `name` labels the errors.
 StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name);
 

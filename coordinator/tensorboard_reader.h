@@ -15,13 +15,15 @@
 #include <string_view>
 #include <vector>
 
+#include "common/size_limits.h"
 #include "common/status.h"
 #include "proto/tensorboard.pb.h"
 
 namespace strider::coordinator {
 
-inline constexpr size_t kMaxEventRecordBytes = 16u << 20;
-inline constexpr size_t kMaxEventFileBytes = 1u << 30;
+// common/size_limits.h
+inline constexpr size_t kMaxEventRecordBytes = common::kMaxEventRecordBytes;
+inline constexpr size_t kMaxEventFileBytes = common::kMaxEventFileBytes;
 
 StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path);
 // The same on a file's bytes; `name` labels the errors.

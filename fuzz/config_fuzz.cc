@@ -39,6 +39,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"sigma", [](const common::EsConfig& x) { return x.sigma; }},
       {"step_size", [](const common::EsConfig& x) { return x.step_size; }},
       {"l2_coeff", [](const common::EsConfig& x) { return x.l2_coeff; }},
+      {"verify", [](const common::EsConfig& x) { return x.verify; }},
   };
   static const std::map<std::string, B> bools = {
       {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},

@@ -15,6 +15,11 @@ StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& c, int num_p
     return Status::Error("gradient has " + std::to_string(push.gradient_size()) +
                          " entries, expected " + std::to_string(num_params));
   }
+  for (float g : push.gradient()) {
+    if (!(std::abs(g) <= kMaxAbsGradient)) {
+      return Status::Error("a gradient entry is not finite or beyond +-1e6");
+    }
+  }
   if (push.steps() == 0 || push.steps() > max_steps) {
     return Status::Error("steps " + std::to_string(push.steps()) + " outside [1, " +
                          std::to_string(max_steps) + "]");

@@ -14,12 +14,16 @@
 
 namespace strider::proto {
 
+// The largest gradient entry a push may carry: honest ones stay orders of
+// magnitude below (they are clipped to max_grad_norm after this check).
+inline constexpr double kMaxAbsGradient = 1e6;
+
 // A push of a run with `config` and a model of `num_params` parameters:
-// gradient size, steps in [1, envs_per_learner * n_steps], observation sums
-// of 24 dimensions whose count equals the steps, episode outcomes finite and
-// of 1 to 100,000 steps, no more episodes than steps. Returns the rollout's
-// observation statistics. (Finite gradients, versions and sequence numbers
-// are the parameter server's rules.)
+// gradient size, every entry finite and within +-kMaxAbsGradient, steps in
+// [1, envs_per_learner * n_steps], observation sums of 24 dimensions whose
+// count equals the steps, episode outcomes finite and of 1 to 100,000 steps,
+// no more episodes than steps. Returns the rollout's observation statistics.
+// (Versions and sequence numbers are the parameter server's rules.)
 StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& config, int num_params,
                                            const wire::A3cPush& push);
 

@@ -24,6 +24,10 @@ const char* RejectName(Reject r) {
       return "stale";
     case Reject::kNotLeased:
       return "not_leased";
+    case Reject::kInFlight:
+      return "in_flight";
+    case Reject::kRateLimited:
+      return "rate_limited";
     case Reject::kCount:
       break;
   }

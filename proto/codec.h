@@ -9,16 +9,18 @@
 #include <string>
 #include <string_view>
 
+#include "common/size_limits.h"
 #include "proto/wire.pb.h"
 
 namespace strider::proto {
 
 inline constexpr uint32_t kProtocolVersion = 1;
 
-// Size limits, per frame. The socket-level cap (ZMQ_MAXMSGSIZE) is the sum.
+// Size limits, per frame (common/size_limits.h). The socket-level cap
+// (ZMQ_MAXMSGSIZE) is the sum.
 struct WireLimits {
-  size_t max_header_bytes = 512;
-  size_t max_body_bytes = 64u << 20;  // a generation's parameters dominate
+  size_t max_header_bytes = common::kMaxHeaderBytes;
+  size_t max_body_bytes = common::kMaxBodyBytes;  // a generation's parameters dominate
 };
 
 // Why a message was dropped; counted per kind in the metrics.
@@ -33,6 +35,8 @@ enum class Reject : int {
   kDuplicate,     // a result for a unit that is already complete
   kStale,         // a result for an older generation
   kNotLeased,     // a result for a unit that was never given to its sender
+  kInFlight,      // A3C: a push before the answer to the learner's previous one
+  kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
   kCount
 };
 const char* RejectName(Reject r);

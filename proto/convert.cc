@@ -24,6 +24,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_checkpoint_every(static_cast<uint32_t>(c.checkpoint_every));
   out->set_lease_ms(static_cast<uint32_t>(c.lease_ms));
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
+  out->set_verify(c.verify);
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -50,6 +51,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.checkpoint_every = i(m.checkpoint_every());
   c.lease_ms = i(m.lease_ms());
   c.heartbeat_ms = i(m.heartbeat_ms());
+  c.verify = m.verify();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

@@ -25,14 +25,16 @@
 #include <string_view>
 #include <vector>
 
+#include "common/size_limits.h"
 #include "common/status.h"
 
 namespace strider::proto {
 
 inline constexpr size_t kCurveKeyZ85Chars = 40;
-inline constexpr size_t kMaxKeyFileBytes = 4096;
-inline constexpr size_t kMaxAllowlistBytes = 1u << 20;
-inline constexpr size_t kMaxAllowlistKeys = 10000;
+// common/size_limits.h
+inline constexpr size_t kMaxKeyFileBytes = common::kMaxKeyFileBytes;
+inline constexpr size_t kMaxAllowlistBytes = common::kMaxAllowlistBytes;
+inline constexpr size_t kMaxAllowlistKeys = common::kMaxAllowlistKeys;
 
 struct CurveKeyPair {
   std::string public_key;  // 40 Z85 characters

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "tests/es_run.h"
 #include "tests/process.h"
 #include "tests/rogue_client.h"
+#include "worker/unit_evaluator.h"
 
 namespace strider {
 namespace {
@@ -152,6 +155,108 @@ TEST(EsRoguePeers, AHoarderThatAsksForEverythingFirstIsGivenOneUnitAndDelaysNoth
   EXPECT_GE(rows.back()["peers"]["misses"].get<int>(), 1);
   // Same work as the clean run: well under one lease of delay, on a loaded machine.
   EXPECT_LT(seconds, clean_seconds + 10) << "clean " << clean_seconds << " s";
+}
+
+// A rogue worker that lies: it registers, asks for units, computes each one
+// truly and sends it back changed (its first return + 1000), and keeps its
+// connection alive; it counts the units it was given.
+class Liar {
+ public:
+  explicit Liar(const std::string& endpoint) : rogue_(endpoint) {
+    wire::Welcome welcome;
+    Register(rogue_, &welcome);
+    auto config = proto::FromWire(welcome.config());
+    if (!config.ok()) return;
+    evaluator_ = std::make_unique<worker::UnitEvaluator>(*config);
+    for (int k = 0; k < 2; ++k) rogue_.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+    thread_ = std::thread([this] { Loop(); });
+  }
+  ~Liar() {
+    stop_.store(true);
+    if (thread_.joinable()) thread_.join();
+  }
+  int units() const { return units_.load(); }
+
+ private:
+  void Loop() {
+    std::string body;
+    std::optional<worker::PolicySnapshot> snapshot;
+    while (!stop_.load()) {
+      if (!rogue_.Expect(wire::WORK_UNIT, &body, 300ms)) {
+        rogue_.Send(wire::HEARTBEAT, wire::Heartbeat{});
+        continue;
+      }
+      wire::WorkUnit unit;
+      if (!unit.ParseFromString(body)) continue;
+      ++units_;
+      if (unit.has_data()) snapshot = worker::SnapshotFromWire(unit.data());
+      if (!snapshot || snapshot->generation != unit.generation()) continue;
+      wire::UnitResult r = evaluator_->Evaluate(unit, *snapshot);
+      r.mutable_outcomes(0)->set_ret(r.outcomes(0).ret() + 1000);
+      rogue_.Send(wire::UNIT_RESULT, r);
+      rogue_.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+    }
+  }
+  Rogue rogue_;
+  std::unique_ptr<worker::UnitEvaluator> evaluator_;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> units_{0};
+  std::thread thread_;
+};
+
+const std::vector<std::string> kVerifyRun = {
+    "--seed", "7", "--generations", "4", "--population", "24", "--eval-every", "0", "--quiet"};
+
+// The run of kVerifyRun with verify = 1 and a liar registered first, beside
+// `honest` real workers; the coordinator's last metrics row.
+nlohmann::json RunWithALiar(const std::string& dir, int honest, int* liar_units) {
+  std::ofstream(dir + "/verify.toml") << "verify = 1\n";
+  std::string endpoint;
+  const auto coordinator = testing::StartCoordinator(
+      dir, testing::With(kVerifyRun, {"--config", dir + "/verify.toml"}), &endpoint);
+  EXPECT_FALSE(endpoint.empty());
+  Liar liar(endpoint);
+  std::vector<std::unique_ptr<Process>> workers;
+  for (int k = 0; k < honest; ++k) {
+    workers.push_back(testing::StartWorker(dir, endpoint, "honest-" + std::to_string(k)));
+  }
+  EXPECT_EQ(coordinator->Wait(180s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  *liar_units = liar.units();
+  return testing::LastRow(dir);
+}
+
+TEST(EsRoguePeers, WithVerifyOneALyingWorkerIsCaughtAndChangesNothing) {
+  const std::string clean = FreshDir("liar-clean");
+  ASSERT_NO_FATAL_FAILURE(testing::TrainClean(clean, kVerifyRun));
+  const std::string dir = FreshDir("liar");
+  int liar_units = 0;
+  const auto row = RunWithALiar(dir, 2, &liar_units);
+  EXPECT_TRUE(testing::EsParams(dir) == testing::EsParams(clean)) << "the final parameters differ";
+  ASSERT_TRUE(row.contains("verify")) << row.dump();
+  EXPECT_EQ(row["verify"]["liars"].get<int>(), 1) << row["verify"].dump();
+  // Caught by an honest worker's copy, or, if it was alone for a heartbeat,
+  // by the coordinator's.
+  EXPECT_GE(row["verify"]["mismatches"].get<int>() + row["verify"]["computed_here"].get<int>(), 1)
+      << row["verify"].dump();
+  EXPECT_EQ(row["peers"]["banned"].get<int>(), 1) << row["peers"].dump();
+  const std::string log = testing::ReadFile(dir + "/coordinator.log");
+  EXPECT_NE(log.find("worker rogue returned a false result"), std::string::npos) << log;
+  // On probation it held one unit at a time, and got nothing after its lie
+  // was found: far fewer than the run's 24 units.
+  EXPECT_LT(liar_units, 8);
+}
+
+// With one honest worker beside the liar, no second worker is left to verify
+// once the liar is caught: the coordinator computes every unit's second result.
+TEST(EsRoguePeers, WithVerifyOneAndASingleHonestWorkerTheCoordinatorVerifiesEachUnit) {
+  const std::string clean = FreshDir("liar-alone-clean");
+  ASSERT_NO_FATAL_FAILURE(testing::TrainClean(clean, kVerifyRun));
+  const std::string dir = FreshDir("liar-alone");
+  int liar_units = 0;
+  const auto row = RunWithALiar(dir, 1, &liar_units);
+  EXPECT_TRUE(testing::EsParams(dir) == testing::EsParams(clean)) << "the final parameters differ";
+  EXPECT_EQ(row["verify"]["liars"].get<int>(), 1) << row["verify"].dump();
+  EXPECT_GE(row["verify"]["computed_here"].get<int>(), 12) << row["verify"].dump();
 }
 
 }  // namespace

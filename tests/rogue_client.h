@@ -52,11 +52,13 @@ class Rogue : public RawDealer {
   std::string run_id_;
 };
 
-// Registers the rogue as a worker (HELLO, WELCOME).
+// Registers the rogue as a worker of `algorithm` (HELLO, WELCOME).
 inline void Register(Rogue& rogue, wire::Welcome* welcome,
-                     std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
+                     std::chrono::milliseconds timeout = std::chrono::seconds(10),
+                     wire::Algorithm algorithm = wire::ALGO_ES) {
   wire::Hello hello;
   hello.set_worker_name("rogue");
+  hello.set_algorithm(algorithm);
   rogue.Send(wire::HELLO, hello);
   std::string body;
   ASSERT_TRUE(rogue.Expect(wire::WELCOME, &body, timeout));

@@ -1,0 +1,109 @@
+// Limits checked up front: config validation computes a run's parameter
+// count and its largest message and checkpoint file, and refuses what the
+// limits (common/size_limits.h) cannot carry, naming the limit, before
+// anything starts. The computed sizes bound the real ones from above, closely.
+#include "common/size_limits.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/a3c_config.h"
+#include "common/a3c_shape.h"
+#include "common/es_config.h"
+#include "coordinator/checkpoint_file.h"
+#include "coordinator/es_state.h"
+#include "coordinator/run_files.h"
+#include "proto/convert.h"
+#include "tests/process.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(SizeLimits, TheDefaultConfigsFitWithRoomToSpare) {
+  EXPECT_TRUE(common::ValidateEsConfig(common::EsConfig{}).ok());
+  EXPECT_TRUE(common::ValidateA3cConfig(common::A3cConfig{}).ok());
+  const auto es = common::EsRunSizes(common::EsConfig{});
+  EXPECT_EQ(es.params, 2804);
+  EXPECT_LT(es.message_bytes, 16u << 10);
+  EXPECT_EQ(common::A3cRunSizes(common::A3cConfig{}).params, 11849);
+}
+
+TEST(SizeLimits, AnEsNetworkTooLargeForAMessageIsRefusedNamingTheLimit) {
+  common::EsConfig c;
+  c.hidden = {4096, 4096};  // 16.9 M parameters: 64.5 MB of them per generation
+  const Status s = common::ValidateEsConfig(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("16900100 parameters"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("64.0 MB limit on a message"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("256.0 MB limit on a checkpoint"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("hidden = [4096, 4096]"), std::string::npos) << s.message();
+}
+
+TEST(SizeLimits, AnEsCheckpointBeyondProtobufsTwoGigabytesIsRefused) {
+  common::EsConfig c;
+  c.hidden = std::vector<int>(8, 4096);  // 117 M parameters, a 2.3 GB checkpoint
+  const Status s = common::ValidateEsConfig(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("limit on a checkpoint"), std::string::npos) << s.message();
+}
+
+TEST(SizeLimits, AnEsNetworkJustWithinTheLimitsPasses) {
+  common::EsConfig c;
+  c.hidden = {3000, 3000};  // 9.1 M parameters, a 182 MB checkpoint
+  EXPECT_TRUE(common::ValidateEsConfig(c).ok()) << common::ValidateEsConfig(c).message();
+}
+
+TEST(SizeLimits, AnA3cNetworkTooLargeForAMessageIsRefused) {
+  common::A3cConfig c;
+  c.hidden = {4096, 4096};
+  const Status s = common::ValidateA3cConfig(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("limit on a message"), std::string::npos) << s.message();
+}
+
+TEST(SizeLimits, TheComputedSizesBoundTheRealMessageAndCheckpointClosely) {
+  common::EsConfig c;
+  c.hidden = {64, 32};
+  c.history = 3;
+  c.pairs_per_unit = 7;
+  const auto sizes = common::EsRunSizes(c);
+  coordinator::EsState state(c);
+  wire::WorkUnit unit;
+  unit.set_generation(1u << 30);
+  unit.set_unit_id(1u << 30);
+  unit.set_kind(wire::TRAIN);
+  for (uint32_t k = 0; k < 7; ++k) unit.add_items(4000000000u + k);
+  state.FillGenerationData(unit.mutable_data());
+  const size_t message = unit.ByteSizeLong();
+  EXPECT_LE(message, sizes.message_bytes);
+  EXPECT_GE(message + 2048, sizes.message_bytes);
+  wire::EsCheckpoint ckpt;
+  ckpt.set_format_version(coordinator::kCheckpointFormat);
+  ckpt.set_run_id("0123456789abcdef");
+  state.SaveTo(&ckpt);
+  const size_t file = coordinator::SealCheckpoint(ckpt.SerializeAsString()).size();
+  EXPECT_LE(file, sizes.checkpoint_bytes);
+  EXPECT_GE(file + 4096, sizes.checkpoint_bytes);
+}
+
+// The refusal comes before anything starts: no run folder files, exit 2.
+TEST(SizeLimits, TrainRefusesATooLargeNetworkBeforeStarting) {
+  const std::string dir = testing::FreshDir("too-large");
+  std::ofstream(dir + "/big.toml") << "hidden = [4096, 4096]\n";
+  for (const std::string algo : {"es", "a3c"}) {
+    const std::string run = dir + "/" + algo;
+    testing::Process p({"train", "--algo", algo, "--config", dir + "/big.toml", "--out", run},
+                       dir + "/" + algo + ".log");
+    EXPECT_EQ(p.Wait(30s), 2);
+    const std::string out = testing::ReadFile(dir + "/" + algo + ".log");
+    EXPECT_NE(out.find("limit on a message"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(run + "/checkpoints")) << algo;
+  }
+}
+
+}  // namespace
+}  // namespace strider
