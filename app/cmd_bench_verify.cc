@@ -74,7 +74,7 @@ int RunVerify(const BenchVerifyOptions& o) {
     const double s = bench::Median(seconds[share]);
     std::printf(
         "verify %.2f: %.3f s per generation (median), %.2fx verify 0, %8.0f env steps/s "
-        "(of which the second copies are %.0f%%)\n",
+        "(useful ones: the second copies, %.0f%% of the work, are not counted)\n",
         share, s, s / std::max(base, 1e-9), bench::Median(sps[share]),
         100.0 * share / (1.0 + share));
   }

@@ -5,7 +5,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -34,12 +36,26 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
+namespace {
+
+// The VmHWM line of /proc/PID/status, in kB (0 if it cannot be read).
+long VmHwmKb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+  }
+  return 0;
+}
+
+}  // namespace
+
 ChildExit WaitChild(pid_t pid, int64_t deadline_ms) {
   ChildExit e;
   int status = 0;
   struct rusage ru {};
   pid_t got = 0;
   while ((got = wait4(pid, &status, WNOHANG, &ru)) == 0 && SteadyMs() < deadline_ms) {
+    e.peak_rss_kb = std::max(e.peak_rss_kb, VmHwmKb(pid));
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (got != pid) {
@@ -48,7 +64,6 @@ ChildExit WaitChild(pid_t pid, int64_t deadline_ms) {
     e.timed_out = true;
   }
   e.code = !e.timed_out && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  e.peak_rss_kb = ru.ru_maxrss;
   return e;
 }
 

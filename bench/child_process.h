@@ -22,7 +22,10 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log);
 struct ChildExit {
   int code = -1;  // exit code; -1 if killed or past the deadline
   bool timed_out = false;
-  long peak_rss_kb = 0;  // ru_maxrss: its VmHWM
+  // Its VmHWM, as last read from /proc while it ran (every 10 ms). Not
+  // ru_maxrss: a child spawned with vfork semantics (posix_spawn) inherits
+  // the parent's high-water mark at exec in it.
+  long peak_rss_kb = 0;
 };
 // Waits for `pid` until the steady clock reaches deadline_ms, then kills it.
 ChildExit WaitChild(pid_t pid, int64_t deadline_ms);

@@ -5,7 +5,7 @@
 // when idle) but answers every unit at once with synthetic, valid results:
 // returns and step counts hashed from (generation, pair, sign), observation
 // sums of plausible size. Measures the coordinator's time per generation,
-// its peak memory (the child's ru_maxrss, i.e. VmHWM at exit), and the
+// its peak memory (the child's VmHWM, read from /proc while it runs), and the
 // messages and bytes per generation; checks that nothing was dropped.
 #pragma once
 

@@ -90,6 +90,14 @@ class Coordinator {
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
+  // Removes a worker that left or is presumed dead, keeping its standing in
+  // case the same connection says HELLO again. Returns the next entry.
+  std::map<std::string, WorkerInfo>::iterator Depart(
+      std::map<std::string, WorkerInfo>::iterator it) {
+    if (departed_.size() >= 100000) departed_.erase(departed_.begin());
+    departed_[it->first] = it->second.standing;
+    return workers_.erase(it);
+  }
   std::string NameOf(const std::string& identity) const {
     auto it = workers_.find(identity);
     return it == workers_.end() ? "(gone)" : it->second.name;
@@ -100,6 +108,15 @@ class Coordinator {
   UnitScheduler scheduler_;
   ServerSocket socket_;
   std::map<std::string, WorkerInfo> workers_;
+  // Standings of connections that left or were presumed dead: a hoarder cut
+  // off gets nothing back by going silent and saying HELLO again.
+  std::map<std::string, PeerStanding> departed_;
+  // Whether ServeWaiting has anything to do: set by what can free or want
+  // work (any message but a heartbeat, a new generation, units taken back),
+  // and every 50 ms in any case; with a thousand idle peers connected, the
+  // loop does not walk them all on every heartbeat.
+  bool serve_ = true;
+  int64_t served_ms_ = 0;
 
   // Counters (checkpointed).
   uint64_t env_steps_ = 0, episodes_ = 0;
@@ -240,6 +257,7 @@ void Coordinator::StartGeneration() {
   verified_this_generation_ = verified.size();
   taken_from_.clear();
   counted_.clear();
+  serve_ = true;
   generation_started_ = Clock::now();
   generation_bytes_in0_ = socket_.bytes_in();
   generation_bytes_out0_ = socket_.bytes_out();
@@ -269,7 +287,11 @@ void Coordinator::Handle(proto::RawMessage& m) {
                             /*fatal=*/true);
     }
     WorkerInfo& w = workers_[m.identity];
-    const PeerStanding standing = w.standing;  // saying HELLO again wipes no record
+    PeerStanding standing = w.standing;  // saying HELLO again wipes no record,
+    if (auto d = departed_.find(m.identity); d != departed_.end()) {
+      standing = d->second;  // nor does leaving, or being presumed dead, first
+      departed_.erase(d);
+    }
     w = WorkerInfo{};
     w.standing = standing;
     w.key = m.peer_key;
@@ -286,6 +308,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
                   "message from an unregistered peer; send HELLO first");
   }
   it->second.last_seen_ms = NowMs();
+  if (h.kind() != wire::HEARTBEAT) serve_ = true;  // anything else may free or want work
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
@@ -302,7 +325,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
     case wire::BYE:
       scheduler_.ReleaseWorker(m.identity);
       spdlog::info("worker {} left", it->second.name);
-      workers_.erase(it);
+      Depart(it);
       return;
     default:
       return Reject(proto::Reject::kUnexpected, m.identity,
@@ -449,6 +472,7 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
   if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
     Store(scheduler_.unit(job.unit), truth);
   }
+  serve_ = true;  // a liar's units may be open again
 }
 
 // A worker returned a false result: its results of this generation are
@@ -462,6 +486,9 @@ void Coordinator::Liar(const std::string& identity, uint64_t unit) {
     it->second.standing.Ban();
     name = it->second.name;
     key = it->second.key;
+  } else if (auto d = departed_.find(identity); d != departed_.end()) {
+    if (d->second.banned()) return;
+    d->second.Ban();  // if it comes back on the same connection
   }
   ++liars_;
   if (!key.empty()) banned_keys_.insert(key);
@@ -512,7 +539,13 @@ void Coordinator::RefereeUnansweredVerifications() {
 // A peer held work and did not answer: it is given less, then nothing.
 void Coordinator::Miss(const std::string& identity, const char* why) {
   auto it = workers_.find(identity);
-  if (it == workers_.end()) return;
+  if (it == workers_.end()) {  // gone meanwhile: the record it would come back to
+    if (auto d = departed_.find(identity); d != departed_.end()) {
+      ++misses_;
+      if (d->second.Miss()) ++cut_off_;
+    }
+    return;
+  }
   WorkerInfo& w = it->second;
   ++misses_;
   const bool cut = w.standing.Miss();
@@ -557,7 +590,8 @@ void Coordinator::Tick() {
       const int n = scheduler_.ReleaseWorker(it->first);
       spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned",
                    it->second.name, now - it->second.last_seen_ms, n);
-      it = workers_.erase(it);
+      it = Depart(it);
+      serve_ = true;
       continue;
     }
     if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
@@ -565,6 +599,7 @@ void Coordinator::Tick() {
   }
   std::vector<std::string> expired;
   if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
+    serve_ = true;
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
   for (const std::string& identity : expired) Miss(identity, "let a lease run out");
@@ -579,6 +614,10 @@ void Coordinator::Tick() {
 // peers first; probation peers get pending units only, or, while no trusted
 // peer is connected, copies of units no trusted peer holds (unit_scheduler.h).
 void Coordinator::ServeWaiting() {
+  const int64_t now = NowMs();
+  if (!serve_ && now - served_ms_ < 50) return;
+  serve_ = false;
+  served_ms_ = now;
   bool any_trusted = false;
   for (const auto& [identity, w] : workers_) any_trusted = any_trusted || w.standing.trusted();
   for (const bool trusted : {true, false}) {

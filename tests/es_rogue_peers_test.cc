@@ -157,6 +157,36 @@ TEST(EsRoguePeers, AHoarderThatAsksForEverythingFirstIsGivenOneUnitAndDelaysNoth
   EXPECT_LT(seconds, clean_seconds + 10) << "clean " << clean_seconds << " s";
 }
 
+// A hoarder cut off gets nothing back by going silent until it is presumed
+// dead and saying HELLO again on the same connection: its standing is kept.
+TEST(EsRoguePeers, AHoarderPresumedDeadThatRegistersAgainStillGetsNothing) {
+  const std::string dir = FreshDir("hoard-again");
+  std::ofstream(dir + "/fast.toml") << "heartbeat_ms = 100\n";
+  std::string endpoint;
+  const auto coordinator = testing::StartCoordinator(
+      dir, testing::With(kHoardRun, {"--config", dir + "/fast.toml"}), &endpoint);
+  ASSERT_FALSE(endpoint.empty());
+  Rogue rogue(endpoint);
+  wire::Welcome welcome;
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
+  for (int k = 0; k < 1024; ++k) rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+  const auto w1 = testing::StartWorker(dir, endpoint, "honest-1");
+  const auto w2 = testing::StartWorker(dir, endpoint, "honest-2");
+  testing::AwaitFirstRow(dir, 5ms);  // generation 0 done: the hoarder slacked through it
+  ASSERT_GE(testing::WaitFor(dir + "/coordinator.log", "worker rogue is silent", 1, 30s), 0);
+  ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));  // the same connection
+  for (int k = 0; k < 1024; ++k) rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{});
+  int units = 0;
+  std::string body;
+  const auto end = std::chrono::steady_clock::now() + 2s;
+  while (std::chrono::steady_clock::now() < end) {
+    rogue.Expect(wire::BYE, &body, 50ms, wire::WORK_UNIT, &units);
+    rogue.Send(wire::HEARTBEAT, wire::Heartbeat{});
+  }
+  EXPECT_EQ(units, 0);
+  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+}
+
 // A rogue worker that lies: it registers, asks for units, computes each one
 // truly and sends it back changed (its first return + 1000), and keeps its
 // connection alive; it counts the units it was given.
