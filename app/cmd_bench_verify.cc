@@ -10,6 +10,8 @@
 #include <memory>
 #include <string>
 
+#include <spdlog/spdlog.h>
+
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "app/unit_referee.h"
@@ -37,6 +39,8 @@ std::string ParamBytes(const std::string& dir) {
 }
 
 int RunVerify(const BenchVerifyOptions& o) {
+  spdlog::set_level(
+      spdlog::level::warn);  // the in-process coordinator's lines would bury the table
   const std::vector<double> shares = {0, 0.25, 1};
   std::printf(
       "verify: ES, population %d, %d generations (2 warm-up), %d local workers, %d "

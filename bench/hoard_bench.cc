@@ -60,8 +60,10 @@ class Hoarder {
       }
     }
   }
+  // As often as a real worker does (the coordinator's default 1 s): the
+  // harness's own load stays that of idle peers.
   void MaybeHeartbeat(int64_t now) {
-    if (!done_ && registered() && now - last_sent_ms_ >= 500) {
+    if (!done_ && registered() && now - last_sent_ms_ >= 1000) {
       Send(wire::HEARTBEAT, wire::Heartbeat{});
     }
   }
@@ -105,7 +107,7 @@ void ServeHoarders(const std::string& endpoint, int first, int step, const Hoard
   std::vector<bool> counted(hoarders.size(), false);
   while (!stop.load()) {
     try {
-      zmq::poll(items.data(), items.size(), std::chrono::milliseconds(20));
+      zmq::poll(items.data(), items.size(), std::chrono::milliseconds(100));
     } catch (const zmq::error_t&) {
       // EINTR: poll again
     }
