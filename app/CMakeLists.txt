@@ -7,6 +7,7 @@ add_executable(strider
   checkpoint_policy.cc
   cmd_bench.cc
   cmd_bench_a3c.cc
+  cmd_bench_verify.cc
   cmd_compare.cc
   cmd_es.cc
   cmd_evaluate.cc
@@ -20,6 +21,7 @@ add_executable(strider
   curve_flags.cc
   fall_table.cc
   es_flags.cc
+  unit_referee.cc
   local_workers.cc
   seed_range.cc
 )

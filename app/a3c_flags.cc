@@ -56,6 +56,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
   o.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
   o.resume = es.resume;
   o.init_from = es.init_from;
+  o.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
     auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, A3cConfigToToml);

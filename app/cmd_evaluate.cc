@@ -93,6 +93,12 @@ int RunEvaluate(const EvaluateOptions& o) {
   };
   auto ckpt = LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) return fail(ckpt.status().message());
+  if (!ckpt->checksummed) {
+    std::fprintf(stderr,
+                 "strider evaluate: note: %s has no checksum (written by an older strider): it "
+                 "cannot be checked\n",
+                 o.checkpoint.c_str());
+  }
   if (o.hardcore) ckpt->config.hardcore = true;
   const common::EsConfig& config = ckpt->config;
   env::TerrainOptions terrain{.difficulty = o.difficulty};

@@ -106,6 +106,12 @@ int RunInspect(const std::string& path) {
   };
   auto file = coordinator::ReadCheckpointBytes(path);
   if (!file.ok()) return fail(file.status());
+  if (!file->checksummed) {
+    std::fprintf(stderr,
+                 "strider inspect: note: %s has no checksum (written by an older strider): it "
+                 "cannot be checked\n",
+                 path.c_str());
+  }
   auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
   if (!kind.ok()) return fail(kind.status());
   if (*kind == coordinator::CheckpointKind::kA3c) {

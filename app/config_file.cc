@@ -35,6 +35,7 @@ const tk::Keys<C>& Keys() {
       {"curriculum_start", tk::Real(&C::curriculum_start)},
       {"curriculum_generations", tk::Int(&C::curriculum_generations)},
       {"obstacles", tk::Obstacles(&C::obstacles)},
+      {"verify", tk::Real(&C::verify)},
   };
   return keys;
 }
@@ -73,6 +74,8 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   o << "curriculum_start = " << c.curriculum_start
     << "\ncurriculum_generations = " << c.curriculum_generations
     << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
+  // Only when set, so that the files of runs without it stay as they were.
+  if (c.verify != 0) o << "verify = " << c.verify << "\n";
   return o.str();
 }
 

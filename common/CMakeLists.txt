@@ -26,6 +26,7 @@ add_library(strider_common
   policy_runner.cc
   ranks.cc
   rmsprop.cc
+  size_limits.cc
 )
 target_include_directories(strider_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status strider_env)

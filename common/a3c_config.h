@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/es_config.h"
+#include "common/size_limits.h"
 #include "common/status.h"
 #include "env/terrain.h"
 
@@ -107,7 +108,7 @@ inline Status ValidateA3cConfig(const A3cConfig& c) {
   if (c.checkpoint_every_s < 1) return bad("checkpoint_every_s must be >= 1");
   if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
     return bad("heartbeat_ms must be in [10, 60000]");
-  return Status::Ok();
+  return CheckA3cSizes(c);  // the network against the message and checkpoint limits
 }
 
 }  // namespace strider::common

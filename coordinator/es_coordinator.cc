@@ -4,8 +4,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <deque>
+#include <future>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -13,10 +16,12 @@
 #include "common/clock.h"
 #include "common/curriculum.h"
 #include "coordinator/es_state.h"
+#include "coordinator/peer_standing.h"
 #include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/tensorboard_writer.h"
 #include "coordinator/unit_scheduler.h"
+#include "coordinator/verified_units.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 
@@ -32,10 +37,12 @@ using common::NowMs;
 
 struct WorkerInfo {
   std::string name;
+  std::string key;  // its CURVE public key (Z85), if any
   int64_t last_seen_ms = 0;
   int64_t last_sent_ms = 0;
   int64_t generation_sent = -1;  // the generation whose data it holds
   int wants = 0;                 // outstanding work requests
+  PeerStanding standing;         // kept when it says HELLO again
 };
 
 class Coordinator {
@@ -50,11 +57,33 @@ class Coordinator {
   void Poll(int timeout_ms);
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
+  void HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
+                      const wire::UnitResult& r);
+  // Takes `r` as unit's result: stored, its steps and episodes counted.
+  void Store(const UnitSpec& unit, const wire::UnitResult& r);
+  // Verification (verified_units.h): the coordinator computes a unit itself
+  // when two results disagree, or when no other peer could give a second.
+  struct RefereeJob {
+    uint64_t unit = 0;
+    std::vector<std::pair<std::string, wire::UnitResult>> votes;  // worker, its result
+  };
+  void QueueReferee(RefereeJob job);
+  void PollReferee();
+  void Settle(const RefereeJob& job, const wire::UnitResult& truth);
+  void Liar(const std::string& identity, uint64_t unit);
+  void RefereeUnansweredVerifications();
   void Tick();
   void ServeWaiting();
+  void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
+  void Miss(const std::string& identity, const char* why);
+  void JudgeSlackers();
+  nlohmann::ordered_json PeersJson() const;
   void FinishGeneration();
-  void Checkpoint();
+  bool Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
+  // A file write failed: the run stops with it (exit code kExitWriteFailed).
+  void Fail(const std::string& what, const Status& s);
+  bool failed() const { return !failure_.empty(); }
   void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
     socket_.Reject(kind, identity, why);
@@ -62,12 +91,33 @@ class Coordinator {
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
+  // Removes a worker that left or is presumed dead, keeping its standing in
+  // case the same connection says HELLO again. Returns the next entry.
+  std::map<std::string, WorkerInfo>::iterator Depart(
+      std::map<std::string, WorkerInfo>::iterator it) {
+    if (departed_.size() >= 100000) departed_.erase(departed_.begin());
+    departed_[it->first] = it->second.standing;
+    return workers_.erase(it);
+  }
+  std::string NameOf(const std::string& identity) const {
+    auto it = workers_.find(identity);
+    return it == workers_.end() ? "(gone)" : it->second.name;
+  }
 
   CoordinatorOptions options_;
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
   std::map<std::string, WorkerInfo> workers_;
+  // Standings of connections that left or were presumed dead: a hoarder cut
+  // off gets nothing back by going silent and saying HELLO again.
+  std::map<std::string, PeerStanding> departed_;
+  // Whether ServeWaiting has anything to do: set by what can free or want
+  // work (any message but a heartbeat, a new generation, units taken back),
+  // and every 50 ms in any case; with a thousand idle peers connected, the
+  // loop does not walk them all on every heartbeat.
+  bool serve_ = true;
+  int64_t served_ms_ = 0;
 
   // Counters (checkpointed).
   uint64_t env_steps_ = 0, episodes_ = 0;
@@ -77,11 +127,30 @@ class Coordinator {
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
-  uint64_t late_backup_results_ = 0;       // slower copies of backed-up units, dropped as expected
+  uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
+  uint64_t misses_ = 0;               // peers' misses (lease ran out, slacked), this session
+  uint64_t cut_off_ = 0;              // misses that left a peer with no room, this session
+  uint64_t logged_misses_ = 0;
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
-  std::optional<TensorBoardWriter> tensorboard_;  // none if its file could not be opened
+  std::optional<TensorBoardWriter> tensorboard_;
+  std::string failure_;                 // the write that failed and stopped the run; empty: none
+  std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
+
+  // Verification and liars (this session).
+  VerifiedUnits verify_;
+  size_t verified_this_generation_ = 0;
+  std::deque<RefereeJob> referee_queue_;
+  std::optional<RefereeJob> refereeing_;
+  std::future<wire::UnitResult> referee_future_;
+  // This generation: units taken from one unverified result, and their worker
+  // (dropped if it turns out a liar); the steps and episodes each unit counted.
+  std::map<uint64_t, std::string> taken_from_;
+  std::map<uint64_t, std::pair<uint64_t, uint64_t>> counted_;
+  std::set<std::string> banned_keys_;  // CURVE keys of liars: refused at HELLO
+  uint64_t mismatches_ = 0, liars_ = 0, refereed_ = 0;
+  int64_t alone_since_ms_ = -1;  // since when at most one peer with room is connected
 };
 
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
@@ -94,7 +163,16 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto ckpt = LoadCheckpoint(options_.run_dir);
+    auto from = FindResumePoint(
+        options_.run_dir, "gen-",
+        [](const CheckpointBytes& f) { return ParseCheckpoint(f.bytes, f.path).status(); },
+        options_.fall_back);
+    if (!from.ok()) {
+      spdlog::error("cannot resume: {}", from.status().message());
+      return false;
+    }
+    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
+    auto ckpt = LoadCheckpoint(from->path);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -121,7 +199,7 @@ bool Coordinator::Start() {
       return false;
     }
     spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 options_.run_dir);
+                 from->path);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -129,10 +207,15 @@ bool Coordinator::Start() {
     }
     socket_.set_run_id(NewRunId());
     if (!options_.init_from.empty()) {
-      auto init = LoadCheckpoint(options_.init_from);
+      bool checksummed = true;
+      auto init = LoadCheckpoint(options_.init_from, &checksummed);
       if (!init.ok()) {
         spdlog::error("cannot warm-start: {}", init.status().message());
         return false;
+      }
+      if (!checksummed) {
+        spdlog::warn("{} has no checksum (written by an older strider): it cannot be checked",
+                     options_.init_from);
       }
       if (auto err = state_.WarmStartFrom(*init)) {
         spdlog::error("cannot warm-start from {}: {}", options_.init_from, *err);
@@ -141,25 +224,41 @@ bool Coordinator::Start() {
       spdlog::info("warm start from {}", options_.init_from);
     }
   }
+  if (options_.config.verify > 0 && !options_.referee) {
+    spdlog::error(
+        "config: verify = {} needs the coordinator's own evaluator, which this program "
+        "does not give it; run `strider coordinator` or `strider train`",
+        options_.config.verify);
+    return false;
+  }
   if (Status s = socket_.Bind({options_.bind, options_.curve, options_.insecure,
                                options_.config.heartbeat_ms, "worker"});
       !s.ok()) {
     spdlog::error("{}", s.message());
     return false;
   }
-  if (!options_.resume) Checkpoint();  // generation 0's state, so a run can always resume
+  // Generation 0's state, so a run can always resume.
+  if (!options_.resume && !Checkpoint()) return false;
   // A new event file per session (also on --resume): TensorBoard merges a folder's files.
-  if (auto tb = TensorBoardWriter::Open(options_.run_dir); tb.ok()) {
-    tensorboard_.emplace(std::move(*tb));
-  } else {
-    spdlog::error("tensorboard: {}; training goes on without it", tb.status().message());
+  auto tb = TensorBoardWriter::Open(options_.run_dir);
+  if (!tb.ok()) {
+    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
+                  tb.status().message());
+    return false;
   }
+  tensorboard_.emplace(std::move(*tb));
   socket_.Announce(options_.run_dir, options_.on_listening);
   return true;
 }
 
 void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
+  const auto verified = verify_.StartGeneration(scheduler_.num_units(), options_.config.verify);
+  for (uint64_t id : verified) scheduler_.RequireTwoResults(id);
+  verified_this_generation_ = verified.size();
+  taken_from_.clear();
+  counted_.clear();
+  serve_ = true;
   generation_started_ = Clock::now();
   generation_bytes_in0_ = socket_.bytes_in();
   generation_bytes_out0_ = socket_.bytes_out();
@@ -177,13 +276,26 @@ void Coordinator::Handle(proto::RawMessage& m) {
     if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
       return Reject(rej->kind, m.identity, rej->message);
     }
+    if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
+      return socket_.Reject(
+          proto::Reject::kUnexpected, m.identity,
+          "key " + m.peer_key + " returned false results in this run and gets no more work",
+          /*fatal=*/true);
+    }
     if (hello.algorithm() != wire::ALGO_ES) {
       return socket_.Reject(proto::Reject::kUnexpected, m.identity,
                             "this coordinator runs ES; start the worker without --algo a3c",
                             /*fatal=*/true);
     }
     WorkerInfo& w = workers_[m.identity];
+    PeerStanding standing = w.standing;  // saying HELLO again wipes no record,
+    if (auto d = departed_.find(m.identity); d != departed_.end()) {
+      standing = d->second;  // nor does leaving, or being presumed dead, first
+      departed_.erase(d);
+    }
     w = WorkerInfo{};
+    w.standing = standing;
+    w.key = m.peer_key;
     w.name = hello.worker_name().substr(0, 128);
     w.last_seen_ms = NowMs();
     spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
@@ -197,6 +309,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
                   "message from an unregistered peer; send HELLO first");
   }
   it->second.last_seen_ms = NowMs();
+  if (h.kind() != wire::HEARTBEAT) serve_ = true;  // anything else may free or want work
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
@@ -213,7 +326,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
     case wire::BYE:
       scheduler_.ReleaseWorker(m.identity);
       spdlog::info("worker {} left", it->second.name);
-      workers_.erase(it);
+      Depart(it);
       return;
     default:
       return Reject(proto::Reject::kUnexpected, m.identity,
@@ -222,8 +335,10 @@ void Coordinator::Handle(proto::RawMessage& m) {
 }
 
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
-  if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id())) {
+  WorkerInfo& w = workers_[identity];
+  if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
     ++late_backup_results_;  // the slower copy of a backed-up unit: expected
+    w.standing.Alive();
     return;
   }
   if (r.generation() != scheduler_.generation()) {
@@ -235,25 +350,237 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
     return Reject(proto::Reject::kInvalid, identity,
                   "unit id " + std::to_string(r.unit_id()) + " does not exist");
   }
+  if (scheduler_.Check(r.generation(), r.unit_id(), identity) == Completion::kNotHolder) {
+    return Reject(proto::Reject::kNotLeased, identity,
+                  "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
+                      ", which was not given it");
+  }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
   if (auto err = state_.ValidateResult(unit, r))
     return Reject(proto::Reject::kInvalid, identity, *err);
-  switch (scheduler_.Complete(r.generation(), r.unit_id())) {
+  if (verify_.verified(unit.id) &&
+      scheduler_.Check(r.generation(), unit.id, identity) == Completion::kAccepted) {
+    return HandleVerified(identity, w, unit, r);
+  }
+  switch (scheduler_.Complete(r.generation(), r.unit_id(), identity)) {
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
       ++late_backup_results_;
+      w.standing.Alive();
       return;
     case Completion::kDuplicate:
+      w.standing.Alive();
       return Reject(proto::Reject::kDuplicate, identity,
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
     case Completion::kStale:
     case Completion::kUnknownUnit:
+    case Completion::kNotHolder:
       return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
   }
+  w.standing.Accepted();
+  taken_from_[unit.id] = identity;
+  Store(unit, r);
+}
+
+void Coordinator::Store(const UnitSpec& unit, const wire::UnitResult& r) {
   state_.StoreResult(unit, r);
-  for (const auto& o : r.outcomes()) env_steps_ += o.steps();
+  uint64_t steps = 0;
+  for (const auto& o : r.outcomes()) steps += o.steps();
+  env_steps_ += steps;
   episodes_ += static_cast<uint64_t>(r.outcomes_size());
+  counted_[unit.id] = {steps, static_cast<uint64_t>(r.outcomes_size())};
+}
+
+// A result for a verified unit, open, from a worker that was given it.
+void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
+                                 const wire::UnitResult& r) {
+  const uint64_t id = unit.id;
+  switch (verify_.Add(id, identity, r)) {
+    case VerifiedUnits::Vote::kSameWorker:
+      return Reject(proto::Reject::kDuplicate, identity,
+                    "unit " + std::to_string(id) + " again from " + w.name);
+    case VerifiedUnits::Vote::kSettled:  // under a third computation: this one is not needed
+      scheduler_.Returned(id, identity);
+      ++late_backup_results_;
+      w.standing.Alive();
+      return;
+    case VerifiedUnits::Vote::kFirst:
+      scheduler_.Returned(id, identity);
+      w.standing.Alive();
+      return;
+    case VerifiedUnits::Vote::kAgree: {
+      scheduler_.Returned(id, identity);
+      verify_.Settle(id);
+      auto first = workers_.find(*verify_.first_worker(id));
+      if (first != workers_.end()) first->second.standing.Accepted();
+      w.standing.Accepted();
+      scheduler_.Complete(r.generation(), id);
+      return Store(unit, r);
+    }
+    case VerifiedUnits::Vote::kDisagree: {
+      ++mismatches_;
+      scheduler_.Returned(id, identity);
+      scheduler_.Hold(id);
+      verify_.Settle(id);
+      spdlog::warn("unit {} of generation {}: the results of {} and {} differ; computing it here",
+                   id, r.generation(), NameOf(*verify_.first_worker(id)), w.name);
+      return QueueReferee(
+          RefereeJob{id, {{*verify_.first_worker(id), *verify_.first(id)}, {identity, r}}});
+    }
+  }
+}
+
+void Coordinator::QueueReferee(RefereeJob job) {
+  ++refereed_;
+  referee_queue_.push_back(std::move(job));
+  PollReferee();
+}
+
+// One computation at a time, in a thread of its own, while the loop goes on.
+void Coordinator::PollReferee() {
+  if (refereeing_ && referee_future_.valid() &&
+      referee_future_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    const wire::UnitResult truth = referee_future_.get();
+    const RefereeJob job = std::move(*refereeing_);
+    refereeing_.reset();
+    Settle(job, truth);
+  }
+  if (refereeing_ || referee_queue_.empty()) return;
+  refereeing_ = std::move(referee_queue_.front());
+  referee_queue_.pop_front();
+  const UnitSpec& unit = scheduler_.unit(refereeing_->unit);
+  wire::WorkUnit work;
+  work.set_generation(scheduler_.generation());
+  work.set_unit_id(unit.id);
+  work.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+  work.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  state_.FillGenerationData(work.mutable_data());
+  referee_future_ =
+      std::async(std::launch::async, options_.referee, options_.config, std::move(work));
+}
+
+// The coordinator's own result is the truth: each vote that differs is a lie.
+void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
+  for (const auto& [identity, result] : job.votes) {
+    if (!SameResult(result, truth)) {
+      Liar(identity, job.unit);
+      continue;
+    }
+    auto it = workers_.find(identity);
+    if (it != workers_.end()) it->second.standing.Accepted();
+  }
+  if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
+    Store(scheduler_.unit(job.unit), truth);
+  }
+  serve_ = true;  // a liar's units may be open again
+}
+
+// A worker returned a false result: its results of this generation are
+// dropped (their units are done again), it gets no more work, and its CURVE
+// key, if any, is refused from now on.
+void Coordinator::Liar(const std::string& identity, uint64_t unit) {
+  auto it = workers_.find(identity);
+  std::string name = "(gone)", key;
+  if (it != workers_.end()) {
+    if (it->second.standing.banned()) return;  // caught already
+    it->second.standing.Ban();
+    name = it->second.name;
+    key = it->second.key;
+  } else if (auto d = departed_.find(identity); d != departed_.end()) {
+    if (d->second.banned()) return;
+    d->second.Ban();  // if it comes back on the same connection
+  }
+  ++liars_;
+  if (!key.empty()) banned_keys_.insert(key);
+  scheduler_.Disown(identity);
+  verify_.Forget(identity);
+  int dropped = 0;
+  for (auto t = taken_from_.begin(); t != taken_from_.end();) {
+    if (t->second != identity) {
+      ++t;
+      continue;
+    }
+    const auto& [steps, episodes] = counted_[t->first];
+    env_steps_ -= steps;
+    episodes_ -= episodes;
+    scheduler_.Reopen(t->first);
+    t = taken_from_.erase(t);
+    ++dropped;
+  }
+  spdlog::error(
+      "worker {}{}{} returned a false result for unit {} of generation {}: its {} other "
+      "result(s) of this generation are dropped and done again, and it gets no more work",
+      name, key.empty() ? "" : " key ", key, unit, scheduler_.generation(), dropped);
+}
+
+// A first result whose unit no other peer could verify (none with room has
+// been connected for a heartbeat): the coordinator gives the second.
+void Coordinator::RefereeUnansweredVerifications() {
+  const std::vector<uint64_t> waiting = verify_.Waiting();
+  int with_room = 0;
+  for (const auto& [identity, w] : workers_) with_room += w.standing.room() > 0;
+  const int64_t now = NowMs();
+  if (with_room > 1) {
+    alone_since_ms_ = -1;
+    return;
+  }
+  if (alone_since_ms_ < 0) alone_since_ms_ = now;
+  if (now - alone_since_ms_ < options_.config.heartbeat_ms) return;
+  for (uint64_t id : waiting) {
+    const std::string first = *verify_.first_worker(id);
+    auto it = workers_.find(first);
+    if (with_room == 1 && (it == workers_.end() || it->second.standing.room() == 0)) continue;
+    scheduler_.Hold(id);
+    verify_.Settle(id);
+    QueueReferee(RefereeJob{id, {{first, *verify_.first(id)}}});
+  }
+}
+
+// A peer held work and did not answer: it is given less, then nothing.
+void Coordinator::Miss(const std::string& identity, const char* why) {
+  auto it = workers_.find(identity);
+  if (it == workers_.end()) {  // gone meanwhile: the record it would come back to
+    if (auto d = departed_.find(identity); d != departed_.end()) {
+      ++misses_;
+      if (d->second.Miss()) ++cut_off_;
+    }
+    return;
+  }
+  WorkerInfo& w = it->second;
+  ++misses_;
+  const bool cut = w.standing.Miss();
+  if (cut) ++cut_off_;
+  // The first few, then every 100th: a thousand hoarders must not flood the log.
+  if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
+    spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
+                 w.key, why,
+                 cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
+                 misses_);
+  }
+}
+
+void Coordinator::JudgeSlackers() {
+  for (const std::string& identity : scheduler_.Slackers()) {
+    Miss(identity, "took units and returned nothing while the others did the generation");
+  }
+}
+
+nlohmann::ordered_json Coordinator::PeersJson() const {
+  int trusted = 0, probation = 0, no_room = 0, banned = 0;
+  for (const auto& [identity, w] : workers_) {
+    if (w.standing.banned()) {
+      ++banned;
+    } else if (w.standing.room() == 0) {
+      ++no_room;
+    } else if (w.standing.trusted()) {
+      ++trusted;
+    } else {
+      ++probation;
+    }
+  }
+  return {{"trusted", trusted}, {"probation", probation}, {"no_room", no_room},
+          {"banned", banned},   {"misses", misses_},      {"cut_off", cut_off_}};
 }
 
 void Coordinator::Tick() {
@@ -264,36 +591,73 @@ void Coordinator::Tick() {
       const int n = scheduler_.ReleaseWorker(it->first);
       spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned",
                    it->second.name, now - it->second.last_seen_ms, n);
-      it = workers_.erase(it);
+      it = Depart(it);
+      serve_ = true;
       continue;
     }
     if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
     ++it;
   }
-  if (const int n = scheduler_.ExpireLeases(now); n > 0) {
+  std::vector<std::string> expired;
+  if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
+    serve_ = true;
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
+  }
+  for (const std::string& identity : expired) Miss(identity, "let a lease run out");
+  if (options_.config.verify > 0) {
+    RefereeUnansweredVerifications();
+    PollReferee();
   }
   socket_.LogAuthFailures(now);
 }
 
+// Every waiting peer that has room gets units, one per peer per round, trusted
+// peers first; probation peers get pending units only, or, while no trusted
+// peer is connected, copies of units no trusted peer holds (unit_scheduler.h).
 void Coordinator::ServeWaiting() {
-  for (auto& [identity, w] : workers_) {
-    while (w.wants > 0) {
-      const UnitSpec* unit = scheduler_.Assign(identity, NowMs(), options_.config.lease_ms);
-      if (unit == nullptr) return;
-      wire::WorkUnit msg;
-      msg.set_generation(scheduler_.generation());
-      msg.set_unit_id(unit->id);
-      msg.set_kind(unit->kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
-      msg.mutable_items()->Assign(unit->items.begin(), unit->items.end());
-      if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
-        state_.FillGenerationData(msg.mutable_data());
-        w.generation_sent = static_cast<int64_t>(scheduler_.generation());
+  const int64_t now = NowMs();
+  if (!serve_ && now - served_ms_ < 50) return;
+  serve_ = false;
+  served_ms_ = now;
+  bool any_trusted = false;
+  for (const auto& [identity, w] : workers_) any_trusted = any_trusted || w.standing.trusted();
+  for (const bool trusted : {true, false}) {
+    const Standing standing = trusted       ? Standing::kTrusted
+                              : any_trusted ? Standing::kProbation
+                                            : Standing::kProbationAlone;
+    std::vector<std::pair<const std::string*, WorkerInfo*>> waiting;
+    for (auto& [identity, w] : workers_) {
+      if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
+        waiting.emplace_back(&identity, &w);
       }
-      --w.wants;
-      SendTo(identity, wire::WORK_UNIT, msg);
+    }
+    while (!waiting.empty()) {
+      size_t kept = 0;
+      for (auto& [identity, w] : waiting) {
+        if (w->wants == 0 || scheduler_.Held(*identity) >= w->standing.room()) continue;
+        const UnitSpec* unit =
+            scheduler_.Assign(*identity, NowMs(), options_.config.lease_ms, standing);
+        if (unit == nullptr) continue;
+        SendUnit(*identity, *w, *unit);
+        waiting[kept++] = {identity, w};
+      }
+      waiting.resize(kept);
     }
   }
+}
+
+void Coordinator::SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit) {
+  wire::WorkUnit msg;
+  msg.set_generation(scheduler_.generation());
+  msg.set_unit_id(unit.id);
+  msg.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+  msg.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
+    state_.FillGenerationData(msg.mutable_data());
+    w.generation_sent = static_cast<int64_t>(scheduler_.generation());
+  }
+  --w.wants;
+  SendTo(identity, wire::WORK_UNIT, msg);
 }
 
 wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
@@ -311,10 +675,19 @@ wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   return c;
 }
 
-void Coordinator::Checkpoint() {
+bool Coordinator::Checkpoint() {
   if (Status s = SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
-    spdlog::error("checkpoint failed: {}", s.message());
+    Fail("checkpoint of generation " + std::to_string(state_.generation()), s);
+    return false;
   }
+  last_saved_ = state_.generation();
+  return true;
+}
+
+void Coordinator::Fail(const std::string& what, const Status& s) {
+  if (failed()) return;
+  failure_ = what + ": " + s.message();
+  spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
 // The parameters that were just evaluated (those of the finished generation)
@@ -325,12 +698,11 @@ void Coordinator::SaveBest(const GenerationStats& s) {
   c.mutable_params()->Assign(evaluated_params_.begin(), evaluated_params_.end());
   proto::ToWire(evaluated_obs_totals_, c.mutable_obs_totals());
   const std::string path = options_.run_dir + "/checkpoints/best.pb";
-  if (Status st = WriteFileAtomically(path, c.SerializeAsString()); !st.ok()) {
-    spdlog::error("best checkpoint failed: {}", st.message());
-  }
+  if (Status st = WriteCheckpointFile(path, c); !st.ok()) Fail("best checkpoint", st);
 }
 
 void Coordinator::FinishGeneration() {
+  JudgeSlackers();
   if (state_.evaluates_this_generation()) {  // kept in case the evaluation is a new best
     evaluated_params_ = state_.params();
     evaluated_obs_totals_ = state_.obs_totals();
@@ -375,10 +747,16 @@ void Coordinator::FinishGeneration() {
   j["elapsed_seconds"] = elapsed;
   j["rejected"] = socket_.RejectsJson();
   j["auth"] = socket_.AuthJson();
+  j["peers"] = PeersJson();
+  j["verify"] = {{"share", options_.config.verify},
+                 {"units", verified_this_generation_},
+                 {"mismatches", mismatches_},
+                 {"liars", liars_},
+                 {"computed_here", refereed_}};
   if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    spdlog::error("metrics: {}", st.message());
+    Fail("metrics row of generation " + std::to_string(s.generation), st);
   }
-  if (tensorboard_) {
+  if (tensorboard_ && !failed()) {
     std::vector<std::pair<std::string, float>> v = {
         {"train/mean_return", static_cast<float>(s.mean_return)},
         {"train/max_return", static_cast<float>(s.max_return)},
@@ -396,7 +774,7 @@ void Coordinator::FinishGeneration() {
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     Status st = tensorboard_->AddScalars(static_cast<int64_t>(s.generation), wall, v);
     if (st.ok()) st = tensorboard_->Flush();
-    if (!st.ok()) spdlog::error("tensorboard: {}", st.message());
+    if (!st.ok()) Fail("TensorBoard event of generation " + std::to_string(s.generation), st);
   }
   if (!options_.quiet) {
     char eval[48] = "";
@@ -410,11 +788,12 @@ void Coordinator::FinishGeneration() {
         elapsed);
     std::fflush(stdout);
   }
-  if (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
-      state_.finished()) {
+  if (!failed() &&
+      (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
+       state_.finished())) {
     Checkpoint();
   }
-  if (new_best) SaveBest(s);
+  if (new_best && !failed()) SaveBest(s);
 }
 
 void Coordinator::Poll(int timeout_ms) {
@@ -428,13 +807,15 @@ void Coordinator::Poll(int timeout_ms) {
 }
 
 int Coordinator::Run() {
-  if (!Start()) return 1;
+  // Before Start: once it announces the endpoint, a signal must stop the
+  // run, not kill the process (the announcement's folder flush takes time).
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  if (!Start()) return 1;
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
-  while (!state_.finished() && !g_stop.load()) {
+  while (!state_.finished() && !g_stop.load() && !failed()) {
     StartGeneration();
     while (!scheduler_.done() && !g_stop.load()) {
       Poll(5);
@@ -443,10 +824,20 @@ int Coordinator::Run() {
     }
     if (scheduler_.done()) FinishGeneration();
   }
-  if (g_stop.load()) {
+  if (g_stop.load() && !failed() && Checkpoint()) {
     spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",
                  state_.generation());
-    Checkpoint();
+  }
+  if (failed()) {
+    // What was saved before stays: the files are written atomically.
+    spdlog::error(
+        "run {} stopped at generation {}: writing the {}. Its last good checkpoint, {}/"
+        "checkpoints/latest.pb{}, is unchanged: free space on the disk or make the run folder "
+        "writable, then continue with --resume",
+        socket_.run_id(), state_.generation(), failure_, options_.run_dir,
+        last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
+    socket_.LogAuthSummary();
+    return kExitWriteFailed;
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
   g_finished.store(state_.finished());

@@ -61,6 +61,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
+  out->set_verify(c.verify);
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -96,6 +97,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_generations = i(m.curriculum_generations());
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
+  c.verify = m.verify();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
