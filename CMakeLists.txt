@@ -17,6 +17,16 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off -fno-fast-math)
 
+# STRIDER_WERROR: a new warning fails the build (CI: scripts/test.sh turns it
+# on). The flag reaches only the targets defined here: imported libraries are
+# not compiled, system headers are included with -isystem, protoc's output is
+# compiled with -w. (A warning GCC reports inside a system header about our own
+# code inlined there still counts: see common/policy_network.cc.)
+option(STRIDER_WERROR "Treat warnings in strider's own code as errors" OFF)
+if(STRIDER_WERROR)
+  add_compile_options(-Werror)
+endif()
+
 # STRIDER_FUZZ: only the fuzz targets (fuzz/) and the libraries they need,
 # instrumented for libFuzzer with ASan and UBSan; needs clang (scripts/fuzz.sh).
 option(STRIDER_FUZZ "Build the libFuzzer targets in fuzz/ only (clang)" OFF)

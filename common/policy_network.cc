@@ -31,10 +31,14 @@ void PolicyNetwork::Step(const float* params, const float* input, float* state,
 int PolicyNumParams(const EsConfig& config) { return PolicyNetwork(config).num_params(); }
 
 std::string DescribePolicy(const EsConfig& c) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, GCC bug 105651)
+  // on `"literal" + std::string&&` once inlined here, which -Werror would fail.
   std::string s = PolicyKindName(c.policy);
-  if (c.policy == PolicyKind::kLstm) s += " " + std::to_string(c.lstm_size);
-  s += ", history " + std::to_string(c.history) + ", hidden [";
-  for (size_t k = 0; k < c.hidden.size(); ++k) s += (k ? ", " : "") + std::to_string(c.hidden[k]);
+  if (c.policy == PolicyKind::kLstm) s.append(" ").append(std::to_string(c.lstm_size));
+  s.append(", history ").append(std::to_string(c.history)).append(", hidden [");
+  for (size_t k = 0; k < c.hidden.size(); ++k) {
+    s.append(k ? ", " : "").append(std::to_string(c.hidden[k]));
+  }
   return s + "]";
 }
 

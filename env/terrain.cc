@@ -37,7 +37,9 @@ class TracedRng {
               int index) {
     if (trace_ == nullptr) return;
     std::string tag = what;
-    if (index >= 0) tag += "@" + std::to_string(index);
+    // Not `"@" + std::to_string(index)`: GCC 12 warns falsely on it (-Wrestrict,
+    // GCC bug 105651), which -Werror would fail.
+    if (index >= 0) tag.append("@").append(std::to_string(index));
     trace_->push_back(RngCall{method, low, high, value, std::move(tag)});
   }
   Generator& rng_;

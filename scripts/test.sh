@@ -3,7 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+# As CI: a new warning fails the build.
+STRIDER_WERROR=ON bash scripts/build.sh
 # Every fuzz target under libFuzzer + ASan/UBSan for a fixed number of seeded
 # runs (clang, its own build folder of only the libraries they need); their
 # corpus replays are CTest tests of the build above.
