@@ -1,7 +1,6 @@
 # The one command-line program, with a subcommand per job.
 add_executable(strider
   main.cc
-  a3c_config_file.cc
   a3c_evaluator.cc
   a3c_flags.cc
   checkpoint_policy.cc
@@ -17,7 +16,6 @@ add_executable(strider
   cmd_plot.cc
   cmd_render.cc
   cmd_rollout.cc
-  config_file.cc
   curve_flags.cc
   fall_table.cc
   es_flags.cc
@@ -27,5 +25,5 @@ add_executable(strider
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_env strider_parity strider_bench
-                      strider_coordinator strider_worker strider_render CLI11::CLI11
-                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+                      strider_coordinator strider_run strider_worker strider_render CLI11::CLI11
+                      nlohmann_json::nlohmann_json)

@@ -1,8 +1,8 @@
 #include "app/a3c_flags.h"
 
-#include "app/a3c_config_file.h"
 #include "app/a3c_evaluator.h"
 #include "app/run_config.h"
+#include "run/a3c_config_file.h"
 
 namespace strider::app {
 
@@ -24,7 +24,7 @@ void AddA3cFlags(CLI::App* cmd, A3cFlags* f) {
 }
 
 StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
-  return ResolveRunConfig(es, LoadA3cConfigFile, common::ValidateA3cConfig,
+  return ResolveRunConfig(es, run::LoadA3cConfigFile, common::ValidateA3cConfig,
                           [&es, &f](common::A3cConfig& c) {
                             if (es.history) c.history = *es.history;
                             // checked by CLI11
@@ -59,7 +59,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
   o.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
-    auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, A3cConfigToToml);
+    auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, run::A3cConfigToToml);
     if (!config.ok()) return config.status();
     o.config = *config;
   }

@@ -8,9 +8,9 @@
 
 #include "common/a3c_shape.h"
 #include "common/policy_network.h"
-#include "coordinator/a3c_checkpoint.h"
-#include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
 #include "worker/episode_runner.h"
 
 namespace strider::app {
@@ -20,8 +20,8 @@ namespace {
 // An A3C checkpoint's noise-free policy: its mean network (an MLP, or the
 // LSTM cell and its head) is an ES policy of the same layout, the first
 // policy_params() parameters.
-StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
-  auto ckpt = coordinator::ParseA3cCheckpoint(file.bytes, file.path);
+StatusOr<CheckpointPolicy> FromA3c(const run::CheckpointBytes& file) {
+  auto ckpt = run::ParseA3cCheckpoint(file.bytes, file.path);
   if (!ckpt.ok()) return ckpt.status();
   CheckpointPolicy p;
   p.algorithm = "a3c";
@@ -37,16 +37,16 @@ StatusOr<CheckpointPolicy> FromA3c(const coordinator::CheckpointBytes& file) {
 }  // namespace
 
 StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
-  auto file = coordinator::ReadCheckpointBytes(path);
+  auto file = run::ReadCheckpointBytes(path);
   if (!file.ok()) return file.status();
-  auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+  auto kind = run::CheckpointAlgorithm(file->bytes, file->path);
   if (!kind.ok()) return kind.status();
-  if (*kind == coordinator::CheckpointKind::kA3c) {
+  if (*kind == run::CheckpointKind::kA3c) {
     auto p = FromA3c(*file);
     if (p.ok()) p->checksummed = file->checksummed;
     return p;
   }
-  auto ckpt = coordinator::ParseCheckpoint(file->bytes, file->path);
+  auto ckpt = run::ParseCheckpoint(file->bytes, file->path);
   if (!ckpt.ok()) return ckpt.status();
   auto config = proto::FromWire(ckpt->config());
   if (!config.ok()) return Status::Error("checkpoint " + path + ": " + config.status().message());

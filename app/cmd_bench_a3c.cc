@@ -4,12 +4,12 @@
 #include <map>
 #include <memory>
 
-#include "app/a3c_config_file.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "bench/a3c_bench.h"
 #include "bench/median.h"
 #include "coordinator/a3c_server.h"
+#include "run/a3c_config_file.h"
 
 namespace strider::app {
 namespace {
@@ -70,7 +70,7 @@ struct ThroughputOptions {
 int RunThroughput(const ThroughputOptions& o) {
   common::A3cConfig config;
   if (!o.config_file.empty()) {
-    auto loaded = LoadA3cConfigFile(o.config_file, config);
+    auto loaded = run::LoadA3cConfigFile(o.config_file, config);
     if (!loaded.ok()) {
       std::fprintf(stderr, "strider bench a3c: %s\n", loaded.status().message().c_str());
       return 2;

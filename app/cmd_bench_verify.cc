@@ -18,7 +18,7 @@
 #include "bench/cluster_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
-#include "coordinator/run_files.h"
+#include "run/run_files.h"
 
 namespace strider::app {
 namespace {
@@ -32,7 +32,7 @@ struct BenchVerifyOptions {
 };
 
 std::string ParamBytes(const std::string& dir) {
-  auto c = coordinator::LoadCheckpoint(dir);
+  auto c = run::LoadCheckpoint(dir);
   if (!c.ok()) return "";
   return std::string(reinterpret_cast<const char*>(c->params().data()),
                      sizeof(float) * static_cast<size_t>(c->params_size()));

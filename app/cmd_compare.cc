@@ -23,18 +23,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/a3c_config_file.h"
 #include "app/a3c_evaluator.h"
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
-#include "app/config_file.h"
 #include "app/local_workers.h"
 #include "app/plot.h"
 #include "common/es_seeds.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
-#include "coordinator/run_files.h"
+#include "run/a3c_checkpoint.h"
+#include "run/a3c_config_file.h"
+#include "run/config_file.h"
+#include "run/run_files.h"
 
 namespace strider::app {
 namespace {
@@ -158,7 +158,7 @@ RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const 
   RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, [&](const ServerOptions& options) {
     // The folder is a run folder like any other: its config beside its checkpoints.
     std::filesystem::create_directories(dir);
-    if (Status st = coordinator::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
+    if (Status st = run::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
         !st.ok()) {
       std::fprintf(stderr, "strider compare: %s\n", st.message().c_str());
     }
@@ -186,10 +186,10 @@ RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
   co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
   co.init_from = o.es_init_from;
-  return RunForBudget(o, "ES", "es", co, EsConfigToToml, {}, coordinator::RunEsCoordinator,
+  return RunForBudget(o, "ES", "es", co, run::EsConfigToToml, {}, coordinator::RunEsCoordinator,
                       coordinator::RequestCoordinatorStop,
                       [](const std::string& dir, RunSummary* s) {
-                        auto c = coordinator::LoadCheckpoint(dir);
+                        auto c = run::LoadCheckpoint(dir);
                         if (c.ok()) SetTotals(*c, c->generation(), s);
                       });
 }
@@ -199,10 +199,10 @@ RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
   so.config = config;
   so.init_from = o.a3c_init_from;
   so.evaluate = MakeA3cEvaluator();
-  return RunForBudget(o, "A3C", "a3c", so, A3cConfigToToml, {"--algo", "a3c"},
+  return RunForBudget(o, "A3C", "a3c", so, run::A3cConfigToToml, {"--algo", "a3c"},
                       coordinator::RunA3cServer, coordinator::RequestA3cServerStop,
                       [](const std::string& dir, RunSummary* s) {
-                        auto c = coordinator::LoadA3cCheckpoint(dir);
+                        auto c = run::LoadA3cCheckpoint(dir);
                         if (c.ok()) SetTotals(c->message, c->message.version(), s);
                       });
 }
@@ -266,12 +266,12 @@ int RunCompare(const CompareOptions& o) {
   common::EsConfig es_config;
   common::A3cConfig a3c_config;
   if (!o.es_config.empty()) {
-    auto c = LoadEsConfigFile(o.es_config, es_config);
+    auto c = run::LoadEsConfigFile(o.es_config, es_config);
     if (!c.ok()) return Fail(c.status());
     es_config = *c;
   }
   if (!o.a3c_config.empty()) {
-    auto c = LoadA3cConfigFile(o.a3c_config, a3c_config);
+    auto c = run::LoadA3cConfigFile(o.a3c_config, a3c_config);
     if (!c.ok()) return Fail(c.status());
     a3c_config = *c;
   }
@@ -303,7 +303,7 @@ int RunCompare(const CompareOptions& o) {
                                                      : "each algorithm's config, ")
      << o.workers << " local worker process(es), one run after the other.\n\n"
      << table << "\n![evaluation return against wall-clock time](comparison.png)\n";
-  if (Status s = coordinator::WriteFileAtomically(o.out + "/comparison.md", md.str()); !s.ok()) {
+  if (Status s = run::WriteFileAtomically(o.out + "/comparison.md", md.str()); !s.ok()) {
     std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
     return 1;
   }

@@ -12,9 +12,9 @@
 #include "app/commands.h"
 #include "common/a3c_shape.h"
 #include "common/policy_network.h"
-#include "coordinator/a3c_checkpoint.h"
-#include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
 
 namespace strider::app {
 namespace {
@@ -104,7 +104,7 @@ int RunInspect(const std::string& path) {
     std::fprintf(stderr, "strider inspect: %s\n", s.message().c_str());
     return 2;
   };
-  auto file = coordinator::ReadCheckpointBytes(path);
+  auto file = run::ReadCheckpointBytes(path);
   if (!file.ok()) return fail(file.status());
   if (!file->checksummed) {
     std::fprintf(stderr,
@@ -112,14 +112,14 @@ int RunInspect(const std::string& path) {
                  "cannot be checked\n",
                  path.c_str());
   }
-  auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+  auto kind = run::CheckpointAlgorithm(file->bytes, file->path);
   if (!kind.ok()) return fail(kind.status());
-  if (*kind == coordinator::CheckpointKind::kA3c) {
-    auto c = coordinator::ParseA3cCheckpoint(file->bytes, file->path);
+  if (*kind == run::CheckpointKind::kA3c) {
+    auto c = run::ParseA3cCheckpoint(file->bytes, file->path);
     if (!c.ok()) return fail(c.status());
     return InspectA3c(c->message, c->config);
   }
-  auto c = coordinator::ParseCheckpoint(file->bytes, file->path);
+  auto c = run::ParseCheckpoint(file->bytes, file->path);
   if (!c.ok()) return fail(c.status());
   return InspectEs(*c);
 }

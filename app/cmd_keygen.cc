@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "proto/curve_keys.h"
+#include "run/key_files.h"
 
 namespace strider::app {
 namespace {
@@ -20,7 +21,7 @@ int RunKeygen(const KeygenOptions& o) {
     std::fprintf(stderr, "strider keygen: %s\n", keys.status().message().c_str());
     return 1;
   }
-  if (Status s = proto::SaveCurveKeyPair(*keys, o.out, o.overwrite); !s.ok()) {
+  if (Status s = run::SaveCurveKeyPair(*keys, o.out, o.overwrite); !s.ok()) {
     std::fprintf(stderr, "strider keygen: %s\n", s.message().c_str());
     return 1;
   }

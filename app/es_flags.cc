@@ -1,8 +1,8 @@
 #include "app/es_flags.h"
 
-#include "app/config_file.h"
 #include "app/run_config.h"
 #include "app/unit_referee.h"
+#include "run/config_file.h"
 
 namespace strider::app {
 
@@ -38,22 +38,24 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
 }
 
 StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
-  return ResolveRunConfig(f, LoadEsConfigFile, common::ValidateEsConfig, [&f](common::EsConfig& c) {
-    if (f.generations) c.generations = *f.generations;
-    if (f.population) c.population = *f.population;
-    if (f.history) c.history = *f.history;
-    if (f.policy) c.policy = *common::ParsePolicyKind(*f.policy);  // checked by CLI11
-    if (f.lstm_size) c.lstm_size = *f.lstm_size;
-    if (f.eval_every) c.eval_every = *f.eval_every;
-    if (f.sigma) c.sigma = *f.sigma;
-    if (f.step_size) c.step_size = *f.step_size;
-  });
+  return ResolveRunConfig(f, run::LoadEsConfigFile, common::ValidateEsConfig,
+                          [&f](common::EsConfig& c) {
+                            if (f.generations) c.generations = *f.generations;
+                            if (f.population) c.population = *f.population;
+                            if (f.history) c.history = *f.history;
+                            if (f.policy)
+                              c.policy = *common::ParsePolicyKind(*f.policy);  // checked by CLI11
+                            if (f.lstm_size) c.lstm_size = *f.lstm_size;
+                            if (f.eval_every) c.eval_every = *f.eval_every;
+                            if (f.sigma) c.sigma = *f.sigma;
+                            if (f.step_size) c.step_size = *f.step_size;
+                          });
 }
 
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& f) {
   coordinator::CoordinatorOptions co;
   if (!f.resume) {
-    auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, EsConfigToToml);
+    auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, run::EsConfigToToml);
     if (!config.ok()) return config.status();
     co.config = *config;
   }

@@ -8,7 +8,7 @@
 
 #include "app/es_flags.h"
 #include "common/status.h"
-#include "coordinator/run_files.h"
+#include "run/run_files.h"
 
 namespace strider::app {
 
@@ -37,8 +37,7 @@ template <typename Config>
 StatusOr<Config> SaveNewRunConfig(StatusOr<Config> config, const std::string& run_dir,
                                   std::string (*to_toml)(const Config&)) {
   if (!config.ok()) return config;
-  if (Status s = coordinator::WriteFileAtomically(run_dir + "/config.toml", to_toml(*config));
-      !s.ok()) {
+  if (Status s = run::WriteFileAtomically(run_dir + "/config.toml", to_toml(*config)); !s.ok()) {
     return s;
   }
   return config;

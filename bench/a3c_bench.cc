@@ -81,15 +81,15 @@ class Pusher {
       proto::RawMessage m;
       if (proto::Receive(socket_, false, &m) != proto::RecvStatus::kOk) continue;
       wire::Header h;
-      if (proto::DecodeHeader(m.header, limits_, "", &h)) continue;
+      if (!proto::DecodeHeader(m.header, limits_, "", &h).ok()) continue;
       if (h.kind() != kind) continue;
       if (kind == wire::WELCOME) {
         wire::Welcome w;
-        if (proto::DecodeBody(m.body, limits_, &w)) continue;
+        if (!proto::DecodeBody(m.body, limits_, &w).ok()) continue;
         run_id_ = w.run_id();
       } else if (kind == wire::A3C_PARAMS) {
         wire::A3cParams p;
-        if (proto::DecodeBody(m.body, limits_, &p)) continue;
+        if (!proto::DecodeBody(m.body, limits_, &p).ok()) continue;
         version_ = p.version();
       }
       return true;

@@ -16,9 +16,9 @@
 #include "common/policy_shape.h"
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
 #include "proto/codec.h"
 #include "proto/transport.h"
+#include "run/run_files.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider::bench {
@@ -46,13 +46,13 @@ void FakeWorker(const std::string& endpoint, int index, const std::atomic<bool>&
     proto::RawMessage m;
     while (proto::Receive(s, false, &m) == proto::RecvStatus::kOk) {
       wire::Header h;
-      if (proto::DecodeHeader(m.header, limits, "", &h)) continue;
+      if (!proto::DecodeHeader(m.header, limits, "", &h).ok()) continue;
       if (h.kind() == wire::WELCOME) {
         run_id = h.run_id();
         for (int k = 0; k < 2; ++k) send(wire::WORK_REQUEST, wire::WorkRequest{});
       } else if (h.kind() == wire::WORK_UNIT) {
         wire::WorkUnit u;
-        if (proto::DecodeBody(m.body, limits, &u)) continue;
+        if (!proto::DecodeBody(m.body, limits, &u).ok()) continue;
         wire::UnitResult r;
         r.set_generation(u.generation());
         r.set_unit_id(u.unit_id());
@@ -115,8 +115,8 @@ std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
                                                 const std::string& init_from) {
   coordinator::EsState state(config);
   if (!init_from.empty()) {
-    auto ckpt = coordinator::LoadCheckpoint(init_from);
-    if (!ckpt.ok() || state.WarmStartFrom(*ckpt)) return {};
+    auto ckpt = run::LoadCheckpoint(init_from);
+    if (!ckpt.ok() || !state.WarmStartFrom(*ckpt).ok()) return {};
   }
   worker::UnitEvaluator evaluator(config);
   std::vector<GenerationFigures> rows;

@@ -16,9 +16,9 @@
 
 #include "bench/child_process.h"
 #include "bench/median.h"
-#include "coordinator/run_files.h"
 #include "proto/codec.h"
 #include "proto/transport.h"
+#include "run/run_files.h"
 
 namespace strider::bench {
 namespace {
@@ -46,7 +46,8 @@ class Hoarder {
       const proto::RecvStatus st = proto::Receive(socket_, false, &m);
       if (st == proto::RecvStatus::kNone) return;
       wire::Header h;
-      if (st != proto::RecvStatus::kOk || proto::DecodeHeader(m.header, limits_, "", &h)) continue;
+      if (st != proto::RecvStatus::kOk || !proto::DecodeHeader(m.header, limits_, "", &h).ok())
+        continue;
       if (h.kind() == wire::WELCOME && run_id_.empty()) {
         run_id_ = h.run_id();
         for (int k = 0; k < units_; ++k) Send(wire::WORK_REQUEST, wire::WorkRequest{});
@@ -193,7 +194,7 @@ StatusOr<HoardRun> RunOnce(const HoardBenchOptions& o, const std::string& dir, i
   stop.store(true);
   for (auto& t : pool) t.join();
   run.units_to_hoarders = counts.units.load();
-  auto ckpt = coordinator::LoadCheckpoint(dir);
+  auto ckpt = run::LoadCheckpoint(dir);
   if (ckpt.ok()) {
     run.params.assign(reinterpret_cast<const char*>(ckpt->params().data()),
                       sizeof(float) * static_cast<size_t>(ckpt->params_size()));

@@ -110,7 +110,7 @@ class SimWorker {
   }
   void Handle(const proto::RawMessage& m, SimCounts* n) {
     wire::Header h;
-    if (proto::DecodeHeader(m.header, limits_, "", &h)) return;
+    if (!proto::DecodeHeader(m.header, limits_, "", &h).ok()) return;
     switch (h.kind()) {
       case wire::WELCOME:
         run_id_ = h.run_id();
@@ -118,7 +118,7 @@ class SimWorker {
         break;
       case wire::WORK_UNIT: {
         wire::WorkUnit u;
-        if (proto::DecodeBody(m.body, limits_, &u)) return;
+        if (!proto::DecodeBody(m.body, limits_, &u).ok()) return;
         ++n->units;
         Send(wire::UNIT_RESULT, SyntheticResult(u), n);
         ++n->results;

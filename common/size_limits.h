@@ -1,6 +1,6 @@
 // Every size limit on what strider sends and stores, in one place: the
 // decoders of messages and files enforce them (proto/codec.h's WireLimits,
-// coordinator/run_files.h, app/config_file.h, coordinator/tensorboard_reader.h,
+// run/run_files.h, run/config_file.h, run/tensorboard_reader.h,
 // proto/curve_keys.h), and config validation checks a run against them before
 // anything starts (CheckEsSizes, CheckA3cSizes), so that a network too large
 // for a message or a checkpoint is refused up front, naming the limit, rather

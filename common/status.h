@@ -1,7 +1,10 @@
 // Status and StatusOr<T>: the result of any operation that can fail on bad
 // input (an action holding NaN, a malformed file, a hostile network message).
 // Programmer errors are asserts; everything a user or a peer can cause is a
-// Status whose message names what was wrong and, where possible, what to do.
+// Status whose message names what was wrong and, where possible, what to do,
+// and whose code says what kind of failure it is (for callers that act on
+// the kind: a server counts a refused message by it, a command picks its
+// exit code by it).
 #pragma once
 
 #include <cassert>
@@ -12,22 +15,64 @@
 
 namespace strider {
 
+enum class StatusCode : int {
+  kOk = 0,
+  kInvalidArgument,  // a config key, a flag or a value out of range or inconsistent
+  kCorruptData,      // bytes that do not decode, fail a checksum or contradict themselves
+  kIoError,          // a file could not be created, written, flushed or renamed
+  kNotFound,         // a file, folder or checkpoint that is not there
+  // A message a peer sent that is refused, by kind: proto::Reject is this
+  // range of codes (proto/codec.h names and counts them).
+  kGarbage,       // does not parse as the declared message
+  kTruncated,     // wrong number of frames
+  kOversized,     // a frame over its limit
+  kWrongVersion,  // protocol version mismatch
+  kWrongRun,      // run id of another run
+  kUnexpected,    // a kind this receiver does not take, or from an unregistered peer
+  kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
+  kDuplicate,     // a result for a unit that is already complete
+  kStale,         // a result for an older generation
+  kNotLeased,     // a result for a unit that was never given to its sender
+  kInFlight,      // A3C: a push before the answer to the learner's previous one
+  kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
+};
+
 class Status {
  public:
   Status() = default;  // OK
   static Status Ok() { return Status(); }
-  static Status Error(std::string message) { return Status(std::move(message)); }
+  // An error of `code` (not kOk).
+  static Status Error(StatusCode code, std::string message) {
+    assert(code != StatusCode::kOk);
+    return Status(code, std::move(message));
+  }
+  // An error of a caller's input: kInvalidArgument.
+  static Status Error(std::string message) {
+    return Status(StatusCode::kInvalidArgument, std::move(message));
+  }
+  static Status CorruptData(std::string message) {
+    return Status(StatusCode::kCorruptData, std::move(message));
+  }
+  static Status IoError(std::string message) {
+    return Status(StatusCode::kIoError, std::move(message));
+  }
+  static Status NotFound(std::string message) {
+    return Status(StatusCode::kNotFound, std::move(message));
+  }
 
-  bool ok() const { return !message_.has_value(); }
+  bool ok() const { return code_ == StatusCode::kOk; }
+  StatusCode code() const { return code_; }
   // The error's message; empty for OK.
-  const std::string& message() const {
-    static const std::string kEmpty;
-    return message_ ? *message_ : kEmpty;
+  const std::string& message() const { return message_; }
+  // The same error with `what` in front ("what: message"); OK stays OK.
+  Status Context(const std::string& what) const {
+    return ok() ? *this : Status(code_, what + ": " + message_);
   }
 
  private:
-  explicit Status(std::string message) : message_(std::move(message)) {}
-  std::optional<std::string> message_;
+  Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
+  StatusCode code_ = StatusCode::kOk;
+  std::string message_;
 };
 
 template <typename T>

@@ -1,15 +1,10 @@
-# strider_coordinator: the ES coordinator (scheduling, leases, updates,
-# checkpoints, metrics) and the A3C parameter server (its rules, its loop).
+# strider_coordinator: the ES coordinator (scheduling, leases, updates) and
+# the A3C parameter server (its rules, its loop); the run folder they write is
+# strider_run's (run/).
 add_library(strider_coordinator
-  a3c_checkpoint.cc
-  checkpoint_file.cc
   es_state.cc
   param_server.cc
   peer_standing.cc
-  run_files.cc
-  tensorboard_reader.cc
-  tensorboard_writer.cc
-  tfrecord.cc
   unit_scheduler.cc
   verified_units.cc
 )
@@ -19,6 +14,5 @@ if(NOT STRIDER_FUZZ)
   target_sources(strider_coordinator PRIVATE a3c_server.cc es_coordinator.cc server_socket.cc)
 endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto spdlog::spdlog
-                      nlohmann_json::nlohmann_json)
-target_link_libraries(strider_coordinator PRIVATE PkgConfig::ISAL)
+target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto strider_run
+                      spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -21,15 +21,15 @@
 #include "common/clock.h"
 #include "common/normalizer.h"
 #include "common/policy_network.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/param_server.h"
-#include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
-#include "coordinator/tensorboard_writer.h"
 #include "coordinator/token_bucket.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
+#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
@@ -175,7 +175,7 @@ class Server {
   std::future<A3cEvalResult> eval_future_;
   EvalSnapshot eval_snapshot_;              // the one being evaluated
   std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
-  std::optional<TensorBoardWriter> tensorboard_;
+  std::optional<run::TensorBoardWriter> tensorboard_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // env steps of the last checkpoint written
 };
@@ -188,7 +188,7 @@ void Server::SendTo(const std::string& identity, wire::Kind kind,
 }
 
 Status Server::WarmStart(const std::string& path) {
-  auto init = LoadA3cCheckpoint(path);
+  auto init = run::LoadA3cCheckpoint(path);
   if (!init.ok()) return init.status();
   // The same model keys give the same networks (A3cShape), so the
   // parameters fit; the description names every key that shapes them.
@@ -208,16 +208,18 @@ Status Server::WarmStart(const std::string& path) {
 
 bool Server::Start() {
   if (options_.resume) {
-    auto from = FindResumePoint(
+    auto from = run::FindResumePoint(
         options_.run_dir, "steps-",
-        [](const CheckpointBytes& f) { return ParseA3cCheckpoint(f.bytes, f.path).status(); },
+        [](const run::CheckpointBytes& f) {
+          return run::ParseA3cCheckpoint(f.bytes, f.path).status();
+        },
         options_.fall_back);
     if (!from.ok()) {
       spdlog::error("cannot resume: {}", from.status().message());
       return false;
     }
     if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = LoadA3cCheckpoint(from->path);
+    auto ckpt = run::LoadA3cCheckpoint(from->path);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -246,7 +248,7 @@ bool Server::Start() {
     next_learner_id_ = m.next_learner_id();
     elapsed_before_ = m.elapsed_seconds();
     best_eval_ = m.best_eval_return();
-    if (Status s = TruncateA3cMetrics(options_.run_dir, env_steps_); !s.ok()) {
+    if (Status s = run::TruncateA3cMetrics(options_.run_dir, env_steps_); !s.ok()) {
       spdlog::error("cannot resume: {}", s.message());
       return false;
     }
@@ -257,7 +259,7 @@ bool Server::Start() {
       spdlog::error("{}", s.message());
       return false;
     }
-    socket_.set_run_id(NewRunId());
+    socket_.set_run_id(run::NewRunId());
     if (!options_.init_from.empty()) {
       if (Status s = WarmStart(options_.init_from); !s.ok()) {
         spdlog::error("cannot warm-start from {}: {}", options_.init_from, s.message());
@@ -274,7 +276,7 @@ bool Server::Start() {
   }
   // The initial state, so a run can always resume.
   if (!options_.resume && !Checkpoint()) return false;
-  auto tb = TensorBoardWriter::Open(options_.run_dir);
+  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
   if (!tb.ok()) {
     spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
                   tb.status().message());
@@ -289,13 +291,14 @@ bool Server::Start() {
 
 void Server::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h)) {
-    return Reject(rej->kind, m.identity, rej->message);
+  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
+      !rej.ok()) {
+    return Reject(proto::RejectOf(rej), m.identity, rej.message());
   }
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
-      return Reject(rej->kind, m.identity, rej->message);
+    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
+      return Reject(proto::RejectOf(rej), m.identity, rej.message());
     }
     return HandleHello(m.identity, hello);
   }
@@ -312,8 +315,8 @@ void Server::Handle(proto::RawMessage& m) {
       return HandlePull(m.identity, it->second);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
-      if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &push)) {
-        return Reject(rej->kind, m.identity, rej->message);
+      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &push); !rej.ok()) {
+        return Reject(proto::RejectOf(rej), m.identity, rej.message());
       }
       return HandlePush(m.identity, it->second, push);
     }
@@ -540,7 +543,8 @@ void Server::CollectEvaluation(bool wait) {
     proto::ToWire(eval_snapshot_.obs_totals, c.mutable_obs_totals());
     c.set_env_steps(eval_snapshot_.env_steps);
     c.set_version(eval_snapshot_.version);
-    if (Status s = WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c); !s.ok()) {
+    if (Status s = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
+        !s.ok()) {
       Fail("best checkpoint", s);
     }
   }
@@ -577,7 +581,7 @@ void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
   j["eval_return"] = r.mean;
   j["eval_std"] = r.std;
   j["eval_steps"] = r.steps;
-  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
   }
   AddScalars(static_cast<int64_t>(s.env_steps), {{"eval/return", static_cast<float>(r.mean)}});
@@ -637,7 +641,7 @@ void Server::Report() {
   j["bytes_out_per_second"] = static_cast<double>(bytes_out) / secs;
   j["rejected"] = socket_.RejectsJson();
   j["auth"] = socket_.AuthJson();
-  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
   }
   AddScalars(static_cast<int64_t>(env_steps_),
@@ -671,7 +675,7 @@ void Server::Report() {
 
 wire::A3cCheckpoint Server::MakeCheckpoint() const {
   wire::A3cCheckpoint c;
-  c.set_format_version(kA3cCheckpointFormat);
+  c.set_format_version(run::kA3cCheckpointFormat);
   c.set_run_id(socket_.run_id());
   proto::ToWire(config_, c.mutable_config());
   c.set_version(ps_.version());
@@ -698,7 +702,7 @@ wire::A3cCheckpoint Server::MakeCheckpoint() const {
 
 bool Server::Checkpoint() {
   last_checkpoint_ = Clock::now();
-  if (Status s = SaveA3cCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
+  if (Status s = run::SaveA3cCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
     Fail("checkpoint at " + std::to_string(env_steps_) + " env steps", s);
     return false;
   }
@@ -760,7 +764,7 @@ int Server::Run() {
         socket_.run_id(), env_steps_, failure_, options_.run_dir,
         last_saved_ ? " (" + std::to_string(*last_saved_) + " env steps)" : "");
     socket_.LogAuthSummary();
-    return kExitWriteFailed;
+    return run::kExitWriteFailed;
   }
   spdlog::info(
       "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "

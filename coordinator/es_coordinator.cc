@@ -17,13 +17,13 @@
 #include "common/curriculum.h"
 #include "coordinator/es_state.h"
 #include "coordinator/peer_standing.h"
-#include "coordinator/run_files.h"
 #include "coordinator/server_socket.h"
-#include "coordinator/tensorboard_writer.h"
 #include "coordinator/unit_scheduler.h"
 #include "coordinator/verified_units.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "run/run_files.h"
+#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
@@ -134,7 +134,7 @@ class Coordinator {
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
-  std::optional<TensorBoardWriter> tensorboard_;
+  std::optional<run::TensorBoardWriter> tensorboard_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
 
@@ -163,16 +163,18 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto from = FindResumePoint(
+    auto from = run::FindResumePoint(
         options_.run_dir, "gen-",
-        [](const CheckpointBytes& f) { return ParseCheckpoint(f.bytes, f.path).status(); },
+        [](const run::CheckpointBytes& f) {
+          return run::ParseCheckpoint(f.bytes, f.path).status();
+        },
         options_.fall_back);
     if (!from.ok()) {
       spdlog::error("cannot resume: {}", from.status().message());
       return false;
     }
     if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = LoadCheckpoint(from->path);
+    auto ckpt = run::LoadCheckpoint(from->path);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -184,8 +186,8 @@ bool Coordinator::Start() {
     }
     state_ = EsState(*config);
     options_.config = *config;
-    if (auto err = state_.RestoreFrom(*ckpt)) {
-      spdlog::error("cannot resume: {}", *err);
+    if (Status err = state_.RestoreFrom(*ckpt); !err.ok()) {
+      spdlog::error("cannot resume: {}", err.message());
       return false;
     }
     socket_.set_run_id(ckpt->run_id());
@@ -194,7 +196,7 @@ bool Coordinator::Start() {
     elapsed_before_ = ckpt->elapsed_seconds();
     best_eval_ = ckpt->best_eval_return();
     socket_.RestoreTraffic(ckpt->wire_bytes_in(), ckpt->wire_bytes_out());
-    if (Status s = TruncateMetrics(options_.run_dir, state_.generation()); !s.ok()) {
+    if (Status s = run::TruncateMetrics(options_.run_dir, state_.generation()); !s.ok()) {
       spdlog::error("cannot resume: {}", s.message());
       return false;
     }
@@ -205,10 +207,10 @@ bool Coordinator::Start() {
       spdlog::error("{}", s.message());
       return false;
     }
-    socket_.set_run_id(NewRunId());
+    socket_.set_run_id(run::NewRunId());
     if (!options_.init_from.empty()) {
       bool checksummed = true;
-      auto init = LoadCheckpoint(options_.init_from, &checksummed);
+      auto init = run::LoadCheckpoint(options_.init_from, &checksummed);
       if (!init.ok()) {
         spdlog::error("cannot warm-start: {}", init.status().message());
         return false;
@@ -217,8 +219,8 @@ bool Coordinator::Start() {
         spdlog::warn("{} has no checksum (written by an older strider): it cannot be checked",
                      options_.init_from);
       }
-      if (auto err = state_.WarmStartFrom(*init)) {
-        spdlog::error("cannot warm-start from {}: {}", options_.init_from, *err);
+      if (Status err = state_.WarmStartFrom(*init); !err.ok()) {
+        spdlog::error("cannot warm-start from {}: {}", options_.init_from, err.message());
         return false;
       }
       spdlog::info("warm start from {}", options_.init_from);
@@ -240,7 +242,7 @@ bool Coordinator::Start() {
   // Generation 0's state, so a run can always resume.
   if (!options_.resume && !Checkpoint()) return false;
   // A new event file per session (also on --resume): TensorBoard merges a folder's files.
-  auto tb = TensorBoardWriter::Open(options_.run_dir);
+  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
   if (!tb.ok()) {
     spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
                   tb.status().message());
@@ -267,14 +269,15 @@ void Coordinator::StartGeneration() {
 
 void Coordinator::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h)) {
-    return Reject(rej->kind, m.identity, rej->message);
+  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
+      !rej.ok()) {
+    return Reject(proto::RejectOf(rej), m.identity, rej.message());
   }
   auto it = workers_.find(m.identity);
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &hello)) {
-      return Reject(rej->kind, m.identity, rej->message);
+    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
+      return Reject(proto::RejectOf(rej), m.identity, rej.message());
     }
     if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
       return socket_.Reject(
@@ -318,8 +321,8 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
-      if (auto rej = proto::DecodeBody(m.body, socket_.limits(), &r)) {
-        return Reject(rej->kind, m.identity, rej->message);
+      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &r); !rej.ok()) {
+        return Reject(proto::RejectOf(rej), m.identity, rej.message());
       }
       return HandleResult(m.identity, r);
     }
@@ -356,8 +359,8 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
                       ", which was not given it");
   }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
-  if (auto err = state_.ValidateResult(unit, r))
-    return Reject(proto::Reject::kInvalid, identity, *err);
+  if (Status err = state_.ValidateResult(unit, r); !err.ok())
+    return Reject(proto::Reject::kInvalid, identity, err.message());
   if (verify_.verified(unit.id) &&
       scheduler_.Check(r.generation(), unit.id, identity) == Completion::kAccepted) {
     return HandleVerified(identity, w, unit, r);
@@ -662,7 +665,7 @@ void Coordinator::SendUnit(const std::string& identity, WorkerInfo& w, const Uni
 
 wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   wire::EsCheckpoint c;
-  c.set_format_version(kCheckpointFormat);
+  c.set_format_version(run::kCheckpointFormat);
   c.set_run_id(socket_.run_id());
   state_.SaveTo(&c);
   c.set_env_steps(env_steps_);
@@ -676,7 +679,7 @@ wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
 }
 
 bool Coordinator::Checkpoint() {
-  if (Status s = SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
+  if (Status s = run::SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
     Fail("checkpoint of generation " + std::to_string(state_.generation()), s);
     return false;
   }
@@ -698,7 +701,7 @@ void Coordinator::SaveBest(const GenerationStats& s) {
   c.mutable_params()->Assign(evaluated_params_.begin(), evaluated_params_.end());
   proto::ToWire(evaluated_obs_totals_, c.mutable_obs_totals());
   const std::string path = options_.run_dir + "/checkpoints/best.pb";
-  if (Status st = WriteCheckpointFile(path, c); !st.ok()) Fail("best checkpoint", st);
+  if (Status st = run::WriteCheckpointFile(path, c); !st.ok()) Fail("best checkpoint", st);
 }
 
 void Coordinator::FinishGeneration() {
@@ -753,7 +756,7 @@ void Coordinator::FinishGeneration() {
                  {"mismatches", mismatches_},
                  {"liars", liars_},
                  {"computed_here", refereed_}};
-  if (Status st = AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
+  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
     Fail("metrics row of generation " + std::to_string(s.generation), st);
   }
   if (tensorboard_ && !failed()) {
@@ -837,7 +840,7 @@ int Coordinator::Run() {
         socket_.run_id(), state_.generation(), failure_, options_.run_dir,
         last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
     socket_.LogAuthSummary();
-    return kExitWriteFailed;
+    return run::kExitWriteFailed;
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
   g_finished.store(state_.finished());

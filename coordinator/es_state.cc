@@ -80,28 +80,29 @@ std::vector<UnitSpec> EsState::MakeUnits() const {
   return units;
 }
 
-std::optional<std::string> EsState::ValidateResult(const UnitSpec& unit,
-                                                   const wire::UnitResult& r) const {
+Status EsState::ValidateResult(const UnitSpec& unit, const wire::UnitResult& r) const {
   const size_t per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
   if (static_cast<size_t>(r.outcomes_size()) != per_item * unit.items.size()) {
-    return "unit " + std::to_string(unit.id) + " needs " +
-           std::to_string(per_item * unit.items.size()) + " outcomes, got " +
-           std::to_string(r.outcomes_size());
+    return Status::Error("unit " + std::to_string(unit.id) + " needs " +
+                         std::to_string(per_item * unit.items.size()) + " outcomes, got " +
+                         std::to_string(r.outcomes_size()));
   }
   const auto max_steps = static_cast<uint32_t>(MaxSteps(config_));
   for (const auto& o : r.outcomes()) {
     if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6)
-      return "a return is not finite or absurd";
-    if (o.steps() < 1 || o.steps() > max_steps) return "a step count is out of range";
+      return Status::Error("a return is not finite or absurd");
+    if (o.steps() < 1 || o.steps() > max_steps)
+      return Status::Error("a step count is out of range");
   }
   if (unit.kind == UnitKindTag::kTrain) {
     const auto stats = proto::FromWire(r.obs_stats(), kObsDim);
-    if (!stats.ok()) return stats.status().message();
+    if (!stats.ok()) return stats.status();
     uint64_t steps = 0;
     for (const auto& o : r.outcomes()) steps += o.steps();
-    if (stats->count > static_cast<double>(steps)) return "more observations than steps";
+    if (stats->count > static_cast<double>(steps))
+      return Status::Error("more observations than steps");
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 void EsState::StoreResult(const UnitSpec& unit, const wire::UnitResult& r) {
@@ -189,48 +190,49 @@ void EsState::SaveTo(wire::EsCheckpoint* c) const {
   c->set_episode_step_cap(static_cast<uint32_t>(episode_step_cap_));
 }
 
-std::optional<std::string> EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
+Status EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
   const auto from = proto::FromWire(c.config());
-  if (!from.ok()) return "warm-start checkpoint's " + from.status().message();
+  if (!from.ok()) return Status::CorruptData("warm-start checkpoint's " + from.status().message());
   for (float p : c.params()) {
     if (!(std::abs(p) <= common::kMaxAbsParam))
-      return "warm-start parameters are not finite or beyond +-1e6";
+      return Status::CorruptData("warm-start parameters are not finite or beyond +-1e6");
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
-  if (!stats.ok()) return "warm-start checkpoint " + stats.status().message();
+  if (!stats.ok()) return Status::CorruptData("warm-start checkpoint " + stats.status().message());
   auto params = common::WarmStartParams(
       *from, std::vector<float>(c.params().begin(), c.params().end()), config_, params_);
-  if (!params.ok()) return "warm-start checkpoint: " + params.status().message();
+  if (!params.ok())
+    return Status::CorruptData("warm-start checkpoint: " + params.status().message());
   params_ = std::move(*params);
   obs_totals_ = *stats;
   normalizer_.Update(obs_totals_);
-  return std::nullopt;
+  return Status::Ok();
 }
 
-std::optional<std::string> EsState::RestoreFrom(const wire::EsCheckpoint& c) {
+Status EsState::RestoreFrom(const wire::EsCheckpoint& c) {
   const auto n = static_cast<int>(num_params_);
   if (c.params_size() != n || c.adam_m_size() != n || c.adam_v_size() != n) {
-    return "checkpoint holds " + std::to_string(c.params_size()) + " parameters, this config's " +
-           "network has " + std::to_string(n);
+    return Status::CorruptData("checkpoint holds " + std::to_string(c.params_size()) +
+                               " parameters, this config's " + "network has " + std::to_string(n));
   }
   for (float p : c.params()) {
     if (!(std::abs(p) <= common::kMaxAbsParam))
-      return "checkpoint parameters are not finite or beyond +-1e6";
+      return Status::CorruptData("checkpoint parameters are not finite or beyond +-1e6");
   }
   const auto stats = proto::FromWire(c.obs_totals(), kObsDim);
-  if (!stats.ok()) return "checkpoint " + stats.status().message();
+  if (!stats.ok()) return Status::CorruptData("checkpoint " + stats.status().message());
   if (Status s =
           adam_.Restore(c.adam_t(), std::vector<double>(c.adam_m().begin(), c.adam_m().end()),
                         std::vector<double>(c.adam_v().begin(), c.adam_v().end()));
       !s.ok()) {
-    return "checkpoint optimizer state: " + s.message();
+    return Status::CorruptData("checkpoint optimizer state: " + s.message());
   }
   generation_ = c.generation();
   params_.assign(c.params().begin(), c.params().end());
   obs_totals_ = *stats;
   normalizer_.Update(obs_totals_);
   episode_step_cap_ = static_cast<int>(c.episode_step_cap());
-  return std::nullopt;
+  return Status::Ok();
 }
 
 }  // namespace strider::coordinator

@@ -53,8 +53,7 @@ class EsState {
   void StoreResult(const UnitSpec& unit, const wire::UnitResult& result);
   // Checks a result against its unit: outcome count, finite returns, step
   // counts within the limit, statistics of the right size and finite.
-  std::optional<std::string> ValidateResult(const UnitSpec& unit,
-                                            const wire::UnitResult& result) const;
+  Status ValidateResult(const UnitSpec& unit, const wire::UnitResult& result) const;
 
   // Once every unit is stored: ranks, gradient, Adam, statistics merge, new
   // episode cap; moves to the next generation. Returns the finished one's stats.
@@ -63,12 +62,12 @@ class EsState {
   // Checkpoint state (counters live in the coordinator).
   void SaveTo(wire::EsCheckpoint* ckpt) const;
   // Restores from a checkpoint whose config equals this state's.
-  std::optional<std::string> RestoreFrom(const wire::EsCheckpoint& ckpt);
+  Status RestoreFrom(const wire::EsCheckpoint& ckpt);
   // A warm start: takes another run's parameters and observation statistics
   // (the same network, or an MLP into an LSTM with the same history and
   // hidden layers: common::WarmStartParams), keeps generation 0 and a fresh
   // optimizer. On an error the state is unchanged.
-  std::optional<std::string> WarmStartFrom(const wire::EsCheckpoint& ckpt);
+  Status WarmStartFrom(const wire::EsCheckpoint& ckpt);
 
  private:
   common::EsConfig config_;

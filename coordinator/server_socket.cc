@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/clock.h"
-#include "coordinator/run_files.h"
+#include "run/run_files.h"
 
 namespace strider::coordinator {
 
@@ -37,7 +37,7 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
 
 void ServerSocket::Announce(const std::string& run_dir,
                             const std::function<void(const std::string&)>& on_listening) {
-  (void)WriteFileAtomically(run_dir + "/endpoint", endpoint_ + "\n");
+  (void)run::WriteFileAtomically(run_dir + "/endpoint", endpoint_ + "\n");
   if (on_listening) on_listening(endpoint_);
 }
 
@@ -52,7 +52,7 @@ void ServerSocket::Reject(proto::Reject kind, const std::string& identity, const
                           bool fatal) {
   rejects_.Add(kind);
   // The first few of each kind, then every 1000th: a flood must not flood the log.
-  const uint64_t n = ++logged_[static_cast<int>(kind)];
+  const uint64_t n = ++logged_[proto::RejectIndex(kind)];
   if (n <= 5 || n % 1000 == 0) {
     spdlog::warn("dropped a message ({}, {} so far): {}", proto::RejectName(kind), n, why);
   }
@@ -85,9 +85,8 @@ void ServerSocket::Drain(int max, const std::function<bool(proto::RawMessage&)>&
 
 nlohmann::ordered_json ServerSocket::RejectsJson() const {
   nlohmann::ordered_json j;
-  for (int k = 0; k < static_cast<int>(proto::Reject::kCount); ++k) {
-    j[proto::RejectName(static_cast<proto::Reject>(k))] =
-        rejects_.count(static_cast<proto::Reject>(k));
+  for (int k = 0; k < proto::kRejectKinds; ++k) {
+    j[proto::RejectName(proto::RejectAt(k))] = rejects_.count(proto::RejectAt(k));
   }
   return j;
 }

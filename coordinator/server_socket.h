@@ -92,7 +92,7 @@ class ServerSocket {
   proto::ZapAuthenticator::Counts zap_logged_;  // counts already logged
   int64_t zap_logged_ms_ = 0;
   proto::RejectCounters rejects_;
-  std::array<uint64_t, static_cast<int>(proto::Reject::kCount)> logged_{};
+  std::array<uint64_t, proto::kRejectKinds> logged_{};
   std::string run_id_, endpoint_;
   uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
 };

@@ -9,9 +9,8 @@
 # (checked-in text seeds and every input that once found a bug).
 set(STRIDER_FUZZ_TARGETS wire_coordinator wire_worker checkpoint config tfrecord a3c)
 
-add_executable(fuzz_seeds make_seeds.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc
-               ${PROJECT_SOURCE_DIR}/app/a3c_config_file.cc)
-target_link_libraries(fuzz_seeds PRIVATE strider_coordinator tomlplusplus::tomlplusplus)
+add_executable(fuzz_seeds make_seeds.cc)
+target_link_libraries(fuzz_seeds PRIVATE strider_coordinator strider_run)
 
 set(all fuzz_seeds)
 foreach(t ${STRIDER_FUZZ_TARGETS})
@@ -22,13 +21,11 @@ foreach(t ${STRIDER_FUZZ_TARGETS})
     add_executable(fuzz_${t} ${t}_fuzz.cc fuzz_entry.cc replay_main.cc)
     target_compile_options(fuzz_${t} PRIVATE -O1)  # it only replays the corpus
   endif()
-  target_link_libraries(fuzz_${t} PRIVATE strider_coordinator strider_worker)
+  target_link_libraries(fuzz_${t} PRIVATE strider_coordinator strider_run strider_worker)
   list(APPEND all fuzz_${t})
 endforeach()
-target_sources(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/app/config_file.cc)
+# It checks what the reader kept against toml++'s own parse of the input.
 target_link_libraries(fuzz_config PRIVATE tomlplusplus::tomlplusplus)
-target_sources(fuzz_a3c PRIVATE ${PROJECT_SOURCE_DIR}/app/a3c_config_file.cc)
-target_link_libraries(fuzz_a3c PRIVATE tomlplusplus::tomlplusplus)
 add_custom_target(fuzz_all DEPENDS ${all})
 
 if(NOT STRIDER_FUZZ)

@@ -14,14 +14,14 @@
 #include <memory>
 #include <string>
 
-#include "app/a3c_config_file.h"
 #include "common/a3c_shape.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/param_server.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
+#include "run/a3c_config_file.h"
 #include "worker/a3c_learner.h"
 
 namespace strider::fuzz {
@@ -42,7 +42,7 @@ void CheckFinite(const std::vector<float>& v) {
 }
 
 void Checkpoint(std::string_view bytes) {
-  auto ckpt = coordinator::ParseA3cCheckpoint(bytes, "fuzz.pb");
+  auto ckpt = run::ParseA3cCheckpoint(bytes, "fuzz.pb");
   if (!ckpt.ok()) {
     STRIDER_FUZZ_CHECK(!ckpt.status().message().empty());
     return;
@@ -72,13 +72,13 @@ void Checkpoint(std::string_view bytes) {
 }
 
 void Config(std::string_view text) {
-  auto c = app::ParseA3cConfig(text, "fuzz.toml", common::A3cConfig{});
+  auto c = run::ParseA3cConfig(text, "fuzz.toml", common::A3cConfig{});
   if (!c.ok()) {
     STRIDER_FUZZ_CHECK(!c.status().message().empty());
     return;
   }
   STRIDER_FUZZ_CHECK(common::ValidateA3cConfig(*c).ok());
-  auto again = app::ParseA3cConfig(app::A3cConfigToToml(*c), "saved.toml", common::A3cConfig{});
+  auto again = run::ParseA3cConfig(run::A3cConfigToToml(*c), "saved.toml", common::A3cConfig{});
   STRIDER_FUZZ_CHECK(again.ok());
   STRIDER_FUZZ_CHECK(proto::SameA3cConfig(*c, *again));
 }
@@ -87,8 +87,8 @@ void Push(std::string_view body) {
   static const common::A3cConfig run = SmallRun();
   static const int n = common::ActorCritic(common::A3cShape(run)).num_params();
   wire::A3cPush push;
-  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &push)) {
-    STRIDER_FUZZ_CHECK(!rej->message.empty());
+  if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &push); !rej.ok()) {
+    STRIDER_FUZZ_CHECK(!rej.message().empty());
     return;
   }
   auto stats = proto::ValidateA3cPush(run, n, push);
@@ -120,12 +120,12 @@ void Params(std::string_view body) {
   static const common::A3cConfig run = SmallRun();
   static worker::A3cLearner* learner = new worker::A3cLearner(run, 0);
   wire::A3cParams p;
-  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &p)) {
-    STRIDER_FUZZ_CHECK(!rej->message.empty());
+  if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &p); !rej.ok()) {
+    STRIDER_FUZZ_CHECK(!rej.message().empty());
     return;
   }
-  if (auto err = proto::ValidateA3cParams(p, learner->model().num_params())) {
-    STRIDER_FUZZ_CHECK(!err->empty());
+  if (Status err = proto::ValidateA3cParams(p, learner->model().num_params()); !err.ok()) {
+    STRIDER_FUZZ_CHECK(!err.message().empty());
     return;
   }
   learner->SetNormalizer({p.obs_mean().begin(), p.obs_mean().end()},

@@ -11,9 +11,9 @@
 #include "common/policy_network.h"
 #include "common/policy_shape.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/convert.h"
+#include "run/run_files.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider::fuzz {
@@ -27,8 +27,8 @@ void CheckServes(const EsState& state) {
   wire::GenerationData data;
   state.FillGenerationData(&data);
   const auto err = worker::ValidateGenerationData(data, state.config());
-  if (err) std::fprintf(stderr, "generation data refused: %s\n", err->c_str());
-  STRIDER_FUZZ_CHECK(!err);
+  if (!err.ok()) std::fprintf(stderr, "generation data refused: %s\n", err.message().c_str());
+  STRIDER_FUZZ_CHECK(err.ok());
 }
 
 // The smallest valid result of a unit: episodes of one step, no observations.
@@ -55,7 +55,7 @@ void CheckUpdate(EsState state) {
   for (const UnitSpec& u : units) {
     wire::UnitResult r = Minimal(u);
     r.set_generation(state.generation());
-    STRIDER_FUZZ_CHECK(!state.ValidateResult(u, r));
+    STRIDER_FUZZ_CHECK(state.ValidateResult(u, r).ok());
     state.StoreResult(u, r);
   }
   (void)state.Update();
@@ -82,12 +82,12 @@ void CheckRestored(const EsState& state, const wire::EsCheckpoint& ckpt) {
 
 void OneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  const auto ckpt = coordinator::ParseCheckpoint(bytes, "fuzz.pb");
+  const auto ckpt = run::ParseCheckpoint(bytes, "fuzz.pb");
   if (!ckpt.ok()) {
     STRIDER_FUZZ_CHECK(!ckpt.status().message().empty());
     return;
   }
-  STRIDER_FUZZ_CHECK(ckpt->format_version() == coordinator::kCheckpointFormat);
+  STRIDER_FUZZ_CHECK(ckpt->format_version() == run::kCheckpointFormat);
   const auto config = proto::FromWire(ckpt->config());
   if (!config.ok()) return;
   // Valid but huge networks and populations are legitimate; they only cost
@@ -97,15 +97,15 @@ void OneInput(const uint8_t* data, size_t size) {
   const bool update = static_cast<int64_t>(n) * config->population <= 4000000;
 
   coordinator::EsState restored(*config);
-  if (auto err = restored.RestoreFrom(*ckpt)) {
-    STRIDER_FUZZ_CHECK(!err->empty());
+  if (Status err = restored.RestoreFrom(*ckpt); !err.ok()) {
+    STRIDER_FUZZ_CHECK(!err.message().empty());
   } else {
     CheckRestored(restored, *ckpt);
     if (update && !restored.finished()) CheckUpdate(restored);
   }
   coordinator::EsState warm(*config);
-  if (auto err = warm.WarmStartFrom(*ckpt)) {
-    STRIDER_FUZZ_CHECK(!err->empty());
+  if (Status err = warm.WarmStartFrom(*ckpt); !err.ok()) {
+    STRIDER_FUZZ_CHECK(!err.message().empty());
   } else {
     STRIDER_FUZZ_CHECK(warm.generation() == 0);
     CheckServes(warm);

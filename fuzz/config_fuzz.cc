@@ -10,9 +10,9 @@
 
 #include <toml++/toml.h>
 
-#include "app/config_file.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/convert.h"
+#include "run/config_file.h"
 
 namespace strider::fuzz {
 namespace {
@@ -94,7 +94,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
 
 void OneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto config = app::ParseEsConfig(text, "fuzz.toml", common::EsConfig{});
+  const auto config = run::ParseEsConfig(text, "fuzz.toml", common::EsConfig{});
   if (!config.ok()) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
     return;
@@ -111,7 +111,7 @@ void OneInput(const uint8_t* data, size_t size) {
   common::EsConfig other;
   other.population = 2;
   other.hidden = {1};
-  const auto back = app::ParseEsConfig(app::EsConfigToToml(*config), "saved.toml", other);
+  const auto back = run::ParseEsConfig(run::EsConfigToToml(*config), "saved.toml", other);
   STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
 }
 

@@ -32,9 +32,10 @@ namespace strider::fuzz {
 void OneInput(const uint8_t* data, size_t size);
 
 // A wire decoder's refusal: a known kind, and a message.
-inline void CheckRejection(const std::optional<proto::Rejection>& rej) {
-  STRIDER_FUZZ_CHECK(static_cast<int>(rej->kind) >= 0 && rej->kind < proto::Reject::kCount);
-  STRIDER_FUZZ_CHECK(!rej->message.empty());
+inline void CheckRejection(const Status& rej) {
+  STRIDER_FUZZ_CHECK(!rej.ok());
+  STRIDER_FUZZ_CHECK(proto::RejectOf(rej) == rej.code());  // a wire kind
+  STRIDER_FUZZ_CHECK(!rej.message().empty());
 }
 
 // The run id the coordinator target belongs to.

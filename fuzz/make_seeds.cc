@@ -8,19 +8,19 @@
 #include <fstream>
 #include <string>
 
-#include "app/a3c_config_file.h"
-#include "app/config_file.h"
 #include "common/a3c_shape.h"
 #include "common/policy_shape.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
-#include "coordinator/tfrecord.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/tensorboard.pb.h"
 #include "proto/transport.h"
+#include "run/a3c_checkpoint.h"
+#include "run/a3c_config_file.h"
+#include "run/config_file.h"
+#include "run/run_files.h"
+#include "run/tfrecord.h"
 
 namespace strider::fuzz {
 namespace {
@@ -123,7 +123,7 @@ void CheckpointSeeds(Writer& w) {
   for (int g : {0, 3}) {
     coordinator::EsState state(config);
     wire::EsCheckpoint c;
-    c.set_format_version(coordinator::kCheckpointFormat);
+    c.set_format_version(run::kCheckpointFormat);
     c.set_run_id(kRunId);
     state.SaveTo(&c);
     c.set_generation(static_cast<uint64_t>(g));
@@ -142,7 +142,7 @@ void CheckpointSeeds(Writer& w) {
   config.lstm_size = 4;
   coordinator::EsState lstm(config);
   wire::EsCheckpoint c;
-  c.set_format_version(coordinator::kCheckpointFormat);
+  c.set_format_version(run::kCheckpointFormat);
   c.set_run_id(kRunId);
   lstm.SaveTo(&c);
   w.Put("checkpoint", "lstm-gen-0.pb", c.SerializeAsString());
@@ -151,17 +151,17 @@ void CheckpointSeeds(Writer& w) {
 void ConfigSeeds(Writer& w) {
   common::EsConfig c = CoordinatorConfig();
   c.l2_coeff = 0.0001;
-  w.Put("config", "saved-small.toml", app::EsConfigToToml(c));
-  w.Put("config", "saved-defaults.toml", app::EsConfigToToml(common::EsConfig{}));
+  w.Put("config", "saved-small.toml", run::EsConfigToToml(c));
+  w.Put("config", "saved-defaults.toml", run::EsConfigToToml(common::EsConfig{}));
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 3;
-  w.Put("config", "saved-lstm.toml", app::EsConfigToToml(c));
+  w.Put("config", "saved-lstm.toml", run::EsConfigToToml(c));
   c = common::EsConfig{};
   c.hardcore = true;
   c.curriculum_start = 0.25;
   c.curriculum_generations = 30;
   c.obstacles = env::kStumpBit | env::kPitBit;
-  w.Put("config", "saved-curriculum.toml", app::EsConfigToToml(c));
+  w.Put("config", "saved-curriculum.toml", run::EsConfigToToml(c));
 }
 
 // Event files as TensorBoardWriter writes them; the first byte is the
@@ -170,7 +170,7 @@ void TfRecordSeeds(Writer& w) {
   tb::Event version;
   version.set_wall_time(1.7e9);
   version.set_file_version("brain.Event:2");
-  std::string file = coordinator::FrameTfRecord(version.SerializeAsString());
+  std::string file = run::FrameTfRecord(version.SerializeAsString());
   for (int step = 0; step < 3; ++step) {
     tb::Event e;
     e.set_wall_time(1.7e9 + step);
@@ -180,7 +180,7 @@ void TfRecordSeeds(Writer& w) {
       v->set_tag(tag);
       v->set_simple_value(0.5f * static_cast<float>(step) - 1.0f);
     }
-    file += coordinator::FrameTfRecord(e.SerializeAsString());
+    file += run::FrameTfRecord(e.SerializeAsString());
   }
   w.Put("tfrecord", "events-as-written", std::string(1, '\0') + file);
   w.Put("tfrecord", "events-crcs-fixed", std::string(1, '\1') + file);
@@ -192,7 +192,7 @@ void TfRecordSeeds(Writer& w) {
 std::string A3cCheckpointBytes(const common::A3cConfig& c, const common::ObsStats& stats) {
   const std::vector<float> params = common::ActorCritic(common::A3cShape(c)).InitParams(1);
   wire::A3cCheckpoint ckpt;
-  ckpt.set_format_version(coordinator::kA3cCheckpointFormat);
+  ckpt.set_format_version(run::kA3cCheckpointFormat);
   ckpt.set_run_id(kRunId);
   proto::ToWire(c, ckpt.mutable_config());
   ckpt.mutable_params()->Assign(params.begin(), params.end());
@@ -223,15 +223,15 @@ void A3cSeeds(Writer& w) {
   lstm.history = 2;
   w.Put("a3c", "checkpoint", std::string(1, '\0') + A3cCheckpointBytes(c, stats));
   w.Put("a3c", "checkpoint-lstm", std::string(1, '\0') + A3cCheckpointBytes(lstm, stats));
-  w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + app::A3cConfigToToml(lstm));
-  w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + app::A3cConfigToToml({}));
-  w.Put("a3c", "config-small.toml", std::string(1, '\1') + app::A3cConfigToToml(c));
+  w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + run::A3cConfigToToml(lstm));
+  w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + run::A3cConfigToToml({}));
+  w.Put("a3c", "config-small.toml", std::string(1, '\1') + run::A3cConfigToToml(c));
   common::A3cConfig curriculum = c;
   curriculum.hardcore = true;
   curriculum.curriculum_start = 0.5;
   curriculum.curriculum_steps = 100000;
   curriculum.obstacles = env::kStairsBit;
-  w.Put("a3c", "config-curriculum.toml", std::string(1, '\1') + app::A3cConfigToToml(curriculum));
+  w.Put("a3c", "config-curriculum.toml", std::string(1, '\1') + run::A3cConfigToToml(curriculum));
   wire::A3cPush push;
   push.set_push_seq(1);
   push.set_version(0);

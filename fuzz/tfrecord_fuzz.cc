@@ -7,9 +7,9 @@
 // as the same events.
 #include <string>
 
-#include "coordinator/tensorboard_reader.h"
-#include "coordinator/tfrecord.h"
 #include "fuzz/fuzz_support.h"
+#include "run/tensorboard_reader.h"
+#include "run/tfrecord.h"
 
 namespace strider::fuzz {
 namespace {
@@ -17,19 +17,18 @@ namespace {
 // Rewrites each record's two CRCs so that they match, where the bytes reach.
 std::string FixCrcs(std::string b) {
   size_t pos = 0;
-  while (b.size() - pos >= coordinator::kTfRecordHeaderBytes) {
+  while (b.size() - pos >= run::kTfRecordHeaderBytes) {
     char* p = b.data() + pos;
     std::string crc;
-    coordinator::AppendFixed32(&crc, coordinator::MaskedCrc32c(std::string_view(p, 8)));
+    run::AppendFixed32(&crc, run::MaskedCrc32c(std::string_view(p, 8)));
     b.replace(pos + 8, 4, crc);
-    const uint64_t n = coordinator::DecodeFixed64(p);
-    const size_t left = b.size() - pos - coordinator::kTfRecordHeaderBytes;
-    if (n > left || left - n < coordinator::kTfRecordFooterBytes) break;
+    const uint64_t n = run::DecodeFixed64(p);
+    const size_t left = b.size() - pos - run::kTfRecordHeaderBytes;
+    if (n > left || left - n < run::kTfRecordFooterBytes) break;
     crc.clear();
-    coordinator::AppendFixed32(&crc, coordinator::MaskedCrc32c(std::string_view(
-                                         p + coordinator::kTfRecordHeaderBytes, n)));
-    b.replace(pos + coordinator::kTfRecordHeaderBytes + n, 4, crc);
-    pos += coordinator::kTfRecordHeaderBytes + n + coordinator::kTfRecordFooterBytes;
+    run::AppendFixed32(&crc, run::MaskedCrc32c(std::string_view(p + run::kTfRecordHeaderBytes, n)));
+    b.replace(pos + run::kTfRecordHeaderBytes + n, 4, crc);
+    pos += run::kTfRecordHeaderBytes + n + run::kTfRecordFooterBytes;
   }
   return b;
 }
@@ -40,14 +39,14 @@ void OneInput(const uint8_t* data, size_t size) {
   if (size == 0) return;
   std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   if (data[0] & 1) bytes = FixCrcs(std::move(bytes));
-  const auto events = coordinator::ParseEventRecords(bytes, "fuzz.tfevents");
+  const auto events = run::ParseEventRecords(bytes, "fuzz.tfevents");
   if (!events.ok()) {
     STRIDER_FUZZ_CHECK(events.status().message().rfind("fuzz.tfevents: record ", 0) == 0);
     return;
   }
   std::string again;
-  for (const tb::Event& e : *events) again += coordinator::FrameTfRecord(e.SerializeAsString());
-  const auto back = coordinator::ParseEventRecords(again, "again");
+  for (const tb::Event& e : *events) again += run::FrameTfRecord(e.SerializeAsString());
+  const auto back = run::ParseEventRecords(again, "again");
   STRIDER_FUZZ_CHECK(back.ok() && back->size() == events->size());
   for (size_t k = 0; k < events->size(); ++k) {
     STRIDER_FUZZ_CHECK((*back)[k].SerializeAsString() == (*events)[k].SerializeAsString());

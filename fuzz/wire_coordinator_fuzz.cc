@@ -85,22 +85,22 @@ void CheckAcceptedResult(const UnitSpec& unit, const wire::UnitResult& r,
   wire::GenerationData next;
   state.FillGenerationData(&next);
   const auto err = worker::ValidateGenerationData(next, config);
-  if (err) std::fprintf(stderr, "next generation refused: %s\n", err->c_str());
-  STRIDER_FUZZ_CHECK(!err);
+  if (!err.ok()) std::fprintf(stderr, "next generation refused: %s\n", err.message().c_str());
+  STRIDER_FUZZ_CHECK(err.ok());
 }
 
 void HandleResult(std::string_view body) {
   const proto::WireLimits limits;
   wire::UnitResult r;
-  if (auto rej = proto::DecodeBody(body, limits, &r)) return CheckRejection(rej);
+  if (Status rej = proto::DecodeBody(body, limits, &r); !rej.ok()) return CheckRejection(rej);
   const Fixture& f = F();
   coordinator::UnitScheduler scheduler;
   scheduler.StartGeneration(0, f.units);
   if (r.generation() != scheduler.generation()) return;  // stale
   if (r.unit_id() >= scheduler.num_units()) return;      // invalid
   const UnitSpec& unit = scheduler.unit(r.unit_id());
-  if (auto err = f.filled.ValidateResult(unit, r)) {
-    STRIDER_FUZZ_CHECK(!err->empty());
+  if (Status err = f.filled.ValidateResult(unit, r); !err.ok()) {
+    STRIDER_FUZZ_CHECK(!err.message().empty());
     return;
   }
   STRIDER_FUZZ_CHECK(scheduler.Complete(r.generation(), r.unit_id()) ==
@@ -116,7 +116,7 @@ void OneInput(const uint8_t* data, size_t size) {
   const Frames frames = SplitFrames(data, size);
   const proto::WireLimits limits;
   wire::Header h;
-  if (auto rej = proto::DecodeHeader(frames.header, limits, kRunId, &h)) {
+  if (Status rej = proto::DecodeHeader(frames.header, limits, kRunId, &h); !rej.ok()) {
     CheckRejection(rej);
     return;
   }
@@ -126,7 +126,8 @@ void OneInput(const uint8_t* data, size_t size) {
   switch (h.kind()) {
     case wire::HELLO: {
       wire::Hello hello;
-      if (auto rej = proto::DecodeBody(frames.body, limits, &hello)) CheckRejection(rej);
+      if (Status rej = proto::DecodeBody(frames.body, limits, &hello); !rej.ok())
+        CheckRejection(rej);
       break;
     }
     case wire::UNIT_RESULT:

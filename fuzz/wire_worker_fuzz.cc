@@ -23,7 +23,8 @@ namespace {
 
 void HandleWelcome(std::string_view body) {
   wire::Welcome w;
-  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &w)) return CheckRejection(rej);
+  if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &w); !rej.ok())
+    return CheckRejection(rej);
   const auto config = proto::FromWire(w.config());
   if (!config.ok()) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
@@ -55,11 +56,12 @@ void CheckPolicy(const worker::PolicySnapshot& snap, const common::EsConfig& con
 
 void HandleUnit(std::string_view body) {
   wire::WorkUnit u;
-  if (auto rej = proto::DecodeBody(body, proto::WireLimits{}, &u)) return CheckRejection(rej);
+  if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &u); !rej.ok())
+    return CheckRejection(rej);
   if (!u.has_data()) return;
   const common::EsConfig config = WorkerConfig();
-  if (auto err = worker::ValidateGenerationData(u.data(), config)) {
-    STRIDER_FUZZ_CHECK(!err->empty());
+  if (Status err = worker::ValidateGenerationData(u.data(), config); !err.ok()) {
+    STRIDER_FUZZ_CHECK(!err.message().empty());
     return;
   }
   const worker::PolicySnapshot snap = worker::SnapshotFromWire(u.data());
@@ -79,7 +81,7 @@ void OneInput(const uint8_t* data, size_t size) {
   const proto::WireLimits limits;
   wire::Header h;
   // A worker accepts any run id in the header and compares it itself.
-  if (auto rej = proto::DecodeHeader(frames.header, limits, "", &h)) {
+  if (Status rej = proto::DecodeHeader(frames.header, limits, "", &h); !rej.ok()) {
     CheckRejection(rej);
     return;
   }
@@ -94,7 +96,7 @@ void OneInput(const uint8_t* data, size_t size) {
       break;
     case wire::REJECT: {
       wire::Reject r;
-      if (auto rej = proto::DecodeBody(frames.body, limits, &r)) CheckRejection(rej);
+      if (Status rej = proto::DecodeBody(frames.body, limits, &r); !rej.ok()) CheckRejection(rej);
       break;
     }
     default:  // HEARTBEAT and BYE carry nothing; the rest is counted as unexpected

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/policy_shape.h"
+#include "proto/codec.h"
 #include "proto/convert.h"
 
 namespace strider::proto {
@@ -40,25 +41,28 @@ StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& c, int num_p
   return stats;
 }
 
-std::optional<std::string> ValidateA3cParams(const wire::A3cParams& p, int num_params) {
+Status ValidateA3cParams(const wire::A3cParams& p, int num_params) {
   if (p.params_size() != num_params) {
-    return "parameters have " + std::to_string(p.params_size()) + " entries, expected " +
-           std::to_string(num_params);
+    return Rejected(Reject::kInvalid, "parameters have " + std::to_string(p.params_size()) +
+                                          " entries, expected " + std::to_string(num_params));
   }
   for (float x : p.params()) {
     if (!std::isfinite(x) || std::abs(x) > common::kMaxAbsParam) {
-      return std::string("a parameter is not finite or beyond +-1e6");
+      return Rejected(Reject::kInvalid, std::string("a parameter is not finite or beyond +-1e6"));
     }
   }
   if (p.obs_mean_size() != common::kPolicyObsSize || p.obs_std_size() != common::kPolicyObsSize) {
-    return std::string("the normaliser does not have 24 means and stds");
+    return Rejected(Reject::kInvalid,
+                    std::string("the normaliser does not have 24 means and stds"));
   }
   for (int k = 0; k < common::kPolicyObsSize; ++k) {
     if (!std::isfinite(p.obs_mean(k)) || !std::isfinite(p.obs_std(k)) || !(p.obs_std(k) > 0)) {
-      return std::string("the normaliser has a non-finite mean or a std that is not positive");
+      return Rejected(
+          Reject::kInvalid,
+          std::string("the normaliser has a non-finite mean or a std that is not positive"));
     }
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 }  // namespace strider::proto

@@ -29,6 +29,6 @@ StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& config, int 
 
 // Parameters for a model of `num_params`: that many finite parameters within
 // +-kMaxAbsParam, a normaliser of 24 finite means and positive finite stds.
-std::optional<std::string> ValidateA3cParams(const wire::A3cParams& params, int num_params);
+Status ValidateA3cParams(const wire::A3cParams& params, int num_params);
 
 }  // namespace strider::proto

@@ -28,7 +28,7 @@ const char* RejectName(Reject r) {
       return "in_flight";
     case Reject::kRateLimited:
       return "rate_limited";
-    case Reject::kCount:
+    default:  // not a wire kind
       break;
   }
   return "unknown";
@@ -42,54 +42,54 @@ uint64_t RejectCounters::total() const {
 
 std::string RejectCounters::Summary() const {
   std::string s;
-  for (int k = 0; k < static_cast<int>(Reject::kCount); ++k) {
+  for (int k = 0; k < kRejectKinds; ++k) {
     if (n_[k] == 0) continue;
     if (!s.empty()) s += ' ';
-    s += RejectName(static_cast<Reject>(k));
+    s += RejectName(RejectAt(k));
     s += '=';
     s += std::to_string(n_[k]);
   }
   return s.empty() ? "none" : s;
 }
 
-std::optional<Rejection> DecodeHeader(std::string_view bytes, const WireLimits& limits,
-                                      const std::string& run_id, wire::Header* out) {
+Status DecodeHeader(std::string_view bytes, const WireLimits& limits, const std::string& run_id,
+                    wire::Header* out) {
   if (bytes.size() > limits.max_header_bytes) {
-    return Rejection{Reject::kOversized, "header frame of " + std::to_string(bytes.size()) +
-                                             " bytes exceeds " +
-                                             std::to_string(limits.max_header_bytes)};
+    return Rejected(Reject::kOversized, "header frame of " + std::to_string(bytes.size()) +
+                                            " bytes exceeds " +
+                                            std::to_string(limits.max_header_bytes));
   }
   if (!out->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Rejection{Reject::kGarbage, "header frame does not parse"};
+    return Rejected(Reject::kGarbage, "header frame does not parse");
   }
   if (out->protocol_version() != kProtocolVersion) {
-    return Rejection{Reject::kWrongVersion,
-                     "protocol version " + std::to_string(out->protocol_version()) +
-                         ", this build speaks " + std::to_string(kProtocolVersion) +
-                         "; run the same strider version on every machine"};
+    return Rejected(Reject::kWrongVersion,
+                    "protocol version " + std::to_string(out->protocol_version()) +
+                        ", this build speaks " + std::to_string(kProtocolVersion) +
+                        "; run the same strider version on every machine");
   }
   if (!wire::Kind_IsValid(out->kind()) || out->kind() == wire::KIND_UNSPECIFIED) {
-    return Rejection{Reject::kGarbage, "unknown message kind " + std::to_string(out->kind())};
+    return Rejected(Reject::kGarbage, "unknown message kind " + std::to_string(out->kind()));
   }
   const bool hello = out->kind() == wire::HELLO;  // a worker learns the run id from WELCOME
   if (!run_id.empty() && !hello && out->run_id() != run_id) {
-    return Rejection{Reject::kWrongRun,
-                     "run id '" + out->run_id().substr(0, 64) + "' is not this run's"};
+    return Rejected(Reject::kWrongRun,
+                    "run id '" + out->run_id().substr(0, 64) + "' is not this run's");
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
-std::optional<Rejection> DecodeBody(std::string_view bytes, const WireLimits& limits,
-                                    google::protobuf::MessageLite* out) {
+Status DecodeBody(std::string_view bytes, const WireLimits& limits,
+                  google::protobuf::MessageLite* out) {
   if (bytes.size() > limits.max_body_bytes) {
-    return Rejection{Reject::kOversized, "body frame of " + std::to_string(bytes.size()) +
-                                             " bytes exceeds " +
-                                             std::to_string(limits.max_body_bytes)};
+    return Rejected(Reject::kOversized, "body frame of " + std::to_string(bytes.size()) +
+                                            " bytes exceeds " +
+                                            std::to_string(limits.max_body_bytes));
   }
   if (!out->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Rejection{Reject::kGarbage, std::string("body does not parse as ") + out->GetTypeName()};
+    return Rejected(Reject::kGarbage, std::string("body does not parse as ") + out->GetTypeName());
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 }  // namespace strider::proto

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "common/size_limits.h"
+#include "common/status.h"
 #include "proto/wire.pb.h"
 
 namespace strider::proto {
@@ -26,48 +27,50 @@ struct WireLimits {
   size_t max_body_bytes = common::kMaxBodyBytes;  // a generation's parameters dominate
 };
 
-// Why a message was dropped; counted per kind in the metrics.
-enum class Reject : int {
-  kGarbage = 0,   // does not parse as the declared message
-  kTruncated,     // wrong number of frames
-  kOversized,     // a frame over its limit
-  kWrongVersion,  // protocol version mismatch
-  kWrongRun,      // run id of another run
-  kUnexpected,    // a kind this receiver does not take, or from an unregistered peer
-  kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
-  kDuplicate,     // a result for a unit that is already complete
-  kStale,         // a result for an older generation
-  kNotLeased,     // a result for a unit that was never given to its sender
-  kInFlight,      // A3C: a push before the answer to the learner's previous one
-  kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
-  kCount
-};
+// Why a message was dropped, counted per kind in the metrics: the wire's
+// codes of Status, StatusCode::kGarbage ... kRateLimited (common/status.h).
+using Reject = StatusCode;
+inline constexpr int kRejectKinds =
+    static_cast<int>(StatusCode::kRateLimited) - static_cast<int>(StatusCode::kGarbage) + 1;
+// A kind's index in 0 .. kRejectKinds - 1, and back.
+inline int RejectIndex(Reject r) {
+  return static_cast<int>(r) - static_cast<int>(StatusCode::kGarbage);
+}
+inline Reject RejectAt(int k) {
+  return static_cast<Reject>(static_cast<int>(StatusCode::kGarbage) + k);
+}
+// "garbage", "wrong_run", ...: how metrics and logs name a kind.
 const char* RejectName(Reject r);
 
-struct Rejection {
-  Reject kind = Reject::kGarbage;
-  std::string message;
-};
+// The kind of a refusal (a Status of a wire code); kInvalid for any other error.
+inline Reject RejectOf(const Status& s) {
+  const int k = RejectIndex(s.code());
+  return k >= 0 && k < kRejectKinds ? s.code() : Reject::kInvalid;
+}
+inline Status Rejected(Reject r, std::string message) {
+  return Status::Error(r, std::move(message));
+}
 
 class RejectCounters {
  public:
-  void Add(Reject r) { ++n_[static_cast<int>(r)]; }
-  uint64_t count(Reject r) const { return n_[static_cast<int>(r)]; }
+  void Add(Reject r) { ++n_[RejectIndex(r)]; }
+  uint64_t count(Reject r) const { return n_[RejectIndex(r)]; }
   uint64_t total() const;
   // "garbage=1 stale=3 ..." for the non-zero kinds; "none" if all are zero.
   std::string Summary() const;
 
  private:
-  std::array<uint64_t, static_cast<int>(Reject::kCount)> n_{};
+  std::array<uint64_t, kRejectKinds> n_{};
 };
 
 // Parses a header frame and checks its version, kind, and run id (`run_id`
 // empty accepts any; HELLO is exempt, since the worker learns it in WELCOME).
-std::optional<Rejection> DecodeHeader(std::string_view bytes, const WireLimits& limits,
-                                      const std::string& run_id, wire::Header* out);
+// A refusal's code is its kind.
+Status DecodeHeader(std::string_view bytes, const WireLimits& limits, const std::string& run_id,
+                    wire::Header* out);
 
 // Parses a body frame of the given message type within the limits.
-std::optional<Rejection> DecodeBody(std::string_view bytes, const WireLimits& limits,
-                                    google::protobuf::MessageLite* out);
+Status DecodeBody(std::string_view bytes, const WireLimits& limits,
+                  google::protobuf::MessageLite* out);
 
 }  // namespace strider::proto

@@ -92,42 +92,6 @@ StatusOr<std::string> ReadSmallFile(const std::string& path, size_t limit, struc
   return out;
 }
 
-Status WriteAtomically(const std::string& path, const std::string& text, mode_t mode,
-                       bool overwrite) {
-  std::error_code ec;
-  if (!overwrite && fs::exists(path, ec)) {
-    return Status::Error(path +
-                         " exists; remove it or pick another --out (keys are never "
-                         "overwritten silently)");
-  }
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) return Status::Error("cannot create folder " + parent.string() + ": " + ec.message());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
-  if (fd < 0) return Status::Error(Errno("cannot create", tmp));
-  bool ok = ::fchmod(fd, mode) == 0;  // exactly `mode`, whatever the umask
-  for (size_t done = 0; ok && done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n > 0;
-    if (ok) done += static_cast<size_t>(n);
-  }
-  ok = ok && ::fsync(fd) == 0;
-  const Status failed = Status::Error(Errno("cannot write", tmp));
-  if (::close(fd) != 0) ok = false;
-  if (!ok || ::rename(tmp.c_str(), path.c_str()) != 0) {
-    ::unlink(tmp.c_str());
-    return ok ? Status::Error(Errno("cannot rename to", path)) : failed;
-  }
-  const int dir = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    (void)::fsync(dir);  // the rename itself survives a crash
-    ::close(dir);
-  }
-  return Status::Ok();
-}
-
 }  // namespace
 
 Status ValidateZ85Key(std::string_view key, std::string_view what) {
@@ -180,26 +144,6 @@ std::string KeyPairFileText(const CurveKeyPair& keys) {
 
 std::string PublicKeyFileText(const std::string& public_key) {
   return "# strider CURVE public key (ZeroMQ Z85)\n" + public_key + "\n";
-}
-
-Status SaveCurveKeyPair(const CurveKeyPair& keys, const std::string& prefix, bool overwrite) {
-  if (Status s = ValidateZ85Key(keys.public_key, "public key"); !s.ok()) return s;
-  if (Status s = ValidateZ85Key(keys.secret_key, "secret key"); !s.ok()) return s;
-  if (!overwrite) {  // check both before writing either
-    std::error_code ec;
-    for (const char* ext : {".key", ".pub"}) {
-      if (fs::exists(prefix + ext, ec)) {
-        return Status::Error(prefix + ext +
-                             " exists; remove it or pick another --out (keys are never "
-                             "overwritten silently)");
-      }
-    }
-  }
-  if (Status s = WriteAtomically(prefix + ".key", KeyPairFileText(keys), 0600, overwrite);
-      !s.ok()) {
-    return s;
-  }
-  return WriteAtomically(prefix + ".pub", PublicKeyFileText(keys.public_key), 0644, overwrite);
 }
 
 StatusOr<CurveKeyPair> ParseCurveKeyPair(std::string_view text, const std::string& name) {

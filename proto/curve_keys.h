@@ -17,7 +17,7 @@
 // An allowlist is a file of public keys, one per line (a key may be followed
 // by a '#' comment; a .pub file is an allowlist of one), or a folder whose
 // *.pub files each hold one key. `strider keygen --out PREFIX` writes both
-// files. Nothing here logs or aborts: every failure is a Status naming the
+// files (run/key_files.h). Nothing here logs or aborts: every failure is a Status naming the
 // file, the line and what to do.
 #pragma once
 
@@ -64,14 +64,9 @@ Status ValidateZ85Key(std::string_view key, std::string_view what);
 // The public key that belongs to a secret key (both Z85).
 StatusOr<std::string> PublicKeyOf(std::string_view secret_z85);
 
-// Text of the two files (what SaveCurveKeyPair writes).
+// Text of the two files (what run::SaveCurveKeyPair, run/key_files.h, writes).
 std::string KeyPairFileText(const CurveKeyPair& keys);
 std::string PublicKeyFileText(const std::string& public_key);
-
-// Writes PREFIX.key (mode 0600) and PREFIX.pub (0644), each atomically
-// (temporary file, fsync, rename). Refuses to overwrite either unless
-// `overwrite`.
-Status SaveCurveKeyPair(const CurveKeyPair& keys, const std::string& prefix, bool overwrite);
 
 // Reads a PREFIX.key file: both keys valid, the public one derived from the
 // secret one, the file not readable by group or others.

@@ -11,10 +11,10 @@
 
 #include "common/a3c_shape.h"
 #include "common/normalizer.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/transport.h"
+#include "run/a3c_checkpoint.h"
 #include "tests/process.h"
 #include "tests/raw_dealer.h"
 
@@ -48,13 +48,13 @@ std::string FastConfig(const std::string& dir) {
   return dir + "/fast.toml";
 }
 
-coordinator::A3cCheckpointData Final(const std::string& dir) {
-  auto c = coordinator::LoadA3cCheckpoint(dir);
+run::A3cCheckpointData Final(const std::string& dir) {
+  auto c = run::LoadA3cCheckpoint(dir);
   EXPECT_TRUE(c.ok()) << c.status().message();
-  return c.ok() ? *c : coordinator::A3cCheckpointData{};
+  return c.ok() ? *c : run::A3cCheckpointData{};
 }
 
-std::string ParamBytes(const coordinator::A3cCheckpointData& c) {
+std::string ParamBytes(const run::A3cCheckpointData& c) {
   return c.message.params().empty()
              ? std::string("no parameters")
              : std::string(reinterpret_cast<const char*>(c.message.params().data()),
@@ -178,7 +178,7 @@ struct Cluster {
   bool WaitForSteps(uint64_t steps, std::chrono::milliseconds timeout) const {
     const auto end = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < end) {
-      auto c = coordinator::LoadA3cCheckpoint(dir);
+      auto c = run::LoadA3cCheckpoint(dir);
       if (c.ok() && c->message.env_steps() >= steps) return true;
       std::this_thread::sleep_for(50ms);
     }
@@ -404,7 +404,7 @@ TEST(A3cCluster, WarmStartBeginsFromTheCheckpointsPolicy) {
                  RunFlags(2000, 0)),
             dir + "/log");
   ASSERT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
-  auto start = coordinator::LoadA3cCheckpoint(dir + "/checkpoints/steps-0000000000.pb");
+  auto start = run::LoadA3cCheckpoint(dir + "/checkpoints/steps-0000000000.pb");
   ASSERT_TRUE(start.ok()) << start.status().message();
   const auto from = Final(kA3cWalker);
   EXPECT_EQ(ParamBytes(*start), ParamBytes(from));

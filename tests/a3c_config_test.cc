@@ -3,11 +3,11 @@
 // defaults stay unset so that a config without memory keeps its old bytes.
 #include <gtest/gtest.h>
 
-#include "app/a3c_config_file.h"
 #include "common/a3c_shape.h"
 #include "proto/convert.h"
+#include "run/a3c_config_file.h"
 
-namespace strider::app {
+namespace strider::run {
 namespace {
 
 using common::A3cConfig;
@@ -113,4 +113,4 @@ TEST(A3cConfigShape, HistoryAndPolicyShapeTheNetwork) {
 }
 
 }  // namespace
-}  // namespace strider::app
+}  // namespace strider::run

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/a3c_shape.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
 #include "tests/process.h"
 #include "tests/rogue_client.h"
 
@@ -42,7 +42,7 @@ const std::vector<std::string> kRun = {"--algo",
                                        "0"};
 
 std::string ParamBytes(const std::string& dir) {
-  auto c = coordinator::LoadA3cCheckpoint(dir);
+  auto c = run::LoadA3cCheckpoint(dir);
   if (!c.ok()) return "missing: " + c.status().message();
   return std::string(reinterpret_cast<const char*>(c->message.params().data()),
                      sizeof(float) * static_cast<size_t>(c->message.params_size()));

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "coordinator/checkpoint_file.h"
+#include "run/checkpoint_file.h"
 #include "tests/es_params.h"
 #include "tests/process.h"
 
@@ -50,7 +50,7 @@ int Strider(const std::vector<std::string>& args, const std::string& log, std::s
 // Bytes to flip: the magic, the version, the length, the checksum, and the
 // message's first, middle and last bytes.
 std::vector<size_t> Positions(size_t size) {
-  return {0, 5, 9, 13, 21, coordinator::kCheckpointHeaderBytes, size / 2, size - 1};
+  return {0, 5, 9, 13, 21, run::kCheckpointHeaderBytes, size / 2, size - 1};
 }
 
 const std::vector<std::string> kEsRun = {"--seed",       "3", "--generations", "4",

@@ -2,7 +2,7 @@
 // written, and every single flipped bit, anywhere in an ES or an A3C
 // checkpoint file, and every truncation, is refused with an error that says
 // the file is damaged. Old files without a checksum still read, marked.
-#include "coordinator/checkpoint_file.h"
+#include "run/checkpoint_file.h"
 
 #include <gtest/gtest.h>
 
@@ -10,19 +10,19 @@
 #include <fstream>
 
 #include "common/a3c_shape.h"
-#include "coordinator/a3c_checkpoint.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace {
 
 // A real ES checkpoint of a small network, as the coordinator saves it.
 std::string EsMessage() {
   common::EsConfig c;
   c.hidden = {3};
-  EsState state(c);
+  coordinator::EsState state(c);
   wire::EsCheckpoint ckpt;
   ckpt.set_format_version(kCheckpointFormat);
   ckpt.set_run_id("0123456789abcdef");
@@ -127,4 +127,4 @@ TEST(CheckpointFile, TheRunFolderReaderRefusesADamagedFile) {
 }
 
 }  // namespace
-}  // namespace strider::coordinator
+}  // namespace strider::run

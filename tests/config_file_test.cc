@@ -1,13 +1,13 @@
-#include "app/config_file.h"
+#include "run/config_file.h"
 
 #include <fstream>
 #include <utility>
 
 #include <gtest/gtest.h>
 
-#include "app/a3c_config_file.h"
+#include "run/a3c_config_file.h"
 
-namespace strider::app {
+namespace strider::run {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
@@ -165,4 +165,4 @@ TEST(A3cConfigFile, CurriculumKeysReadAndWriteBack) {
 }
 
 }  // namespace
-}  // namespace strider::app
+}  // namespace strider::run

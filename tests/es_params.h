@@ -5,14 +5,14 @@
 #include <cstdint>
 #include <string>
 
-#include "coordinator/run_files.h"
+#include "run/run_files.h"
 
 namespace strider::testing {
 
 // The bytes of the parameters of the checkpoint in `dir` (and, if asked, the
 // generation they belong to); "missing: " and why if it cannot be loaded.
 inline std::string EsParams(const std::string& dir, uint64_t* generation = nullptr) {
-  auto c = coordinator::LoadCheckpoint(dir);
+  auto c = run::LoadCheckpoint(dir);
   if (!c.ok()) return "missing: " + c.status().message();
   if (generation != nullptr) *generation = c->generation();
   return std::string(reinterpret_cast<const char*>(c->params().data()),

@@ -47,22 +47,22 @@ wire::UnitResult GoodResult(const UnitSpec& u) {
 TEST(EsState, ValidationRefusesWrongCountsNaNAndImpossibleStatistics) {
   EsState s(Small());
   const UnitSpec u = s.MakeUnits()[0];
-  EXPECT_FALSE(s.ValidateResult(u, GoodResult(u)).has_value());
+  EXPECT_TRUE(s.ValidateResult(u, GoodResult(u)).ok());
   auto r = GoodResult(u);
   r.mutable_outcomes()->RemoveLast();
-  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  EXPECT_FALSE(s.ValidateResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_outcomes(1)->set_ret(NAN);
-  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  EXPECT_FALSE(s.ValidateResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_outcomes(1)->set_steps(5000);  // beyond the time limit
-  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  EXPECT_FALSE(s.ValidateResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_obs_stats()->set_count(1e9);  // more observations than steps
-  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  EXPECT_FALSE(s.ValidateResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_obs_stats()->mutable_sum()->RemoveLast();
-  EXPECT_TRUE(s.ValidateResult(u, r).has_value());
+  EXPECT_FALSE(s.ValidateResult(u, r).ok());
 }
 
 TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
@@ -72,7 +72,7 @@ TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
   wire::EsCheckpoint c;
   a.SaveTo(&c);
   EsState b(Small());
-  ASSERT_FALSE(b.RestoreFrom(c).has_value());
+  ASSERT_TRUE(b.RestoreFrom(c).ok());
   EXPECT_EQ(b.generation(), 1u);
   EXPECT_EQ(b.params(), a.params());
   wire::EsCheckpoint c2;
@@ -88,13 +88,13 @@ TEST(EsState, RestoreRefusesBadCheckpointsAndKeepsItsState) {
   const auto before = b.params();
   auto bad = c;
   bad.mutable_params()->RemoveLast();
-  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  EXPECT_FALSE(b.RestoreFrom(bad).ok());
   bad = c;
   bad.set_params(0, INFINITY);
-  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  EXPECT_FALSE(b.RestoreFrom(bad).ok());
   bad = c;
   bad.set_adam_v(0, -1.0);
-  EXPECT_TRUE(b.RestoreFrom(bad).has_value());
+  EXPECT_FALSE(b.RestoreFrom(bad).ok());
   EXPECT_EQ(b.params(), before);
   EXPECT_EQ(b.generation(), 0u);
 }
@@ -108,13 +108,13 @@ TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
   common::EsConfig other = Small();
   other.seed = 99;
   EsState b(other);
-  ASSERT_FALSE(b.WarmStartFrom(c).has_value());
+  ASSERT_TRUE(b.WarmStartFrom(c).ok());
   EXPECT_EQ(b.params(), a.params());
   EXPECT_EQ(b.generation(), 0u);
   common::EsConfig wider = Small();
   wider.hidden = {8};
   EsState w(wider);
-  EXPECT_TRUE(w.WarmStartFrom(c).has_value());
+  EXPECT_FALSE(w.WarmStartFrom(c).ok());
 }
 
 }  // namespace

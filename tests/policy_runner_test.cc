@@ -14,9 +14,9 @@
 #include "common/mlp.h"
 #include "common/noise.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
 #include "env/walker.h"
 #include "proto/convert.h"
+#include "run/run_files.h"
 #include "tests/malloc_counter.h"
 #include "worker/episode_runner.h"
 
@@ -131,7 +131,7 @@ TEST(PolicyRunner, ResetAndActAllocateNothing) {
 }
 
 wire::EsCheckpoint Committed() {
-  auto ckpt = coordinator::LoadCheckpoint(kCommitted);
+  auto ckpt = run::LoadCheckpoint(kCommitted);
   EXPECT_TRUE(ckpt.ok()) << ckpt.status().message();
   return ckpt.ok() ? *ckpt : wire::EsCheckpoint{};
 }
@@ -145,7 +145,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   lstm_config.policy = PolicyKind::kLstm;
   lstm_config.lstm_size = 16;
   coordinator::EsState state(lstm_config);
-  ASSERT_FALSE(state.WarmStartFrom(ckpt).has_value());
+  ASSERT_TRUE(state.WarmStartFrom(ckpt).ok());
   ASSERT_EQ(static_cast<int>(state.params().size()), PolicyNumParams(lstm_config));
 
   ObsNormalizer norm(kPolicyObsSize);
@@ -189,9 +189,9 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
   coordinator::EsState s(lstm2);
   const auto before = s.params();
   const auto err = s.WarmStartFrom(ckpt);
-  ASSERT_TRUE(err.has_value());
-  EXPECT_NE(err->find("mlp, history 1"), std::string::npos) << *err;
-  EXPECT_NE(err->find("lstm 32, history 2"), std::string::npos) << *err;
+  ASSERT_FALSE(err.ok());
+  EXPECT_NE(err.message().find("mlp, history 1"), std::string::npos) << err.message();
+  EXPECT_NE(err.message().find("lstm 32, history 2"), std::string::npos) << err.message();
   EXPECT_EQ(s.params(), before);
 
   // An LSTM checkpoint goes into the same LSTM only: not into an MLP, nor
@@ -201,14 +201,14 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
   lstm.lstm_size = 4;
   wire::EsCheckpoint lstm_ckpt;
   coordinator::EsState(lstm).SaveTo(&lstm_ckpt);
-  EXPECT_TRUE(coordinator::EsState(*mlp_config).WarmStartFrom(lstm_ckpt).has_value());
+  EXPECT_FALSE(coordinator::EsState(*mlp_config).WarmStartFrom(lstm_ckpt).ok());
   EsConfig lstm5 = lstm;
   lstm5.lstm_size = 5;
-  EXPECT_TRUE(coordinator::EsState(lstm5).WarmStartFrom(lstm_ckpt).has_value());
+  EXPECT_FALSE(coordinator::EsState(lstm5).WarmStartFrom(lstm_ckpt).ok());
   EsConfig lstm_seed = lstm;
   lstm_seed.seed = 99;
   coordinator::EsState same(lstm_seed);
-  ASSERT_FALSE(same.WarmStartFrom(lstm_ckpt).has_value());
+  ASSERT_TRUE(same.WarmStartFrom(lstm_ckpt).ok());
   EXPECT_EQ(same.params(), coordinator::EsState(lstm).params());
 }
 

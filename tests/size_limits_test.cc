@@ -12,10 +12,10 @@
 #include "common/a3c_config.h"
 #include "common/a3c_shape.h"
 #include "common/es_config.h"
-#include "coordinator/checkpoint_file.h"
 #include "coordinator/es_state.h"
-#include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "run/checkpoint_file.h"
+#include "run/run_files.h"
 #include "tests/process.h"
 
 namespace strider {
@@ -82,10 +82,10 @@ TEST(SizeLimits, TheComputedSizesBoundTheRealMessageAndCheckpointClosely) {
   EXPECT_LE(message, sizes.message_bytes);
   EXPECT_GE(message + 2048, sizes.message_bytes);
   wire::EsCheckpoint ckpt;
-  ckpt.set_format_version(coordinator::kCheckpointFormat);
+  ckpt.set_format_version(run::kCheckpointFormat);
   ckpt.set_run_id("0123456789abcdef");
   state.SaveTo(&ckpt);
-  const size_t file = coordinator::SealCheckpoint(ckpt.SerializeAsString()).size();
+  const size_t file = run::SealCheckpoint(ckpt.SerializeAsString()).size();
   EXPECT_LE(file, sizes.checkpoint_bytes);
   EXPECT_GE(file + 4096, sizes.checkpoint_bytes);
 }

@@ -14,12 +14,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "coordinator/tensorboard_reader.h"
-#include "coordinator/tensorboard_writer.h"
-#include "coordinator/tfrecord.h"
+#include "run/tensorboard_reader.h"
+#include "run/tensorboard_writer.h"
+#include "run/tfrecord.h"
 #include "tests/process.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace {
 
 using namespace std::chrono_literals;
@@ -301,4 +301,4 @@ TEST(TensorBoard, TrainRunWritesTheMetricsAsScalars) {
 }
 
 }  // namespace
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -84,9 +84,9 @@ void LearnerLoop::HandleWelcome(const wire::Welcome& w) {
 }
 
 void LearnerLoop::HandleParams(const wire::A3cParams& p) {
-  if (auto err = proto::ValidateA3cParams(p, learner_->model().num_params())) {
+  if (Status err = proto::ValidateA3cParams(p, learner_->model().num_params()); !err.ok()) {
     link_.rejects().Add(proto::Reject::kInvalid);
-    spdlog::warn("dropped parameters from the server ({}); pulling again", *err);
+    spdlog::warn("dropped parameters from the server ({}); pulling again", err.message());
     return link_.Send(wire::A3C_PULL, wire::A3cPull{});
   }
   params_.assign(p.params().begin(), p.params().end());
@@ -133,13 +133,13 @@ Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
   switch (h.kind()) {
     case wire::WELCOME: {
       wire::Welcome w;
-      if (proto::DecodeBody(m.body, limits, &w)) break;
+      if (!proto::DecodeBody(m.body, limits, &w).ok()) break;
       HandleWelcome(w);
       break;
     }
     case wire::A3C_PARAMS: {
       wire::A3cParams p;
-      if (proto::DecodeBody(m.body, limits, &p)) break;
+      if (!proto::DecodeBody(m.body, limits, &p).ok()) break;
       if (registered_ && h.run_id() == link_.run_id() && learner_) HandleParams(p);
       break;
     }

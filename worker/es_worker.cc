@@ -161,9 +161,9 @@ void Worker::HandleWelcome(const wire::Welcome& w) {
 
 void Worker::HandleUnit(wire::WorkUnit& unit) {
   if (unit.has_data()) {
-    if (auto err = ValidateGenerationData(unit.data(), *config_)) {
+    if (Status err = ValidateGenerationData(unit.data(), *config_); !err.ok()) {
       link_.rejects().Add(proto::Reject::kInvalid);
-      spdlog::warn("dropped a work unit: {}", *err);
+      spdlog::warn("dropped a work unit: {}", err.message());
       return RequestWork(1);
     }
     snapshot_ = std::make_shared<const PolicySnapshot>(SnapshotFromWire(unit.data()));
@@ -192,13 +192,13 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
   switch (h.kind()) {
     case wire::WELCOME: {
       wire::Welcome w;
-      if (proto::DecodeBody(m.body, limits, &w)) break;
+      if (!proto::DecodeBody(m.body, limits, &w).ok()) break;
       HandleWelcome(w);
       break;
     }
     case wire::WORK_UNIT: {
       wire::WorkUnit u;
-      if (proto::DecodeBody(m.body, limits, &u)) break;
+      if (!proto::DecodeBody(m.body, limits, &u).ok()) break;
       if (registered_ && h.run_id() == link_.run_id()) HandleUnit(u);
       break;
     }

@@ -59,13 +59,13 @@ bool ServerLink::Drain(int timeout_ms, const std::function<bool(proto::RawMessag
 }
 
 ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Header* h) {
-  if (auto rej = proto::DecodeHeader(m.header, limits_, "", h)) {
-    rejects_.Add(rej->kind);
-    if (rej->kind == proto::Reject::kWrongVersion) {
-      spdlog::error("the {} speaks another protocol: {}", o_.server, rej->message);
+  if (Status rej = proto::DecodeHeader(m.header, limits_, "", h); !rej.ok()) {
+    rejects_.Add(proto::RejectOf(rej));
+    if (proto::RejectOf(rej) == proto::Reject::kWrongVersion) {
+      spdlog::error("the {} speaks another protocol: {}", o_.server, rej.message());
       return Header::kFatal;
     }
-    spdlog::warn("dropped a message from the {}: {}", o_.server, rej->message);
+    spdlog::warn("dropped a message from the {}: {}", o_.server, rej.message());
     return Header::kDropped;
   }
   last_heard_ms_ = last_contact_ms_ = NowMs();

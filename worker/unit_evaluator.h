@@ -33,7 +33,6 @@ PolicySnapshot SnapshotFromWire(const wire::GenerationData& data);
 
 // Checks a generation's data against the config: sizes, finite values,
 // positive standard deviations. The error names what was wrong.
-std::optional<std::string> ValidateGenerationData(const wire::GenerationData& data,
-                                                  const common::EsConfig& config);
+Status ValidateGenerationData(const wire::GenerationData& data, const common::EsConfig& config);
 
 }  // namespace strider::worker

@@ -1,5 +1,5 @@
 // Reads a TensorBoard event file back (for tests and tools): every record's
-// framing is checked (coordinator/tfrecord.h) and every Event decoded.
+// framing is checked (run/tfrecord.h) and every Event decoded.
 //
 // Contract: returns all the Events in file order, or an error that names the
 // first bad record by index (0 = the file_version record) and byte offset:
@@ -19,7 +19,7 @@
 #include "common/status.h"
 #include "proto/tensorboard.pb.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 // common/size_limits.h
 inline constexpr size_t kMaxEventRecordBytes = common::kMaxEventRecordBytes;
@@ -29,4 +29,4 @@ StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path);
 // The same on a file's bytes; `name` labels the errors.
 StatusOr<std::vector<tb::Event>> ParseEventRecords(std::string_view bytes, const std::string& name);
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

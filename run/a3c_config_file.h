@@ -8,7 +8,7 @@
 #include "common/a3c_config.h"
 #include "common/status.h"
 
-namespace strider::app {
+namespace strider::run {
 
 // Applies the keys of `path` on top of `base`.
 StatusOr<common::A3cConfig> LoadA3cConfigFile(const std::string& path, common::A3cConfig base);
@@ -20,4 +20,4 @@ StatusOr<common::A3cConfig> ParseA3cConfig(std::string_view text, const std::str
 // RUN_DIR/config.toml); ParseA3cConfig reads it back to the same config.
 std::string A3cConfigToToml(const common::A3cConfig& c);
 
-}  // namespace strider::app
+}  // namespace strider::run

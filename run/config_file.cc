@@ -1,10 +1,10 @@
-#include "app/config_file.h"
+#include "run/config_file.h"
 
 #include <sstream>
 
-#include "app/toml_keys.h"
+#include "run/toml_keys.h"
 
-namespace strider::app {
+namespace strider::run {
 namespace {
 
 using C = common::EsConfig;
@@ -79,4 +79,4 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   return o.str();
 }
 
-}  // namespace strider::app
+}  // namespace strider::run

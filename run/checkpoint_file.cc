@@ -1,11 +1,11 @@
-#include "coordinator/checkpoint_file.h"
+#include "run/checkpoint_file.h"
 
 #include <cstdio>
 #include <cstring>
 
-#include "coordinator/tfrecord.h"
+#include "run/tfrecord.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace {
 
 constexpr size_t kMagicBytes = 8;
@@ -86,4 +86,4 @@ StatusOr<UnsealedCheckpoint> UnsealCheckpoint(std::string_view file, const std::
   return UnsealedCheckpoint{message, true};
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -1,11 +1,11 @@
-#include "app/a3c_config_file.h"
+#include "run/a3c_config_file.h"
 
 #include <sstream>
 
-#include "app/config_file.h"
-#include "app/toml_keys.h"
+#include "run/config_file.h"
+#include "run/toml_keys.h"
 
-namespace strider::app {
+namespace strider::run {
 namespace {
 
 using C = common::A3cConfig;
@@ -87,4 +87,4 @@ std::string A3cConfigToToml(const C& c) {
   return o.str();
 }
 
-}  // namespace strider::app
+}  // namespace strider::run

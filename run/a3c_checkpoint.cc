@@ -1,4 +1,4 @@
-#include "coordinator/a3c_checkpoint.h"
+#include "run/a3c_checkpoint.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "common/a3c_shape.h"
-#include "coordinator/checkpoint_file.h"
-#include "coordinator/run_files.h"
 #include "proto/convert.h"
+#include "run/checkpoint_file.h"
+#include "run/run_files.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace fs = std::filesystem;
 
 namespace {
@@ -116,4 +116,4 @@ Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps) {
   return WriteFileAtomically(path, kept);
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

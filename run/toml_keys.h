@@ -21,7 +21,7 @@
 #include "common/status.h"
 #include "env/terrain.h"
 
-namespace strider::app::toml_keys {
+namespace strider::run::toml_keys {
 
 template <typename C>
 using Setter = std::function<std::optional<std::string>(const toml::node&, C&)>;
@@ -184,4 +184,4 @@ inline StatusOr<std::string> ReadConfigText(const std::string& path, size_t max_
   return text.str();
 }
 
-}  // namespace strider::app::toml_keys
+}  // namespace strider::run::toml_keys

@@ -1,4 +1,4 @@
-#include "coordinator/tensorboard_writer.h"
+#include "run/tensorboard_writer.h"
 
 #include <unistd.h>
 
@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <system_error>
 
-#include "coordinator/tfrecord.h"
 #include "proto/tensorboard.pb.h"
+#include "run/tfrecord.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace {
 
 std::string HostName() {
@@ -75,4 +75,4 @@ Status TensorBoardWriter::Flush() {
   return Status::Ok();
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

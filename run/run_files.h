@@ -11,8 +11,9 @@
 #include "common/size_limits.h"
 #include "common/status.h"
 #include "proto/checkpoint.pb.h"
+#include "run/atomic_file.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 inline constexpr uint32_t kCheckpointFormat = 1;
 
@@ -25,9 +26,6 @@ inline constexpr size_t kMaxCheckpointBytes = common::kMaxCheckpointBytes;
 // A new run's id: 16 random hex digits. Workers send it with every message,
 // so that messages of another run (or an earlier one) are told apart.
 std::string NewRunId();
-
-// Writes `contents` to `path` atomically; creates the parent folder.
-Status WriteFileAtomically(const std::string& path, const std::string& contents);
 
 // A checkpoint message of either algorithm, sealed with its checksum
 // (checkpoint_file.h), written atomically to `path`.
@@ -77,4 +75,4 @@ Status AppendMetricsLine(const std::string& run_dir, const std::string& json_lin
 // redone generation is not listed twice). Rewrites the file atomically.
 Status TruncateMetrics(const std::string& run_dir, uint64_t generation);
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -22,7 +22,7 @@
 
 #include "common/status.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 inline constexpr char kCheckpointMagic[] = "\x89STRDCK\n";  // 8 bytes
 inline constexpr size_t kCheckpointHeaderBytes = 24;
@@ -39,4 +39,4 @@ struct UnsealedCheckpoint {
 // the version, the length and the checksum; `name` labels the errors.
 StatusOr<UnsealedCheckpoint> UnsealCheckpoint(std::string_view file, const std::string& name);
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -1,4 +1,4 @@
-#include "coordinator/tensorboard_reader.h"
+#include "run/tensorboard_reader.h"
 
 #include <cinttypes>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <system_error>
 #include <utility>
 
-#include "coordinator/tfrecord.h"
+#include "run/tfrecord.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 namespace {
 
 Status RecordError(const std::string& path, size_t index, size_t offset, const std::string& what) {
@@ -98,4 +98,4 @@ StatusOr<std::vector<tb::Event>> ParseEventRecords(std::string_view bytes,
   return events;
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

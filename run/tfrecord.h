@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace strider::coordinator {
+namespace strider::run {
 
 inline constexpr size_t kTfRecordHeaderBytes = 12;  // length + its CRC
 inline constexpr size_t kTfRecordFooterBytes = 4;   // the data's CRC
@@ -33,4 +33,4 @@ uint64_t DecodeFixed64(const char* p);
 // The whole framed record of `data`.
 std::string FrameTfRecord(std::string_view data);
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -12,10 +12,10 @@
 #include "common/a3c_config.h"
 #include "common/normalizer.h"
 #include "common/status.h"
-#include "coordinator/run_files.h"
 #include "proto/checkpoint.pb.h"
+#include "run/run_files.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 inline constexpr uint32_t kA3cCheckpointFormat = 101;
 
@@ -44,4 +44,4 @@ Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& 
 // lines it cannot read as they are.
 Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps);
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -1,5 +1,5 @@
 // TensorBoard event files of a run: RUN_DIR/events.out.tfevents.<unix
-// seconds>.<hostname>, TFRecord-framed (coordinator/tfrecord.h) Event
+// seconds>.<hostname>, TFRecord-framed (run/tfrecord.h) Event
 // messages (proto/tensorboard.proto), readable by `tensorboard --logdir`.
 //
 // Contract: Open creates a new file whose first record is an Event with
@@ -21,7 +21,7 @@
 
 #include "common/status.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 inline constexpr char kEventFileVersion[] = "brain.Event:2";
 
@@ -51,4 +51,4 @@ class TensorBoardWriter {
   std::unique_ptr<std::FILE, Closer> file_;
 };
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

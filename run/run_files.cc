@@ -1,4 +1,4 @@
-#include "coordinator/run_files.h"
+#include "run/run_files.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coordinator/checkpoint_file.h"
+#include "run/checkpoint_file.h"
 
-namespace strider::coordinator {
+namespace strider::run {
 
 std::string NewRunId() {
   std::random_device rd;
@@ -35,43 +35,6 @@ std::string Errno(const std::string& what, const std::string& path) {
 }
 
 }  // namespace
-
-Status WriteFileAtomically(const std::string& path, const std::string& contents) {
-  std::error_code ec;
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) return Status::Error("cannot create folder " + parent.string() + ": " + ec.message());
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Status::Error(Errno("cannot create", tmp));
-  // On any failure the temporary file goes and `path` keeps what it held.
-  auto fail = [&](const char* what, bool close_fd) {
-    const Status s = Status::Error(Errno(what, tmp));
-    if (close_fd) ::close(fd);
-    ::unlink(tmp.c_str());
-    return s;
-  };
-  size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail("cannot write", true);
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) return fail("cannot flush", true);
-  if (::close(fd) != 0) return fail("cannot flush", false);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot rename", false);
-  // The rename itself is durable once the folder is flushed.
-  const std::string dir = parent.empty() ? "." : parent.string();
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0) return Status::Error(Errno("cannot open folder", dir));
-  const bool synced = ::fsync(dfd) == 0;
-  ::close(dfd);
-  if (!synced) return Status::Error(Errno("cannot flush folder", dir));
-  return Status::Ok();
-}
 
 Status WriteCheckpointFile(const std::string& path, const google::protobuf::MessageLite& ckpt) {
   return WriteFileAtomically(path, SealCheckpoint(ckpt.SerializeAsString()));
@@ -210,4 +173,4 @@ Status TruncateMetrics(const std::string& run_dir, uint64_t generation) {
   return WriteFileAtomically(path, kept);
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -1,11 +1,11 @@
-#include "coordinator/tfrecord.h"
+#include "run/tfrecord.h"
 
 #include <isa-l/crc.h>
 
 #include <algorithm>
 #include <climits>
 
-namespace strider::coordinator {
+namespace strider::run {
 
 uint32_t Crc32c(std::string_view data) {
   // ISA-L's crc32_iscsi neither inverts its input state nor its result: the
@@ -53,4 +53,4 @@ std::string FrameTfRecord(std::string_view data) {
   return out;
 }
 
-}  // namespace strider::coordinator
+}  // namespace strider::run

@@ -10,7 +10,7 @@
 #include "common/size_limits.h"
 #include "common/status.h"
 
-namespace strider::app {
+namespace strider::run {
 
 inline constexpr size_t kMaxConfigBytes = common::kMaxConfigBytes;  // common/size_limits.h
 
@@ -23,4 +23,4 @@ StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::strin
 // The TOML text of a config (what `strider train` saves as RUN_DIR/config.toml).
 std::string EsConfigToToml(const common::EsConfig& c);
 
-}  // namespace strider::app
+}  // namespace strider::run
