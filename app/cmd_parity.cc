@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "tools/parity.h"
-#include "tools/parity_format.h"
+#include "parity/parity.h"
+#include "parity/parity_format.h"
 
 namespace strider::app {
 namespace {
@@ -21,22 +21,22 @@ struct ParityOptions {
 };
 
 int Run(const ParityOptions& o) {
-  std::vector<tools::CaseReport> all;
+  std::vector<parity::CaseReport> all;
   for (const std::string& file : o.files) {
     int remaining = 0;
     if (o.max_cases > 0) {
       remaining = o.max_cases - static_cast<int>(all.size());
       if (remaining <= 0) break;
     }
-    std::vector<tools::CaseReport> reports =
-        tools::CheckGoldenFile(file, remaining, [&o](const tools::CaseReport& r) {
-          if (!o.quiet || !r.ok()) std::printf("%s\n", tools::FormatCase(r).c_str());
+    std::vector<parity::CaseReport> reports =
+        parity::CheckGoldenFile(file, remaining, [&o](const parity::CaseReport& r) {
+          if (!o.quiet || !r.ok()) std::printf("%s\n", parity::FormatCase(r).c_str());
           std::fflush(stdout);
         });
-    for (tools::CaseReport& r : reports) all.push_back(std::move(r));
+    for (parity::CaseReport& r : reports) all.push_back(std::move(r));
   }
-  const tools::ParitySummary summary = tools::Summarize(all);
-  std::printf("%s\n", tools::FormatSummary(summary).c_str());
+  const parity::ParitySummary summary = parity::Summarize(all);
+  std::printf("%s\n", parity::FormatSummary(summary).c_str());
   return summary.ok() ? 0 : 1;
 }
 

@@ -5,9 +5,9 @@ file(GLOB_RECURSE sources RELATIVE ${ROOT}
      ${ROOT}/common/*.cc ${ROOT}/common/*.h ${ROOT}/coordinator/*.cc ${ROOT}/coordinator/*.h
      ${ROOT}/env/*.cc ${ROOT}/env/*.h ${ROOT}/fuzz/*.cc ${ROOT}/fuzz/*.h
      ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
-     ${ROOT}/render/*.cc ${ROOT}/render/*.h ${ROOT}/run/*.cc ${ROOT}/run/*.h
-     ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
-     ${ROOT}/tools/*.cc ${ROOT}/tools/*.h ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)
+     ${ROOT}/parity/*.cc ${ROOT}/parity/*.h ${ROOT}/render/*.cc ${ROOT}/render/*.h
+     ${ROOT}/run/*.cc ${ROOT}/run/*.h ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
+     ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)
 # One clang-format for all the files (a process per file took 40 s on 2
 # cores); only if some file differs, one per file to name them.
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}

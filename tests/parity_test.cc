@@ -3,7 +3,7 @@
 // and the open-loop replay stays within bounds measured on these files
 // (docs/parity.md explains each bound). Also: bad input fails cleanly, and the
 // `strider parity` program's exit code reports an exact mismatch.
-#include "tools/parity.h"
+#include "parity/parity.h"
 
 #include <sys/wait.h>
 
@@ -16,10 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include "parity/parity_format.h"
 #include "tests/golden.h"
-#include "tools/parity_format.h"
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 std::string Describe(const CaseReport& r) { return FormatCase(r); }
@@ -250,4 +250,4 @@ TEST(ParityProgram, ExitsZeroOnAGoldenFileAndNonZeroOnATamperedCopy) {
 }
 
 }  // namespace
-}  // namespace strider::tools
+}  // namespace strider::parity

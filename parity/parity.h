@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/parity_report.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // Called with each case as soon as it is checked (for printing as we go).
 using CaseCallback = std::function<void(const CaseReport&)>;
@@ -24,4 +24,4 @@ using CaseCallback = std::function<void(const CaseReport&)>;
 std::vector<CaseReport> CheckGoldenFile(const std::string& path, int max_cases = 0,
                                         const CaseCallback& on_case = {});
 
-}  // namespace strider::tools
+}  // namespace strider::parity

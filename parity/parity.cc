@@ -1,14 +1,14 @@
-#include "tools/parity.h"
+#include "parity/parity.h"
 
 #include <memory>
 #include <optional>
 
-#include "tools/golden_json.h"
-#include "tools/parity_episode.h"
-#include "tools/parity_rng.h"
-#include "tools/parity_terrain.h"
+#include "parity/golden_json.h"
+#include "parity/parity_episode.h"
+#include "parity/parity_rng.h"
+#include "parity/parity_terrain.h"
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 CaseReport NewCase(const std::string& file, int line, const char* kind, const char* label) {
@@ -129,4 +129,4 @@ std::vector<CaseReport> CheckGoldenFile(const std::string& path, int max_cases,
   return checker.TakeReports();
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

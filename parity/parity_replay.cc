@@ -1,9 +1,9 @@
-#include "tools/parity_replay.h"
+#include "parity/parity_replay.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 double ObsDrift(const env::Observation& a, const env::Observation& b) {
@@ -74,4 +74,4 @@ ReplayMeasures Replay(env::BipedalWalker& walker, const env::Observation& reset_
   return m;
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

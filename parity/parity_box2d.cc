@@ -1,9 +1,9 @@
-#include "tools/parity_box2d.h"
+#include "parity/parity_box2d.h"
 
 #include <algorithm>
 #include <string>
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 const char* ShapeName(b2Shape::Type type) {
@@ -91,4 +91,4 @@ void ExpectFixture(CheckGroup& group, const b2Fixture& fixture, const Field& gol
   }
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

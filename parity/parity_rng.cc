@@ -1,8 +1,8 @@
-#include "tools/parity_rng.h"
+#include "parity/parity_rng.h"
 
 #include <cstdio>
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 std::string Hex64(uint64_t v) {
@@ -111,4 +111,4 @@ void CheckRngCase(const Field& root, CaseReport& report) {
   for (size_t k = 0; k < ncalls; ++k) ExpectGeneratorCall(g, rng, calls[k]);
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -16,7 +16,7 @@
 
 #include "common/status.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // One non-empty line of a golden file.
 struct GoldenLine {
@@ -115,4 +115,4 @@ class Field {
   std::string path_;
 };
 
-}  // namespace strider::tools
+}  // namespace strider::parity

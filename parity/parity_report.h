@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/golden_json.h"
+#include "parity/golden_json.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // A named group of comparisons that must hold exactly ("terrain", "rng",
 // "steps formulas", ...). Each Expect* reads the golden value through a Field;
@@ -104,4 +104,4 @@ struct CaseReport {
   int64_t exact_mismatches() const;
 };
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -4,10 +4,10 @@
 #pragma once
 
 #include "env/rng.h"
-#include "tools/golden_json.h"
-#include "tools/parity_report.h"
+#include "parity/golden_json.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // Checks one rng line into `report` (group "rng").
 void CheckRngCase(const Field& root, CaseReport& report);
@@ -21,4 +21,4 @@ void ExpectPcgState(CheckGroup& group, const env::Pcg64State& ours, const Field&
 // Generator's contract instead of making them.
 void ExpectGeneratorCall(CheckGroup& group, env::Generator& rng, const Field& call);
 
-}  // namespace strider::tools
+}  // namespace strider::parity

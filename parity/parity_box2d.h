@@ -7,10 +7,10 @@
 
 #include <box2d/box2d.h>
 
-#include "tools/golden_json.h"
-#include "tools/parity_report.h"
+#include "parity/golden_json.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // The static bodies' fixtures of a world in creation order: the obstacle
 // polygons first, then the ground edges (env/bodies.h's order). Borrowed from
@@ -35,4 +35,4 @@ void ExpectShapeVertices(CheckGroup& group, const b2Shape& shape, const Field& g
 // Compares a vector with a golden [x, y] f32 pair.
 void ExpectVec2(CheckGroup& group, b2Vec2 ours, const Field& golden);
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -1,4 +1,4 @@
-#include "tools/parity_episode.h"
+#include "parity/parity_episode.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +12,12 @@
 #include "env/bodies.h"
 #include "env/scripted_policy.h"
 #include "env/walker.h"
-#include "tools/parity_box2d.h"
-#include "tools/parity_replay.h"
-#include "tools/parity_rng.h"
-#include "tools/parity_terrain.h"
+#include "parity/parity_box2d.h"
+#include "parity/parity_replay.h"
+#include "parity/parity_rng.h"
+#include "parity/parity_terrain.h"
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 constexpr const char* kBodyNames[5] = {"hull", "thigh_L", "shin_L", "thigh_R", "shin_R"};
@@ -456,4 +456,4 @@ void CheckEpisode(const EpisodeLines& lines, CaseReport& report) {
   EpisodeChecker(lines, report).Run();
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -1,11 +1,11 @@
-#include "tools/parity_format.h"
+#include "parity/parity_format.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 std::string Printf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -164,4 +164,4 @@ std::string FormatSummary(const ParitySummary& s) {
   return out;
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -7,9 +7,9 @@
 
 #include "env/scripted_policy.h"
 #include "env/walker.h"
-#include "tools/parity_report.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // One step line's values (zeros where the line could not be read).
 struct RecordedStep {
@@ -40,4 +40,4 @@ struct RecordedEpisode {
 ReplayMeasures Replay(env::BipedalWalker& walker, const env::Observation& reset_obs,
                       const RecordedEpisode& recorded, env::ScriptedPolicy& continuation);
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "env/terrain.h"
-#include "tools/golden_json.h"
-#include "tools/parity_box2d.h"
-#include "tools/parity_report.h"
+#include "parity/golden_json.h"
+#include "parity/parity_box2d.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // Compares `ours` and the world's fixtures built from it with a golden terrain
 // object: terrain_x, terrain_y and obstacles (kind, i, step, input_vertices,
@@ -36,4 +36,4 @@ void CheckTerrainCase(const Field& root, CaseReport& report);
 // clouds), with the given initial force; for checks from recorded state.
 env::Terrain TerrainFromGolden(const Field& golden, bool hardcore, double init_force_x);
 
-}  // namespace strider::tools
+}  // namespace strider::parity

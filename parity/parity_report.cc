@@ -1,9 +1,9 @@
-#include "tools/parity_report.h"
+#include "parity/parity_report.h"
 
 #include <bit>
 #include <cstdio>
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 std::string FloatText(float v) {
@@ -103,4 +103,4 @@ int64_t CaseReport::exact_mismatches() const {
   return n;
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -1,11 +1,11 @@
-#include "tools/golden_json.h"
+#include "parity/golden_json.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-namespace strider::tools {
+namespace strider::parity {
 
 Status GoldenLineReader::Open(const std::string& path) {
   path_ = path;
@@ -181,4 +181,4 @@ std::string Field::Str() const {
   return value_->get<std::string>();
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

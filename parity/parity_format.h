@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/parity_report.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 // One line (no newline) saying what was compared and measured, e.g.
 // "normal_zero.jsonl:1 normal/zero seed=0: exact ok (...); mass err 3e-08;
@@ -38,4 +38,4 @@ struct ParitySummary {
 ParitySummary Summarize(const std::vector<CaseReport>& reports);
 std::string FormatSummary(const ParitySummary& summary);
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -1,13 +1,13 @@
-#include "tools/parity_terrain.h"
+#include "parity/parity_terrain.h"
 
 #include <algorithm>
 #include <string>
 
 #include "env/bodies.h"
 #include "env/constants.h"
-#include "tools/parity_rng.h"
+#include "parity/parity_rng.h"
 
-namespace strider::tools {
+namespace strider::parity {
 namespace {
 
 const char* MethodName(env::RngCall::Method m) {
@@ -226,4 +226,4 @@ env::Terrain TerrainFromGolden(const Field& golden, bool hardcore, double init_f
   return t;
 }
 
-}  // namespace strider::tools
+}  // namespace strider::parity

@@ -9,10 +9,10 @@
 
 #include <vector>
 
-#include "tools/golden_json.h"
-#include "tools/parity_report.h"
+#include "parity/golden_json.h"
+#include "parity/parity_report.h"
 
-namespace strider::tools {
+namespace strider::parity {
 
 struct EpisodeLines {
   const GoldenLine* reset = nullptr;
@@ -23,4 +23,4 @@ struct EpisodeLines {
 // Checks one episode into `report` (kind "episode", with episode measures).
 void CheckEpisode(const EpisodeLines& lines, CaseReport& report);
 
-}  // namespace strider::tools
+}  // namespace strider::parity
