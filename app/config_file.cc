@@ -36,6 +36,7 @@ const tk::Keys<C>& Keys() {
       {"curriculum_generations", tk::Int(&C::curriculum_generations)},
       {"obstacles", tk::Obstacles(&C::obstacles)},
       {"verify", tk::Real(&C::verify)},
+      {"stall_steps", tk::Int(&C::stall_steps)},
   };
   return keys;
 }
@@ -76,6 +77,7 @@ std::string EsConfigToToml(const common::EsConfig& c) {
     << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
   // Only when set, so that the files of runs without it stay as they were.
   if (c.verify != 0) o << "verify = " << c.verify << "\n";
+  if (c.stall_steps != 0) o << "stall_steps = " << c.stall_steps << "\n";
   return o.str();
 }
 

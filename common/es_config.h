@@ -67,6 +67,11 @@ struct EsConfig {
   // Cut training episodes at twice the previous generation's mean length
   // (OpenAI-ES); evaluation episodes always run to the time limit.
   bool adaptive_episode_cap = true;
+  // Training episodes only: end one when the hull has not got 1 m further than
+  // its furthest point for this many steps (a walker standing before an
+  // obstacle until the time limit teaches nothing more); its return is what it
+  // had earned, with no penalty. 0 = never; evaluation episodes never end so.
+  int stall_steps = 0;
   int generations = 150;  // generations to run (the run stops after this many)
 
   // --- Evaluation of the noise-free policy on held-out seeds ---
@@ -118,6 +123,8 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
   if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
+  if (c.stall_steps != 0 && (c.stall_steps < 10 || c.stall_steps > 100000))
+    return bad("stall_steps must be 0 (never) or in [10, 100000]");
   if (Status s =
           ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_generations > 0,
                                  "curriculum_generations", c.obstacles);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/a3c_shape.h"
+#include "common/policy_network.h"
 #include "common/policy_shape.h"
 
 namespace strider::common {
@@ -53,7 +54,7 @@ Status Check(const RunSizes& sizes, const std::string& network, const char* mess
 
 RunSizes EsRunSizes(const EsConfig& c) {
   RunSizes s;
-  s.params = Mlp(PolicyShape(c)).num_params();
+  s.params = PolicyNumParams(c);  // MLP or LSTM
   // WorkUnit: items (pairs or 2 eval episodes), and GenerationData: the
   // parameters, the normaliser's mean and std.
   const int items = std::max(c.pairs_per_unit, 2);
@@ -80,11 +81,9 @@ RunSizes A3cRunSizes(const A3cConfig& c) {
 }
 
 Status CheckEsSizes(const EsConfig& c) {
-  return Check(EsRunSizes(c),
-               "the policy network (history " + std::to_string(c.history) +
-                   ", hidden = " + Layers(c.hidden) + ")",
+  return Check(EsRunSizes(c), "the policy network (" + DescribePolicy(c) + ")",
                "each generation's parameters", 20,
-               "use fewer or smaller hidden layers, or a shorter history");
+               "use fewer or smaller hidden layers, a shorter history or a smaller lstm_size");
 }
 
 Status CheckA3cSizes(const A3cConfig& c) {

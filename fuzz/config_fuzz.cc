@@ -37,6 +37,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"lstm_size", [](const common::EsConfig& x) { return x.lstm_size; }},
       {"curriculum_generations",
        [](const common::EsConfig& x) { return x.curriculum_generations; }},
+      {"stall_steps", [](const common::EsConfig& x) { return x.stall_steps; }},
   };
   static const std::map<std::string, D> reals = {
       {"sigma", [](const common::EsConfig& x) { return x.sigma; }},

@@ -62,6 +62,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
   out->set_verify(c.verify);
+  out->set_stall_steps(static_cast<uint32_t>(c.stall_steps));
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -98,6 +99,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.curriculum_generations = i(m.curriculum_generations());
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   c.verify = m.verify();
+  c.stall_steps = i(m.stall_steps());
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

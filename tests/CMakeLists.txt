@@ -180,3 +180,7 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/tests/format_check.cmake)
 endif()
+# EsConfig::stall_steps: the cut of a standing walker's training episode.
+strider_test(stall_test stall_test.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc)
+target_link_libraries(stall_test PRIVATE strider_worker strider_coordinator tomlplusplus::tomlplusplus)
+target_compile_definitions(stall_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,8 +18,8 @@ namespace strider::testing {
 class Rogue : public RawDealer {
  public:
   using RawDealer::RawDealer;
-  void Send(wire::Kind kind, const google::protobuf::MessageLite& body, uint32_t version = proto::kProtocolVersion,
-            const std::string* run = nullptr) {
+  void Send(wire::Kind kind, const google::protobuf::MessageLite& body,
+            uint32_t version = proto::kProtocolVersion, const std::string* run = nullptr) {
     Raw({proto::MakeHeader(kind, run ? *run : run_id_, 0, version).SerializeAsString(),
          body.SerializeAsString()});
   }

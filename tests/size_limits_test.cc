@@ -12,6 +12,7 @@
 #include "common/a3c_config.h"
 #include "common/a3c_shape.h"
 #include "common/es_config.h"
+#include "common/policy_network.h"
 #include "coordinator/checkpoint_file.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_files.h"
@@ -40,7 +41,7 @@ TEST(SizeLimits, AnEsNetworkTooLargeForAMessageIsRefusedNamingTheLimit) {
   EXPECT_NE(s.message().find("16900100 parameters"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("64.0 MB limit on a message"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("256.0 MB limit on a checkpoint"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("hidden = [4096, 4096]"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("hidden [4096, 4096]"), std::string::npos) << s.message();
 }
 
 TEST(SizeLimits, AnEsCheckpointBeyondProtobufsTwoGigabytesIsRefused) {
@@ -49,6 +50,20 @@ TEST(SizeLimits, AnEsCheckpointBeyondProtobufsTwoGigabytesIsRefused) {
   const Status s = common::ValidateEsConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("limit on a checkpoint"), std::string::npos) << s.message();
+}
+
+TEST(SizeLimits, AnLstmPolicyIsSizedWithItsCell) {
+  common::EsConfig c;
+  c.history = 64;
+  c.hidden = {2048, 2048};
+  ASSERT_TRUE(common::ValidateEsConfig(c).ok()) << common::ValidateEsConfig(c).message();
+  c.policy = common::PolicyKind::kLstm;
+  c.lstm_size = 1024;  // the cell's 10 M parameters take it over the message limit
+  EXPECT_EQ(common::EsRunSizes(c).params, common::PolicyNumParams(c));
+  const Status s = common::ValidateEsConfig(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("lstm 1024"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("limit on a message"), std::string::npos) << s.message();
 }
 
 TEST(SizeLimits, AnEsNetworkJustWithinTheLimitsPasses) {

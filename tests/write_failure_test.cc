@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "coordinator/run_files.h"
 #include "tests/es_params.h"
@@ -90,6 +91,18 @@ void ExpectStoppedThenResumes(Process& train, const std::string& run, const std:
   EXPECT_EQ(generation, 20u);
 }
 
+// Remounts the bind mount `path` read-only; 0 or -1 (errno set). A remount
+// fails with EBUSY while a file in it is open for writing (a checkpoint being
+// written): it is tried again, for up to 5 s, until that write is done.
+int RemountReadOnly(const std::string& path) {
+  for (int attempt = 0;; ++attempt) {
+    const int rc =
+        ::mount(nullptr, path.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr);
+    if (rc == 0 || errno != EBUSY || attempt == 500) return rc;
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
 TEST(WriteFailure, ADiskThatFillsUpMidRunStopsItAndResumeFinishesIt) {
   const std::string dir = FreshDir("disk-full");
   const auto flags = With(kRun, {"--config", EveryGeneration(dir)});
@@ -130,8 +143,7 @@ TEST(WriteFailure, ACheckpointsFolderMadeReadOnlyMidRunStopsItAndResumeFinishesI
   ASSERT_EQ(::mount(ckpts.c_str(), ckpts.c_str(), nullptr, MS_BIND, nullptr), 0) << strerror(errno);
   Process train(With({"train", "--out", run}, flags), dir + "/train.log");
   ASSERT_NO_FATAL_FAILURE(WaitForRows(run, 3));
-  ASSERT_EQ(::mount(nullptr, ckpts.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr), 0)
-      << strerror(errno);
+  ASSERT_EQ(RemountReadOnly(ckpts), 0) << strerror(errno);
   ExpectStoppedThenResumes(
       train, run, dir + "/train.log", "Read-only file system", dir + "/clean", flags, [&] {
         ASSERT_EQ(::mount(nullptr, ckpts.c_str(), nullptr, MS_BIND | MS_REMOUNT, nullptr), 0)
@@ -152,8 +164,7 @@ TEST(WriteFailure, AnA3cCheckpointsFolderMadeReadOnlyMidRunStopsIt) {
                  "--workers", "1", "--quiet", "--out", run},
                 dir + "/train.log");
   ASSERT_GT(testing::WaitFor(run + "/metrics.jsonl", "progress", 1, 60s), 0);
-  ASSERT_EQ(::mount(nullptr, ckpts.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr), 0)
-      << strerror(errno);
+  ASSERT_EQ(RemountReadOnly(ckpts), 0) << strerror(errno);
   ASSERT_EQ(train.Wait(60s), coordinator::kExitWriteFailed)
       << testing::ReadFile(dir + "/train.log");
   const std::string out = testing::ReadFile(dir + "/train.log");

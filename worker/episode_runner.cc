@@ -9,7 +9,7 @@ EpisodeRunner::EpisodeRunner(const common::EsConfig& config)
 
 EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& snapshot,
                                   uint64_t env_seed, int step_cap, bool fall_penalty,
-                                  common::ObsStats* stats) {
+                                  common::ObsStats* stats, int stall_steps) {
   static_assert(env::kObsSize == common::kPolicyObsSize);
   static_assert(env::kActionSize == common::kPolicyActionSize);
   EpisodeOutcome out;
@@ -17,12 +17,24 @@ EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& sna
   if (stats != nullptr) stats->Add(first.data());
   common::PolicyAction a = policy_.Reset(params, snapshot.normalizer, first.data());
   bool terminated = false;
+  float furthest = walker_.body_states()[0].x;  // the last point the hull advanced from
+  int since_advance = 0;
   for (;;) {
     const auto r = walker_.Step(env::Action{a[0], a[1], a[2], a[3]});  // tanh: Step cannot fail
     ++out.steps;
     out.ret += (!fall_penalty && r->reward == -100) ? 0.0 : r->reward;
     terminated = r->terminated;
     if (r->terminated || r->truncated || (step_cap > 0 && out.steps >= step_cap)) break;
+    if (stall_steps > 0) {
+      const float x = walker_.body_states()[0].x;
+      if (x > furthest + kStallMetres) {
+        furthest = x;
+        since_advance = 0;
+      } else if (++since_advance >= stall_steps) {
+        out.stalled = true;
+        break;
+      }
+    }
     if (stats != nullptr) stats->Add(r->obs.data());
     a = policy_.Act(r->obs.data());
   }

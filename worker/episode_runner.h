@@ -23,11 +23,16 @@ struct PolicySnapshot {
   int episode_step_cap = 0;                                  // 0 = no cap beyond the time limit
 };
 
+// How far past its furthest point the hull must get to count as advancing.
+inline constexpr float kStallMetres = 1.0f;
+
 struct EpisodeOutcome {
   double ret = 0;  // true return, or shaped (no fall penalty) if asked for
   int steps = 0;
-  env::EpisodeEnd end = env::EpisodeEnd::kTimedOut;          // a step cap's cut counts as timed out
-  float final_hull_x = 0;                                    // after the last step (m)
+  env::EpisodeEnd end =
+      env::EpisodeEnd::kTimedOut;  // a step cap's or stall's cut counts as timed out
+  bool stalled = false;            // ended by stall_steps
+  float final_hull_x = 0;          // after the last step (m)
   env::CourseFeature obstacle = env::CourseFeature::kGrass;  // at the hull after the last step
 };
 
@@ -42,9 +47,11 @@ class EpisodeRunner {
 
   // One episode of `params` (num_params() floats) on environment `env_seed`.
   // `step_cap` > 0 cuts it after that many steps. `fall_penalty` false counts
-  // the -100 of a fall as 0. Raw observations go into `stats` if non-null.
+  // the -100 of a fall as 0. `stall_steps` > 0 ends it once the hull has gone
+  // that many steps without getting kStallMetres past its furthest point
+  // (EsConfig::stall_steps). Raw observations go into `stats` if non-null.
   EpisodeOutcome Run(const float* params, const PolicySnapshot& snapshot, uint64_t env_seed,
-                     int step_cap, bool fall_penalty, common::ObsStats* stats);
+                     int step_cap, bool fall_penalty, common::ObsStats* stats, int stall_steps = 0);
 
  private:
   common::PolicyRunner policy_;

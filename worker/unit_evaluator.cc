@@ -43,8 +43,9 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
       for (size_t k = 0; k < eps_.size(); ++k) {
         perturbed_[k] = theta[k] + static_cast<float>(sign) * sigma * eps_[k];
       }
-      const EpisodeOutcome o = runner_.Run(perturbed_.data(), snapshot, seed,
-                                           snapshot.episode_step_cap, config_.fall_penalty, &stats);
+      const EpisodeOutcome o =
+          runner_.Run(perturbed_.data(), snapshot, seed, snapshot.episode_step_cap,
+                      config_.fall_penalty, &stats, config_.stall_steps);
       auto* w = out.add_outcomes();
       w->set_ret(o.ret);
       w->set_steps(static_cast<uint32_t>(o.steps));
