@@ -12,6 +12,7 @@ add_executable(strider
   cmd_es.cc
   cmd_evaluate.cc
   cmd_inspect.cc
+  cmd_seal.cc
   cmd_keygen.cc
   cmd_parity.cc
   cmd_plot.cc

@@ -22,5 +22,6 @@ void RegisterRender(CLI::App& app);   // render (render/)
 void RegisterPlot(CLI::App& app);     // plot (gnuplot)
 void RegisterCompare(CLI::App& app);  // compare (ES versus A3C)
 void RegisterKeygen(CLI::App& app);   // keygen (CURVE key pairs)
+void RegisterSeal(CLI::App& app);     // seal (checksums for older checkpoints)
 
 }  // namespace strider::app

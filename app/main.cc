@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterPlot(app);
   strider::app::RegisterCompare(app);
   strider::app::RegisterKeygen(app);
+  strider::app::RegisterSeal(app);
   CLI11_PARSE(app, argc, argv);
   return strider::app::ExitCode();
 }

@@ -184,3 +184,8 @@ endif()
 strider_test(stall_test stall_test.cc ${PROJECT_SOURCE_DIR}/app/config_file.cc)
 target_link_libraries(stall_test PRIVATE strider_worker strider_coordinator tomlplusplus::tomlplusplus)
 target_compile_definitions(stall_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# strider seal: checksums for checkpoints written before them.
+strider_test(seal_test seal_test.cc)
+target_link_libraries(seal_test PRIVATE strider_coordinator)
+add_dependencies(seal_test strider)
+target_compile_definitions(seal_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,66 @@
+// strider seal CHECKPOINT...: gives checkpoints written before checksums (a
+// bare message, read unchecked, with a note) the checksummed envelope of
+// coordinator/checkpoint_file.h, in place and atomically, after checking that
+// the message parses as an ES or A3C checkpoint. Files already sealed are left
+// as they are; a damaged one is refused. The message's bytes do not change, so
+// `strider inspect` prints the same lines before and after.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "coordinator/a3c_checkpoint.h"
+#include "coordinator/checkpoint_file.h"
+#include "coordinator/run_files.h"
+
+namespace strider::app {
+namespace {
+
+// 0 sealed or already sealed, 2 refused.
+int SealOne(const std::string& path) {
+  auto fail = [&](const std::string& why) {
+    std::fprintf(stderr, "strider seal: %s\n", why.c_str());
+    return 2;
+  };
+  auto file = coordinator::ReadCheckpointBytes(path);
+  if (!file.ok()) return fail(file.status().message());
+  if (file->checksummed) {
+    std::printf("%s: already checksummed, left as it is\n", file->path.c_str());
+    return 0;
+  }
+  auto kind = coordinator::CheckpointAlgorithm(file->bytes, file->path);
+  if (!kind.ok()) return fail(kind.status().message());
+  if (*kind == coordinator::CheckpointKind::kA3c) {
+    auto c = coordinator::ParseA3cCheckpoint(file->bytes, file->path);
+    if (!c.ok()) return fail(c.status().message());
+  } else {
+    auto c = coordinator::ParseCheckpoint(file->bytes, file->path);
+    if (!c.ok()) return fail(c.status().message());
+  }
+  const Status s =
+      coordinator::WriteFileAtomically(file->path, coordinator::SealCheckpoint(file->bytes));
+  if (!s.ok()) return fail(s.message() + " (the file is unchanged)");
+  std::printf("%s: sealed (%s checkpoint, %zu bytes of message, CRC32C added)\n",
+              file->path.c_str(), *kind == coordinator::CheckpointKind::kA3c ? "A3C" : "ES",
+              file->bytes.size());
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSeal(CLI::App& app) {
+  auto paths = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand(
+      "seal", "Add the checksum to checkpoints written before checksums, in place");
+  cmd->add_option("checkpoints", *paths, "Checkpoint files, or run folders (their latest)")
+      ->required();
+  cmd->callback([paths] {
+    int code = 0;
+    for (const auto& p : *paths) code = std::max(code, SealOne(p));
+    ExitCode() = code;
+  });
+}
+
+}  // namespace strider::app
