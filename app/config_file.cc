@@ -37,6 +37,7 @@ const tk::Keys<C>& Keys() {
       {"obstacles", tk::Obstacles(&C::obstacles)},
       {"verify", tk::Real(&C::verify)},
       {"stall_steps", tk::Int(&C::stall_steps)},
+      {"stall_penalty", tk::Real(&C::stall_penalty)},
   };
   return keys;
 }
@@ -78,6 +79,7 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   // Only when set, so that the files of runs without it stay as they were.
   if (c.verify != 0) o << "verify = " << c.verify << "\n";
   if (c.stall_steps != 0) o << "stall_steps = " << c.stall_steps << "\n";
+  if (c.stall_penalty != 0) o << "stall_penalty = " << c.stall_penalty << "\n";
   return o.str();
 }
 

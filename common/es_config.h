@@ -72,6 +72,10 @@ struct EsConfig {
   // obstacle until the time limit teaches nothing more); its return is what it
   // had earned, with no penalty. 0 = never; evaluation episodes never end so.
   int stall_steps = 0;
+  // Subtracted from the return of a training episode that stall_steps ended
+  // (training-time shaping: with 100, standing before an obstacle counts as a
+  // fall, so that trying it is no worse than waiting). 0 = none.
+  double stall_penalty = 0;
   int generations = 150;  // generations to run (the run stops after this many)
 
   // --- Evaluation of the noise-free policy on held-out seeds ---
@@ -125,6 +129,10 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
   if (c.stall_steps != 0 && (c.stall_steps < 10 || c.stall_steps > 100000))
     return bad("stall_steps must be 0 (never) or in [10, 100000]");
+  if (!(c.stall_penalty >= 0 && c.stall_penalty <= 1000))
+    return bad("stall_penalty must be in [0, 1000]");
+  if (c.stall_penalty != 0 && c.stall_steps == 0)
+    return bad("stall_penalty needs stall_steps > 0 (the steps after which a walker has stalled)");
   if (Status s =
           ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_generations > 0,
                                  "curriculum_generations", c.obstacles);

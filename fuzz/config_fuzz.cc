@@ -45,6 +45,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"l2_coeff", [](const common::EsConfig& x) { return x.l2_coeff; }},
       {"curriculum_start", [](const common::EsConfig& x) { return x.curriculum_start; }},
       {"verify", [](const common::EsConfig& x) { return x.verify; }},
+      {"stall_penalty", [](const common::EsConfig& x) { return x.stall_penalty; }},
   };
   static const std::map<std::string, B> bools = {
       {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},

@@ -63,6 +63,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
   out->set_verify(c.verify);
   out->set_stall_steps(static_cast<uint32_t>(c.stall_steps));
+  out->set_stall_penalty(c.stall_penalty);
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -100,6 +101,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   c.verify = m.verify();
   c.stall_steps = i(m.stall_steps());
+  c.stall_penalty = m.stall_penalty();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

@@ -69,6 +69,15 @@ TEST(Stall, AStandingWalkerIsCutWithTheReturnItHadEarned) {
   EXPECT_FALSE(first.stalled);
   EXPECT_EQ(first.steps, cut.steps);
   EXPECT_EQ(first.ret, cut.ret);
+
+  // With a stall penalty, that return less the penalty; a walker that is not
+  // cut pays nothing.
+  const EpisodeOutcome fined = runner.Run(p, l.snap, seed, 0, true, nullptr, 100, 100.0);
+  EXPECT_TRUE(fined.stalled);
+  EXPECT_EQ(fined.steps, cut.steps);
+  EXPECT_EQ(fined.ret, cut.ret - 100.0);
+  const EpisodeOutcome unfined = runner.Run(p, l.snap, seed, 0, true, nullptr, 0, 100.0);
+  EXPECT_EQ(unfined.ret, full.ret);
 }
 
 TEST(Stall, AWalkingWalkerIsNeverCut) {
@@ -94,7 +103,15 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("stall_steps must be 0 (never) or in [10, 100000]"),
             std::string::npos);
+  c.stall_steps = 0;
+  c.stall_penalty = 100;
+  const Status orphan = common::ValidateEsConfig(c);
+  ASSERT_FALSE(orphan.ok());
+  EXPECT_NE(orphan.message().find("stall_penalty needs stall_steps > 0"), std::string::npos);
   c.stall_steps = 250;
+  c.stall_penalty = -1;
+  EXPECT_FALSE(common::ValidateEsConfig(c).ok());
+  c.stall_penalty = 100;
   ASSERT_TRUE(common::ValidateEsConfig(c).ok());
 
   wire::EsConfigMsg m;
@@ -102,10 +119,12 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   auto back = proto::FromWire(m);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->stall_steps, 250);
+  EXPECT_EQ(back->stall_penalty, 100);
 
   auto parsed = app::ParseEsConfig(app::EsConfigToToml(c), "stall.toml", common::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
   EXPECT_EQ(parsed->stall_steps, 250);
+  EXPECT_EQ(parsed->stall_penalty, 100);
   auto none =
       app::ParseEsConfig(app::EsConfigToToml(common::EsConfig{}), "none.toml", common::EsConfig{});
   ASSERT_TRUE(none.ok());

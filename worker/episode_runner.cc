@@ -9,7 +9,7 @@ EpisodeRunner::EpisodeRunner(const common::EsConfig& config)
 
 EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& snapshot,
                                   uint64_t env_seed, int step_cap, bool fall_penalty,
-                                  common::ObsStats* stats, int stall_steps) {
+                                  common::ObsStats* stats, int stall_steps, double stall_penalty) {
   static_assert(env::kObsSize == common::kPolicyObsSize);
   static_assert(env::kActionSize == common::kPolicyActionSize);
   EpisodeOutcome out;
@@ -32,6 +32,7 @@ EpisodeOutcome EpisodeRunner::Run(const float* params, const PolicySnapshot& sna
         since_advance = 0;
       } else if (++since_advance >= stall_steps) {
         out.stalled = true;
+        out.ret -= stall_penalty;
         break;
       }
     }

@@ -49,9 +49,11 @@ class EpisodeRunner {
   // `step_cap` > 0 cuts it after that many steps. `fall_penalty` false counts
   // the -100 of a fall as 0. `stall_steps` > 0 ends it once the hull has gone
   // that many steps without getting kStallMetres past its furthest point
-  // (EsConfig::stall_steps). Raw observations go into `stats` if non-null.
+  // (EsConfig::stall_steps), less `stall_penalty` from its return. Raw
+  // observations go into `stats` if non-null.
   EpisodeOutcome Run(const float* params, const PolicySnapshot& snapshot, uint64_t env_seed,
-                     int step_cap, bool fall_penalty, common::ObsStats* stats, int stall_steps = 0);
+                     int step_cap, bool fall_penalty, common::ObsStats* stats, int stall_steps = 0,
+                     double stall_penalty = 0);
 
  private:
   common::PolicyRunner policy_;

@@ -45,7 +45,7 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
       }
       const EpisodeOutcome o =
           runner_.Run(perturbed_.data(), snapshot, seed, snapshot.episode_step_cap,
-                      config_.fall_penalty, &stats, config_.stall_steps);
+                      config_.fall_penalty, &stats, config_.stall_steps, config_.stall_penalty);
       auto* w = out.add_outcomes();
       w->set_ret(o.ret);
       w->set_steps(static_cast<uint32_t>(o.steps));
