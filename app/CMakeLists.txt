@@ -23,6 +23,7 @@ add_executable(strider
   es_flags.cc
   unit_referee.cc
   local_workers.cc
+  next_steps.cc
   seed_range.cc
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})

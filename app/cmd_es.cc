@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "app/curve_flags.h"
 #include "app/es_flags.h"
 #include "app/local_workers.h"
+#include "app/next_steps.h"
 #include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
 #include "proto/security.h"
@@ -54,11 +56,25 @@ int LocalWorkerCount(const TrainOptions& o) {
   return o.workers > 0 ? o.workers : static_cast<int>(std::thread::hardware_concurrency());
 }
 
+// Prints what to do with the run in `run_dir` now that it has ended
+// (app/next_steps.h), with this binary's real path.
+void PrintNextSteps(const std::string& run_dir, bool a3c, bool finished) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path cwd = std::filesystem::current_path(ec);
+  if (exe.empty() || cwd.empty()) return;
+  const std::string text =
+      NextSteps({.program = exe, .run_dir = run_dir, .cwd = cwd, .a3c = a3c, .finished = finished});
+  std::fputs(text.c_str(), stdout);
+  std::fflush(stdout);
+}
+
 // `strider train`'s run: `options` (what the flags resolve to, or their
 // error) served by `run` on --bind with the local workers (`worker_args`
 // appended). After a finished run (`finished()`) the workers leave on BYE;
 // after a stop (SIGINT or SIGTERM) they would wait for a resume, so they are
-// ended at once.
+// ended at once. A run that ended well (finished or stopped, exit code 0)
+// ends with the commands that look at it.
 template <typename ServerOptions, typename RunFn, typename FinishedFn>
 int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& options,
                           const std::vector<std::string>& worker_args, RunFn run,
@@ -78,7 +94,9 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
     local.Start(endpoint, workers, o.threads, worker_args);
   };
   const int rc = run(so);
-  local.Reap(finished() ? 5000 : 0);
+  const bool done = finished();
+  local.Reap(done ? 5000 : 0);
+  if (rc == 0) PrintNextSteps(so.run_dir, o.algo == "a3c", done);
   return rc;
 }
 
