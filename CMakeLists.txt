@@ -30,8 +30,6 @@ endif()
 find_package(box2d 2.4.1 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
-find_package(GTest REQUIRED CONFIG)
-find_package(benchmark REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf 3.21 REQUIRED)
 find_package(Threads REQUIRED)
@@ -41,6 +39,15 @@ find_package(tomlplusplus 3.3 REQUIRED CONFIG)
 # CRC32C of TensorBoard event files: Intel's ISA-L ships only a pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
+
+# STRIDER_TESTS=OFF builds only what `strider` needs, without GoogleTest and
+# Google Benchmark (scripts/quickstart.sh on a fresh build folder; the
+# Dockerfile). The tests, bench_env and the fuzz corpus replays need them.
+option(STRIDER_TESTS "Build the tests, bench_env and the fuzz corpus replays" ON)
+if(STRIDER_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+  find_package(benchmark REQUIRED CONFIG)
+endif()
 
 add_subdirectory(common)
 add_subdirectory(env)
@@ -56,6 +63,8 @@ add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(bench)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(fuzz)  # the fuzz targets replaying their corpus
+if(STRIDER_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(fuzz)  # the fuzz targets replaying their corpus
+endif()

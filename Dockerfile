@@ -58,16 +58,16 @@ COPY ${STRIDER_BINARY} /usr/local/bin/strider
 RUN strider-check-libraries
 USER strider
 
-# Compiles strider from source with the Debian -dev packages
-# (scripts/install-deps.sh without the container-test tools).
+# Compiles strider from source with the Debian -dev packages it needs
+# (scripts/install-deps.sh strider: no test, fuzz or container tools).
 FROM ${BASE_IMAGE} AS build
 COPY scripts/install-deps.sh /src/scripts/install-deps.sh
-RUN STRIDER_DEPS=build bash /src/scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
+RUN bash /src/scripts/install-deps.sh strider && rm -rf /var/lib/apt/lists/*
 COPY . /src
 # 0 = one compile job per core of the build machine.
 ARG BUILD_JOBS=0
 RUN jobs=${BUILD_JOBS}; [ "$jobs" -gt 0 ] || jobs=$(nproc); \
-    cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null && \
+    cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=OFF >/dev/null && \
     cmake --build /build --target strider -- -j"$jobs"
 
 FROM check AS runtime

@@ -6,5 +6,7 @@ target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strid
                       nlohmann_json::nlohmann_json)
 
 # Google Benchmark microbenchmarks of the environment's parts.
-add_executable(bench_env bench_env.cc)
-target_link_libraries(bench_env PRIVATE strider_env benchmark::benchmark)
+if(STRIDER_TESTS)
+  add_executable(bench_env bench_env.cc)
+  target_link_libraries(bench_env PRIVATE strider_env benchmark::benchmark)
+endif()

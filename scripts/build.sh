@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Configures and builds strider in Release into build/ (override with BUILD_DIR).
+# Configures and builds the whole tree (strider, the tests, benchmarks and
+# fuzz corpus replays: STRIDER_TESTS=ON) in Release into build/ (override
+# with BUILD_DIR). README command 1 builds the strider target alone
+# (scripts/quickstart.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=ON >/dev/null
 cmake --build "$BUILD_DIR" -- -j"$(nproc)"

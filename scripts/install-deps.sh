@@ -1,16 +1,31 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian 12 packages strider needs to build and test.
-# Idempotent: prints nothing and changes nothing when all are present.
-# Run as root (or with sudo).
+# Installs the Debian 12 packages strider needs, one list per purpose (the
+# only place they are listed):
+#
+#   bash scripts/install-deps.sh [strider|build|all]    (default: all)
+#   bash scripts/install-deps.sh --list [strider|build|all]
+#
+#   strider  build and run the `strider` program (README command 1,
+#            scripts/quickstart.sh; the Dockerfile's build stage)
+#   build    the same plus the tests and benchmarks (the whole CMake tree)
+#   all      the same plus the fuzzers and the container test (README
+#            command 2, scripts/test.sh, CI)
+#
+# STRIDER_DEPS=SET does the same as the argument. --list prints the set's
+# packages, one a line, and installs nothing (tests/strider_packages_test.sh
+# checks that `strider` covers everything the `strider` target is built from).
+# Idempotent: prints nothing and changes nothing when all are present. Run as
+# root (or with sudo).
 set -euo pipefail
 
-PACKAGES=(
+# To build and run `strider`. Its build (CMake with -DSTRIDER_TESTS=OFF)
+# needs every one of these: add a package here when the `strider` target
+# starts to use it.
+STRIDER_PACKAGES=(
   g++ cmake ninja-build pkg-config   # toolchain
   libbox2d-dev                       # physics (Box2D 2.4.1)
   libcli11-dev                       # command line of `strider`
   nlohmann-json3-dev                 # golden files, --jsonl output
-  libgtest-dev                       # tests
-  libbenchmark-dev                   # bench/
   libeigen3-dev librandom123-dev     # common/: policy maths, counter-based Philox noise
   libprotobuf-dev protobuf-compiler  # proto/: wire messages and checkpoints
   libzmq3-dev cppzmq-dev             # proto/: ZeroMQ transport
@@ -21,19 +36,44 @@ PACKAGES=(
   libgif-dev                         # render/: animated GIF encoding (giflib)
   gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)
 )
+# The rest of the CMake tree (STRIDER_TESTS=ON, the default).
+TEST_PACKAGES=(
+  libgtest-dev                       # tests/
+  libbenchmark-dev                   # bench/bench_env
+)
 # fuzz/ under libFuzzer (scripts/fuzz.sh, run by scripts/test.sh): clang 14;
 # libclang-rt-14-dev holds libFuzzer (libclang_rt.fuzzer-x86_64.a) and the
-# ASan/UBSan runtimes. Not needed to build strider (STRIDER_DEPS=build).
+# ASan/UBSan runtimes.
 FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
-[ "${STRIDER_DEPS:-all}" = build ] || PACKAGES+=("${FUZZ_PACKAGES[@]}")
 # tests/container/: real containers through the compose file, without a
 # Docker engine or a registry. Rootful podman (its Docker-compatible API
 # serves docker-compose), runc (crun refuses hybrid cgroups), netavark and
 # aardvark-dns (networks, service names; they need iptables), debootstrap
-# (the base image), docker-compose 1.29 (honours --scale). The Dockerfile's
-# build stage runs this script with STRIDER_DEPS=build: without them.
+# (the base image), docker-compose 1.29 (honours --scale).
 CONTAINER_TEST_PACKAGES=(podman runc netavark aardvark-dns iptables debootstrap docker-compose)
-[ "${STRIDER_DEPS:-all}" = build ] || PACKAGES+=("${CONTAINER_TEST_PACKAGES[@]}")
+
+list=false
+if [ "${1:-}" = --list ]; then
+  list=true
+  shift
+fi
+set_name=${1:-${STRIDER_DEPS:-all}}
+case "$set_name" in
+  strider) PACKAGES=("${STRIDER_PACKAGES[@]}") ;;
+  build) PACKAGES=("${STRIDER_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
+  all)
+    PACKAGES=("${STRIDER_PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${FUZZ_PACKAGES[@]}"
+      "${CONTAINER_TEST_PACKAGES[@]}")
+    ;;
+  *)
+    echo "install-deps: unknown package set '$set_name': use strider, build or all" >&2
+    exit 2
+    ;;
+esac
+if $list; then
+  printf '%s\n' "${PACKAGES[@]}"
+  exit 0
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -43,7 +83,7 @@ done
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "install-deps: missing packages: ${missing[*]}" >&2
-  echo "install-deps: run this script as root (sudo bash scripts/install-deps.sh)" >&2
+  echo "install-deps: run this script as root (sudo bash scripts/install-deps.sh $set_name)" >&2
   exit 1
 fi
 echo "install-deps: installing ${missing[*]}"
