@@ -75,9 +75,13 @@ if $list; then
   exit 0
 fi
 
+# One dpkg-query for them all (one per package took seconds on a busy machine).
+# (It fails when one of them is unknown to dpkg: that one is missing.)
+installed=" $({ dpkg-query -W -f='${db:Status-Abbrev}|${Package}\n' "${PACKAGES[@]}" 2>/dev/null ||
+  true; } | awk -F'|' '$1 ~ /^ii/ { printf "%s ", $2 }')"
 missing=()
 for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [[ "$installed" == *" $p "* ]] || missing+=("$p")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 
