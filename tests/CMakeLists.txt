@@ -176,6 +176,18 @@ add_test(NAME ContainerTest.ComposeClusterMatchesLocalRun
 set_tests_properties(ContainerTest.ComposeClusterMatchesLocalRun PROPERTIES
                      LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77 COST 1000)
 
+# README command 1: scripts/quickstart.sh's phases in short, on this build;
+# and the packages it installs bring every file the strider target is built
+# from (dpkg; skipped (77) where there is none).
+add_test(NAME Quickstart.EveryPhaseRunsAndIsTimed
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/quickstart_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+add_test(NAME Quickstart.StriderPackagesBringTheStriderBuild
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/strider_packages_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(Quickstart.StriderPackagesBringTheStriderBuild PROPERTIES
+                     SKIP_RETURN_CODE 77)
+
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
