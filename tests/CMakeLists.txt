@@ -188,6 +188,13 @@ add_test(NAME Quickstart.StriderPackagesBringTheStriderBuild
 set_tests_properties(Quickstart.StriderPackagesBringTheStriderBuild PROPERTIES
                      SKIP_RETURN_CODE 77)
 
+# The documentation: every relative link of README.md and docs/ resolves (file
+# and heading); docs/usage.md's flags are the binary's --help.
+add_test(NAME Docs.RelativeLinksResolve
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/doc_links_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME Docs.UsageListsEveryFlag
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/flags-doc.sh $<TARGET_FILE:strider> --check)
+
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
