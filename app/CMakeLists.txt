@@ -11,6 +11,7 @@ add_executable(strider
   cmd_es.cc
   cmd_evaluate.cc
   cmd_inspect.cc
+  cmd_seal.cc
   cmd_keygen.cc
   cmd_parity.cc
   cmd_plot.cc
@@ -21,6 +22,7 @@ add_executable(strider
   es_flags.cc
   unit_referee.cc
   local_workers.cc
+  next_steps.cc
   seed_range.cc
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})

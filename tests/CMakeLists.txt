@@ -156,6 +156,9 @@ add_dependencies(plot_test strider)
 strider_test(inspect_test inspect_test.cc)
 add_dependencies(inspect_test strider)
 target_compile_definitions(inspect_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What `strider train` prints at the end, through the binary and alone.
+strider_test(next_steps_test next_steps_test.cc ${PROJECT_SOURCE_DIR}/app/next_steps.cc)
+add_dependencies(next_steps_test strider)
 strider_test(compare_test compare_test.cc)
 add_dependencies(compare_test strider)
 target_compile_definitions(compare_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -172,6 +175,25 @@ add_test(NAME ContainerTest.ComposeClusterMatchesLocalRun
 set_tests_properties(ContainerTest.ComposeClusterMatchesLocalRun PROPERTIES
                      LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77 COST 1000)
 
+# README command 1: scripts/quickstart.sh's phases in short, on this build;
+# and the packages it installs bring every file the strider target is built
+# from (dpkg; skipped (77) where there is none).
+add_test(NAME Quickstart.EveryPhaseRunsAndIsTimed
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/quickstart_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+add_test(NAME Quickstart.StriderPackagesBringTheStriderBuild
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/strider_packages_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(Quickstart.StriderPackagesBringTheStriderBuild PROPERTIES
+                     SKIP_RETURN_CODE 77)
+
+# The documentation: every relative link of README.md and docs/ resolves (file
+# and heading); docs/usage.md's flags are the binary's --help.
+add_test(NAME Docs.RelativeLinksResolve
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/doc_links_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME Docs.UsageListsEveryFlag
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/flags-doc.sh $<TARGET_FILE:strider> --check)
+
 # The tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
@@ -179,3 +201,12 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/tests/format_check.cmake)
 endif()
+# EsConfig::stall_steps: the cut of a standing walker's training episode.
+strider_test(stall_test stall_test.cc)
+target_link_libraries(stall_test PRIVATE strider_worker strider_run)
+target_compile_definitions(stall_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# strider seal: checksums for checkpoints written before them.
+strider_test(seal_test seal_test.cc)
+target_link_libraries(seal_test PRIVATE strider_run)
+add_dependencies(seal_test strider)
+target_compile_definitions(seal_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

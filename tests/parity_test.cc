@@ -1,4 +1,4 @@
-// The parity checker (tools/parity.h) on the reference's golden files: every
+// The parity checker (parity/parity.h) on the reference's golden files: every
 // exact check passes on every case and step, mass data is within tolerance,
 // and the open-loop replay stays within bounds measured on these files
 // (docs/parity.md explains each bound). Also: bad input fails cleanly, and the
