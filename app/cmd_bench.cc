@@ -197,11 +197,11 @@ int RunHoard(bench::HoardBenchOptions o) {
 
 }  // namespace
 
-void RegisterBench(CLI::App& app) {
+void RegisterBench(CLI::App& app, Commands& commands) {
   CLI::App* bench = app.add_subcommand("bench", "Measure throughput (figures are printed)");
   bench->require_subcommand(1);
-  RegisterBenchA3c(bench);
-  RegisterBenchVerify(bench);
+  RegisterBenchA3c(bench, commands);
+  RegisterBenchVerify(bench, commands);
   auto opts = std::make_shared<BenchEnvOptions>();
   CLI::App* env = bench->add_subcommand(
       "env", "Single-thread environment steps/s (normal, hardcore), resets apart, medians");
@@ -211,7 +211,7 @@ void RegisterBench(CLI::App& app) {
   env->add_option("--repetitions", opts->repetitions, "Repetitions; medians are reported")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  env->callback([opts] { ExitCode() = RunEnv(*opts); });
+  commands.Set(env, [opts] { return RunEnv(*opts); });
 
   auto copts = std::make_shared<BenchClusterOptions>();
   CLI::App* cluster = bench->add_subcommand(
@@ -229,7 +229,7 @@ void RegisterBench(CLI::App& app) {
   cluster->add_option("--pairs-per-unit", copts->pairs_per_unit, "Antithetic pairs per work unit")
       ->capture_default_str();
   cluster->add_option("--out", copts->out, "Folder for the runs' metrics")->capture_default_str();
-  cluster->callback([copts] { ExitCode() = RunCluster(*copts); });
+  commands.Set(cluster, [copts] { return RunCluster(*copts); });
 
   auto bopts = std::make_shared<bench::CoordinatorBenchOptions>();
   CLI::App* coord = bench->add_subcommand(
@@ -242,7 +242,7 @@ void RegisterBench(CLI::App& app) {
   coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
       ->capture_default_str();
   coord->add_option("--out", bopts->run_dir, "Run folder")->capture_default_str();
-  coord->callback([bopts] { ExitCode() = RunCoordinator(*bopts); });
+  commands.Set(coord, [bopts] { return RunCoordinator(*bopts); });
 
   auto lopts = std::make_shared<bench::LoadBenchOptions>();
   CLI::App* load = bench->add_subcommand(
@@ -276,17 +276,16 @@ void RegisterBench(CLI::App& app) {
                    "Hoarders: clean and hoarded runs each; medians are reported")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  load->callback([lopts, hopts, load] {
+  commands.Set(load, [lopts, hopts, load] {
     if (load->count("--hoarders") == 0) {
-      ExitCode() = RunLoad(*lopts);
-      return;
+      return RunLoad(*lopts);
     }
     bench::HoardBenchOptions h = *hopts;
     h.threads = lopts->threads;
     if (load->count("--population") > 0) h.population = lopts->population;
     if (load->count("--generations") > 0) h.generations = lopts->generations;
     if (load->count("--out") > 0) h.run_dir = lopts->run_dir;
-    ExitCode() = RunHoard(h);
+    return RunHoard(h);
   });
 }
 

@@ -114,7 +114,7 @@ int RunThroughput(const ThroughputOptions& o) {
 
 }  // namespace
 
-void RegisterBenchA3c(CLI::App* bench) {
+void RegisterBenchA3c(CLI::App* bench, Commands& commands) {
   auto so = std::make_shared<ServerBenchOptions>();
   CLI::App* server = bench->add_subcommand(
       "a3c-server",
@@ -135,7 +135,7 @@ void RegisterBenchA3c(CLI::App* bench) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   server->add_option("--out", so->bench.run_dir, "Run folder")->capture_default_str();
-  server->callback([so] { ExitCode() = RunServerBench(*so); });
+  commands.Set(server, [so] { return RunServerBench(*so); });
 
   auto to = std::make_shared<ThroughputOptions>();
   CLI::App* a3c = bench->add_subcommand(
@@ -149,7 +149,7 @@ void RegisterBenchA3c(CLI::App* bench) {
                   "A3C config file to measure (keys of common/a3c_config.h); default: defaults");
   a3c->add_flag("--baseline-only", to->baseline_only,
                 "Only the one learner without transport (no cluster runs)");
-  a3c->callback([to] { ExitCode() = RunThroughput(*to); });
+  commands.Set(a3c, [to] { return RunThroughput(*to); });
 }
 
 }  // namespace strider::app

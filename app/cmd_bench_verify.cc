@@ -89,7 +89,7 @@ int RunVerify(const BenchVerifyOptions& o) {
 
 }  // namespace
 
-void RegisterBenchVerify(CLI::App* bench) {
+void RegisterBenchVerify(CLI::App* bench, Commands& commands) {
   auto o = std::make_shared<BenchVerifyOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "verify", "The cost of verified results: ES at verify 0, 0.25 and 1 with local workers");
@@ -104,7 +104,7 @@ void RegisterBenchVerify(CLI::App* bench) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the runs")->capture_default_str();
-  cmd->callback([o] { ExitCode() = RunVerify(*o); });
+  commands.Set(cmd, [o] { return RunVerify(*o); });
 }
 
 }  // namespace strider::app

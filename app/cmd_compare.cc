@@ -314,7 +314,7 @@ int RunCompare(const CompareOptions& o) {
 
 }  // namespace
 
-void RegisterCompare(CLI::App& app) {
+void RegisterCompare(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare",
@@ -341,7 +341,7 @@ void RegisterCompare(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder: es/, a3c/, comparison.md, comparison.png")
       ->capture_default_str();
-  cmd->callback([o] { ExitCode() = RunCompare(*o); });
+  commands.Set(cmd, [o] { return RunCompare(*o); });
 }
 
 }  // namespace strider::app

@@ -129,7 +129,7 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool 
 
 }  // namespace
 
-void RegisterEs(CLI::App& app) {
+void RegisterEs(CLI::App& app, Commands& commands) {
   {
     auto o = std::make_shared<TrainOptions>();
     CLI::App* cmd = app.add_subcommand(
@@ -153,7 +153,7 @@ void RegisterEs(CLI::App& app) {
         ->capture_default_str();
     AddA3cFlags(cmd, &o->a3c);
     o->cmd = cmd;
-    cmd->callback([o] { ExitCode() = RunTrain(*o); });
+    commands.Set(cmd, [o] { return RunTrain(*o); });
   }
   {
     auto f = std::make_shared<EsFlags>();
@@ -176,24 +176,22 @@ void RegisterEs(CLI::App& app) {
         ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
     AddCurveServerFlags(cmd, curve.get());
-    cmd->callback([f, bind, quiet, curve, algo, a3c, cmd] {
+    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
-        ExitCode() = 2;
-        return;
+        return 2;
       }
       if (Status s = proto::CheckBindSecurity(*bind, keys->has_value(), curve->insecure); !s.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", s.message().c_str());
-        ExitCode() = 2;
-        return;
+        return 2;
       }
       if (*algo == "a3c") {
-        ExitCode() = Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
-                           curve->insecure, coordinator::RunA3cServer);
+        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
+                     curve->insecure, coordinator::RunA3cServer);
       } else {
-        ExitCode() = Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
-                           coordinator::RunEsCoordinator);
+        return Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
+                     coordinator::RunEsCoordinator);
       }
     });
   }
@@ -208,37 +206,33 @@ void RegisterEs(CLI::App& app) {
     cmd->add_option("--algo", *algo, "Algorithm of the run: es or a3c")
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
-    cmd->add_option("--connect", o->connect, "The coordinator's endpoint")->capture_default_str();
+    cmd->add_option("--connect", o->connection.connect, "The coordinator's endpoint")
+        ->capture_default_str();
     cmd->add_option("--threads", o->threads,
                     "Evaluation threads (ES, one environment each) or learner threads (A3C, one "
                     "connection each)")
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
-    cmd->add_option("--name", o->name, "Name in the coordinator's logs (default host:pid)");
-    cmd->add_option("--give-up-after-ms", o->give_up_after_ms,
+    cmd->add_option("--name", o->connection.name,
+                    "Name in the coordinator's logs (default host:pid)");
+    cmd->add_option("--give-up-after-ms", o->connection.give_up_after_ms,
                     "Exit after this long without a coordinator (0 = keep trying)")
         ->capture_default_str();
     AddCurveClientFlags(cmd, curve.get());
-    cmd->callback([o, curve, algo] {
+    commands.Set(cmd, [o, curve, algo] {
       auto keys = LoadCurveClientKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider worker: %s\n", keys.status().message().c_str());
-        ExitCode() = 2;
-        return;
+        return 2;
       }
-      o->curve = *keys;
+      o->connection.curve = *keys;
       if (*algo == "a3c") {
         worker::A3cWorkerOptions a;
-        a.connect = o->connect;
+        a.connection = o->connection;
         a.learners = o->threads;
-        a.name = o->name;
-        a.max_backoff_ms = o->max_backoff_ms;
-        a.give_up_after_ms = o->give_up_after_ms;
-        a.curve = o->curve;
-        ExitCode() = worker::RunA3cWorker(a);
-        return;
+        return worker::RunA3cWorker(a);
       }
-      ExitCode() = worker::RunEsWorker(*o);
+      return worker::RunEsWorker(*o);
     });
   }
 }

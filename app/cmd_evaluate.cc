@@ -166,7 +166,7 @@ int RunEvaluate(const EvaluateOptions& o) {
 
 }  // namespace
 
-void RegisterEvaluate(CLI::App& app) {
+void RegisterEvaluate(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "evaluate",
@@ -192,7 +192,7 @@ void RegisterEvaluate(CLI::App& app) {
                   "With --hardcore: obstacles this often and this big, in [0, 1] (env/terrain.h); "
                   "a modified course for diagnosis, not the true task")
       ->capture_default_str();
-  cmd->callback([o] { ExitCode() = RunEvaluate(*o); });
+  commands.Set(cmd, [o] { return RunEvaluate(*o); });
 }
 
 }  // namespace strider::app

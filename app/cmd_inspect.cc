@@ -126,12 +126,12 @@ int RunInspect(const std::string& path) {
 
 }  // namespace
 
-void RegisterInspect(CLI::App& app) {
+void RegisterInspect(CLI::App& app, Commands& commands) {
   auto path = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "inspect", "Print a checkpoint's generation and hashes of its parameters and state");
   cmd->add_option("checkpoint", *path, "Checkpoint file, or run folder (its latest)")->required();
-  cmd->callback([path] { ExitCode() = RunInspect(*path); });
+  commands.Set(cmd, [path] { return RunInspect(*path); });
 }
 
 }  // namespace strider::app

@@ -42,7 +42,7 @@ int Run(const ParityOptions& o) {
 
 }  // namespace
 
-void RegisterParity(CLI::App& app) {
+void RegisterParity(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<ParityOptions>();
   CLI::App* cmd = app.add_subcommand(
       "parity",
@@ -53,7 +53,7 @@ void RegisterParity(CLI::App& app) {
   cmd->add_option("--max-cases", opts->max_cases, "Stop after N cases (0 = all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->callback([opts] { ExitCode() = Run(*opts); });
+  commands.Set(cmd, [opts] { return Run(*opts); });
 }
 
 }  // namespace strider::app

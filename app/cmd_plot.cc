@@ -247,7 +247,7 @@ int PlotRuns(const std::vector<std::string>& runs, const std::string& out, const
   return RunPlot(PlotOptions{runs, out, x});
 }
 
-void RegisterPlot(CLI::App& app) {
+void RegisterPlot(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plot", "Learning curves (evaluation and population mean return) of runs, with gnuplot");
@@ -258,7 +258,7 @@ void RegisterPlot(CLI::App& app) {
                   "(two panels)")
       ->check(CLI::IsMember({"steps", "time", "both"}))
       ->capture_default_str();
-  cmd->callback([o] { ExitCode() = RunPlot(*o); });
+  commands.Set(cmd, [o] { return RunPlot(*o); });
 }
 
 }  // namespace strider::app

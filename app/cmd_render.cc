@@ -91,7 +91,7 @@ int RunRender(const RenderCmdOptions& o) {
 
 }  // namespace
 
-void RegisterRender(CLI::App& app) {
+void RegisterRender(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<RenderCmdOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw one episode (as the reference's render) into a GIF or MP4 and PNG frames");
@@ -113,7 +113,7 @@ void RegisterRender(CLI::App& app) {
   cmd->add_option("--scale", o->scale, "Frame size: 600x400 times this (smaller files)")
       ->check(CLI::Range(0.1, 4.0))
       ->capture_default_str();
-  cmd->callback([o] { ExitCode() = RunRender(*o); });
+  commands.Set(cmd, [o] { return RunRender(*o); });
 }
 
 }  // namespace strider::app

@@ -87,7 +87,7 @@ int Run(const RolloutOptions& o) {
 
 }  // namespace
 
-void RegisterRollout(CLI::App& app) {
+void RegisterRollout(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<RolloutOptions>();
   CLI::App* cmd = app.add_subcommand(
       "rollout", "Run one episode per seed with a scripted policy and print the outcomes");
@@ -103,7 +103,7 @@ void RegisterRollout(CLI::App& app) {
   cmd->add_flag("--hash", opts->hash,
                 "Also print each episode's trajectory hash (FNV-1a of every observation, "
                 "reward and flag): equal hashes mean bit-identical episodes");
-  cmd->callback([opts] { ExitCode() = Run(*opts); });
+  commands.Set(cmd, [opts] { return Run(*opts); });
 }
 
 }  // namespace strider::app

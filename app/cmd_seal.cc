@@ -39,8 +39,7 @@ int SealOne(const std::string& path) {
     auto c = run::ParseCheckpoint(file->bytes, file->path);
     if (!c.ok()) return fail(c.status().message());
   }
-  const Status s =
-      run::WriteFileAtomically(file->path, run::SealCheckpoint(file->bytes));
+  const Status s = run::WriteFileAtomically(file->path, run::SealCheckpoint(file->bytes));
   if (!s.ok()) return fail(s.message() + " (the file is unchanged)");
   std::printf("%s: sealed (%s checkpoint, %zu bytes of message, CRC32C added)\n",
               file->path.c_str(), *kind == run::CheckpointKind::kA3c ? "A3C" : "ES",
@@ -50,16 +49,16 @@ int SealOne(const std::string& path) {
 
 }  // namespace
 
-void RegisterSeal(CLI::App& app) {
+void RegisterSeal(CLI::App& app, Commands& commands) {
   auto paths = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
       "seal", "Add the checksum to checkpoints written before checksums, in place");
   cmd->add_option("checkpoints", *paths, "Checkpoint files, or run folders (their latest)")
       ->required();
-  cmd->callback([paths] {
+  commands.Set(cmd, [paths] {
     int code = 0;
     for (const auto& p : *paths) code = std::max(code, SealOne(p));
-    ExitCode() = code;
+    return code;
   });
 }
 

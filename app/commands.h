@@ -1,27 +1,47 @@
 // The `strider` program's subcommands. Each Register* adds one subcommand with
-// its flags to the CLI11 app and sets the function that runs it; flags are
-// parsed once, here at the edge, into options structs.
+// its flags to the CLI11 app and gives `commands` the function that runs it;
+// flags are parsed once, here at the edge, into options structs. main()
+// parses the command line, then runs the chosen subcommand's function and
+// returns its exit code: no global carries it.
 #pragma once
+
+#include <functional>
+#include <map>
 
 #include <CLI/CLI.hpp>
 
 namespace strider::app {
 
-// The exit code a subcommand sets for main() to return.
-int& ExitCode();
+// What a subcommand does once the whole command line is parsed; returns the
+// process exit code.
+using CommandRun = std::function<int()>;
 
-void RegisterRollout(CLI::App& app);
-void RegisterParity(CLI::App& app);
-void RegisterBench(CLI::App& app);
-void RegisterBenchA3c(CLI::App* bench);     // bench a3c-server, bench a3c (under `bench`)
-void RegisterBenchVerify(CLI::App* bench);  // bench verify (under `bench`)
-void RegisterEs(CLI::App& app);             // train, coordinator, worker
-void RegisterEvaluate(CLI::App& app);
-void RegisterInspect(CLI::App& app);
-void RegisterRender(CLI::App& app);   // render (render/)
-void RegisterPlot(CLI::App& app);     // plot (gnuplot)
-void RegisterCompare(CLI::App& app);  // compare (ES versus A3C)
-void RegisterKeygen(CLI::App& app);   // keygen (CURVE key pairs)
-void RegisterSeal(CLI::App& app);     // seal (checksums for older checkpoints)
+// Each subcommand's run function, by the CLI11 subcommand it belongs to.
+class Commands {
+ public:
+  void Set(const CLI::App* cmd, CommandRun run) { runs_[cmd] = std::move(run); }
+  // Runs the subcommand the parsed command line chose (the innermost one:
+  // `bench load`, not `bench`) and returns its exit code; 2, with the
+  // subcommand's help on stderr, when that one has nothing to run.
+  int RunChosen(const CLI::App& app) const;
+
+ private:
+  std::map<const CLI::App*, CommandRun> runs_;
+};
+
+void RegisterRollout(CLI::App& app, Commands& commands);
+void RegisterParity(CLI::App& app, Commands& commands);
+void RegisterBench(CLI::App& app, Commands& commands);
+void RegisterBenchA3c(CLI::App* bench,
+                      Commands& commands);  // bench a3c-server, bench a3c (under `bench`)
+void RegisterBenchVerify(CLI::App* bench, Commands& commands);  // bench verify (under `bench`)
+void RegisterEs(CLI::App& app, Commands& commands);             // train, coordinator, worker
+void RegisterEvaluate(CLI::App& app, Commands& commands);
+void RegisterInspect(CLI::App& app, Commands& commands);
+void RegisterRender(CLI::App& app, Commands& commands);   // render (render/)
+void RegisterPlot(CLI::App& app, Commands& commands);     // plot (gnuplot)
+void RegisterCompare(CLI::App& app, Commands& commands);  // compare (ES versus A3C)
+void RegisterKeygen(CLI::App& app, Commands& commands);   // keygen (CURVE key pairs)
+void RegisterSeal(CLI::App& app, Commands& commands);     // seal (checksums for older checkpoints)
 
 }  // namespace strider::app

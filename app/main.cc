@@ -3,29 +3,23 @@
 
 #include "app/commands.h"
 
-namespace strider::app {
-int& ExitCode() {
-  static int code = 0;
-  return code;
-}
-}  // namespace strider::app
-
 int main(int argc, char** argv) {
   CLI::App app{
       "strider: BipedalWalker-v3 / BipedalWalkerHardcore-v3 on Box2D 2.4, trained with "
       "Evolution Strategies and A3C over ZeroMQ"};
   app.require_subcommand(1);
-  strider::app::RegisterRollout(app);
-  strider::app::RegisterParity(app);
-  strider::app::RegisterBench(app);
-  strider::app::RegisterEs(app);
-  strider::app::RegisterEvaluate(app);
-  strider::app::RegisterInspect(app);
-  strider::app::RegisterRender(app);
-  strider::app::RegisterPlot(app);
-  strider::app::RegisterCompare(app);
-  strider::app::RegisterKeygen(app);
-  strider::app::RegisterSeal(app);
+  strider::app::Commands commands;
+  strider::app::RegisterRollout(app, commands);
+  strider::app::RegisterParity(app, commands);
+  strider::app::RegisterBench(app, commands);
+  strider::app::RegisterEs(app, commands);
+  strider::app::RegisterEvaluate(app, commands);
+  strider::app::RegisterInspect(app, commands);
+  strider::app::RegisterRender(app, commands);
+  strider::app::RegisterPlot(app, commands);
+  strider::app::RegisterCompare(app, commands);
+  strider::app::RegisterKeygen(app, commands);
+  strider::app::RegisterSeal(app, commands);
   CLI11_PARSE(app, argc, argv);
-  return strider::app::ExitCode();
+  return commands.RunChosen(app);
 }

@@ -30,9 +30,8 @@ class LearnerLoop {
  public:
   LearnerLoop(const A3cWorkerOptions& o, std::string name)
       : name_(std::move(name)),
-        link_({o.connect, o.curve, o.max_backoff_ms, o.give_up_after_ms, "parameter server"},
-              [this] { Hello(); }),
-        connect_(o.connect) {}
+        link_(o.connection, "parameter server", [this] { Hello(); }),
+        connect_(o.connection.connect) {}
   int Run();
 
  private:
@@ -184,7 +183,8 @@ int RunA3cWorker(const A3cWorkerOptions& options) {
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  const std::string base = options.name.empty() ? DefaultWorkerName() : options.name;
+  const std::string base =
+      options.connection.name.empty() ? DefaultWorkerName() : options.connection.name;
   const int n = std::max(1, options.learners);
   if (n == 1) return LearnerLoop(options, base).Run();
   std::vector<int> codes(static_cast<size_t>(n), 0);

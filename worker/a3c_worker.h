@@ -8,21 +8,13 @@
 // host name is resolved again) and registers again, keeping its walkers.
 #pragma once
 
-#include <optional>
-#include <string>
-
-#include "proto/curve_keys.h"
+#include "worker/connection_options.h"
 
 namespace strider::worker {
 
 struct A3cWorkerOptions {
-  std::string connect = "tcp://127.0.0.1:5555";  // the parameter server's endpoint
-  int learners = 1;                              // learner threads, one connection each
-  std::string name;                              // for the server's logs; default host:pid
-  int max_backoff_ms = 5000;                     // reconnect back-off ceiling
-  int give_up_after_ms = 0;  // exit after this long without a server (0 = keep trying)
-  // CURVE: this worker's key pair and the server's public key; none = plain TCP.
-  std::optional<proto::CurveClientKeys> curve;
+  ConnectionOptions connection;  // the parameter server's endpoint, name, back-off, CURVE
+  int learners = 1;              // learner threads, one connection each
 };
 
 // Runs until the server says BYE (the run is over), a signal stops it, the

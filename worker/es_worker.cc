@@ -99,10 +99,8 @@ class EvalPool {
 class Worker {
  public:
   explicit Worker(const WorkerOptions& o)
-      : o_(o),
-        link_({o.connect, o.curve, o.max_backoff_ms, o.give_up_after_ms, "coordinator"},
-              [this] { Hello(); }) {
-    if (o_.name.empty()) o_.name = DefaultWorkerName();
+      : o_(o), link_(o.connection, "coordinator", [this] { Hello(); }) {
+    if (o_.connection.name.empty()) o_.connection.name = DefaultWorkerName();
   }
   int Run();
 
@@ -128,7 +126,7 @@ class Worker {
 void Worker::Hello() {
   registered_ = false;
   wire::Hello hello;
-  hello.set_worker_name(o_.name);
+  hello.set_worker_name(o_.connection.name);
   link_.Send(wire::HELLO, hello);
 }
 
@@ -225,7 +223,7 @@ int Worker::Run() {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   link_.Connect();
-  spdlog::info("worker {} connecting to {}", o_.name, o_.connect);
+  spdlog::info("worker {} connecting to {}", o_.connection.name, o_.connection.connect);
   while (!g_stop.load()) {
     if (!link_.Drain(5, [this](proto::RawMessage& m) { return HandleMessage(m); })) {
       return refused_ ? 2 : 0;

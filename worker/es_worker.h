@@ -8,23 +8,13 @@
 // name) and registers again.
 #pragma once
 
-#include <optional>
-#include <string>
-
-#include "proto/curve_keys.h"
+#include "worker/connection_options.h"
 
 namespace strider::worker {
 
 struct WorkerOptions {
-  std::string connect = "tcp://127.0.0.1:5555";  // the coordinator's endpoint
-  int threads = 1;                               // evaluation threads
-  std::string name;                              // for the coordinator's logs; default host:pid
-  int max_backoff_ms = 5000;                     // reconnect back-off ceiling
-  // Exit after this long without reaching any coordinator (0 = keep trying).
-  int give_up_after_ms = 0;
-  // CURVE: this worker's key pair and the coordinator's public key
-  // (proto/security.h); none = plain TCP.
-  std::optional<proto::CurveClientKeys> curve;
+  ConnectionOptions connection;  // the coordinator's endpoint, name, back-off, CURVE
+  int threads = 1;               // evaluation threads
 };
 
 // Runs until the coordinator says BYE (the run is over), a signal stops it,

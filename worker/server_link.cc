@@ -19,8 +19,8 @@ std::string DefaultWorkerName() {
   return std::string(host) + ":" + std::to_string(getpid());
 }
 
-ServerLink::ServerLink(ServerLinkOptions options, std::function<void()> hello)
-    : o_(std::move(options)), hello_(std::move(hello)) {
+ServerLink::ServerLink(ConnectionOptions options, std::string server, std::function<void()> hello)
+    : o_(std::move(options)), server_(std::move(server)), hello_(std::move(hello)) {
   last_contact_ms_ = NowMs();
 }
 
@@ -62,10 +62,10 @@ ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Head
   if (Status rej = proto::DecodeHeader(m.header, limits_, "", h); !rej.ok()) {
     rejects_.Add(proto::RejectOf(rej));
     if (proto::RejectOf(rej) == proto::Reject::kWrongVersion) {
-      spdlog::error("the {} speaks another protocol: {}", o_.server, rej.message());
+      spdlog::error("the {} speaks another protocol: {}", server_, rej.message());
       return Header::kFatal;
     }
-    spdlog::warn("dropped a message from the {}: {}", o_.server, rej.message());
+    spdlog::warn("dropped a message from the {}: {}", server_, rej.message());
     return Header::kDropped;
   }
   last_heard_ms_ = last_contact_ms_ = NowMs();
@@ -77,17 +77,17 @@ bool ServerLink::OnReject(const std::string& body) {
   wire::Reject r;
   (void)proto::DecodeBody(body, limits_, &r);
   if (r.fatal()) {
-    spdlog::error("the {} refuses this worker: {}", o_.server, r.reason());
+    spdlog::error("the {} refuses this worker: {}", server_, r.reason());
     return true;
   }
-  spdlog::warn("{} refused a message ({}); registering again", o_.server, r.reason());
+  spdlog::warn("{} refused a message ({}); registering again", server_, r.reason());
   hello_();
   return false;
 }
 
 std::string ServerLink::CurveHint() const {
   if (!o_.curve || !run_id_.empty()) return "";
-  return " (CURVE: if the " + o_.server +
+  return " (CURVE: if the " + server_ +
          " runs, check that --curve-server-key is its .pub and that this worker's .pub is in "
          "its --curve-allow)";
 }
@@ -97,7 +97,7 @@ bool ServerLink::Tick(int64_t hb) {
   if (now - last_sent_ms_ >= hb) Send(wire::HEARTBEAT, wire::Heartbeat{});
   if (reconnect_at_ms_ == 0 && now - last_heard_ms_ > 3 * hb) {
     if (o_.give_up_after_ms > 0 && now - last_contact_ms_ > o_.give_up_after_ms) {
-      spdlog::error("no {} at {} for {} ms: giving up{}", o_.server, o_.connect,
+      spdlog::error("no {} at {} for {} ms: giving up{}", server_, o_.connect,
                     now - last_contact_ms_, CurveHint());
       return false;
     }
@@ -105,7 +105,7 @@ bool ServerLink::Tick(int64_t hb) {
     // do not all come back in the same millisecond.
     const int64_t delay =
         backoff_ms_ / 2 + static_cast<int64_t>(rng_() % static_cast<uint32_t>(backoff_ms_ / 2 + 1));
-    spdlog::warn("{} at {} silent for {} ms: reconnecting in {} ms{}", o_.server, o_.connect,
+    spdlog::warn("{} at {} silent for {} ms: reconnecting in {} ms{}", server_, o_.connect,
                  now - last_heard_ms_, delay, CurveHint());
     reconnect_at_ms_ = now + delay;
   }

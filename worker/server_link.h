@@ -5,8 +5,7 @@
 // new socket resolves the host name again), and keeps listening on the old
 // one meanwhile: if ZeroMQ gets that one through by itself, no new one is made.
 //
-//   ServerLink link({connect, curve, max_backoff_ms, give_up_after_ms, "coordinator"},
-//                   [&] { link.Send(wire::HELLO, hello); });
+//   ServerLink link(options.connection, "coordinator", [&] { link.Send(wire::HELLO, hello); });
 //   link.Connect();
 //   while (...) {
 //     if (!link.Drain(5, [&](proto::RawMessage& m) { ...; return true; })) break;
@@ -26,16 +25,9 @@
 #include "proto/codec.h"
 #include "proto/curve_keys.h"
 #include "proto/transport.h"
+#include "worker/connection_options.h"
 
 namespace strider::worker {
-
-struct ServerLinkOptions {
-  std::string connect;
-  std::optional<proto::CurveClientKeys> curve;  // none = plain TCP
-  int max_backoff_ms = 5000;                    // reconnect back-off ceiling
-  int give_up_after_ms = 0;                     // 0 = keep trying
-  std::string server = "coordinator";           // what the other end is called in log lines
-};
 
 // host:pid, the default name a worker gives itself in HELLO.
 std::string DefaultWorkerName();
@@ -43,7 +35,8 @@ std::string DefaultWorkerName();
 class ServerLink {
  public:
   // `hello` registers over a new socket: it sends HELLO through Send().
-  ServerLink(ServerLinkOptions options, std::function<void()> hello);
+  // `server` is what the other end is called in log lines.
+  ServerLink(ConnectionOptions options, std::string server, std::function<void()> hello);
 
   // A new socket, then hello().
   void Connect();
@@ -77,7 +70,8 @@ class ServerLink {
   // Why a CURVE worker may never have heard from its server.
   std::string CurveHint() const;
 
-  ServerLinkOptions o_;
+  ConnectionOptions o_;
+  std::string server_;
   std::function<void()> hello_;
   zmq::context_t context_{1};
   std::unique_ptr<zmq::socket_t> socket_;
