@@ -7,11 +7,13 @@
 #include "common/es_config.h"
 #include "common/lstm_policy.h"
 #include "common/mlp.h"
+#include "env/observation.h"
 
 namespace strider::common {
 
-inline constexpr int kPolicyObsSize = 24;  // env::kObsSize; common/ does not include env/
-inline constexpr int kPolicyActionSize = 4;
+// The environment owns these sizes (env/observation.h); the policies take them from it.
+inline constexpr int kPolicyObsSize = env::kObsSize;
+inline constexpr int kPolicyActionSize = env::kActionSize;
 // The largest parameter magnitude taken from a peer or a file. Beyond about
 // 1e34, W x overflows to infinities of both signs on inputs clipped to +-5 and
 // the action is NaN (which the walker refuses); trained policies stay below 100.

@@ -8,8 +8,8 @@
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
 #include "common/policy_shape.h"
-#include "env/constants.h"
 #include "env/observation.h"
+#include "env/walker.h"
 #include "proto/convert.h"
 
 namespace strider::coordinator {
@@ -19,8 +19,7 @@ constexpr int kEvalEpisodesPerUnit = 2;
 constexpr int kObsDim = env::kObsSize;
 
 int MaxSteps(const common::EsConfig& c) {
-  if (c.max_episode_steps > 0) return c.max_episode_steps;
-  return c.hardcore ? env::kMaxStepsHardcore : env::kMaxStepsNormal;
+  return env::MaxEpisodeSteps({.hardcore = c.hardcore, .max_episode_steps = c.max_episode_steps});
 }
 
 }  // namespace

@@ -31,10 +31,12 @@ BipedalWalker::~BipedalWalker() = default;
 BipedalWalker::BipedalWalker(BipedalWalker&&) noexcept = default;
 BipedalWalker& BipedalWalker::operator=(BipedalWalker&&) noexcept = default;
 
-int BipedalWalker::max_episode_steps() const {
-  if (options_.max_episode_steps > 0) return options_.max_episode_steps;
-  return options_.hardcore ? kMaxStepsHardcore : kMaxStepsNormal;
+int MaxEpisodeSteps(const WalkerOptions& options) {
+  if (options.max_episode_steps > 0) return options.max_episode_steps;
+  return options.hardcore ? kMaxStepsHardcore : kMaxStepsNormal;
 }
+
+int BipedalWalker::max_episode_steps() const { return MaxEpisodeSteps(options_); }
 
 Observation BipedalWalker::Reset(uint64_t seed) {
   rng_ = Generator(seed);

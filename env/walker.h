@@ -33,6 +33,10 @@ struct WalkerOptions {
   TerrainOptions terrain{};
 };
 
+// The episode's TimeLimit under `options`: its own, or the registered one
+// (1600 normal, 2000 hardcore). The one place that decides it.
+int MaxEpisodeSteps(const WalkerOptions& options);
+
 // Time spent inside b2World::Step, for the benchmarks (see set_profile).
 struct StepProfile {
   double physics_seconds = 0;
