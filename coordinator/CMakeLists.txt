@@ -5,6 +5,8 @@ add_library(strider_coordinator
   es_state.cc
   param_server.cc
   peer_standing.cc
+  peer_table.cc
+  run_reporter.cc
   unit_scheduler.cc
   verified_units.cc
 )

@@ -22,6 +22,8 @@
 #include "common/normalizer.h"
 #include "common/policy_network.h"
 #include "coordinator/param_server.h"
+#include "coordinator/peer_table.h"
+#include "coordinator/run_reporter.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/token_bucket.h"
 #include "proto/a3c_messages.h"
@@ -29,7 +31,6 @@
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
-#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
@@ -55,12 +56,9 @@ double PushRate(const common::A3cConfig& c) {
   return kMaxLearnerStepsPerSecond / (static_cast<double>(c.envs_per_learner) * c.n_steps);
 }
 
-struct Learner {
+struct Learner : Peer {
   explicit Learner(double push_rate) : rate(push_rate, std::max(4.0, push_rate)) {}
-  std::string name;
   uint64_t learner_id = 0;
-  int64_t last_seen_ms = 0;
-  int64_t last_sent_ms = 0;
   uint64_t pushes = 0;
   // The version of the parameters last sent to it, until it pushes: a push is
   // taken only as the answer to them (one in flight, computed on them).
@@ -121,7 +119,8 @@ class Server {
   bool Checkpoint();
   wire::A3cCheckpoint MakeCheckpoint() const;
   // A file write failed: the run stops with it (exit code kExitWriteFailed).
-  void Fail(const std::string& what, const Status& s);
+  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
+  void Fail(const Status& s);  // s names the write
   bool failed() const { return !failure_.empty(); }
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
               bool fatal = false) {
@@ -149,7 +148,8 @@ class Server {
         0.0, 1.0 - static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps));
   }
   bool Done() const { return env_steps_ >= config_.total_steps; }
-  void AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v);
+  // The report's row, scalars and line at `step` env steps (run_reporter.h).
+  void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
   common::A3cConfig config_;
@@ -158,7 +158,7 @@ class Server {
   common::ObsStats obs_totals_{kObs};
   common::ObsNormalizer normalizer_{kObs};
   ServerSocket socket_;
-  std::map<std::string, Learner> learners_;
+  PeerTable<Learner> learners_;
   std::vector<double> gradient_;  // scratch for a push's gradient in double
 
   // Counters (checkpointed).
@@ -175,7 +175,7 @@ class Server {
   std::future<A3cEvalResult> eval_future_;
   EvalSnapshot eval_snapshot_;              // the one being evaluated
   std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
-  std::optional<run::TensorBoardWriter> tensorboard_;
+  std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // env steps of the last checkpoint written
 };
@@ -183,8 +183,7 @@ class Server {
 void Server::SendTo(const std::string& identity, wire::Kind kind,
                     const google::protobuf::MessageLite& body) {
   socket_.Send(identity, kind, body);
-  auto it = learners_.find(identity);
-  if (it != learners_.end()) it->second.last_sent_ms = NowMs();
+  learners_.Sent(identity, NowMs());
 }
 
 Status Server::WarmStart(const std::string& path) {
@@ -276,13 +275,13 @@ bool Server::Start() {
   }
   // The initial state, so a run can always resume.
   if (!options_.resume && !Checkpoint()) return false;
-  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
-  if (!tb.ok()) {
+  auto reporter = RunReporter::Open(options_.run_dir, options_.quiet);
+  if (!reporter.ok()) {
     spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  tb.status().message());
+                  reporter.status().message());
     return false;
   }
-  tensorboard_.emplace(std::move(*tb));
+  reporter_.emplace(std::move(*reporter));
   socket_.Announce(options_.run_dir, options_.on_listening);
   gradient_.resize(static_cast<size_t>(model_.num_params()));
   StartInterval();
@@ -302,28 +301,28 @@ void Server::Handle(proto::RawMessage& m) {
     }
     return HandleHello(m.identity, hello);
   }
-  auto it = learners_.find(m.identity);
-  if (it == learners_.end()) {
+  Learner* l = learners_.Find(m.identity);
+  if (l == nullptr) {
     return Reject(proto::Reject::kUnexpected, m.identity,
                   "message from an unregistered peer; send HELLO first");
   }
-  it->second.last_seen_ms = NowMs();
+  learners_.Seen(*l, NowMs());
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
     case wire::A3C_PULL:
-      return HandlePull(m.identity, it->second);
+      return HandlePull(m.identity, *l);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
       if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &push); !rej.ok()) {
         return Reject(proto::RejectOf(rej), m.identity, rej.message());
       }
-      return HandlePush(m.identity, it->second, push);
+      return HandlePush(m.identity, *l, push);
     }
     case wire::BYE:
-      spdlog::info("learner {} left", it->second.name);
+      spdlog::info("learner {} left", l->name);
       ps_.ForgetWorker(m.identity);
-      learners_.erase(it);
+      learners_.Depart(m.identity);
       return;
     default:
       return Reject(
@@ -338,15 +337,13 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
                   "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
                   /*fatal=*/true);
   }
-  auto [it, inserted] = learners_.try_emplace(identity, PushRate(config_));
-  Learner& l = it->second;
+  auto [l, inserted] =
+      learners_.Join(identity, hello.worker_name().substr(0, 128), "", NowMs(), PushRate(config_));
   if (inserted) {
     l.learner_id = next_learner_id_++;
   } else {
     ps_.ForgetWorker(identity);  // registering again restarts its push numbers
   }
-  l.name = hello.worker_name().substr(0, 128);
-  l.last_seen_ms = NowMs();
   l.pushes = 0;
   l.sent_version.reset();  // it pulls first
   l.deferred_answer.reset();
@@ -368,10 +365,9 @@ void Server::SendParams(const std::string& identity, uint64_t push_seq, bool app
   p.set_push_seq(push_seq);
   p.set_applied(applied);
   SendTo(identity, wire::A3C_PARAMS, p);
-  auto it = learners_.find(identity);
-  if (it != learners_.end()) {
-    it->second.sent_version = ps_.version();
-    it->second.params_sent_ms = NowMs();
+  if (Learner* l = learners_.Find(identity)) {
+    l->sent_version = ps_.version();
+    l->params_sent_ms = NowMs();
   }
 }
 
@@ -471,22 +467,19 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
 void Server::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = config_.heartbeat_ms;
-  for (auto it = learners_.begin(); it != learners_.end();) {
-    if (now - it->second.last_seen_ms > 3 * hb) {
-      spdlog::warn("learner {} is silent for {} ms: presumed dead", it->second.name,
-                   now - it->second.last_seen_ms);
-      ps_.ForgetWorker(it->first);
-      it = learners_.erase(it);
-      continue;
-    }
-    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
-    Learner& l = it->second;
+  learners_.Tick(
+      now, hb,
+      [&](const std::string& identity, const Learner& l, int64_t silent_ms) {
+        spdlog::warn("learner {} is silent for {} ms: presumed dead", l.name, silent_ms);
+        ps_.ForgetWorker(identity);
+      },
+      [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
+  for (auto& [identity, l] : learners_) {  // answers the rate held back, as it allows
     if (l.deferred_answer && now >= l.deferred_until_ms && l.rate.Take(now)) {
       const uint64_t seq = *l.deferred_answer;
       l.deferred_answer.reset();
-      SendParams(it->first, seq, false);
+      SendParams(identity, seq, false);
     }
-    ++it;
   }
   socket_.LogAuthFailures(now);
   CollectEvaluation(false);
@@ -562,35 +555,28 @@ void Server::FinishEvaluations() {
   }
 }
 
-void Server::AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v) {
-  if (!tensorboard_ || failed()) return;
-  const double wall =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  Status st = tensorboard_->AddScalars(step, wall, v);
-  if (st.ok()) st = tensorboard_->Flush();
-  if (!st.ok()) Fail("TensorBoard event at " + std::to_string(step) + " env steps", st);
+void Server::Write(int64_t step, const RunReport& report, const std::string& line) {
+  if (Status st = reporter_->Write(step, report, "at " + std::to_string(step) + " env steps", line);
+      !st.ok()) {
+    Fail(st);
+  }
 }
 
 void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
-  nlohmann::ordered_json j;
-  j["row"] = "eval";
-  j["env_steps_total"] = s.env_steps;
-  j["elapsed_seconds"] = s.elapsed;
-  j["version"] = s.version;
-  j["mean_return"] = s.train_return;
-  j["eval_return"] = r.mean;
-  j["eval_std"] = r.std;
-  j["eval_steps"] = r.steps;
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
-  }
-  AddScalars(static_cast<int64_t>(s.env_steps), {{"eval/return", static_cast<float>(r.mean)}});
-  if (!options_.quiet) {
-    std::printf("eval at %llu steps: %.2f +- %.2f over %d episodes (best %.2f)\n",
+  RunReport report;
+  report.Add("row", "eval")
+      .Add("env_steps_total", s.env_steps)
+      .Add("elapsed_seconds", s.elapsed)
+      .Add("version", s.version)
+      .Add("mean_return", s.train_return)
+      .Add("eval_return", r.mean, "eval/return")
+      .Add("eval_std", r.std)
+      .Add("eval_steps", r.steps);
+  char line[160];
+  std::snprintf(line, sizeof line, "eval at %llu steps: %.2f +- %.2f over %d episodes (best %.2f)",
                 static_cast<unsigned long long>(s.env_steps), r.mean, r.std, config_.eval_episodes,
                 std::max(best_eval_, r.mean));
-    std::fflush(stdout);
-  }
+  Write(static_cast<int64_t>(s.env_steps), report, line);
 }
 
 void Server::Report() {
@@ -613,63 +599,51 @@ void Server::Report() {
   const uint64_t bytes_in = socket_.bytes_in() - interval_.bytes_in0;
   const uint64_t bytes_out = socket_.bytes_out() - interval_.bytes_out0;
 
-  nlohmann::ordered_json j;
-  j["row"] = "progress";
-  j["env_steps_total"] = env_steps_;
-  j["elapsed_seconds"] = elapsed;
-  j["version"] = ps_.version();
-  j["mean_return"] = TrainReturn();
-  j["eval_return"] = nullptr;
-  j["episodes"] = episodes_;
-  j["steps_per_second"] = sps;
-  j["pushes_per_second"] = pps;
-  j["pushes_applied"] = ps_.count(PushOutcome::kApplied);
-  j["pushes_stale"] = ps_.count(PushOutcome::kDroppedStale);
-  j["pushes_duplicate"] = ps_.count(PushOutcome::kDuplicate);
-  j["pushes_invalid"] = ps_.count(PushOutcome::kInvalid);
-  j["staleness_histogram"] = hist;
-  j["staleness_mean"] = stale_n > 0 ? stale_sum / stale_n : 0.0;
-  j["lr_scale"] = LrScale();
-  j["policy_loss"] = interval_.policy_loss / np;
-  j["value_loss"] = interval_.value_loss / np;
-  j["entropy"] = interval_.entropy / np;
-  j["log_std"] = log_std;
-  j["workers"] = learners_.size();
-  j["bytes_in"] = bytes_in;
-  j["bytes_out"] = bytes_out;
-  j["bytes_in_per_second"] = static_cast<double>(bytes_in) / secs;
-  j["bytes_out_per_second"] = static_cast<double>(bytes_out) / secs;
-  j["rejected"] = socket_.RejectsJson();
-  j["auth"] = socket_.AuthJson();
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
-  }
-  AddScalars(static_cast<int64_t>(env_steps_),
-             {{"train/mean_return", static_cast<float>(TrainReturn())},
-              {"train/policy_loss", static_cast<float>(interval_.policy_loss / np)},
-              {"train/value_loss", static_cast<float>(interval_.value_loss / np)},
-              {"train/log_std", static_cast<float>(log_std)},
-              {"perf/env_steps_per_second", static_cast<float>(sps)},
-              {"perf/pushes_per_second", static_cast<float>(pps)},
-              {"perf/staleness_mean", static_cast<float>(stale_n > 0 ? stale_sum / stale_n : 0)},
-              {"run/workers", static_cast<float>(learners_.size())}});
-  if (!options_.quiet) {
-    char eval[32] = "       -";
-    if (last_eval_) std::snprintf(eval, sizeof eval, "%8.2f", *last_eval_);
-    const double left =
-        static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
-    std::printf(
-        "steps %11llu / %llu (%5.1f%%) %6.0f/s | pushes %5.0f/s stale %llu dup %llu | "
-        "return %8.2f | eval %s | workers %2zu | wire %6.1f/%6.1f MB/s | %7.1f s, ETA %5.0f s\n",
-        static_cast<unsigned long long>(env_steps_),
-        static_cast<unsigned long long>(config_.total_steps),
-        100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps,
-        pps, static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
-        static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
-        learners_.size(), static_cast<double>(bytes_in) / secs / 1e6,
-        static_cast<double>(bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
-    std::fflush(stdout);
-  }
+  RunReport r;
+  r.Add("row", "progress")
+      .Add("env_steps_total", env_steps_)
+      .Add("elapsed_seconds", elapsed)
+      .Add("version", ps_.version())
+      .Add("mean_return", TrainReturn(), "train/mean_return")
+      .Add("eval_return", nullptr)
+      .Add("episodes", episodes_)
+      .Add("steps_per_second", sps, "perf/env_steps_per_second")
+      .Add("pushes_per_second", pps, "perf/pushes_per_second")
+      .Add("pushes_applied", ps_.count(PushOutcome::kApplied))
+      .Add("pushes_stale", ps_.count(PushOutcome::kDroppedStale))
+      .Add("pushes_duplicate", ps_.count(PushOutcome::kDuplicate))
+      .Add("pushes_invalid", ps_.count(PushOutcome::kInvalid))
+      .Add("staleness_histogram", hist)
+      .Add("staleness_mean", stale_n > 0 ? stale_sum / stale_n : 0.0, "perf/staleness_mean")
+      .Add("lr_scale", LrScale())
+      .Add("policy_loss", interval_.policy_loss / np, "train/policy_loss")
+      .Add("value_loss", interval_.value_loss / np, "train/value_loss")
+      .Add("entropy", interval_.entropy / np)
+      .Add("log_std", log_std, "train/log_std")
+      .Add("workers", learners_.size(), "run/workers")
+      .Add("bytes_in", bytes_in)
+      .Add("bytes_out", bytes_out)
+      .Add("bytes_in_per_second", static_cast<double>(bytes_in) / secs)
+      .Add("bytes_out_per_second", static_cast<double>(bytes_out) / secs)
+      .Add("rejected", socket_.RejectsJson())
+      .Add("auth", socket_.AuthJson());
+  char eval[32] = "       -";
+  if (last_eval_) std::snprintf(eval, sizeof eval, "%8.2f", *last_eval_);
+  const double left =
+      static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
+  char line[320];
+  std::snprintf(
+      line, sizeof line,
+      "steps %11llu / %llu (%5.1f%%) %6.0f/s | pushes %5.0f/s stale %llu dup %llu | "
+      "return %8.2f | eval %s | workers %2zu | wire %6.1f/%6.1f MB/s | %7.1f s, ETA %5.0f s",
+      static_cast<unsigned long long>(env_steps_),
+      static_cast<unsigned long long>(config_.total_steps),
+      100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps, pps,
+      static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
+      static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
+      learners_.size(), static_cast<double>(bytes_in) / secs / 1e6,
+      static_cast<double>(bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
+  Write(static_cast<int64_t>(env_steps_), r, line);
   StartInterval();
 }
 
@@ -710,9 +684,9 @@ bool Server::Checkpoint() {
   return true;
 }
 
-void Server::Fail(const std::string& what, const Status& s) {
+void Server::Fail(const Status& s) {
   if (failed()) return;
-  failure_ = what + ": " + s.message();
+  failure_ = s.message();
   spdlog::error("writing the {} failed; the run stops", failure_);
 }
 

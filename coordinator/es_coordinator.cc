@@ -16,14 +16,14 @@
 #include "common/clock.h"
 #include "common/curriculum.h"
 #include "coordinator/es_state.h"
-#include "coordinator/peer_standing.h"
+#include "coordinator/peer_table.h"
+#include "coordinator/run_reporter.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/unit_scheduler.h"
 #include "coordinator/verified_units.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/run_files.h"
-#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
@@ -35,14 +35,9 @@ void OnSignal(int) { g_stop.store(true); }
 using Clock = std::chrono::steady_clock;
 using common::NowMs;
 
-struct WorkerInfo {
-  std::string name;
-  std::string key;  // its CURVE public key (Z85), if any
-  int64_t last_seen_ms = 0;
-  int64_t last_sent_ms = 0;
+struct WorkerInfo : Peer {
   int64_t generation_sent = -1;  // the generation whose data it holds
   int wants = 0;                 // outstanding work requests
-  PeerStanding standing;         // kept when it says HELLO again
 };
 
 class Coordinator {
@@ -77,12 +72,12 @@ class Coordinator {
   void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
   void Miss(const std::string& identity, const char* why);
   void JudgeSlackers();
-  nlohmann::ordered_json PeersJson() const;
   void FinishGeneration();
   bool Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
   // A file write failed: the run stops with it (exit code kExitWriteFailed).
-  void Fail(const std::string& what, const Status& s);
+  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
+  void Fail(const Status& s);  // s names the write
   bool failed() const { return !failure_.empty(); }
   void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
@@ -91,27 +86,13 @@ class Coordinator {
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
-  // Removes a worker that left or is presumed dead, keeping its standing in
-  // case the same connection says HELLO again. Returns the next entry.
-  std::map<std::string, WorkerInfo>::iterator Depart(
-      std::map<std::string, WorkerInfo>::iterator it) {
-    if (departed_.size() >= 100000) departed_.erase(departed_.begin());
-    departed_[it->first] = it->second.standing;
-    return workers_.erase(it);
-  }
-  std::string NameOf(const std::string& identity) const {
-    auto it = workers_.find(identity);
-    return it == workers_.end() ? "(gone)" : it->second.name;
-  }
 
   CoordinatorOptions options_;
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
-  std::map<std::string, WorkerInfo> workers_;
-  // Standings of connections that left or were presumed dead: a hoarder cut
-  // off gets nothing back by going silent and saying HELLO again.
-  std::map<std::string, PeerStanding> departed_;
+  // A hoarder cut off gets nothing back by going silent and saying HELLO again.
+  PeerTable<WorkerInfo> workers_;
   // Whether ServeWaiting has anything to do: set by what can free or want
   // work (any message but a heartbeat, a new generation, units taken back),
   // and every 50 ms in any case; with a thousand idle peers connected, the
@@ -128,13 +109,11 @@ class Coordinator {
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
   uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
-  uint64_t misses_ = 0;               // peers' misses (lease ran out, slacked), this session
-  uint64_t cut_off_ = 0;              // misses that left a peer with no room, this session
   uint64_t logged_misses_ = 0;
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
-  std::optional<run::TensorBoardWriter> tensorboard_;
+  std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
 
@@ -156,8 +135,7 @@ class Coordinator {
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
                          const google::protobuf::MessageLite& body) {
   socket_.Send(identity, kind, body);
-  auto it = workers_.find(identity);
-  if (it != workers_.end()) it->second.last_sent_ms = NowMs();
+  workers_.Sent(identity, NowMs());
 }
 
 bool Coordinator::Start() {
@@ -241,14 +219,13 @@ bool Coordinator::Start() {
   }
   // Generation 0's state, so a run can always resume.
   if (!options_.resume && !Checkpoint()) return false;
-  // A new event file per session (also on --resume): TensorBoard merges a folder's files.
-  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
-  if (!tb.ok()) {
+  auto reporter = RunReporter::Open(options_.run_dir, options_.quiet);
+  if (!reporter.ok()) {
     spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  tb.status().message());
+                  reporter.status().message());
     return false;
   }
-  tensorboard_.emplace(std::move(*tb));
+  reporter_.emplace(std::move(*reporter));
   socket_.Announce(options_.run_dir, options_.on_listening);
   return true;
 }
@@ -273,7 +250,6 @@ void Coordinator::Handle(proto::RawMessage& m) {
       !rej.ok()) {
     return Reject(proto::RejectOf(rej), m.identity, rej.message());
   }
-  auto it = workers_.find(m.identity);
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
     if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
@@ -290,34 +266,30 @@ void Coordinator::Handle(proto::RawMessage& m) {
                             "this coordinator runs ES; start the worker without --algo a3c",
                             /*fatal=*/true);
     }
-    WorkerInfo& w = workers_[m.identity];
-    PeerStanding standing = w.standing;  // saying HELLO again wipes no record,
-    if (auto d = departed_.find(m.identity); d != departed_.end()) {
-      standing = d->second;  // nor does leaving, or being presumed dead, first
-      departed_.erase(d);
-    }
-    w = WorkerInfo{};
-    w.standing = standing;
-    w.key = m.peer_key;
-    w.name = hello.worker_name().substr(0, 128);
-    w.last_seen_ms = NowMs();
+    // Saying HELLO again wipes no record, nor does leaving, or being presumed
+    // dead, first.
+    WorkerInfo& w =
+        workers_.Join(m.identity, hello.worker_name().substr(0, 128), m.peer_key, NowMs()).first;
+    w.generation_sent = -1;
+    w.wants = 0;
     spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
     wire::Welcome welcome;
     welcome.set_run_id(socket_.run_id());
     proto::ToWire(options_.config, welcome.mutable_config());
     return SendTo(m.identity, wire::WELCOME, welcome);
   }
-  if (it == workers_.end()) {
+  WorkerInfo* w = workers_.Find(m.identity);
+  if (w == nullptr) {
     return Reject(proto::Reject::kUnexpected, m.identity,
                   "message from an unregistered peer; send HELLO first");
   }
-  it->second.last_seen_ms = NowMs();
+  workers_.Seen(*w, NowMs());
   if (h.kind() != wire::HEARTBEAT) serve_ = true;  // anything else may free or want work
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
     case wire::WORK_REQUEST:
-      if (it->second.wants < 1024) ++it->second.wants;
+      if (w->wants < 1024) ++w->wants;
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
@@ -328,8 +300,8 @@ void Coordinator::Handle(proto::RawMessage& m) {
     }
     case wire::BYE:
       scheduler_.ReleaseWorker(m.identity);
-      spdlog::info("worker {} left", it->second.name);
-      Depart(it);
+      spdlog::info("worker {} left", w->name);
+      workers_.Depart(m.identity);
       return;
     default:
       return Reject(proto::Reject::kUnexpected, m.identity,
@@ -338,7 +310,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
 }
 
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
-  WorkerInfo& w = workers_[identity];
+  WorkerInfo& w = *workers_.Find(identity);
   if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
     ++late_backup_results_;  // the slower copy of a backed-up unit: expected
     w.standing.Alive();
@@ -415,8 +387,7 @@ void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, con
     case VerifiedUnits::Vote::kAgree: {
       scheduler_.Returned(id, identity);
       verify_.Settle(id);
-      auto first = workers_.find(*verify_.first_worker(id));
-      if (first != workers_.end()) first->second.standing.Accepted();
+      if (WorkerInfo* first = workers_.Find(*verify_.first_worker(id))) first->standing.Accepted();
       w.standing.Accepted();
       scheduler_.Complete(r.generation(), id);
       return Store(unit, r);
@@ -427,7 +398,7 @@ void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, con
       scheduler_.Hold(id);
       verify_.Settle(id);
       spdlog::warn("unit {} of generation {}: the results of {} and {} differ; computing it here",
-                   id, r.generation(), NameOf(*verify_.first_worker(id)), w.name);
+                   id, r.generation(), workers_.NameOf(*verify_.first_worker(id)), w.name);
       return QueueReferee(
           RefereeJob{id, {{*verify_.first_worker(id), *verify_.first(id)}, {identity, r}}});
     }
@@ -470,8 +441,7 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
       Liar(identity, job.unit);
       continue;
     }
-    auto it = workers_.find(identity);
-    if (it != workers_.end()) it->second.standing.Accepted();
+    if (WorkerInfo* w = workers_.Find(identity)) w->standing.Accepted();
   }
   if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
     Store(scheduler_.unit(job.unit), truth);
@@ -483,17 +453,12 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
 // dropped (their units are done again), it gets no more work, and its CURVE
 // key, if any, is refused from now on.
 void Coordinator::Liar(const std::string& identity, uint64_t unit) {
-  auto it = workers_.find(identity);
   std::string name = "(gone)", key;
-  if (it != workers_.end()) {
-    if (it->second.standing.banned()) return;  // caught already
-    it->second.standing.Ban();
-    name = it->second.name;
-    key = it->second.key;
-  } else if (auto d = departed_.find(identity); d != departed_.end()) {
-    if (d->second.banned()) return;
-    d->second.Ban();  // if it comes back on the same connection
+  if (const WorkerInfo* w = workers_.Find(identity)) {
+    name = w->name;
+    key = w->key;
   }
+  if (!workers_.Ban(identity)) return;  // caught already
   ++liars_;
   if (!key.empty()) banned_keys_.insert(key);
   scheduler_.Disown(identity);
@@ -521,8 +486,7 @@ void Coordinator::Liar(const std::string& identity, uint64_t unit) {
 // been connected for a heartbeat): the coordinator gives the second.
 void Coordinator::RefereeUnansweredVerifications() {
   const std::vector<uint64_t> waiting = verify_.Waiting();
-  int with_room = 0;
-  for (const auto& [identity, w] : workers_) with_room += w.standing.room() > 0;
+  const int with_room = workers_.WithRoom();
   const int64_t now = NowMs();
   if (with_room > 1) {
     alone_since_ms_ = -1;
@@ -532,8 +496,8 @@ void Coordinator::RefereeUnansweredVerifications() {
   if (now - alone_since_ms_ < options_.config.heartbeat_ms) return;
   for (uint64_t id : waiting) {
     const std::string first = *verify_.first_worker(id);
-    auto it = workers_.find(first);
-    if (with_room == 1 && (it == workers_.end() || it->second.standing.room() == 0)) continue;
+    const WorkerInfo* w = workers_.Find(first);
+    if (with_room == 1 && (w == nullptr || w->standing.room() == 0)) continue;
     scheduler_.Hold(id);
     verify_.Settle(id);
     QueueReferee(RefereeJob{id, {{first, *verify_.first(id)}}});
@@ -542,24 +506,16 @@ void Coordinator::RefereeUnansweredVerifications() {
 
 // A peer held work and did not answer: it is given less, then nothing.
 void Coordinator::Miss(const std::string& identity, const char* why) {
-  auto it = workers_.find(identity);
-  if (it == workers_.end()) {  // gone meanwhile: the record it would come back to
-    if (auto d = departed_.find(identity); d != departed_.end()) {
-      ++misses_;
-      if (d->second.Miss()) ++cut_off_;
-    }
-    return;
-  }
-  WorkerInfo& w = it->second;
-  ++misses_;
-  const bool cut = w.standing.Miss();
-  if (cut) ++cut_off_;
+  bool cut = false;
+  WorkerInfo* p = workers_.Miss(identity, &cut);
+  if (p == nullptr) return;  // gone meanwhile: counted on the record it would come back to
+  const WorkerInfo& w = *p;
   // The first few, then every 100th: a thousand hoarders must not flood the log.
   if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
     spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
                  w.key, why,
                  cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
-                 misses_);
+                 workers_.departed().misses());
   }
 }
 
@@ -569,38 +525,18 @@ void Coordinator::JudgeSlackers() {
   }
 }
 
-nlohmann::ordered_json Coordinator::PeersJson() const {
-  int trusted = 0, probation = 0, no_room = 0, banned = 0;
-  for (const auto& [identity, w] : workers_) {
-    if (w.standing.banned()) {
-      ++banned;
-    } else if (w.standing.room() == 0) {
-      ++no_room;
-    } else if (w.standing.trusted()) {
-      ++trusted;
-    } else {
-      ++probation;
-    }
-  }
-  return {{"trusted", trusted}, {"probation", probation}, {"no_room", no_room},
-          {"banned", banned},   {"misses", misses_},      {"cut_off", cut_off_}};
-}
-
 void Coordinator::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
-  for (auto it = workers_.begin(); it != workers_.end();) {
-    if (now - it->second.last_seen_ms > 3 * hb) {
-      const int n = scheduler_.ReleaseWorker(it->first);
-      spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned",
-                   it->second.name, now - it->second.last_seen_ms, n);
-      it = Depart(it);
-      serve_ = true;
-      continue;
-    }
-    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
-    ++it;
-  }
+  workers_.Tick(
+      now, hb,
+      [&](const std::string& identity, const WorkerInfo& w, int64_t silent_ms) {
+        const int n = scheduler_.ReleaseWorker(identity);
+        spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned", w.name,
+                     silent_ms, n);
+        serve_ = true;
+      },
+      [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
   std::vector<std::string> expired;
   if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
     serve_ = true;
@@ -622,8 +558,7 @@ void Coordinator::ServeWaiting() {
   if (!serve_ && now - served_ms_ < 50) return;
   serve_ = false;
   served_ms_ = now;
-  bool any_trusted = false;
-  for (const auto& [identity, w] : workers_) any_trusted = any_trusted || w.standing.trusted();
+  const bool any_trusted = workers_.AnyTrusted();
   for (const bool trusted : {true, false}) {
     const Standing standing = trusted       ? Standing::kTrusted
                               : any_trusted ? Standing::kProbation
@@ -687,9 +622,9 @@ bool Coordinator::Checkpoint() {
   return true;
 }
 
-void Coordinator::Fail(const std::string& what, const Status& s) {
+void Coordinator::Fail(const Status& s) {
   if (failed()) return;
-  failure_ = what + ": " + s.message();
+  failure_ = s.message();
   spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
@@ -723,73 +658,55 @@ void Coordinator::FinishGeneration() {
   const uint64_t bytes_out = socket_.bytes_out() - generation_bytes_out0_;
   if (new_best) best_eval_ = *s.eval_return;
 
-  nlohmann::ordered_json j;
-  j["generation"] = s.generation;
-  j["mean_return"] = s.mean_return;
-  j["max_return"] = s.max_return;
-  j["min_return"] = s.min_return;
-  j["eval_return"] = s.eval_return ? nlohmann::json(*s.eval_return) : nlohmann::json(nullptr);
-  j["eval_std"] = s.eval_std ? nlohmann::json(*s.eval_std) : nlohmann::json(nullptr);
-  j["train_steps"] = s.train_steps;
-  j["eval_steps"] = s.eval_steps;
-  j["env_steps_total"] = env_steps_;
-  j["steps_per_second"] = sps;
-  j["episode_step_cap"] = s.episode_step_cap;
+  RunReport r;
+  r.Add("generation", s.generation)
+      .Add("mean_return", s.mean_return, "train/mean_return")
+      .Add("max_return", s.max_return, "train/max_return")
+      .Add("min_return", s.min_return, "train/min_return")
+      .Add("eval_return", s.eval_return, "eval/return")
+      .Add("eval_std", s.eval_std ? nlohmann::ordered_json(*s.eval_std) : nullptr)
+      .Add("train_steps", s.train_steps)
+      .Add("eval_steps", s.eval_steps)
+      .Add("env_steps_total", env_steps_, "run/env_steps_total")
+      .Add("steps_per_second", sps, "perf/env_steps_per_second")
+      .Add("episode_step_cap", s.episode_step_cap);
   if (options_.config.hardcore) {
     // The terrain the workers ran this generation's training episodes on.
-    j["train_difficulty"] = common::EsTrainingTerrain(options_.config, s.generation).difficulty;
+    r.Add("train_difficulty", common::EsTrainingTerrain(options_.config, s.generation).difficulty);
   }
-  j["workers"] = AliveWorkers();
-  j["units_reassigned"] = scheduler_.reassigned();
-  j["units_backed_up"] = scheduler_.backups();
-  j["late_backup_results"] = late_backup_results_;
-  j["bytes_in"] = bytes_in;
-  j["bytes_out"] = bytes_out;
-  j["generation_seconds"] = gen_seconds;
-  j["coordinator_busy_seconds"] = busy_seconds_;
-  j["elapsed_seconds"] = elapsed;
-  j["rejected"] = socket_.RejectsJson();
-  j["auth"] = socket_.AuthJson();
-  j["peers"] = PeersJson();
-  j["verify"] = {{"share", options_.config.verify},
-                 {"units", verified_this_generation_},
-                 {"mismatches", mismatches_},
-                 {"liars", liars_},
-                 {"computed_here", refereed_}};
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row of generation " + std::to_string(s.generation), st);
-  }
-  if (tensorboard_ && !failed()) {
-    std::vector<std::pair<std::string, float>> v = {
-        {"train/mean_return", static_cast<float>(s.mean_return)},
-        {"train/max_return", static_cast<float>(s.max_return)},
-        {"train/min_return", static_cast<float>(s.min_return)}};
-    if (s.eval_return) v.emplace_back("eval/return", static_cast<float>(*s.eval_return));
-    v.emplace_back("perf/env_steps_per_second", static_cast<float>(sps));
-    v.emplace_back("perf/bytes_in_per_second",
-                   static_cast<float>(static_cast<double>(bytes_in) / gen_seconds));
-    v.emplace_back("perf/bytes_out_per_second",
-                   static_cast<float>(static_cast<double>(bytes_out) / gen_seconds));
-    v.emplace_back("perf/generation_seconds", static_cast<float>(gen_seconds));
-    v.emplace_back("run/env_steps_total", static_cast<float>(env_steps_));
-    v.emplace_back("run/workers", static_cast<float>(AliveWorkers()));
-    const double wall =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    Status st = tensorboard_->AddScalars(static_cast<int64_t>(s.generation), wall, v);
-    if (st.ok()) st = tensorboard_->Flush();
-    if (!st.ok()) Fail("TensorBoard event of generation " + std::to_string(s.generation), st);
-  }
-  if (!options_.quiet) {
-    char eval[48] = "";
-    if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
-    std::printf(
-        "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
-        "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
-        static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return, s.min_return,
-        s.eval_return ? eval : "              ", static_cast<unsigned long long>(env_steps_), sps,
-        AliveWorkers(), static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3,
-        elapsed);
-    std::fflush(stdout);
+  r.Add("workers", AliveWorkers(), "run/workers")
+      .Add("units_reassigned", scheduler_.reassigned())
+      .Add("units_backed_up", scheduler_.backups())
+      .Add("late_backup_results", late_backup_results_)
+      .Add("bytes_in", bytes_in)
+      .Add("bytes_out", bytes_out)
+      .Add("generation_seconds", gen_seconds, "perf/generation_seconds")
+      .Add("coordinator_busy_seconds", busy_seconds_)
+      .Add("elapsed_seconds", elapsed)
+      .Add("rejected", socket_.RejectsJson())
+      .Add("auth", socket_.AuthJson())
+      .Add("peers", workers_.Json())
+      .Add("verify", {{"share", options_.config.verify},
+                      {"units", verified_this_generation_},
+                      {"mismatches", mismatches_},
+                      {"liars", liars_},
+                      {"computed_here", refereed_}})
+      .Board("perf/bytes_in_per_second", static_cast<double>(bytes_in) / gen_seconds)
+      .Board("perf/bytes_out_per_second", static_cast<double>(bytes_out) / gen_seconds);
+  char eval[48] = "";
+  if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
+                "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s",
+                static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
+                s.min_return, s.eval_return ? eval : "              ",
+                static_cast<unsigned long long>(env_steps_), sps, AliveWorkers(),
+                static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3, elapsed);
+  if (Status st = reporter_->Write(static_cast<int64_t>(s.generation), r,
+                                   "of generation " + std::to_string(s.generation), line);
+      !st.ok()) {
+    Fail(st);
   }
   if (!failed() &&
       (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
