@@ -1,6 +1,7 @@
 # The one command-line program, with a subcommand per job.
 add_executable(strider
   main.cc
+  stop_signals.cc
   a3c_evaluator.cc
   a3c_flags.cc
   checkpoint_policy.cc

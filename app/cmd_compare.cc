@@ -28,6 +28,7 @@
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "app/plot.h"
+#include "app/stop_signals.h"
 #include "common/es_seeds.h"
 #include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
@@ -155,7 +156,7 @@ RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const 
   s.name = name;
   const std::string dir = o.out + "/" + folder;
   if (o.seed) so.config.seed = *o.seed;
-  RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, [&](const ServerOptions& options) {
+  auto serve = [&](const ServerOptions& options, const std::atomic<bool>& stop_flag) {
     // The folder is a run folder like any other: its config beside its checkpoints.
     std::filesystem::create_directories(dir);
     if (Status st = run::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
@@ -163,8 +164,9 @@ RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const 
       std::fprintf(stderr, "strider compare: %s\n", st.message().c_str());
     }
     RunFor(
-        name, dir, o.seconds, [&] { run(options); }, stop);
-  });
+        name, dir, o.seconds, [&] { run(options, stop_flag); }, stop);
+  };
+  RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, serve);
   totals(dir, &s);
   ReadEvalRows(dir, &s);
   s.final_eval = FinalEvaluation(dir, o.final_episodes);
@@ -187,8 +189,7 @@ RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
   co.config.generations = 1000000;  // the budget ends the run
   co.init_from = o.es_init_from;
   return RunForBudget(o, "ES", "es", co, run::EsConfigToToml, {}, coordinator::RunEsCoordinator,
-                      coordinator::RequestCoordinatorStop,
-                      [](const std::string& dir, RunSummary* s) {
+                      RequestStop, [](const std::string& dir, RunSummary* s) {
                         auto c = run::LoadCheckpoint(dir);
                         if (c.ok()) SetTotals(*c, c->generation(), s);
                       });
@@ -200,7 +201,7 @@ RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
   so.init_from = o.a3c_init_from;
   so.evaluate = MakeA3cEvaluator();
   return RunForBudget(o, "A3C", "a3c", so, run::A3cConfigToToml, {"--algo", "a3c"},
-                      coordinator::RunA3cServer, coordinator::RequestA3cServerStop,
+                      coordinator::RunA3cServer, RequestStop,
                       [](const std::string& dir, RunSummary* s) {
                         auto c = run::LoadA3cCheckpoint(dir);
                         if (c.ok()) SetTotals(c->message, c->message.version(), s);

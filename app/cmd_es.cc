@@ -17,6 +17,7 @@
 #include "app/es_flags.h"
 #include "app/local_workers.h"
 #include "app/next_steps.h"
+#include "app/stop_signals.h"
 #include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
 #include "proto/security.h"
@@ -71,14 +72,13 @@ void PrintNextSteps(const std::string& run_dir, bool a3c, bool finished) {
 
 // `strider train`'s run: `options` (what the flags resolve to, or their
 // error) served by `run` on --bind with the local workers (`worker_args`
-// appended). After a finished run (`finished()`) the workers leave on BYE;
-// after a stop (SIGINT or SIGTERM) they would wait for a resume, so they are
-// ended at once. A run that ended well (finished or stopped, exit code 0)
-// ends with the commands that look at it.
-template <typename ServerOptions, typename RunFn, typename FinishedFn>
+// appended). After a finished run the workers leave on BYE; after a stop
+// (SIGINT or SIGTERM) they would wait for a resume, so they are ended at
+// once. A run that ended well (finished or stopped, exit code 0) ends with
+// the commands that look at it.
+template <typename ServerOptions, typename RunFn>
 int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& options,
-                          const std::vector<std::string>& worker_args, RunFn run,
-                          FinishedFn finished) {
+                          const std::vector<std::string>& worker_args, RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
     return 2;
@@ -93,21 +93,19 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
   so.on_listening = [&](const std::string& endpoint) {
     local.Start(endpoint, workers, o.threads, worker_args);
   };
-  const int rc = run(so);
-  const bool done = finished();
-  local.Reap(done ? 5000 : 0);
-  if (rc == 0) PrintNextSteps(so.run_dir, o.algo == "a3c", done);
-  return rc;
+  const coordinator::RunOutcome outcome = run(so, WatchStopSignals());
+  local.Reap(outcome.finished ? 5000 : 0);
+  if (outcome.exit_code == 0) PrintNextSteps(so.run_dir, o.algo == "a3c", outcome.finished);
+  return outcome.exit_code;
 }
 
 int RunTrain(const TrainOptions& o) {
   if (o.algo == "a3c") {
     return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c),
-                                 {"--algo", "a3c"}, coordinator::RunA3cServer,
-                                 coordinator::LastA3cRunFinished);
+                                 {"--algo", "a3c"}, coordinator::RunA3cServer);
   }
   return TrainWithLocalWorkers(o, CoordinatorOptionsFromFlags(o.es), {},
-                               coordinator::RunEsCoordinator, coordinator::LastRunFinished);
+                               coordinator::RunEsCoordinator);
 }
 
 // `strider coordinator`'s run: `options` (what the flags resolve to, or
@@ -124,7 +122,7 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool 
   so.quiet = quiet;
   so.curve = keys;
   so.insecure = insecure;
-  return run(so);
+  return run(so, WatchStopSignals()).exit_code;
 }
 
 }  // namespace
@@ -235,10 +233,10 @@ void RegisterEs(CLI::App& app) {
         a.max_backoff_ms = o->max_backoff_ms;
         a.give_up_after_ms = o->give_up_after_ms;
         a.curve = o->curve;
-        ExitCode() = worker::RunA3cWorker(a);
+        ExitCode() = worker::RunA3cWorker(a, WatchStopSignals());
         return;
       }
-      ExitCode() = worker::RunEsWorker(*o);
+      ExitCode() = worker::RunEsWorker(*o, WatchStopSignals());
     });
   }
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/stop_signals.h"
+
 namespace strider::app {
 
 class LocalWorkers {
@@ -30,9 +32,10 @@ class LocalWorkers {
 // A measured run on this machine (`strider bench cluster`, `bench a3c`,
 // `compare`): `options` (coordinator::CoordinatorOptions or
 // coordinator::A3cServerOptions) in the folder `run_dir`, emptied first,
-// bound to a free loopback port and quiet, served by `run(options)` (which
-// returns when the run is over) while `count` local workers of one thread
-// each, with `worker_args`, connect; then the workers are reaped with
+// bound to a free loopback port and quiet, served by `run(options, stop)`
+// (which returns when the run is over; `stop` is the process's, set by
+// SIGINT and SIGTERM: app/stop_signals.h) while `count` local workers of one
+// thread each, with `worker_args`, connect; then the workers are reaped with
 // `grace_ms`.
 template <typename ServerOptions, typename RunFn>
 void RunLocalCluster(ServerOptions options, const std::string& run_dir, int count,
@@ -45,7 +48,7 @@ void RunLocalCluster(ServerOptions options, const std::string& run_dir, int coun
   options.on_listening = [&](const std::string& endpoint) {
     local.Start(endpoint, count, 1, worker_args);
   };
-  run(options);
+  run(options, WatchStopSignals());
   local.Reap(grace_ms);
 }
 

@@ -145,7 +145,8 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
     cv.notify_all();
     if (o.on_listening) o.on_listening(ep);
   };
-  std::thread server([&] { coordinator::RunA3cServer(so); });
+  std::atomic<bool> server_stop{false};
+  std::thread server([&] { coordinator::RunA3cServer(so, server_stop); });
   {
     std::unique_lock<std::mutex> l(mu);
     cv.wait(l, [&] { return !endpoint.empty(); });
@@ -171,7 +172,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   stop.store(true);
   for (auto& t : threads) t.join();
-  coordinator::RequestA3cServerStop();
+  server_stop.store(true);
   server.join();
   std::vector<double> all;
   for (const auto& v : lat) all.insert(all.end(), v.begin(), v.end());

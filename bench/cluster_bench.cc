@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -131,7 +132,9 @@ std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
       unit.set_unit_id(u.id);
       unit.set_kind(u.kind == coordinator::UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
       unit.mutable_items()->Assign(u.items.begin(), u.items.end());
-      state.StoreResult(u, evaluator.Evaluate(unit, snap));
+      const auto checked = state.CheckResult(u, evaluator.Evaluate(unit, snap));
+      if (!checked.ok()) std::abort();  // the evaluator's own results always pass
+      state.StoreResult(u, *checked);
     }
     const coordinator::GenerationStats st = state.Update();
     GenerationFigures f;
@@ -163,7 +166,8 @@ std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions
       fakes.emplace_back([endpoint, k, &stop] { FakeWorker(endpoint, k, stop); });
     }
   };
-  coordinator::RunEsCoordinator(co);
+  const std::atomic<bool> never{false};  // the run ends with its generations
+  coordinator::RunEsCoordinator(co, never);
   stop.store(true);
   for (auto& t : fakes) t.join();
   return ReadGenerationFigures(o.run_dir, 2);

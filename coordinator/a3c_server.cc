@@ -5,12 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <map>
 #include <optional>
 
@@ -21,9 +19,11 @@
 #include "common/clock.h"
 #include "common/normalizer.h"
 #include "common/policy_network.h"
+#include "coordinator/a3c_evaluations.h"
 #include "coordinator/param_server.h"
 #include "coordinator/peer_table.h"
 #include "coordinator/run_reporter.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/token_bucket.h"
 #include "proto/a3c_messages.h"
@@ -34,10 +34,6 @@
 
 namespace strider::coordinator {
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_finished{false};
-void OnSignal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 constexpr int kObs = common::kPolicyObsSize;
@@ -71,17 +67,6 @@ struct Learner : Peer {
   TokenBucket rate;  // its pushes and pulls
 };
 
-// What an evaluation ran on, kept until it reports.
-struct EvalSnapshot {
-  uint64_t env_steps = 0;
-  uint64_t version = 0;
-  double elapsed = 0;
-  double train_return = 0;
-  std::vector<float> params;  // the whole actor-critic vector
-  common::ObsStats obs_totals{kObs};
-  std::vector<float> obs_mean, obs_std;  // the normaliser built from obs_totals
-};
-
 // Sums over one report interval.
 struct Interval {
   uint64_t steps = 0, pushes = 0;
@@ -92,13 +77,15 @@ struct Interval {
 
 class Server {
  public:
-  explicit Server(const A3cServerOptions& o)
+  Server(const A3cServerOptions& o, const std::atomic<bool>& stop)
       : options_(o),
+        stop_(stop),
         config_(o.config),
         model_(common::A3cShape(o.config)),
-        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)) {}
+        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)),
+        evals_(o.evaluate) {}
 
-  int Run();
+  RunOutcome Run();
 
  private:
   bool Start();
@@ -111,11 +98,9 @@ class Server {
   void SendParams(const std::string& identity, uint64_t push_seq, bool applied);
   void Tick();
   void MaybeSnapshotForEvaluation();
-  void MaybeStartEvaluation();
-  void CollectEvaluation(bool wait);
-  void FinishEvaluations();
+  // An evaluation's result: its row, and best.pb if it is the best so far.
+  void Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r);
   void Report();
-  void WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r);
   bool Checkpoint();
   wire::A3cCheckpoint MakeCheckpoint() const;
   // A file write failed: the run stops with it (exit code kExitWriteFailed).
@@ -152,6 +137,7 @@ class Server {
   void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
+  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
   common::A3cConfig config_;
   common::ActorCritic model_;
   ParamServer ps_;
@@ -163,18 +149,14 @@ class Server {
 
   // Counters (checkpointed).
   uint64_t env_steps_ = 0, episodes_ = 0, pushes_total_ = 0;
-  uint64_t next_eval_steps_ = 0, next_learner_id_ = 0;
+  uint64_t next_learner_id_ = 0;
   double elapsed_before_ = 0, best_eval_ = -1e300;
 
   std::deque<double> recent_returns_;
   Clock::time_point started_ = Clock::now();
   Clock::time_point last_checkpoint_ = Clock::now();
   Interval interval_;
-  std::optional<double> last_eval_;
-  std::optional<uint64_t> last_snapshot_steps_;  // of the last snapshot taken for evaluation
-  std::future<A3cEvalResult> eval_future_;
-  EvalSnapshot eval_snapshot_;              // the one being evaluated
-  std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
+  A3cEvaluations evals_;  // its next mark is checkpointed
   std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // env steps of the last checkpoint written
@@ -207,7 +189,7 @@ Status Server::WarmStart(const std::string& path) {
 
 bool Server::Start() {
   if (options_.resume) {
-    auto from = run::FindResumePoint(
+    auto from = ResumePath(
         options_.run_dir, "steps-",
         [](const run::CheckpointBytes& f) {
           return run::ParseA3cCheckpoint(f.bytes, f.path).status();
@@ -217,8 +199,7 @@ bool Server::Start() {
       spdlog::error("cannot resume: {}", from.status().message());
       return false;
     }
-    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = run::LoadA3cCheckpoint(from->path);
+    auto ckpt = run::LoadA3cCheckpoint(*from);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -243,7 +224,7 @@ bool Server::Start() {
     episodes_ = m.episodes();
     socket_.RestoreTraffic(m.wire_bytes_in(), m.wire_bytes_out());
     pushes_total_ = m.pushes_total();
-    next_eval_steps_ = m.next_eval_steps();
+    evals_.set_next_steps(m.next_eval_steps());
     next_learner_id_ = m.next_learner_id();
     elapsed_before_ = m.elapsed_seconds();
     best_eval_ = m.best_eval_return();
@@ -252,7 +233,7 @@ bool Server::Start() {
       return false;
     }
     spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket_.run_id(),
-                 env_steps_, ps_.version(), from->path);
+                 env_steps_, ps_.version(), *from);
   } else {
     if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -267,22 +248,15 @@ bool Server::Start() {
       spdlog::info("warm start from {}", options_.init_from);
     }
   }
-  if (Status s = socket_.Bind(
-          {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"});
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
-  // The initial state, so a run can always resume.
-  if (!options_.resume && !Checkpoint()) return false;
-  auto reporter = RunReporter::Open(options_.run_dir, options_.quiet);
-  if (!reporter.ok()) {
-    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  reporter.status().message());
-    return false;
-  }
-  reporter_.emplace(std::move(*reporter));
-  socket_.Announce(options_.run_dir, options_.on_listening);
+  OpenRunOptions open{
+      .bind = {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"},
+      .run_dir = options_.run_dir,
+      .quiet = options_.quiet,
+      .first_checkpoint = {},
+      .on_listening = options_.on_listening};
+  if (!options_.resume)
+    open.first_checkpoint = [this] { return Checkpoint(); };  // the initial state
+  if (!OpenRun(open, &socket_, &reporter_)) return false;
   gradient_.resize(static_cast<size_t>(model_.num_params()));
   StartInterval();
   return true;
@@ -482,8 +456,9 @@ void Server::Tick() {
     }
   }
   socket_.LogAuthFailures(now);
-  CollectEvaluation(false);
-  MaybeStartEvaluation();
+  evals_.Collect(false,
+                 [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
+  evals_.StartNext(config_, model_.policy_params());
   if (!failed() &&
       std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
     Report();
@@ -494,75 +469,20 @@ void Server::Tick() {
   }
 }
 
-// Snapshots are taken by the push that crosses each eval_every_steps mark,
-// so what is evaluated does not depend on timing; they are evaluated in
-// order, one at a time, while pushes go on.
 void Server::MaybeSnapshotForEvaluation() {
-  if (!options_.evaluate || config_.eval_every_steps == 0 || env_steps_ < next_eval_steps_) return;
-  while (next_eval_steps_ <= env_steps_) next_eval_steps_ += config_.eval_every_steps;
-  EvalSnapshot snap;
-  snap.env_steps = env_steps_;
-  snap.version = ps_.version();
-  snap.elapsed = Elapsed();
-  snap.train_return = TrainReturn();
-  snap.params = ps_.params();
-  snap.obs_totals = obs_totals_;
-  snap.obs_mean = normalizer_.mean();
-  snap.obs_std = normalizer_.std();
-  pending_evals_.push_back(std::move(snap));
-  last_snapshot_steps_ = env_steps_;
+  if (!evals_.Due(env_steps_, config_.eval_every_steps)) return;
+  evals_.Take({.env_steps = env_steps_,
+               .version = ps_.version(),
+               .elapsed = Elapsed(),
+               .train_return = TrainReturn(),
+               .params = ps_.params(),
+               .obs_totals = obs_totals_,
+               .obs_mean = normalizer_.mean(),
+               .obs_std = normalizer_.std()},
+              config_.eval_every_steps);
 }
 
-void Server::MaybeStartEvaluation() {
-  if (eval_future_.valid() || pending_evals_.empty()) return;
-  eval_snapshot_ = std::move(pending_evals_.front());
-  pending_evals_.pop_front();
-  std::vector<float> policy(eval_snapshot_.params.begin(),
-                            eval_snapshot_.params.begin() + model_.policy_params());
-  eval_future_ = std::async(std::launch::async, options_.evaluate, config_, std::move(policy),
-                            eval_snapshot_.obs_mean, eval_snapshot_.obs_std);
-}
-
-void Server::CollectEvaluation(bool wait) {
-  if (!eval_future_.valid()) return;
-  if (!wait && eval_future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  const A3cEvalResult r = eval_future_.get();
-  last_eval_ = r.mean;
-  WriteEvalRow(eval_snapshot_, r);
-  if (r.mean > best_eval_) {
-    best_eval_ = r.mean;
-    wire::A3cCheckpoint c = MakeCheckpoint();
-    c.mutable_params()->Assign(eval_snapshot_.params.begin(), eval_snapshot_.params.end());
-    proto::ToWire(eval_snapshot_.obs_totals, c.mutable_obs_totals());
-    c.set_env_steps(eval_snapshot_.env_steps);
-    c.set_version(eval_snapshot_.version);
-    if (Status s = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
-        !s.ok()) {
-      Fail("best checkpoint", s);
-    }
-  }
-}
-
-void Server::FinishEvaluations() {
-  for (;;) {
-    if (failed()) {  // nothing more is written: only the running one is waited for
-      if (eval_future_.valid()) eval_future_.wait();
-      return;
-    }
-    CollectEvaluation(true);
-    if (pending_evals_.empty()) return;
-    MaybeStartEvaluation();
-  }
-}
-
-void Server::Write(int64_t step, const RunReport& report, const std::string& line) {
-  if (Status st = reporter_->Write(step, report, "at " + std::to_string(step) + " env steps", line);
-      !st.ok()) {
-    Fail(st);
-  }
-}
-
-void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
+void Server::Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r) {
   RunReport report;
   report.Add("row", "eval")
       .Add("env_steps_total", s.env_steps)
@@ -577,6 +497,24 @@ void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
                 static_cast<unsigned long long>(s.env_steps), r.mean, r.std, config_.eval_episodes,
                 std::max(best_eval_, r.mean));
   Write(static_cast<int64_t>(s.env_steps), report, line);
+  if (r.mean <= best_eval_) return;
+  best_eval_ = r.mean;
+  wire::A3cCheckpoint c = MakeCheckpoint();
+  c.mutable_params()->Assign(s.params.begin(), s.params.end());
+  proto::ToWire(s.obs_totals, c.mutable_obs_totals());
+  c.set_env_steps(s.env_steps);
+  c.set_version(s.version);
+  if (Status st = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
+      !st.ok()) {
+    Fail("best checkpoint", st);
+  }
+}
+
+void Server::Write(int64_t step, const RunReport& report, const std::string& line) {
+  if (Status st = reporter_->Write(step, report, "at " + std::to_string(step) + " env steps", line);
+      !st.ok()) {
+    Fail(st);
+  }
 }
 
 void Server::Report() {
@@ -628,7 +566,7 @@ void Server::Report() {
       .Add("rejected", socket_.RejectsJson())
       .Add("auth", socket_.AuthJson());
   char eval[32] = "       -";
-  if (last_eval_) std::snprintf(eval, sizeof eval, "%8.2f", *last_eval_);
+  if (evals_.last_mean()) std::snprintf(eval, sizeof eval, "%8.2f", *evals_.last_mean());
   const double left =
       static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
   char line[320];
@@ -662,7 +600,7 @@ wire::A3cCheckpoint Server::MakeCheckpoint() const {
   c.set_best_eval_return(best_eval_);
   c.set_wire_bytes_in(socket_.bytes_in());
   c.set_wire_bytes_out(socket_.bytes_out());
-  c.set_next_eval_steps(next_eval_steps_);
+  c.set_next_eval_steps(evals_.next_steps());
   c.set_next_learner_id(next_learner_id_);
   const auto& hist = ps_.staleness_histogram();
   c.mutable_staleness_histogram()->Assign(hist.begin(), hist.end());
@@ -698,17 +636,12 @@ void Server::Poll(int timeout_ms) {
   });
 }
 
-int Server::Run() {
-  // Before Start: once it announces the endpoint, a signal must stop the
-  // run, not kill the process (the announcement's folder flush takes time).
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  if (!Start()) return 1;
+RunOutcome Server::Run() {
+  if (!Start()) return {.exit_code = 1};
   spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
                socket_.run_id(), socket_.endpoint(), options_.run_dir, model_.num_params());
   MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
-  while (!Done() && !g_stop.load() && !failed()) {
+  while (!Done() && !stop_.load() && !failed()) {
     Poll(5);
     Tick();
   }
@@ -717,18 +650,15 @@ int Server::Run() {
     // The run is over: learners leave, then the final evaluation.
     for (const auto& [identity, l] : learners_) SendTo(identity, wire::BYE, wire::Bye{});
     Report();
-    if (last_snapshot_steps_ != env_steps_) {
-      next_eval_steps_ = env_steps_;  // a final evaluation of the final parameters
-      MaybeSnapshotForEvaluation();
-    }
-    FinishEvaluations();
-  } else {
-    FinishEvaluations();
+    evals_.DueAtEnd(env_steps_);  // a final evaluation of the final parameters
+    MaybeSnapshotForEvaluation();
   }
+  evals_.Finish(
+      config_, model_.policy_params(), [this] { return failed(); },
+      [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
   if (!failed() && Checkpoint() && !finished) {
     spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume", env_steps_);
   }
-  g_finished.store(finished && !failed());
   if (failed()) {
     // What was saved before stays: the files are written atomically.
     spdlog::error(
@@ -738,7 +668,7 @@ int Server::Run() {
         socket_.run_id(), env_steps_, failure_, options_.run_dir,
         last_saved_ ? " (" + std::to_string(*last_saved_) + " env steps)" : "");
     socket_.LogAuthSummary();
-    return run::kExitWriteFailed;
+    return {.exit_code = run::kExitWriteFailed};
   }
   spdlog::info(
       "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
@@ -748,16 +678,13 @@ int Server::Run() {
       ps_.count(PushOutcome::kDuplicate), ps_.count(PushOutcome::kInvalid),
       socket_.rejects().Summary());
   socket_.LogAuthSummary();
-  return 0;
+  return {.exit_code = 0, .finished = finished};
 }
 
 }  // namespace
 
-void RequestA3cServerStop() { g_stop.store(true); }
-bool LastA3cRunFinished() { return g_finished.load(); }
-
-int RunA3cServer(const A3cServerOptions& options) {
-  Server s(options);
+RunOutcome RunA3cServer(const A3cServerOptions& options, const std::atomic<bool>& stop) {
+  Server s(options, stop);
   return s.Run();
 }
 

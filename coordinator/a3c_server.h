@@ -9,7 +9,7 @@
 // It finds dead learners by heartbeat, evaluates the noise-free policy every
 // eval_every_steps in a thread of its own (on a snapshot, while pushes go
 // on), writes a metrics row every 2 s and one per evaluation, TensorBoard
-// scalars, checkpoints every checkpoint_every_s and on SIGINT/SIGTERM, and
+// scalars, checkpoints every checkpoint_every_s and when stopped, and
 // resumes from its latest checkpoint.
 //
 // Reproducibility: with one learner the run is a pure function of the config
@@ -17,12 +17,14 @@
 // several it depends on the order pushes arrive in, as A3C does.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/a3c_config.h"
+#include "coordinator/run_outcome.h"
 #include "proto/curve_keys.h"
 
 namespace strider::coordinator {
@@ -63,15 +65,9 @@ struct A3cServerOptions {
   std::function<void(const std::string& endpoint)> on_listening;
 };
 
-// Runs until total_steps env steps are done or a signal stops it. Returns
-// the process exit code (0 when done or stopped cleanly, 1 when it could not
-// start, kExitWriteFailed (run_files.h) when a write failed).
-int RunA3cServer(const A3cServerOptions& options);
-
-// Whether the last RunA3cServer in this process ran to the end.
-bool LastA3cRunFinished();
-
-// Asks a running server in this process to checkpoint and stop.
-void RequestA3cServerStop();
+// Runs until total_steps env steps are done or `stop` is set (then it
+// checkpoints and returns; app/ sets it on SIGINT and SIGTERM). Installs no
+// signal handlers and keeps no process state.
+RunOutcome RunA3cServer(const A3cServerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::coordinator

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <future>
@@ -18,6 +17,7 @@
 #include "coordinator/es_state.h"
 #include "coordinator/peer_table.h"
 #include "coordinator/run_reporter.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/unit_scheduler.h"
 #include "coordinator/verified_units.h"
@@ -27,10 +27,6 @@
 
 namespace strider::coordinator {
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_finished{false};
-void OnSignal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 using common::NowMs;
@@ -42,9 +38,10 @@ struct WorkerInfo : Peer {
 
 class Coordinator {
  public:
-  explicit Coordinator(const CoordinatorOptions& o) : options_(o), state_(o.config) {}
+  Coordinator(const CoordinatorOptions& o, const std::atomic<bool>& stop)
+      : options_(o), stop_(stop), state_(o.config) {}
 
-  int Run();
+  RunOutcome Run();
 
  private:
   bool Start();
@@ -53,9 +50,9 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                      const wire::UnitResult& r);
+                      const wire::UnitResult& r, const CheckedResult& checked);
   // Takes `r` as unit's result: stored, its steps and episodes counted.
-  void Store(const UnitSpec& unit, const wire::UnitResult& r);
+  void Store(const UnitSpec& unit, const CheckedResult& r);
   // Verification (verified_units.h): the coordinator computes a unit itself
   // when two results disagree, or when no other peer could give a second.
   struct RefereeJob {
@@ -88,6 +85,7 @@ class Coordinator {
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
 
   CoordinatorOptions options_;
+  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
@@ -141,7 +139,7 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto from = run::FindResumePoint(
+    auto from = ResumePath(
         options_.run_dir, "gen-",
         [](const run::CheckpointBytes& f) {
           return run::ParseCheckpoint(f.bytes, f.path).status();
@@ -151,8 +149,7 @@ bool Coordinator::Start() {
       spdlog::error("cannot resume: {}", from.status().message());
       return false;
     }
-    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = run::LoadCheckpoint(from->path);
+    auto ckpt = run::LoadCheckpoint(*from);
     if (!ckpt.ok()) {
       spdlog::error("cannot resume: {}", ckpt.status().message());
       return false;
@@ -179,7 +176,7 @@ bool Coordinator::Start() {
       return false;
     }
     spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 from->path);
+                 *from);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -211,23 +208,14 @@ bool Coordinator::Start() {
         options_.config.verify);
     return false;
   }
-  if (Status s = socket_.Bind({options_.bind, options_.curve, options_.insecure,
-                               options_.config.heartbeat_ms, "worker"});
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
-  // Generation 0's state, so a run can always resume.
-  if (!options_.resume && !Checkpoint()) return false;
-  auto reporter = RunReporter::Open(options_.run_dir, options_.quiet);
-  if (!reporter.ok()) {
-    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  reporter.status().message());
-    return false;
-  }
-  reporter_.emplace(std::move(*reporter));
-  socket_.Announce(options_.run_dir, options_.on_listening);
-  return true;
+  OpenRunOptions open{.bind = {options_.bind, options_.curve, options_.insecure,
+                               options_.config.heartbeat_ms, "worker"},
+                      .run_dir = options_.run_dir,
+                      .quiet = options_.quiet,
+                      .first_checkpoint = {},
+                      .on_listening = options_.on_listening};
+  if (!options_.resume) open.first_checkpoint = [this] { return Checkpoint(); };  // generation 0
+  return OpenRun(open, &socket_, &reporter_);
 }
 
 void Coordinator::StartGeneration() {
@@ -309,6 +297,9 @@ void Coordinator::Handle(proto::RawMessage& m) {
   }
 }
 
+// A result is looked up in the scheduler once (Check), checked and converted
+// by the state once (CheckResult), then applied: stored, or handed to
+// verification.
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
   WorkerInfo& w = *workers_.Find(identity);
   if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
@@ -316,60 +307,58 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
     w.standing.Alive();
     return;
   }
-  if (r.generation() != scheduler_.generation()) {
-    return Reject(proto::Reject::kStale, identity,
-                  "result for generation " + std::to_string(r.generation()) + ", now at " +
-                      std::to_string(scheduler_.generation()));
-  }
-  if (r.unit_id() >= scheduler_.num_units()) {
-    return Reject(proto::Reject::kInvalid, identity,
-                  "unit id " + std::to_string(r.unit_id()) + " does not exist");
-  }
-  if (scheduler_.Check(r.generation(), r.unit_id(), identity) == Completion::kNotHolder) {
-    return Reject(proto::Reject::kNotLeased, identity,
-                  "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
-                      ", which was not given it");
+  const Completion found = scheduler_.Check(r.generation(), r.unit_id(), identity);
+  switch (found) {
+    case Completion::kStale:
+      return Reject(proto::Reject::kStale, identity,
+                    "result for generation " + std::to_string(r.generation()) + ", now at " +
+                        std::to_string(scheduler_.generation()));
+    case Completion::kUnknownUnit:
+      return Reject(proto::Reject::kInvalid, identity,
+                    "unit id " + std::to_string(r.unit_id()) + " does not exist");
+    case Completion::kNotHolder:
+      return Reject(proto::Reject::kNotLeased, identity,
+                    "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
+                        ", which was not given it");
+    case Completion::kAccepted:
+    case Completion::kDuplicate:
+    case Completion::kBackupDuplicate:
+      break;
   }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
-  if (Status err = state_.ValidateResult(unit, r); !err.ok())
-    return Reject(proto::Reject::kInvalid, identity, err.message());
-  if (verify_.verified(unit.id) &&
-      scheduler_.Check(r.generation(), unit.id, identity) == Completion::kAccepted) {
-    return HandleVerified(identity, w, unit, r);
+  auto checked = state_.CheckResult(unit, r);
+  if (!checked.ok()) return Reject(proto::Reject::kInvalid, identity, checked.status().message());
+  if (verify_.verified(unit.id) && found == Completion::kAccepted) {
+    return HandleVerified(identity, w, unit, r, *checked);
   }
-  switch (scheduler_.Complete(r.generation(), r.unit_id(), identity)) {
+  scheduler_.Apply(unit.id, identity, found);
+  switch (found) {
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
       ++late_backup_results_;
       w.standing.Alive();
       return;
-    case Completion::kDuplicate:
+    default:  // kDuplicate
       w.standing.Alive();
       return Reject(proto::Reject::kDuplicate, identity,
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
-    case Completion::kStale:
-    case Completion::kUnknownUnit:
-    case Completion::kNotHolder:
-      return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
   }
   w.standing.Accepted();
   taken_from_[unit.id] = identity;
-  Store(unit, r);
+  Store(unit, *checked);
 }
 
-void Coordinator::Store(const UnitSpec& unit, const wire::UnitResult& r) {
+void Coordinator::Store(const UnitSpec& unit, const CheckedResult& r) {
   state_.StoreResult(unit, r);
-  uint64_t steps = 0;
-  for (const auto& o : r.outcomes()) steps += o.steps();
-  env_steps_ += steps;
-  episodes_ += static_cast<uint64_t>(r.outcomes_size());
-  counted_[unit.id] = {steps, static_cast<uint64_t>(r.outcomes_size())};
+  env_steps_ += r.total_steps;
+  episodes_ += r.episodes();
+  counted_[unit.id] = {r.total_steps, r.episodes()};
 }
 
 // A result for a verified unit, open, from a worker that was given it.
 void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                                 const wire::UnitResult& r) {
+                                 const wire::UnitResult& r, const CheckedResult& checked) {
   const uint64_t id = unit.id;
   switch (verify_.Add(id, identity, r)) {
     case VerifiedUnits::Vote::kSameWorker:
@@ -390,7 +379,7 @@ void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, con
       if (WorkerInfo* first = workers_.Find(*verify_.first_worker(id))) first->standing.Accepted();
       w.standing.Accepted();
       scheduler_.Complete(r.generation(), id);
-      return Store(unit, r);
+      return Store(unit, checked);
     }
     case VerifiedUnits::Vote::kDisagree: {
       ++mismatches_;
@@ -443,8 +432,15 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
     }
     if (WorkerInfo* w = workers_.Find(identity)) w->standing.Accepted();
   }
-  if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
-    Store(scheduler_.unit(job.unit), truth);
+  const UnitSpec& unit = scheduler_.unit(job.unit);
+  auto checked = state_.CheckResult(unit, truth);
+  if (!checked.ok()) {  // the coordinator's own evaluator: a bug, not a peer's doing
+    spdlog::error(
+        "unit {} as computed here fails its checks ({}): the generation cannot finish; stop the "
+        "run and report this as a bug",
+        job.unit, checked.status().message());
+  } else if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
+    Store(unit, *checked);
   }
   serve_ = true;  // a liar's units may be open again
 }
@@ -726,25 +722,20 @@ void Coordinator::Poll(int timeout_ms) {
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-int Coordinator::Run() {
-  // Before Start: once it announces the endpoint, a signal must stop the
-  // run, not kill the process (the announcement's folder flush takes time).
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  if (!Start()) return 1;
+RunOutcome Coordinator::Run() {
+  if (!Start()) return {.exit_code = 1};
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
-  while (!state_.finished() && !g_stop.load() && !failed()) {
+  while (!state_.finished() && !stop_.load() && !failed()) {
     StartGeneration();
-    while (!scheduler_.done() && !g_stop.load()) {
+    while (!scheduler_.done() && !stop_.load()) {
       Poll(5);
       Tick();
       ServeWaiting();
     }
     if (scheduler_.done()) FinishGeneration();
   }
-  if (g_stop.load() && !failed() && Checkpoint()) {
+  if (stop_.load() && !failed() && Checkpoint()) {
     spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",
                  state_.generation());
   }
@@ -757,10 +748,9 @@ int Coordinator::Run() {
         socket_.run_id(), state_.generation(), failure_, options_.run_dir,
         last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
     socket_.LogAuthSummary();
-    return run::kExitWriteFailed;
+    return {.exit_code = run::kExitWriteFailed};
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
-  g_finished.store(state_.finished());
   if (state_.finished()) {
     for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
   }
@@ -768,16 +758,13 @@ int Coordinator::Run() {
                state_.finished() ? "finished" : "stopped", state_.generation(),
                socket_.rejects().Summary());
   socket_.LogAuthSummary();
-  return 0;
+  return {.exit_code = 0, .finished = state_.finished()};
 }
 
 }  // namespace
 
-void RequestCoordinatorStop() { g_stop.store(true); }
-bool LastRunFinished() { return g_finished.load(); }
-
-int RunEsCoordinator(const CoordinatorOptions& options) {
-  Coordinator c(options);
+RunOutcome RunEsCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop) {
+  Coordinator c(options, stop);
   return c.Run();
 }
 

@@ -3,14 +3,16 @@
 // coordinator reassigns the units of dead or stalled workers, drops stale,
 // duplicate and invalid messages (counting each kind), updates once every
 // pair is in, evaluates every K generations, and writes a metrics row per
-// generation and checkpoints every K generations and on SIGINT/SIGTERM.
+// generation and checkpoints every K generations and when stopped.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 
 #include "common/es_config.h"
+#include "coordinator/run_outcome.h"
 #include "proto/curve_keys.h"
 #include "proto/wire.pb.h"
 
@@ -44,17 +46,9 @@ struct CoordinatorOptions {
   UnitReferee referee;
 };
 
-// Runs until the configured generations are done or a signal stops it.
-// Returns the process exit code (0 when done or stopped cleanly, 1 when it
-// could not start, kExitWriteFailed (run_files.h) when a write failed).
-int RunEsCoordinator(const CoordinatorOptions& options);
-
-// Whether the last RunEsCoordinator in this process ran all its generations
-// (false: it was stopped, and can be resumed).
-bool LastRunFinished();
-
-// Asks a running coordinator in this process to checkpoint and stop (what
-// SIGINT and SIGTERM do).
-void RequestCoordinatorStop();
+// Runs until the configured generations are done or `stop` is set (then it
+// checkpoints and returns; app/ sets it on SIGINT and SIGTERM). Installs no
+// signal handlers and keeps no process state.
+RunOutcome RunEsCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::coordinator

@@ -80,7 +80,8 @@ std::vector<UnitSpec> EsState::MakeUnits() const {
   return units;
 }
 
-Status EsState::ValidateResult(const UnitSpec& unit, const wire::UnitResult& r) const {
+StatusOr<CheckedResult> EsState::CheckResult(const UnitSpec& unit,
+                                             const wire::UnitResult& r) const {
   const size_t per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
   if (static_cast<size_t>(r.outcomes_size()) != per_item * unit.items.size()) {
     return Status::Error("unit " + std::to_string(unit.id) + " needs " +
@@ -88,42 +89,45 @@ Status EsState::ValidateResult(const UnitSpec& unit, const wire::UnitResult& r) 
                          std::to_string(r.outcomes_size()));
   }
   const auto max_steps = static_cast<uint32_t>(MaxSteps(config_));
+  CheckedResult checked;
   for (const auto& o : r.outcomes()) {
     if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6)
       return Status::Error("a return is not finite or absurd");
     if (o.steps() < 1 || o.steps() > max_steps)
       return Status::Error("a step count is out of range");
+    checked.returns.push_back(o.ret());
+    checked.steps.push_back(o.steps());
+    checked.total_steps += o.steps();
   }
   if (unit.kind == UnitKindTag::kTrain) {
-    const auto stats = proto::FromWire(r.obs_stats(), kObsDim);
+    auto stats = proto::FromWire(r.obs_stats(), kObsDim);
     if (!stats.ok()) return stats.status();
-    uint64_t steps = 0;
-    for (const auto& o : r.outcomes()) steps += o.steps();
-    if (stats->count > static_cast<double>(steps))
+    if (stats->count > static_cast<double>(checked.total_steps))
       return Status::Error("more observations than steps");
+    checked.obs_stats = std::move(*stats);
   }
-  return Status::Ok();
+  return checked;
 }
 
-void EsState::StoreResult(const UnitSpec& unit, const wire::UnitResult& r) {
+void EsState::StoreResult(const UnitSpec& unit, const CheckedResult& r) {
   if (unit.kind == UnitKindTag::kTrain) {
     for (size_t k = 0; k < unit.items.size(); ++k) {
       const uint32_t p = unit.items[k];
-      ret_pos_[p] = r.outcomes(static_cast<int>(2 * k)).ret();
-      steps_pos_[p] = r.outcomes(static_cast<int>(2 * k)).steps();
-      ret_neg_[p] = r.outcomes(static_cast<int>(2 * k + 1)).ret();
-      steps_neg_[p] = r.outcomes(static_cast<int>(2 * k + 1)).steps();
+      ret_pos_[p] = r.returns[2 * k];
+      steps_pos_[p] = r.steps[2 * k];
+      ret_neg_[p] = r.returns[2 * k + 1];
+      steps_neg_[p] = r.steps[2 * k + 1];
     }
     if (unit_stats_.size() <= unit.id) unit_stats_.resize(unit.id + 1);
-    unit_stats_[unit.id] = *proto::FromWire(r.obs_stats(), kObsDim);
+    unit_stats_[unit.id] = r.obs_stats;
   } else {
     if (eval_returns_.size() < static_cast<size_t>(config_.eval_episodes)) {
       eval_returns_.assign(config_.eval_episodes, 0);
       eval_steps_.assign(config_.eval_episodes, 0);
     }
     for (size_t k = 0; k < unit.items.size(); ++k) {
-      eval_returns_[unit.items[k]] = r.outcomes(static_cast<int>(k)).ret();
-      eval_steps_[unit.items[k]] = r.outcomes(static_cast<int>(k)).steps();
+      eval_returns_[unit.items[k]] = r.returns[k];
+      eval_steps_[unit.items[k]] = r.steps[k];
     }
   }
 }

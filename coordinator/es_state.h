@@ -31,6 +31,16 @@ struct GenerationStats {
   int episode_step_cap = 0;  // the cap this generation ran with
 };
 
+// A unit's result, checked against its unit and converted from the wire
+// once (EsState::CheckResult): what StoreResult keeps and the coordinator counts.
+struct CheckedResult {
+  std::vector<double> returns;  // by outcome: a train unit's pairs (+, -), an eval unit's episodes
+  std::vector<uint32_t> steps;  // the same outcomes' step counts
+  common::ObsStats obs_stats;   // a train unit's observation sums (eval units: empty)
+  uint64_t total_steps = 0;     // the sum of `steps`
+  uint64_t episodes() const { return returns.size(); }
+};
+
 class EsState {
  public:
   explicit EsState(const common::EsConfig& config);
@@ -49,11 +59,12 @@ class EsState {
   // when it evaluates, eval units of two episodes each.
   std::vector<UnitSpec> MakeUnits() const;
 
-  // Stores a unit's result (already validated by ValidateResult).
-  void StoreResult(const UnitSpec& unit, const wire::UnitResult& result);
-  // Checks a result against its unit: outcome count, finite returns, step
-  // counts within the limit, statistics of the right size and finite.
-  Status ValidateResult(const UnitSpec& unit, const wire::UnitResult& result) const;
+  // Checks a result against its unit (outcome count, finite returns, step
+  // counts within the limit, statistics of the right size and finite) and
+  // converts it; the error says which check failed.
+  StatusOr<CheckedResult> CheckResult(const UnitSpec& unit, const wire::UnitResult& result) const;
+  // Stores a unit's checked result.
+  void StoreResult(const UnitSpec& unit, const CheckedResult& result);
 
   // Once every unit is stored: ranks, gradient, Adam, statistics merge, new
   // episode cap; moves to the next generation. Returns the finished one's stats.

@@ -142,12 +142,16 @@ Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
 Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id,
                                    const std::string& worker) {
   const Completion c = Check(generation, unit_id, worker);
-  if (c == Completion::kAccepted || c == Completion::kDuplicate ||
-      c == Completion::kBackupDuplicate) {
+  Apply(unit_id, worker, c);
+  return c;
+}
+
+void UnitScheduler::Apply(uint64_t unit_id, const std::string& worker, Completion found) {
+  if (found == Completion::kAccepted || found == Completion::kDuplicate ||
+      found == Completion::kBackupDuplicate) {
     Returned(unit_id, worker);
   }
-  if (c == Completion::kAccepted) Complete(generation, unit_id);
-  return c;
+  if (found == Completion::kAccepted) Complete(generation_, unit_id);
 }
 
 void UnitScheduler::Hold(uint64_t unit_id) {

@@ -75,8 +75,12 @@ class UnitScheduler {
   // Marks a unit done, whoever sent it. kStale for another generation,
   // kDuplicate if already done, kUnknownUnit for an id this generation lacks.
   Completion Complete(uint64_t generation, uint64_t unit_id);
-  // Check, then Returned and done if accepted.
+  // Check, then Apply.
   Completion Complete(uint64_t generation, uint64_t unit_id, const std::string& worker);
+  // What Check found for `worker`'s result, applied: a holder's result
+  // (kAccepted, kDuplicate, kBackupDuplicate) is Returned, and an accepted one
+  // marks the unit done; anything else changes nothing.
+  void Apply(uint64_t unit_id, const std::string& worker, Completion found);
   // A verified unit under a third computation: handed out to no one meanwhile.
   void Hold(uint64_t unit_id);
   // A done unit whose accepted result is dropped (a liar's): open again,

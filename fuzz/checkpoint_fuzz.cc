@@ -55,8 +55,9 @@ void CheckUpdate(EsState state) {
   for (const UnitSpec& u : units) {
     wire::UnitResult r = Minimal(u);
     r.set_generation(state.generation());
-    STRIDER_FUZZ_CHECK(state.ValidateResult(u, r).ok());
-    state.StoreResult(u, r);
+    const auto checked = state.CheckResult(u, r);
+    STRIDER_FUZZ_CHECK(checked.ok());
+    state.StoreResult(u, *checked);
   }
   (void)state.Update();
   CheckServes(state);

@@ -1,7 +1,7 @@
 // Fuzz target: a message as the coordinator receives it (header + body
 // frames, fuzz_support.h), through the decoders and checks the coordinator
 // applies (DecodeHeader, DecodeBody, the scheduler's unit bookkeeping,
-// EsState::ValidateResult), as Coordinator::Handle and HandleResult do.
+// EsState::CheckResult), as Coordinator::Handle and HandleResult do.
 // Invariants: a refusal has a kind and a message; an accepted header has this
 // run's version, a known kind and this run's id (or is HELLO); an accepted
 // result has the outcomes its unit needs, all finite and in range, and, stored
@@ -33,7 +33,11 @@ struct Fixture {
   std::vector<UnitSpec> units = filled.MakeUnits();
 
   Fixture() {
-    for (const UnitSpec& u : units) filled.StoreResult(u, Synthetic(u));
+    for (const UnitSpec& u : units) {
+      const auto checked = filled.CheckResult(u, Synthetic(u));
+      STRIDER_FUZZ_CHECK(checked.ok());
+      filled.StoreResult(u, *checked);
+    }
   }
   static wire::UnitResult Synthetic(const UnitSpec& u) {
     wire::UnitResult r;
@@ -80,7 +84,9 @@ void CheckAcceptedResult(const UnitSpec& unit, const wire::UnitResult& r,
   // Stored with the rest of the generation, the update must give a next
   // generation that the workers take.
   EsState state = F().filled;
-  state.StoreResult(unit, r);
+  const auto checked = state.CheckResult(unit, r);
+  STRIDER_FUZZ_CHECK(checked.ok());
+  state.StoreResult(unit, *checked);
   (void)state.Update();
   wire::GenerationData next;
   state.FillGenerationData(&next);
@@ -99,7 +105,7 @@ void HandleResult(std::string_view body) {
   if (r.generation() != scheduler.generation()) return;  // stale
   if (r.unit_id() >= scheduler.num_units()) return;      // invalid
   const UnitSpec& unit = scheduler.unit(r.unit_id());
-  if (Status err = f.filled.ValidateResult(unit, r); !err.ok()) {
+  if (Status err = f.filled.CheckResult(unit, r).status(); !err.ok()) {
     STRIDER_FUZZ_CHECK(!err.message().empty());
     return;
   }

@@ -31,7 +31,8 @@ TEST(EsState, UnitsDependOnlyOnTheConfig) {
 wire::UnitResult GoodResult(const UnitSpec& u) {
   wire::UnitResult r;
   r.set_unit_id(u.id);
-  for (size_t k = 0; k < 2 * u.items.size(); ++k) {
+  const size_t per_item = u.kind == UnitKindTag::kTrain ? 2 : 1;  // a pair, or one episode
+  for (size_t k = 0; k < per_item * u.items.size(); ++k) {
     auto* o = r.add_outcomes();
     o->set_ret(1.0);
     o->set_steps(10);
@@ -47,27 +48,27 @@ wire::UnitResult GoodResult(const UnitSpec& u) {
 TEST(EsState, ValidationRefusesWrongCountsNaNAndImpossibleStatistics) {
   EsState s(Small());
   const UnitSpec u = s.MakeUnits()[0];
-  EXPECT_TRUE(s.ValidateResult(u, GoodResult(u)).ok());
+  EXPECT_TRUE(s.CheckResult(u, GoodResult(u)).ok());
   auto r = GoodResult(u);
   r.mutable_outcomes()->RemoveLast();
-  EXPECT_FALSE(s.ValidateResult(u, r).ok());
+  EXPECT_FALSE(s.CheckResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_outcomes(1)->set_ret(NAN);
-  EXPECT_FALSE(s.ValidateResult(u, r).ok());
+  EXPECT_FALSE(s.CheckResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_outcomes(1)->set_steps(5000);  // beyond the time limit
-  EXPECT_FALSE(s.ValidateResult(u, r).ok());
+  EXPECT_FALSE(s.CheckResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_obs_stats()->set_count(1e9);  // more observations than steps
-  EXPECT_FALSE(s.ValidateResult(u, r).ok());
+  EXPECT_FALSE(s.CheckResult(u, r).ok());
   r = GoodResult(u);
   r.mutable_obs_stats()->mutable_sum()->RemoveLast();
-  EXPECT_FALSE(s.ValidateResult(u, r).ok());
+  EXPECT_FALSE(s.CheckResult(u, r).ok());
 }
 
 TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
   EsState a(Small());
-  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, GoodResult(u));
+  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, *a.CheckResult(u, GoodResult(u)));
   a.Update();
   wire::EsCheckpoint c;
   a.SaveTo(&c);
@@ -101,7 +102,7 @@ TEST(EsState, RestoreRefusesBadCheckpointsAndKeepsItsState) {
 
 TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
   EsState a(Small());
-  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, GoodResult(u));
+  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, *a.CheckResult(u, GoodResult(u)));
   a.Update();
   wire::EsCheckpoint c;
   a.SaveTo(&c);

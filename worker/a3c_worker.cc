@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -20,16 +19,14 @@
 namespace strider::worker {
 namespace {
 
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
-
 enum class Exit { kNone, kDone, kFatal };
 
 // One learner thread's connection and state.
 class LearnerLoop {
  public:
-  LearnerLoop(const A3cWorkerOptions& o, std::string name)
+  LearnerLoop(const A3cWorkerOptions& o, std::string name, const std::atomic<bool>& stop)
       : name_(std::move(name)),
+        stop_(stop),
         link_({o.connect, o.curve, o.max_backoff_ms, o.give_up_after_ms, "parameter server"},
               [this] { Hello(); }),
         connect_(o.connect) {}
@@ -43,6 +40,7 @@ class LearnerLoop {
   void PushRollout();
 
   std::string name_;
+  const std::atomic<bool>& stop_;  // set by the caller: say BYE and exit
   ServerLink link_;
   std::string connect_;
   std::optional<common::A3cConfig> config_;
@@ -163,7 +161,7 @@ int LearnerLoop::Run() {
   link_.Connect();
   spdlog::info("A3C learner {} connecting to {}", name_, connect_);
   Exit exit = Exit::kNone;
-  while (!g_stop.load()) {
+  while (!stop_.load()) {
     // No wait when a rollout is ready to go: the learner is the bottleneck.
     link_.Drain(have_params_ ? 0 : 5, [&](proto::RawMessage& m) {
       exit = HandleMessage(m);
@@ -180,18 +178,16 @@ int LearnerLoop::Run() {
 
 }  // namespace
 
-int RunA3cWorker(const A3cWorkerOptions& options) {
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+int RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop) {
   const std::string base = options.name.empty() ? DefaultWorkerName() : options.name;
   const int n = std::max(1, options.learners);
-  if (n == 1) return LearnerLoop(options, base).Run();
+  if (n == 1) return LearnerLoop(options, base, stop).Run();
   std::vector<int> codes(static_cast<size_t>(n), 0);
   std::vector<std::thread> threads;
   for (int t = 0; t < n; ++t) {
     threads.emplace_back([&, t] {
-      codes[static_cast<size_t>(t)] = LearnerLoop(options, base + "/" + std::to_string(t)).Run();
+      codes[static_cast<size_t>(t)] =
+          LearnerLoop(options, base + "/" + std::to_string(t), stop).Run();
     });
   }
   for (auto& t : threads) t.join();

@@ -8,6 +8,7 @@
 // host name is resolved again) and registers again, keeping its walkers.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -25,9 +26,9 @@ struct A3cWorkerOptions {
   std::optional<proto::CurveClientKeys> curve;
 };
 
-// Runs until the server says BYE (the run is over), a signal stops it, the
-// server refuses it for good, or give_up_after_ms passes without a server.
-// Returns the exit code.
-int RunA3cWorker(const A3cWorkerOptions& options);
+// Runs until the server says BYE (the run is over), `stop` is set (app/ sets
+// it on SIGINT and SIGTERM), the server refuses it for good, or
+// give_up_after_ms passes without a server. Returns the exit code.
+int RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <csignal>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -19,9 +18,6 @@
 
 namespace strider::worker {
 namespace {
-
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
 
 // Units kept in flight per evaluation thread: one running, one queued, so a
 // thread never waits for a round trip to the coordinator.
@@ -98,8 +94,9 @@ class EvalPool {
 
 class Worker {
  public:
-  explicit Worker(const WorkerOptions& o)
+  Worker(const WorkerOptions& o, const std::atomic<bool>& stop)
       : o_(o),
+        stop_(stop),
         link_({o.connect, o.curve, o.max_backoff_ms, o.give_up_after_ms, "coordinator"},
               [this] { Hello(); }) {
     if (o_.name.empty()) o_.name = DefaultWorkerName();
@@ -115,6 +112,7 @@ class Worker {
   void RequestWork(int n);
 
   WorkerOptions o_;
+  const std::atomic<bool>& stop_;  // set by the caller: say BYE and exit
   ServerLink link_;
   std::optional<common::EsConfig> config_;
   std::unique_ptr<EvalPool> pool_;
@@ -221,12 +219,9 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
 }
 
 int Worker::Run() {
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
   link_.Connect();
   spdlog::info("worker {} connecting to {}", o_.name, o_.connect);
-  while (!g_stop.load()) {
+  while (!stop_.load()) {
     if (!link_.Drain(5, [this](proto::RawMessage& m) { return HandleMessage(m); })) {
       return refused_ ? 2 : 0;
     }
@@ -250,8 +245,8 @@ int Worker::Run() {
 
 }  // namespace
 
-int RunEsWorker(const WorkerOptions& options) {
-  Worker w(options);
+int RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop) {
+  Worker w(options, stop);
   return w.Run();
 }
 

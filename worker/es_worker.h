@@ -8,6 +8,7 @@
 // name) and registers again.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -27,8 +28,9 @@ struct WorkerOptions {
   std::optional<proto::CurveClientKeys> curve;
 };
 
-// Runs until the coordinator says BYE (the run is over), a signal stops it,
-// or give_up_after_ms passes without a coordinator. Returns the exit code.
-int RunEsWorker(const WorkerOptions& options);
+// Runs until the coordinator says BYE (the run is over), `stop` is set (app/
+// sets it on SIGINT and SIGTERM; the worker says BYE), or give_up_after_ms
+// passes without a coordinator. Returns the exit code.
+int RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker

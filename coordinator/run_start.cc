@@ -1,0 +1,34 @@
+#include "coordinator/run_start.h"
+
+#include <spdlog/spdlog.h>
+
+namespace strider::coordinator {
+
+StatusOr<std::string> ResumePath(const std::string& run_dir, const std::string& prefix,
+                                 const std::function<Status(const run::CheckpointBytes&)>& check,
+                                 bool fall_back) {
+  auto from = run::FindResumePoint(run_dir, prefix, check, fall_back);
+  if (!from.ok()) return from.status();
+  if (!from->warning.empty()) spdlog::warn("{}", from->warning);
+  return from->path;
+}
+
+bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
+             std::optional<RunReporter>* reporter) {
+  if (Status s = socket->Bind(options.bind); !s.ok()) {
+    spdlog::error("{}", s.message());
+    return false;
+  }
+  if (options.first_checkpoint && !options.first_checkpoint()) return false;
+  auto opened = RunReporter::Open(options.run_dir, options.quiet);
+  if (!opened.ok()) {
+    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
+                  opened.status().message());
+    return false;
+  }
+  reporter->emplace(std::move(*opened));
+  socket->Announce(options.run_dir, options.on_listening);
+  return true;
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,40 @@
+// What the ES coordinator and the A3C parameter server both do to start a
+// run: find the checkpoint a --resume continues from, and, once the run's
+// state is set, open it (bind, first checkpoint, reporter, announcement).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "common/status.h"
+#include "coordinator/run_reporter.h"
+#include "coordinator/server_socket.h"
+#include "run/run_files.h"
+
+namespace strider::coordinator {
+
+// The path of the checkpoint a --resume continues from (run::FindResumePoint
+// with `prefix` and `check`); the fall-back warning, if any, is logged.
+StatusOr<std::string> ResumePath(const std::string& run_dir, const std::string& prefix,
+                                 const std::function<Status(const run::CheckpointBytes&)>& check,
+                                 bool fall_back);
+
+struct OpenRunOptions {
+  ServerSocketOptions bind;  // the socket's endpoint, CURVE and heartbeat
+  std::string run_dir;       // where the reporter writes
+  bool quiet = false;        // no console lines
+  // A new run's first checkpoint (so a run can always resume), false if it
+  // failed (it logs why); none for a resumed run.
+  std::function<bool()> first_checkpoint;
+  // Called with the actual endpoint once bound (CoordinatorOptions::on_listening).
+  std::function<void(const std::string& endpoint)> on_listening;
+};
+
+// Binds `socket`, writes the first checkpoint, opens `*reporter` (a new
+// TensorBoard event file per session) and announces the endpoint. False,
+// with the reason logged, if any step failed.
+bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
+             std::optional<RunReporter>* reporter);
+
+}  // namespace strider::coordinator
