@@ -189,21 +189,10 @@ Status Server::WarmStart(const std::string& path) {
 
 bool Server::Start() {
   if (options_.resume) {
-    auto from = ResumePath(
-        options_.run_dir, "steps-",
-        [](const run::CheckpointBytes& f) {
-          return run::ParseA3cCheckpoint(f.bytes, f.path).status();
-        },
-        options_.fall_back);
-    if (!from.ok()) {
-      spdlog::error("cannot resume: {}", from.status().message());
-      return false;
-    }
-    auto ckpt = run::LoadA3cCheckpoint(*from);
-    if (!ckpt.ok()) {
-      spdlog::error("cannot resume: {}", ckpt.status().message());
-      return false;
-    }
+    std::string from;
+    auto ckpt = LoadResumePoint(options_.run_dir, "steps-", options_.fall_back,
+                                run::ParseA3cCheckpoint, run::LoadA3cCheckpoint, &from);
+    if (!ckpt.ok()) return CannotStart(ckpt.status());
     const wire::A3cCheckpoint& m = ckpt->message;
     config_ = ckpt->config;
     model_ = common::ActorCritic(common::A3cShape(config_));
@@ -233,7 +222,7 @@ bool Server::Start() {
       return false;
     }
     spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket_.run_id(),
-                 env_steps_, ps_.version(), *from);
+                 env_steps_, ps_.version(), from);
   } else {
     if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -264,15 +253,10 @@ bool Server::Start() {
 
 void Server::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
-      !rej.ok()) {
-    return Reject(proto::RejectOf(rej), m.identity, rej.message());
-  }
+  if (!socket_.DecodeHeader(m, &h)) return;
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
-      return Reject(proto::RejectOf(rej), m.identity, rej.message());
-    }
+    if (!socket_.DecodeBody(m, &hello)) return;
     return HandleHello(m.identity, hello);
   }
   Learner* l = learners_.Find(m.identity);
@@ -288,9 +272,7 @@ void Server::Handle(proto::RawMessage& m) {
       return HandlePull(m.identity, *l);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
-      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &push); !rej.ok()) {
-        return Reject(proto::RejectOf(rej), m.identity, rej.message());
-      }
+      if (!socket_.DecodeBody(m, &push)) return;
       return HandlePush(m.identity, *l, push);
     }
     case wire::BYE:

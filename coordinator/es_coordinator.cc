@@ -139,21 +139,11 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto from = ResumePath(
-        options_.run_dir, "gen-",
-        [](const run::CheckpointBytes& f) {
-          return run::ParseCheckpoint(f.bytes, f.path).status();
-        },
-        options_.fall_back);
-    if (!from.ok()) {
-      spdlog::error("cannot resume: {}", from.status().message());
-      return false;
-    }
-    auto ckpt = run::LoadCheckpoint(*from);
-    if (!ckpt.ok()) {
-      spdlog::error("cannot resume: {}", ckpt.status().message());
-      return false;
-    }
+    std::string from;
+    auto ckpt = LoadResumePoint(
+        options_.run_dir, "gen-", options_.fall_back, run::ParseCheckpoint,
+        [](const std::string& path) { return run::LoadCheckpoint(path); }, &from);
+    if (!ckpt.ok()) return CannotStart(ckpt.status());
     auto config = proto::FromWire(ckpt->config());
     if (!config.ok()) {
       spdlog::error("cannot resume: the checkpoint's {}", config.status().message());
@@ -176,7 +166,7 @@ bool Coordinator::Start() {
       return false;
     }
     spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 *from);
+                 from);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -234,15 +224,10 @@ void Coordinator::StartGeneration() {
 
 void Coordinator::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
-      !rej.ok()) {
-    return Reject(proto::RejectOf(rej), m.identity, rej.message());
-  }
+  if (!socket_.DecodeHeader(m, &h)) return;
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
-      return Reject(proto::RejectOf(rej), m.identity, rej.message());
-    }
+    if (!socket_.DecodeBody(m, &hello)) return;
     if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
       return socket_.Reject(
           proto::Reject::kUnexpected, m.identity,
@@ -281,9 +266,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
-      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &r); !rej.ok()) {
-        return Reject(proto::RejectOf(rej), m.identity, rej.message());
-      }
+      if (!socket_.DecodeBody(m, &r)) return;
       return HandleResult(m.identity, r);
     }
     case wire::BYE:

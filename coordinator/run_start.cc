@@ -13,6 +13,11 @@ StatusOr<std::string> ResumePath(const std::string& run_dir, const std::string& 
   return from->path;
 }
 
+bool CannotStart(const Status& why) {
+  spdlog::error("{}", why.message());
+  return false;
+}
+
 bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
              std::optional<RunReporter>* reporter) {
   if (Status s = socket->Bind(options.bind); !s.ok()) {

@@ -20,6 +20,26 @@ StatusOr<std::string> ResumePath(const std::string& run_dir, const std::string& 
                                  const std::function<Status(const run::CheckpointBytes&)>& check,
                                  bool fall_back);
 
+// The checkpoint a --resume continues from: ResumePath with `parse`
+// (run::ParseCheckpoint, run::ParseA3cCheckpoint) checking each candidate,
+// then `load` reading the one chosen, whose path is put in `*path`. The error
+// starts "cannot resume: ".
+template <typename Parse, typename Load>
+auto LoadResumePoint(const std::string& run_dir, const std::string& prefix, bool fall_back,
+                     Parse parse, Load load, std::string* path) -> decltype(load(*path)) {
+  auto from = ResumePath(
+      run_dir, prefix,
+      [&](const run::CheckpointBytes& f) { return parse(f.bytes, f.path).status(); }, fall_back);
+  if (!from.ok()) return from.status().Context("cannot resume");
+  *path = *from;
+  auto loaded = load(*path);
+  if (!loaded.ok()) return loaded.status().Context("cannot resume");
+  return loaded;
+}
+
+// Logs why a run cannot start; false (what Start returns then).
+bool CannotStart(const Status& why);
+
 struct OpenRunOptions {
   ServerSocketOptions bind;  // the socket's endpoint, CURVE and heartbeat
   std::string run_dir;       // where the reporter writes

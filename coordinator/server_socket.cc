@@ -64,6 +64,18 @@ void ServerSocket::Reject(proto::Reject kind, const std::string& identity, const
   }
 }
 
+bool ServerSocket::DecodeHeader(const proto::RawMessage& m, wire::Header* header) {
+  const Status rej = proto::DecodeHeader(m.header, limits_, run_id_, header);
+  if (!rej.ok()) Reject(proto::RejectOf(rej), m.identity, rej.message());
+  return rej.ok();
+}
+
+bool ServerSocket::DecodeBody(const proto::RawMessage& m, google::protobuf::MessageLite* body) {
+  const Status rej = proto::DecodeBody(m.body, limits_, body);
+  if (!rej.ok()) Reject(proto::RejectOf(rej), m.identity, rej.message());
+  return rej.ok();
+}
+
 void ServerSocket::Wait(int timeout_ms) {
   zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
   proto::PollIn(item, timeout_ms);

@@ -63,6 +63,12 @@ class ServerSocket {
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
               bool fatal = false);
 
+  // Decodes a received message's header (proto::DecodeHeader with this
+  // socket's limits and run id) or its body; one that does not decode is
+  // rejected by its kind. False: rejected.
+  bool DecodeHeader(const proto::RawMessage& m, wire::Header* header);
+  bool DecodeBody(const proto::RawMessage& m, google::protobuf::MessageLite* body);
+
   // Waits up to timeout_ms for input (a signal ends the wait early).
   void Wait(int timeout_ms);
   // Hands up to `max` received messages to `handle`, which returns false to
