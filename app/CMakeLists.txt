@@ -2,6 +2,7 @@
 add_executable(strider
   main.cc
   commands.cc
+  stop_signals.cc
   a3c_evaluator.cc
   a3c_flags.cc
   checkpoint_policy.cc

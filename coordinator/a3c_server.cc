@@ -5,12 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <map>
 #include <optional>
 
@@ -21,7 +19,11 @@
 #include "common/clock.h"
 #include "common/normalizer.h"
 #include "common/policy_network.h"
+#include "coordinator/a3c_evaluations.h"
 #include "coordinator/param_server.h"
+#include "coordinator/peer_table.h"
+#include "coordinator/run_reporter.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/token_bucket.h"
 #include "proto/a3c_messages.h"
@@ -29,14 +31,9 @@
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
-#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_finished{false};
-void OnSignal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 constexpr int kObs = common::kPolicyObsSize;
@@ -55,12 +52,9 @@ double PushRate(const common::A3cConfig& c) {
   return kMaxLearnerStepsPerSecond / (static_cast<double>(c.envs_per_learner) * c.n_steps);
 }
 
-struct Learner {
+struct Learner : Peer {
   explicit Learner(double push_rate) : rate(push_rate, std::max(4.0, push_rate)) {}
-  std::string name;
   uint64_t learner_id = 0;
-  int64_t last_seen_ms = 0;
-  int64_t last_sent_ms = 0;
   uint64_t pushes = 0;
   // The version of the parameters last sent to it, until it pushes: a push is
   // taken only as the answer to them (one in flight, computed on them).
@@ -73,17 +67,6 @@ struct Learner {
   TokenBucket rate;  // its pushes and pulls
 };
 
-// What an evaluation ran on, kept until it reports.
-struct EvalSnapshot {
-  uint64_t env_steps = 0;
-  uint64_t version = 0;
-  double elapsed = 0;
-  double train_return = 0;
-  std::vector<float> params;  // the whole actor-critic vector
-  common::ObsStats obs_totals{kObs};
-  std::vector<float> obs_mean, obs_std;  // the normaliser built from obs_totals
-};
-
 // Sums over one report interval.
 struct Interval {
   uint64_t steps = 0, pushes = 0;
@@ -94,13 +77,15 @@ struct Interval {
 
 class Server {
  public:
-  explicit Server(const A3cServerOptions& o)
+  Server(const A3cServerOptions& o, const std::atomic<bool>& stop)
       : options_(o),
+        stop_(stop),
         config_(o.config),
         model_(common::A3cShape(o.config)),
-        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)) {}
+        ps_(model_.InitParams(o.config.seed), RulesOf(o.config)),
+        evals_(o.evaluate) {}
 
-  int Run();
+  RunOutcome Run();
 
  private:
   bool Start();
@@ -113,15 +98,14 @@ class Server {
   void SendParams(const std::string& identity, uint64_t push_seq, bool applied);
   void Tick();
   void MaybeSnapshotForEvaluation();
-  void MaybeStartEvaluation();
-  void CollectEvaluation(bool wait);
-  void FinishEvaluations();
+  // An evaluation's result: its row, and best.pb if it is the best so far.
+  void Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r);
   void Report();
-  void WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r);
   bool Checkpoint();
   wire::A3cCheckpoint MakeCheckpoint() const;
   // A file write failed: the run stops with it (exit code kExitWriteFailed).
-  void Fail(const std::string& what, const Status& s);
+  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
+  void Fail(const Status& s);  // s names the write
   bool failed() const { return !failure_.empty(); }
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
               bool fatal = false) {
@@ -149,33 +133,31 @@ class Server {
         0.0, 1.0 - static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps));
   }
   bool Done() const { return env_steps_ >= config_.total_steps; }
-  void AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v);
+  // The report's row, scalars and line at `step` env steps (run_reporter.h).
+  void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
+  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
   common::A3cConfig config_;
   common::ActorCritic model_;
   ParamServer ps_;
   common::ObsStats obs_totals_{kObs};
   common::ObsNormalizer normalizer_{kObs};
   ServerSocket socket_;
-  std::map<std::string, Learner> learners_;
+  PeerTable<Learner> learners_;
   std::vector<double> gradient_;  // scratch for a push's gradient in double
 
   // Counters (checkpointed).
   uint64_t env_steps_ = 0, episodes_ = 0, pushes_total_ = 0;
-  uint64_t next_eval_steps_ = 0, next_learner_id_ = 0;
+  uint64_t next_learner_id_ = 0;
   double elapsed_before_ = 0, best_eval_ = -1e300;
 
   std::deque<double> recent_returns_;
   Clock::time_point started_ = Clock::now();
   Clock::time_point last_checkpoint_ = Clock::now();
   Interval interval_;
-  std::optional<double> last_eval_;
-  std::optional<uint64_t> last_snapshot_steps_;  // of the last snapshot taken for evaluation
-  std::future<A3cEvalResult> eval_future_;
-  EvalSnapshot eval_snapshot_;              // the one being evaluated
-  std::deque<EvalSnapshot> pending_evals_;  // taken, not evaluated yet
-  std::optional<run::TensorBoardWriter> tensorboard_;
+  A3cEvaluations evals_;  // its next mark is checkpointed
+  std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // env steps of the last checkpoint written
 };
@@ -183,8 +165,7 @@ class Server {
 void Server::SendTo(const std::string& identity, wire::Kind kind,
                     const google::protobuf::MessageLite& body) {
   socket_.Send(identity, kind, body);
-  auto it = learners_.find(identity);
-  if (it != learners_.end()) it->second.last_sent_ms = NowMs();
+  learners_.Sent(identity, NowMs());
 }
 
 Status Server::WarmStart(const std::string& path) {
@@ -208,22 +189,10 @@ Status Server::WarmStart(const std::string& path) {
 
 bool Server::Start() {
   if (options_.resume) {
-    auto from = run::FindResumePoint(
-        options_.run_dir, "steps-",
-        [](const run::CheckpointBytes& f) {
-          return run::ParseA3cCheckpoint(f.bytes, f.path).status();
-        },
-        options_.fall_back);
-    if (!from.ok()) {
-      spdlog::error("cannot resume: {}", from.status().message());
-      return false;
-    }
-    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = run::LoadA3cCheckpoint(from->path);
-    if (!ckpt.ok()) {
-      spdlog::error("cannot resume: {}", ckpt.status().message());
-      return false;
-    }
+    std::string from;
+    auto ckpt = LoadResumePoint(options_.run_dir, "steps-", options_.fall_back,
+                                run::ParseA3cCheckpoint, run::LoadA3cCheckpoint, &from);
+    if (!ckpt.ok()) return CannotStart(ckpt.status());
     const wire::A3cCheckpoint& m = ckpt->message;
     config_ = ckpt->config;
     model_ = common::ActorCritic(common::A3cShape(config_));
@@ -244,7 +213,7 @@ bool Server::Start() {
     episodes_ = m.episodes();
     socket_.RestoreTraffic(m.wire_bytes_in(), m.wire_bytes_out());
     pushes_total_ = m.pushes_total();
-    next_eval_steps_ = m.next_eval_steps();
+    evals_.set_next_steps(m.next_eval_steps());
     next_learner_id_ = m.next_learner_id();
     elapsed_before_ = m.elapsed_seconds();
     best_eval_ = m.best_eval_return();
@@ -253,7 +222,7 @@ bool Server::Start() {
       return false;
     }
     spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket_.run_id(),
-                 env_steps_, ps_.version(), from->path);
+                 env_steps_, ps_.version(), from);
   } else {
     if (Status s = common::ValidateA3cConfig(config_); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -268,22 +237,15 @@ bool Server::Start() {
       spdlog::info("warm start from {}", options_.init_from);
     }
   }
-  if (Status s = socket_.Bind(
-          {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"});
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
-  // The initial state, so a run can always resume.
-  if (!options_.resume && !Checkpoint()) return false;
-  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
-  if (!tb.ok()) {
-    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  tb.status().message());
-    return false;
-  }
-  tensorboard_.emplace(std::move(*tb));
-  socket_.Announce(options_.run_dir, options_.on_listening);
+  OpenRunOptions open{
+      .bind = {options_.bind, options_.curve, options_.insecure, config_.heartbeat_ms, "learner"},
+      .run_dir = options_.run_dir,
+      .quiet = options_.quiet,
+      .first_checkpoint = {},
+      .on_listening = options_.on_listening};
+  if (!options_.resume)
+    open.first_checkpoint = [this] { return Checkpoint(); };  // the initial state
+  if (!OpenRun(open, &socket_, &reporter_)) return false;
   gradient_.resize(static_cast<size_t>(model_.num_params()));
   StartInterval();
   return true;
@@ -291,39 +253,32 @@ bool Server::Start() {
 
 void Server::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
-      !rej.ok()) {
-    return Reject(proto::RejectOf(rej), m.identity, rej.message());
-  }
+  if (!socket_.DecodeHeader(m, &h)) return;
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
-      return Reject(proto::RejectOf(rej), m.identity, rej.message());
-    }
+    if (!socket_.DecodeBody(m, &hello)) return;
     return HandleHello(m.identity, hello);
   }
-  auto it = learners_.find(m.identity);
-  if (it == learners_.end()) {
+  Learner* l = learners_.Find(m.identity);
+  if (l == nullptr) {
     return Reject(proto::Reject::kUnexpected, m.identity,
                   "message from an unregistered peer; send HELLO first");
   }
-  it->second.last_seen_ms = NowMs();
+  learners_.Seen(*l, NowMs());
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
     case wire::A3C_PULL:
-      return HandlePull(m.identity, it->second);
+      return HandlePull(m.identity, *l);
     case wire::A3C_PUSH: {
       wire::A3cPush push;
-      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &push); !rej.ok()) {
-        return Reject(proto::RejectOf(rej), m.identity, rej.message());
-      }
-      return HandlePush(m.identity, it->second, push);
+      if (!socket_.DecodeBody(m, &push)) return;
+      return HandlePush(m.identity, *l, push);
     }
     case wire::BYE:
-      spdlog::info("learner {} left", it->second.name);
+      spdlog::info("learner {} left", l->name);
       ps_.ForgetWorker(m.identity);
-      learners_.erase(it);
+      learners_.Depart(m.identity);
       return;
     default:
       return Reject(
@@ -338,15 +293,13 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
                   "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
                   /*fatal=*/true);
   }
-  auto [it, inserted] = learners_.try_emplace(identity, PushRate(config_));
-  Learner& l = it->second;
+  auto [l, inserted] =
+      learners_.Join(identity, hello.worker_name().substr(0, 128), "", NowMs(), PushRate(config_));
   if (inserted) {
     l.learner_id = next_learner_id_++;
   } else {
     ps_.ForgetWorker(identity);  // registering again restarts its push numbers
   }
-  l.name = hello.worker_name().substr(0, 128);
-  l.last_seen_ms = NowMs();
   l.pushes = 0;
   l.sent_version.reset();  // it pulls first
   l.deferred_answer.reset();
@@ -368,10 +321,9 @@ void Server::SendParams(const std::string& identity, uint64_t push_seq, bool app
   p.set_push_seq(push_seq);
   p.set_applied(applied);
   SendTo(identity, wire::A3C_PARAMS, p);
-  auto it = learners_.find(identity);
-  if (it != learners_.end()) {
-    it->second.sent_version = ps_.version();
-    it->second.params_sent_ms = NowMs();
+  if (Learner* l = learners_.Find(identity)) {
+    l->sent_version = ps_.version();
+    l->params_sent_ms = NowMs();
   }
 }
 
@@ -471,26 +423,24 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
 void Server::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = config_.heartbeat_ms;
-  for (auto it = learners_.begin(); it != learners_.end();) {
-    if (now - it->second.last_seen_ms > 3 * hb) {
-      spdlog::warn("learner {} is silent for {} ms: presumed dead", it->second.name,
-                   now - it->second.last_seen_ms);
-      ps_.ForgetWorker(it->first);
-      it = learners_.erase(it);
-      continue;
-    }
-    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
-    Learner& l = it->second;
+  learners_.Tick(
+      now, hb,
+      [&](const std::string& identity, const Learner& l, int64_t silent_ms) {
+        spdlog::warn("learner {} is silent for {} ms: presumed dead", l.name, silent_ms);
+        ps_.ForgetWorker(identity);
+      },
+      [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
+  for (auto& [identity, l] : learners_) {  // answers the rate held back, as it allows
     if (l.deferred_answer && now >= l.deferred_until_ms && l.rate.Take(now)) {
       const uint64_t seq = *l.deferred_answer;
       l.deferred_answer.reset();
-      SendParams(it->first, seq, false);
+      SendParams(identity, seq, false);
     }
-    ++it;
   }
   socket_.LogAuthFailures(now);
-  CollectEvaluation(false);
-  MaybeStartEvaluation();
+  evals_.Collect(false,
+                 [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
+  evals_.StartNext(config_, model_.policy_params());
   if (!failed() &&
       std::chrono::duration<double>(Clock::now() - interval_.start).count() >= kReportSeconds) {
     Report();
@@ -501,95 +451,51 @@ void Server::Tick() {
   }
 }
 
-// Snapshots are taken by the push that crosses each eval_every_steps mark,
-// so what is evaluated does not depend on timing; they are evaluated in
-// order, one at a time, while pushes go on.
 void Server::MaybeSnapshotForEvaluation() {
-  if (!options_.evaluate || config_.eval_every_steps == 0 || env_steps_ < next_eval_steps_) return;
-  while (next_eval_steps_ <= env_steps_) next_eval_steps_ += config_.eval_every_steps;
-  EvalSnapshot snap;
-  snap.env_steps = env_steps_;
-  snap.version = ps_.version();
-  snap.elapsed = Elapsed();
-  snap.train_return = TrainReturn();
-  snap.params = ps_.params();
-  snap.obs_totals = obs_totals_;
-  snap.obs_mean = normalizer_.mean();
-  snap.obs_std = normalizer_.std();
-  pending_evals_.push_back(std::move(snap));
-  last_snapshot_steps_ = env_steps_;
+  if (!evals_.Due(env_steps_, config_.eval_every_steps)) return;
+  evals_.Take({.env_steps = env_steps_,
+               .version = ps_.version(),
+               .elapsed = Elapsed(),
+               .train_return = TrainReturn(),
+               .params = ps_.params(),
+               .obs_totals = obs_totals_,
+               .obs_mean = normalizer_.mean(),
+               .obs_std = normalizer_.std()},
+              config_.eval_every_steps);
 }
 
-void Server::MaybeStartEvaluation() {
-  if (eval_future_.valid() || pending_evals_.empty()) return;
-  eval_snapshot_ = std::move(pending_evals_.front());
-  pending_evals_.pop_front();
-  std::vector<float> policy(eval_snapshot_.params.begin(),
-                            eval_snapshot_.params.begin() + model_.policy_params());
-  eval_future_ = std::async(std::launch::async, options_.evaluate, config_, std::move(policy),
-                            eval_snapshot_.obs_mean, eval_snapshot_.obs_std);
-}
-
-void Server::CollectEvaluation(bool wait) {
-  if (!eval_future_.valid()) return;
-  if (!wait && eval_future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  const A3cEvalResult r = eval_future_.get();
-  last_eval_ = r.mean;
-  WriteEvalRow(eval_snapshot_, r);
-  if (r.mean > best_eval_) {
-    best_eval_ = r.mean;
-    wire::A3cCheckpoint c = MakeCheckpoint();
-    c.mutable_params()->Assign(eval_snapshot_.params.begin(), eval_snapshot_.params.end());
-    proto::ToWire(eval_snapshot_.obs_totals, c.mutable_obs_totals());
-    c.set_env_steps(eval_snapshot_.env_steps);
-    c.set_version(eval_snapshot_.version);
-    if (Status s = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
-        !s.ok()) {
-      Fail("best checkpoint", s);
-    }
-  }
-}
-
-void Server::FinishEvaluations() {
-  for (;;) {
-    if (failed()) {  // nothing more is written: only the running one is waited for
-      if (eval_future_.valid()) eval_future_.wait();
-      return;
-    }
-    CollectEvaluation(true);
-    if (pending_evals_.empty()) return;
-    MaybeStartEvaluation();
-  }
-}
-
-void Server::AddScalars(int64_t step, const std::vector<std::pair<std::string, float>>& v) {
-  if (!tensorboard_ || failed()) return;
-  const double wall =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  Status st = tensorboard_->AddScalars(step, wall, v);
-  if (st.ok()) st = tensorboard_->Flush();
-  if (!st.ok()) Fail("TensorBoard event at " + std::to_string(step) + " env steps", st);
-}
-
-void Server::WriteEvalRow(const EvalSnapshot& s, const A3cEvalResult& r) {
-  nlohmann::ordered_json j;
-  j["row"] = "eval";
-  j["env_steps_total"] = s.env_steps;
-  j["elapsed_seconds"] = s.elapsed;
-  j["version"] = s.version;
-  j["mean_return"] = s.train_return;
-  j["eval_return"] = r.mean;
-  j["eval_std"] = r.std;
-  j["eval_steps"] = r.steps;
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
-  }
-  AddScalars(static_cast<int64_t>(s.env_steps), {{"eval/return", static_cast<float>(r.mean)}});
-  if (!options_.quiet) {
-    std::printf("eval at %llu steps: %.2f +- %.2f over %d episodes (best %.2f)\n",
+void Server::Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r) {
+  RunReport report;
+  report.Add("row", "eval")
+      .Add("env_steps_total", s.env_steps)
+      .Add("elapsed_seconds", s.elapsed)
+      .Add("version", s.version)
+      .Add("mean_return", s.train_return)
+      .Add("eval_return", r.mean, "eval/return")
+      .Add("eval_std", r.std)
+      .Add("eval_steps", r.steps);
+  char line[160];
+  std::snprintf(line, sizeof line, "eval at %llu steps: %.2f +- %.2f over %d episodes (best %.2f)",
                 static_cast<unsigned long long>(s.env_steps), r.mean, r.std, config_.eval_episodes,
                 std::max(best_eval_, r.mean));
-    std::fflush(stdout);
+  Write(static_cast<int64_t>(s.env_steps), report, line);
+  if (r.mean <= best_eval_) return;
+  best_eval_ = r.mean;
+  wire::A3cCheckpoint c = MakeCheckpoint();
+  c.mutable_params()->Assign(s.params.begin(), s.params.end());
+  proto::ToWire(s.obs_totals, c.mutable_obs_totals());
+  c.set_env_steps(s.env_steps);
+  c.set_version(s.version);
+  if (Status st = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
+      !st.ok()) {
+    Fail("best checkpoint", st);
+  }
+}
+
+void Server::Write(int64_t step, const RunReport& report, const std::string& line) {
+  if (Status st = reporter_->Write(step, report, "at " + std::to_string(step) + " env steps", line);
+      !st.ok()) {
+    Fail(st);
   }
 }
 
@@ -613,63 +519,51 @@ void Server::Report() {
   const uint64_t bytes_in = socket_.bytes_in() - interval_.bytes_in0;
   const uint64_t bytes_out = socket_.bytes_out() - interval_.bytes_out0;
 
-  nlohmann::ordered_json j;
-  j["row"] = "progress";
-  j["env_steps_total"] = env_steps_;
-  j["elapsed_seconds"] = elapsed;
-  j["version"] = ps_.version();
-  j["mean_return"] = TrainReturn();
-  j["eval_return"] = nullptr;
-  j["episodes"] = episodes_;
-  j["steps_per_second"] = sps;
-  j["pushes_per_second"] = pps;
-  j["pushes_applied"] = ps_.count(PushOutcome::kApplied);
-  j["pushes_stale"] = ps_.count(PushOutcome::kDroppedStale);
-  j["pushes_duplicate"] = ps_.count(PushOutcome::kDuplicate);
-  j["pushes_invalid"] = ps_.count(PushOutcome::kInvalid);
-  j["staleness_histogram"] = hist;
-  j["staleness_mean"] = stale_n > 0 ? stale_sum / stale_n : 0.0;
-  j["lr_scale"] = LrScale();
-  j["policy_loss"] = interval_.policy_loss / np;
-  j["value_loss"] = interval_.value_loss / np;
-  j["entropy"] = interval_.entropy / np;
-  j["log_std"] = log_std;
-  j["workers"] = learners_.size();
-  j["bytes_in"] = bytes_in;
-  j["bytes_out"] = bytes_out;
-  j["bytes_in_per_second"] = static_cast<double>(bytes_in) / secs;
-  j["bytes_out_per_second"] = static_cast<double>(bytes_out) / secs;
-  j["rejected"] = socket_.RejectsJson();
-  j["auth"] = socket_.AuthJson();
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row at " + std::to_string(env_steps_) + " env steps", st);
-  }
-  AddScalars(static_cast<int64_t>(env_steps_),
-             {{"train/mean_return", static_cast<float>(TrainReturn())},
-              {"train/policy_loss", static_cast<float>(interval_.policy_loss / np)},
-              {"train/value_loss", static_cast<float>(interval_.value_loss / np)},
-              {"train/log_std", static_cast<float>(log_std)},
-              {"perf/env_steps_per_second", static_cast<float>(sps)},
-              {"perf/pushes_per_second", static_cast<float>(pps)},
-              {"perf/staleness_mean", static_cast<float>(stale_n > 0 ? stale_sum / stale_n : 0)},
-              {"run/workers", static_cast<float>(learners_.size())}});
-  if (!options_.quiet) {
-    char eval[32] = "       -";
-    if (last_eval_) std::snprintf(eval, sizeof eval, "%8.2f", *last_eval_);
-    const double left =
-        static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
-    std::printf(
-        "steps %11llu / %llu (%5.1f%%) %6.0f/s | pushes %5.0f/s stale %llu dup %llu | "
-        "return %8.2f | eval %s | workers %2zu | wire %6.1f/%6.1f MB/s | %7.1f s, ETA %5.0f s\n",
-        static_cast<unsigned long long>(env_steps_),
-        static_cast<unsigned long long>(config_.total_steps),
-        100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps,
-        pps, static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
-        static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
-        learners_.size(), static_cast<double>(bytes_in) / secs / 1e6,
-        static_cast<double>(bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
-    std::fflush(stdout);
-  }
+  RunReport r;
+  r.Add("row", "progress")
+      .Add("env_steps_total", env_steps_)
+      .Add("elapsed_seconds", elapsed)
+      .Add("version", ps_.version())
+      .Add("mean_return", TrainReturn(), "train/mean_return")
+      .Add("eval_return", nullptr)
+      .Add("episodes", episodes_)
+      .Add("steps_per_second", sps, "perf/env_steps_per_second")
+      .Add("pushes_per_second", pps, "perf/pushes_per_second")
+      .Add("pushes_applied", ps_.count(PushOutcome::kApplied))
+      .Add("pushes_stale", ps_.count(PushOutcome::kDroppedStale))
+      .Add("pushes_duplicate", ps_.count(PushOutcome::kDuplicate))
+      .Add("pushes_invalid", ps_.count(PushOutcome::kInvalid))
+      .Add("staleness_histogram", hist)
+      .Add("staleness_mean", stale_n > 0 ? stale_sum / stale_n : 0.0, "perf/staleness_mean")
+      .Add("lr_scale", LrScale())
+      .Add("policy_loss", interval_.policy_loss / np, "train/policy_loss")
+      .Add("value_loss", interval_.value_loss / np, "train/value_loss")
+      .Add("entropy", interval_.entropy / np)
+      .Add("log_std", log_std, "train/log_std")
+      .Add("workers", learners_.size(), "run/workers")
+      .Add("bytes_in", bytes_in)
+      .Add("bytes_out", bytes_out)
+      .Add("bytes_in_per_second", static_cast<double>(bytes_in) / secs)
+      .Add("bytes_out_per_second", static_cast<double>(bytes_out) / secs)
+      .Add("rejected", socket_.RejectsJson())
+      .Add("auth", socket_.AuthJson());
+  char eval[32] = "       -";
+  if (evals_.last_mean()) std::snprintf(eval, sizeof eval, "%8.2f", *evals_.last_mean());
+  const double left =
+      static_cast<double>(config_.total_steps - std::min(env_steps_, config_.total_steps));
+  char line[320];
+  std::snprintf(
+      line, sizeof line,
+      "steps %11llu / %llu (%5.1f%%) %6.0f/s | pushes %5.0f/s stale %llu dup %llu | "
+      "return %8.2f | eval %s | workers %2zu | wire %6.1f/%6.1f MB/s | %7.1f s, ETA %5.0f s",
+      static_cast<unsigned long long>(env_steps_),
+      static_cast<unsigned long long>(config_.total_steps),
+      100.0 * static_cast<double>(env_steps_) / static_cast<double>(config_.total_steps), sps, pps,
+      static_cast<unsigned long long>(ps_.count(PushOutcome::kDroppedStale)),
+      static_cast<unsigned long long>(ps_.count(PushOutcome::kDuplicate)), TrainReturn(), eval,
+      learners_.size(), static_cast<double>(bytes_in) / secs / 1e6,
+      static_cast<double>(bytes_out) / secs / 1e6, elapsed, sps > 0 ? left / sps : 0.0);
+  Write(static_cast<int64_t>(env_steps_), r, line);
   StartInterval();
 }
 
@@ -688,7 +582,7 @@ wire::A3cCheckpoint Server::MakeCheckpoint() const {
   c.set_best_eval_return(best_eval_);
   c.set_wire_bytes_in(socket_.bytes_in());
   c.set_wire_bytes_out(socket_.bytes_out());
-  c.set_next_eval_steps(next_eval_steps_);
+  c.set_next_eval_steps(evals_.next_steps());
   c.set_next_learner_id(next_learner_id_);
   const auto& hist = ps_.staleness_histogram();
   c.mutable_staleness_histogram()->Assign(hist.begin(), hist.end());
@@ -710,9 +604,9 @@ bool Server::Checkpoint() {
   return true;
 }
 
-void Server::Fail(const std::string& what, const Status& s) {
+void Server::Fail(const Status& s) {
   if (failed()) return;
-  failure_ = what + ": " + s.message();
+  failure_ = s.message();
   spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
@@ -724,17 +618,12 @@ void Server::Poll(int timeout_ms) {
   });
 }
 
-int Server::Run() {
-  // Before Start: once it announces the endpoint, a signal must stop the
-  // run, not kill the process (the announcement's folder flush takes time).
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  if (!Start()) return 1;
+RunOutcome Server::Run() {
+  if (!Start()) return {.exit_code = 1};
   spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
                socket_.run_id(), socket_.endpoint(), options_.run_dir, model_.num_params());
   MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
-  while (!Done() && !g_stop.load() && !failed()) {
+  while (!Done() && !stop_.load() && !failed()) {
     Poll(5);
     Tick();
   }
@@ -743,18 +632,15 @@ int Server::Run() {
     // The run is over: learners leave, then the final evaluation.
     for (const auto& [identity, l] : learners_) SendTo(identity, wire::BYE, wire::Bye{});
     Report();
-    if (last_snapshot_steps_ != env_steps_) {
-      next_eval_steps_ = env_steps_;  // a final evaluation of the final parameters
-      MaybeSnapshotForEvaluation();
-    }
-    FinishEvaluations();
-  } else {
-    FinishEvaluations();
+    evals_.DueAtEnd(env_steps_);  // a final evaluation of the final parameters
+    MaybeSnapshotForEvaluation();
   }
+  evals_.Finish(
+      config_, model_.policy_params(), [this] { return failed(); },
+      [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
   if (!failed() && Checkpoint() && !finished) {
     spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume", env_steps_);
   }
-  g_finished.store(finished && !failed());
   if (failed()) {
     // What was saved before stays: the files are written atomically.
     spdlog::error(
@@ -764,7 +650,7 @@ int Server::Run() {
         socket_.run_id(), env_steps_, failure_, options_.run_dir,
         last_saved_ ? " (" + std::to_string(*last_saved_) + " env steps)" : "");
     socket_.LogAuthSummary();
-    return run::kExitWriteFailed;
+    return {.exit_code = run::kExitWriteFailed};
   }
   spdlog::info(
       "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
@@ -774,16 +660,13 @@ int Server::Run() {
       ps_.count(PushOutcome::kDuplicate), ps_.count(PushOutcome::kInvalid),
       socket_.rejects().Summary());
   socket_.LogAuthSummary();
-  return 0;
+  return {.exit_code = 0, .finished = finished};
 }
 
 }  // namespace
 
-void RequestA3cServerStop() { g_stop.store(true); }
-bool LastA3cRunFinished() { return g_finished.load(); }
-
-int RunA3cServer(const A3cServerOptions& options) {
-  Server s(options);
+RunOutcome RunA3cServer(const A3cServerOptions& options, const std::atomic<bool>& stop) {
+  Server s(options, stop);
   return s.Run();
 }
 

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <future>
@@ -16,40 +15,33 @@
 #include "common/clock.h"
 #include "common/curriculum.h"
 #include "coordinator/es_state.h"
-#include "coordinator/peer_standing.h"
+#include "coordinator/peer_table.h"
+#include "coordinator/run_reporter.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "coordinator/unit_scheduler.h"
 #include "coordinator/verified_units.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/run_files.h"
-#include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
 namespace {
 
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_finished{false};
-void OnSignal(int) { g_stop.store(true); }
-
 using Clock = std::chrono::steady_clock;
 using common::NowMs;
 
-struct WorkerInfo {
-  std::string name;
-  std::string key;  // its CURVE public key (Z85), if any
-  int64_t last_seen_ms = 0;
-  int64_t last_sent_ms = 0;
+struct WorkerInfo : Peer {
   int64_t generation_sent = -1;  // the generation whose data it holds
   int wants = 0;                 // outstanding work requests
-  PeerStanding standing;         // kept when it says HELLO again
 };
 
 class Coordinator {
  public:
-  explicit Coordinator(const CoordinatorOptions& o) : options_(o), state_(o.config) {}
+  Coordinator(const CoordinatorOptions& o, const std::atomic<bool>& stop)
+      : options_(o), stop_(stop), state_(o.config) {}
 
-  int Run();
+  RunOutcome Run();
 
  private:
   bool Start();
@@ -58,9 +50,9 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                      const wire::UnitResult& r);
+                      const wire::UnitResult& r, const CheckedResult& checked);
   // Takes `r` as unit's result: stored, its steps and episodes counted.
-  void Store(const UnitSpec& unit, const wire::UnitResult& r);
+  void Store(const UnitSpec& unit, const CheckedResult& r);
   // Verification (verified_units.h): the coordinator computes a unit itself
   // when two results disagree, or when no other peer could give a second.
   struct RefereeJob {
@@ -77,12 +69,12 @@ class Coordinator {
   void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
   void Miss(const std::string& identity, const char* why);
   void JudgeSlackers();
-  nlohmann::ordered_json PeersJson() const;
   void FinishGeneration();
   bool Checkpoint();
   wire::EsCheckpoint MakeCheckpoint() const;
   // A file write failed: the run stops with it (exit code kExitWriteFailed).
-  void Fail(const std::string& what, const Status& s);
+  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
+  void Fail(const Status& s);  // s names the write
   bool failed() const { return !failure_.empty(); }
   void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
@@ -91,27 +83,14 @@ class Coordinator {
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
   int AliveWorkers() const { return static_cast<int>(workers_.size()); }
-  // Removes a worker that left or is presumed dead, keeping its standing in
-  // case the same connection says HELLO again. Returns the next entry.
-  std::map<std::string, WorkerInfo>::iterator Depart(
-      std::map<std::string, WorkerInfo>::iterator it) {
-    if (departed_.size() >= 100000) departed_.erase(departed_.begin());
-    departed_[it->first] = it->second.standing;
-    return workers_.erase(it);
-  }
-  std::string NameOf(const std::string& identity) const {
-    auto it = workers_.find(identity);
-    return it == workers_.end() ? "(gone)" : it->second.name;
-  }
 
   CoordinatorOptions options_;
+  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
-  std::map<std::string, WorkerInfo> workers_;
-  // Standings of connections that left or were presumed dead: a hoarder cut
-  // off gets nothing back by going silent and saying HELLO again.
-  std::map<std::string, PeerStanding> departed_;
+  // A hoarder cut off gets nothing back by going silent and saying HELLO again.
+  PeerTable<WorkerInfo> workers_;
   // Whether ServeWaiting has anything to do: set by what can free or want
   // work (any message but a heartbeat, a new generation, units taken back),
   // and every 50 ms in any case; with a thousand idle peers connected, the
@@ -128,13 +107,11 @@ class Coordinator {
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
   uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
-  uint64_t misses_ = 0;               // peers' misses (lease ran out, slacked), this session
-  uint64_t cut_off_ = 0;              // misses that left a peer with no room, this session
   uint64_t logged_misses_ = 0;
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
   double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
-  std::optional<run::TensorBoardWriter> tensorboard_;
+  std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
 
@@ -156,29 +133,17 @@ class Coordinator {
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
                          const google::protobuf::MessageLite& body) {
   socket_.Send(identity, kind, body);
-  auto it = workers_.find(identity);
-  if (it != workers_.end()) it->second.last_sent_ms = NowMs();
+  workers_.Sent(identity, NowMs());
 }
 
 bool Coordinator::Start() {
   const auto& c = options_.config;
   if (options_.resume) {
-    auto from = run::FindResumePoint(
-        options_.run_dir, "gen-",
-        [](const run::CheckpointBytes& f) {
-          return run::ParseCheckpoint(f.bytes, f.path).status();
-        },
-        options_.fall_back);
-    if (!from.ok()) {
-      spdlog::error("cannot resume: {}", from.status().message());
-      return false;
-    }
-    if (!from->warning.empty()) spdlog::warn("{}", from->warning);
-    auto ckpt = run::LoadCheckpoint(from->path);
-    if (!ckpt.ok()) {
-      spdlog::error("cannot resume: {}", ckpt.status().message());
-      return false;
-    }
+    std::string from;
+    auto ckpt = LoadResumePoint(
+        options_.run_dir, "gen-", options_.fall_back, run::ParseCheckpoint,
+        [](const std::string& path) { return run::LoadCheckpoint(path); }, &from);
+    if (!ckpt.ok()) return CannotStart(ckpt.status());
     auto config = proto::FromWire(ckpt->config());
     if (!config.ok()) {
       spdlog::error("cannot resume: the checkpoint's {}", config.status().message());
@@ -201,7 +166,7 @@ bool Coordinator::Start() {
       return false;
     }
     spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 from->path);
+                 from);
   } else {
     if (Status s = ValidateEsConfig(c); !s.ok()) {
       spdlog::error("{}", s.message());
@@ -233,24 +198,14 @@ bool Coordinator::Start() {
         options_.config.verify);
     return false;
   }
-  if (Status s = socket_.Bind({options_.bind, options_.curve, options_.insecure,
-                               options_.config.heartbeat_ms, "worker"});
-      !s.ok()) {
-    spdlog::error("{}", s.message());
-    return false;
-  }
-  // Generation 0's state, so a run can always resume.
-  if (!options_.resume && !Checkpoint()) return false;
-  // A new event file per session (also on --resume): TensorBoard merges a folder's files.
-  auto tb = run::TensorBoardWriter::Open(options_.run_dir);
-  if (!tb.ok()) {
-    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  tb.status().message());
-    return false;
-  }
-  tensorboard_.emplace(std::move(*tb));
-  socket_.Announce(options_.run_dir, options_.on_listening);
-  return true;
+  OpenRunOptions open{.bind = {options_.bind, options_.curve, options_.insecure,
+                               options_.config.heartbeat_ms, "worker"},
+                      .run_dir = options_.run_dir,
+                      .quiet = options_.quiet,
+                      .first_checkpoint = {},
+                      .on_listening = options_.on_listening};
+  if (!options_.resume) open.first_checkpoint = [this] { return Checkpoint(); };  // generation 0
+  return OpenRun(open, &socket_, &reporter_);
 }
 
 void Coordinator::StartGeneration() {
@@ -269,16 +224,10 @@ void Coordinator::StartGeneration() {
 
 void Coordinator::Handle(proto::RawMessage& m) {
   wire::Header h;
-  if (Status rej = proto::DecodeHeader(m.header, socket_.limits(), socket_.run_id(), &h);
-      !rej.ok()) {
-    return Reject(proto::RejectOf(rej), m.identity, rej.message());
-  }
-  auto it = workers_.find(m.identity);
+  if (!socket_.DecodeHeader(m, &h)) return;
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
-    if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &hello); !rej.ok()) {
-      return Reject(proto::RejectOf(rej), m.identity, rej.message());
-    }
+    if (!socket_.DecodeBody(m, &hello)) return;
     if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
       return socket_.Reject(
           proto::Reject::kUnexpected, m.identity,
@@ -290,46 +239,40 @@ void Coordinator::Handle(proto::RawMessage& m) {
                             "this coordinator runs ES; start the worker without --algo a3c",
                             /*fatal=*/true);
     }
-    WorkerInfo& w = workers_[m.identity];
-    PeerStanding standing = w.standing;  // saying HELLO again wipes no record,
-    if (auto d = departed_.find(m.identity); d != departed_.end()) {
-      standing = d->second;  // nor does leaving, or being presumed dead, first
-      departed_.erase(d);
-    }
-    w = WorkerInfo{};
-    w.standing = standing;
-    w.key = m.peer_key;
-    w.name = hello.worker_name().substr(0, 128);
-    w.last_seen_ms = NowMs();
+    // Saying HELLO again wipes no record, nor does leaving, or being presumed
+    // dead, first.
+    WorkerInfo& w =
+        workers_.Join(m.identity, hello.worker_name().substr(0, 128), m.peer_key, NowMs()).first;
+    w.generation_sent = -1;
+    w.wants = 0;
     spdlog::info("worker {} joined ({} connected)", w.name, workers_.size());
     wire::Welcome welcome;
     welcome.set_run_id(socket_.run_id());
     proto::ToWire(options_.config, welcome.mutable_config());
     return SendTo(m.identity, wire::WELCOME, welcome);
   }
-  if (it == workers_.end()) {
+  WorkerInfo* w = workers_.Find(m.identity);
+  if (w == nullptr) {
     return Reject(proto::Reject::kUnexpected, m.identity,
                   "message from an unregistered peer; send HELLO first");
   }
-  it->second.last_seen_ms = NowMs();
+  workers_.Seen(*w, NowMs());
   if (h.kind() != wire::HEARTBEAT) serve_ = true;  // anything else may free or want work
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
     case wire::WORK_REQUEST:
-      if (it->second.wants < 1024) ++it->second.wants;
+      if (w->wants < 1024) ++w->wants;
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
-      if (Status rej = proto::DecodeBody(m.body, socket_.limits(), &r); !rej.ok()) {
-        return Reject(proto::RejectOf(rej), m.identity, rej.message());
-      }
+      if (!socket_.DecodeBody(m, &r)) return;
       return HandleResult(m.identity, r);
     }
     case wire::BYE:
       scheduler_.ReleaseWorker(m.identity);
-      spdlog::info("worker {} left", it->second.name);
-      Depart(it);
+      spdlog::info("worker {} left", w->name);
+      workers_.Depart(m.identity);
       return;
     default:
       return Reject(proto::Reject::kUnexpected, m.identity,
@@ -337,67 +280,68 @@ void Coordinator::Handle(proto::RawMessage& m) {
   }
 }
 
+// A result is looked up in the scheduler once (Check), checked and converted
+// by the state once (CheckResult), then applied: stored, or handed to
+// verification.
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
-  WorkerInfo& w = workers_[identity];
+  WorkerInfo& w = *workers_.Find(identity);
   if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
     ++late_backup_results_;  // the slower copy of a backed-up unit: expected
     w.standing.Alive();
     return;
   }
-  if (r.generation() != scheduler_.generation()) {
-    return Reject(proto::Reject::kStale, identity,
-                  "result for generation " + std::to_string(r.generation()) + ", now at " +
-                      std::to_string(scheduler_.generation()));
-  }
-  if (r.unit_id() >= scheduler_.num_units()) {
-    return Reject(proto::Reject::kInvalid, identity,
-                  "unit id " + std::to_string(r.unit_id()) + " does not exist");
-  }
-  if (scheduler_.Check(r.generation(), r.unit_id(), identity) == Completion::kNotHolder) {
-    return Reject(proto::Reject::kNotLeased, identity,
-                  "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
-                      ", which was not given it");
+  const Completion found = scheduler_.Check(r.generation(), r.unit_id(), identity);
+  switch (found) {
+    case Completion::kStale:
+      return Reject(proto::Reject::kStale, identity,
+                    "result for generation " + std::to_string(r.generation()) + ", now at " +
+                        std::to_string(scheduler_.generation()));
+    case Completion::kUnknownUnit:
+      return Reject(proto::Reject::kInvalid, identity,
+                    "unit id " + std::to_string(r.unit_id()) + " does not exist");
+    case Completion::kNotHolder:
+      return Reject(proto::Reject::kNotLeased, identity,
+                    "result for unit " + std::to_string(r.unit_id()) + " from " + w.name +
+                        ", which was not given it");
+    case Completion::kAccepted:
+    case Completion::kDuplicate:
+    case Completion::kBackupDuplicate:
+      break;
   }
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
-  if (Status err = state_.ValidateResult(unit, r); !err.ok())
-    return Reject(proto::Reject::kInvalid, identity, err.message());
-  if (verify_.verified(unit.id) &&
-      scheduler_.Check(r.generation(), unit.id, identity) == Completion::kAccepted) {
-    return HandleVerified(identity, w, unit, r);
+  auto checked = state_.CheckResult(unit, r);
+  if (!checked.ok()) return Reject(proto::Reject::kInvalid, identity, checked.status().message());
+  if (verify_.verified(unit.id) && found == Completion::kAccepted) {
+    return HandleVerified(identity, w, unit, r, *checked);
   }
-  switch (scheduler_.Complete(r.generation(), r.unit_id(), identity)) {
+  scheduler_.Apply(unit.id, identity, found);
+  switch (found) {
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
       ++late_backup_results_;
       w.standing.Alive();
       return;
-    case Completion::kDuplicate:
+    default:  // kDuplicate
       w.standing.Alive();
       return Reject(proto::Reject::kDuplicate, identity,
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
-    case Completion::kStale:
-    case Completion::kUnknownUnit:
-    case Completion::kNotHolder:
-      return Reject(proto::Reject::kInvalid, identity, "unit not in this generation");
   }
   w.standing.Accepted();
   taken_from_[unit.id] = identity;
-  Store(unit, r);
+  Store(unit, *checked);
 }
 
-void Coordinator::Store(const UnitSpec& unit, const wire::UnitResult& r) {
+void Coordinator::Store(const UnitSpec& unit, const CheckedResult& r) {
   state_.StoreResult(unit, r);
-  uint64_t steps = 0;
-  for (const auto& o : r.outcomes()) steps += o.steps();
-  env_steps_ += steps;
-  episodes_ += static_cast<uint64_t>(r.outcomes_size());
-  counted_[unit.id] = {steps, static_cast<uint64_t>(r.outcomes_size())};
+  env_steps_ += r.total_steps;
+  episodes_ += r.episodes();
+  counted_[unit.id] = {r.total_steps, r.episodes()};
 }
 
 // A result for a verified unit, open, from a worker that was given it.
 void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                                 const wire::UnitResult& r) {
+                                 const wire::UnitResult& r, const CheckedResult& checked) {
   const uint64_t id = unit.id;
   switch (verify_.Add(id, identity, r)) {
     case VerifiedUnits::Vote::kSameWorker:
@@ -415,11 +359,10 @@ void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, con
     case VerifiedUnits::Vote::kAgree: {
       scheduler_.Returned(id, identity);
       verify_.Settle(id);
-      auto first = workers_.find(*verify_.first_worker(id));
-      if (first != workers_.end()) first->second.standing.Accepted();
+      if (WorkerInfo* first = workers_.Find(*verify_.first_worker(id))) first->standing.Accepted();
       w.standing.Accepted();
       scheduler_.Complete(r.generation(), id);
-      return Store(unit, r);
+      return Store(unit, checked);
     }
     case VerifiedUnits::Vote::kDisagree: {
       ++mismatches_;
@@ -427,7 +370,7 @@ void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, con
       scheduler_.Hold(id);
       verify_.Settle(id);
       spdlog::warn("unit {} of generation {}: the results of {} and {} differ; computing it here",
-                   id, r.generation(), NameOf(*verify_.first_worker(id)), w.name);
+                   id, r.generation(), workers_.NameOf(*verify_.first_worker(id)), w.name);
       return QueueReferee(
           RefereeJob{id, {{*verify_.first_worker(id), *verify_.first(id)}, {identity, r}}});
     }
@@ -470,11 +413,17 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
       Liar(identity, job.unit);
       continue;
     }
-    auto it = workers_.find(identity);
-    if (it != workers_.end()) it->second.standing.Accepted();
+    if (WorkerInfo* w = workers_.Find(identity)) w->standing.Accepted();
   }
-  if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
-    Store(scheduler_.unit(job.unit), truth);
+  const UnitSpec& unit = scheduler_.unit(job.unit);
+  auto checked = state_.CheckResult(unit, truth);
+  if (!checked.ok()) {  // the coordinator's own evaluator: a bug, not a peer's doing
+    spdlog::error(
+        "unit {} as computed here fails its checks ({}): the generation cannot finish; stop the "
+        "run and report this as a bug",
+        job.unit, checked.status().message());
+  } else if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
+    Store(unit, *checked);
   }
   serve_ = true;  // a liar's units may be open again
 }
@@ -483,17 +432,12 @@ void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
 // dropped (their units are done again), it gets no more work, and its CURVE
 // key, if any, is refused from now on.
 void Coordinator::Liar(const std::string& identity, uint64_t unit) {
-  auto it = workers_.find(identity);
   std::string name = "(gone)", key;
-  if (it != workers_.end()) {
-    if (it->second.standing.banned()) return;  // caught already
-    it->second.standing.Ban();
-    name = it->second.name;
-    key = it->second.key;
-  } else if (auto d = departed_.find(identity); d != departed_.end()) {
-    if (d->second.banned()) return;
-    d->second.Ban();  // if it comes back on the same connection
+  if (const WorkerInfo* w = workers_.Find(identity)) {
+    name = w->name;
+    key = w->key;
   }
+  if (!workers_.Ban(identity)) return;  // caught already
   ++liars_;
   if (!key.empty()) banned_keys_.insert(key);
   scheduler_.Disown(identity);
@@ -521,8 +465,7 @@ void Coordinator::Liar(const std::string& identity, uint64_t unit) {
 // been connected for a heartbeat): the coordinator gives the second.
 void Coordinator::RefereeUnansweredVerifications() {
   const std::vector<uint64_t> waiting = verify_.Waiting();
-  int with_room = 0;
-  for (const auto& [identity, w] : workers_) with_room += w.standing.room() > 0;
+  const int with_room = workers_.WithRoom();
   const int64_t now = NowMs();
   if (with_room > 1) {
     alone_since_ms_ = -1;
@@ -532,8 +475,8 @@ void Coordinator::RefereeUnansweredVerifications() {
   if (now - alone_since_ms_ < options_.config.heartbeat_ms) return;
   for (uint64_t id : waiting) {
     const std::string first = *verify_.first_worker(id);
-    auto it = workers_.find(first);
-    if (with_room == 1 && (it == workers_.end() || it->second.standing.room() == 0)) continue;
+    const WorkerInfo* w = workers_.Find(first);
+    if (with_room == 1 && (w == nullptr || w->standing.room() == 0)) continue;
     scheduler_.Hold(id);
     verify_.Settle(id);
     QueueReferee(RefereeJob{id, {{first, *verify_.first(id)}}});
@@ -542,24 +485,16 @@ void Coordinator::RefereeUnansweredVerifications() {
 
 // A peer held work and did not answer: it is given less, then nothing.
 void Coordinator::Miss(const std::string& identity, const char* why) {
-  auto it = workers_.find(identity);
-  if (it == workers_.end()) {  // gone meanwhile: the record it would come back to
-    if (auto d = departed_.find(identity); d != departed_.end()) {
-      ++misses_;
-      if (d->second.Miss()) ++cut_off_;
-    }
-    return;
-  }
-  WorkerInfo& w = it->second;
-  ++misses_;
-  const bool cut = w.standing.Miss();
-  if (cut) ++cut_off_;
+  bool cut = false;
+  WorkerInfo* p = workers_.Miss(identity, &cut);
+  if (p == nullptr) return;  // gone meanwhile: counted on the record it would come back to
+  const WorkerInfo& w = *p;
   // The first few, then every 100th: a thousand hoarders must not flood the log.
   if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
     spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
                  w.key, why,
                  cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
-                 misses_);
+                 workers_.departed().misses());
   }
 }
 
@@ -569,38 +504,18 @@ void Coordinator::JudgeSlackers() {
   }
 }
 
-nlohmann::ordered_json Coordinator::PeersJson() const {
-  int trusted = 0, probation = 0, no_room = 0, banned = 0;
-  for (const auto& [identity, w] : workers_) {
-    if (w.standing.banned()) {
-      ++banned;
-    } else if (w.standing.room() == 0) {
-      ++no_room;
-    } else if (w.standing.trusted()) {
-      ++trusted;
-    } else {
-      ++probation;
-    }
-  }
-  return {{"trusted", trusted}, {"probation", probation}, {"no_room", no_room},
-          {"banned", banned},   {"misses", misses_},      {"cut_off", cut_off_}};
-}
-
 void Coordinator::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
-  for (auto it = workers_.begin(); it != workers_.end();) {
-    if (now - it->second.last_seen_ms > 3 * hb) {
-      const int n = scheduler_.ReleaseWorker(it->first);
-      spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned",
-                   it->second.name, now - it->second.last_seen_ms, n);
-      it = Depart(it);
-      serve_ = true;
-      continue;
-    }
-    if (now - it->second.last_sent_ms >= hb) SendTo(it->first, wire::HEARTBEAT, wire::Heartbeat{});
-    ++it;
-  }
+  workers_.Tick(
+      now, hb,
+      [&](const std::string& identity, const WorkerInfo& w, int64_t silent_ms) {
+        const int n = scheduler_.ReleaseWorker(identity);
+        spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned", w.name,
+                     silent_ms, n);
+        serve_ = true;
+      },
+      [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
   std::vector<std::string> expired;
   if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
     serve_ = true;
@@ -622,8 +537,7 @@ void Coordinator::ServeWaiting() {
   if (!serve_ && now - served_ms_ < 50) return;
   serve_ = false;
   served_ms_ = now;
-  bool any_trusted = false;
-  for (const auto& [identity, w] : workers_) any_trusted = any_trusted || w.standing.trusted();
+  const bool any_trusted = workers_.AnyTrusted();
   for (const bool trusted : {true, false}) {
     const Standing standing = trusted       ? Standing::kTrusted
                               : any_trusted ? Standing::kProbation
@@ -687,9 +601,9 @@ bool Coordinator::Checkpoint() {
   return true;
 }
 
-void Coordinator::Fail(const std::string& what, const Status& s) {
+void Coordinator::Fail(const Status& s) {
   if (failed()) return;
-  failure_ = what + ": " + s.message();
+  failure_ = s.message();
   spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
@@ -723,73 +637,55 @@ void Coordinator::FinishGeneration() {
   const uint64_t bytes_out = socket_.bytes_out() - generation_bytes_out0_;
   if (new_best) best_eval_ = *s.eval_return;
 
-  nlohmann::ordered_json j;
-  j["generation"] = s.generation;
-  j["mean_return"] = s.mean_return;
-  j["max_return"] = s.max_return;
-  j["min_return"] = s.min_return;
-  j["eval_return"] = s.eval_return ? nlohmann::json(*s.eval_return) : nlohmann::json(nullptr);
-  j["eval_std"] = s.eval_std ? nlohmann::json(*s.eval_std) : nlohmann::json(nullptr);
-  j["train_steps"] = s.train_steps;
-  j["eval_steps"] = s.eval_steps;
-  j["env_steps_total"] = env_steps_;
-  j["steps_per_second"] = sps;
-  j["episode_step_cap"] = s.episode_step_cap;
+  RunReport r;
+  r.Add("generation", s.generation)
+      .Add("mean_return", s.mean_return, "train/mean_return")
+      .Add("max_return", s.max_return, "train/max_return")
+      .Add("min_return", s.min_return, "train/min_return")
+      .Add("eval_return", s.eval_return, "eval/return")
+      .Add("eval_std", s.eval_std ? nlohmann::ordered_json(*s.eval_std) : nullptr)
+      .Add("train_steps", s.train_steps)
+      .Add("eval_steps", s.eval_steps)
+      .Add("env_steps_total", env_steps_, "run/env_steps_total")
+      .Add("steps_per_second", sps, "perf/env_steps_per_second")
+      .Add("episode_step_cap", s.episode_step_cap);
   if (options_.config.hardcore) {
     // The terrain the workers ran this generation's training episodes on.
-    j["train_difficulty"] = common::EsTrainingTerrain(options_.config, s.generation).difficulty;
+    r.Add("train_difficulty", common::EsTrainingTerrain(options_.config, s.generation).difficulty);
   }
-  j["workers"] = AliveWorkers();
-  j["units_reassigned"] = scheduler_.reassigned();
-  j["units_backed_up"] = scheduler_.backups();
-  j["late_backup_results"] = late_backup_results_;
-  j["bytes_in"] = bytes_in;
-  j["bytes_out"] = bytes_out;
-  j["generation_seconds"] = gen_seconds;
-  j["coordinator_busy_seconds"] = busy_seconds_;
-  j["elapsed_seconds"] = elapsed;
-  j["rejected"] = socket_.RejectsJson();
-  j["auth"] = socket_.AuthJson();
-  j["peers"] = PeersJson();
-  j["verify"] = {{"share", options_.config.verify},
-                 {"units", verified_this_generation_},
-                 {"mismatches", mismatches_},
-                 {"liars", liars_},
-                 {"computed_here", refereed_}};
-  if (Status st = run::AppendMetricsLine(options_.run_dir, j.dump()); !st.ok()) {
-    Fail("metrics row of generation " + std::to_string(s.generation), st);
-  }
-  if (tensorboard_ && !failed()) {
-    std::vector<std::pair<std::string, float>> v = {
-        {"train/mean_return", static_cast<float>(s.mean_return)},
-        {"train/max_return", static_cast<float>(s.max_return)},
-        {"train/min_return", static_cast<float>(s.min_return)}};
-    if (s.eval_return) v.emplace_back("eval/return", static_cast<float>(*s.eval_return));
-    v.emplace_back("perf/env_steps_per_second", static_cast<float>(sps));
-    v.emplace_back("perf/bytes_in_per_second",
-                   static_cast<float>(static_cast<double>(bytes_in) / gen_seconds));
-    v.emplace_back("perf/bytes_out_per_second",
-                   static_cast<float>(static_cast<double>(bytes_out) / gen_seconds));
-    v.emplace_back("perf/generation_seconds", static_cast<float>(gen_seconds));
-    v.emplace_back("run/env_steps_total", static_cast<float>(env_steps_));
-    v.emplace_back("run/workers", static_cast<float>(AliveWorkers()));
-    const double wall =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    Status st = tensorboard_->AddScalars(static_cast<int64_t>(s.generation), wall, v);
-    if (st.ok()) st = tensorboard_->Flush();
-    if (!st.ok()) Fail("TensorBoard event of generation " + std::to_string(s.generation), st);
-  }
-  if (!options_.quiet) {
-    char eval[48] = "";
-    if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
-    std::printf(
-        "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
-        "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s\n",
-        static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return, s.min_return,
-        s.eval_return ? eval : "              ", static_cast<unsigned long long>(env_steps_), sps,
-        AliveWorkers(), static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3,
-        elapsed);
-    std::fflush(stdout);
+  r.Add("workers", AliveWorkers(), "run/workers")
+      .Add("units_reassigned", scheduler_.reassigned())
+      .Add("units_backed_up", scheduler_.backups())
+      .Add("late_backup_results", late_backup_results_)
+      .Add("bytes_in", bytes_in)
+      .Add("bytes_out", bytes_out)
+      .Add("generation_seconds", gen_seconds, "perf/generation_seconds")
+      .Add("coordinator_busy_seconds", busy_seconds_)
+      .Add("elapsed_seconds", elapsed)
+      .Add("rejected", socket_.RejectsJson())
+      .Add("auth", socket_.AuthJson())
+      .Add("peers", workers_.Json())
+      .Add("verify", {{"share", options_.config.verify},
+                      {"units", verified_this_generation_},
+                      {"mismatches", mismatches_},
+                      {"liars", liars_},
+                      {"computed_here", refereed_}})
+      .Board("perf/bytes_in_per_second", static_cast<double>(bytes_in) / gen_seconds)
+      .Board("perf/bytes_out_per_second", static_cast<double>(bytes_out) / gen_seconds);
+  char eval[48] = "";
+  if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
+                "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s",
+                static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
+                s.min_return, s.eval_return ? eval : "              ",
+                static_cast<unsigned long long>(env_steps_), sps, AliveWorkers(),
+                static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3, elapsed);
+  if (Status st = reporter_->Write(static_cast<int64_t>(s.generation), r,
+                                   "of generation " + std::to_string(s.generation), line);
+      !st.ok()) {
+    Fail(st);
   }
   if (!failed() &&
       (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
@@ -809,25 +705,20 @@ void Coordinator::Poll(int timeout_ms) {
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-int Coordinator::Run() {
-  // Before Start: once it announces the endpoint, a signal must stop the
-  // run, not kill the process (the announcement's folder flush takes time).
-  g_stop.store(false);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  if (!Start()) return 1;
+RunOutcome Coordinator::Run() {
+  if (!Start()) return {.exit_code = 1};
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
-  while (!state_.finished() && !g_stop.load() && !failed()) {
+  while (!state_.finished() && !stop_.load() && !failed()) {
     StartGeneration();
-    while (!scheduler_.done() && !g_stop.load()) {
+    while (!scheduler_.done() && !stop_.load()) {
       Poll(5);
       Tick();
       ServeWaiting();
     }
     if (scheduler_.done()) FinishGeneration();
   }
-  if (g_stop.load() && !failed() && Checkpoint()) {
+  if (stop_.load() && !failed() && Checkpoint()) {
     spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",
                  state_.generation());
   }
@@ -840,10 +731,9 @@ int Coordinator::Run() {
         socket_.run_id(), state_.generation(), failure_, options_.run_dir,
         last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
     socket_.LogAuthSummary();
-    return run::kExitWriteFailed;
+    return {.exit_code = run::kExitWriteFailed};
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
-  g_finished.store(state_.finished());
   if (state_.finished()) {
     for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
   }
@@ -851,16 +741,13 @@ int Coordinator::Run() {
                state_.finished() ? "finished" : "stopped", state_.generation(),
                socket_.rejects().Summary());
   socket_.LogAuthSummary();
-  return 0;
+  return {.exit_code = 0, .finished = state_.finished()};
 }
 
 }  // namespace
 
-void RequestCoordinatorStop() { g_stop.store(true); }
-bool LastRunFinished() { return g_finished.load(); }
-
-int RunEsCoordinator(const CoordinatorOptions& options) {
-  Coordinator c(options);
+RunOutcome RunEsCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop) {
+  Coordinator c(options, stop);
   return c.Run();
 }
 

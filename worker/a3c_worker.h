@@ -8,6 +8,8 @@
 // host name is resolved again) and registers again, keeping its walkers.
 #pragma once
 
+#include <atomic>
+
 #include "worker/connection_options.h"
 
 namespace strider::worker {
@@ -17,9 +19,9 @@ struct A3cWorkerOptions {
   int learners = 1;              // learner threads, one connection each
 };
 
-// Runs until the server says BYE (the run is over), a signal stops it, the
-// server refuses it for good, or give_up_after_ms passes without a server.
-// Returns the exit code.
-int RunA3cWorker(const A3cWorkerOptions& options);
+// Runs until the server says BYE (the run is over), `stop` is set (app/ sets
+// it on SIGINT and SIGTERM), the server refuses it for good, or
+// give_up_after_ms passes without a server. Returns the exit code.
+int RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker

@@ -8,6 +8,8 @@
 // name) and registers again.
 #pragma once
 
+#include <atomic>
+
 #include "worker/connection_options.h"
 
 namespace strider::worker {
@@ -17,8 +19,9 @@ struct WorkerOptions {
   int threads = 1;               // evaluation threads
 };
 
-// Runs until the coordinator says BYE (the run is over), a signal stops it,
-// or give_up_after_ms passes without a coordinator. Returns the exit code.
-int RunEsWorker(const WorkerOptions& options);
+// Runs until the coordinator says BYE (the run is over), `stop` is set (app/
+// sets it on SIGINT and SIGTERM; the worker says BYE), or give_up_after_ms
+// passes without a coordinator. Returns the exit code.
+int RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker
