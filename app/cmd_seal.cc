@@ -39,8 +39,7 @@ int SealOne(const std::string& path) {
     auto c = run::ParseCheckpoint(file->bytes, file->path);
     if (!c.ok()) return fail(c.status().message());
   }
-  const Status s =
-      run::WriteFileAtomically(file->path, run::SealCheckpoint(file->bytes));
+  const Status s = run::WriteFileAtomically(file->path, run::SealCheckpoint(file->bytes));
   if (!s.ok()) return fail(s.message() + " (the file is unchanged)");
   std::printf("%s: sealed (%s checkpoint, %zu bytes of message, CRC32C added)\n",
               file->path.c_str(), *kind == run::CheckpointKind::kA3c ? "A3C" : "ES",

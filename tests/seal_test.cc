@@ -30,9 +30,8 @@ std::string Strider(const std::vector<std::string>& args, const std::string& log
 std::string Bare(const std::string& path) {
   const std::string bytes = ReadFile(path);
   const std::string magic(strider::run::kCheckpointMagic, 8);
-  return bytes.compare(0, 8, magic) == 0
-             ? bytes.substr(strider::run::kCheckpointHeaderBytes)
-             : bytes;
+  return bytes.compare(0, 8, magic) == 0 ? bytes.substr(strider::run::kCheckpointHeaderBytes)
+                                         : bytes;
 }
 
 void Write(const std::string& path, const std::string& bytes) {

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "run/config_file.h"
 #include "common/es_config.h"
 #include "common/es_seeds.h"
-#include "run/run_files.h"
 #include "proto/convert.h"
+#include "run/config_file.h"
+#include "run/run_files.h"
 #include "worker/episode_runner.h"
 
 namespace strider::worker {
