@@ -3,11 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <deque>
-#include <future>
-#include <map>
 #include <optional>
-#include <set>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +11,7 @@
 #include "common/clock.h"
 #include "common/curriculum.h"
 #include "coordinator/es_state.h"
+#include "coordinator/es_verifier.h"
 #include "coordinator/peer_table.h"
 #include "coordinator/run_reporter.h"
 #include "coordinator/run_start.h"
@@ -31,15 +28,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using common::NowMs;
 
-struct WorkerInfo : Peer {
-  int64_t generation_sent = -1;  // the generation whose data it holds
-  int wants = 0;                 // outstanding work requests
-};
-
 class Coordinator {
  public:
   Coordinator(const CoordinatorOptions& o, const std::atomic<bool>& stop)
-      : options_(o), stop_(stop), state_(o.config) {}
+      : options_(o),
+        stop_(stop),
+        state_(o.config),
+        verifier_({options_, scheduler_, state_, socket_, workers_, totals_}) {}
 
   RunOutcome Run();
 
@@ -49,24 +44,9 @@ class Coordinator {
   void Poll(int timeout_ms);
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
-  void HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                      const wire::UnitResult& r, const CheckedResult& checked);
-  // Takes `r` as unit's result: stored, its steps and episodes counted.
-  void Store(const UnitSpec& unit, const CheckedResult& r);
-  // Verification (verified_units.h): the coordinator computes a unit itself
-  // when two results disagree, or when no other peer could give a second.
-  struct RefereeJob {
-    uint64_t unit = 0;
-    std::vector<std::pair<std::string, wire::UnitResult>> votes;  // worker, its result
-  };
-  void QueueReferee(RefereeJob job);
-  void PollReferee();
-  void Settle(const RefereeJob& job, const wire::UnitResult& truth);
-  void Liar(const std::string& identity, uint64_t unit);
-  void RefereeUnansweredVerifications();
   void Tick();
   void ServeWaiting();
-  void SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit);
+  void SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit);
   void Miss(const std::string& identity, const char* why);
   void JudgeSlackers();
   void FinishGeneration();
@@ -90,7 +70,7 @@ class Coordinator {
   UnitScheduler scheduler_;
   ServerSocket socket_;
   // A hoarder cut off gets nothing back by going silent and saying HELLO again.
-  PeerTable<WorkerInfo> workers_;
+  PeerTable<EsWorker> workers_;
   // Whether ServeWaiting has anything to do: set by what can free or want
   // work (any message but a heartbeat, a new generation, units taken back),
   // and every 50 ms in any case; with a thousand idle peers connected, the
@@ -98,15 +78,13 @@ class Coordinator {
   bool serve_ = true;
   int64_t served_ms_ = 0;
 
-  // Counters (checkpointed).
-  uint64_t env_steps_ = 0, episodes_ = 0;
+  EsTotals totals_;            // steps and episodes (checkpointed), late results
   double elapsed_before_ = 0;  // seconds from earlier sessions of this run
   double best_eval_ = -1e300;
 
   Clock::time_point started_ = Clock::now();
   Clock::time_point generation_started_ = Clock::now();
   uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
-  uint64_t late_backup_results_ = 0;  // slower copies of backed-up units, dropped as expected
   uint64_t logged_misses_ = 0;
   std::vector<float> evaluated_params_;    // of the generation being evaluated,
   common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
@@ -114,20 +92,7 @@ class Coordinator {
   std::optional<RunReporter> reporter_;
   std::string failure_;                 // the write that failed and stopped the run; empty: none
   std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
-
-  // Verification and liars (this session).
-  VerifiedUnits verify_;
-  size_t verified_this_generation_ = 0;
-  std::deque<RefereeJob> referee_queue_;
-  std::optional<RefereeJob> refereeing_;
-  std::future<wire::UnitResult> referee_future_;
-  // This generation: units taken from one unverified result, and their worker
-  // (dropped if it turns out a liar); the steps and episodes each unit counted.
-  std::map<uint64_t, std::string> taken_from_;
-  std::map<uint64_t, std::pair<uint64_t, uint64_t>> counted_;
-  std::set<std::string> banned_keys_;  // CURVE keys of liars: refused at HELLO
-  uint64_t mismatches_ = 0, liars_ = 0, refereed_ = 0;
-  int64_t alone_since_ms_ = -1;  // since when at most one peer with room is connected
+  EsVerifier verifier_;                 // verified units, the referee, liars
 };
 
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
@@ -156,8 +121,8 @@ bool Coordinator::Start() {
       return false;
     }
     socket_.set_run_id(ckpt->run_id());
-    env_steps_ = ckpt->env_steps();
-    episodes_ = ckpt->episodes();
+    totals_.env_steps = ckpt->env_steps();
+    totals_.episodes = ckpt->episodes();
     elapsed_before_ = ckpt->elapsed_seconds();
     best_eval_ = ckpt->best_eval_return();
     socket_.RestoreTraffic(ckpt->wire_bytes_in(), ckpt->wire_bytes_out());
@@ -210,11 +175,7 @@ bool Coordinator::Start() {
 
 void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
-  const auto verified = verify_.StartGeneration(scheduler_.num_units(), options_.config.verify);
-  for (uint64_t id : verified) scheduler_.RequireTwoResults(id);
-  verified_this_generation_ = verified.size();
-  taken_from_.clear();
-  counted_.clear();
+  verifier_.StartGeneration();
   serve_ = true;
   generation_started_ = Clock::now();
   generation_bytes_in0_ = socket_.bytes_in();
@@ -228,7 +189,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
   if (h.kind() == wire::HELLO) {
     wire::Hello hello;
     if (!socket_.DecodeBody(m, &hello)) return;
-    if (!m.peer_key.empty() && banned_keys_.count(m.peer_key) > 0) {
+    if (!m.peer_key.empty() && verifier_.Banned(m.peer_key)) {
       return socket_.Reject(
           proto::Reject::kUnexpected, m.identity,
           "key " + m.peer_key + " returned false results in this run and gets no more work",
@@ -241,7 +202,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
     }
     // Saying HELLO again wipes no record, nor does leaving, or being presumed
     // dead, first.
-    WorkerInfo& w =
+    EsWorker& w =
         workers_.Join(m.identity, hello.worker_name().substr(0, 128), m.peer_key, NowMs()).first;
     w.generation_sent = -1;
     w.wants = 0;
@@ -251,7 +212,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
     proto::ToWire(options_.config, welcome.mutable_config());
     return SendTo(m.identity, wire::WELCOME, welcome);
   }
-  WorkerInfo* w = workers_.Find(m.identity);
+  EsWorker* w = workers_.Find(m.identity);
   if (w == nullptr) {
     return Reject(proto::Reject::kUnexpected, m.identity,
                   "message from an unregistered peer; send HELLO first");
@@ -284,9 +245,9 @@ void Coordinator::Handle(proto::RawMessage& m) {
 // by the state once (CheckResult), then applied: stored, or handed to
 // verification.
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
-  WorkerInfo& w = *workers_.Find(identity);
+  EsWorker& w = *workers_.Find(identity);
   if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
-    ++late_backup_results_;  // the slower copy of a backed-up unit: expected
+    ++totals_.late_backup_results;  // the slower copy of a backed-up unit: expected
     w.standing.Alive();
     return;
   }
@@ -311,15 +272,15 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
   const UnitSpec& unit = scheduler_.unit(r.unit_id());
   auto checked = state_.CheckResult(unit, r);
   if (!checked.ok()) return Reject(proto::Reject::kInvalid, identity, checked.status().message());
-  if (verify_.verified(unit.id) && found == Completion::kAccepted) {
-    return HandleVerified(identity, w, unit, r, *checked);
+  if (verifier_.verified(unit.id) && found == Completion::kAccepted) {
+    return verifier_.Handle(identity, w, unit, r, *checked);
   }
   scheduler_.Apply(unit.id, identity, found);
   switch (found) {
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
-      ++late_backup_results_;
+      ++totals_.late_backup_results;
       w.standing.Alive();
       return;
     default:  // kDuplicate
@@ -328,167 +289,15 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
                     "unit " + std::to_string(r.unit_id()) + " is already complete");
   }
   w.standing.Accepted();
-  taken_from_[unit.id] = identity;
-  Store(unit, *checked);
-}
-
-void Coordinator::Store(const UnitSpec& unit, const CheckedResult& r) {
-  state_.StoreResult(unit, r);
-  env_steps_ += r.total_steps;
-  episodes_ += r.episodes();
-  counted_[unit.id] = {r.total_steps, r.episodes()};
-}
-
-// A result for a verified unit, open, from a worker that was given it.
-void Coordinator::HandleVerified(const std::string& identity, WorkerInfo& w, const UnitSpec& unit,
-                                 const wire::UnitResult& r, const CheckedResult& checked) {
-  const uint64_t id = unit.id;
-  switch (verify_.Add(id, identity, r)) {
-    case VerifiedUnits::Vote::kSameWorker:
-      return Reject(proto::Reject::kDuplicate, identity,
-                    "unit " + std::to_string(id) + " again from " + w.name);
-    case VerifiedUnits::Vote::kSettled:  // under a third computation: this one is not needed
-      scheduler_.Returned(id, identity);
-      ++late_backup_results_;
-      w.standing.Alive();
-      return;
-    case VerifiedUnits::Vote::kFirst:
-      scheduler_.Returned(id, identity);
-      w.standing.Alive();
-      return;
-    case VerifiedUnits::Vote::kAgree: {
-      scheduler_.Returned(id, identity);
-      verify_.Settle(id);
-      if (WorkerInfo* first = workers_.Find(*verify_.first_worker(id))) first->standing.Accepted();
-      w.standing.Accepted();
-      scheduler_.Complete(r.generation(), id);
-      return Store(unit, checked);
-    }
-    case VerifiedUnits::Vote::kDisagree: {
-      ++mismatches_;
-      scheduler_.Returned(id, identity);
-      scheduler_.Hold(id);
-      verify_.Settle(id);
-      spdlog::warn("unit {} of generation {}: the results of {} and {} differ; computing it here",
-                   id, r.generation(), workers_.NameOf(*verify_.first_worker(id)), w.name);
-      return QueueReferee(
-          RefereeJob{id, {{*verify_.first_worker(id), *verify_.first(id)}, {identity, r}}});
-    }
-  }
-}
-
-void Coordinator::QueueReferee(RefereeJob job) {
-  ++refereed_;
-  referee_queue_.push_back(std::move(job));
-  PollReferee();
-}
-
-// One computation at a time, in a thread of its own, while the loop goes on.
-void Coordinator::PollReferee() {
-  if (refereeing_ && referee_future_.valid() &&
-      referee_future_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-    const wire::UnitResult truth = referee_future_.get();
-    const RefereeJob job = std::move(*refereeing_);
-    refereeing_.reset();
-    Settle(job, truth);
-  }
-  if (refereeing_ || referee_queue_.empty()) return;
-  refereeing_ = std::move(referee_queue_.front());
-  referee_queue_.pop_front();
-  const UnitSpec& unit = scheduler_.unit(refereeing_->unit);
-  wire::WorkUnit work;
-  work.set_generation(scheduler_.generation());
-  work.set_unit_id(unit.id);
-  work.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
-  work.mutable_items()->Assign(unit.items.begin(), unit.items.end());
-  state_.FillGenerationData(work.mutable_data());
-  referee_future_ =
-      std::async(std::launch::async, options_.referee, options_.config, std::move(work));
-}
-
-// The coordinator's own result is the truth: each vote that differs is a lie.
-void Coordinator::Settle(const RefereeJob& job, const wire::UnitResult& truth) {
-  for (const auto& [identity, result] : job.votes) {
-    if (!SameResult(result, truth)) {
-      Liar(identity, job.unit);
-      continue;
-    }
-    if (WorkerInfo* w = workers_.Find(identity)) w->standing.Accepted();
-  }
-  const UnitSpec& unit = scheduler_.unit(job.unit);
-  auto checked = state_.CheckResult(unit, truth);
-  if (!checked.ok()) {  // the coordinator's own evaluator: a bug, not a peer's doing
-    spdlog::error(
-        "unit {} as computed here fails its checks ({}): the generation cannot finish; stop the "
-        "run and report this as a bug",
-        job.unit, checked.status().message());
-  } else if (scheduler_.Complete(scheduler_.generation(), job.unit) == Completion::kAccepted) {
-    Store(unit, *checked);
-  }
-  serve_ = true;  // a liar's units may be open again
-}
-
-// A worker returned a false result: its results of this generation are
-// dropped (their units are done again), it gets no more work, and its CURVE
-// key, if any, is refused from now on.
-void Coordinator::Liar(const std::string& identity, uint64_t unit) {
-  std::string name = "(gone)", key;
-  if (const WorkerInfo* w = workers_.Find(identity)) {
-    name = w->name;
-    key = w->key;
-  }
-  if (!workers_.Ban(identity)) return;  // caught already
-  ++liars_;
-  if (!key.empty()) banned_keys_.insert(key);
-  scheduler_.Disown(identity);
-  verify_.Forget(identity);
-  int dropped = 0;
-  for (auto t = taken_from_.begin(); t != taken_from_.end();) {
-    if (t->second != identity) {
-      ++t;
-      continue;
-    }
-    const auto& [steps, episodes] = counted_[t->first];
-    env_steps_ -= steps;
-    episodes_ -= episodes;
-    scheduler_.Reopen(t->first);
-    t = taken_from_.erase(t);
-    ++dropped;
-  }
-  spdlog::error(
-      "worker {}{}{} returned a false result for unit {} of generation {}: its {} other "
-      "result(s) of this generation are dropped and done again, and it gets no more work",
-      name, key.empty() ? "" : " key ", key, unit, scheduler_.generation(), dropped);
-}
-
-// A first result whose unit no other peer could verify (none with room has
-// been connected for a heartbeat): the coordinator gives the second.
-void Coordinator::RefereeUnansweredVerifications() {
-  const std::vector<uint64_t> waiting = verify_.Waiting();
-  const int with_room = workers_.WithRoom();
-  const int64_t now = NowMs();
-  if (with_room > 1) {
-    alone_since_ms_ = -1;
-    return;
-  }
-  if (alone_since_ms_ < 0) alone_since_ms_ = now;
-  if (now - alone_since_ms_ < options_.config.heartbeat_ms) return;
-  for (uint64_t id : waiting) {
-    const std::string first = *verify_.first_worker(id);
-    const WorkerInfo* w = workers_.Find(first);
-    if (with_room == 1 && (w == nullptr || w->standing.room() == 0)) continue;
-    scheduler_.Hold(id);
-    verify_.Settle(id);
-    QueueReferee(RefereeJob{id, {{first, *verify_.first(id)}}});
-  }
+  verifier_.Store(unit, *checked, identity);
 }
 
 // A peer held work and did not answer: it is given less, then nothing.
 void Coordinator::Miss(const std::string& identity, const char* why) {
   bool cut = false;
-  WorkerInfo* p = workers_.Miss(identity, &cut);
+  EsWorker* p = workers_.Miss(identity, &cut);
   if (p == nullptr) return;  // gone meanwhile: counted on the record it would come back to
-  const WorkerInfo& w = *p;
+  const EsWorker& w = *p;
   // The first few, then every 100th: a thousand hoarders must not flood the log.
   if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
     spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
@@ -509,7 +318,7 @@ void Coordinator::Tick() {
   const int64_t hb = options_.config.heartbeat_ms;
   workers_.Tick(
       now, hb,
-      [&](const std::string& identity, const WorkerInfo& w, int64_t silent_ms) {
+      [&](const std::string& identity, const EsWorker& w, int64_t silent_ms) {
         const int n = scheduler_.ReleaseWorker(identity);
         spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned", w.name,
                      silent_ms, n);
@@ -522,10 +331,7 @@ void Coordinator::Tick() {
     spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
   }
   for (const std::string& identity : expired) Miss(identity, "let a lease run out");
-  if (options_.config.verify > 0) {
-    RefereeUnansweredVerifications();
-    PollReferee();
-  }
+  if (options_.config.verify > 0 && verifier_.Tick()) serve_ = true;  // a liar's units may be open
   socket_.LogAuthFailures(now);
 }
 
@@ -542,7 +348,7 @@ void Coordinator::ServeWaiting() {
     const Standing standing = trusted       ? Standing::kTrusted
                               : any_trusted ? Standing::kProbation
                                             : Standing::kProbationAlone;
-    std::vector<std::pair<const std::string*, WorkerInfo*>> waiting;
+    std::vector<std::pair<const std::string*, EsWorker*>> waiting;
     for (auto& [identity, w] : workers_) {
       if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
         waiting.emplace_back(&identity, &w);
@@ -563,7 +369,7 @@ void Coordinator::ServeWaiting() {
   }
 }
 
-void Coordinator::SendUnit(const std::string& identity, WorkerInfo& w, const UnitSpec& unit) {
+void Coordinator::SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit) {
   wire::WorkUnit msg;
   msg.set_generation(scheduler_.generation());
   msg.set_unit_id(unit.id);
@@ -582,8 +388,8 @@ wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
   c.set_format_version(run::kCheckpointFormat);
   c.set_run_id(socket_.run_id());
   state_.SaveTo(&c);
-  c.set_env_steps(env_steps_);
-  c.set_episodes(episodes_);
+  c.set_env_steps(totals_.env_steps);
+  c.set_episodes(totals_.episodes);
   c.set_elapsed_seconds(elapsed_before_ +
                         std::chrono::duration<double>(Clock::now() - started_).count());
   c.set_best_eval_return(best_eval_);
@@ -646,7 +452,7 @@ void Coordinator::FinishGeneration() {
       .Add("eval_std", s.eval_std ? nlohmann::ordered_json(*s.eval_std) : nullptr)
       .Add("train_steps", s.train_steps)
       .Add("eval_steps", s.eval_steps)
-      .Add("env_steps_total", env_steps_, "run/env_steps_total")
+      .Add("env_steps_total", totals_.env_steps, "run/env_steps_total")
       .Add("steps_per_second", sps, "perf/env_steps_per_second")
       .Add("episode_step_cap", s.episode_step_cap);
   if (options_.config.hardcore) {
@@ -656,7 +462,7 @@ void Coordinator::FinishGeneration() {
   r.Add("workers", AliveWorkers(), "run/workers")
       .Add("units_reassigned", scheduler_.reassigned())
       .Add("units_backed_up", scheduler_.backups())
-      .Add("late_backup_results", late_backup_results_)
+      .Add("late_backup_results", totals_.late_backup_results)
       .Add("bytes_in", bytes_in)
       .Add("bytes_out", bytes_out)
       .Add("generation_seconds", gen_seconds, "perf/generation_seconds")
@@ -665,11 +471,7 @@ void Coordinator::FinishGeneration() {
       .Add("rejected", socket_.RejectsJson())
       .Add("auth", socket_.AuthJson())
       .Add("peers", workers_.Json())
-      .Add("verify", {{"share", options_.config.verify},
-                      {"units", verified_this_generation_},
-                      {"mismatches", mismatches_},
-                      {"liars", liars_},
-                      {"computed_here", refereed_}})
+      .Add("verify", verifier_.Json())
       .Board("perf/bytes_in_per_second", static_cast<double>(bytes_in) / gen_seconds)
       .Board("perf/bytes_out_per_second", static_cast<double>(bytes_out) / gen_seconds);
   char eval[48] = "";
@@ -680,7 +482,7 @@ void Coordinator::FinishGeneration() {
                 "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s",
                 static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
                 s.min_return, s.eval_return ? eval : "              ",
-                static_cast<unsigned long long>(env_steps_), sps, AliveWorkers(),
+                static_cast<unsigned long long>(totals_.env_steps), sps, AliveWorkers(),
                 static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3, elapsed);
   if (Status st = reporter_->Write(static_cast<int64_t>(s.generation), r,
                                    "of generation " + std::to_string(s.generation), line);
