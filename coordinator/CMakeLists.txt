@@ -14,7 +14,8 @@ add_library(strider_coordinator
 # rules above and does not compile them.
 if(NOT STRIDER_FUZZ)
   target_sources(strider_coordinator PRIVATE a3c_evaluations.cc a3c_server.cc es_coordinator.cc
-                                             es_verifier.cc run_start.cc server_socket.cc)
+                                             es_report.cc es_verifier.cc run_start.cc
+                                             server_socket.cc)
 endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto strider_run

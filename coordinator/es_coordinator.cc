@@ -2,14 +2,13 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <optional>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
 #include "common/clock.h"
-#include "common/curriculum.h"
+#include "coordinator/es_report.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
 #include "coordinator/peer_table.h"
@@ -443,49 +442,25 @@ void Coordinator::FinishGeneration() {
   const uint64_t bytes_out = socket_.bytes_out() - generation_bytes_out0_;
   if (new_best) best_eval_ = *s.eval_return;
 
-  RunReport r;
-  r.Add("generation", s.generation)
-      .Add("mean_return", s.mean_return, "train/mean_return")
-      .Add("max_return", s.max_return, "train/max_return")
-      .Add("min_return", s.min_return, "train/min_return")
-      .Add("eval_return", s.eval_return, "eval/return")
-      .Add("eval_std", s.eval_std ? nlohmann::ordered_json(*s.eval_std) : nullptr)
-      .Add("train_steps", s.train_steps)
-      .Add("eval_steps", s.eval_steps)
-      .Add("env_steps_total", totals_.env_steps, "run/env_steps_total")
-      .Add("steps_per_second", sps, "perf/env_steps_per_second")
-      .Add("episode_step_cap", s.episode_step_cap);
-  if (options_.config.hardcore) {
-    // The terrain the workers ran this generation's training episodes on.
-    r.Add("train_difficulty", common::EsTrainingTerrain(options_.config, s.generation).difficulty);
-  }
-  r.Add("workers", AliveWorkers(), "run/workers")
-      .Add("units_reassigned", scheduler_.reassigned())
-      .Add("units_backed_up", scheduler_.backups())
-      .Add("late_backup_results", totals_.late_backup_results)
-      .Add("bytes_in", bytes_in)
-      .Add("bytes_out", bytes_out)
-      .Add("generation_seconds", gen_seconds, "perf/generation_seconds")
-      .Add("coordinator_busy_seconds", busy_seconds_)
-      .Add("elapsed_seconds", elapsed)
-      .Add("rejected", socket_.RejectsJson())
-      .Add("auth", socket_.AuthJson())
-      .Add("peers", workers_.Json())
-      .Add("verify", verifier_.Json())
-      .Board("perf/bytes_in_per_second", static_cast<double>(bytes_in) / gen_seconds)
-      .Board("perf/bytes_out_per_second", static_cast<double>(bytes_out) / gen_seconds);
-  char eval[48] = "";
-  if (s.eval_return) std::snprintf(eval, sizeof eval, " eval %8.2f", *s.eval_return);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "gen %5llu | return mean %8.2f max %8.2f min %8.2f |%s | steps %11llu "
-                "(%6.0f/s) | workers %2d | wire in %7.1f kB out %7.1f kB | %7.1f s",
-                static_cast<unsigned long long>(s.generation), s.mean_return, s.max_return,
-                s.min_return, s.eval_return ? eval : "              ",
-                static_cast<unsigned long long>(totals_.env_steps), sps, AliveWorkers(),
-                static_cast<double>(bytes_in) / 1e3, static_cast<double>(bytes_out) / 1e3, elapsed);
-  if (Status st = reporter_->Write(static_cast<int64_t>(s.generation), r,
-                                   "of generation " + std::to_string(s.generation), line);
+  const EsGenerationFigures f{.stats = s,
+                              .env_steps_total = totals_.env_steps,
+                              .steps_per_second = sps,
+                              .workers = AliveWorkers(),
+                              .units_reassigned = scheduler_.reassigned(),
+                              .units_backed_up = scheduler_.backups(),
+                              .late_backup_results = totals_.late_backup_results,
+                              .bytes_in = bytes_in,
+                              .bytes_out = bytes_out,
+                              .generation_seconds = gen_seconds,
+                              .coordinator_busy_seconds = busy_seconds_,
+                              .elapsed_seconds = elapsed,
+                              .rejected = socket_.RejectsJson(),
+                              .auth = socket_.AuthJson(),
+                              .peers = workers_.Json(),
+                              .verify = verifier_.Json()};
+  if (Status st = reporter_->Write(
+          static_cast<int64_t>(s.generation), EsGenerationReport(options_.config, f),
+          "of generation " + std::to_string(s.generation), EsGenerationLine(f));
       !st.ok()) {
     Fail(st);
   }
