@@ -91,13 +91,10 @@ StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir
 }
 
 Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt) {
-  const std::string bytes = SealCheckpoint(ckpt.SerializeAsString());
   char name[64];
   std::snprintf(name, sizeof name, "steps-%010llu.pb",
                 static_cast<unsigned long long>(ckpt.env_steps()));
-  const fs::path dir = fs::path(run_dir) / "checkpoints";
-  if (Status s = WriteFileAtomically((dir / name).string(), bytes); !s.ok()) return s;
-  return WriteFileAtomically((dir / "latest.pb").string(), bytes);
+  return SaveNumberedCheckpoint(run_dir, name, ckpt);
 }
 
 Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps) {

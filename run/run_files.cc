@@ -40,14 +40,19 @@ Status WriteCheckpointFile(const std::string& path, const google::protobuf::Mess
   return WriteFileAtomically(path, SealCheckpoint(ckpt.SerializeAsString()));
 }
 
-Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt) {
+Status SaveNumberedCheckpoint(const std::string& run_dir, const std::string& name,
+                              const google::protobuf::MessageLite& ckpt) {
   const std::string bytes = SealCheckpoint(ckpt.SerializeAsString());
-  char name[64];
-  std::snprintf(name, sizeof name, "gen-%06llu.pb",
-                static_cast<unsigned long long>(ckpt.generation()));
   const fs::path dir = fs::path(run_dir) / "checkpoints";
   if (Status s = WriteFileAtomically((dir / name).string(), bytes); !s.ok()) return s;
   return WriteFileAtomically((dir / "latest.pb").string(), bytes);
+}
+
+Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt) {
+  char name[64];
+  std::snprintf(name, sizeof name, "gen-%06llu.pb",
+                static_cast<unsigned long long>(ckpt.generation()));
+  return SaveNumberedCheckpoint(run_dir, name, ckpt);
 }
 
 StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir) {

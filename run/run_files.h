@@ -32,6 +32,11 @@ std::string NewRunId();
 Status WriteCheckpointFile(const std::string& path, const google::protobuf::MessageLite& ckpt);
 // checkpoints/latest.pb, plus checkpoints/gen-NNNNNN.pb kept alongside.
 Status SaveCheckpoint(const std::string& run_dir, const wire::EsCheckpoint& ckpt);
+// Writes `ckpt`, sealed (checkpoint_file.h), as checkpoints/`name` and as
+// checkpoints/latest.pb of `run_dir`, each atomically; the ES and A3C savers
+// differ only in the name.
+Status SaveNumberedCheckpoint(const std::string& run_dir, const std::string& name,
+                              const google::protobuf::MessageLite& ckpt);
 // Reads a checkpoint file, or a run folder's checkpoints/latest.pb, with the
 // size limit, and checks its checksum: its path and message bytes (of either
 // algorithm). A damaged file is an error naming the file and what to do.
