@@ -8,16 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "common/clock.h"
+#include "coordinator/es_dispatch.h"
 #include "coordinator/es_report.h"
+#include "coordinator/es_run_record.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
-#include "coordinator/peer_table.h"
+#include "coordinator/run_failure.h"
 #include "coordinator/run_reporter.h"
 #include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
-#include "coordinator/unit_scheduler.h"
-#include "coordinator/verified_units.h"
-#include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/run_files.h"
 
@@ -33,7 +32,11 @@ class Coordinator {
       : options_(o),
         stop_(stop),
         state_(o.config),
-        verifier_({options_, scheduler_, state_, socket_, workers_, totals_}) {}
+        dispatch_({options_, scheduler_, state_, workers_,
+                   [this](const std::string& identity, const wire::WorkUnit& unit) {
+                     SendTo(identity, wire::WORK_UNIT, unit);
+                   }}),
+        verifier_({options_, scheduler_, state_, socket_, workers_, record_.totals}) {}
 
   RunOutcome Run();
 
@@ -44,24 +47,15 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
-  void ServeWaiting();
-  void SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit);
-  void Miss(const std::string& identity, const char* why);
-  void JudgeSlackers();
   void FinishGeneration();
   bool Checkpoint();
-  wire::EsCheckpoint MakeCheckpoint() const;
-  // A file write failed: the run stops with it (exit code kExitWriteFailed).
-  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
-  void Fail(const Status& s);  // s names the write
-  bool failed() const { return !failure_.empty(); }
+  bool failed() const { return failure_.failed(); }
   void SaveBest(const GenerationStats& s);
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why) {
     socket_.Reject(kind, identity, why);
   }
   void SendTo(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body);
-  int AliveWorkers() const { return static_cast<int>(workers_.size()); }
 
   CoordinatorOptions options_;
   const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
@@ -70,28 +64,14 @@ class Coordinator {
   ServerSocket socket_;
   // A hoarder cut off gets nothing back by going silent and saying HELLO again.
   PeerTable<EsWorker> workers_;
-  // Whether ServeWaiting has anything to do: set by what can free or want
-  // work (any message but a heartbeat, a new generation, units taken back),
-  // and every 50 ms in any case; with a thousand idle peers connected, the
-  // loop does not walk them all on every heartbeat.
-  bool serve_ = true;
-  int64_t served_ms_ = 0;
+  EsRunRecord record_;  // steps, episodes, seconds, best evaluation (checkpointed)
+  EsDispatch dispatch_;
 
-  EsTotals totals_;            // steps and episodes (checkpointed), late results
-  double elapsed_before_ = 0;  // seconds from earlier sessions of this run
-  double best_eval_ = -1e300;
-
-  Clock::time_point started_ = Clock::now();
-  Clock::time_point generation_started_ = Clock::now();
-  uint64_t generation_bytes_in0_ = 0, generation_bytes_out0_ = 0;  // the totals at its start
-  uint64_t logged_misses_ = 0;
-  std::vector<float> evaluated_params_;    // of the generation being evaluated,
-  common::ObsStats evaluated_obs_totals_;  // kept in case it is a new best
-  double busy_seconds_ = 0;                // coordinator work this generation (outside poll waits)
+  TrafficMark generation_start_;  // when the generation started, and the traffic then
+  double busy_seconds_ = 0;       // coordinator work this generation (outside poll waits)
   std::optional<RunReporter> reporter_;
-  std::string failure_;                 // the write that failed and stopped the run; empty: none
-  std::optional<uint64_t> last_saved_;  // the generation of the last checkpoint written
-  EsVerifier verifier_;                 // verified units, the referee, liars
+  RunFailure failure_;   // the write that failed and stopped the run, the last checkpoint
+  EsVerifier verifier_;  // verified units, the referee, liars
 };
 
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
@@ -101,60 +81,11 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 }
 
 bool Coordinator::Start() {
-  const auto& c = options_.config;
-  if (options_.resume) {
-    std::string from;
-    auto ckpt = LoadResumePoint(
-        options_.run_dir, "gen-", options_.fall_back, run::ParseCheckpoint,
-        [](const std::string& path) { return run::LoadCheckpoint(path); }, &from);
-    if (!ckpt.ok()) return CannotStart(ckpt.status());
-    auto config = proto::FromWire(ckpt->config());
-    if (!config.ok()) {
-      spdlog::error("cannot resume: the checkpoint's {}", config.status().message());
-      return false;
-    }
-    state_ = EsState(*config);
-    options_.config = *config;
-    if (Status err = state_.RestoreFrom(*ckpt); !err.ok()) {
-      spdlog::error("cannot resume: {}", err.message());
-      return false;
-    }
-    socket_.set_run_id(ckpt->run_id());
-    totals_.env_steps = ckpt->env_steps();
-    totals_.episodes = ckpt->episodes();
-    elapsed_before_ = ckpt->elapsed_seconds();
-    best_eval_ = ckpt->best_eval_return();
-    socket_.RestoreTraffic(ckpt->wire_bytes_in(), ckpt->wire_bytes_out());
-    if (Status s = run::TruncateMetrics(options_.run_dir, state_.generation()); !s.ok()) {
-      spdlog::error("cannot resume: {}", s.message());
-      return false;
-    }
-    spdlog::info("resumed run {} at generation {} from {}", socket_.run_id(), state_.generation(),
-                 from);
-  } else {
-    if (Status s = ValidateEsConfig(c); !s.ok()) {
-      spdlog::error("{}", s.message());
-      return false;
-    }
-    socket_.set_run_id(run::NewRunId());
-    if (!options_.init_from.empty()) {
-      bool checksummed = true;
-      auto init = run::LoadCheckpoint(options_.init_from, &checksummed);
-      if (!init.ok()) {
-        spdlog::error("cannot warm-start: {}", init.status().message());
-        return false;
-      }
-      if (!checksummed) {
-        spdlog::warn("{} has no checksum (written by an older strider): it cannot be checked",
-                     options_.init_from);
-      }
-      if (Status err = state_.WarmStartFrom(*init); !err.ok()) {
-        spdlog::error("cannot warm-start from {}: {}", options_.init_from, err.message());
-        return false;
-      }
-      spdlog::info("warm start from {}", options_.init_from);
-    }
-  }
+  const Status started = options_.resume ? ResumeEsRun(options_.run_dir, options_.fall_back,
+                                                       &state_, &record_, &socket_)
+                                         : StartEsRun(options_.init_from, &state_, &socket_);
+  if (!started.ok()) return CannotStart(started);
+  options_.config = state_.config();  // the checkpoint's, on resume
   if (options_.config.verify > 0 && !options_.referee) {
     spdlog::error(
         "config: verify = {} needs the coordinator's own evaluator, which this program "
@@ -162,23 +93,16 @@ bool Coordinator::Start() {
         options_.config.verify);
     return false;
   }
-  OpenRunOptions open{.bind = {options_.bind, options_.curve, options_.insecure,
-                               options_.config.heartbeat_ms, "worker"},
-                      .run_dir = options_.run_dir,
-                      .quiet = options_.quiet,
-                      .first_checkpoint = {},
-                      .on_listening = options_.on_listening};
-  if (!options_.resume) open.first_checkpoint = [this] { return Checkpoint(); };  // generation 0
-  return OpenRun(open, &socket_, &reporter_);
+  const auto generation_0 = [this] { return Checkpoint(); };
+  return OpenRun(OpenRunOptionsOf(options_, options_.config.heartbeat_ms, "worker", generation_0),
+                 &socket_, &reporter_);
 }
 
 void Coordinator::StartGeneration() {
   scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
   verifier_.StartGeneration();
-  serve_ = true;
-  generation_started_ = Clock::now();
-  generation_bytes_in0_ = socket_.bytes_in();
-  generation_bytes_out0_ = socket_.bytes_out();
+  dispatch_.Wake();
+  generation_start_ = socket_.Mark();
   busy_seconds_ = 0;
 }
 
@@ -217,7 +141,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
                   "message from an unregistered peer; send HELLO first");
   }
   workers_.Seen(*w, NowMs());
-  if (h.kind() != wire::HEARTBEAT) serve_ = true;  // anything else may free or want work
+  if (h.kind() != wire::HEARTBEAT) dispatch_.Wake();  // anything else may free or want work
   switch (h.kind()) {
     case wire::HEARTBEAT:
       return;
@@ -246,7 +170,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
 void Coordinator::HandleResult(const std::string& identity, const wire::UnitResult& r) {
   EsWorker& w = *workers_.Find(identity);
   if (scheduler_.BackedUpInPreviousGeneration(r.generation(), r.unit_id(), identity)) {
-    ++totals_.late_backup_results;  // the slower copy of a backed-up unit: expected
+    ++record_.totals.late_backup_results;  // the slower copy of a backed-up unit: expected
     w.standing.Alive();
     return;
   }
@@ -279,7 +203,7 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
     case Completion::kAccepted:
       break;
     case Completion::kBackupDuplicate:
-      ++totals_.late_backup_results;
+      ++record_.totals.late_backup_results;
       w.standing.Alive();
       return;
     default:  // kDuplicate
@@ -291,27 +215,6 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
   verifier_.Store(unit, *checked, identity);
 }
 
-// A peer held work and did not answer: it is given less, then nothing.
-void Coordinator::Miss(const std::string& identity, const char* why) {
-  bool cut = false;
-  EsWorker* p = workers_.Miss(identity, &cut);
-  if (p == nullptr) return;  // gone meanwhile: counted on the record it would come back to
-  const EsWorker& w = *p;
-  // The first few, then every 100th: a thousand hoarders must not flood the log.
-  if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
-    spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
-                 w.key, why,
-                 cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
-                 workers_.departed().misses());
-  }
-}
-
-void Coordinator::JudgeSlackers() {
-  for (const std::string& identity : scheduler_.Slackers()) {
-    Miss(identity, "took units and returned nothing while the others did the generation");
-  }
-}
-
 void Coordinator::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
@@ -321,136 +224,55 @@ void Coordinator::Tick() {
         const int n = scheduler_.ReleaseWorker(identity);
         spdlog::warn("worker {} is silent for {} ms: presumed dead, {} unit(s) reassigned", w.name,
                      silent_ms, n);
-        serve_ = true;
+        dispatch_.Wake();
       },
       [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
-  std::vector<std::string> expired;
-  if (const int n = scheduler_.ExpireLeases(now, &expired); n > 0) {
-    serve_ = true;
-    spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, options_.config.lease_ms);
-  }
-  for (const std::string& identity : expired) Miss(identity, "let a lease run out");
-  if (options_.config.verify > 0 && verifier_.Tick()) serve_ = true;  // a liar's units may be open
+  dispatch_.ExpireLeases(now);
+  // Verification may have settled a unit, and a liar's units may be open again.
+  if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
   socket_.LogAuthFailures(now);
 }
 
-// Every waiting peer that has room gets units, one per peer per round, trusted
-// peers first; probation peers get pending units only, or, while no trusted
-// peer is connected, copies of units no trusted peer holds (unit_scheduler.h).
-void Coordinator::ServeWaiting() {
-  const int64_t now = NowMs();
-  if (!serve_ && now - served_ms_ < 50) return;
-  serve_ = false;
-  served_ms_ = now;
-  const bool any_trusted = workers_.AnyTrusted();
-  for (const bool trusted : {true, false}) {
-    const Standing standing = trusted       ? Standing::kTrusted
-                              : any_trusted ? Standing::kProbation
-                                            : Standing::kProbationAlone;
-    std::vector<std::pair<const std::string*, EsWorker*>> waiting;
-    for (auto& [identity, w] : workers_) {
-      if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
-        waiting.emplace_back(&identity, &w);
-      }
-    }
-    while (!waiting.empty()) {
-      size_t kept = 0;
-      for (auto& [identity, w] : waiting) {
-        if (w->wants == 0 || scheduler_.Held(*identity) >= w->standing.room()) continue;
-        const UnitSpec* unit =
-            scheduler_.Assign(*identity, NowMs(), options_.config.lease_ms, standing);
-        if (unit == nullptr) continue;
-        SendUnit(*identity, *w, *unit);
-        waiting[kept++] = {identity, w};
-      }
-      waiting.resize(kept);
-    }
-  }
-}
-
-void Coordinator::SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit) {
-  wire::WorkUnit msg;
-  msg.set_generation(scheduler_.generation());
-  msg.set_unit_id(unit.id);
-  msg.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
-  msg.mutable_items()->Assign(unit.items.begin(), unit.items.end());
-  if (w.generation_sent != static_cast<int64_t>(scheduler_.generation())) {
-    state_.FillGenerationData(msg.mutable_data());
-    w.generation_sent = static_cast<int64_t>(scheduler_.generation());
-  }
-  --w.wants;
-  SendTo(identity, wire::WORK_UNIT, msg);
-}
-
-wire::EsCheckpoint Coordinator::MakeCheckpoint() const {
-  wire::EsCheckpoint c;
-  c.set_format_version(run::kCheckpointFormat);
-  c.set_run_id(socket_.run_id());
-  state_.SaveTo(&c);
-  c.set_env_steps(totals_.env_steps);
-  c.set_episodes(totals_.episodes);
-  c.set_elapsed_seconds(elapsed_before_ +
-                        std::chrono::duration<double>(Clock::now() - started_).count());
-  c.set_best_eval_return(best_eval_);
-  c.set_wire_bytes_in(socket_.bytes_in());
-  c.set_wire_bytes_out(socket_.bytes_out());
-  return c;
-}
-
 bool Coordinator::Checkpoint() {
-  if (Status s = run::SaveCheckpoint(options_.run_dir, MakeCheckpoint()); !s.ok()) {
-    Fail("checkpoint of generation " + std::to_string(state_.generation()), s);
+  const std::string at = "generation " + std::to_string(state_.generation());
+  if (Status s = run::SaveCheckpoint(options_.run_dir, MakeEsCheckpoint(state_, record_, socket_));
+      !s.ok()) {
+    failure_.Fail("checkpoint of " + at, s);
     return false;
   }
-  last_saved_ = state_.generation();
+  failure_.Saved(at);
   return true;
-}
-
-void Coordinator::Fail(const Status& s) {
-  if (failed()) return;
-  failure_ = s.message();
-  spdlog::error("writing the {} failed; the run stops", failure_);
 }
 
 // The parameters that were just evaluated (those of the finished generation)
 // with the statistics they were evaluated under, as checkpoints/best.pb.
 void Coordinator::SaveBest(const GenerationStats& s) {
-  wire::EsCheckpoint c = MakeCheckpoint();
-  c.set_generation(s.generation);
-  c.mutable_params()->Assign(evaluated_params_.begin(), evaluated_params_.end());
-  proto::ToWire(evaluated_obs_totals_, c.mutable_obs_totals());
+  const wire::EsCheckpoint c = MakeEsBestCheckpoint(state_, record_, socket_, s.generation);
   const std::string path = options_.run_dir + "/checkpoints/best.pb";
-  if (Status st = run::WriteCheckpointFile(path, c); !st.ok()) Fail("best checkpoint", st);
+  if (Status st = run::WriteCheckpointFile(path, c); !st.ok()) failure_.Fail("best checkpoint", st);
 }
 
 void Coordinator::FinishGeneration() {
-  JudgeSlackers();
-  if (state_.evaluates_this_generation()) {  // kept in case the evaluation is a new best
-    evaluated_params_ = state_.params();
-    evaluated_obs_totals_ = state_.obs_totals();
-  }
+  dispatch_.JudgeSlackers();
+  record_.KeepEvaluated(state_);  // in case the evaluation is a new best
   const auto t0 = Clock::now();
   const GenerationStats s = state_.Update();
   busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
-  const double gen_seconds =
-      std::chrono::duration<double>(Clock::now() - generation_started_).count();
-  const double elapsed =
-      elapsed_before_ + std::chrono::duration<double>(Clock::now() - started_).count();
+  const double gen_seconds = generation_start_.seconds();
+  const double elapsed = record_.elapsed();
   const double sps = static_cast<double>(s.train_steps + s.eval_steps) / gen_seconds;
-  const bool new_best = s.eval_return && *s.eval_return > best_eval_;
-  const uint64_t bytes_in = socket_.bytes_in() - generation_bytes_in0_;
-  const uint64_t bytes_out = socket_.bytes_out() - generation_bytes_out0_;
-  if (new_best) best_eval_ = *s.eval_return;
+  const bool new_best = s.eval_return && *s.eval_return > record_.best_eval;
+  if (new_best) record_.best_eval = *s.eval_return;
 
   const EsGenerationFigures f{.stats = s,
-                              .env_steps_total = totals_.env_steps,
+                              .env_steps_total = record_.totals.env_steps,
                               .steps_per_second = sps,
-                              .workers = AliveWorkers(),
+                              .workers = static_cast<int>(workers_.size()),
                               .units_reassigned = scheduler_.reassigned(),
                               .units_backed_up = scheduler_.backups(),
-                              .late_backup_results = totals_.late_backup_results,
-                              .bytes_in = bytes_in,
-                              .bytes_out = bytes_out,
+                              .late_backup_results = record_.totals.late_backup_results,
+                              .bytes_in = socket_.bytes_in() - generation_start_.bytes_in,
+                              .bytes_out = socket_.bytes_out() - generation_start_.bytes_out,
                               .generation_seconds = gen_seconds,
                               .coordinator_busy_seconds = busy_seconds_,
                               .elapsed_seconds = elapsed,
@@ -462,7 +284,7 @@ void Coordinator::FinishGeneration() {
           static_cast<int64_t>(s.generation), EsGenerationReport(options_.config, f),
           "of generation " + std::to_string(s.generation), EsGenerationLine(f));
       !st.ok()) {
-    Fail(st);
+    failure_.Fail(st);
   }
   if (!failed() &&
       (state_.generation() % static_cast<uint64_t>(options_.config.checkpoint_every) == 0 ||
@@ -491,7 +313,7 @@ RunOutcome Coordinator::Run() {
     while (!scheduler_.done() && !stop_.load()) {
       Poll(5);
       Tick();
-      ServeWaiting();
+      dispatch_.Serve(NowMs());
     }
     if (scheduler_.done()) FinishGeneration();
   }
@@ -500,13 +322,9 @@ RunOutcome Coordinator::Run() {
                  state_.generation());
   }
   if (failed()) {
-    // What was saved before stays: the files are written atomically.
-    spdlog::error(
-        "run {} stopped at generation {}: writing the {}. Its last good checkpoint, {}/"
-        "checkpoints/latest.pb{}, is unchanged: free space on the disk or make the run folder "
-        "writable, then continue with --resume",
-        socket_.run_id(), state_.generation(), failure_, options_.run_dir,
-        last_saved_ ? " (generation " + std::to_string(*last_saved_) + ")" : "");
+    spdlog::error("{}", failure_.LastWords("run " + socket_.run_id(),
+                                           "generation " + std::to_string(state_.generation()),
+                                           options_.run_dir));
     socket_.LogAuthSummary();
     return {.exit_code = run::kExitWriteFailed};
   }

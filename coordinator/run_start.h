@@ -3,9 +3,11 @@
 // state is set, open it (bind, first checkpoint, reporter, announcement).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "common/status.h"
 #include "coordinator/run_reporter.h"
@@ -50,6 +52,19 @@ struct OpenRunOptions {
   // Called with the actual endpoint once bound (CoordinatorOptions::on_listening).
   std::function<void(const std::string& endpoint)> on_listening;
 };
+
+// The OpenRunOptions of a server's options `o` (CoordinatorOptions,
+// A3cServerOptions): its bind and CURVE with `heartbeat_ms` for peers called
+// `peers`, its run folder, and `first_checkpoint` unless it resumes.
+template <typename ServerOptions>
+OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, std::string peers,
+                                std::function<bool()> first_checkpoint) {
+  return {.bind = {o.bind, o.curve, o.insecure, heartbeat_ms, std::move(peers)},
+          .run_dir = o.run_dir,
+          .quiet = o.quiet,
+          .first_checkpoint = o.resume ? std::function<bool()>() : std::move(first_checkpoint),
+          .on_listening = o.on_listening};
+}
 
 // Binds `socket`, writes the first checkpoint, opens `*reporter` (a new
 // TensorBoard event file per session) and announces the endpoint. False,

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,6 +29,16 @@
 #include "proto/transport.h"
 
 namespace strider::coordinator {
+
+// A mark in a server's time and traffic, where a report's span starts (an
+// ES generation, an A3C report interval): seconds and bytes since then.
+struct TrafficMark {
+  std::chrono::steady_clock::time_point time = std::chrono::steady_clock::now();
+  uint64_t bytes_in = 0, bytes_out = 0;  // the socket's totals then
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - time).count();
+  }
+};
 
 struct ServerSocketOptions {
   std::string bind;
@@ -79,6 +90,8 @@ class ServerSocket {
   uint64_t bytes_in() const { return bytes_in_; }
   uint64_t bytes_out() const { return bytes_out_; }
   void RestoreTraffic(uint64_t in, uint64_t out) { bytes_in_ = in, bytes_out_ = out; }
+  // Now, and the totals now.
+  TrafficMark Mark() const { return {std::chrono::steady_clock::now(), bytes_in_, bytes_out_}; }
 
   const proto::RejectCounters& rejects() const { return rejects_; }
   // For a metrics row: {"garbage": n, ...} and {"curve": bool, "allowed": n, ...}.

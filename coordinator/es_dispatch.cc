@@ -1,0 +1,84 @@
+#include "coordinator/es_dispatch.h"
+
+#include <utility>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+namespace strider::coordinator {
+
+void EsDispatch::Serve(int64_t now_ms) {
+  if (!wake_ && now_ms - served_ms_ < 50) return;
+  wake_ = false;
+  served_ms_ = now_ms;
+  const bool any_trusted = p_.workers.AnyTrusted();
+  for (const bool trusted : {true, false}) {
+    const Standing standing = trusted       ? Standing::kTrusted
+                              : any_trusted ? Standing::kProbation
+                                            : Standing::kProbationAlone;
+    std::vector<std::pair<const std::string*, EsWorker*>> waiting;
+    for (auto& [identity, w] : p_.workers) {
+      if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
+        waiting.emplace_back(&identity, &w);
+      }
+    }
+    while (!waiting.empty()) {
+      size_t kept = 0;
+      for (auto& [identity, w] : waiting) {
+        if (w->wants == 0 || p_.scheduler.Held(*identity) >= w->standing.room()) continue;
+        const UnitSpec* unit =
+            p_.scheduler.Assign(*identity, now_ms, p_.options.config.lease_ms, standing);
+        if (unit == nullptr) continue;
+        SendUnit(*identity, *w, *unit);
+        waiting[kept++] = {identity, w};
+      }
+      waiting.resize(kept);
+    }
+  }
+}
+
+void EsDispatch::SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit) {
+  const auto generation = static_cast<int64_t>(p_.scheduler.generation());
+  wire::WorkUnit msg;
+  msg.set_generation(p_.scheduler.generation());
+  msg.set_unit_id(unit.id);
+  msg.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
+  msg.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  if (w.generation_sent != generation) {
+    p_.state.FillGenerationData(msg.mutable_data());
+    w.generation_sent = generation;
+  }
+  --w.wants;
+  p_.send(identity, msg);
+}
+
+void EsDispatch::Miss(const std::string& identity, const char* why) {
+  bool cut = false;
+  EsWorker* p = p_.workers.Miss(identity, &cut);
+  if (p == nullptr) return;  // gone meanwhile: counted on the record it would come back to
+  const EsWorker& w = *p;
+  // The first few, then every 100th: a thousand hoarders must not flood the log.
+  if (++logged_misses_ <= 5 || logged_misses_ % 100 == 0) {
+    spdlog::warn("worker {}{}{} {}: {} ({} miss(es) so far)", w.name, w.key.empty() ? "" : " key ",
+                 w.key, why,
+                 cut ? "no more work for it" : "room cut to " + std::to_string(w.standing.room()),
+                 p_.workers.departed().misses());
+  }
+}
+
+void EsDispatch::ExpireLeases(int64_t now_ms) {
+  std::vector<std::string> expired;
+  if (const int n = p_.scheduler.ExpireLeases(now_ms, &expired); n > 0) {
+    Wake();
+    spdlog::warn("{} unit(s) past their lease of {} ms: reassigned", n, p_.options.config.lease_ms);
+  }
+  for (const std::string& identity : expired) Miss(identity, "let a lease run out");
+}
+
+void EsDispatch::JudgeSlackers() {
+  for (const std::string& identity : p_.scheduler.Slackers()) {
+    Miss(identity, "took units and returned nothing while the others did the generation");
+  }
+}
+
+}  // namespace strider::coordinator

@@ -1,0 +1,70 @@
+// The ES coordinator's dispatch: which waiting worker gets which unit, and
+// the room a worker loses by holding units without answering.
+//  - Every waiting worker (one that asked, and has room) gets units, one per
+//    worker per round, trusted workers first; probation workers get pending
+//    units only, or, while no trusted worker is connected, copies of units no
+//    trusted worker holds (unit_scheduler.h). A worker's first unit of a
+//    generation carries that generation's data.
+//  - The workers are walked when something may free or want work (Wake: any
+//    message but a heartbeat, a new generation, units taken back), and every
+//    50 ms in any case: with a thousand idle peers connected, the loop does
+//    not walk them all on every heartbeat.
+//  - A worker that held work and did not answer (Miss) is given less, then
+//    nothing (peer_standing.h).
+// Time is passed in; units go out through `send`. Uses the coordinator's
+// scheduler, state and peer table by reference. Not thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "coordinator/es_coordinator.h"
+#include "coordinator/es_state.h"
+#include "coordinator/es_verifier.h"
+#include "coordinator/peer_table.h"
+#include "coordinator/unit_scheduler.h"
+#include "proto/wire.pb.h"
+
+namespace strider::coordinator {
+
+struct EsDispatchParts {
+  const CoordinatorOptions& options;  // config: lease_ms
+  UnitScheduler& scheduler;
+  const EsState& state;  // the generation's data
+  PeerTable<EsWorker>& workers;
+  // Sends a unit to the worker of `identity`.
+  std::function<void(const std::string& identity, const wire::WorkUnit& unit)> send;
+};
+
+class EsDispatch {
+ public:
+  explicit EsDispatch(EsDispatchParts parts) : p_(std::move(parts)) {}
+
+  // Something may free or want work: the next Serve walks the workers.
+  void Wake() { wake_ = true; }
+  // Gives units to the waiting workers (leased from now_ms), if woken or
+  // 50 ms after the last walk.
+  void Serve(int64_t now_ms);
+
+  // The worker of `identity` held work and did not answer (`why`): less room
+  // for it, then none; counted on its record if it is gone. Logged, the first
+  // few, then every 100th.
+  void Miss(const std::string& identity, const char* why);
+  // Takes back the units whose lease ran out at now_ms (UnitScheduler::
+  // ExpireLeases), a miss for each worker that held one.
+  void ExpireLeases(int64_t now_ms);
+  // At the end of a generation: a miss for each worker that took units and
+  // returned nothing while the others did it (UnitScheduler::Slackers).
+  void JudgeSlackers();
+
+ private:
+  void SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit);
+
+  EsDispatchParts p_;
+  bool wake_ = true;
+  int64_t served_ms_ = 0;
+  uint64_t logged_misses_ = 0;
+};
+
+}  // namespace strider::coordinator

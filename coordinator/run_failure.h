@@ -1,0 +1,39 @@
+// A run's failed write and its last checkpoint, for the ES coordinator and the
+// A3C parameter server alike. A write that fails (a checkpoint, a metrics row,
+// a TensorBoard event, best.pb) stops the run: the first one is kept and named
+// in the run's last words, with the last checkpoint written before it, which
+// the atomic writes (run/atomic_file.h) leave as it was. Not thread-safe.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "common/status.h"
+
+namespace strider::coordinator {
+
+class RunFailure {
+ public:
+  // A write failed (`s` names it): logged; the run stops. Only the first is kept.
+  void Fail(const Status& s);
+  // The same, with `what` (the write) in front of `s`.
+  void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
+  bool failed() const { return !failure_.empty(); }
+  const std::string& failure() const { return failure_; }
+
+  // A checkpoint was written at `position` ("generation 5", "1000 env steps").
+  void Saved(std::string position) { last_saved_ = std::move(position); }
+
+  // The run's last words after a failure: "<run> stopped at <position>:
+  // writing the <failure>. Its last good checkpoint, <run_dir>/checkpoints/
+  // latest.pb (<last saved position>), is unchanged: ..." and what to do.
+  std::string LastWords(const std::string& run, const std::string& position,
+                        const std::string& run_dir) const;
+
+ private:
+  std::string failure_;                    // the write that failed; empty: none
+  std::optional<std::string> last_saved_;  // where the last checkpoint was written
+};
+
+}  // namespace strider::coordinator

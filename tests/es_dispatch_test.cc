@@ -1,0 +1,104 @@
+// The ES coordinator's dispatch without sockets: waiting workers get units up
+// to their room, trusted ones first, each generation's data once; the
+// workers are walked when woken or every 50 ms; a miss takes room away.
+#include "coordinator/es_dispatch.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace strider::coordinator {
+namespace {
+
+struct Dispatched {
+  std::string identity;
+  uint64_t unit = 0;
+  bool has_data = false;
+};
+
+class EsDispatchTest : public ::testing::Test {
+ protected:
+  EsDispatchTest() : state_(Config().config) {
+    scheduler_.StartGeneration(state_.generation(), state_.MakeUnits());
+  }
+  static CoordinatorOptions Config() {
+    CoordinatorOptions o;
+    o.config.population = 10;  // 5 pairs
+    o.config.pairs_per_unit = 1;
+    o.config.eval_every = 0;  // 5 train units, no eval units
+    return o;
+  }
+  EsWorker& Join(const std::string& identity, int wants, int accepted = 0) {
+    EsWorker& w = workers_.Join(identity, identity, "", 0).first;
+    w.wants = wants;
+    for (int k = 0; k < accepted; ++k) w.standing.Accepted();
+    return w;
+  }
+
+  CoordinatorOptions options_ = Config();
+  EsState state_;
+  UnitScheduler scheduler_;
+  PeerTable<EsWorker> workers_;
+  std::vector<Dispatched> sent_;
+  EsDispatch dispatch_{{options_, scheduler_, state_, workers_,
+                        [this](const std::string& identity, const wire::WorkUnit& u) {
+                          sent_.push_back({identity, u.unit_id(), u.has_data()});
+                        }}};
+};
+
+TEST_F(EsDispatchTest, WaitingWorkersGetUnitsUpToTheirRoomTrustedFirst) {
+  Join("probation", 3);                // room 1
+  Join("trusted", 3, /*accepted=*/2);  // room 4
+  dispatch_.Serve(1000);
+  ASSERT_EQ(sent_.size(), 4u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(sent_[k].identity, "trusted") << k;
+  EXPECT_EQ(sent_[3].identity, "probation");
+  // A worker's first unit of the generation carries its data, no other.
+  EXPECT_TRUE(sent_[0].has_data);
+  EXPECT_FALSE(sent_[1].has_data);
+  EXPECT_FALSE(sent_[2].has_data);
+  EXPECT_TRUE(sent_[3].has_data);
+  EXPECT_EQ(workers_.Find("trusted")->wants, 0);
+  EXPECT_EQ(workers_.Find("probation")->wants, 2);  // no room for more
+  EXPECT_EQ(scheduler_.num_pending(), 1u);
+}
+
+TEST_F(EsDispatchTest, TheWorkersAreWalkedWhenWokenOrEvery50Ms) {
+  dispatch_.Serve(1000);  // nobody waits yet
+  Join("late", 1);
+  dispatch_.Serve(1010);
+  dispatch_.Serve(1049);
+  EXPECT_TRUE(sent_.empty());  // not woken, less than 50 ms since the last walk
+  dispatch_.Serve(1050);
+  ASSERT_EQ(sent_.size(), 1u);
+  Join("later", 1);
+  dispatch_.Wake();
+  dispatch_.Serve(1051);
+  ASSERT_EQ(sent_.size(), 2u);
+  EXPECT_EQ(sent_[1].identity, "later");
+}
+
+TEST_F(EsDispatchTest, MissesTakeRoomAwayUntilTheWorkerGetsNothing) {
+  EsWorker& w = Join("hoarder", 5);  // room 1
+  dispatch_.Miss("hoarder", "let a lease run out");
+  EXPECT_EQ(w.standing.room(), 0);
+  dispatch_.Miss("gone", "let a lease run out");  // never connected: no record to count it on
+  EXPECT_EQ(workers_.departed().misses(), 1u);
+  dispatch_.Wake();
+  dispatch_.Serve(1000);
+  EXPECT_TRUE(sent_.empty());
+}
+
+TEST_F(EsDispatchTest, UnitsPastTheirLeaseAreTakenBackAndTheHolderMisses) {
+  Join("slow", 1, /*accepted=*/1);  // trusted, room 2
+  dispatch_.Serve(1000);
+  ASSERT_EQ(sent_.size(), 1u);
+  dispatch_.ExpireLeases(1000 + options_.config.lease_ms + 1);
+  EXPECT_EQ(workers_.Find("slow")->standing.room(), 1);  // halved
+  EXPECT_EQ(scheduler_.num_pending(), 5u);               // its unit is back
+}
+
+}  // namespace
+}  // namespace strider::coordinator

@@ -1,0 +1,42 @@
+// A run's failed write and last checkpoint, shared by both servers: the first
+// failure is the one named, and the last words name the position, the write,
+// the last good checkpoint and what to do.
+#include "coordinator/run_failure.h"
+
+#include <gtest/gtest.h>
+
+namespace strider::coordinator {
+namespace {
+
+TEST(RunFailure, TheFirstFailedWriteIsKept) {
+  RunFailure f;
+  EXPECT_FALSE(f.failed());
+  f.Fail("checkpoint of generation 4", Status::IoError("No space left on device"));
+  f.Fail(Status::IoError("metrics row of generation 4: Read-only file system"));
+  EXPECT_TRUE(f.failed());
+  EXPECT_EQ(f.failure(), "checkpoint of generation 4: No space left on device");
+}
+
+TEST(RunFailure, LastWordsNameTheLastCheckpointWritten) {
+  RunFailure f;
+  f.Saved("generation 3");
+  f.Fail("checkpoint of generation 4", Status::IoError("No space left on device"));
+  EXPECT_EQ(f.LastWords("run abc", "generation 4", "runs/es"),
+            "run abc stopped at generation 4: writing the checkpoint of generation 4: No space "
+            "left on device. Its last good checkpoint, runs/es/checkpoints/latest.pb (generation "
+            "3), is unchanged: free space on the disk or make the run folder writable, then "
+            "continue with --resume");
+}
+
+TEST(RunFailure, LastWordsWithoutACheckpointNameNone) {
+  RunFailure f;
+  f.Fail(Status::IoError("metrics row at 0 env steps: Read-only file system"));
+  EXPECT_EQ(f.LastWords("A3C run xyz", "0 env steps", "runs/a3c"),
+            "A3C run xyz stopped at 0 env steps: writing the metrics row at 0 env steps: "
+            "Read-only file system. Its last good checkpoint, runs/a3c/checkpoints/latest.pb, is "
+            "unchanged: free space on the disk or make the run folder writable, then continue "
+            "with --resume");
+}
+
+}  // namespace
+}  // namespace strider::coordinator
