@@ -1,0 +1,141 @@
+// The A3C run as its checkpoints record it: a push checked and taken into
+// the parameter server, normaliser and counters; a checkpoint that resumes to
+// the same run (through real files); a warm start that needs the same network.
+#include "coordinator/a3c_run_record.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
+#include "tests/process.h"
+#include "tests/resumed_run.h"
+
+namespace strider::coordinator {
+namespace {
+
+common::A3cConfig Small(uint64_t seed = 1) {
+  common::A3cConfig c;
+  c.hidden = {8};
+  c.total_steps = 1000;
+  c.seed = seed;
+  return c;
+}
+
+Push GradientOf(const A3cRunRecord& run, uint64_t seq, uint64_t version) {
+  return Push{"learner", seq, version,
+              std::vector<double>(static_cast<size_t>(run.model.num_params()), 0.01)};
+}
+
+wire::A3cPush Rollout() {
+  wire::A3cPush push;
+  push.set_steps(100);
+  push.add_episodes()->set_ret(1.5);
+  push.add_episodes()->set_ret(-2.0);
+  return push;
+}
+
+common::ObsStats Observations() {
+  common::ObsStats s(common::kPolicyObsSize);
+  for (size_t k = 0; k < s.sum.size(); ++k) {
+    s.sum[k] = 5.0 * static_cast<double>(k);
+    s.sumsq[k] = 100.0 + static_cast<double>(k * k);
+  }
+  s.count = 10;
+  return s;
+}
+
+TEST(A3cRunRecord, APushTakenIsAppliedMergedAndCounted) {
+  A3cRunRecord run(Small());
+  const Push p = GradientOf(run, 1, 0);
+  ASSERT_TRUE(run.Check(p).ok());
+  EXPECT_EQ(run.ps.version(), 0u);  // checked, not applied
+  EXPECT_EQ(run.Take(p, Rollout(), Observations()), PushOutcome::kApplied);
+  EXPECT_EQ(run.ps.version(), 1u);
+  EXPECT_EQ(run.counters.env_steps, 100u);
+  EXPECT_EQ(run.counters.episodes, 2u);
+  EXPECT_EQ(run.obs_totals.count, 10);
+  EXPECT_EQ(run.normalizer.mean()[1], 0.5f);
+  EXPECT_DOUBLE_EQ(run.LrScale(), 0.9);  // 100 of 1000 steps done
+  EXPECT_EQ(run.Params().version(), 1u);
+  EXPECT_EQ(run.Snapshot(3.0).env_steps, 100u);
+}
+
+TEST(A3cRunRecord, PushesAgainstTheRulesAreCountedNotApplied) {
+  A3cRunRecord run(Small());
+  ASSERT_EQ(run.Take(GradientOf(run, 1, 0), Rollout(), Observations()), PushOutcome::kApplied);
+  const Status again = run.Check(GradientOf(run, 1, 1));
+  EXPECT_EQ(again.code(), StatusCode::kDuplicate);
+  EXPECT_EQ(again.message(), "seen already");
+  const Status future = run.Check(GradientOf(run, 2, 7));
+  EXPECT_EQ(future.code(), StatusCode::kInvalid);
+  EXPECT_EQ(future.message(), "gradient not finite, or computed on version 7 (the server is at 1)");
+  EXPECT_EQ(run.ps.version(), 1u);
+  EXPECT_EQ(run.ps.count(PushOutcome::kDuplicate), 1u);
+  EXPECT_EQ(run.ps.count(PushOutcome::kInvalid), 1u);
+}
+
+TEST(A3cRunRecord, ACheckpointResumesToTheSameRun) {
+  const std::string dir = testing::FreshDir("a3c_run_record_resume");
+  A3cRunRecord run(Small());
+  ASSERT_EQ(run.Take(GradientOf(run, 1, 0), Rollout(), Observations()), PushOutcome::kApplied);
+  run.counters.pushes_total = 3;
+  run.counters.next_learner_id = 2;
+  run.counters.elapsed_before = 10;
+  run.counters.best_eval = 7.5;
+  A3cEvaluations evals{A3cEvaluator{}};
+  evals.set_next_steps(250);
+  ServerSocket socket;
+  socket.set_run_id("run-a3c-1");
+  socket.RestoreTraffic(300, 400);
+  const wire::A3cCheckpoint made = MakeA3cCheckpoint(run, evals, socket);
+  ASSERT_TRUE(run::SaveA3cCheckpoint(dir, made).ok());
+
+  A3cRunRecord back(common::A3cConfig{});  // the checkpoint's config is the one taken
+  A3cEvaluations evals_back{A3cEvaluator{}};
+  ServerSocket socket_back;
+  ASSERT_TRUE(ResumeA3cRun(dir, /*fall_back=*/false, &back, &evals_back, &socket_back).ok());
+  EXPECT_EQ(back.config.hidden, std::vector<int>{8});
+  EXPECT_EQ(back.ps.params(), run.ps.params());
+  EXPECT_EQ(back.ps.version(), 1u);
+  EXPECT_EQ(back.counters.env_steps, 100u);
+  EXPECT_EQ(back.counters.episodes, 2u);
+  EXPECT_EQ(back.counters.pushes_total, 3u);
+  EXPECT_EQ(back.counters.next_learner_id, 2u);
+  EXPECT_EQ(back.counters.elapsed_before, made.elapsed_seconds());
+  EXPECT_EQ(back.counters.best_eval, 7.5);
+  EXPECT_EQ(back.normalizer.mean(), run.normalizer.mean());
+  EXPECT_EQ(evals_back.next_steps(), 250u);
+  testing::ExpectSameRunAndTraffic(socket, socket_back);
+  // The same checkpoint again, but for the seconds that passed.
+  EXPECT_EQ(testing::BytesButSeconds(MakeA3cCheckpoint(back, evals_back, socket_back)),
+            testing::BytesButSeconds(made));
+}
+
+TEST(A3cRunRecord, AWarmStartTakesTheParametersOfTheSameNetworkOnly) {
+  const std::string dir = testing::FreshDir("a3c_run_record_warm");
+  A3cRunRecord from(Small(/*seed=*/5));
+  A3cEvaluations evals{A3cEvaluator{}};
+  ServerSocket socket;
+  const std::string path = dir + "/from.pb";
+  ASSERT_TRUE(run::WriteCheckpointFile(path, MakeA3cCheckpoint(from, evals, socket)).ok());
+
+  A3cRunRecord run(Small(/*seed=*/6));
+  ASSERT_NE(run.ps.params(), from.ps.params());
+  ASSERT_TRUE(StartA3cRun(path, &run, &socket).ok());
+  EXPECT_EQ(run.ps.params(), from.ps.params());
+  EXPECT_FALSE(socket.run_id().empty());
+
+  common::A3cConfig wider = Small();
+  wider.hidden = {16};
+  A3cRunRecord other(wider);
+  const Status s = StartA3cRun(path, &other, &socket);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message().rfind("cannot warm-start from " + path + ": its policy is ", 0), 0u)
+      << s.message();
+}
+
+}  // namespace
+}  // namespace strider::coordinator
