@@ -157,4 +157,39 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
 }
 
 }  // namespace
+// A worker whose process was stopped (SIGSTOP, a suspended laptop) for longer
+// than --give-up-after-ms does not give up the moment it runs again: only the
+// time it ran counts. Both kinds of worker, pointed at an endpoint where no
+// server listens: each is stopped for 7 s with a 5 s give-up, runs on after
+// SIGCONT, and gives up once it has run about 5 s in all (1 s before the stop,
+// one heartbeat of the gap, 3 s after it).
+TEST(Suspended, AStoppedWorkerCountsOnlyTheTimeItRanTowardsGivingUp) {
+  const std::string dir = FreshDir("suspended-worker");
+  const std::string nowhere = "tcp://127.0.0.1:9";  // discard: nothing listens there
+  std::vector<std::unique_ptr<Process>> workers;
+  for (const std::string algo : {"es", "a3c"}) {
+    workers.push_back(std::make_unique<Process>(
+        std::vector<std::string>{"worker", "--connect", nowhere, "--algo", algo, "--name", algo,
+                                 "--give-up-after-ms", "5000"},
+        dir + "/" + algo + ".log"));
+  }
+  std::this_thread::sleep_for(1s);
+  for (auto& w : workers) w->Signal(SIGSTOP);
+  std::this_thread::sleep_for(7s);
+  for (auto& w : workers) w->Signal(SIGCONT);
+  const auto resumed = Clock::now();
+  for (auto& w : workers) EXPECT_EQ(w->Wait(1500ms), -1) << "gave up at once after SIGCONT";
+  for (size_t k = 0; k < workers.size(); ++k) {
+    const std::string log = ReadFile(dir + "/" + (k == 0 ? "es" : "a3c") + ".log");
+    EXPECT_EQ(workers[k]->Wait(15s), 1) << log;
+  }
+  const double after = std::chrono::duration<double>(Clock::now() - resumed).count();
+  EXPECT_GE(after, 2.0);
+  for (const char* algo : {"es", "a3c"}) {
+    const std::string log = ReadFile(dir + "/" + algo + ".log");
+    EXPECT_NE(log.find("did not run for"), std::string::npos) << log;
+    EXPECT_NE(log.find("giving up"), std::string::npos) << log;
+  }
+}
+
 }  // namespace strider

@@ -94,6 +94,20 @@ std::string ServerLink::CurveHint() const {
 
 bool ServerLink::Tick(int64_t hb) {
   const int64_t now = NowMs();
+  // The loop calls this every few milliseconds; a much longer gap is time the
+  // process did not run (SIGSTOP, a suspended laptop): the server cannot have
+  // been heard then, so that time is not its silence.
+  if (last_tick_ms_ != 0 && now - last_tick_ms_ > 3 * hb) {
+    const int64_t gap = now - last_tick_ms_ - hb;
+    spdlog::warn(
+        "this process did not run for {} ms (stopped, suspended or blocked): that time does not "
+        "count as the {}'s silence",
+        now - last_tick_ms_, server_);
+    last_heard_ms_ = std::min(now, last_heard_ms_ + gap);
+    last_contact_ms_ = std::min(now, last_contact_ms_ + gap);
+    if (reconnect_at_ms_ != 0) reconnect_at_ms_ = std::min(now, reconnect_at_ms_ + gap);
+  }
+  last_tick_ms_ = now;
   if (now - last_sent_ms_ >= hb) Send(wire::HEARTBEAT, wire::Heartbeat{});
   if (reconnect_at_ms_ == 0 && now - last_heard_ms_ > 3 * hb) {
     if (o_.give_up_after_ms > 0 && now - last_contact_ms_ > o_.give_up_after_ms) {

@@ -60,7 +60,10 @@ class ServerLink {
   bool OnReject(const std::string& body);
 
   // Heartbeats when nothing else was sent for heartbeat_ms, and plans and
-  // makes reconnects. False once give_up_after_ms passed without the server.
+  // makes reconnects. False once give_up_after_ms passed without the server,
+  // counting only time this process ran: a gap between two calls longer than
+  // three heartbeats (the process was stopped, the machine suspended) is
+  // logged and not counted as the server's silence.
   bool Tick(int64_t heartbeat_ms);
 
   proto::RejectCounters& rejects() { return rejects_; }
@@ -80,6 +83,7 @@ class ServerLink {
   std::string run_id_;
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
+  int64_t last_tick_ms_ = 0;  // the previous Tick; 0 = none yet
   int backoff_ms_ = 100;
   int64_t reconnect_at_ms_ = 0;  // when to replace the socket; 0 = not planned
   std::minstd_rand rng_{static_cast<uint32_t>(std::random_device{}())};
