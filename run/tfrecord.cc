@@ -20,7 +20,20 @@ uint32_t Crc32c(std::string_view data) {
     p += n;
     left -= n;
   }
+  ClearUpperVectorState();
   return ~state;
+}
+
+void ClearUpperVectorState() {
+#if defined(__x86_64__)
+  // ISA-L's AVX-512 and AVX2 CRC routines return without vzeroupper, leaving
+  // the upper halves of the vector registers in use; every SSE instruction
+  // this thread runs afterwards then pays a transition penalty (measured: the
+  // A3C server's RMSProp step 5x slower after its first checkpoint, the ES
+  // coordinator's update 8 % slower after its first TensorBoard record).
+  // vzeroupper keeps the low 128 bits, which is all this program's code uses.
+  if (__builtin_cpu_supports("avx")) asm volatile("vzeroupper");
+#endif
 }
 
 void AppendFixed32(std::string* out, uint32_t v) {

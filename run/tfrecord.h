@@ -20,6 +20,13 @@ inline constexpr size_t kTfRecordFooterBytes = 4;   // the data's CRC
 
 // The standard CRC32C of `data` (crc32c("123456789") == 0xe3069283).
 uint32_t Crc32c(std::string_view data);
+
+// Clears the upper halves of the vector registers (x86-64 with AVX:
+// vzeroupper; elsewhere nothing). Crc32c calls it after ISA-L, whose vector
+// routines leave them in use and so slow every later SSE instruction of the
+// calling thread.
+void ClearUpperVectorState();
+
 // TFRecord's mask of a CRC, so that a CRC of data holding CRCs stays strong.
 inline uint32_t MaskCrc(uint32_t crc) { return ((crc >> 15) | (crc << 17)) + 0xa282ead8u; }
 inline uint32_t MaskedCrc32c(std::string_view data) { return MaskCrc(Crc32c(data)); }

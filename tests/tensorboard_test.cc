@@ -12,6 +12,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
 #include <nlohmann/json.hpp>
 
 #include "run/tensorboard_reader.h"
@@ -109,6 +113,30 @@ TEST(Crc32c, KnownVectorAndReference) {
   }
   EXPECT_EQ(MaskedCrc32c("123456789"), ReferenceMasked("123456789"));
 }
+
+#if defined(__x86_64__)
+// ISA-L's vector CRC routines leave the upper halves of the vector registers
+// in use; Crc32c clears them, or every later SSE instruction of the thread
+// pays a transition penalty (the A3C server's RMSProp step ran 5x slower).
+// XINUSE (xgetbv with ecx = 1) says which register states are in use: bit 2
+// the upper halves of ymm0-15, bit 6 those of zmm0-15.
+TEST(Crc32c, LeavesNoUpperVectorStateInUse) {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid_count(0xd, 1, &a, &b, &c, &d) || (a & (1u << 2)) == 0) {
+    GTEST_SKIP() << "this CPU cannot report XINUSE (xgetbv with ecx = 1)";
+  }
+  auto in_use = [] {
+    uint32_t lo = 0, hi = 0;
+    asm volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(1));
+    return lo & ((1u << 2) | (1u << 6));
+  };
+  const std::string big(1 << 20, 'x');
+  for (size_t n : {size_t{9}, size_t{4096}, big.size()}) {
+    (void)Crc32c(std::string_view(big).substr(0, n));
+    EXPECT_EQ(in_use(), 0u) << "after a CRC of " << n << " bytes";
+  }
+}
+#endif
 
 TEST(TensorBoard, FramingIsTfRecord) {
   const std::string dir = FreshDir("tb-framing");
