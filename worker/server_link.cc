@@ -96,8 +96,9 @@ bool ServerLink::Tick(int64_t hb) {
   const int64_t now = NowMs();
   // The loop calls this every few milliseconds; a much longer gap is time the
   // process did not run (SIGSTOP, a suspended laptop): the server cannot have
-  // been heard then, so that time is not its silence.
-  if (last_tick_ms_ != 0 && now - last_tick_ms_ > 3 * hb) {
+  // been heard then, so that time is not its silence. At least 2 s, so that a
+  // busy machine's scheduling delays under a short test heartbeat do not count.
+  if (last_tick_ms_ != 0 && now - last_tick_ms_ > std::max<int64_t>(3 * hb, 2000)) {
     const int64_t gap = now - last_tick_ms_ - hb;
     spdlog::warn(
         "this process did not run for {} ms (stopped, suspended or blocked): that time does not "

@@ -62,8 +62,8 @@ class ServerLink {
   // Heartbeats when nothing else was sent for heartbeat_ms, and plans and
   // makes reconnects. False once give_up_after_ms passed without the server,
   // counting only time this process ran: a gap between two calls longer than
-  // three heartbeats (the process was stopped, the machine suspended) is
-  // logged and not counted as the server's silence.
+  // three heartbeats and 2 s (the process was stopped, the machine suspended)
+  // is logged and not counted as the server's silence.
   bool Tick(int64_t heartbeat_ms);
 
   proto::RejectCounters& rejects() { return rejects_; }
