@@ -214,3 +214,19 @@ strider_test(seal_test seal_test.cc)
 target_link_libraries(seal_test PRIVATE strider_run)
 add_dependencies(seal_test strider)
 target_compile_definitions(seal_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Kubernetes (deploy/k8s/), without a cluster: every kustomization rendered
+# with `kubectl kustomize`, each object checked against the API schema
+# (kubernetes-models from npm, installed into the build tree on the first run)
+# and the whole against docker-compose.yml; skipped (77) without kubectl, node
+# or npm. And the manifests' entry point with the real strider: exit codes,
+# SIGTERM -> 143, the same command resumes, bit-identical to `strider train`.
+add_test(NAME K8s.ManifestsValidAndAgreeWithCompose
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/k8s/manifests_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/k8s-test)
+set_tests_properties(K8s.ManifestsValidAndAgreeWithCompose PROPERTIES
+                     LABELS k8s SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME K8s.EntryPointStopsResumesAndMatchesTrain
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/k8s/entry_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:strider>)
+set_tests_properties(K8s.EntryPointStopsResumesAndMatchesTrain PROPERTIES LABELS k8s TIMEOUT 600)
