@@ -3,7 +3,8 @@
 # strider, as the kubelet starts it: each $(VAR) of the args arrives as one
 # argument, empty ones included.
 #   1. strider's exit codes pass through, and those of bad flags and a bad
-#      configuration are in the Job's podFailurePolicy FailJob list;
+#      configuration are in the Job's podFailurePolicy FailJob list; the
+#      example overlay's configuration file is valid;
 #   2. a coordinator and a worker, each through the entry point; SIGTERM to
 #      the coordinator mid-run: it checkpoints and the entry point exits 143
 #      (a Job then starts a new pod, not "complete");
@@ -74,7 +75,13 @@ rc=0
 sh "$entry" coordinator "--out $tmp/config --population 3" >"$tmp/config.log" 2>&1 || rc=$?
 [ "$rc" -ne 0 ] || fail "an odd population: exit 0"
 [[ "$fail_job" == *" $rc "* ]] || fail "a bad configuration exits $rc, which the Job would retry (FailJob:$fail_job)"
-echo "ok - exit codes pass through; bad flags ($rc and the unknown flag's) fail the Job at once"
+echo "ok - (${SECONDS} s) exit codes pass through; bad flags and configurations fail the Job at once"
+# The example overlay's configuration file is one strider takes.
+rc=0
+sh "$entry" coordinator --bind 'tcp://127.0.0.1:*' --out "$tmp/example" \
+  "--config $repo/deploy/k8s/overlays/example/walker.toml --generations 0 --quiet" \
+  >"$tmp/example.log" 2>&1 || rc=$?
+[ "$rc" -eq 0 ] || fail "strider refuses deploy/k8s/overlays/example/walker.toml (exit $rc)"
 
 # --- 2. A stop mid-run ---------------------------------------------------------
 run=$tmp/run
@@ -91,7 +98,7 @@ sh "$entry" worker "--connect $endpoint" "--threads 1" "" >"$tmp/worker.log" 2>&
 worker=$!
 pids+=("$worker")
 # shellcheck disable=SC2016 # wait_for evaluates it
-wait_for '[ "$(wc -l <"$run/metrics.jsonl" 2>/dev/null || echo 0)" -ge 2 ]' 60 ||
+wait_for '[ -f "$run/metrics.jsonl" ] && [ "$(wc -l <"$run/metrics.jsonl")" -ge 2 ]' 60 ||
   fail "no 2 generations within 60 s"
 kill -TERM "$coordinator"
 wait_exit "$coordinator" 30 || fail "the coordinator did not stop within 30 s of SIGTERM"
@@ -100,7 +107,7 @@ grep -q "stopping at generation" "$tmp/coordinator-1.log" ||
 [ "$rc" -eq 143 ] || fail "stopped by SIGTERM: the entry point exited $rc, not 143"
 [ -f "$run/checkpoints/latest.pb" ] || fail "no checkpoint after the stop"
 stopped_at=$(sed -n 's/.*stopping at generation \([0-9]*\).*/\1/p' "$tmp/coordinator-1.log")
-echo "ok - SIGTERM at generation $stopped_at: checkpoint, exit 143"
+echo "ok - (${SECONDS} s) SIGTERM at generation $stopped_at: checkpoint, exit 143"
 
 # --- 3. The same command again: it resumes --------------------------------------
 # (the port of the first start: the worker still connects there)
@@ -115,7 +122,7 @@ grep -q "resumed run .* at generation $stopped_at " "$tmp/coordinator-2.log" ||
   fail "strider did not resume at generation $stopped_at"
 wait_exit "$worker" 30 || fail "the worker did not leave within 30 s of the run's end"
 [ "$rc" -eq 0 ] || fail "the worker exited $rc after the run's end"
-echo "ok - the same command resumed at generation $stopped_at and finished; the worker left"
+echo "ok - (${SECONDS} s) the same command resumed at generation $stopped_at and finished; the worker left"
 
 # shellcheck disable=SC2086 # $flags are words
 strider train $flags --workers 1 --quiet --out "$tmp/reference" >"$tmp/reference.log" 2>&1 ||
@@ -125,5 +132,5 @@ strider inspect "$tmp/reference" | grep -v -e '^run_id ' -e '^elapsed_seconds ' 
 diff "$tmp/entry.txt" "$tmp/train.txt" >&2 ||
   fail "the stopped and resumed run differs from strider train (strider inspect above)"
 grep -q '^generation 30$' "$tmp/entry.txt" || fail "the final checkpoint is not generation 30: $(head -3 "$tmp/entry.txt")"
-echo "ok - bit-identical to strider train with the same flags"
+echo "ok - (${SECONDS} s) bit-identical to strider train with the same flags"
 echo "K8sEntry: 4 passed, 0 failed"

@@ -1,6 +1,7 @@
 # An example of a run's own overlay: copy this folder, then change what it
 # sets. CURVE (overlays/curve) in a namespace of the run's own, an image
-# from a registry, the run's flags, and 8 workers of 4 threads each.
+# from a registry, a configuration file and flags, and 8 workers of 4
+# threads each.
 #
 #   kubectl create namespace strider-walker
 #   (the three CURVE Secrets in it: overlays/curve/kustomization.yaml)
@@ -24,13 +25,18 @@ configMapGenerator:
     behavior: merge
     literals:
       - STRIDER_RUN=walker
-      - STRIDER_ARGS=--seed 3 --generations 300
+      - STRIDER_ARGS=--config /config/walker.toml --seed 3
+  # The configuration file, mounted by coordinator-config.yaml.
+  - name: strider-config
+    files:
+      - walker.toml
 
 replicas:
   - name: worker
     count: 8
 
 patches:
+  - path: coordinator-config.yaml
   # 4 evaluation threads per worker: STRIDER_THREADS follows the CPU request.
   - target:
       kind: Deployment
