@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "app/bench_flags.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "bench/cluster_bench.h"
@@ -208,40 +209,30 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   env->add_option("--seconds", opts->seconds, "Stepping time per repetition")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  env->add_option("--repetitions", opts->repetitions, "Repetitions; medians are reported")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  AddRepetitionsFlag(env, &opts->repetitions);
   commands.Set(env, [opts] { return RunEnv(*opts); });
 
   auto copts = std::make_shared<BenchClusterOptions>();
   CLI::App* cluster = bench->add_subcommand(
       "cluster", "ES env steps/s with 1 and 2 local workers vs the bare environment; wire bytes");
-  cluster->add_option("--generations", copts->generations, "Generations per worker count")
-      ->check(CLI::Range(3, 100000))
-      ->capture_default_str();
-  cluster->add_option("--population", copts->population, "Episodes per generation")
-      ->capture_default_str();
+  AddGenerationsFlag(cluster, &copts->generations, "Generations per worker count");
+  AddPopulationFlag(cluster, &copts->population);
   cluster->add_option("--init-from", copts->init_from,
                       "Start from this checkpoint's policy (generations of a walking policy)");
-  cluster->add_option("--repetitions", copts->repetitions, "Repetitions; medians are reported")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+  AddRepetitionsFlag(cluster, &copts->repetitions);
   cluster->add_option("--pairs-per-unit", copts->pairs_per_unit, "Antithetic pairs per work unit")
       ->capture_default_str();
-  cluster->add_option("--out", copts->out, "Folder for the runs' metrics")->capture_default_str();
+  AddBenchOutFlag(cluster, &copts->out, "Folder for the runs' metrics");
   commands.Set(cluster, [copts] { return RunCluster(*copts); });
 
   auto bopts = std::make_shared<bench::CoordinatorBenchOptions>();
   CLI::App* coord = bench->add_subcommand(
       "coordinator", "Coordinator time per generation with instant fake workers");
-  coord->add_option("--population", bopts->population, "Episodes per generation")
-      ->capture_default_str();
-  coord->add_option("--generations", bopts->generations, "Generations (first 2 are warm-up)")
-      ->check(CLI::Range(3, 100000))
-      ->capture_default_str();
+  AddPopulationFlag(coord, &bopts->population);
+  AddGenerationsFlag(coord, &bopts->generations, "Generations (first 2 are warm-up)");
   coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
       ->capture_default_str();
-  coord->add_option("--out", bopts->run_dir, "Run folder")->capture_default_str();
+  AddBenchOutFlag(coord, &bopts->run_dir, "Run folder");
   commands.Set(coord, [bopts] { return RunCoordinator(*bopts); });
 
   auto lopts = std::make_shared<bench::LoadBenchOptions>();
@@ -253,12 +244,9 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   load->add_option("--threads", lopts->threads, "Threads serving them")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  load->add_option("--population", lopts->population, "Episodes per generation")
-      ->capture_default_str();
-  load->add_option("--generations", lopts->generations, "Generations (all measured)")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  load->add_option("--out", lopts->run_dir, "Run folder")->capture_default_str();
+  AddPopulationFlag(load, &lopts->population);
+  AddGenerationsFlag(load, &lopts->generations, "Generations (all measured)", 1);
+  AddBenchOutFlag(load, &lopts->run_dir, "Run folder");
   // --hoarders N: the hoarding benchmark instead (bench/hoard_bench.h), with
   // its own defaults for --population (128) and --generations (20).
   auto hopts = std::make_shared<bench::HoardBenchOptions>();
@@ -272,10 +260,8 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   load->add_option("--honest-workers", hopts->honest_workers, "Hoarders: real worker processes")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  load->add_option("--repetitions", hopts->repetitions,
-                   "Hoarders: clean and hoarded runs each; medians are reported")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+  AddRepetitionsFlag(load, &hopts->repetitions,
+                     "Hoarders: clean and hoarded runs each; medians are reported");
   commands.Set(load, [lopts, hopts, load] {
     if (load->count("--hoarders") == 0) {
       return RunLoad(*lopts);

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "app/bench_flags.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "bench/a3c_bench.h"
@@ -131,20 +132,16 @@ void RegisterBenchA3c(CLI::App* bench, Commands& commands) {
                    "Real A3C learner processes running alongside the pushers")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  server->add_option("--repetitions", so->repetitions, "Repetitions (medians are printed)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  server->add_option("--out", so->bench.run_dir, "Run folder")->capture_default_str();
+  AddRepetitionsFlag(server, &so->repetitions);
+  AddBenchOutFlag(server, &so->bench.run_dir, "Run folder");
   commands.Set(server, [so] { return RunServerBench(*so); });
 
   auto to = std::make_shared<ThroughputOptions>();
   CLI::App* a3c = bench->add_subcommand(
       "a3c", "A3C env steps/s with 1 and 2 learner processes against one learner in-process");
   a3c->add_option("--steps", to->steps, "Env steps per run")->capture_default_str();
-  a3c->add_option("--repetitions", to->repetitions, "Repetitions (medians are printed)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  a3c->add_option("--out", to->out, "Folder of the runs")->capture_default_str();
+  AddRepetitionsFlag(a3c, &to->repetitions);
+  AddBenchOutFlag(a3c, &to->out, "Folder of the runs");
   a3c->add_option("--config", to->config_file,
                   "A3C config file to measure (keys of common/a3c_config.h); default: defaults");
   a3c->add_flag("--baseline-only", to->baseline_only,

@@ -12,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "app/bench_flags.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
 #include "app/unit_referee.h"
@@ -93,17 +94,13 @@ void RegisterBenchVerify(CLI::App* bench, Commands& commands) {
   auto o = std::make_shared<BenchVerifyOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "verify", "The cost of verified results: ES at verify 0, 0.25 and 1 with local workers");
-  cmd->add_option("--generations", o->generations, "Generations per run (first 2 are warm-up)")
-      ->check(CLI::Range(3, 100000))
-      ->capture_default_str();
-  cmd->add_option("--population", o->population, "Episodes per generation")->capture_default_str();
+  AddGenerationsFlag(cmd, &o->generations, "Generations per run (first 2 are warm-up)");
+  AddPopulationFlag(cmd, &o->population);
   cmd->add_option("--workers", o->workers, "Local worker processes")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
-  cmd->add_option("--repetitions", o->repetitions, "Repetitions; medians are reported")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  cmd->add_option("--out", o->out, "Folder for the runs")->capture_default_str();
+  AddRepetitionsFlag(cmd, &o->repetitions);
+  AddBenchOutFlag(cmd, &o->out, "Folder for the runs");
   commands.Set(cmd, [o] { return RunVerify(*o); });
 }
 

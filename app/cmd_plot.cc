@@ -11,9 +11,6 @@
 //
 // The data and the gnuplot script are written to a fresh temporary folder,
 // which is removed afterwards unless gnuplot fails (its messages are shown).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,12 +29,14 @@
 
 #include "app/commands.h"
 #include "app/plot.h"
+#include "bench/child_process.h"
 #include "common/status.h"
-
-extern char** environ;
 
 namespace strider::app {
 namespace {
+
+// gnuplot draws a few runs in well under a second; past this it is stuck.
+constexpr int64_t kGnuplotDeadlineMs = 120000;
 
 namespace fs = std::filesystem;
 
@@ -209,29 +208,25 @@ int RunPlot(const PlotOptions& o) {
   const fs::path tmp = tmpl;
   const std::string script = WriteScript(runs, o, tmp);
   const std::string log = (tmp / "gnuplot.log").string();
-  std::vector<std::string> args = {gnuplot, script};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  int rc = posix_spawn(&pid, gnuplot.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  int status = 0;
-  if (rc == 0) {
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+  const pid_t pid = bench::Spawn({gnuplot, script}, log);
+  const char* failure = nullptr;
+  if (pid < 0) {
+    failure = "it could not be started";
+  } else {
+    const bench::ChildExit exit = bench::WaitChild(pid, bench::SteadyMs() + kGnuplotDeadlineMs);
+    if (exit.timed_out)
+      failure = "it ran past 2 minutes and was stopped";
+    else if (exit.code != 0)
+      failure = "non-zero exit";
   }
   std::error_code ec;
-  if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(out, ec)) {
+  if (failure == nullptr && !fs::exists(out, ec)) failure = "it wrote no image";
+  if (failure != nullptr) {
     std::ifstream in(log);
     const std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::fprintf(stderr,
                  "strider plot: gnuplot failed (%s); its script and data are kept in %s\n%s",
-                 rc != 0 ? std::strerror(rc) : "non-zero exit", tmp.c_str(), msg.c_str());
+                 failure, tmp.c_str(), msg.c_str());
     return 1;
   }
   fs::remove_all(tmp, ec);

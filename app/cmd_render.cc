@@ -7,6 +7,7 @@
 
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/env_flags.h"
 #include "common/es_seeds.h"
 #include "common/policy_shape.h"
 #include "render/episode_render.h"
@@ -96,9 +97,8 @@ void RegisterRender(CLI::App& app, Commands& commands) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw one episode (as the reference's render) into a GIF or MP4 and PNG frames");
   cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder (or use --policy)");
-  cmd->add_option("--policy", o->policy, "A scripted policy instead: heuristic | zero | random")
-      ->check(CLI::IsMember({"zero", "random", "heuristic"}));
-  cmd->add_flag("--hardcore", o->hardcore, "BipedalWalkerHardcore-v3 terrain");
+  AddScriptedPolicyFlag(cmd, &o->policy, "A scripted policy instead: heuristic | zero | random");
+  AddHardcoreFlag(cmd, &o->hardcore);
   cmd->add_option("--seed", o->seed, "Environment seed (default the first test seed, 2^31)")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "Stop after N steps (0 = until the episode ends)")

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/env_flags.h"
 #include "app/seed_range.h"
 #include "env/episode.h"
 
@@ -91,12 +92,10 @@ void RegisterRollout(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<RolloutOptions>();
   CLI::App* cmd = app.add_subcommand(
       "rollout", "Run one episode per seed with a scripted policy and print the outcomes");
-  cmd->add_option("--policy", opts->policy, "zero | random | heuristic")
-      ->check(CLI::IsMember({"zero", "random", "heuristic"}))
-      ->capture_default_str();
+  AddScriptedPolicyFlag(cmd, &opts->policy, "zero | random | heuristic")->capture_default_str();
   cmd->add_option("--seeds", opts->seeds, "Environment seeds A:B (B exclusive)")
       ->capture_default_str();
-  cmd->add_flag("--hardcore", opts->hardcore, "BipedalWalkerHardcore-v3 terrain");
+  AddHardcoreFlag(cmd, &opts->hardcore);
   cmd->add_flag("--jsonl", opts->jsonl,
                 "One JSON object per episode on stdout (keys seed, steps, ret, terminated, "
                 "truncated, final_hull_x); the summary goes to stderr");

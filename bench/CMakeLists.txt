@@ -1,9 +1,15 @@
+# strider_child_process: spawn a program with its output in a log, wait for
+# it with a deadline. Dependency-free: `strider plot`, the benchmarks and the
+# tests' Process all start their children through it.
+add_library(strider_child_process child_process.cc)
+target_include_directories(strider_child_process PUBLIC ${PROJECT_SOURCE_DIR})
+
 # strider_bench: the measurement code behind `strider bench ...`.
-add_library(strider_bench env_bench.cc cluster_bench.cc child_process.cc load_bench.cc hoard_bench.cc
+add_library(strider_bench env_bench.cc cluster_bench.cc load_bench.cc hoard_bench.cc
             a3c_bench.cc local_a3c.cc)
 target_include_directories(strider_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_worker strider_proto
-                      nlohmann_json::nlohmann_json)
+                      strider_child_process nlohmann_json::nlohmann_json)
 
 # Google Benchmark microbenchmarks of the environment's parts.
 if(STRIDER_TESTS)

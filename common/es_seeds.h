@@ -17,6 +17,8 @@
 
 #include <cstdint>
 
+#include "common/enum_names.h"
+
 namespace strider::common {
 
 inline constexpr uint64_t kValidationSeedBase = uint64_t{1} << 30;
@@ -57,17 +59,12 @@ inline SeedSet SeedSetOf(uint64_t seed) {
 
 // "training [0, 2^30)", "validation [2^30, 2^31)", "test [2^31, 2^32)", "unassigned [2^32, 2^64)".
 inline const char* SeedSetName(SeedSet set) {
-  switch (set) {
-    case SeedSet::kTraining:
-      return "training [0, 2^30)";
-    case SeedSet::kValidation:
-      return "validation [2^30, 2^31)";
-    case SeedSet::kTest:
-      return "test [2^31, 2^32)";
-    case SeedSet::kUnassigned:
-      break;
-  }
-  return "unassigned [2^32, 2^64)";
+  static constexpr EnumName<SeedSet> kNames[] = {
+      {SeedSet::kTraining, "training [0, 2^30)"},
+      {SeedSet::kValidation, "validation [2^30, 2^31)"},
+      {SeedSet::kTest, "test [2^31, 2^32)"},
+  };
+  return NameOf(kNames, set, "unassigned [2^32, 2^64)");
 }
 
 }  // namespace strider::common

@@ -9,15 +9,11 @@
 
 #include "common/detmath.h"
 #include "common/es_seeds.h"
+#include "common/float_maps.h"
 #include "common/noise.h"
 
 namespace strider::common {
 namespace {
-
-using RowMajorMap =
-    Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
-using VecMap = Eigen::Map<Eigen::VectorXf>;
 
 float Sigmoid(float v) { return 0.5f + 0.5f * DetTanh(0.5f * v); }
 

@@ -8,17 +8,10 @@
 #include <Eigen/Core>
 
 #include "common/detmath.h"
+#include "common/float_maps.h"
 #include "common/noise.h"
 
 namespace strider::common {
-namespace {
-
-using RowMajorMap =
-    Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
-using VecMap = Eigen::Map<Eigen::VectorXf>;
-
-}  // namespace
 
 Mlp::Mlp(MlpShape shape) : shape_(std::move(shape)) {
   widths_.push_back(shape_.input);

@@ -196,13 +196,14 @@ bool UnitScheduler::BackedUpInPreviousGeneration(uint64_t generation, uint64_t u
          !previous_copied_[unit_id].empty();
 }
 
-int UnitScheduler::ReleaseWorker(const std::string& worker) {
+template <typename Pred>
+int UnitScheduler::LoseLiveCopies(Pred lose) {
   int n = 0;
   for (uint64_t id = slots_.size(); id-- > 0;) {
     Slot& s = slots_[id];
     bool lost = false;
     for (Copy& c : s.copies) {
-      if (c.worker == worker && c.state == CopyState::kLive) {
+      if (c.state == CopyState::kLive && lose(c)) {
         Lose(c);
         lost = true;
       }
@@ -213,6 +214,10 @@ int UnitScheduler::ReleaseWorker(const std::string& worker) {
     n += reassigned_ - before;
   }
   return n;
+}
+
+int UnitScheduler::ReleaseWorker(const std::string& worker) {
+  return LoseLiveCopies([&](const Copy& c) { return c.worker == worker; });
 }
 
 int UnitScheduler::Disown(const std::string& worker) {
@@ -233,23 +238,11 @@ int UnitScheduler::Disown(const std::string& worker) {
 }
 
 int UnitScheduler::ExpireLeases(int64_t now_ms, std::vector<std::string>* whose) {
-  int n = 0;
-  for (uint64_t id = slots_.size(); id-- > 0;) {
-    Slot& s = slots_[id];
-    bool lost = false;
-    for (Copy& c : s.copies) {
-      if (c.state == CopyState::kLive && c.deadline_ms <= now_ms) {
-        if (whose != nullptr) whose->push_back(c.worker);
-        Lose(c);
-        lost = true;
-      }
-    }
-    if (!lost) continue;
-    const int before = reassigned_;
-    RequeueIfUncovered(id);
-    n += reassigned_ - before;
-  }
-  return n;
+  return LoseLiveCopies([&](const Copy& c) {
+    if (c.deadline_ms > now_ms) return false;
+    if (whose != nullptr) whose->push_back(c.worker);
+    return true;
+  });
 }
 
 std::vector<std::string> UnitScheduler::Slackers() const {

@@ -147,6 +147,10 @@ class UnitScheduler {
   const UnitSpec* AssignBackup(const std::string& worker, int64_t now_ms, int64_t lease_ms);
   bool HasCopy(const Slot& s, const std::string& worker) const;
   void Lose(Copy& c);
+  // Loses every live copy that `lose(copy)` picks, and requeues each unit
+  // left without a live copy; how many were requeued.
+  template <typename Pred>
+  int LoseLiveCopies(Pred lose);
   void RequeueIfUncovered(uint64_t id);
   void Answered(const std::string& worker);
 

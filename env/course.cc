@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "common/enum_names.h"
 
 namespace strider::env {
 namespace {
@@ -23,17 +24,13 @@ CourseFeature FeatureOf(ObstacleKind kind) {
 }  // namespace
 
 const char* CourseFeatureName(CourseFeature feature) {
-  switch (feature) {
-    case CourseFeature::kGrass:
-      return "grass";
-    case CourseFeature::kStump:
-      return "stump";
-    case CourseFeature::kStairs:
-      return "stairs";
-    case CourseFeature::kPit:
-      return "pit";
-  }
-  return "unknown";
+  static constexpr common::EnumName<CourseFeature> kNames[] = {
+      {CourseFeature::kGrass, "grass"},
+      {CourseFeature::kStump, "stump"},
+      {CourseFeature::kStairs, "stairs"},
+      {CourseFeature::kPit, "pit"},
+  };
+  return common::NameOf(kNames, feature);
 }
 
 std::vector<CourseObstacle> CourseObstacles(const Terrain& terrain) {
@@ -74,15 +71,12 @@ CourseFeature ObstacleAt(const Terrain& terrain, double hull_x) {
 double CourseShare(double hull_x) { return std::clamp(hull_x / kCourseLength, 0.0, 1.0); }
 
 const char* EpisodeEndName(EpisodeEnd end) {
-  switch (end) {
-    case EpisodeEnd::kFinished:
-      return "finished";
-    case EpisodeEnd::kFallen:
-      return "fallen";
-    case EpisodeEnd::kTimedOut:
-      return "timed_out";
-  }
-  return "unknown";
+  static constexpr common::EnumName<EpisodeEnd> kNames[] = {
+      {EpisodeEnd::kFinished, "finished"},
+      {EpisodeEnd::kFallen, "fallen"},
+      {EpisodeEnd::kTimedOut, "timed_out"},
+  };
+  return common::NameOf(kNames, end);
 }
 
 EpisodeEnd EndOf(bool terminated, bool game_over, double hull_x) {

@@ -1,24 +1,25 @@
 #include "env/scripted_policy.h"
 
+#include "common/enum_names.h"
+
 namespace strider::env {
 
+namespace {
+
+constexpr common::EnumName<ScriptedPolicyKind> kPolicyNames[] = {
+    {ScriptedPolicyKind::kZero, "zero"},
+    {ScriptedPolicyKind::kRandom, "random"},
+    {ScriptedPolicyKind::kHeuristic, "heuristic"},
+};
+
+}  // namespace
+
 std::optional<ScriptedPolicyKind> ParseScriptedPolicy(std::string_view name) {
-  if (name == "zero") return ScriptedPolicyKind::kZero;
-  if (name == "random") return ScriptedPolicyKind::kRandom;
-  if (name == "heuristic") return ScriptedPolicyKind::kHeuristic;
-  return std::nullopt;
+  return common::ValueOf(kPolicyNames, name);
 }
 
 const char* ScriptedPolicyName(ScriptedPolicyKind kind) {
-  switch (kind) {
-    case ScriptedPolicyKind::kZero:
-      return "zero";
-    case ScriptedPolicyKind::kRandom:
-      return "random";
-    case ScriptedPolicyKind::kHeuristic:
-      return "heuristic";
-  }
-  return "unknown";
+  return common::NameOf(kPolicyNames, kind);
 }
 
 void ScriptedPolicy::Reset(uint64_t episode_seed) {

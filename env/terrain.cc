@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include "common/enum_names.h"
 
 namespace strider::env {
 namespace {
@@ -179,17 +180,13 @@ void GenerateClouds(TracedRng& rng, Terrain& t) {
 }  // namespace
 
 const char* ObstacleKindName(ObstacleKind kind) {
-  switch (kind) {
-    case ObstacleKind::kStump:
-      return "stump";
-    case ObstacleKind::kStair:
-      return "stair";
-    case ObstacleKind::kPitLeftWall:
-      return "pit_left_wall";
-    case ObstacleKind::kPitRightWall:
-      return "pit_right_wall";
-  }
-  return "unknown";
+  static constexpr common::EnumName<ObstacleKind> kNames[] = {
+      {ObstacleKind::kStump, "stump"},
+      {ObstacleKind::kStair, "stair"},
+      {ObstacleKind::kPitLeftWall, "pit_left_wall"},
+      {ObstacleKind::kPitRightWall, "pit_right_wall"},
+  };
+  return common::NameOf(kNames, kind);
 }
 
 Status ValidateTerrainOptions(const TerrainOptions& o) {
@@ -203,23 +200,20 @@ Status ValidateTerrainOptions(const TerrainOptions& o) {
   return Status::Ok();
 }
 
-const char* ObstacleMaskName(uint32_t bit) {
-  switch (bit) {
-    case kStumpBit:
-      return "stump";
-    case kStairsBit:
-      return "stairs";
-    case kPitBit:
-      return "pit";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr common::EnumName<uint32_t> kObstacleBitNames[] = {
+    {kStumpBit, "stump"},
+    {kStairsBit, "stairs"},
+    {kPitBit, "pit"},
+};
+
+}  // namespace
+
+const char* ObstacleMaskName(uint32_t bit) { return common::NameOf(kObstacleBitNames, bit); }
 
 std::optional<uint32_t> ObstacleBitFromName(std::string_view name) {
-  for (uint32_t bit : {kStumpBit, kStairsBit, kPitBit}) {
-    if (name == ObstacleMaskName(bit)) return bit;
-  }
-  return std::nullopt;
+  return common::ValueOf(kObstacleBitNames, name);
 }
 
 std::string ObstacleMaskToString(uint32_t mask) {

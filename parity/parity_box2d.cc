@@ -2,24 +2,19 @@
 
 #include <algorithm>
 #include <string>
+#include "common/enum_names.h"
 
 namespace strider::parity {
 namespace {
 
 const char* ShapeName(b2Shape::Type type) {
-  switch (type) {
-    case b2Shape::e_circle:
-      return "circle";
-    case b2Shape::e_edge:
-      return "edge";
-    case b2Shape::e_polygon:
-      return "polygon";
-    case b2Shape::e_chain:
-      return "chain";
-    case b2Shape::e_typeCount:
-      break;
-  }
-  return "unknown";
+  static constexpr common::EnumName<b2Shape::Type> kNames[] = {
+      {b2Shape::e_circle, "circle"},
+      {b2Shape::e_edge, "edge"},
+      {b2Shape::e_polygon, "polygon"},
+      {b2Shape::e_chain, "chain"},
+  };
+  return common::NameOf(kNames, type);
 }
 
 }  // namespace

@@ -1,37 +1,19 @@
 #include "proto/codec.h"
 
+#include "common/enum_names.h"
+
 namespace strider::proto {
 
 const char* RejectName(Reject r) {
-  switch (r) {
-    case Reject::kGarbage:
-      return "garbage";
-    case Reject::kTruncated:
-      return "truncated";
-    case Reject::kOversized:
-      return "oversized";
-    case Reject::kWrongVersion:
-      return "wrong_version";
-    case Reject::kWrongRun:
-      return "wrong_run";
-    case Reject::kUnexpected:
-      return "unexpected";
-    case Reject::kInvalid:
-      return "invalid";
-    case Reject::kDuplicate:
-      return "duplicate";
-    case Reject::kStale:
-      return "stale";
-    case Reject::kNotLeased:
-      return "not_leased";
-    case Reject::kInFlight:
-      return "in_flight";
-    case Reject::kRateLimited:
-      return "rate_limited";
-    default:  // not a wire kind
-      break;
-  }
-  return "unknown";
+  static constexpr common::EnumName<Reject> kNames[] = {
+      {Reject::kGarbage, "garbage"},     {Reject::kTruncated, "truncated"},
+      {Reject::kOversized, "oversized"}, {Reject::kWrongVersion, "wrong_version"},
+      {Reject::kWrongRun, "wrong_run"},  {Reject::kUnexpected, "unexpected"},
+      {Reject::kInvalid, "invalid"},     {Reject::kDuplicate, "duplicate"},
+      {Reject::kStale, "stale"},         {Reject::kNotLeased, "not_leased"},
+      {Reject::kInFlight, "in_flight"},  {Reject::kRateLimited, "rate_limited"},
+  };
+  return common::NameOf(kNames, r);
 }
 
 uint64_t RejectCounters::total() const {

@@ -7,7 +7,8 @@ set(STRIDER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/
 function(strider_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE strider_env strider_parity GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE strider_env strider_parity strider_child_process
+                        GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     STRIDER_SHARED_DIR="${STRIDER_SHARED_DIR}"
     STRIDER_BINARY="$<TARGET_FILE:strider>")
@@ -93,7 +94,7 @@ add_dependencies(liveness_test strider)
 # Needs root and iproute2; reported SKIPPED (not passed) where it cannot run.
 add_executable(netns_test netns_test.cc)
 target_include_directories(netns_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(netns_test PRIVATE strider_coordinator nlohmann_json::nlohmann_json
+target_link_libraries(netns_test PRIVATE strider_coordinator strider_child_process nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(netns_test PRIVATE STRIDER_BINARY="$<TARGET_FILE:strider>"
                            STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -104,7 +105,7 @@ gtest_discover_tests(netns_test DISCOVERY_TIMEOUT 60
 # for those, reported SKIPPED (not passed) without it.
 add_executable(write_failure_test write_failure_test.cc)
 target_include_directories(write_failure_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(write_failure_test PRIVATE strider_run GTest::gtest_main)
+target_link_libraries(write_failure_test PRIVATE strider_run strider_child_process GTest::gtest_main)
 target_compile_definitions(write_failure_test PRIVATE STRIDER_BINARY="$<TARGET_FILE:strider>")
 target_compile_options(write_failure_test PRIVATE -O1)
 add_dependencies(write_failure_test strider)

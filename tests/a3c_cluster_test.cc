@@ -22,9 +22,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // Small learners (2 environments x 8 steps per push), one-episode evaluations.
 std::vector<std::string> RunFlags(uint64_t total_steps, uint64_t eval_every) {

@@ -22,9 +22,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // 64 environments x 100 steps: 6,400 env steps a push, so at most 31.25
 // pushes a second per learner (200,000 env steps a second / 6,400).

@@ -9,6 +9,7 @@
 
 #include "common/mlp.h"
 #include "common/noise.h"
+#include "tests/finite_difference.h"
 
 namespace strider::common {
 namespace {
@@ -84,24 +85,14 @@ TEST_P(ActorCriticGradient, MatchesFiniteDifferencesForEveryBlock) {
       {"value W2", vo + 24, vo + 28}, {"value b2", vo + 28, vo + 29}};
   ASSERT_EQ(b3, ls);
   ASSERT_EQ(vo + 29, ac.num_params());
-  const double h = 1e-6;
+  auto objective = [&](const std::vector<double>& q) {
+    std::vector<double> unused;
+    return ac.LossAndGradient(q, batch, o, &unused).total;
+  };
   for (const auto& blk : blocks) {
-    // The largest error relative to the block's largest gradient entry:
-    // central differences with h = 1e-6 carry about 1e-10 of rounding.
-    double worst = 0, scale = 1e-8;
-    for (int k = blk.begin; k < blk.end; ++k)
-      scale = std::max(scale, std::abs(grad[static_cast<size_t>(k)]));
-    for (int k = blk.begin; k < blk.end; ++k) {
-      std::vector<double> up = p, down = p, unused;
-      up[static_cast<size_t>(k)] += h;
-      down[static_cast<size_t>(k)] -= h;
-      const double fd = (ac.LossAndGradient(up, batch, o, &unused).total -
-                         ac.LossAndGradient(down, batch, o, &unused).total) /
-                        (2 * h);
-      const double g = grad[static_cast<size_t>(k)];
-      worst = std::max(worst, std::abs(fd - g) / scale);
-    }
-    EXPECT_LT(worst, 1e-6) << blk.name << " (largest entry " << scale << ")";
+    const testing::BlockError e =
+        testing::CompareWithFiniteDifferences(p, grad, blk.begin, blk.end, objective);
+    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
   }
 }
 

@@ -19,9 +19,7 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 std::string ReadBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

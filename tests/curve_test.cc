@@ -24,10 +24,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::FreshDir;
-using testing::Process;
-using testing::ReadFile;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 const std::vector<std::string> kRun = {"--seed",       "5",  "--generations", "4",
                                        "--population", "16", "--eval-every",  "0"};

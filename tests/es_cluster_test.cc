@@ -17,10 +17,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::EsParams;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // A short run: 4 generations of 24 episodes, evaluation on generation 0 and 3.
 const std::vector<std::string> kRun = {"--seed",          "7",  "--generations", "4",

@@ -20,15 +20,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::AwaitFirstRow;
-using testing::FreshDir;
-using testing::LastRow;
-using testing::Process;
-using testing::Register;
-using testing::Rogue;
-using testing::StartCoordinator;
-using testing::TakeUnitAndComputeTruth;
-using testing::TrainClean;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 const std::vector<std::string> kRun = {
     "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};

@@ -15,10 +15,7 @@ namespace strider {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::EsParams;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 const std::string kCommitted = std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb";
 

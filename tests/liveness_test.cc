@@ -16,12 +16,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-using testing::EsParams;
-using testing::FreshDir;
-using testing::Process;
-using testing::ReadFile;
-using testing::WaitFor;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // From the committed walking policy, so that episodes run long (~0.5 s a
 // generation on 2 cores) and a kill lands mid-run; run.toml checkpoints every

@@ -24,11 +24,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-using testing::FreshDir;
-using testing::Process;
-using testing::ReadFile;
-using testing::WaitFor;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 std::string IpBinary() {
   for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {

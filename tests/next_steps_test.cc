@@ -17,9 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using testing::FreshDir;
-using testing::Process;
-using testing::ReadFile;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // The commands after the "what next:" line of `log` (comment lines left out).
 std::vector<std::string> PrintedCommands(const std::string& log) {

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "bench/child_process.h"
 
 namespace strider::testing {
 
@@ -31,15 +31,7 @@ class Process {
     std::vector<std::string> full = prefix;
     full.push_back(STRIDER_BINARY);
     full.insert(full.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : full) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, full[0].c_str(), &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
+    pid_ = bench::Spawn(full, log);
   }
   Process(const Process&) = delete;
   ~Process() {

@@ -11,6 +11,7 @@
 #include "common/actor_critic.h"
 #include "common/mlp.h"
 #include "common/noise.h"
+#include "tests/finite_difference.h"
 
 namespace strider::common {
 namespace {
@@ -187,22 +188,12 @@ TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBl
     const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
     return cell ? l.total - o.value_coeff * l.value : l.total;
   };
-  const double h = 1e-6;
   for (const auto& blk : blocks) {
-    // The largest error relative to the block's largest gradient entry:
-    // central differences with h = 1e-6 carry about 1e-10 of rounding.
-    double worst = 0, scale = 1e-8;
-    for (int k = blk.begin; k < blk.end; ++k)
-      scale = std::max(scale, std::abs(grad[static_cast<size_t>(k)]));
-    for (int k = blk.begin; k < blk.end; ++k) {
-      std::vector<double> up = p, down = p;
-      up[static_cast<size_t>(k)] += h;
-      down[static_cast<size_t>(k)] -= h;
-      const double fd = (objective(up, blk.cell) - objective(down, blk.cell)) / (2 * h);
-      worst = std::max(worst, std::abs(fd - grad[static_cast<size_t>(k)]) / scale);
-    }
-    EXPECT_LT(worst, 1e-6) << blk.name << " (largest entry " << scale << ")";
-    EXPECT_GT(scale, 1e-6) << blk.name << " has no gradient to check";
+    const testing::BlockError e = testing::CompareWithFiniteDifferences(
+        p, grad, blk.begin, blk.end,
+        [&](const std::vector<double>& q) { return objective(q, blk.cell); });
+    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
+    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
   }
 }
 

@@ -28,9 +28,7 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-using testing::FreshDir;
-using testing::Process;
-using testing::With;
+using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // A mount namespace of this test process's own (its children share it), in
 // which mounts stay private. Empty on success, else why not.
