@@ -103,6 +103,7 @@ void Coordinator::StartGeneration() {
   verifier_.StartGeneration();
   dispatch_.Wake();
   generation_start_ = socket_.Mark();
+  record_.generation_start = record_.totals;
   busy_seconds_ = 0;
 }
 
@@ -315,7 +316,11 @@ RunOutcome Coordinator::Run() {
       Tick();
       dispatch_.Serve(NowMs());
     }
-    if (scheduler_.done()) FinishGeneration();
+    if (scheduler_.done()) {
+      FinishGeneration();
+    } else {
+      record_.DropUnfinishedGeneration();  // stopped in mid-generation
+    }
   }
   if (stop_.load() && !failed() && Checkpoint()) {
     spdlog::info("stopping at generation {}: checkpoint written, resume with --resume",

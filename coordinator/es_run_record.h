@@ -22,6 +22,7 @@ namespace strider::coordinator {
 
 struct EsRunRecord {
   EsTotals totals;            // steps and episodes (checkpointed), late results (this session)
+  EsTotals generation_start;  // `totals` when the generation under way started
   double elapsed_before = 0;  // seconds from earlier sessions of this run
   double best_eval = -1e300;  // the best evaluation return so far
   // When this session started (not checkpointed: elapsed() is).
@@ -36,6 +37,14 @@ struct EsRunRecord {
     if (!state.evaluates_this_generation()) return;
     evaluated_params = state.params();
     evaluated_obs_totals = state.obs_totals();
+  }
+
+  // A stop in mid-generation: the checkpoint holds the run as of the
+  // generation's start (the resumed run computes it again), so the steps and
+  // episodes of its results in so far are not counted.
+  void DropUnfinishedGeneration() {
+    totals.env_steps = generation_start.env_steps;
+    totals.episodes = generation_start.episodes;
   }
 
   // Seconds over all sessions of the run, now.

@@ -134,6 +134,55 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // no generation twice
 }
 
+// A stop in the middle of a generation (SIGTERM while its results come in:
+// a Slurm job's time limit, a requeue, a pod's eviction) checkpoints the run
+// as of that generation's start, counters included: the resumed run computes
+// the generation again, so that its env steps and episodes end equal to an
+// uninterrupted run's instead of counting the interrupted part twice. A
+// generation of 64 episodes on one worker lasts long enough (about 1 s) for
+// the stop 200 ms into it to come with some of its results in.
+TEST(EsClusterStop, SameCountsAfterAStopInMidGeneration) {
+  const std::vector<std::string> run = {"--seed",       "5",  "--generations", "3",
+                                        "--population", "64", "--eval-every",  "0"};
+  const std::string ref = FreshDir("mid-reference");
+  std::ofstream(ref + "/every.toml") << "checkpoint_every = 1\n";  // keeps gen-000001.pb
+  Process train(
+      With({"train", "--workers", "1", "--quiet", "--out", ref, "--config", ref + "/every.toml"},
+           run),
+      ref + "/log");
+  ASSERT_EQ(train.Wait(120s), 0) << testing::ReadFile(ref + "/log");
+
+  const std::string dir = FreshDir("mid-stop");
+  Process coordinator(
+      With({"coordinator", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out", dir}, run),
+      dir + "/coordinator.log");
+  const std::string endpoint = testing::WaitForFile(dir + "/endpoint", 10s);
+  ASSERT_FALSE(endpoint.empty());
+  Process worker({"worker", "--connect", endpoint}, dir + "/worker.log");
+  ASSERT_TRUE(WaitForGenerations(dir, 1, 60s));
+  std::this_thread::sleep_for(200ms);  // inside generation 1, some of its results in
+  coordinator.Signal(SIGTERM);
+  ASSERT_EQ(coordinator.Wait(30s), 0);
+  auto stopped = run::LoadCheckpoint(dir);
+  ASSERT_TRUE(stopped.ok()) << stopped.status().message();
+  ASSERT_EQ(stopped->generation(), 1u) << "the stop did not come inside generation 1";
+  auto gen1 = run::LoadCheckpoint(ref + "/checkpoints/gen-000001.pb");
+  ASSERT_TRUE(gen1.ok()) << gen1.status().message();
+  EXPECT_EQ(stopped->env_steps(), gen1->env_steps()) << "the stop counted part of generation 1";
+  EXPECT_EQ(stopped->episodes(), gen1->episodes());
+
+  Process resumed({"coordinator", "--bind", endpoint, "--quiet", "--out", dir, "--resume"},
+                  dir + "/coordinator.log");
+  ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  auto a = run::LoadCheckpoint(dir);
+  auto b = run::LoadCheckpoint(ref);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->generation(), 3u);
+  EXPECT_EQ(EsParams(dir), EsParams(ref));
+  EXPECT_EQ(a->env_steps(), b->env_steps());
+  EXPECT_EQ(a->episodes(), b->episodes());
+}
+
 // A hardcore run with a terrain curriculum, 3 generations from difficulty 0:
 // the workers compute each generation's terrain from (config, generation),
 // so one and two workers end bit-identical, and the run differs from the same
