@@ -40,6 +40,7 @@ STRIDER_PACKAGES=(
 TEST_PACKAGES=(
   libgtest-dev                       # tests/
   libbenchmark-dev                   # bench/bench_env
+  slurmctld slurmd slurm-client munge  # tests/slurm/: a Slurm cluster of the test's own
 )
 # fuzz/ under libFuzzer (scripts/fuzz.sh, run by scripts/test.sh): clang 14;
 # libclang-rt-14-dev holds libFuzzer (libclang_rt.fuzzer-x86_64.a) and the

@@ -191,6 +191,16 @@ add_test(NAME ContainerTest.ComposeClusterMatchesLocalRun
 set_tests_properties(ContainerTest.ComposeClusterMatchesLocalRun PROPERTIES
                      LABELS container TIMEOUT 1800 SKIP_RETURN_CODE 77 COST 1000)
 
+# Slurm (deploy/slurm/): the batch script on a real cluster of the test's own
+# (munge, slurmctld, two slurmd on this host), the worker step killed and the
+# job requeued mid-run, bit-identical to `strider train`. Needs root and the
+# Slurm packages; skipped (77) otherwise.
+add_test(NAME SlurmTest.BatchJobMatchesLocalRun
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_job_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:strider>)
+set_tests_properties(SlurmTest.BatchJobMatchesLocalRun PROPERTIES
+                     LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # README command 1: scripts/quickstart.sh's phases in short, on this build;
 # and the packages it installs bring every file the strider target is built
 # from (dpkg; skipped (77) where there is none).
