@@ -60,7 +60,8 @@ command -v "$strider" >/dev/null ||
 strider=$(command -v "$strider")
 algo=${STRIDER_ALGO:-es}
 case "$algo" in
-es | a3c) ;;
+es) server="coordinator" ;;
+a3c) server="parameter server" ;;
 *) die "STRIDER_ALGO=$algo: use es or a3c" ;;
 esac
 run=${STRIDER_RUN:-${SLURM_SUBMIT_DIR:-$PWD}/runs/${SLURM_JOB_NAME:-strider}}
@@ -115,11 +116,11 @@ done
 if [ ! -s "$run/endpoint" ]; then
   rc=0
   wait "$coordinator" || rc=$?
-  die "the coordinator stopped (exit $rc) before it listened: its log is above"
+  die "the $server stopped (exit $rc) before it listened: its log is above"
 fi
 port=$(sed -n 's/.*:\([0-9]*\)$/\1/p' "$run/endpoint")
 endpoint=tcp://$host:$port
-log "coordinator on $first, listening on $(cat "$run/endpoint"); workers connect to $endpoint"
+log "$server on $first, listening on $(cat "$run/endpoint"); workers connect to $endpoint"
 
 # --- 3. The workers: every task, started again if the step ends early ---------
 workers() {
@@ -143,7 +144,7 @@ workers() {
         "(STRIDER_WORKER_RESTARTS=$restarts_allowed); see $run/logs/" >&2
       return 1
     fi
-    log "the worker step ended (exit $rc) while the coordinator runs: starting it again"
+    log "the worker step ended (exit $rc) while the $server runs: starting it again"
     sleep 1
   done
 }
@@ -166,7 +167,7 @@ if [ "$stopped" = 1 ] || [ "$rc" -ne 0 ]; then
       "submit the same command again (same STRIDER_RUN)"
     exit 143
   fi
-  log "error: the coordinator exited $rc; its log is above" >&2
+  log "error: the $server exited $rc; its log is above" >&2
   exit "$rc"
 fi
 wait "$worker_loop" || true

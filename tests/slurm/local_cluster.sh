@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# shellcheck disable=SC2034 # slurm_cluster_why: read by the scripts that source this one
 # A throwaway Slurm cluster on this host, for tests: munged, slurmctld and two
 # slurmd (nodes n1 and n2, 2 CPUs each, both on 127.0.0.1), every file in one
 # folder. Sourced, not run:
@@ -16,7 +17,6 @@
 
 slurm_cluster_dir=
 slurm_cluster_pids=()
-# shellcheck disable=SC2034 # read by the scripts that source this one
 slurm_cluster_why=
 
 # A TCP port from which three in a row are free (slurmctld, slurmd n1, n2).
@@ -79,8 +79,8 @@ slurm_cluster_start() {
     --log-file="$d/munge/munged.log" --seed-file="$d/munge/munged.seed" \
     >"$d/log/munged.out" 2>&1 &
   slurm_cluster_pids+=($!)
-  local i
-  for i in $(seq 100); do
+
+  for _ in $(seq 100); do
     [ -S "$d/munge/munge.socket" ] && break
     sleep 0.05
   done
