@@ -170,5 +170,18 @@ if [ "$stopped" = 1 ] || [ "$rc" -ne 0 ]; then
   log "error: the $server exited $rc; its log is above" >&2
   exit "$rc"
 fi
-wait "$worker_loop" || true
-log "the run is over: $run"
+# The workers leave on the coordinator's BYE; not so after a stop that came
+# to the coordinator's step alone (scancel --signal=TERM JOBID.STEP): they
+# would wait for a resume until the time limit.
+for ((i = 0; i < 300; i++)); do
+  kill -0 "$worker_loop" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$worker_loop" 2>/dev/null; then
+  log "the workers did not leave within 30 s of the $server's end: ending their step"
+  kill -TERM "$worker_loop" 2>/dev/null || true
+  for step in $(squeue -s -h -j "$SLURM_JOB_ID" -o '%i %j' | awk '$2 == "workers" { print $1 }'); do
+    scancel "$step" 2>/dev/null || true
+  done
+fi
+log "the $server ended (exit 0): $run"
