@@ -1,5 +1,6 @@
 #include "render/mp4_pipe.h"
 
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -14,6 +15,32 @@
 extern char** environ;
 
 namespace strider::render {
+namespace {
+
+// write() to the pipe with SIGPIPE blocked in this thread, so that an ffmpeg
+// that stopped reading makes it fail with EPIPE instead of killing the
+// process; a SIGPIPE the write raised is taken off the thread's pending set.
+// No signal disposition changes: a library installs no handlers.
+ssize_t WriteWithoutSigpipe(int fd, const void* data, size_t size) {
+  sigset_t sigpipe, old, pending;
+  sigemptyset(&sigpipe);
+  sigaddset(&sigpipe, SIGPIPE);
+  sigpending(&pending);
+  const bool was_pending = sigismember(&pending, SIGPIPE) == 1;
+  pthread_sigmask(SIG_BLOCK, &sigpipe, &old);
+  const ssize_t n = write(fd, data, size);
+  const int saved = errno;
+  if (n < 0 && saved == EPIPE && !was_pending) {
+    const timespec now{};
+    while (sigtimedwait(&sigpipe, nullptr, &now) < 0 && errno == EINTR) {
+    }
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  errno = saved;
+  return n;
+}
+
+}  // namespace
 
 std::string Mp4Pipe::FindOnPath(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -39,7 +66,6 @@ StatusOr<std::unique_ptr<Mp4Pipe>> Mp4Pipe::Open(const std::string& path, int wi
                          " needs the ffmpeg program, which is not on PATH; "
                          "install it (apt-get install ffmpeg) or write a .gif instead");
   }
-  signal(SIGPIPE, SIG_IGN);
   int fds[2];
   if (pipe(fds) != 0)
     return Status::Error(std::string("cannot create a pipe to ffmpeg: ") + std::strerror(errno));
@@ -99,7 +125,7 @@ Status Mp4Pipe::Add(const RgbImage& frame) {
   const uint8_t* p = frame.rgb.data();
   size_t left = frame.rgb.size();
   while (left > 0) {
-    const ssize_t n = write(fd_, p, left);
+    const ssize_t n = WriteWithoutSigpipe(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       return Status::Error("ffmpeg stopped reading frames for " + path_ + " (" +
