@@ -17,6 +17,14 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off -fno-fast-math)
 
+# Position-independent code everywhere, so that the same static libraries link
+# into the Python module (python/) without a second compiled copy. Debian's gcc
+# builds PIE executables anyway; -fno-semantic-interposition keeps the calls
+# inside a library direct and inlinable as they are in a PIE
+# (docs/python.md#position-independent-code measures `strider bench env`).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
 # STRIDER_WERROR: a new warning fails the build (CI: scripts/test.sh turns it
 # on). The flag reaches only the targets defined here: imported libraries are
 # not compiled, system headers are included with -isystem, protoc's output is
@@ -78,4 +86,12 @@ if(STRIDER_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(fuzz)  # the fuzz targets replaying their corpus
+endif()
+
+# STRIDER_PYTHON: the Python module (python/), when Debian's Python 3.11
+# headers and pybind11 are present (the `build` package set); after
+# enable_testing, as its pytest files are CTest entries.
+option(STRIDER_PYTHON "Build the Python module if python3-dev and pybind11-dev are found" ON)
+if(STRIDER_PYTHON)
+  add_subdirectory(python)
 endif()

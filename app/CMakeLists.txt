@@ -1,3 +1,9 @@
+# A checkpoint read as a policy, and its episodes: `evaluate`, `render` and the
+# Python module (python/) share it.
+add_library(strider_checkpoint_policy checkpoint_policy.cc)
+target_include_directories(strider_checkpoint_policy PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_checkpoint_policy PUBLIC strider_run strider_worker)
+
 # The one command-line program, with a subcommand per job.
 add_executable(strider
   main.cc
@@ -5,7 +11,6 @@ add_executable(strider
   stop_signals.cc
   a3c_evaluator.cc
   a3c_flags.cc
-  checkpoint_policy.cc
   cmd_bench.cc
   cmd_bench_a3c.cc
   cmd_bench_verify.cc
@@ -28,6 +33,6 @@ add_executable(strider
   seed_range.cc
 )
 target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider PRIVATE strider_env strider_parity strider_bench
+target_link_libraries(strider PRIVATE strider_checkpoint_policy strider_env strider_parity strider_bench
                       strider_coordinator strider_run strider_worker strider_render CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -40,6 +40,9 @@ STRIDER_PACKAGES=(
 TEST_PACKAGES=(
   libgtest-dev                       # tests/
   libbenchmark-dev                   # bench/bench_env
+  python3-dev pybind11-dev           # python/: the module (built only when both are there)
+  python3-numpy python3-pytest       # python/: its arrays and its tests
+  python3-pip python3-venv           # python/tests: the offline pip install into a venv
 )
 # fuzz/ under libFuzzer (scripts/fuzz.sh, run by scripts/test.sh): clang 14;
 # libclang-rt-14-dev holds libFuzzer (libclang_rt.fuzzer-x86_64.a) and the

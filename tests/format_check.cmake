@@ -4,7 +4,7 @@ file(GLOB_RECURSE sources RELATIVE ${ROOT}
      ${ROOT}/app/*.cc ${ROOT}/app/*.h ${ROOT}/bench/*.cc ${ROOT}/bench/*.h
      ${ROOT}/common/*.cc ${ROOT}/common/*.h ${ROOT}/coordinator/*.cc ${ROOT}/coordinator/*.h
      ${ROOT}/env/*.cc ${ROOT}/env/*.h ${ROOT}/fuzz/*.cc ${ROOT}/fuzz/*.h
-     ${ROOT}/proto/*.cc ${ROOT}/proto/*.h
+     ${ROOT}/proto/*.cc ${ROOT}/proto/*.h ${ROOT}/python/src/*.cc ${ROOT}/python/src/*.h
      ${ROOT}/parity/*.cc ${ROOT}/parity/*.h ${ROOT}/render/*.cc ${ROOT}/render/*.h
      ${ROOT}/run/*.cc ${ROOT}/run/*.h ${ROOT}/tests/*.cc ${ROOT}/tests/*.h
      ${ROOT}/worker/*.cc ${ROOT}/worker/*.h)

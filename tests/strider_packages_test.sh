@@ -79,8 +79,10 @@ objects=$(ninja -t inputs app/strider | grep '\.o$')
   echo "FAIL: no headers or libraries found for app/strider in $build (is strider built?)"
   exit 1
 }
+# (-DSTRIDER_PYTHON=OFF: the Python module is optional and its packages are
+# the build set's; with them installed the configure would find them.)
 cmake -S "$src" -B "$work/configure" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=OFF \
-  >"$work/configure.log" 2>&1 || {
+  -DSTRIDER_PYTHON=OFF >"$work/configure.log" 2>&1 || {
   cat "$work/configure.log"
   echo "FAIL: the configure with -DSTRIDER_TESTS=OFF failed (log above)"
   exit 1

@@ -1,0 +1,40 @@
+"""Packages the extension CMake built (setuptools compiles nothing): the
+wheel holds python/strider/*.py and build/python/strider/_strider*.so.
+Setuptools' own build and egg-info folders go to a temporary folder, so that
+an install leaves the checkout as it was."""
+
+import os
+import pathlib
+import shutil
+import tempfile
+
+from setuptools import Distribution, setup
+from setuptools.command.build_py import build_py
+
+HERE = pathlib.Path(__file__).resolve().parent
+BUILD_DIR = pathlib.Path(os.environ.get("STRIDER_BUILD_DIR", HERE.parent / "build"))
+
+
+class BuildPyWithExtension(build_py):
+    def run(self):
+        super().run()
+        built = sorted((BUILD_DIR / "python" / "strider").glob("_strider*.so"))
+        if not built:
+            raise SystemExit(
+                f"strider: no built module in {BUILD_DIR}/python/strider: build it first "
+                "(cmake -S . -B build -G Ninja && ninja -C build strider_python, with "
+                "python3-dev and pybind11-dev installed), or point STRIDER_BUILD_DIR at the "
+                "build folder that has it")
+        target = pathlib.Path(self.build_lib) / "strider"
+        target.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(built[-1], target / built[-1].name)
+
+
+class BinaryDistribution(Distribution):
+    def has_ext_modules(self):  # a platform wheel: it holds a compiled module
+        return True
+
+
+scratch = tempfile.mkdtemp(prefix="strider-setup-")
+setup(cmdclass={"build_py": BuildPyWithExtension}, distclass=BinaryDistribution,
+      options={"build": {"build_base": scratch}, "egg_info": {"egg_base": scratch}})
