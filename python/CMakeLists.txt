@@ -24,7 +24,8 @@ endif()
 # beside copies of python/strider/*.py, so that PYTHONPATH=build/python
 # imports it.
 set(STRIDER_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/strider)
-pybind11_add_module(strider_python MODULE
+# NO_EXTRAS: no LTO (the libraries it links are not LTO objects) and no strip.
+pybind11_add_module(strider_python MODULE NO_EXTRAS
   src/module.cc
   src/action_input.cc
   src/env_slot.cc

@@ -3,6 +3,7 @@ wheel holds python/strider/*.py and build/python/strider/_strider*.so.
 Setuptools' own build and egg-info folders go to a temporary folder, so that
 an install leaves the checkout as it was."""
 
+import atexit
 import os
 import pathlib
 import shutil
@@ -36,5 +37,6 @@ class BinaryDistribution(Distribution):
 
 
 scratch = tempfile.mkdtemp(prefix="strider-setup-")
+atexit.register(shutil.rmtree, scratch, ignore_errors=True)
 setup(cmdclass={"build_py": BuildPyWithExtension}, distclass=BinaryDistribution,
       options={"build": {"build_base": scratch}, "egg_info": {"egg_base": scratch}})

@@ -24,6 +24,12 @@ std::string Expected(py::ssize_t rows, bool allow_flat) {
 
 ActionBatch::ActionBatch(py::handle object, py::ssize_t rows, bool allow_flat, const char* what)
     : rows_(rows) {
+  if (object.is_none()) {
+    throw py::type_error(std::string(what) + " is None: pass " +
+                         (rows == 1 && allow_flat
+                              ? "4 floats"
+                              : "an array of shape (" + std::to_string(rows) + ", 4)"));
+  }
   if (py::isinstance<py::array>(object)) {
     array_ = py::reinterpret_borrow<py::array>(object);
     const char kind = array_.dtype().kind();

@@ -5,6 +5,8 @@
 // starts (the runner's Reset: history and recurrent state restart) at its
 // first call, after reset(), or where episode_start is true; later calls
 // continue it (Act).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>

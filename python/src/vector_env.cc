@@ -141,24 +141,25 @@ class VectorEnv {
 // actions (env::ScriptedPolicy, as `strider bench env`), episode after
 // episode, resets included (as the vector environment's autoreset has them).
 py::tuple CppStepsPerSecond(double seconds, bool hardcore) {
-  py::gil_scoped_release nogil;
-  env::BipedalWalker walker(env::WalkerOptions{.hardcore = hardcore});
-  env::ScriptedPolicy policy(env::ScriptedPolicyKind::kRandom);
-  const auto t0 = std::chrono::steady_clock::now();
   long long steps = 0;
   double elapsed = 0;
-  for (uint64_t seed = 0; elapsed < seconds; ++seed) {
-    env::Observation obs = walker.Reset(seed);
-    policy.Reset(seed);
-    for (;;) {
-      const env::StepResult r = *walker.Step(policy.Act(obs));
-      ++steps;
-      obs = r.obs;
-      if (r.terminated || r.truncated) break;
+  {
+    py::gil_scoped_release nogil;
+    env::BipedalWalker walker(env::WalkerOptions{.hardcore = hardcore});
+    env::ScriptedPolicy policy(env::ScriptedPolicyKind::kRandom);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (uint64_t seed = 0; elapsed < seconds; ++seed) {
+      env::Observation obs = walker.Reset(seed);
+      policy.Reset(seed);
+      for (;;) {
+        const env::StepResult r = *walker.Step(policy.Act(obs));
+        ++steps;
+        obs = r.obs;
+        if (r.terminated || r.truncated) break;
+      }
+      elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  py::gil_scoped_acquire gil;
   return py::make_tuple(steps, elapsed);
 }
 
