@@ -7,8 +7,10 @@ Rows: the single env (strider.make) and the vector env (strider.make_vec) at
 num_envs 1, 8, 32 with 1 and 2 threads. Actions are drawn ahead of time, so
 the figures are the environments' and the bindings', not numpy's RNG. The C++
 figure is measured before and after the Python rows (their mean is quoted,
-both are printed) since a shared machine's speed drifts. Prints the load
-average: on a busy machine the figures are not a quiet machine's."""
+both are printed) since a shared machine's speed drifts. Each row also gives
+its steps per CPU second of the process (all its threads): the binding's cost
+per step whatever the load. Prints the load average: on a busy machine the
+wall-clock figures are not a quiet machine's (threads get no free core)."""
 
 import argparse
 import os
@@ -23,12 +25,23 @@ def load():
     return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
+def timed(run):
+    """(steps/s of wall-clock time, steps per CPU second of this process's
+    threads): the second tells what the threads would do on free cores."""
+    c0 = time.process_time()
+    steps, elapsed = run()
+    return steps / elapsed, steps / (time.process_time() - c0)
+
+
 def cpp(seconds, hardcore):
-    steps, elapsed = strider.cpp_steps_per_second(seconds, hardcore)
-    return steps / elapsed
+    return timed(lambda: strider.cpp_steps_per_second(seconds, hardcore))
 
 
 def single(seconds, hardcore):
+    return timed(lambda: single_steps(seconds, hardcore))
+
+
+def single_steps(seconds, hardcore):
     env = strider.BipedalWalker(hardcore=hardcore)
     actions = np.random.default_rng(0).uniform(-1, 1, (4096, 4)).astype(np.float32)
     env.reset(seed=0)
@@ -41,10 +54,14 @@ def single(seconds, hardcore):
         steps += len(actions)
         elapsed = time.perf_counter() - t0
         if elapsed >= seconds:
-            return steps / elapsed
+            return steps, elapsed
 
 
 def vector(seconds, hardcore, num_envs, threads):
+    return timed(lambda: vector_steps(seconds, hardcore, num_envs, threads))
+
+
+def vector_steps(seconds, hardcore, num_envs, threads):
     envs = strider.make_vec("strider/BipedalWalkerHardcore-v3" if hardcore
                             else "strider/BipedalWalker-v3", num_envs, seed=0,
                             num_threads=threads)
@@ -57,7 +74,7 @@ def vector(seconds, hardcore, num_envs, threads):
         steps += len(actions) * num_envs
         elapsed = time.perf_counter() - t0
         if elapsed >= seconds:
-            return steps / elapsed
+            return steps, elapsed
 
 
 def main():
@@ -74,13 +91,16 @@ def main():
                 rows.append((f"make_vec num_envs {n:2d}, {t} thread(s)", t,
                              vector(o.seconds, o.hardcore, n, t)))
     after = cpp(o.seconds, o.hardcore)
-    base = (before + after) / 2
-    print(f"C++ single thread: {base:9,.0f} steps/s (before {before:,.0f}, after {after:,.0f})")
-    for name, _, sps in rows:
-        print(f"{name:38s} {sps:9,.0f} steps/s  {sps / base:5.2f}x C++")
+    base = (before[0] + after[0]) / 2
+    base_cpu = (before[1] + after[1]) / 2
+    print(f"C++ single thread: {base:9,.0f} steps/s (before {before[0]:,.0f}, after "
+          f"{after[0]:,.0f}); {base_cpu:,.0f} steps per CPU second")
+    for name, _, (sps, cpu) in rows:
+        print(f"{name:38s} {sps:9,.0f} steps/s  {sps / base:5.2f}x C++ | "
+              f"{cpu:9,.0f} per CPU second {cpu / base_cpu:5.2f}x")
     print(f"load average at the end: {load()}")
-    one = next(s for n, _, s in rows if n.startswith("make_vec num_envs  1"))
-    top = next(s for n, _, s in rows if n.startswith("make_vec num_envs 32, 2"))
+    one = next(s for n, _, (s, _) in rows if n.startswith("make_vec num_envs  1"))
+    top = next(s for n, _, (s, _) in rows if n.startswith("make_vec num_envs 32, 2"))
     print(f"targets: 1 env through Python {one / base:.0%} of C++ (>= 80%); "
           f"32 envs on 2 threads {top / base:.2f}x (>= 1.8x)")
 

@@ -12,7 +12,7 @@ import numpy as np
 
 import strider
 
-DIRS, BEST, STEP, NOISE, ITERS, MAX_STEPS = 8, 4, 0.02, 0.03, int(sys.argv[1:2] or [40]), 400
+DIRS, BEST, STEP, NOISE, ITERS, MAX_STEPS = 8, 4, 0.02, 0.03, int((sys.argv[1:] or [40])[0]), 400
 envs = strider.make_vec("strider/BipedalWalker-v3", 2 * DIRS, num_threads=2,
                         max_episode_steps=MAX_STEPS)
 
