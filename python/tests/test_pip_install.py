@@ -12,7 +12,10 @@ from conftest import BUILD_DIR, SOURCE_DIR
 
 def test_pip_installs_the_built_module_offline_into_a_venv(tmp_path):
     venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)],
+    # --without-pip: the venv runs the system's pip (python3-pip), seen through
+    # --system-site-packages, and installs into itself; ensurepip took 15 s.
+    subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", "--without-pip",
+                    str(venv)],
                    check=True)
     python = venv / "bin" / "python"
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
