@@ -4,9 +4,10 @@ add_library(strider_checkpoint_policy checkpoint_policy.cc)
 target_include_directories(strider_checkpoint_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_checkpoint_policy PUBLIC strider_run strider_worker)
 
-# The one command-line program, with a subcommand per job.
-add_executable(strider
-  main.cc
+# The subcommands, their flags and their wiring: everything of the program
+# but main(), as a library that the tests link (evaluate_test, curriculum_test,
+# next_steps_test) instead of compiling app/ files again.
+add_library(strider_app
   commands.cc
   stop_signals.cc
   a3c_evaluator.cc
@@ -32,7 +33,11 @@ add_executable(strider
   next_steps.cc
   seed_range.cc
 )
-target_include_directories(strider PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider PRIVATE strider_checkpoint_policy strider_env strider_parity strider_bench
-                      strider_coordinator strider_run strider_worker strider_render CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+target_include_directories(strider_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_app PUBLIC strider_checkpoint_policy strider_env strider_parity
+                      strider_bench strider_coordinator strider_run strider_worker strider_render
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The one command-line program, with a subcommand per job.
+add_executable(strider main.cc)
+target_link_libraries(strider PRIVATE strider_app)
