@@ -126,20 +126,14 @@ Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
     case ServerLink::Header::kFatal:
       return Exit::kFatal;
   }
-  const proto::WireLimits& limits = link_.limits();
   switch (h.kind()) {
-    case wire::WELCOME: {
-      wire::Welcome w;
-      if (!proto::DecodeBody(m.body, limits, &w).ok()) break;
-      HandleWelcome(w);
+    case wire::WELCOME:
+      link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
       break;
-    }
-    case wire::A3C_PARAMS: {
-      wire::A3cParams p;
-      if (!proto::DecodeBody(m.body, limits, &p).ok()) break;
-      if (registered_ && h.run_id() == link_.run_id() && learner_) HandleParams(p);
+    case wire::A3C_PARAMS:
+      if (!registered_ || h.run_id() != link_.run_id() || !learner_) break;
+      link_.DecodeThen<wire::A3cParams>(m, [&](wire::A3cParams& p) { HandleParams(p); });
       break;
-    }
     case wire::HEARTBEAT:
       break;
     case wire::REJECT:

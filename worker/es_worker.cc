@@ -183,20 +183,14 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
     case ServerLink::Header::kFatal:
       return false;
   }
-  const proto::WireLimits& limits = link_.limits();
   switch (h.kind()) {
-    case wire::WELCOME: {
-      wire::Welcome w;
-      if (!proto::DecodeBody(m.body, limits, &w).ok()) break;
-      HandleWelcome(w);
+    case wire::WELCOME:
+      link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
       break;
-    }
-    case wire::WORK_UNIT: {
-      wire::WorkUnit u;
-      if (!proto::DecodeBody(m.body, limits, &u).ok()) break;
-      if (registered_ && h.run_id() == link_.run_id()) HandleUnit(u);
+    case wire::WORK_UNIT:
+      if (!registered_ || h.run_id() != link_.run_id()) break;
+      link_.DecodeThen<wire::WorkUnit>(m, [&](wire::WorkUnit& u) { HandleUnit(u); });
       break;
-    }
     case wire::HEARTBEAT:
       break;
     case wire::REJECT:

@@ -58,6 +58,13 @@ class ServerLink {
   // A REJECT: logged; true if it is for good (the worker must exit 2),
   // otherwise the worker registers again (hello()).
   bool OnReject(const std::string& body);
+  // Decodes a message's body as a T within the link's limits and hands it to
+  // `handle`; a body that does not decode is dropped.
+  template <typename T, typename Handle>
+  void DecodeThen(const proto::RawMessage& m, Handle&& handle) {
+    T body;
+    if (proto::DecodeBody(m.body, limits_, &body).ok()) handle(body);
+  }
 
   // Heartbeats when nothing else was sent for heartbeat_ms, and plans and
   // makes reconnects. False once give_up_after_ms passed without the server,
