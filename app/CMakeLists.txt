@@ -20,6 +20,7 @@ add_executable(strider
   cmd_render.cc
   cmd_rollout.cc
   curve_flags.cc
+  metrics_flags.cc
   fall_table.cc
   es_flags.cc
   unit_referee.cc

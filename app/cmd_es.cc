@@ -16,6 +16,7 @@
 #include "app/curve_flags.h"
 #include "app/es_flags.h"
 #include "app/local_workers.h"
+#include "app/metrics_flags.h"
 #include "app/next_steps.h"
 #include "app/stop_signals.h"
 #include "coordinator/a3c_server.h"
@@ -36,6 +37,7 @@ struct TrainOptions {
   bool insecure = false;  // allow a non-loopback --bind (the local workers have no CURVE)
   std::string algo = "es";
   A3cFlags a3c;
+  MetricsFlags metrics;           // the coordinator's (parameter server's) /metrics only
   const CLI::App* cmd = nullptr;  // which flags were given
 };
 
@@ -84,7 +86,13 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
     return 2;
   }
   if (!LocalBindAllowed(o)) return 2;
+  auto metrics = StartMetrics(o.metrics, o.algo == "a3c" ? "parameter_server" : "coordinator");
+  if (!metrics.ok()) {
+    std::fprintf(stderr, "strider train: %s\n", metrics.status().message().c_str());
+    return 2;
+  }
   ServerOptions so = *options;
+  so.metrics = *metrics;
   so.bind = o.bind;
   so.quiet = o.quiet;
   so.insecure = o.insecure;
@@ -112,12 +120,19 @@ int RunTrain(const TrainOptions& o) {
 // their error) served by `run` on --bind with the CURVE keys.
 template <typename ServerOptions, typename RunFn>
 int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool quiet,
-          const std::optional<proto::CurveServerKeys>& keys, bool insecure, RunFn run) {
+          const std::optional<proto::CurveServerKeys>& keys, bool insecure,
+          const MetricsFlags& metrics_flags, const std::string& role, RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
     return 2;
   }
+  auto metrics = StartMetrics(metrics_flags, role);
+  if (!metrics.ok()) {
+    std::fprintf(stderr, "strider coordinator: %s\n", metrics.status().message().c_str());
+    return 2;
+  }
   ServerOptions so = *options;
+  so.metrics = *metrics;
   so.bind = bind;
   so.quiet = quiet;
   so.curve = keys;
@@ -150,6 +165,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
     AddA3cFlags(cmd, &o->a3c);
+    AddMetricsFlags(cmd, &o->metrics);
     o->cmd = cmd;
     commands.Set(cmd, [o] { return RunTrain(*o); });
   }
@@ -174,7 +190,9 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
     AddCurveServerFlags(cmd, curve.get());
-    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, cmd] {
+    auto metrics = std::make_shared<MetricsFlags>();
+    AddMetricsFlags(cmd, metrics.get());
+    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -186,10 +204,10 @@ void RegisterEs(CLI::App& app, Commands& commands) {
       }
       if (*algo == "a3c") {
         return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
-                     curve->insecure, coordinator::RunA3cServer);
+                     curve->insecure, *metrics, "parameter_server", coordinator::RunA3cServer);
       } else {
         return Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
-                     coordinator::RunEsCoordinator);
+                     *metrics, "coordinator", coordinator::RunEsCoordinator);
       }
     });
   }
@@ -217,13 +235,21 @@ void RegisterEs(CLI::App& app, Commands& commands) {
                     "Exit after this long without a coordinator (0 = keep trying)")
         ->capture_default_str();
     AddCurveClientFlags(cmd, curve.get());
-    commands.Set(cmd, [o, curve, algo] {
+    auto metrics = std::make_shared<MetricsFlags>();
+    AddMetricsFlags(cmd, metrics.get());
+    commands.Set(cmd, [o, curve, algo, metrics] {
       auto keys = LoadCurveClientKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider worker: %s\n", keys.status().message().c_str());
         return 2;
       }
       o->connection.curve = *keys;
+      auto exporter = StartMetrics(*metrics, "worker");
+      if (!exporter.ok()) {
+        std::fprintf(stderr, "strider worker: %s\n", exporter.status().message().c_str());
+        return 2;
+      }
+      o->connection.metrics = *exporter;
       if (*algo == "a3c") {
         worker::A3cWorkerOptions a;
         a.connection = o->connection;

@@ -21,4 +21,4 @@ if(NOT STRIDER_FUZZ)
 endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto strider_run
-                      spdlog::spdlog nlohmann_json::nlohmann_json)
+                      strider_metrics spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@
 #include "coordinator/run_reporter.h"
 #include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
+#include "metrics/push_histograms.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -82,6 +83,7 @@ class Server {
   A3cEvaluations evals_;  // its next mark is checkpointed
   std::optional<RunReporter> reporter_;
   RunFailure failure_;  // the write that failed and stopped the run, the last checkpoint
+  std::optional<metrics::PushHistograms> push_metrics_;  // with --metrics-listen
 };
 
 void Server::SendTo(const std::string& identity, wire::Kind kind,
@@ -101,6 +103,8 @@ bool Server::Start() {
     return false;
   }
   gradient_.resize(static_cast<size_t>(run_.model.num_params()));
+  if (options_.metrics)
+    push_metrics_ = metrics::PushHistograms::Register(options_.metrics->registry());
   StartInterval();
   return true;
 }
@@ -189,6 +193,7 @@ void Server::HandlePull(const std::string& identity, Learner& l) {
 // have them, so an honest learner goes on and a flood of pushes gets no flood
 // of answers.
 void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push) {
+  const Clock::time_point received = Clock::now();
   ++run_.counters.pushes_total;
   const int n = run_.model.num_params();
   const int64_t now = NowMs();
@@ -208,11 +213,16 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
     if (answer) SendParams(identity, push.push_seq(), false);
     return;
   }
+  const uint64_t version = run_.ps.version();  // Check refused any push from the future
   const PushOutcome outcome = run_.Take(p, push, *stats);
   interval_.Count(push);
   recent_returns_.Add(push);
   MaybeSnapshotForEvaluation();
   SendParams(identity, push.push_seq(), outcome == PushOutcome::kApplied);
+  if (push_metrics_) {
+    push_metrics_->staleness->Observe(static_cast<double>(version - push.version()));
+    push_metrics_->seconds->Observe(std::chrono::duration<double>(Clock::now() - received).count());
+  }
 }
 
 void Server::Tick() {

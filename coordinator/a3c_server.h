@@ -19,12 +19,14 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/a3c_config.h"
 #include "coordinator/run_outcome.h"
+#include "metrics/exporter.h"
 #include "proto/curve_keys.h"
 
 namespace strider::coordinator {
@@ -63,6 +65,9 @@ struct A3cServerOptions {
   bool insecure = false;
   // Called once the socket is bound, with the actual endpoint.
   std::function<void(const std::string& endpoint)> on_listening;
+  // Serves /metrics (--metrics-listen): the socket's counters and every
+  // report row's numbers; none: off. Shared: app/ keeps it up until exit.
+  std::shared_ptr<metrics::Exporter> metrics;
 };
 
 // Runs until total_steps env steps are done or `stop` is set (then it

@@ -8,11 +8,13 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "common/es_config.h"
 #include "coordinator/run_outcome.h"
+#include "metrics/exporter.h"
 #include "proto/curve_keys.h"
 #include "proto/wire.pb.h"
 
@@ -44,6 +46,9 @@ struct CoordinatorOptions {
   // app/ (the evaluator lives in worker/, which the coordinator does not
   // include); called from a thread of the coordinator's.
   UnitReferee referee;
+  // Serves /metrics (--metrics-listen): the socket's counters and every
+  // report row's numbers; none: off. Shared: app/ keeps it up until exit.
+  std::shared_ptr<metrics::Exporter> metrics;
 };
 
 // Runs until the configured generations are done or `stop` is set (then it

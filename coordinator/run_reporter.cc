@@ -7,16 +7,18 @@
 
 namespace strider::coordinator {
 
-StatusOr<RunReporter> RunReporter::Open(const std::string& run_dir, bool quiet) {
+StatusOr<RunReporter> RunReporter::Open(const std::string& run_dir, bool quiet,
+                                        std::shared_ptr<metrics::Exporter> metrics) {
   auto tb = run::TensorBoardWriter::Open(run_dir);
   if (!tb.ok()) return tb.status();
-  return RunReporter(run_dir, quiet, std::move(*tb));
+  return RunReporter(run_dir, quiet, std::move(*tb), std::move(metrics));
 }
 
 Status RunReporter::Write(int64_t step, const RunReport& report, const std::string& where,
                           const std::string& line) {
   Status failed =
       run::AppendMetricsLine(run_dir_, report.row().dump()).Context("metrics row " + where);
+  if (metrics_) metrics_->Report(report.row());
   if (failed.ok() && !report.scalars().empty()) {
     const double wall =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();

@@ -1,7 +1,8 @@
 // What a server reports once per ES generation or A3C report period: one
 // list of named values, written three ways by RunReporter: the metrics.jsonl
 // row (every value, in the order added), the TensorBoard scalars (the values
-// given a tag) and the console status line.
+// given a tag) and the console status line; and, with --metrics-listen, a
+// fourth: the row's numbers as /metrics samples (metrics/report_collector.h).
 //
 //   RunReport r;
 //   r.Add("generation", g);                              // the row only
@@ -12,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/status.h"
+#include "metrics/exporter.h"
 #include "run/tensorboard_writer.h"
 
 namespace strider::coordinator {
@@ -61,24 +64,33 @@ class RunReporter {
  public:
   // A new TensorBoard event file in `run_dir` per session (also on --resume:
   // TensorBoard merges a folder's files). `quiet`: no console lines.
-  static StatusOr<RunReporter> Open(const std::string& run_dir, bool quiet);
+  // `metrics`: also serve each row's numbers on its /metrics (none: not).
+  static StatusOr<RunReporter> Open(const std::string& run_dir, bool quiet,
+                                    std::shared_ptr<metrics::Exporter> metrics = nullptr);
 
   // Writes `report` at `step` (the generation, or env steps): its row to
-  // run_dir/metrics.jsonl; if that worked and it has scalars, a TensorBoard
-  // event with them (flushed); then `line` (with its newline) on stdout unless
-  // quiet or empty. Returns the first write that failed, named with `where`
+  // run_dir/metrics.jsonl, then to /metrics (so a scrape never shows a row
+  // the file does not have yet); if the file's write worked and it has
+  // scalars, a TensorBoard event with them (flushed); then `line` (with its
+  // newline) on stdout unless quiet or empty. Returns the first write that failed, named with
+  // `where`
   // ("metrics row of generation 5: ...", "TensorBoard event at 100 env
   // steps: ..."); the line is printed either way.
   Status Write(int64_t step, const RunReport& report, const std::string& where,
                const std::string& line);
 
  private:
-  RunReporter(std::string run_dir, bool quiet, run::TensorBoardWriter tensorboard)
-      : run_dir_(std::move(run_dir)), quiet_(quiet), tensorboard_(std::move(tensorboard)) {}
+  RunReporter(std::string run_dir, bool quiet, run::TensorBoardWriter tensorboard,
+              std::shared_ptr<metrics::Exporter> metrics)
+      : run_dir_(std::move(run_dir)),
+        quiet_(quiet),
+        tensorboard_(std::move(tensorboard)),
+        metrics_(std::move(metrics)) {}
 
   std::string run_dir_;
   bool quiet_ = false;
   run::TensorBoardWriter tensorboard_;
+  std::shared_ptr<metrics::Exporter> metrics_;
 };
 
 }  // namespace strider::coordinator

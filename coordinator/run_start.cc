@@ -25,7 +25,8 @@ bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
     return false;
   }
   if (options.first_checkpoint && !options.first_checkpoint()) return false;
-  auto opened = RunReporter::Open(options.run_dir, options.quiet);
+  socket->AttachMetrics(options.metrics.get());
+  auto opened = RunReporter::Open(options.run_dir, options.quiet, options.metrics);
   if (!opened.ok()) {
     spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
                   opened.status().message());

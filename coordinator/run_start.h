@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -51,11 +52,16 @@ struct OpenRunOptions {
   std::function<bool()> first_checkpoint;
   // Called with the actual endpoint once bound (CoordinatorOptions::on_listening).
   std::function<void(const std::string& endpoint)> on_listening;
+  // The /metrics endpoint the socket's counters and the reporter's rows go
+  // to (CoordinatorOptions::metrics); none: off.
+  std::shared_ptr<metrics::Exporter> metrics;
 };
 
 // The OpenRunOptions of a server's options `o` (CoordinatorOptions,
 // A3cServerOptions): its bind and CURVE with `heartbeat_ms` for peers called
-// `peers`, its run folder, and `first_checkpoint` unless it resumes.
+// `peers`, its run folder, `first_checkpoint` unless it resumes, and its
+// /metrics endpoint (every field of OpenRunOptions is carried here: one left
+// out is silently off).
 template <typename ServerOptions>
 OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, std::string peers,
                                 std::function<bool()> first_checkpoint) {
@@ -63,11 +69,13 @@ OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, st
           .run_dir = o.run_dir,
           .quiet = o.quiet,
           .first_checkpoint = o.resume ? std::function<bool()>() : std::move(first_checkpoint),
-          .on_listening = o.on_listening};
+          .on_listening = o.on_listening,
+          .metrics = o.metrics};
 }
 
 // Binds `socket`, writes the first checkpoint, opens `*reporter` (a new
-// TensorBoard event file per session) and announces the endpoint. False,
+// TensorBoard event file per session), attaches both to the /metrics
+// endpoint if any, and announces the endpoint. False,
 // with the reason logged, if any step failed.
 bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
              std::optional<RunReporter>* reporter);

@@ -45,6 +45,7 @@ size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
                           const google::protobuf::MessageLite& body) {
   const size_t n = proto::Send(socket_, &identity, proto::MakeHeader(kind, run_id_, ++seq_), body);
   bytes_out_ += n;
+  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
   return n;
 }
 
@@ -87,6 +88,7 @@ void ServerSocket::Drain(int max, const std::function<bool(proto::RawMessage&)>&
     const proto::RecvStatus st = proto::Receive(socket_, true, &m);
     if (st == proto::RecvStatus::kNone) return;
     bytes_in_ += m.bytes;
+    if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m.bytes));
     if (st == proto::RecvStatus::kBadFrames) {
       Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
       continue;
@@ -113,6 +115,7 @@ nlohmann::ordered_json ServerSocket::AuthJson() const {
 
 // A client without CURVE retries ~10 times a second: hence the 5 s.
 void ServerSocket::LogAuthFailures(int64_t now, bool force) {
+  PublishAuth();
   if (!zap_ || (!force && now - zap_logged_ms_ < 5000)) return;
   const proto::ZapAuthenticator::Counts c = zap_->counts();
   if (c.denied == zap_logged_.denied && c.handshake_failed == zap_logged_.handshake_failed) return;
@@ -138,6 +141,56 @@ void ServerSocket::LogAuthSummary() {
   const auto c = zap_->counts();
   spdlog::info("CURVE: {} connection(s) allowed, {} denied by key, {} failed handshakes", c.allowed,
                c.denied, c.handshake_failed);
+}
+
+void ServerSocket::AttachMetrics(metrics::Exporter* exporter) {
+  if (exporter == nullptr) return;
+  std::vector<std::string> kinds;
+  for (int k = 0; k < proto::kRejectKinds; ++k)
+    kinds.emplace_back(proto::RejectName(proto::RejectAt(k)));
+  metrics::WireCounters c = metrics::WireCounters::Register(exporter->registry(), kinds);
+  c.bytes_in->Increment(static_cast<double>(bytes_in_));
+  c.bytes_out->Increment(static_cast<double>(bytes_out_));
+  for (int k = 0; k < proto::kRejectKinds; ++k) {
+    c.rejected[static_cast<size_t>(k)]->Increment(
+        static_cast<double>(rejects_.count(proto::RejectAt(k))));
+  }
+  wire_metrics_ = c;
+  rejects_.Observe([c](proto::Reject r) {
+    c.rejected[static_cast<size_t>(proto::RejectIndex(r))]->Increment();
+  });
+  if (!zap_) return;
+  auto& failures = prometheus::BuildCounter()
+                       .Name("strider_auth_failures_total")
+                       .Help(
+                           "CURVE connections refused, by kind: denied (key not allowed), "
+                           "handshake_failed (all failed handshakes), of which no_curve and "
+                           "wrong_server_key")
+                       .Register(exporter->registry());
+  auto& allowed = prometheus::BuildCounter()
+                      .Name("strider_auth_allowed_total")
+                      .Help("CURVE connections let in (the key was on the allow list)")
+                      .Register(exporter->registry());
+  auth_metrics_ = AuthCounters{&allowed.Add({}), &failures.Add({{"kind", "denied"}}),
+                               &failures.Add({{"kind", "handshake_failed"}}),
+                               &failures.Add({{"kind", "no_curve"}}),
+                               &failures.Add({{"kind", "wrong_server_key"}})};
+  PublishAuth();
+}
+
+void ServerSocket::PublishAuth() {
+  if (!zap_ || !auth_metrics_) return;
+  const proto::ZapAuthenticator::Counts c = zap_->counts();
+  const proto::ZapAuthenticator::Counts& p = auth_published_;
+  auto add = [](prometheus::Counter* counter, uint64_t now, uint64_t before) {
+    if (now > before) counter->Increment(static_cast<double>(now - before));
+  };
+  add(auth_metrics_->allowed, c.allowed, p.allowed);
+  add(auth_metrics_->denied, c.denied, p.denied);
+  add(auth_metrics_->handshake_failed, c.handshake_failed, p.handshake_failed);
+  add(auth_metrics_->no_curve, c.no_curve, p.no_curve);
+  add(auth_metrics_->wrong_server_key, c.wrong_server_key, p.wrong_server_key);
+  auth_published_ = c;
 }
 
 }  // namespace strider::coordinator

@@ -23,6 +23,8 @@
 #include <zmq.hpp>
 
 #include "common/status.h"
+#include "metrics/exporter.h"
+#include "metrics/wire_counters.h"
 #include "proto/codec.h"
 #include "proto/curve_keys.h"
 #include "proto/security.h"
@@ -102,6 +104,11 @@ class ServerSocket {
   // The run's last words on refused connections (CURVE only).
   void LogAuthSummary();
 
+  // Counts this socket's bytes and rejections in `exporter`'s registry too,
+  // from the totals so far (a resumed run's), and CURVE's authentications
+  // (each LogAuthFailures call brings them up to date). Null: not.
+  void AttachMetrics(metrics::Exporter* exporter);
+
  private:
   proto::WireLimits limits_;
   zmq::context_t context_{1};
@@ -114,6 +121,15 @@ class ServerSocket {
   std::array<uint64_t, proto::kRejectKinds> logged_{};
   std::string run_id_, endpoint_;
   uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+  // /metrics (AttachMetrics): the wire counters, and CURVE's by kind with the
+  // counts they were last brought up to.
+  std::optional<metrics::WireCounters> wire_metrics_;
+  struct AuthCounters {
+    prometheus::Counter *allowed, *denied, *handshake_failed, *no_curve, *wrong_server_key;
+  };
+  std::optional<AuthCounters> auth_metrics_;
+  proto::ZapAuthenticator::Counts auth_published_;
+  void PublishAuth();
 };
 
 }  // namespace strider::coordinator

@@ -5,9 +5,11 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "common/size_limits.h"
 #include "common/status.h"
@@ -53,7 +55,12 @@ inline Status Rejected(Reject r, std::string message) {
 
 class RejectCounters {
  public:
-  void Add(Reject r) { ++n_[RejectIndex(r)]; }
+  void Add(Reject r) {
+    ++n_[RejectIndex(r)];
+    if (observer_) observer_(r);
+  }
+  // Also tells `observer` of each Add (a /metrics counter: metrics/wire_counters.h).
+  void Observe(std::function<void(Reject)> observer) { observer_ = std::move(observer); }
   uint64_t count(Reject r) const { return n_[RejectIndex(r)]; }
   uint64_t total() const;
   // "garbage=1 stale=3 ..." for the non-zero kinds; "none" if all are zero.
@@ -61,6 +68,7 @@ class RejectCounters {
 
  private:
   std::array<uint64_t, kRejectKinds> n_{};
+  std::function<void(Reject)> observer_;
 };
 
 // Parses a header frame and checks its version, kind, and run id (`run_id`

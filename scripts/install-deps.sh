@@ -32,6 +32,7 @@ STRIDER_PACKAGES=(
   libspdlog-dev                      # logs of the coordinator and workers
   libtomlplusplus-dev                # run configuration files
   libisal-dev                        # CRC32C of TensorBoard event files (Intel ISA-L)
+  prometheus-cpp-dev                 # metrics/: /metrics in Prometheus text format (civetweb)
   libcairo2-dev                      # render/: 2-D drawing of episodes (Cairo)
   libgif-dev                         # render/: animated GIF encoding (giflib)
   gnuplot-nox                        # `strider plot`: learning curves (pngcairo terminal)

@@ -11,4 +11,4 @@ if(NOT STRIDER_FUZZ)
 endif()
 target_include_directories(strider_worker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_worker PUBLIC strider_env strider_common strider_proto
-                      spdlog::spdlog Threads::Threads)
+                      strider_metrics spdlog::spdlog Threads::Threads)

@@ -114,6 +114,10 @@ void LearnerLoop::PushRollout() {
   link_.Send(wire::A3C_PUSH, push);
   ++pushes_;
   steps_ += static_cast<uint64_t>(r.steps);
+  if (const auto& m = link_.worker_metrics()) {
+    m->pushes->Increment();
+    m->env_steps->Increment(static_cast<double>(r.steps));
+  }
 }
 
 Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {

@@ -3,9 +3,11 @@
 // and that ServerLink (worker/server_link.h) uses.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "metrics/exporter.h"
 #include "proto/curve_keys.h"
 
 namespace strider::worker {
@@ -21,6 +23,9 @@ struct ConnectionOptions {
   // CURVE: this worker's key pair and the server's public key
   // (proto/security.h); none = plain TCP.
   std::optional<proto::CurveClientKeys> curve;
+  // Serves /metrics (--metrics-listen): the link's bytes and rejections, the
+  // worker's units, pushes and env steps; none: off.
+  std::shared_ptr<metrics::Exporter> metrics;
 };
 
 }  // namespace strider::worker

@@ -230,6 +230,12 @@ int Worker::Run() {
       for (auto& r : results) {
         --in_flight_;
         ++units_done_;
+        if (const auto& m = link_.worker_metrics()) {
+          uint64_t steps = 0;
+          for (const auto& e : r.outcomes()) steps += e.steps();
+          m->units->Increment();
+          m->env_steps->Increment(static_cast<double>(steps));
+        }
         link_.Send(wire::UNIT_RESULT, r);
         if (registered_) RequestWork(1);
       }

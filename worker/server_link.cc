@@ -22,6 +22,18 @@ std::string DefaultWorkerName() {
 ServerLink::ServerLink(ConnectionOptions options, std::string server, std::function<void()> hello)
     : o_(std::move(options)), server_(std::move(server)), hello_(std::move(hello)) {
   last_contact_ms_ = NowMs();
+  if (o_.metrics) {
+    std::vector<std::string> kinds;
+    for (int k = 0; k < proto::kRejectKinds; ++k) {
+      kinds.emplace_back(proto::RejectName(proto::RejectAt(k)));
+    }
+    const metrics::WireCounters c = metrics::WireCounters::Register(o_.metrics->registry(), kinds);
+    wire_metrics_ = c;
+    rejects_.Observe([c](proto::Reject r) {
+      c.rejected[static_cast<size_t>(proto::RejectIndex(r))]->Increment();
+    });
+    worker_metrics_ = metrics::WorkerCounters::Register(o_.metrics->registry());
+  }
 }
 
 void ServerLink::Connect() {
@@ -34,7 +46,8 @@ void ServerLink::Connect() {
 }
 
 void ServerLink::Send(wire::Kind kind, const google::protobuf::MessageLite& body) {
-  proto::Send(*socket_, nullptr, proto::MakeHeader(kind, run_id_, ++seq_), body);
+  const size_t n = proto::Send(*socket_, nullptr, proto::MakeHeader(kind, run_id_, ++seq_), body);
+  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
   last_sent_ms_ = NowMs();
 }
 
@@ -50,6 +63,7 @@ bool ServerLink::Drain(int timeout_ms, const std::function<bool(proto::RawMessag
     proto::RawMessage m;
     const auto st = proto::Receive(*socket_, false, &m);
     if (st == proto::RecvStatus::kNone) return true;
+    if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m.bytes));
     if (st == proto::RecvStatus::kBadFrames) {
       rejects_.Add(proto::Reject::kTruncated);
       continue;

@@ -22,6 +22,8 @@
 
 #include <zmq.hpp>
 
+#include "metrics/wire_counters.h"
+#include "metrics/worker_counters.h"
 #include "proto/codec.h"
 #include "proto/curve_keys.h"
 #include "proto/transport.h"
@@ -67,6 +69,8 @@ class ServerLink {
   bool Tick(int64_t heartbeat_ms);
 
   proto::RejectCounters& rejects() { return rejects_; }
+  // The worker's counters on /metrics (ConnectionOptions::metrics); none: off.
+  const std::optional<metrics::WorkerCounters>& worker_metrics() const { return worker_metrics_; }
   const proto::WireLimits& limits() const { return limits_; }
 
  private:
@@ -80,6 +84,8 @@ class ServerLink {
   std::unique_ptr<zmq::socket_t> socket_;
   proto::WireLimits limits_;
   proto::RejectCounters rejects_;
+  std::optional<metrics::WireCounters> wire_metrics_;
+  std::optional<metrics::WorkerCounters> worker_metrics_;
   std::string run_id_;
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
