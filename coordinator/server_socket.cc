@@ -159,7 +159,7 @@ void ServerSocket::AttachMetrics(metrics::Exporter* exporter) {
   rejects_.Observe([c](proto::Reject r) {
     c.rejected[static_cast<size_t>(proto::RejectIndex(r))]->Increment();
   });
-  if (!zap_) return;
+  // Registered without CURVE too (always 0 then), so that queries find them.
   auto& failures = prometheus::BuildCounter()
                        .Name("strider_auth_failures_total")
                        .Help(

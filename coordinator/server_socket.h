@@ -106,7 +106,8 @@ class ServerSocket {
 
   // Counts this socket's bytes and rejections in `exporter`'s registry too,
   // from the totals so far (a resumed run's), and CURVE's authentications
-  // (each LogAuthFailures call brings them up to date). Null: not.
+  // (each LogAuthFailures call brings them up to date; 0 without CURVE).
+  // Null: not.
   void AttachMetrics(metrics::Exporter* exporter);
 
  private:

@@ -39,8 +39,13 @@ std::string ReportCollector::MetricName(const std::string& key) {
 }
 
 void ReportCollector::Report(const nlohmann::ordered_json& row) {
+  // An A3C evaluation's row: its other figures are of the snapshot it
+  // evaluated, older than the progress rows' (env steps must not go back).
+  const auto kind = row.find("row");
+  const bool eval_row = kind != row.end() && *kind == "eval";
   std::lock_guard<std::mutex> lock(mu_);
   for (const auto& [key, value] : row.items()) {
+    if (eval_row && key.rfind("eval_", 0) != 0) continue;
     double v = 0;
     if (value.is_boolean()) {
       v = value.get<bool>() ? 1.0 : 0.0;

@@ -4,8 +4,9 @@
 // here. Every number (and bool, as 0/1) of the row becomes
 // strider_<key>: a counter when the key ends in _total, else a gauge; strings,
 // arrays and objects are left out, and a null keeps the value last reported
-// (an ES row between evaluations has eval_return null). Rows merge, so A3C's
-// "eval" rows add eval_return to the "progress" rows' figures.
+// (an ES row between evaluations has eval_return null). Rows merge: an A3C
+// "eval" row adds only its eval_* figures to the "progress" rows' (its other
+// figures are of the older snapshot it evaluated).
 //
 // A scrape sees one whole row, never half of one (a mutex around both).
 #pragma once

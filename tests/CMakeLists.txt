@@ -242,3 +242,8 @@ add_test(NAME K8s.EntryPointStopsResumesAndMatchesTrain
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/k8s/entry_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:strider>)
 set_tests_properties(K8s.EntryPointStopsResumesAndMatchesTrain PROPERTIES LABELS k8s TIMEOUT 600)
+
+# /metrics scraped from live runs (metrics/, deploy/grafana/).
+strider_test(prometheus_test prometheus_test.cc)
+target_link_libraries(prometheus_test PRIVATE strider_metrics nlohmann_json::nlohmann_json)
+target_compile_definitions(prometheus_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
