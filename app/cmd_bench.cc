@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/local_workers.h"
@@ -15,6 +16,8 @@
 #include "bench/load_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
+#include "metrics/exporter.h"
+#include "metrics/listen_address.h"
 
 namespace strider::app {
 namespace {
@@ -113,8 +116,41 @@ int RunCluster(const BenchClusterOptions& o) {
   return 0;
 }
 
+// --metrics-compare: `pairs` runs without /metrics and `pairs` with it (an
+// endpoint on 127.0.0.1, not scraped), alternating in one sitting; the median
+// over runs of each run's median busy time per generation.
+int CompareMetrics(bench::CoordinatorBenchOptions o, int pairs) {
+  auto address = metrics::ParseListenAddress("127.0.0.1:0", false);
+  auto exporter = metrics::Exporter::Start(*address, "coordinator");
+  if (!exporter.ok()) {
+    std::fprintf(stderr, "strider bench coordinator: %s\n", exporter.status().message().c_str());
+    return 1;
+  }
+  std::vector<double> busy[2], wall[2];
+  int n = 0;
+  for (int k = 0; k < 2 * pairs; ++k) {
+    const int on = k % 2;
+    o.metrics = on ? *exporter : nullptr;
+    const auto f = bench::MedianFigures(bench::RunCoordinatorBench(o, &n));
+    busy[on].push_back(1e3 * f.coordinator_busy_seconds);
+    wall[on].push_back(1e3 * f.generation_seconds);
+    std::fprintf(stderr, "run %d of %d (metrics %s): busy %.3f ms per generation\n", k + 1,
+                 2 * pairs, on ? "on" : "off", busy[on].back());
+  }
+  const double off_ms = bench::Median(busy[0]), on_ms = bench::Median(busy[1]);
+  std::printf(
+      "coordinator, population %d, %d parameters, %d instant fake workers, %d generations a "
+      "run, %d runs each, alternating:\n  metrics off: busy %.3f ms per generation (median), "
+      "generation %.3f ms\n  metrics on:  busy %.3f ms per generation (median), generation "
+      "%.3f ms\n  difference: %+.3f ms per generation (%+.1f%%)\n",
+      o.population, n, o.fake_workers, o.generations, pairs, off_ms, bench::Median(wall[0]), on_ms,
+      bench::Median(wall[1]), on_ms - off_ms, 100.0 * (on_ms - off_ms) / std::max(off_ms, 1e-9));
+  return 0;
+}
+
 // (b): the coordinator's own time per generation with instant fake workers.
-int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
+int RunCoordinator(const bench::CoordinatorBenchOptions& o, int metrics_pairs) {
+  if (metrics_pairs > 0) return CompareMetrics(o, metrics_pairs);
   int n = 0;
   const auto rows = bench::RunCoordinatorBench(o, &n);
   const auto f = bench::MedianFigures(rows);
@@ -242,7 +278,14 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
       ->capture_default_str();
   coord->add_option("--out", bopts->run_dir, "Run folder")->capture_default_str();
-  commands.Set(coord, [bopts] { return RunCoordinator(*bopts); });
+  auto metrics_pairs = std::make_shared<int>(0);
+  coord
+      ->add_option("--metrics-compare", *metrics_pairs,
+                   "Runs this many times without /metrics and with it, alternating, and prints "
+                   "both medians (0 = one run without)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  commands.Set(coord, [bopts, metrics_pairs] { return RunCoordinator(*bopts, *metrics_pairs); });
 
   auto lopts = std::make_shared<bench::LoadBenchOptions>();
   CLI::App* load = bench->add_subcommand(

@@ -158,6 +158,7 @@ std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions
   co.config.generations = o.generations;
   co.config.eval_every = 0;
   co.config.checkpoint_every = 1000000;
+  co.metrics = o.metrics;
   *num_params = common::PolicyNumParams(co.config);
   std::atomic<bool> stop{false};
   std::vector<std::thread> fakes;

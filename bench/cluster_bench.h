@@ -6,10 +6,12 @@
 //  (c) bytes on the wire per generation, by direction.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/es_config.h"
+#include "metrics/exporter.h"
 
 namespace strider::bench {
 
@@ -38,6 +40,8 @@ struct CoordinatorBenchOptions {
   int generations = 30;
   int fake_workers = 8;
   std::string run_dir = "runs/bench-coordinator";
+  // The coordinator serves /metrics here (none: off), as --metrics-listen does.
+  std::shared_ptr<metrics::Exporter> metrics;
 };
 
 // Runs a real coordinator in this process against `fake_workers` connections
