@@ -23,6 +23,13 @@
 #   STRIDER_USER    uid:gid the containers run as (default 10001:10001, the
 #                   image's `strider`; with a host folder as STRIDER_RUNS, its
 #                   owner, e.g. "$(id -u):$(id -g)")
+#   Metrics (profile `metrics`, off unless asked for: docs/prometheus.md):
+#     STRIDER_ARGS / STRIDER_WORKER_ARGS="--metrics-listen 0.0.0.0:9464
+#     --metrics-allow-remote" make the coordinator and workers serve /metrics
+#     on the compose network, and `docker compose --profile metrics up` adds a
+#     Prometheus that scrapes them (deploy/prometheus/compose.yml), its UI on
+#     127.0.0.1:${STRIDER_PROMETHEUS_PORT:-9090} (STRIDER_PROMETHEUS_IMAGE: its
+#     image, default docker.io/prom/prometheus:v2.45.0).
 #   Image build: STRIDER_IMAGE (tag, default localhost/strider:latest),
 #   STRIDER_BASE_IMAGE (default debian:bookworm-slim), STRIDER_TARGET
 #   (runtime = from source, default; prebuilt = a host binary),
@@ -56,6 +63,20 @@ services:
     command: >-
       worker --connect tcp://coordinator:5555 --threads ${STRIDER_THREADS:-1}
       ${STRIDER_WORKER_ARGS:-}
+    depends_on:
+      - coordinator
+
+  # Only with --profile metrics: scrapes the coordinator and the workers; its
+  # data stays in the container (gone with it).
+  prometheus:
+    image: ${STRIDER_PROMETHEUS_IMAGE:-docker.io/prom/prometheus:v2.45.0}
+    profiles: ["metrics"]
+    command: >-
+      --config.file=/etc/prometheus/prometheus.yml --storage.tsdb.path=/prometheus
+    volumes:
+      - ./deploy/prometheus/compose.yml:/etc/prometheus/prometheus.yml:ro
+    ports:
+      - "127.0.0.1:${STRIDER_PROMETHEUS_PORT:-9090}:9090"
     depends_on:
       - coordinator
 

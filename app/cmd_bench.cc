@@ -1,12 +1,16 @@
 // strider bench env: single-thread environment throughput, medians of repeated
 // runs, with the share of each step spent outside b2World::Step.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/local_workers.h"
@@ -138,13 +142,27 @@ int CompareMetrics(bench::CoordinatorBenchOptions o, int pairs) {
                  2 * pairs, on ? "on" : "off", busy[on].back());
   }
   const double off_ms = bench::Median(busy[0]), on_ms = bench::Median(busy[1]);
+  // The sink alone: the last run's last metrics.jsonl row handed to /metrics.
+  std::string last, line;
+  for (std::ifstream rows(o.run_dir + "/metrics.jsonl"); std::getline(rows, line);) last = line;
+  const auto row = nlohmann::ordered_json::parse(last, nullptr, false);
+  std::vector<double> sink_us;
+  for (int rep = 0; rep < 5 && !row.is_discarded(); ++rep) {
+    constexpr int kRows = 10000;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kRows; ++k) (*exporter)->Report(row);
+    sink_us.push_back(
+        1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kRows);
+  }
   std::printf(
       "coordinator, population %d, %d parameters, %d instant fake workers, %d generations a "
       "run, %d runs each, alternating:\n  metrics off: busy %.3f ms per generation (median), "
       "generation %.3f ms\n  metrics on:  busy %.3f ms per generation (median), generation "
-      "%.3f ms\n  difference: %+.3f ms per generation (%+.1f%%)\n",
+      "%.3f ms\n  difference: %+.3f ms per generation (%+.1f%%); the report row into /metrics "
+      "alone: %.2f us (median of 5 x 10,000)\n",
       o.population, n, o.fake_workers, o.generations, pairs, off_ms, bench::Median(wall[0]), on_ms,
-      bench::Median(wall[1]), on_ms - off_ms, 100.0 * (on_ms - off_ms) / std::max(off_ms, 1e-9));
+      bench::Median(wall[1]), on_ms - off_ms, 100.0 * (on_ms - off_ms) / std::max(off_ms, 1e-9),
+      sink_us.empty() ? 0.0 : bench::Median(sink_us));
   return 0;
 }
 
