@@ -213,6 +213,45 @@ TEST(Metrics, ProgramsRefuseARemoteAddressWithoutTheFlag) {
   EXPECT_NE(HttpGet((*e)->port()).find("strider_info{role=\"test\"} 1"), std::string::npos);
 }
 
+TEST(Metrics, ReportRowsBecomeSamples) {
+  auto a = metrics::ParseListenAddress("127.0.0.1:0", false);
+  ASSERT_TRUE(a.ok());
+  auto e = metrics::Exporter::Start(*a, "parameter_server");
+  ASSERT_TRUE(e.ok()) << e.status().message();
+  EXPECT_EQ(HttpGet((*e)->port(), "/elsewhere"), "");  // only /metrics is served
+  nlohmann::ordered_json progress = {{"row", "progress"},
+                                     {"env_steps_total", 5000},
+                                     {"mean_return", -12.5},
+                                     {"eval_return", nullptr},
+                                     {"staleness_histogram", {1, 2}},
+                                     {"auth", {{"curve", true}}},
+                                     {"ok", true}};
+  (*e)->Report(progress);
+  auto s = Samples(HttpGet((*e)->port()));
+  EXPECT_EQ(Get(s, "strider_env_steps_total"), 5000);
+  EXPECT_EQ(Get(s, "strider_mean_return"), -12.5);
+  EXPECT_EQ(Get(s, "strider_ok"), 1);
+  for (const char* absent :
+       {"strider_eval_return", "strider_row", "strider_staleness_histogram", "strider_auth"}) {
+    EXPECT_TRUE(std::isnan(Get(s, absent))) << absent;
+  }
+  // An evaluation of an older snapshot: only its eval_* figures count.
+  (*e)->Report({{"row", "eval"}, {"env_steps_total", 4000}, {"eval_return", 88.25}});
+  s = Samples(HttpGet((*e)->port()));
+  EXPECT_EQ(Get(s, "strider_env_steps_total"), 5000);
+  EXPECT_EQ(Get(s, "strider_eval_return"), 88.25);
+  // A null keeps the last value; a later number replaces it.
+  progress["env_steps_total"] = 6000;
+  (*e)->Report(progress);
+  s = Samples(HttpGet((*e)->port()));
+  EXPECT_EQ(Get(s, "strider_env_steps_total"), 6000);
+  EXPECT_EQ(Get(s, "strider_eval_return"), 88.25);
+  const std::string text = HttpGet((*e)->port());
+  EXPECT_NE(text.find("# TYPE strider_env_steps_total counter"), std::string::npos);
+  EXPECT_NE(text.find("# TYPE strider_eval_return gauge"), std::string::npos);
+  EXPECT_GT(Get(s, "strider_process_resident_memory_bytes"), 1e6);
+}
+
 // An ES coordinator and a worker, each with its own /metrics: the two scrapes.
 std::pair<std::string, std::string> ScrapeEsCoordinatorAndWorker(const std::string& dir) {
   Process c({"coordinator", "--bind", "tcp://127.0.0.1:*", "--population", "8", "--generations",
