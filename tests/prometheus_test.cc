@@ -175,6 +175,39 @@ TEST(Metrics, RejectedMessagesAreCountedByKind) {
   EXPECT_EQ(c.Wait(30s), 0) << ReadFile(dir + "/log");
 }
 
+TEST(Metrics, CurveAuthenticationsAreCountedByKind) {
+  const std::string dir = FreshDir("prom-curve");
+  for (const char* prefix : {"/server", "/worker"}) {
+    Process k({"keygen", "--out", dir + prefix}, dir + "/keygen.log");
+    ASSERT_EQ(k.Wait(30s), 0) << ReadFile(dir + "/keygen.log");
+  }
+  Process c({"coordinator", "--bind", "tcp://127.0.0.1:*", "--population", "8", "--generations",
+             "100000", "--quiet", "--out", dir + "/run", "--curve-secret", dir + "/server.key",
+             "--curve-allow", dir + "/worker.pub", "--metrics-listen", "127.0.0.1:0"},
+            dir + "/log");
+  const int port = MetricsPort(dir + "/log", "coordinator");
+  ASSERT_GT(port, 0) << ReadFile(dir + "/log");
+  const std::string endpoint = testing::WaitForFile(dir + "/run/endpoint", 30s);
+  ASSERT_FALSE(endpoint.empty());
+  // One worker without CURVE (refused in the handshake), one with its allowed key.
+  Process plain({"worker", "--connect", endpoint, "--give-up-after-ms", "20000"},
+                dir + "/plain.log");
+  Process good({"worker", "--connect", endpoint, "--curve-secret", dir + "/worker.key",
+                "--curve-server-key", dir + "/server.pub"},
+               dir + "/good.log");
+  const std::string no_curve = "strider_auth_failures_total{kind=\"no_curve\"}";
+  const std::string text = ScrapeUntil(port, [&](const auto& s) {
+    return Get(s, no_curve) >= 1 && Get(s, "strider_auth_allowed_total") >= 1;
+  });
+  const auto s = Samples(text);
+  EXPECT_GE(Get(s, no_curve), 1) << text << ReadFile(dir + "/log");
+  EXPECT_GE(Get(s, "strider_auth_failures_total{kind=\"handshake_failed\"}"), Get(s, no_curve));
+  EXPECT_GE(Get(s, "strider_auth_allowed_total"), 1) << text;
+  EXPECT_EQ(Get(s, "strider_auth_failures_total{kind=\"denied\"}"), 0);
+  c.Signal(SIGTERM);
+  EXPECT_EQ(c.Wait(30s), 0) << ReadFile(dir + "/log");
+}
+
 TEST(Metrics, ListenAddressIsLoopbackUnlessAllowed) {
   EXPECT_TRUE(metrics::ParseListenAddress("127.0.0.1:9464", false).ok());
   EXPECT_TRUE(metrics::ParseListenAddress("127.3.0.1:0", false).ok());
