@@ -26,6 +26,7 @@ add_library(strider_app
   cmd_render.cc
   cmd_rollout.cc
   curve_flags.cc
+  metrics_flags.cc
   fall_table.cc
   es_flags.cc
   unit_referee.cc

@@ -1,11 +1,16 @@
 // strider bench env: single-thread environment throughput, medians of repeated
 // runs, with the share of each step spent outside b2World::Step.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/bench_flags.h"
 #include "app/commands.h"
@@ -16,6 +21,8 @@
 #include "bench/load_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
+#include "metrics/exporter.h"
+#include "metrics/listen_address.h"
 
 namespace strider::app {
 namespace {
@@ -114,8 +121,55 @@ int RunCluster(const BenchClusterOptions& o) {
   return 0;
 }
 
+// --metrics-compare: `pairs` runs without /metrics and `pairs` with it (an
+// endpoint on 127.0.0.1, not scraped), alternating in one sitting; the median
+// over runs of each run's median busy time per generation.
+int CompareMetrics(bench::CoordinatorBenchOptions o, int pairs) {
+  auto address = metrics::ParseListenAddress("127.0.0.1:0", false);
+  auto exporter = metrics::Exporter::Start(*address, "coordinator");
+  if (!exporter.ok()) {
+    std::fprintf(stderr, "strider bench coordinator: %s\n", exporter.status().message().c_str());
+    return 1;
+  }
+  std::vector<double> busy[2], wall[2];
+  int n = 0;
+  for (int k = 0; k < 2 * pairs; ++k) {
+    const int on = k % 2;
+    o.metrics = on ? *exporter : nullptr;
+    const auto f = bench::MedianFigures(bench::RunCoordinatorBench(o, &n));
+    busy[on].push_back(1e3 * f.coordinator_busy_seconds);
+    wall[on].push_back(1e3 * f.generation_seconds);
+    std::fprintf(stderr, "run %d of %d (metrics %s): busy %.3f ms per generation\n", k + 1,
+                 2 * pairs, on ? "on" : "off", busy[on].back());
+  }
+  const double off_ms = bench::Median(busy[0]), on_ms = bench::Median(busy[1]);
+  // The sink alone: the last run's last metrics.jsonl row handed to /metrics.
+  std::string last, line;
+  for (std::ifstream rows(o.run_dir + "/metrics.jsonl"); std::getline(rows, line);) last = line;
+  const auto row = nlohmann::ordered_json::parse(last, nullptr, false);
+  std::vector<double> sink_us;
+  for (int rep = 0; rep < 5 && !row.is_discarded(); ++rep) {
+    constexpr int kRows = 10000;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kRows; ++k) (*exporter)->Report(row);
+    sink_us.push_back(
+        1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kRows);
+  }
+  std::printf(
+      "coordinator, population %d, %d parameters, %d instant fake workers, %d generations a "
+      "run, %d runs each, alternating:\n  metrics off: busy %.3f ms per generation (median), "
+      "generation %.3f ms\n  metrics on:  busy %.3f ms per generation (median), generation "
+      "%.3f ms\n  difference: %+.3f ms per generation (%+.1f%%); the report row into /metrics "
+      "alone: %.2f us (median of 5 x 10,000)\n",
+      o.population, n, o.fake_workers, o.generations, pairs, off_ms, bench::Median(wall[0]), on_ms,
+      bench::Median(wall[1]), on_ms - off_ms, 100.0 * (on_ms - off_ms) / std::max(off_ms, 1e-9),
+      sink_us.empty() ? 0.0 : bench::Median(sink_us));
+  return 0;
+}
+
 // (b): the coordinator's own time per generation with instant fake workers.
-int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
+int RunCoordinator(const bench::CoordinatorBenchOptions& o, int metrics_pairs) {
+  if (metrics_pairs > 0) return CompareMetrics(o, metrics_pairs);
   int n = 0;
   const auto rows = bench::RunCoordinatorBench(o, &n);
   const auto f = bench::MedianFigures(rows);
@@ -233,7 +287,14 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
       ->capture_default_str();
   AddBenchOutFlag(coord, &bopts->run_dir, "Run folder");
-  commands.Set(coord, [bopts] { return RunCoordinator(*bopts); });
+  auto metrics_pairs = std::make_shared<int>(0);
+  coord
+      ->add_option("--metrics-compare", *metrics_pairs,
+                   "Runs this many times without /metrics and with it, alternating, and prints "
+                   "both medians (0 = one run without)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  commands.Set(coord, [bopts, metrics_pairs] { return RunCoordinator(*bopts, *metrics_pairs); });
 
   auto lopts = std::make_shared<bench::LoadBenchOptions>();
   CLI::App* load = bench->add_subcommand(
