@@ -10,12 +10,14 @@
 #include "app/bench_flags.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
+#include "app/stop_signals.h"
 #include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
 #include "bench/hoard_bench.h"
 #include "bench/load_bench.h"
 #include "bench/median.h"
 #include "coordinator/es_coordinator.h"
+#include "run/atomic_file.h"
 
 namespace strider::app {
 namespace {
@@ -156,6 +158,10 @@ int RunLoad(bench::LoadBenchOptions o) {
       r->bytes_out_median / 1e6, static_cast<ull>(r->units_sent), backups,
       static_cast<ull>(r->units_received), static_cast<ull>(r->results_sent),
       static_cast<ull>(r->rejected), static_cast<ull>(r->reassigned));
+  if (r->sim_processes > 0) {
+    std::printf("  simulated workers spread over %d `strider bench load-sim` processes\n",
+                r->sim_processes);
+  }
   for (const std::string& p : r->problems) std::printf("  DROPPED: %s\n", p.c_str());
   if (r->problems.empty()) std::printf("  nothing dropped\n");
   return r->problems.empty() ? 0 : 1;
@@ -247,6 +253,11 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   AddPopulationFlag(load, &lopts->population);
   AddGenerationsFlag(load, &lopts->generations, "Generations (all measured)", 1);
   AddBenchOutFlag(load, &lopts->run_dir, "Run folder");
+  load->add_option("--sims-per-process", lopts->sims_per_process,
+                   "Simulated workers per process; more run in child processes (0 = as many as "
+                   "the open-file limit allows)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   // --hoarders N: the hoarding benchmark instead (bench/hoard_bench.h), with
   // its own defaults for --population (128) and --generations (20).
   auto hopts = std::make_shared<bench::HoardBenchOptions>();
@@ -272,6 +283,29 @@ void RegisterBench(CLI::App& app, Commands& commands) {
     if (load->count("--generations") > 0) h.generations = lopts->generations;
     if (load->count("--out") > 0) h.run_dir = lopts->run_dir;
     return RunHoard(h);
+  });
+
+  // Hidden: one of `bench load`'s simulator processes; its counts go to --out.
+  auto sopts = std::make_shared<bench::LoadSimOptions>();
+  auto sim_out = std::make_shared<std::string>();
+  CLI::App* sim = bench->add_subcommand("load-sim", "Simulated workers for `strider bench load`");
+  sim->group("");
+  sim->add_option("--endpoint", sopts->endpoint, "The coordinator's endpoint")->required();
+  sim->add_option("--first", sopts->first, "Index of the first simulated worker")
+      ->check(CLI::Range(0, 10000000));
+  sim->add_option("--count", sopts->count, "Simulated workers")->check(CLI::Range(1, 1000000));
+  sim->add_option("--threads", sopts->threads, "Threads")->check(CLI::Range(1, 64));
+  sim->add_option("--timeout", sopts->timeout_seconds, "Seconds before giving up")
+      ->check(CLI::Range(1, 86400));
+  sim->add_option("--out", *sim_out, "JSON file for the counts")->required();
+  commands.Set(sim, [sopts, sim_out] {
+    const bench::SimCounts c = bench::RunLoadSims(*sopts, WatchStopSignals());
+    if (Status s = run::WriteFileAtomically(*sim_out, bench::SimCountsJson(c) + "\n"); !s.ok()) {
+      std::fprintf(stderr, "strider bench load-sim: %s\n", s.message().c_str());
+      return 1;
+    }
+    if (!c.error.empty()) std::fprintf(stderr, "strider bench load-sim: %s\n", c.error.c_str());
+    return c.error.empty() ? 0 : 3;
   });
 }
 

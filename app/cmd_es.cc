@@ -112,7 +112,8 @@ int RunTrain(const TrainOptions& o) {
 // their error) served by `run` on --bind with the CURVE keys.
 template <typename ServerOptions, typename RunFn>
 int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool quiet,
-          const std::optional<proto::CurveServerKeys>& keys, bool insecure, RunFn run) {
+          const std::optional<proto::CurveServerKeys>& keys, bool insecure, int max_peers,
+          RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
     return 2;
@@ -122,6 +123,7 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool 
   so.quiet = quiet;
   so.curve = keys;
   so.insecure = insecure;
+  so.max_peers = max_peers;
   return run(so, WatchStopSignals()).exit_code;
 }
 
@@ -160,6 +162,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     auto curve = std::make_shared<CurveServerFlags>();
     auto algo = std::make_shared<std::string>("es");
     auto a3c = std::make_shared<A3cFlags>();
+    auto max_peers = std::make_shared<int>(0);
     CLI::App* cmd = app.add_subcommand(
         "coordinator",
         "Run the ES coordinator (or, with --algo a3c, the A3C parameter server) alone; workers "
@@ -173,8 +176,13 @@ void RegisterEs(CLI::App& app, Commands& commands) {
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
+    cmd->add_option("--max-peers", *max_peers,
+                    "The most workers held at once; more are refused, counted as rejected "
+                    "\"full\" (0 = what the open-file limit allows, logged at start)")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
     AddCurveServerFlags(cmd, curve.get());
-    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, cmd] {
+    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -186,10 +194,10 @@ void RegisterEs(CLI::App& app, Commands& commands) {
       }
       if (*algo == "a3c") {
         return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
-                     curve->insecure, coordinator::RunA3cServer);
+                     curve->insecure, *max_peers, coordinator::RunA3cServer);
       } else {
         return Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
-                     coordinator::RunEsCoordinator);
+                     *max_peers, coordinator::RunEsCoordinator);
       }
     });
   }

@@ -1,13 +1,16 @@
 #include "bench/load_bench.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -20,6 +23,7 @@
 #include "common/mlp.h"
 #include "common/policy_shape.h"
 #include "proto/codec.h"
+#include "proto/descriptor_limit.h"
 #include "proto/transport.h"
 
 namespace strider::bench {
@@ -29,11 +33,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 int64_t NowMs() { return SteadyMs(); }
-
-// What the simulated workers of one thread counted.
-struct SimCounts {
-  uint64_t messages_in = 0, messages_out = 0, units = 0, results = 0, refused = 0;
-};
 
 // A valid result for `u`, cheap and deterministic: returns in [-100, 100)
 // and 100..163 steps per episode hashed from (generation, pair, sign), and
@@ -125,10 +124,16 @@ class SimWorker {
         Send(wire::WORK_REQUEST, wire::WorkRequest{}, n);
         break;
       }
-      case wire::REJECT:
+      case wire::REJECT: {
         ++n->refused;
+        wire::Reject r;
+        if (proto::DecodeBody(m.body, limits_, &r).ok() && r.fatal()) {
+          done_ = true;  // as a worker does: a fatal refusal ends it
+          break;
+        }
         Hello(n);
         break;
+      }
       case wire::BYE:
         done_ = true;
         break;
@@ -146,32 +151,64 @@ class SimWorker {
   bool done_ = false;
 };
 
-// Serves workers first, first + step, ... until each has had its BYE or
-// `stop` is set.
-void ServeSims(const std::string& endpoint, int first, int step, int total,
-               const std::atomic<bool>& stop, SimCounts* counts) {
-  zmq::context_t ctx(1);
-  std::vector<std::unique_ptr<SimWorker>> sims;
-  for (int k = first; k < total; k += step) {
-    sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, k));
-  }
-  std::vector<zmq::pollitem_t> items;
-  for (auto& s : sims) items.push_back({s->socket().handle(), 0, ZMQ_POLLIN, 0});
-  while (!stop.load()) {
-    try {
-      zmq::poll(items.data(), items.size(), std::chrono::milliseconds(5));
-    } catch (const zmq::error_t&) {
-      // EINTR: poll again
+// Serves workers first, first + step, ... (below end) until each has had
+// its BYE or `stop` is set. A socket error (a limit: descriptors, sockets)
+// stops this thread with counts->error set, and calls on_error.
+void ServeSims(const std::string& endpoint, int first, int step, int end,
+               const std::atomic<bool>& stop, SimCounts* counts,
+               const std::function<void()>& on_error) {
+  try {
+    zmq::context_t ctx(1);
+    // ZeroMQ's default of 1023 sockets a context is what stopped 5,000
+    // workers on 4 threads: room for this thread's.
+    ctx.set(zmq::ctxopt::max_sockets, (end - first) / step + 64);
+    std::vector<std::unique_ptr<SimWorker>> sims;
+    for (int k = first; k < end; k += step) {
+      sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, k));
     }
-    bool all_done = true;
-    const int64_t now = NowMs();
-    for (size_t k = 0; k < sims.size(); ++k) {
-      if (items[k].revents & ZMQ_POLLIN) sims[k]->Drain(counts);
-      sims[k]->MaybeHeartbeat(now, counts);
-      all_done = all_done && sims[k]->done();
+    std::vector<zmq::pollitem_t> items;
+    for (auto& s : sims) items.push_back({s->socket().handle(), 0, ZMQ_POLLIN, 0});
+    while (!stop.load()) {
+      try {
+        zmq::poll(items.data(), items.size(), std::chrono::milliseconds(5));
+      } catch (const zmq::error_t& e) {
+        if (e.num() != EINTR) throw;
+      }
+      bool all_done = true;
+      const int64_t now = NowMs();
+      for (size_t k = 0; k < sims.size(); ++k) {
+        if (items[k].revents & ZMQ_POLLIN) sims[k]->Drain(counts);
+        sims[k]->MaybeHeartbeat(now, counts);
+        all_done = all_done && sims[k]->done();
+      }
+      if (all_done) return;
     }
-    if (all_done) return;
+  } catch (const zmq::error_t& e) {
+    rlimit l{};
+    getrlimit(RLIMIT_NOFILE, &l);
+    counts->error = std::string("simulated workers ") + std::to_string(first) + ".. in process " +
+                    std::to_string(getpid()) + " hit a limit: " + e.what() + " (open-file limit " +
+                    std::to_string(l.rlim_cur) +
+                    "); lower --workers or --sims-per-process, or raise the hard limit "
+                    "(`ulimit -Hn` as root, LimitNOFILE)";
+    if (on_error) on_error();
   }
+}
+
+// Runs the simulated workers [first, end) on `threads` threads.
+SimCounts ServeOnThreads(const std::string& endpoint, int first, int end, int threads,
+                         const std::atomic<bool>& stop, const std::function<void()>& on_error) {
+  threads = std::max(1, std::min(threads, end - first));
+  std::vector<SimCounts> counts(static_cast<size_t>(threads));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back(ServeSims, endpoint, first + t, threads, end, std::cref(stop), &counts[t],
+                      on_error);
+  }
+  for (auto& t : pool) t.join();
+  SimCounts all;
+  for (const SimCounts& c : counts) all.Add(c);
+  return all;
 }
 
 // The coordinator's rows: medians, totals, and what was dropped.
@@ -221,6 +258,92 @@ void FindProblems(const LoadBenchOptions& o, LoadBenchReport* r) {
   if (r->refused_by_coordinator != 0) problem("the coordinator refused simulated workers");
 }
 
+void NoteExit(const LoadBenchOptions& o, const ChildExit& exit, LoadBenchReport* r) {
+  if (exit.timed_out) {
+    r->problems.push_back("the coordinator did not finish within " +
+                          std::to_string(o.timeout_seconds) + " s");
+  }
+  r->coordinator_exit = exit.code;
+  r->peak_rss_kb = exit.peak_rss_kb;
+}
+
+// The simulated workers spread over `strider bench load-sim` children of at
+// most `per_process` each, while the coordinator `coordinator` runs; a child
+// that fails stops the coordinator at once. Once it has exited, children
+// still running get 3 s to see their BYE, then SIGTERM (they write what they
+// counted), then 2 s more before SIGKILL.
+StatusOr<SimCounts> RunSimProcesses(const LoadBenchOptions& o, const std::string& endpoint,
+                                    int per_process, pid_t coordinator, int64_t deadline,
+                                    LoadBenchReport* r) {
+  const int n = (o.workers + per_process - 1) / per_process;
+  const int threads = std::max(1, o.threads / n);
+  std::vector<pid_t> kids;
+  std::vector<std::string> outs, logs;
+  for (int k = 0; k < n; ++k) {
+    const int first = static_cast<int>(int64_t{k} * o.workers / n);
+    const int end = static_cast<int>(int64_t{k + 1} * o.workers / n);
+    outs.push_back(o.run_dir + "/sim-" + std::to_string(k) + ".json");
+    logs.push_back(o.run_dir + "/sim-" + std::to_string(k) + ".log");
+    const pid_t kid = Spawn({o.strider_binary, "bench", "load-sim", "--endpoint", endpoint,
+                             "--first", std::to_string(first), "--count",
+                             std::to_string(end - first), "--threads", std::to_string(threads),
+                             "--timeout", std::to_string(o.timeout_seconds), "--out", outs.back()},
+                            logs.back());
+    if (kid <= 0) {
+      for (pid_t p : kids) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+      kill(coordinator, SIGKILL);
+      waitpid(coordinator, nullptr, 0);
+      return Status::Error("cannot start simulator process " + std::to_string(k) + " (" +
+                           o.strider_binary + " bench load-sim): the process limit (`ulimit -u`)?");
+    }
+    kids.push_back(kid);
+  }
+  r->sim_processes = n;
+  std::atomic<bool> coordinator_done{false};
+  std::atomic<int64_t> grace_until{0};
+  std::vector<int> codes(kids.size(), -2);  // -2: running
+  std::thread watch([&] {
+    size_t left = kids.size();
+    bool termed = false;
+    while (left > 0) {
+      for (size_t k = 0; k < kids.size(); ++k) {
+        int st = 0;
+        if (codes[k] != -2 || waitpid(kids[k], &st, WNOHANG) != kids[k]) continue;
+        codes[k] = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        --left;
+        if (codes[k] != 0 && !coordinator_done.load()) kill(coordinator, SIGKILL);
+      }
+      const int64_t g = grace_until.load();
+      if (coordinator_done.load() && g > 0 && NowMs() > g) {
+        for (size_t k = 0; k < kids.size(); ++k) {
+          if (codes[k] == -2) kill(kids[k], termed ? SIGKILL : SIGTERM);
+        }
+        grace_until.store(NowMs() + 2000);
+        termed = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  const ChildExit exit = WaitChild(coordinator, deadline);
+  NoteExit(o, exit, r);
+  grace_until.store(NowMs() + 3000);
+  coordinator_done.store(true);
+  watch.join();
+  SimCounts all;
+  for (size_t k = 0; k < kids.size(); ++k) {
+    SimCounts c;
+    if (!ParseSimCounts(ReadTrimmed(outs[k]), &c)) {
+      if (all.error.empty()) {
+        all.error = "simulator process " + std::to_string(k) + " exited with " +
+                    std::to_string(codes[k]) + " and wrote no counts; see " + logs[k];
+      }
+      continue;
+    }
+    all.Add(c);
+  }
+  return all;
+}
+
 }  // namespace
 
 StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
@@ -247,6 +370,19 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
     for (size_t k = 0; k < hidden.size(); ++k) t << (k ? ", " : "") << hidden[k];
     t << "]\n";
   }
+  // The coordinator (a child: it inherits the raised limit) holds a
+  // descriptor per worker; this process, two per simulated worker.
+  const proto::DescriptorLimit limit = proto::RaiseDescriptorLimit();
+  const int coordinator_room = proto::PeersWithin(limit.soft);
+  if (o.workers > coordinator_room) {
+    return Status::Error(
+        std::to_string(o.workers) +
+        " simulated workers need as many descriptors in the "
+        "coordinator, whose open-file limit " +
+        proto::Describe(limit) + " holds " + std::to_string(coordinator_room) +
+        " peers: lower --workers, or raise the hard limit (`ulimit -Hn` as root, LimitNOFILE)");
+  }
+  const int sims_per_process = o.sims_per_process > 0 ? o.sims_per_process : SimsWithin(limit.soft);
   const pid_t pid = Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out",
                            o.run_dir, "--config", toml, "--quiet"},
                           o.run_dir + "/coordinator.log");
@@ -261,37 +397,93 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   }
 
   std::atomic<bool> stop{false};
-  const int threads = std::max(1, std::min(o.threads, o.workers));
-  std::vector<SimCounts> counts(static_cast<size_t>(threads));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back(ServeSims, endpoint, t, threads, o.workers, std::cref(stop), &counts[t]);
+  SimCounts all;
+  if (sims_per_process >= o.workers) {
+    SimCounts counts;
+    std::thread serve([&] {
+      counts =
+          ServeOnThreads(endpoint, 0, o.workers, o.threads, stop, [pid] { kill(pid, SIGKILL); });
+    });
+    // Waits for the coordinator with its resource usage (peak RSS).
+    const ChildExit exit = WaitChild(pid, deadline);
+    NoteExit(o, exit, &r);
+    // Simulated workers leave on their BYE; give stragglers a moment.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop.store(true);
+    serve.join();
+    all = counts;
+  } else {
+    auto sims = RunSimProcesses(o, endpoint, sims_per_process, pid, deadline, &r);
+    if (!sims.ok()) return sims.status();
+    all = *sims;
   }
-  // Waits for the coordinator with its resource usage (peak RSS).
-  const ChildExit exit = WaitChild(pid, deadline);
-  if (exit.timed_out) {
-    r.problems.push_back("the coordinator did not finish within " +
-                         std::to_string(o.timeout_seconds) + " s");
-  }
-  r.coordinator_exit = exit.code;
-  r.peak_rss_kb = exit.peak_rss_kb;
-  // Simulated workers leave on their BYE; give stragglers a moment.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  stop.store(true);
-  for (auto& t : pool) t.join();
+  if (!all.error.empty()) return Status::Error(all.error);
 
-  uint64_t in = 0, out = 0;
-  for (const SimCounts& c : counts) {
-    in += c.messages_in, out += c.messages_out;
-    r.units_received += c.units, r.results_sent += c.results;
-    r.refused_by_coordinator += c.refused;
-  }
+  const uint64_t in = all.messages_in, out = all.messages_out;
+  r.units_received = all.units, r.results_sent = all.results;
+  r.refused_by_coordinator = all.refused;
   ReadMetrics(o.run_dir, &r);
   const double g = std::max(1, r.generations_completed);
   r.messages_in_per_generation = static_cast<double>(out) / g;  // into the coordinator
   r.messages_out_per_generation = static_cast<double>(in) / g;
   FindProblems(o, &r);
   return r;
+}
+
+}  // namespace strider::bench
+
+namespace strider::bench {
+
+void SimCounts::Add(const SimCounts& o) {
+  messages_in += o.messages_in, messages_out += o.messages_out;
+  units += o.units, results += o.results, refused += o.refused;
+  if (error.empty()) error = o.error;
+}
+
+std::string SimCountsJson(const SimCounts& c) {
+  return nlohmann::json{
+      {"messages_in", c.messages_in}, {"messages_out", c.messages_out}, {"units", c.units},
+      {"results", c.results},         {"refused", c.refused},           {"error", c.error}}
+      .dump();
+}
+
+bool ParseSimCounts(const std::string& text, SimCounts* c) {
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object()) return false;
+  try {
+    c->messages_in = j.at("messages_in").get<uint64_t>();
+    c->messages_out = j.at("messages_out").get<uint64_t>();
+    c->units = j.at("units").get<uint64_t>();
+    c->results = j.at("results").get<uint64_t>();
+    c->refused = j.at("refused").get<uint64_t>();
+    c->error = j.at("error").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  return true;
+}
+
+int SimsWithin(uint64_t soft) {
+  // Two descriptors a simulated worker; 256 kept for the threads' contexts
+  // (an epoll and a mailbox each), the logs and stdio.
+  const uint64_t n = soft > 258 ? (soft - 256) / 2 : 1;
+  return static_cast<int>(std::min<uint64_t>(n, 1000000));
+}
+
+SimCounts RunLoadSims(const LoadSimOptions& o, const std::atomic<bool>& stop) {
+  (void)proto::RaiseDescriptorLimit();
+  std::atomic<bool> halt{false}, finished{false};
+  const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
+  std::thread timer([&] {
+    while (!finished.load()) {
+      if (stop.load() || NowMs() > deadline) halt.store(true);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  SimCounts c = ServeOnThreads(o.endpoint, o.first, o.first + o.count, o.threads, halt, nullptr);
+  finished.store(true);
+  timer.join();
+  return c;
 }
 
 }  // namespace strider::bench

@@ -7,8 +7,16 @@
 // sums of plausible size. Measures the coordinator's time per generation,
 // its peak memory (the child's VmHWM, read from /proc while it runs), and the
 // messages and bytes per generation; checks that nothing was dropped.
+//
+// Each simulated worker costs this process two descriptors (its TCP
+// connection and its socket's mailbox). When the open-file limit (raised to
+// the hard limit first) does not hold them all, they are spread over child
+// processes, `strider bench load-sim` (RunLoadSims), each reporting its
+// counts in a JSON file. A limit still hit (the coordinator's peers, a
+// child's descriptors) stops the benchmark with a message naming it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,7 +35,34 @@ struct LoadBenchOptions {
   std::vector<int> hidden = {40, 40};  // the policy network (2,804 parameters)
   std::string run_dir = "runs/bench-load";
   int timeout_seconds = 600;  // the coordinator is killed after this
+  // Simulated workers per process (0: as many as the open-file limit allows);
+  // beyond, they run in `strider bench load-sim` child processes.
+  int sims_per_process = 0;
 };
+
+// What simulated workers counted (one thread's, one process's, or all).
+struct SimCounts {
+  uint64_t messages_in = 0, messages_out = 0, units = 0, results = 0, refused = 0;
+  std::string error;  // a limit or socket error that stopped them, if any
+  void Add(const SimCounts& o);
+};
+
+// `strider bench load-sim`: simulated workers first .. first + count - 1 of
+// a benchmark, on `threads` threads of this process, against `endpoint`,
+// until each has had its BYE, timeout_seconds passed or `stop` is set.
+struct LoadSimOptions {
+  std::string endpoint;
+  int first = 0, count = 1, threads = 1;
+  int timeout_seconds = 600;
+};
+SimCounts RunLoadSims(const LoadSimOptions& options, const std::atomic<bool>& stop);
+// As the JSON file a load-sim child writes, and back (false: not such a file).
+std::string SimCountsJson(const SimCounts& c);
+bool ParseSimCounts(const std::string& json, SimCounts* c);
+
+// How many simulated workers one process can serve within its open-file
+// limit of `soft` descriptors.
+int SimsWithin(uint64_t soft);
 
 struct LoadBenchReport {
   int num_params = 0;
@@ -47,6 +82,7 @@ struct LoadBenchReport {
   uint64_t reassigned = 0;      // units given to another worker (lease or death)
   uint64_t late_copies = 0;     // slower copies of backed-up units (expected, not dropped)
   uint64_t refused_by_coordinator = 0;  // REJECTs the simulated workers received
+  int sim_processes = 0;                // child processes serving simulated workers (0: this one)
   int coordinator_exit = -1;
   // What went wrong, if anything: empty when every generation completed,
   // every unit sent was received and answered, and nothing was rejected,
@@ -54,7 +90,8 @@ struct LoadBenchReport {
   std::vector<std::string> problems;
 };
 
-// Fails only if the benchmark could not run (no binary, no endpoint).
+// Fails if the benchmark could not run (no binary, no endpoint) or hit a
+// limit (descriptors, sockets): the error names the limit and what to do.
 StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& options);
 
 }  // namespace strider::bench

@@ -35,6 +35,7 @@ enum class StatusCode : int {
   kNotLeased,     // a result for a unit that was never given to its sender
   kInFlight,      // A3C: a push before the answer to the learner's previous one
   kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
+  kFull,          // a HELLO beyond the peers the server can hold (--max-peers)
 };
 
 class Status {

@@ -147,6 +147,9 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
                   "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
                   /*fatal=*/true);
   }
+  if (learners_.Find(identity) == nullptr && socket_.RefuseIfFull(identity, learners_.size())) {
+    return;
+  }
   auto [l, inserted] = learners_.Join(identity, hello.worker_name().substr(0, 128), "", NowMs(),
                                       PushRate(run_.config), run_.config.heartbeat_ms);
   if (inserted) {

@@ -61,6 +61,9 @@ struct A3cServerOptions {
   // `insecure`.
   std::optional<proto::CurveServerKeys> curve;
   bool insecure = false;
+  // The most peers held at once (0: what the open-file limit allows); a
+  // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
+  int max_peers = 0;
   // Called once the socket is bound, with the actual endpoint.
   std::function<void(const std::string& endpoint)> on_listening;
 };

@@ -124,6 +124,9 @@ void Coordinator::Handle(proto::RawMessage& m) {
                             "this coordinator runs ES; start the worker without --algo a3c",
                             /*fatal=*/true);
     }
+    if (workers_.Find(m.identity) == nullptr && socket_.RefuseIfFull(m.identity, workers_.size())) {
+      return;
+    }
     // Saying HELLO again wipes no record, nor does leaving, or being presumed
     // dead, first.
     EsWorker& w =

@@ -36,6 +36,9 @@ struct CoordinatorOptions {
   // `insecure`.
   std::optional<proto::CurveServerKeys> curve;
   bool insecure = false;  // allow a non-loopback bind without CURVE (trusted network)
+  // The most peers held at once (0: what the open-file limit allows); a
+  // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
+  int max_peers = 0;
   // Called once the socket is bound, with the actual endpoint (a bind to
   // port * picks a free one): how `strider train` tells its workers.
   std::function<void(const std::string& endpoint)> on_listening;

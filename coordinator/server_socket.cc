@@ -1,8 +1,11 @@
 #include "coordinator/server_socket.h"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "common/clock.h"
+#include "proto/descriptor_limit.h"
 #include "run/run_files.h"
 
 namespace strider::coordinator {
@@ -14,6 +17,23 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   if (Status s = proto::CheckBindSecurity(o.bind, o.curve.has_value(), o.insecure); !s.ok()) {
     return s;
   }
+  peers_ = o.peers;
+  // Every TCP peer is a descriptor: the limit decides how many fit.
+  const proto::DescriptorLimit limit = proto::RaiseDescriptorLimit();
+  if (!limit.error.empty()) {
+    spdlog::warn(
+        "cannot raise the open-file limit ({}); raise it with `ulimit -n` or the "
+        "service's LimitNOFILE",
+        limit.error);
+  }
+  const int room = proto::PeersWithin(limit.soft);
+  max_peers_ = o.max_peers > 0 ? std::min(o.max_peers, room) : room;
+  if (o.max_peers > room) {
+    spdlog::warn("--max-peers {} is more than the open-file limit allows ({} {}s); holding {}",
+                 o.max_peers, room, o.peers, max_peers_);
+  }
+  spdlog::info("open-file limit {}: holds at most {} {}s{}", proto::Describe(limit), max_peers_,
+               o.peers, o.max_peers > 0 ? " (--max-peers)" : "");
   proto::ConfigureSocket(socket_, limits_);
   // ZMTP pings close connections whose peer went silent (a cut link, a
   // SIGKILLed host), so that dead peers do not pile up in the socket.
@@ -62,6 +82,30 @@ void ServerSocket::Reject(proto::Reject kind, const std::string& identity, const
     r.set_fatal(fatal);
     Send(identity, wire::REJECT, r);
   }
+}
+
+bool ServerSocket::RefuseIfFull(const std::string& identity, size_t connected) {
+  if (max_peers_ <= 0 || connected < static_cast<size_t>(max_peers_)) return false;
+  rejects_.Add(proto::Reject::kFull);
+  const uint64_t n = rejects_.count(proto::Reject::kFull);
+  const int64_t now = common::NowMs();
+  // At once, then at most every 10 s: a crowd at the door must not flood the log.
+  if (full_logged_ms_ < 0 || now - full_logged_ms_ >= 10000) {
+    spdlog::warn(
+        "refused {} new {}(s) since the last report ({} in all): {} {}s held, the most this "
+        "server holds; raise --max-peers or the open-file limit (`ulimit -n`), or start "
+        "another coordinator",
+        n - full_logged_, peers_, n, connected, peers_);
+    full_logged_ms_ = now;
+    full_logged_ = n;
+  }
+  wire::Reject r;
+  r.set_reason("the server is full: it holds " + std::to_string(connected) + " " + peers_ +
+               "s, its most (--max-peers or its open-file limit); try another coordinator, or "
+               "later");
+  r.set_fatal(true);
+  Send(identity, wire::REJECT, r);
+  return true;
 }
 
 bool ServerSocket::DecodeHeader(const proto::RawMessage& m, wire::Header* header) {

@@ -46,15 +46,27 @@ struct ServerSocketOptions {
   bool insecure = false;  // allow a non-loopback bind without CURVE
   int64_t heartbeat_ms = 1000;
   std::string peers = "worker";  // what the clients are called in log lines
+  // The most peers held at once (0: as many as the descriptor limit allows,
+  // proto/descriptor_limit.h); a HELLO beyond is refused (RefuseIfFull).
+  int max_peers = 0;
 };
 
 class ServerSocket {
  public:
   explicit ServerSocket(const proto::WireLimits& limits = {});
 
-  // Checks the bind against the security rule, turns CURVE on if asked, binds.
-  // The error says what was wrong and how to fix it.
+  // Raises the process's descriptor limit (logged, with the peers it allows),
+  // checks the bind against the security rule, turns CURVE on if asked,
+  // binds. The error says what was wrong and how to fix it.
   Status Bind(const ServerSocketOptions& options);
+  // The most peers this server holds (ServerSocketOptions::max_peers, or what
+  // the descriptor limit allows).
+  int max_peers() const { return max_peers_; }
+  // A HELLO from a new peer when `connected` peers are held already: if that
+  // is max_peers(), it is refused (counted as "full", logged at once and then
+  // at most every 10 s, answered with a fatal REJECT saying why) and true is
+  // returned.
+  bool RefuseIfFull(const std::string& identity, size_t connected);
   // Writes the actual endpoint (a bind to port * picks one) to
   // run_dir/endpoint, for scripts and tests, and calls on_listening with it.
   void Announce(const std::string& run_dir,
@@ -112,8 +124,11 @@ class ServerSocket {
   int64_t zap_logged_ms_ = 0;
   proto::RejectCounters rejects_;
   std::array<uint64_t, proto::kRejectKinds> logged_{};
-  std::string run_id_, endpoint_;
+  std::string run_id_, endpoint_, peers_ = "worker";
   uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+  int max_peers_ = 0;
+  int64_t full_logged_ms_ = -1;  // when a refusal as full was last logged
+  uint64_t full_logged_ = 0;     // refusals as full counted then
 };
 
 }  // namespace strider::coordinator

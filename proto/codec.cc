@@ -12,6 +12,7 @@ const char* RejectName(Reject r) {
       {Reject::kInvalid, "invalid"},     {Reject::kDuplicate, "duplicate"},
       {Reject::kStale, "stale"},         {Reject::kNotLeased, "not_leased"},
       {Reject::kInFlight, "in_flight"},  {Reject::kRateLimited, "rate_limited"},
+      {Reject::kFull, "full"},
   };
   return common::NameOf(kNames, r);
 }

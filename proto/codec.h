@@ -28,10 +28,10 @@ struct WireLimits {
 };
 
 // Why a message was dropped, counted per kind in the metrics: the wire's
-// codes of Status, StatusCode::kGarbage ... kRateLimited (common/status.h).
+// codes of Status, StatusCode::kGarbage ... kFull (common/status.h).
 using Reject = StatusCode;
 inline constexpr int kRejectKinds =
-    static_cast<int>(StatusCode::kRateLimited) - static_cast<int>(StatusCode::kGarbage) + 1;
+    static_cast<int>(StatusCode::kFull) - static_cast<int>(StatusCode::kGarbage) + 1;
 // A kind's index in 0 .. kRejectKinds - 1, and back.
 inline int RejectIndex(Reject r) {
   return static_cast<int>(r) - static_cast<int>(StatusCode::kGarbage);
