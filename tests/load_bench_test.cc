@@ -2,6 +2,8 @@
 // simulated workers over real sockets, population 1,000, 2 generations. Every
 // generation completes and nothing is dropped: every unit the coordinator
 // sent arrived and was answered, no message was rejected, no unit reassigned.
+#include <sys/resource.h>
+
 #include <gtest/gtest.h>
 
 #include "bench/hoard_bench.h"
@@ -35,6 +37,54 @@ TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
   EXPECT_GT(r->peak_rss_kb, 1000);               // the coordinator's, not zero
   EXPECT_GT(r->bytes_out_median, 20 * 11000.0);  // the parameters once per worker and generation
   EXPECT_GE(r->messages_in_per_generation, 2 * 250.0);  // a result and a request per unit
+}
+
+// Spread over simulator processes: 30 simulated workers, at most 10 a
+// process, run in 3 `strider bench load-sim` children whose counts add up.
+TEST(LoadBench, ThirtyWorkersInThreeSimulatorProcessesCompleteWithNothingDropped) {
+  bench::LoadBenchOptions o;
+  o.strider_binary = STRIDER_BINARY;
+  o.workers = 30;
+  o.threads = 3;
+  o.sims_per_process = 10;
+  o.population = 400;
+  o.generations = 2;
+  o.run_dir = testing::FreshDir("load-bench-spread");
+  o.timeout_seconds = 120;
+  const auto r = bench::RunLoadBench(o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->sim_processes, 3);
+  EXPECT_EQ(r->generations_completed, 2);
+  EXPECT_GE(r->units_sent, 2u * 100u);
+  EXPECT_EQ(r->units_received, r->units_sent);
+  EXPECT_EQ(r->results_sent, r->units_received);
+  EXPECT_TRUE(r->problems.empty()) << r->problems.front();
+  for (int k = 0; k < 3; ++k) {
+    bench::SimCounts c;
+    EXPECT_TRUE(bench::ParseSimCounts(
+        testing::ReadFile(o.run_dir + "/sim-" + std::to_string(k) + ".json"), &c));
+    EXPECT_GT(c.messages_out, 10u);  // its 10 workers' HELLOs at least
+    EXPECT_EQ(c.error, "");
+  }
+}
+
+// A limit the benchmark cannot raise stops it at once, naming the limit:
+// with a hard open-file limit of 200 (this test's process only), the
+// coordinator could hold 136 peers, not 500.
+TEST(LoadBench, MoreWorkersThanTheOpenFileLimitAllowsStopWithTheLimitNamed) {
+  rlimit l{200, 200};
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &l), 0);
+  bench::LoadBenchOptions o;
+  o.strider_binary = STRIDER_BINARY;
+  o.workers = 500;
+  o.run_dir = testing::FreshDir("load-bench-limit");
+  const auto r = bench::RunLoadBench(o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("open-file limit 200 (hard limit 200) holds 136 peers"),
+            std::string::npos)
+      << r.status().message();
+  EXPECT_NE(r.status().message().find("ulimit -Hn"), std::string::npos) << r.status().message();
+  EXPECT_TRUE(testing::ReadFile(o.run_dir + "/endpoint").empty());  // no coordinator started
 }
 
 // `strider bench load --hoarders` in small: 50 peers that ask for 2 units
