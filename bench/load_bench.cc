@@ -163,12 +163,15 @@ void ServeSims(const std::string& endpoint, int first, int step, int end,
     // workers on 4 threads: room for this thread's.
     ctx.set(zmq::ctxopt::max_sockets, (end - first) / step + 64);
     std::vector<std::unique_ptr<SimWorker>> sims;
-    for (int k = first; k < end; k += step) {
-      sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, k));
-    }
     std::vector<zmq::pollitem_t> items;
-    for (auto& s : sims) items.push_back({s->socket().handle(), 0, ZMQ_POLLIN, 0});
+    int next = first;
     while (!stop.load()) {
+      // Connect 100 more a round, so that those connected already keep
+      // answering and beating while thousands connect.
+      for (int k = 0; k < 100 && next < end; ++k, next += step) {
+        sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, next));
+        items.push_back({sims.back()->socket().handle(), 0, ZMQ_POLLIN, 0});
+      }
       try {
         zmq::poll(items.data(), items.size(), std::chrono::milliseconds(5));
       } catch (const zmq::error_t& e) {
@@ -181,7 +184,7 @@ void ServeSims(const std::string& endpoint, int first, int step, int end,
         sims[k]->MaybeHeartbeat(now, counts);
         all_done = all_done && sims[k]->done();
       }
-      if (all_done) return;
+      if (all_done && next >= end) return;
     }
   } catch (const zmq::error_t& e) {
     rlimit l{};
