@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "app/bench_flags.h"
 #include "app/commands.h"
@@ -132,8 +136,27 @@ int RunCoordinator(const bench::CoordinatorBenchOptions& o) {
   return 0;
 }
 
+// `bench load --jsonl FILE`: the run's figures as one more line of FILE
+// (rewritten atomically), numbers only, for scripts/bench_load_sweep.sh.
+Status AppendLoadRow(const std::string& path, const bench::LoadBenchOptions& o,
+                     const bench::LoadBenchReport& r) {
+  const nlohmann::ordered_json row = {{"workers", o.workers},
+                                      {"population", o.population},
+                                      {"params", r.num_params},
+                                      {"busy_ms", 1e3 * r.busy_seconds_median},
+                                      {"wall_ms", 1e3 * r.generation_seconds_median},
+                                      {"peak_mb", static_cast<double>(r.peak_rss_kb) / 1024.0},
+                                      {"bytes_per_gen", r.bytes_in_median + r.bytes_out_median},
+                                      {"generations", r.generations_completed},
+                                      {"sim_processes", r.sim_processes},
+                                      {"problems", r.problems.size()}};
+  std::ifstream in(path);
+  std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return run::WriteFileAtomically(path, old + row.dump() + "\n");
+}
+
 // The coordinator as its own process under many simulated workers.
-int RunLoad(bench::LoadBenchOptions o) {
+int RunLoad(bench::LoadBenchOptions o, const std::string& jsonl) {
   o.strider_binary = std::filesystem::read_symlink("/proc/self/exe").string();
   const auto r = bench::RunLoadBench(o);
   if (!r.ok()) {
@@ -164,6 +187,12 @@ int RunLoad(bench::LoadBenchOptions o) {
   }
   for (const std::string& p : r->problems) std::printf("  DROPPED: %s\n", p.c_str());
   if (r->problems.empty()) std::printf("  nothing dropped\n");
+  if (!jsonl.empty()) {
+    if (Status s = AppendLoadRow(jsonl, o, *r); !s.ok()) {
+      std::fprintf(stderr, "strider bench load: --jsonl: %s\n", s.message().c_str());
+      return 1;
+    }
+  }
   return r->problems.empty() ? 0 : 1;
 }
 
@@ -253,6 +282,16 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   AddPopulationFlag(load, &lopts->population);
   AddGenerationsFlag(load, &lopts->generations, "Generations (all measured)", 1);
   AddBenchOutFlag(load, &lopts->run_dir, "Run folder");
+  load->add_option("--hidden", lopts->hidden,
+                   "Hidden layer sizes of the policy, comma-separated (40,40: 2,804 parameters; "
+                   "128,128: 20,228)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  auto load_jsonl = std::make_shared<std::string>();
+  load->add_option("--jsonl", *load_jsonl,
+                   "Also append the figures as one JSON line to this file (for "
+                   "scripts/bench_load_sweep.sh)");
   load->add_option("--sims-per-process", lopts->sims_per_process,
                    "Simulated workers per process; more run in child processes (0 = as many as "
                    "the open-file limit allows)")
@@ -273,9 +312,9 @@ void RegisterBench(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   AddRepetitionsFlag(load, &hopts->repetitions,
                      "Hoarders: clean and hoarded runs each; medians are reported");
-  commands.Set(load, [lopts, hopts, load] {
+  commands.Set(load, [lopts, hopts, load, load_jsonl] {
     if (load->count("--hoarders") == 0) {
-      return RunLoad(*lopts);
+      return RunLoad(*lopts, *load_jsonl);
     }
     bench::HoardBenchOptions h = *hopts;
     h.threads = lopts->threads;
