@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -12,9 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "app/bench_flags.h"
 #include "app/commands.h"
 #include "app/local_workers.h"
+#include "app/stop_signals.h"
 #include "bench/cluster_bench.h"
 #include "bench/env_bench.h"
 #include "bench/hoard_bench.h"
@@ -23,6 +27,7 @@
 #include "coordinator/es_coordinator.h"
 #include "metrics/exporter.h"
 #include "metrics/listen_address.h"
+#include "run/atomic_file.h"
 
 namespace strider::app {
 namespace {
@@ -184,8 +189,27 @@ int RunCoordinator(const bench::CoordinatorBenchOptions& o, int metrics_pairs) {
   return 0;
 }
 
+// `bench load --jsonl FILE`: the run's figures as one more line of FILE
+// (rewritten atomically), numbers only, for scripts/bench_load_sweep.sh.
+Status AppendLoadRow(const std::string& path, const bench::LoadBenchOptions& o,
+                     const bench::LoadBenchReport& r) {
+  const nlohmann::ordered_json row = {{"workers", o.workers},
+                                      {"population", o.population},
+                                      {"params", r.num_params},
+                                      {"busy_ms", 1e3 * r.busy_seconds_median},
+                                      {"wall_ms", 1e3 * r.generation_seconds_median},
+                                      {"peak_mb", static_cast<double>(r.peak_rss_kb) / 1024.0},
+                                      {"bytes_per_gen", r.bytes_in_median + r.bytes_out_median},
+                                      {"generations", r.generations_completed},
+                                      {"sim_processes", r.sim_processes},
+                                      {"problems", r.problems.size()}};
+  std::ifstream in(path);
+  std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return run::WriteFileAtomically(path, old + row.dump() + "\n");
+}
+
 // The coordinator as its own process under many simulated workers.
-int RunLoad(bench::LoadBenchOptions o) {
+int RunLoad(bench::LoadBenchOptions o, const std::string& jsonl) {
   o.strider_binary = std::filesystem::read_symlink("/proc/self/exe").string();
   const auto r = bench::RunLoadBench(o);
   if (!r.ok()) {
@@ -210,8 +234,18 @@ int RunLoad(bench::LoadBenchOptions o) {
       r->bytes_out_median / 1e6, static_cast<ull>(r->units_sent), backups,
       static_cast<ull>(r->units_received), static_cast<ull>(r->results_sent),
       static_cast<ull>(r->rejected), static_cast<ull>(r->reassigned));
+  if (r->sim_processes > 0) {
+    std::printf("  simulated workers spread over %d `strider bench load-sim` processes\n",
+                r->sim_processes);
+  }
   for (const std::string& p : r->problems) std::printf("  DROPPED: %s\n", p.c_str());
   if (r->problems.empty()) std::printf("  nothing dropped\n");
+  if (!jsonl.empty()) {
+    if (Status s = AppendLoadRow(jsonl, o, *r); !s.ok()) {
+      std::fprintf(stderr, "strider bench load: --jsonl: %s\n", s.message().c_str());
+      return 1;
+    }
+  }
   return r->problems.empty() ? 0 : 1;
 }
 
@@ -308,6 +342,21 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   AddPopulationFlag(load, &lopts->population);
   AddGenerationsFlag(load, &lopts->generations, "Generations (all measured)", 1);
   AddBenchOutFlag(load, &lopts->run_dir, "Run folder");
+  load->add_option("--hidden", lopts->hidden,
+                   "Hidden layer sizes of the policy, comma-separated (40,40: 2,804 parameters; "
+                   "128,128: 20,228)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  auto load_jsonl = std::make_shared<std::string>();
+  load->add_option("--jsonl", *load_jsonl,
+                   "Also append the figures as one JSON line to this file (for "
+                   "scripts/bench_load_sweep.sh)");
+  load->add_option("--sims-per-process", lopts->sims_per_process,
+                   "Simulated workers per process; more run in child processes (0 = as many as "
+                   "the open-file limit allows)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   // --hoarders N: the hoarding benchmark instead (bench/hoard_bench.h), with
   // its own defaults for --population (128) and --generations (20).
   auto hopts = std::make_shared<bench::HoardBenchOptions>();
@@ -323,9 +372,9 @@ void RegisterBench(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   AddRepetitionsFlag(load, &hopts->repetitions,
                      "Hoarders: clean and hoarded runs each; medians are reported");
-  commands.Set(load, [lopts, hopts, load] {
+  commands.Set(load, [lopts, hopts, load, load_jsonl] {
     if (load->count("--hoarders") == 0) {
-      return RunLoad(*lopts);
+      return RunLoad(*lopts, *load_jsonl);
     }
     bench::HoardBenchOptions h = *hopts;
     h.threads = lopts->threads;
@@ -333,6 +382,29 @@ void RegisterBench(CLI::App& app, Commands& commands) {
     if (load->count("--generations") > 0) h.generations = lopts->generations;
     if (load->count("--out") > 0) h.run_dir = lopts->run_dir;
     return RunHoard(h);
+  });
+
+  // Hidden: one of `bench load`'s simulator processes; its counts go to --out.
+  auto sopts = std::make_shared<bench::LoadSimOptions>();
+  auto sim_out = std::make_shared<std::string>();
+  CLI::App* sim = bench->add_subcommand("load-sim", "Simulated workers for `strider bench load`");
+  sim->group("");
+  sim->add_option("--endpoint", sopts->endpoint, "The coordinator's endpoint")->required();
+  sim->add_option("--first", sopts->first, "Index of the first simulated worker")
+      ->check(CLI::Range(0, 10000000));
+  sim->add_option("--count", sopts->count, "Simulated workers")->check(CLI::Range(1, 1000000));
+  sim->add_option("--threads", sopts->threads, "Threads")->check(CLI::Range(1, 64));
+  sim->add_option("--timeout", sopts->timeout_seconds, "Seconds before giving up")
+      ->check(CLI::Range(1, 86400));
+  sim->add_option("--out", *sim_out, "JSON file for the counts")->required();
+  commands.Set(sim, [sopts, sim_out] {
+    const bench::SimCounts c = bench::RunLoadSims(*sopts, WatchStopSignals());
+    if (Status s = run::WriteFileAtomically(*sim_out, bench::SimCountsJson(c) + "\n"); !s.ok()) {
+      std::fprintf(stderr, "strider bench load-sim: %s\n", s.message().c_str());
+      return 1;
+    }
+    if (!c.error.empty()) std::fprintf(stderr, "strider bench load-sim: %s\n", c.error.c_str());
+    return c.error.empty() ? 0 : 3;
   });
 }
 
