@@ -295,14 +295,9 @@ void Server::Report() {
 
 bool Server::Checkpoint() {
   last_checkpoint_ = Clock::now();
-  const std::string at = std::to_string(run_.counters.env_steps) + " env steps";
-  if (Status s = run::SaveA3cCheckpoint(options_.run_dir, MakeA3cCheckpoint(run_, evals_, socket_));
-      !s.ok()) {
-    failure_.Fail("checkpoint at " + at, s);
-    return false;
-  }
-  failure_.Saved(at);
-  return true;
+  return failure_.Checkpointed(
+      std::to_string(run_.counters.env_steps) + " env steps",
+      run::SaveA3cCheckpoint(options_.run_dir, MakeA3cCheckpoint(run_, evals_, socket_)));
 }
 
 void Server::Poll(int timeout_ms) {

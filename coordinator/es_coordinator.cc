@@ -238,14 +238,9 @@ void Coordinator::Tick() {
 }
 
 bool Coordinator::Checkpoint() {
-  const std::string at = "generation " + std::to_string(state_.generation());
-  if (Status s = run::SaveCheckpoint(options_.run_dir, MakeEsCheckpoint(state_, record_, socket_));
-      !s.ok()) {
-    failure_.Fail("checkpoint of " + at, s);
-    return false;
-  }
-  failure_.Saved(at);
-  return true;
+  return failure_.Checkpointed(
+      "generation " + std::to_string(state_.generation()),
+      run::SaveCheckpoint(options_.run_dir, MakeEsCheckpoint(state_, record_, socket_)));
 }
 
 // The parameters that were just evaluated (those of the finished generation)

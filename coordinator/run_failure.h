@@ -24,6 +24,16 @@ class RunFailure {
 
   // A checkpoint was written at `position` ("generation 5", "1000 env steps").
   void Saved(std::string position) { last_saved_ = std::move(position); }
+  // The outcome of writing the checkpoint at `position`: Saved, or Fail
+  // ("checkpoint at <position>: ..."). True if it was written.
+  bool Checkpointed(const std::string& position, const Status& s) {
+    if (!s.ok()) {
+      Fail("checkpoint at " + position, s);
+      return false;
+    }
+    Saved(position);
+    return true;
+  }
 
   // The run's last words after a failure: "<run> stopped at <position>:
   // writing the <failure>. Its last good checkpoint, <run_dir>/checkpoints/

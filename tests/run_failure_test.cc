@@ -28,6 +28,16 @@ TEST(RunFailure, LastWordsNameTheLastCheckpointWritten) {
             "continue with --resume");
 }
 
+TEST(RunFailure, CheckpointedNotesAWrittenOneAndKeepsAFailedOne) {
+  RunFailure f;
+  EXPECT_TRUE(f.Checkpointed("generation 3", Status::Ok()));
+  EXPECT_FALSE(f.failed());
+  EXPECT_FALSE(f.Checkpointed("generation 4", Status::IoError("No space left on device")));
+  EXPECT_EQ(f.failure(), "checkpoint at generation 4: No space left on device");
+  EXPECT_NE(f.LastWords("run abc", "generation 4", "runs/es").find("latest.pb (generation 3)"),
+            std::string::npos);
+}
+
 TEST(RunFailure, LastWordsWithoutACheckpointNameNone) {
   RunFailure f;
   f.Fail(Status::IoError("metrics row at 0 env steps: Read-only file system"));

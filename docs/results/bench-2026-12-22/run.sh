@@ -4,13 +4,8 @@
 # the peer limit): main at 72e8789 (BEFORE) against main after the merges
 # (AFTER), alternating, one sitting, the training run paused (out.txt).
 #   BEFORE=/path/to/old/strider AFTER=build/app/strider bash docs/results/bench-2026-12-22/run.sh
-cd "$(dirname "$0")/../../.."
-B=${BEFORE:?path of the strider binary to compare against}; N=${AFTER:-build/app/strider}
-one() { # label binary args...
-  local label=$1 bin=$2; shift 2
-  echo "=== $label $(basename $bin) | $(cat /proc/loadavg | cut -d' ' -f1-3) | $(date +%T)"
-  $bin "$@" 2>&1 | grep -v '\[info\]\|\[warning\]' | tail -12
-}
+TAIL_LINES=12
+source "$(dirname "$0")/../../../scripts/bench_ab.sh"
 for i in 1 2 3; do one coordinator $B bench coordinator --generations 30; one coordinator $N bench coordinator --generations 30; done
 one env $B bench env --seconds 2 --repetitions 5; one env $N bench env --seconds 2 --repetitions 5
 one cluster-walk $B bench cluster --init-from policies/es_bipedal_walker.pb --generations 6
