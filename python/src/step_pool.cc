@@ -1,6 +1,27 @@
 #include "python/src/step_pool.h"
 
+#include <chrono>
+
 namespace strider::python {
+namespace {
+
+// Steps come back to back (a vector step is about a millisecond) and a
+// condition variable's wake-up costs a large part of one on a virtual
+// machine, so both sides spin this long before they sleep.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+// Spins until done() or kSpin has passed; whether done() held.
+template <typename Done>
+bool SpinUntil(Done done) {
+  const auto end = std::chrono::steady_clock::now() + kSpin;
+  for (int k = 0;; ++k) {
+    if (done()) return true;
+    if ((k & 63) == 63 && std::chrono::steady_clock::now() >= end) return false;
+    __builtin_ia32_pause();
+  }
+}
+
+}  // namespace
 
 StepPool::StepPool(int num_threads) {
   for (int t = 1; t < num_threads; ++t) helpers_.emplace_back([this] { HelperLoop(); });
@@ -9,7 +30,7 @@ StepPool::StepPool(int num_threads) {
 StepPool::~StepPool() {
   {
     std::lock_guard<std::mutex> l(mu_);
-    stop_ = true;
+    stop_.store(true);
   }
   start_.notify_all();
   for (auto& t : helpers_) t.join();
@@ -22,15 +43,23 @@ void StepPool::Work() {
 void StepPool::HelperLoop() {
   uint64_t seen = 0;
   for (;;) {
-    {
+    auto started = [&] {
+      return stop_.load(std::memory_order_acquire) ||
+             generation_.load(std::memory_order_acquire) != seen;
+    };
+    if (!SpinUntil(started)) {
       std::unique_lock<std::mutex> l(mu_);
-      start_.wait(l, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      start_.wait(l, started);
     }
+    if (stop_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
     Work();
-    std::lock_guard<std::mutex> l(mu_);
-    if (--pending_ == 0) done_.notify_one();
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      // The caller may be asleep on done_: notify under mu_, so that it cannot
+      // miss it between its check and its sleep.
+      std::lock_guard<std::mutex> l(mu_);
+      done_.notify_one();
+    }
   }
 }
 
@@ -39,18 +68,21 @@ void StepPool::Run(int n, const std::function<void(int)>& fn) {
     for (int i = 0; i < n; ++i) fn(i);
     return;
   }
+  fn_ = &fn;
+  n_ = n;
+  next_.store(0, std::memory_order_relaxed);
+  pending_.store(static_cast<int>(helpers_.size()), std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> l(mu_);
-    fn_ = &fn;
-    n_ = n;
-    next_.store(0, std::memory_order_relaxed);
-    pending_ = static_cast<int>(helpers_.size());
-    ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
   Work();
-  std::unique_lock<std::mutex> l(mu_);
-  done_.wait(l, [&] { return pending_ == 0; });
+  auto done = [&] { return pending_.load(std::memory_order_acquire) == 0; };
+  if (!SpinUntil(done)) {
+    std::unique_lock<std::mutex> l(mu_);
+    done_.wait(l, done);
+  }
 }
 
 }  // namespace strider::python

@@ -1,5 +1,6 @@
-// The vector environment's threads: num_threads - 1 helpers that sleep on a
-// condition variable between steps, and the calling thread, which works too.
+// The vector environment's threads: num_threads - 1 helpers that spin
+// briefly, then sleep on a condition variable, between steps, and the calling
+// thread, which works too.
 // Run(n, fn) calls fn(i) once for every i in [0, n), each index taken by the
 // next free thread, and returns when all are done. One Run at a time.
 #pragma once
@@ -33,9 +34,11 @@ class StepPool {
   std::mutex mu_;
   std::condition_variable start_;
   std::condition_variable done_;
-  uint64_t generation_ = 0;  // under mu_
-  int pending_ = 0;          // helpers still working, under mu_
-  bool stop_ = false;        // under mu_
+  // Changed under mu_ (so that a sleeping helper cannot miss a step), read
+  // without it while spinning.
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<int> pending_{0};  // helpers still working on this step
   const std::function<void(int)>* fn_ = nullptr;
   int n_ = 0;
   std::atomic<int> next_{0};
