@@ -17,7 +17,9 @@ bool SpinUntil(Done done) {
   for (int k = 0;; ++k) {
     if (done()) return true;
     if ((k & 63) == 63 && std::chrono::steady_clock::now() >= end) return false;
+#if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
+#endif
   }
 }
 
