@@ -42,14 +42,8 @@ mkdir "$tmp/bin"
 ln -s "$binary" "$tmp/bin/strider" # the image has strider on its PATH
 export PATH=$tmp/bin:$PATH
 
-# Waits (at most $2 s) until the command in $1 succeeds.
-wait_for() {
-  local deadline=$((SECONDS + $2))
-  until eval "$1"; do
-    [ $SECONDS -lt $deadline ] || return 1
-    sleep 0.05
-  done
-}
+# shellcheck source=tests/wait_for.sh
+source "$repo/tests/wait_for.sh"
 # Waits (at most $2 s) for background process $1; its exit code in $rc.
 wait_exit() {
   local deadline=$((SECONDS + $2))
@@ -92,13 +86,13 @@ sh "$entry" "${coordinator_args[@]}" >"$tmp/coordinator-1.log" 2>&1 &
 coordinator=$!
 pids+=("$coordinator")
 # shellcheck disable=SC2016 # wait_for evaluates it
-wait_for '[ -s "$run/endpoint" ]' 30 || fail "the coordinator wrote no $run/endpoint (the readiness probe's file)"
+wait_for '[ -s "$run/endpoint" ]' 30 0.05 || fail "the coordinator wrote no $run/endpoint (the readiness probe's file)"
 endpoint=$(cat "$run/endpoint")
 sh "$entry" worker "--connect $endpoint" "--threads 1" "" >"$tmp/worker.log" 2>&1 &
 worker=$!
 pids+=("$worker")
 # shellcheck disable=SC2016 # wait_for evaluates it
-wait_for '[ -f "$run/metrics.jsonl" ] && [ "$(wc -l <"$run/metrics.jsonl")" -ge 2 ]' 60 ||
+wait_for '[ -f "$run/metrics.jsonl" ] && [ "$(wc -l <"$run/metrics.jsonl")" -ge 2 ]' 60 0.05 ||
   fail "no 2 generations within 60 s"
 kill -TERM "$coordinator"
 wait_exit "$coordinator" 30 || fail "the coordinator did not stop within 30 s of SIGTERM"

@@ -59,14 +59,8 @@ fi
 [ "$rc" -eq 0 ] || fail "the test's Slurm cluster did not start: $slurm_cluster_why"
 echo "ok - (${SECONDS} s) a Slurm cluster of two nodes (slurmctld, 2 slurmd, munge) in $tmp/cluster"
 
-# Waits (at most $2 s) until the command in $1 succeeds.
-wait_for() {
-  local deadline=$((SECONDS + $2))
-  until eval "$1"; do
-    [ $SECONDS -lt $deadline ] || return 1
-    sleep 0.1
-  done
-}
+# shellcheck source=tests/wait_for.sh
+source "$repo/tests/wait_for.sh"
 generations_done() { [ -f "$run/metrics.jsonl" ] && wc -l <"$run/metrics.jsonl" || echo 0; }
 job_field() { scontrol show job "$job" 2>/dev/null | tr ' ' '\n' | sed -n "s/^$1=//p" | head -n 1; }
 
