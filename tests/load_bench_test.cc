@@ -13,15 +13,21 @@
 namespace strider {
 namespace {
 
-TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
+// Two generations of the load benchmark in a fresh folder, at most 2 minutes.
+bench::LoadBenchOptions TwoGenerations(const std::string& dir_name) {
   bench::LoadBenchOptions o;
   o.strider_binary = STRIDER_BINARY;
+  o.generations = 2;
+  o.run_dir = testing::FreshDir(dir_name);
+  o.timeout_seconds = 120;
+  return o;
+}
+
+TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
+  bench::LoadBenchOptions o = TwoGenerations("load-bench");
   o.workers = 20;
   o.threads = 2;
   o.population = 1000;
-  o.generations = 2;
-  o.run_dir = testing::FreshDir("load-bench");
-  o.timeout_seconds = 120;
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->coordinator_exit, 0) << testing::ReadFile(o.run_dir + "/coordinator.log");
@@ -42,15 +48,11 @@ TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
 // Spread over simulator processes: 30 simulated workers, at most 10 a
 // process, run in 3 `strider bench load-sim` children whose counts add up.
 TEST(LoadBench, ThirtyWorkersInThreeSimulatorProcessesCompleteWithNothingDropped) {
-  bench::LoadBenchOptions o;
-  o.strider_binary = STRIDER_BINARY;
+  bench::LoadBenchOptions o = TwoGenerations("load-bench-spread");
   o.workers = 30;
   o.threads = 3;
   o.sims_per_process = 10;
   o.population = 400;
-  o.generations = 2;
-  o.run_dir = testing::FreshDir("load-bench-spread");
-  o.timeout_seconds = 120;
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->sim_processes, 3);
