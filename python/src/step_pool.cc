@@ -25,8 +25,9 @@ bool SpinUntil(Done done) {
 
 }  // namespace
 
-StepPool::StepPool(int num_threads) {
-  for (int t = 1; t < num_threads; ++t) helpers_.emplace_back([this] { HelperLoop(); });
+StepPool::StepPool(int num_threads)
+    : begin_(num_threads), end_(num_threads), next_(static_cast<size_t>(num_threads)) {
+  for (int t = 1; t < num_threads; ++t) helpers_.emplace_back([this, t] { HelperLoop(t); });
 }
 
 StepPool::~StepPool() {
@@ -38,11 +39,17 @@ StepPool::~StepPool() {
   for (auto& t : helpers_) t.join();
 }
 
-void StepPool::Work() {
-  for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n_;) (*fn_)(i);
+void StepPool::Work(int thread) {
+  const int threads = num_threads();
+  for (int k = 0; k < threads; ++k) {  // its own share first, then the others' in turn
+    const int t = (thread + k) % threads;
+    for (int i; (i = next_[t].next.fetch_add(1, std::memory_order_relaxed)) < end_[t];) {
+      (*fn_)(i);
+    }
+  }
 }
 
-void StepPool::HelperLoop() {
+void StepPool::HelperLoop(int thread) {
   uint64_t seen = 0;
   for (;;) {
     auto started = [&] {
@@ -55,7 +62,7 @@ void StepPool::HelperLoop() {
     }
     if (stop_.load()) return;
     seen = generation_.load(std::memory_order_acquire);
-    Work();
+    Work(thread);
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       // The caller may be asleep on done_: notify under mu_, so that it cannot
       // miss it between its check and its sleep.
@@ -71,15 +78,19 @@ void StepPool::Run(int n, const std::function<void(int)>& fn) {
     return;
   }
   fn_ = &fn;
-  n_ = n;
-  next_.store(0, std::memory_order_relaxed);
+  const int threads = num_threads();
+  for (int t = 0; t < threads; ++t) {
+    begin_[t] = static_cast<int>(static_cast<int64_t>(n) * t / threads);
+    end_[t] = static_cast<int>(static_cast<int64_t>(n) * (t + 1) / threads);
+    next_[t].next.store(begin_[t], std::memory_order_relaxed);
+  }
   pending_.store(static_cast<int>(helpers_.size()), std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> l(mu_);
     generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
-  Work();
+  Work(0);
   auto done = [&] { return pending_.load(std::memory_order_acquire) == 0; };
   if (!SpinUntil(done)) {
     std::unique_lock<std::mutex> l(mu_);

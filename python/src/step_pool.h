@@ -1,8 +1,12 @@
 // The vector environment's threads: num_threads - 1 helpers that spin
 // briefly, then sleep on a condition variable, between steps, and the calling
 // thread, which works too.
-// Run(n, fn) calls fn(i) once for every i in [0, n), each index taken by the
-// next free thread, and returns when all are done. One Run at a time.
+// Run(n, fn) calls fn(i) once for every i in [0, n) and returns when all are
+// done. One Run at a time. Thread t owns the t-th contiguous share of the
+// indices and takes them first, so that an environment is stepped by the same
+// core step after step and its world stays in that core's cache; a thread that
+// has finished its share then takes what is left of the others' (the tail of
+// a step, where one share has a reset and another none).
 #pragma once
 
 #include <atomic>
@@ -27,8 +31,8 @@ class StepPool {
   void Run(int n, const std::function<void(int)>& fn);
 
  private:
-  void HelperLoop();
-  void Work();
+  void HelperLoop(int thread);
+  void Work(int thread);
 
   std::vector<std::thread> helpers_;
   std::mutex mu_;
@@ -40,8 +44,14 @@ class StepPool {
   std::atomic<bool> stop_{false};
   std::atomic<int> pending_{0};  // helpers still working on this step
   const std::function<void(int)>* fn_ = nullptr;
-  int n_ = 0;
-  std::atomic<int> next_{0};
+  // Share t is [begin_[t], end_[t]); next_[t] is its next untaken index
+  // (taken by fetch_add, by its owner or by a thread that has finished).
+  struct alignas(64) Cursor {
+    std::atomic<int> next{0};
+  };
+  std::vector<int> begin_;
+  std::vector<int> end_;
+  std::vector<Cursor> next_;
 };
 
 }  // namespace strider::python
