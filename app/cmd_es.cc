@@ -38,8 +38,18 @@ struct TrainOptions {
   std::string algo = "es";
   A3cFlags a3c;
   MetricsFlags metrics;           // the coordinator's (parameter server's) /metrics only
+  int max_peers = 0;              // 0 = what the open-file limit allows
   const CLI::App* cmd = nullptr;  // which flags were given
 };
+
+// --max-peers of `strider train` and `strider coordinator`.
+void AddMaxPeersFlag(CLI::App* cmd, int* max_peers) {
+  cmd->add_option("--max-peers", *max_peers,
+                  "The most workers held at once; more are refused, counted as rejected "
+                  "\"full\" (0 = what the open-file limit allows, logged at start)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+}
 
 // The local workers connect without CURVE: a non-loopback bind needs --insecure.
 bool LocalBindAllowed(const TrainOptions& o) {
@@ -96,6 +106,7 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
   so.bind = o.bind;
   so.quiet = o.quiet;
   so.insecure = o.insecure;
+  so.max_peers = o.max_peers;
   const int workers = LocalWorkerCount(o);
   LocalWorkers local;
   so.on_listening = [&](const std::string& endpoint) {
@@ -121,7 +132,8 @@ int RunTrain(const TrainOptions& o) {
 template <typename ServerOptions, typename RunFn>
 int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool quiet,
           const std::optional<proto::CurveServerKeys>& keys, bool insecure, int max_peers,
-          const MetricsFlags& metrics_flags, const std::string& role, RunFn run) {
+          const std::string& health_file, const MetricsFlags& metrics_flags,
+          const std::string& role, RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
     return 2;
@@ -138,6 +150,7 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool 
   so.curve = keys;
   so.insecure = insecure;
   so.max_peers = max_peers;
+  so.health_file = health_file;
   return run(so, WatchStopSignals()).exit_code;
 }
 
@@ -165,6 +178,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     cmd->add_option("--algo", o->algo, "Algorithm: es or a3c")
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
+    AddMaxPeersFlag(cmd, &o->max_peers);
     AddA3cFlags(cmd, &o->a3c);
     AddMetricsFlags(cmd, &o->metrics);
     o->cmd = cmd;
@@ -191,15 +205,13 @@ void RegisterEs(CLI::App& app, Commands& commands) {
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
-    cmd->add_option("--max-peers", *max_peers,
-                    "The most workers held at once; more are refused, counted as rejected "
-                    "\"full\" (0 = what the open-file limit allows, logged at start)")
-        ->check(CLI::Range(0, 1000000))
-        ->capture_default_str();
+    AddMaxPeersFlag(cmd, max_peers.get());
     AddCurveServerFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
-    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, metrics, cmd] {
+    auto health = std::make_shared<std::string>();
+    AddHealthFileFlag(cmd, health.get());
+    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, health, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -211,11 +223,11 @@ void RegisterEs(CLI::App& app, Commands& commands) {
       }
       if (*algo == "a3c") {
         return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
-                     curve->insecure, *max_peers, *metrics, "parameter_server",
+                     curve->insecure, *max_peers, *health, *metrics, "parameter_server",
                      coordinator::RunA3cServer);
       } else {
         return Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
-                     *max_peers, *metrics, "coordinator", coordinator::RunEsCoordinator);
+                     *max_peers, *health, *metrics, "coordinator", coordinator::RunEsCoordinator);
       }
     });
   }
@@ -245,6 +257,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     AddCurveClientFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
+    AddHealthFileFlag(cmd, &o->connection.health_file);
     commands.Set(cmd, [o, curve, algo, metrics] {
       auto keys = LoadCurveClientKeys(*curve);
       if (!keys.ok()) {

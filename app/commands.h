@@ -43,5 +43,6 @@ void RegisterPlot(CLI::App& app, Commands& commands);     // plot (gnuplot)
 void RegisterCompare(CLI::App& app, Commands& commands);  // compare (ES versus A3C)
 void RegisterKeygen(CLI::App& app, Commands& commands);   // keygen (CURVE key pairs)
 void RegisterSeal(CLI::App& app, Commands& commands);     // seal (checksums for older checkpoints)
+void RegisterHealth(CLI::App& app, Commands& commands);   // health (the liveness probe)
 
 }  // namespace strider::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterCompare(app, commands);
   strider::app::RegisterKeygen(app, commands);
   strider::app::RegisterSeal(app, commands);
+  strider::app::RegisterHealth(app, commands);
   CLI11_PARSE(app, argc, argv);
   return commands.RunChosen(app);
 }

@@ -16,6 +16,13 @@ void AddMetricsFlags(CLI::App* cmd, MetricsFlags* f) {
       ->group(g);
 }
 
+void AddHealthFileFlag(CLI::App* cmd, std::string* path) {
+  cmd->add_option("--health-file", *path,
+                  "Refresh this file every second from the main loop, for a liveness probe: "
+                  "`strider health FILE` fails once it goes stale (off by default)")
+      ->group("Metrics");
+}
+
 StatusOr<std::shared_ptr<metrics::Exporter>> StartMetrics(const MetricsFlags& f,
                                                           const std::string& role) {
   if (f.listen.empty()) return std::shared_ptr<metrics::Exporter>();

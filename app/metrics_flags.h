@@ -25,6 +25,11 @@ struct MetricsFlags {
 
 void AddMetricsFlags(CLI::App* cmd, MetricsFlags* flags);
 
+// --health-file PATH of `strider coordinator` and `strider worker`: the file
+// their main loop refreshes every second, for a liveness probe (`strider
+// health PATH`; run/health_file.h).
+void AddHealthFileFlag(CLI::App* cmd, std::string* path);
+
 // The endpoint the flags ask for, serving already (the URL logged); null
 // without --metrics-listen. The error names the flag and what to do.
 StatusOr<std::shared_ptr<metrics::Exporter>> StartMetrics(const MetricsFlags& flags,

@@ -22,6 +22,7 @@
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
+#include "run/health_file.h"
 #include "run/run_files.h"
 
 namespace strider::coordinator {
@@ -71,8 +72,9 @@ class Server {
   void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
-  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
-  A3cRunRecord run_;               // config, parameters, normaliser, counters (checkpointed)
+  const std::atomic<bool>& stop_;                 // set by the caller: checkpoint and stop
+  run::HealthFile health_{options_.health_file};  // beaten by every Tick
+  A3cRunRecord run_;  // config, parameters, normaliser, counters (checkpointed)
   ServerSocket socket_;
   PeerTable<Learner> learners_;
   std::vector<double> gradient_;  // scratch for a push's gradient in double
@@ -229,6 +231,7 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
 }
 
 void Server::Tick() {
+  health_.Beat();
   const int64_t now = NowMs();
   const int64_t hb = run_.config.heartbeat_ms;
   learners_.Tick(

@@ -18,6 +18,7 @@
 #include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "proto/convert.h"
+#include "run/health_file.h"
 #include "run/run_files.h"
 
 namespace strider::coordinator {
@@ -58,7 +59,8 @@ class Coordinator {
               const google::protobuf::MessageLite& body);
 
   CoordinatorOptions options_;
-  const std::atomic<bool>& stop_;  // set by the caller: checkpoint and stop
+  const std::atomic<bool>& stop_;                 // set by the caller: checkpoint and stop
+  run::HealthFile health_{options_.health_file};  // beaten by every Tick
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
@@ -220,6 +222,7 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
 }
 
 void Coordinator::Tick() {
+  health_.Beat();
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
   workers_.Tick(

@@ -52,6 +52,9 @@ struct CoordinatorOptions {
   // Serves /metrics (--metrics-listen): the socket's counters and every
   // report row's numbers; none: off. Shared: app/ keeps it up until exit.
   std::shared_ptr<metrics::Exporter> metrics;
+  // Refreshed on every turn of the main loop (--health-file, for a liveness
+  // probe: run/health_file.h); empty: none.
+  std::string health_file;
 };
 
 // Runs until the configured generations are done or `stop` is set (then it

@@ -2,13 +2,15 @@
 # (checksummed), metrics, TensorBoard event files (TFRecord framing, CRC32C
 # from Intel's ISA-L), the TOML config files, CURVE key files, and the one
 # atomic writer every file goes through. Used by the servers (coordinator/),
-# the programs (app/), the benchmarks, fuzz/ and tests/ alike.
+# the programs (app/), the benchmarks, fuzz/ and tests/ alike; and the
+# health file a liveness probe reads.
 add_library(strider_run
   a3c_checkpoint.cc
   a3c_config_file.cc
   atomic_file.cc
   checkpoint_file.cc
   config_file.cc
+  health_file.cc
   key_files.cc
   run_files.cc
   tensorboard_reader.cc
@@ -17,4 +19,4 @@ add_library(strider_run
 )
 target_include_directories(strider_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_run PUBLIC strider_common strider_proto nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::ISAL tomlplusplus::tomlplusplus)
+                      PRIVATE PkgConfig::ISAL tomlplusplus::tomlplusplus spdlog::spdlog)

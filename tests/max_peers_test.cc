@@ -63,5 +63,26 @@ TEST(MaxPeers, ThirdWorkerBeyondMaxPeersTwoIsRefusedAndTheRunCompletesWithTwo) {
   EXPECT_GE(j["rejected"]["full"].get<int>(), 1) << last;
 }
 
+// `strider train --max-peers` holds its limit too: of its two local workers
+// one is refused, and the run completes with the other.
+TEST(MaxPeers, TrainWithMaxPeersOneCompletesWithOneOfItsTwoWorkers) {
+  const std::string dir = FreshDir("max-peers-train");
+  Process train({"train", "--workers", "2", "--max-peers", "1", "--quiet", "--out", dir + "/run",
+                 "--seed", "7", "--generations", "4", "--population", "16", "--eval-every", "0"},
+                dir + "/train.log");
+  ASSERT_EQ(train.Wait(120s), 0) << ReadFile(dir + "/train.log");
+  const std::string log = ReadFile(dir + "/train.log");
+  EXPECT_NE(log.find("holds at most 1 workers (--max-peers)"), std::string::npos) << log;
+  EXPECT_EQ(Count(log, "joined ("), 1u) << log;
+  std::istringstream rows(ReadFile(dir + "/run/metrics.jsonl"));
+  std::string line;
+  int n = 0;
+  while (std::getline(rows, line)) {
+    ++n;
+    EXPECT_LE(nlohmann::json::parse(line)["workers"].get<int>(), 1) << line;
+  }
+  EXPECT_EQ(n, 4);
+}
+
 }  // namespace
 }  // namespace strider

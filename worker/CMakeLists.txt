@@ -10,5 +10,5 @@ if(NOT STRIDER_FUZZ)
   target_sources(strider_worker PRIVATE a3c_worker.cc es_worker.cc server_link.cc)
 endif()
 target_include_directories(strider_worker PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_worker PUBLIC strider_env strider_common strider_proto
+target_link_libraries(strider_worker PUBLIC strider_env strider_common strider_proto strider_run
                       strider_metrics spdlog::spdlog Threads::Threads)

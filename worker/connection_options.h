@@ -26,6 +26,9 @@ struct ConnectionOptions {
   // Serves /metrics (--metrics-listen): the link's bytes and rejections, the
   // worker's units, pushes and env steps; none: off.
   std::shared_ptr<metrics::Exporter> metrics;
+  // Refreshed on every turn of the connection loop (--health-file, for a
+  // liveness probe: run/health_file.h); empty: none.
+  std::string health_file;
 };
 
 }  // namespace strider::worker

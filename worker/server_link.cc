@@ -20,7 +20,10 @@ std::string DefaultWorkerName() {
 }
 
 ServerLink::ServerLink(ConnectionOptions options, std::string server, std::function<void()> hello)
-    : o_(std::move(options)), server_(std::move(server)), hello_(std::move(hello)) {
+    : o_(std::move(options)),
+      server_(std::move(server)),
+      hello_(std::move(hello)),
+      health_(o_.health_file) {
   last_contact_ms_ = NowMs();
   if (o_.metrics) {
     std::vector<std::string> kinds;
@@ -107,6 +110,7 @@ std::string ServerLink::CurveHint() const {
 }
 
 bool ServerLink::Tick(int64_t hb) {
+  health_.Beat();
   const int64_t now = NowMs();
   // The loop calls this every few milliseconds; a much longer gap is time the
   // process did not run (SIGSTOP, a suspended laptop): the server cannot have

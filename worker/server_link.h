@@ -27,6 +27,7 @@
 #include "proto/codec.h"
 #include "proto/curve_keys.h"
 #include "proto/transport.h"
+#include "run/health_file.h"
 #include "worker/connection_options.h"
 
 namespace strider::worker {
@@ -97,6 +98,7 @@ class ServerLink {
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
   int64_t last_tick_ms_ = 0;  // the previous Tick; 0 = none yet
+  run::HealthFile health_;    // beaten by every Tick
   int backoff_ms_ = 100;
   int64_t reconnect_at_ms_ = 0;  // when to replace the socket; 0 = not planned
   std::minstd_rand rng_{static_cast<uint32_t>(std::random_device{}())};

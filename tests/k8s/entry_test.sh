@@ -5,7 +5,9 @@
 #   1. strider's exit codes pass through, and those of bad flags and a bad
 #      configuration are in the Job's podFailurePolicy FailJob list; the
 #      example overlay's configuration file is valid;
-#   2. a coordinator and a worker, each through the entry point; SIGTERM to
+#   2. a coordinator and a worker, each through the entry point, their
+#      liveness probes (`strider health`) passing on the --health-file the
+#      entry point gives them from STRIDER_HEALTH_FILE; SIGTERM to
 #      the coordinator mid-run: it checkpoints and the entry point exits 143
 #      (a Job then starts a new pod, not "complete");
 #   3. the same command again (a new pod): the entry point adds --resume, the
@@ -82,15 +84,23 @@ run=$tmp/run
 flags="--seed 7 --population 16 --generations 30 --eval-every 0"
 # As the kubelet passes them: "$(STRIDER_SECURITY)" empty, "$(STRIDER_ARGS)" one word.
 coordinator_args=(coordinator --bind 'tcp://127.0.0.1:*' --out "$run" "" "$flags --quiet")
-sh "$entry" "${coordinator_args[@]}" >"$tmp/coordinator-1.log" 2>&1 &
+STRIDER_HEALTH_FILE=$tmp/coordinator.health sh "$entry" "${coordinator_args[@]}" >"$tmp/coordinator-1.log" 2>&1 &
 coordinator=$!
 pids+=("$coordinator")
 # shellcheck disable=SC2016 # wait_for evaluates it
 wait_for '[ -s "$run/endpoint" ]' 30 0.05 || fail "the coordinator wrote no $run/endpoint (the readiness probe's file)"
 endpoint=$(cat "$run/endpoint")
-sh "$entry" worker "--connect $endpoint" "--threads 1" "" >"$tmp/worker.log" 2>&1 &
+STRIDER_HEALTH_FILE=$tmp/worker.health sh "$entry" worker "--connect $endpoint" "--threads 1" "" >"$tmp/worker.log" 2>&1 &
 worker=$!
 pids+=("$worker")
+# The livenessProbe's command, on the files the entry point asked for.
+# shellcheck disable=SC2016 # wait_for evaluates it
+wait_for '[ -s "$tmp/worker.health" ] && [ -s "$tmp/coordinator.health" ]' 30 0.05 ||
+  fail "no health files: the entry point did not pass STRIDER_HEALTH_FILE as --health-file"
+strider health "$tmp/coordinator.health" --max-age 5 >"$tmp/probe.log" 2>&1 ||
+  fail "the coordinator's liveness probe failed: $(cat "$tmp/probe.log")"
+strider health "$tmp/worker.health" --max-age 5 >"$tmp/probe.log" 2>&1 ||
+  fail "the worker's liveness probe failed: $(cat "$tmp/probe.log")"
 # shellcheck disable=SC2016 # wait_for evaluates it
 wait_for '[ -f "$run/metrics.jsonl" ] && [ "$(wc -l <"$run/metrics.jsonl")" -ge 2 ]' 60 0.05 ||
   fail "no 2 generations within 60 s"
@@ -101,7 +111,7 @@ grep -q "stopping at generation" "$tmp/coordinator-1.log" ||
 [ "$rc" -eq 143 ] || fail "stopped by SIGTERM: the entry point exited $rc, not 143"
 [ -f "$run/checkpoints/latest.pb" ] || fail "no checkpoint after the stop"
 stopped_at=$(sed -n 's/.*stopping at generation \([0-9]*\).*/\1/p' "$tmp/coordinator-1.log")
-echo "ok - (${SECONDS} s) SIGTERM at generation $stopped_at: checkpoint, exit 143"
+echo "ok - (${SECONDS} s) liveness probes pass; SIGTERM at generation $stopped_at: checkpoint, exit 143"
 
 # --- 3. The same command again: it resumes --------------------------------------
 # (the port of the first start: the worker still connects there)

@@ -64,6 +64,8 @@ spec:
             - $(STRIDER_SECURITY)
             - $(STRIDER_ARGS)
           env:
+            - name: STRIDER_HEALTH_FILE # the livenessProbe's file (strider-entry.sh)
+              value: /tmp/strider.health
             - name: STRIDER_RUN
               valueFrom:
                 configMapKeyRef: {name: strider-env, key: STRIDER_RUN}
@@ -79,12 +81,22 @@ spec:
               protocol: TCP
           # Ready = bound and serving: strider writes the run folder's
           # `endpoint` after its bind (the entry point removes a stale one).
-          # No liveness probe: strider has no health signal but its exit code
-          # (docs/kubernetes.md), and a process that ends is replaced anyway.
           readinessProbe:
             exec:
               command: [/bin/sh, -c, 'test -s "/runs/$STRIDER_RUN/endpoint"']
             periodSeconds: 5
+          # Alive = its main loop turns: the entry point passes --health-file
+          # $STRIDER_HEALTH_FILE, which the loop refreshes every second; a
+          # loop stuck for a minute fails the probe and the container is
+          # restarted (it resumes from its checkpoint). The first minute is
+          # the start (reading a checkpoint, binding).
+          livenessProbe:
+            exec:
+              command: [strider, health, /tmp/strider.health, --max-age, "60", --quiet]
+            initialDelaySeconds: 60
+            periodSeconds: 20
+            timeoutSeconds: 10
+            failureThreshold: 3
           resources:
             # Busy about 340 ms per generation beside 200 workers at
             # population 10,000, peak RSS 30 MB (docs/cluster.md#under-load).

@@ -20,7 +20,13 @@
 #    taking the run as complete. strider's own codes pass through: 0 the run
 #    finished, 1 it could not start, 2 bad flags or configuration, 3 a write
 #    failed, 100-114 and 127 flags refused (the Job fails at once on these).
-# Workers are exec'd: they need only the words.
+# 4. Liveness. With STRIDER_HEALTH_FILE set (the manifests set it), the
+#    coordinator and workers get --health-file "$STRIDER_HEALTH_FILE": their
+#    main loop refreshes it every second, and the livenessProbe
+#    (`strider health FILE --max-age S`) fails once it goes stale. A file
+#    left by the container's previous start (an emptyDir outlives a
+#    restart) is removed first.
+# Workers are exec'd: they need the words and the health file.
 set -eu
 
 set -f
@@ -30,6 +36,10 @@ set +f
 if [ $# -eq 0 ]; then
   echo "strider-entry: no arguments: give a strider subcommand and its flags" >&2
   exit 2
+fi
+if [ -n "${STRIDER_HEALTH_FILE:-}" ] && { [ "$1" = coordinator ] || [ "$1" = worker ]; }; then
+  rm -f "$STRIDER_HEALTH_FILE"
+  set -- "$@" --health-file "$STRIDER_HEALTH_FILE"
 fi
 [ "$1" = coordinator ] || exec strider "$@"
 

@@ -57,8 +57,19 @@ spec:
             - name: STRIDER_WORKER_ARGS
               valueFrom:
                 configMapKeyRef: {name: strider-env, key: STRIDER_WORKER_ARGS}
-          # No probes: a worker has no health signal but its exit code
-          # (docs/kubernetes.md), and one that ends is restarted.
+            - name: STRIDER_HEALTH_FILE # the livenessProbe's file (strider-entry.sh)
+              value: /tmp/strider.health
+          # Alive = its connection loop turns (--health-file from the entry
+          # point, refreshed every second): a worker stuck for a minute is
+          # restarted. One that ends is restarted anyway; one that cannot
+          # reach the coordinator keeps retrying, and stays alive.
+          livenessProbe:
+            exec:
+              command: [strider, health, /tmp/strider.health, --max-age, "60", --quiet]
+            initialDelaySeconds: 30
+            periodSeconds: 20
+            timeoutSeconds: 10
+            failureThreshold: 3
           resources:
             # An ES worker thread is one environment and one policy: a few
             # MB. A3C learners (--algo a3c) hold more; raise the limit for them.

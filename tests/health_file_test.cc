@@ -1,0 +1,149 @@
+// The liveness probe's health file (run/health_file.h, `strider health`),
+// with real files and real processes: a beat writes the file and refreshes it
+// at most once a second; a stale or missing file fails the probe with the
+// reason; an unwritable path is counted, never fatal. A worker stopped with
+// SIGSTOP fails the probe within --max-age while its coordinator's still
+// passes, and passes again once it is continued; the A3C parameter server
+// beats too.
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "run/health_file.h"
+#include "tests/process.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+using namespace testing;
+
+// Sets `path`'s modification time `seconds` into the past.
+void Age(const std::string& path, int seconds) {
+  timespec times[2];
+  clock_gettime(CLOCK_REALTIME, &times[0]);
+  times[0].tv_sec -= seconds;
+  times[1] = times[0];
+  ASSERT_EQ(utimensat(AT_FDCWD, path.c_str(), times, 0), 0);
+}
+
+TEST(HealthFile, BeatWritesTheFileAndRefreshesItAtMostOnceASecond) {
+  const std::string path = FreshDir("health-unit") + "/sub/health";
+  run::HealthFile health(path);
+  health.Beat();
+  EXPECT_NE(ReadFile(path).find("pid"), std::string::npos);
+  auto age = run::HealthAgeSeconds(path);
+  ASSERT_TRUE(age.ok()) << age.status().message();
+  EXPECT_LT(*age, 2);
+
+  Age(path, 100);
+  health.Beat();  // within a second of the last beat: nothing written
+  age = run::HealthAgeSeconds(path);
+  ASSERT_TRUE(age.ok());
+  EXPECT_GT(*age, 99);
+  std::this_thread::sleep_for(1100ms);
+  health.Beat();
+  age = run::HealthAgeSeconds(path);
+  ASSERT_TRUE(age.ok());
+  EXPECT_LT(*age, 2);
+
+  std::filesystem::remove(path);  // removed under a running process: written again
+  std::this_thread::sleep_for(1100ms);
+  health.Beat();
+  EXPECT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(health.failures(), 0);
+}
+
+TEST(HealthFile, AMissingFileIsAnErrorThatNamesIt) {
+  const std::string path = FreshDir("health-missing") + "/none";
+  const auto age = run::HealthAgeSeconds(path);
+  ASSERT_FALSE(age.ok());
+  EXPECT_NE(age.status().message().find(path), std::string::npos) << age.status().message();
+  EXPECT_NE(age.status().message().find("--health-file"), std::string::npos);
+}
+
+TEST(HealthFile, AnUnwritablePathIsCountedNotFatal) {
+  run::HealthFile health("/proc/strider-health-test/health");  // /proc takes no new files
+  health.Beat();
+  EXPECT_EQ(health.failures(), 1);
+  health.Beat();  // within the second: not tried again
+  EXPECT_EQ(health.failures(), 1);
+}
+
+// `strider health FILE --max-age S`'s exit code; its output in `log`.
+int Probe(const std::string& file, const std::string& log, int max_age = 3) {
+  Process p({"health", file, "--max-age", std::to_string(max_age)}, log);
+  return p.Wait(20s);
+}
+
+TEST(HealthProbe, AStoppedWorkerFailsTheProbeWhileItsCoordinatorPasses) {
+  const std::string dir = FreshDir("health-probe");
+  Process coordinator({"coordinator", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out",
+                       dir + "/run", "--seed", "5", "--generations", "100000", "--population", "8",
+                       "--eval-every", "0", "--health-file", dir + "/coordinator.health"},
+                      dir + "/coordinator.log");
+  const std::string endpoint = WaitForFile(dir + "/run/endpoint", 20s);
+  ASSERT_FALSE(endpoint.empty()) << ReadFile(dir + "/coordinator.log");
+  Process worker(
+      {"worker", "--connect", endpoint, "--name", "w", "--health-file", dir + "/worker.health"},
+      dir + "/worker.log");
+  ASSERT_GE(WaitFor(dir + "/coordinator.log", "(1 connected)", 1, 30s), 0)
+      << ReadFile(dir + "/coordinator.log");
+  ASSERT_FALSE(WaitForFile(dir + "/worker.health", 10s).empty()) << ReadFile(dir + "/worker.log");
+  EXPECT_EQ(Probe(dir + "/worker.health", dir + "/probe-1.log"), 0)
+      << ReadFile(dir + "/probe-1.log");
+  EXPECT_NE(ReadFile(dir + "/probe-1.log").find("healthy"), std::string::npos);
+  EXPECT_EQ(Probe(dir + "/coordinator.health", dir + "/probe-2.log"), 0)
+      << ReadFile(dir + "/probe-2.log");
+
+  worker.Signal(SIGSTOP);  // its loop no longer turns
+  std::this_thread::sleep_for(4500ms);
+  EXPECT_EQ(Probe(dir + "/worker.health", dir + "/probe-3.log"), 1);
+  const std::string stale = ReadFile(dir + "/probe-3.log");
+  EXPECT_NE(stale.find("last refreshed"), std::string::npos) << stale;
+  EXPECT_NE(stale.find("stuck"), std::string::npos) << stale;
+  EXPECT_EQ(Probe(dir + "/coordinator.health", dir + "/probe-4.log"), 0)
+      << ReadFile(dir + "/probe-4.log");
+
+  worker.Signal(SIGCONT);
+  bool again = false;
+  for (int i = 0; i < 50 && !again; ++i) {
+    std::this_thread::sleep_for(100ms);
+    again = Probe(dir + "/worker.health", dir + "/probe-5.log") == 0;
+  }
+  EXPECT_TRUE(again) << ReadFile(dir + "/probe-5.log");
+
+  coordinator.Signal(SIGINT);
+  EXPECT_EQ(coordinator.Wait(60s), 0) << ReadFile(dir + "/coordinator.log");
+  worker.Signal(SIGINT);
+  EXPECT_EQ(worker.Wait(30s), 0) << ReadFile(dir + "/worker.log");
+  // An exited process's file ages like a stuck one's.
+  Age(dir + "/coordinator.health", 10);
+  EXPECT_EQ(Probe(dir + "/coordinator.health", dir + "/probe-6.log"), 1);
+  EXPECT_EQ(Probe(dir + "/nothing.health", dir + "/probe-7.log"), 1);
+  EXPECT_NE(ReadFile(dir + "/probe-7.log").find("no health file"), std::string::npos);
+}
+
+TEST(HealthProbe, TheA3cParameterServerBeats) {
+  const std::string dir = FreshDir("health-a3c");
+  Process server({"coordinator", "--algo", "a3c", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out",
+                  dir + "/run", "--seed", "5", "--health-file", dir + "/server.health"},
+                 dir + "/server.log");
+  ASSERT_FALSE(WaitForFile(dir + "/server.health", 20s).empty()) << ReadFile(dir + "/server.log");
+  Age(dir + "/server.health", 50);
+  bool refreshed = false;
+  for (int i = 0; i < 30 && !refreshed; ++i) {
+    std::this_thread::sleep_for(100ms);
+    refreshed = Probe(dir + "/server.health", dir + "/probe.log") == 0;
+  }
+  EXPECT_TRUE(refreshed) << ReadFile(dir + "/probe.log");
+  server.Signal(SIGINT);
+  EXPECT_EQ(server.Wait(60s), 0) << ReadFile(dir + "/server.log");
+}
+
+}  // namespace
+}  // namespace strider
