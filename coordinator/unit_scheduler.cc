@@ -1,6 +1,7 @@
 #include "coordinator/unit_scheduler.h"
 
 #include <algorithm>
+#include <functional>
 
 namespace strider::coordinator {
 
@@ -16,6 +17,9 @@ void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> u
   slots_.assign(units_.size(), Slot{});
   pending_.clear();
   for (uint64_t id = 0; id < units_.size(); ++id) pending_.push_back(id);
+  wanting_.clear();
+  backup_.clear();
+  live_.clear();
   load_.clear();
   completed_ = 0;
   reassigned_ = 0;
@@ -23,7 +27,36 @@ void UnitScheduler::StartGeneration(uint64_t generation, std::vector<UnitSpec> u
 }
 
 void UnitScheduler::RequireTwoResults(uint64_t unit_id) {
-  if (unit_id < slots_.size()) slots_[unit_id].needed = 2;
+  if (unit_id >= slots_.size()) return;
+  slots_[unit_id].needed = 2;
+  Reindex(unit_id);
+}
+
+void UnitScheduler::Reindex(uint64_t id) {
+  Slot& s = slots_[id];
+  if (s.in_wanting) wanting_.erase({s.wanting_key, id});
+  if (s.in_backup) backup_.erase({s.backup_key, id});
+  s.in_wanting = s.in_backup = false;
+  if (s.state != State::kLeased) return;
+  int covered = 0;
+  bool live = false;
+  int64_t oldest = 0;
+  for (const Copy& c : s.copies) {
+    covered += c.trusted && c.state != CopyState::kLost;
+    if (c.state != CopyState::kLive) continue;
+    if (!live || c.deadline_ms < oldest) oldest = c.deadline_ms;
+    live = true;
+  }
+  if (covered < s.needed) {
+    s.in_wanting = true;
+    s.wanting_key = s.copies.size();
+    wanting_.emplace(s.wanting_key, id);
+  }
+  if (!s.backed_up && live) {
+    s.in_backup = true;
+    s.backup_key = oldest;
+    backup_.emplace(oldest, id);
+  }
 }
 
 bool UnitScheduler::HasCopy(const Slot& s, const std::string& worker) const {
@@ -42,6 +75,8 @@ const UnitSpec* UnitScheduler::Give(uint64_t id, const std::string& worker, int6
   }
   s.state = State::kLeased;
   s.copies.push_back(Copy{worker, now_ms + lease_ms, trusted, CopyState::kLive});
+  live_.emplace(now_ms + lease_ms, id);
+  Reindex(id);
   Load& l = load_[worker];
   ++l.live;
   if (l.unanswered_since < 0) l.unanswered_since = static_cast<int64_t>(completed_);
@@ -66,36 +101,24 @@ const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
 // with the fewest copies first.
 const UnitSpec* UnitScheduler::AssignWanting(const std::string& worker, int64_t now_ms,
                                              int64_t lease_ms, bool trusted) {
-  size_t best = slots_.size();
-  for (size_t id = 0; id < slots_.size(); ++id) {
-    const Slot& s = slots_[id];
-    if (s.state != State::kLeased || HasCopy(s, worker)) continue;
-    int covered = 0;
-    for (const Copy& c : s.copies) covered += c.trusted && c.state != CopyState::kLost;
-    if (covered >= s.needed) continue;
-    if (best == slots_.size() || s.copies.size() < slots_[best].copies.size()) best = id;
+  for (const auto& [copies, id] : wanting_) {
+    if (HasCopy(slots_[id], worker)) continue;
+    const uint64_t chosen = id;  // Give re-indexes it
+    return Give(chosen, worker, now_ms, lease_ms, trusted);
   }
-  if (best == slots_.size()) return nullptr;
-  return Give(best, worker, now_ms, lease_ms, trusted);
+  return nullptr;
 }
 
+// A leased unit not backed up yet, the one whose oldest live copy was leased
+// first.
 const UnitSpec* UnitScheduler::AssignBackup(const std::string& worker, int64_t now_ms,
                                             int64_t lease_ms) {
-  size_t oldest = slots_.size();
-  int64_t oldest_deadline = 0;
-  for (size_t id = 0; id < slots_.size(); ++id) {
-    const Slot& s = slots_[id];
-    if (s.state != State::kLeased || s.backed_up || HasCopy(s, worker)) continue;
-    for (const Copy& c : s.copies) {
-      if (c.state != CopyState::kLive) continue;
-      if (oldest == slots_.size() || c.deadline_ms < oldest_deadline) {
-        oldest = id;
-        oldest_deadline = c.deadline_ms;
-      }
-    }
+  for (const auto& [deadline, id] : backup_) {
+    if (HasCopy(slots_[id], worker)) continue;
+    const uint64_t chosen = id;
+    return Give(chosen, worker, now_ms, lease_ms, true);
   }
-  if (oldest == slots_.size()) return nullptr;
-  return Give(oldest, worker, now_ms, lease_ms, true);
+  return nullptr;
 }
 
 Completion UnitScheduler::Check(uint64_t generation, uint64_t unit_id,
@@ -119,8 +142,10 @@ void UnitScheduler::Returned(uint64_t unit_id, const std::string& worker) {
   if (unit_id >= slots_.size()) return;
   for (Copy& c : slots_[unit_id].copies) {
     if (c.worker == worker && c.state == CopyState::kLive) {
+      live_.erase(live_.find({c.deadline_ms, unit_id}));
       c.state = CopyState::kReturned;
       --load_[worker].live;
+      Reindex(unit_id);
       break;
     }
   }
@@ -135,6 +160,7 @@ Completion UnitScheduler::Complete(uint64_t generation, uint64_t unit_id) {
     return s.backed_up ? Completion::kBackupDuplicate : Completion::kDuplicate;
   }
   s.state = State::kDone;
+  Reindex(unit_id);
   ++completed_;
   return Completion::kAccepted;
 }
@@ -157,6 +183,7 @@ void UnitScheduler::Apply(uint64_t unit_id, const std::string& worker, Completio
 void UnitScheduler::Hold(uint64_t unit_id) {
   if (unit_id < slots_.size() && slots_[unit_id].state != State::kDone) {
     slots_[unit_id].state = State::kHeld;
+    Reindex(unit_id);
   }
 }
 
@@ -164,11 +191,15 @@ void UnitScheduler::Reopen(uint64_t unit_id) {
   if (unit_id >= slots_.size() || slots_[unit_id].state != State::kDone) return;
   --completed_;
   slots_[unit_id].state = State::kLeased;
+  Reindex(unit_id);
   RequeueIfUncovered(unit_id);
 }
 
-void UnitScheduler::Lose(Copy& c) {
-  if (c.state == CopyState::kLive) --load_[c.worker].live;
+void UnitScheduler::Lose(uint64_t id, Copy& c) {
+  if (c.state == CopyState::kLive) {
+    --load_[c.worker].live;
+    live_.erase(live_.find({c.deadline_ms, id}));
+  }
   c.state = CopyState::kLost;
 }
 
@@ -180,6 +211,7 @@ void UnitScheduler::RequeueIfUncovered(uint64_t id) {
     if (c.state != CopyState::kLost) return;
   }
   s.state = State::kPending;
+  Reindex(id);
   pending_.push_front(id);
   ++reassigned_;
 }
@@ -197,22 +229,26 @@ bool UnitScheduler::BackedUpInPreviousGeneration(uint64_t generation, uint64_t u
 }
 
 template <typename Pred>
+int UnitScheduler::LoseLiveCopiesOf(uint64_t id, Pred lose) {
+  Slot& s = slots_[id];
+  bool lost = false;
+  for (Copy& c : s.copies) {
+    if (c.state == CopyState::kLive && lose(c)) {
+      Lose(id, c);
+      lost = true;
+    }
+  }
+  if (!lost) return 0;
+  Reindex(id);
+  const int before = reassigned_;
+  RequeueIfUncovered(id);
+  return reassigned_ - before;
+}
+
+template <typename Pred>
 int UnitScheduler::LoseLiveCopies(Pred lose) {
   int n = 0;
-  for (uint64_t id = slots_.size(); id-- > 0;) {
-    Slot& s = slots_[id];
-    bool lost = false;
-    for (Copy& c : s.copies) {
-      if (c.state == CopyState::kLive && lose(c)) {
-        Lose(c);
-        lost = true;
-      }
-    }
-    if (!lost) continue;
-    const int before = reassigned_;
-    RequeueIfUncovered(id);
-    n += reassigned_ - before;
-  }
+  for (uint64_t id = slots_.size(); id-- > 0;) n += LoseLiveCopiesOf(id, lose);
   return n;
 }
 
@@ -229,6 +265,7 @@ int UnitScheduler::Disown(const std::string& worker) {
                                     [&](const Copy& c) { return c.worker == worker; });
     if (end == s.copies.end()) continue;
     s.copies.erase(end, s.copies.end());
+    Reindex(id);
     const int before = reassigned_;
     RequeueIfUncovered(id);
     requeued += reassigned_ - before;
@@ -237,12 +274,25 @@ int UnitScheduler::Disown(const std::string& worker) {
   return n + requeued;
 }
 
+// Only the units with a copy past its deadline are visited (live_), in the
+// order a walk over every unit would take them: highest id first.
 int UnitScheduler::ExpireLeases(int64_t now_ms, std::vector<std::string>* whose) {
-  return LoseLiveCopies([&](const Copy& c) {
-    if (c.deadline_ms > now_ms) return false;
-    if (whose != nullptr) whose->push_back(c.worker);
-    return true;
-  });
+  if (live_.empty() || live_.begin()->first > now_ms) return 0;
+  std::vector<uint64_t> ids;
+  for (auto it = live_.begin(); it != live_.end() && it->first <= now_ms; ++it) {
+    ids.push_back(it->second);
+  }
+  std::sort(ids.begin(), ids.end(), std::greater<>());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  int n = 0;
+  for (const uint64_t id : ids) {
+    n += LoseLiveCopiesOf(id, [&](const Copy& c) {
+      if (c.deadline_ms > now_ms) return false;
+      if (whose != nullptr) whose->push_back(c.worker);
+      return true;
+    });
+  }
+  return n;
 }
 
 std::vector<std::string> UnitScheduler::Slackers() const {

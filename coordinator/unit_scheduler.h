@@ -23,7 +23,9 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strider::coordinator {
@@ -110,6 +112,9 @@ class UnitScheduler {
   std::vector<std::string> Slackers() const;
   // Live copies `worker` holds in this generation.
   int Held(const std::string& worker) const;
+  // False when Assign would give nothing to anyone (no pending unit, none
+  // short of copies, none to back up): the dispatch stops walking workers.
+  bool HasWork() const { return !pending_.empty() || !wanting_.empty() || !backup_.empty(); }
 
   uint64_t generation() const { return generation_; }
   const UnitSpec& unit(uint64_t id) const { return units_[id]; }
@@ -134,6 +139,10 @@ class UnitScheduler {
     std::vector<Copy> copies;  // every peer given the unit, in order
     int needed = 1;            // trusted copies wanted (2: verified)
     bool backed_up = false;    // had a tail backup
+    // Its keys in wanting_ and backup_, if it is there (Reindex).
+    bool in_wanting = false, in_backup = false;
+    size_t wanting_key = 0;  // copies.size() when indexed
+    int64_t backup_key = 0;  // its oldest live deadline when indexed
   };
   struct Load {
     int live = 0;
@@ -146,7 +155,14 @@ class UnitScheduler {
                                 bool trusted);
   const UnitSpec* AssignBackup(const std::string& worker, int64_t now_ms, int64_t lease_ms);
   bool HasCopy(const Slot& s, const std::string& worker) const;
-  void Lose(Copy& c);
+  // Puts slot `id` in the indexes below, or takes it out, by its state now;
+  // called after every change of a slot's state or copies.
+  void Reindex(uint64_t id);
+  void Lose(uint64_t id, Copy& c);
+  // Loses the live copies of slot `id` that `lose(copy)` picks, and requeues
+  // it if left without a live copy; 1 if it was requeued.
+  template <typename Pred>
+  int LoseLiveCopiesOf(uint64_t id, Pred lose);
   // Loses every live copy that `lose(copy)` picks, and requeues each unit
   // left without a live copy; how many were requeued.
   template <typename Pred>
@@ -161,6 +177,15 @@ class UnitScheduler {
   std::vector<std::vector<std::string>> previous_copied_;
   std::deque<uint64_t> pending_;  // in unit order, requeued ones at the front
   std::map<std::string, Load> load_;
+  // Indexes, so that a request at a generation's tail does not scan every
+  // unit (the choice is the scan's: same order, ties to the lowest id).
+  // Leased units short of trusted copies, by (copies, id): AssignWanting.
+  std::set<std::pair<size_t, uint64_t>> wanting_;
+  // Leased units not backed up with a live copy, by (oldest live deadline,
+  // id): AssignBackup.
+  std::set<std::pair<int64_t, uint64_t>> backup_;
+  // Every live copy, by (deadline, unit id): ExpireLeases.
+  std::multiset<std::pair<int64_t, uint64_t>> live_;
   size_t completed_ = 0;
   int reassigned_ = 0;
   int backups_ = 0;
