@@ -64,6 +64,10 @@ ChildExit WaitChild(pid_t pid, int64_t deadline_ms) {
     e.timed_out = true;
   }
   e.code = !e.timed_out && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (!e.timed_out) {
+    e.cpu_seconds = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                    1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  }
   return e;
 }
 

@@ -26,6 +26,9 @@ struct ChildExit {
   // ru_maxrss: a child spawned with vfork semantics (posix_spawn) inherits
   // the parent's high-water mark at exec in it.
   long peak_rss_kb = 0;
+  // Its CPU time, user and system, all threads, start to end (rusage); 0 if
+  // it was killed.
+  double cpu_seconds = 0;
 };
 // Waits for `pid` until the steady clock reaches deadline_ms, then kills it.
 ChildExit WaitChild(pid_t pid, int64_t deadline_ms);

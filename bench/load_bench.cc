@@ -268,6 +268,7 @@ void NoteExit(const LoadBenchOptions& o, const ChildExit& exit, LoadBenchReport*
   }
   r->coordinator_exit = exit.code;
   r->peak_rss_kb = exit.peak_rss_kb;
+  r->cpu_seconds = exit.cpu_seconds;
 }
 
 // The simulated workers spread over `strider bench load-sim` children of at

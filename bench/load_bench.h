@@ -67,10 +67,13 @@ int SimsWithin(uint64_t soft);
 struct LoadBenchReport {
   int num_params = 0;
   int units_per_generation = 0;
-  int generations_completed = 0;           // rows in metrics.jsonl
-  double busy_seconds_median = 0;          // the coordinator's work per generation
-  double generation_seconds_median = 0;    // wall time per generation
-  long peak_rss_kb = 0;                    // the coordinator process's peak resident memory
+  int generations_completed = 0;         // rows in metrics.jsonl
+  double busy_seconds_median = 0;        // the coordinator's work per generation
+  double generation_seconds_median = 0;  // wall time per generation
+  long peak_rss_kb = 0;                  // the coordinator process's peak resident memory
+  // The coordinator process's CPU time (user + system, all its threads, start
+  // to end): steadier than busy time on a shared machine.
+  double cpu_seconds = 0;
   double bytes_in_median = 0;              // per generation, workers -> coordinator
   double bytes_out_median = 0;             // per generation, coordinator -> workers
   double messages_in_per_generation = 0;   // all messages the simulated workers sent / generations
