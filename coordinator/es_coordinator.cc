@@ -1,5 +1,6 @@
 #include "coordinator/es_coordinator.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <optional>
@@ -47,6 +48,7 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
+  void WalkPeers(int64_t now);
   void FinishGeneration();
   bool Checkpoint();
   bool failed() const { return failure_.failed(); }
@@ -68,7 +70,10 @@ class Coordinator {
   EsDispatch dispatch_;
 
   TrafficMark generation_start_;  // when the generation started, and the traffic then
-  double busy_seconds_ = 0;       // coordinator work this generation (outside poll waits)
+  // Coordinator work this generation, outside poll waits: handling messages,
+  // the tick and the dispatch, the update.
+  double busy_seconds_ = 0;
+  int64_t peers_walked_ms_ = 0;  // the last liveness walk (WalkPeers)
   std::optional<RunReporter> reporter_;
   RunFailure failure_;   // the write that failed and stopped the run, the last checkpoint
   EsVerifier verifier_;  // verified units, the referee, liars
@@ -151,6 +156,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return;
     case wire::WORK_REQUEST:
       if (w->wants < 1024) ++w->wants;
+      dispatch_.Asked(m.identity);
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
@@ -222,6 +228,19 @@ void Coordinator::HandleResult(const std::string& identity, const wire::UnitResu
 void Coordinator::Tick() {
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
+  // The peers are walked every tenth of a heartbeat, not on every turn of
+  // the loop: with ten thousand of them the walk costs more than a turn.
+  if (now - peers_walked_ms_ >= std::max<int64_t>(1, hb / 10)) WalkPeers(now);
+  dispatch_.ExpireLeases(now);
+  // Verification may have settled a unit, and a liar's units may be open again.
+  if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
+  socket_.LogAuthFailures(now);
+}
+
+// Liveness: the silent peers are presumed dead, the others beaten.
+void Coordinator::WalkPeers(int64_t now) {
+  peers_walked_ms_ = now;
+  const int64_t hb = options_.config.heartbeat_ms;
   workers_.Tick(
       now, hb,
       [&](const std::string& identity, const EsWorker& w, int64_t silent_ms) {
@@ -231,10 +250,6 @@ void Coordinator::Tick() {
         dispatch_.Wake();
       },
       [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
-  dispatch_.ExpireLeases(now);
-  // Verification may have settled a unit, and a liar's units may be open again.
-  if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
-  socket_.LogAuthFailures(now);
 }
 
 bool Coordinator::Checkpoint() {
@@ -311,8 +326,10 @@ RunOutcome Coordinator::Run() {
     StartGeneration();
     while (!scheduler_.done() && !stop_.load()) {
       Poll(5);
+      const auto t0 = Clock::now();
       Tick();
       dispatch_.Serve(NowMs());
+      busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     if (scheduler_.done()) {
       FinishGeneration();

@@ -11,18 +11,26 @@ void EsDispatch::Serve(int64_t now_ms) {
   if (!wake_ && now_ms - served_ms_ < 50) return;
   wake_ = false;
   served_ms_ = now_ms;
+  if (!p_.scheduler.HasWork()) return;  // nothing for anyone: the tail of a generation
   const bool any_trusted = p_.workers.AnyTrusted();
   for (const bool trusted : {true, false}) {
     const Standing standing = trusted       ? Standing::kTrusted
                               : any_trusted ? Standing::kProbation
                                             : Standing::kProbationAlone;
     std::vector<std::pair<const std::string*, EsWorker*>> waiting;
-    for (auto& [identity, w] : p_.workers) {
-      if (w.wants > 0 && w.standing.room() > 0 && w.standing.trusted() == trusted) {
-        waiting.emplace_back(&identity, &w);
+    for (auto it = asking_.begin(); it != asking_.end();) {
+      EsWorker* w = p_.workers.Find(*it);
+      if (w == nullptr || w->wants == 0) {  // gone, registered again, or served
+        it = asking_.erase(it);
+        continue;
       }
+      if (w->standing.room() > 0 && w->standing.trusted() == trusted) {
+        waiting.emplace_back(&*it, w);
+      }
+      ++it;
     }
     while (!waiting.empty()) {
+      if (!p_.scheduler.HasWork()) return;
       size_t kept = 0;
       for (auto& [identity, w] : waiting) {
         if (w->wants == 0 || p_.scheduler.Held(*identity) >= w->standing.room()) continue;

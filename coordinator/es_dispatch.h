@@ -5,10 +5,11 @@
 //    units only, or, while no trusted worker is connected, copies of units no
 //    trusted worker holds (unit_scheduler.h). A worker's first unit of a
 //    generation carries that generation's data.
-//  - The workers are walked when something may free or want work (Wake: any
-//    message but a heartbeat, a new generation, units taken back), and every
-//    50 ms in any case: with a thousand idle peers connected, the loop does
-//    not walk them all on every heartbeat.
+//  - The workers that asked are walked when something may free or want work
+//    (Wake: any message but a heartbeat, a new generation, units taken back),
+//    and every 50 ms in any case, and none while the scheduler has nothing
+//    to give (a generation's tail): with ten thousand peers connected, the
+//    loop does not walk them all on every message.
 //  - A worker that held work and did not answer (Miss) is given less, then
 //    nothing (peer_standing.h).
 // Time is passed in; units go out through `send`. Uses the coordinator's
@@ -17,6 +18,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 
 #include "coordinator/es_coordinator.h"
@@ -43,6 +45,9 @@ class EsDispatch {
 
   // Something may free or want work: the next Serve walks the workers.
   void Wake() { wake_ = true; }
+  // The worker of `identity` asked for work (its EsWorker::wants counts how
+  // much): Serve walks only the workers that asked.
+  void Asked(const std::string& identity) { asking_.insert(identity); }
   // Gives units to the waiting workers (leased from now_ms), if woken or
   // 50 ms after the last walk.
   void Serve(int64_t now_ms);
@@ -64,6 +69,9 @@ class EsDispatch {
   EsDispatchParts p_;
   bool wake_ = true;
   int64_t served_ms_ = 0;
+  // The workers that asked for work and may still want some, by identity (the
+  // peer table's order); Serve drops those gone or served.
+  std::set<std::string> asking_;
   uint64_t logged_misses_ = 0;
 };
 
