@@ -32,7 +32,8 @@ class EsDispatchTest : public ::testing::Test {
   }
   EsWorker& Join(const std::string& identity, int wants, int accepted = 0) {
     EsWorker& w = workers_.Join(identity, identity, "", 0).first;
-    w.wants = wants;
+    w.wants = wants;  // as WORK_REQUESTs do, which the dispatch hears of
+    if (wants > 0) dispatch_.Asked(identity);
     for (int k = 0; k < accepted; ++k) w.standing.Accepted();
     return w;
   }
@@ -78,6 +79,29 @@ TEST_F(EsDispatchTest, TheWorkersAreWalkedWhenWokenOrEvery50Ms) {
   dispatch_.Serve(1051);
   ASSERT_EQ(sent_.size(), 2u);
   EXPECT_EQ(sent_[1].identity, "later");
+}
+
+TEST_F(EsDispatchTest, OnlyWorkersThatAskedAreServedAndNoneOnceNothingIsLeft) {
+  EsWorker& quiet = workers_.Join("quiet", "quiet", "", 0).first;
+  quiet.wants = 1;                   // wants, but the dispatch never heard it ask
+  quiet.standing.Accepted();         // trusted: served beside the asker if it were walked
+  Join("asker", 9, /*accepted=*/3);  // trusted, room 8
+  Join("gone", 1);
+  workers_.Depart("gone");
+  dispatch_.Serve(1000);
+  ASSERT_EQ(sent_.size(), 5u);  // every unit
+  for (const Dispatched& d : sent_) EXPECT_EQ(d.identity, "asker");
+  EXPECT_EQ(quiet.wants, 1);
+  // Each unit is backed up to the one other trusted worker, then there is
+  // nothing left for anyone: a walk sends nothing.
+  Join("helper", 9, /*accepted=*/3);
+  dispatch_.Wake();
+  dispatch_.Serve(1001);
+  EXPECT_EQ(sent_.size(), 10u);
+  EXPECT_FALSE(scheduler_.HasWork());
+  dispatch_.Wake();
+  dispatch_.Serve(1002);
+  EXPECT_EQ(sent_.size(), 10u);
 }
 
 TEST_F(EsDispatchTest, MissesTakeRoomAwayUntilTheWorkerGetsNothing) {
