@@ -35,10 +35,19 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   spdlog::info("open-file limit {}: holds at most {} {}s{}", proto::Describe(limit), max_peers_,
                o.peers, o.max_peers > 0 ? " (--max-peers)" : "");
   proto::ConfigureSocket(socket_, limits_);
-  // ZMTP pings close connections whose peer went silent (a cut link, a
-  // SIGKILLed host), so that dead peers do not pile up in the socket.
-  socket_.set(zmq::sockopt::heartbeat_ivl, static_cast<int>(o.heartbeat_ms));
-  socket_.set(zmq::sockopt::heartbeat_timeout, static_cast<int>(3 * o.heartbeat_ms));
+  // The kernel closes connections whose peer went silent (a cut link, a
+  // SIGKILLed host), so that dead peers do not pile up in the socket: TCP
+  // keepalive probes on an idle connection (after three heartbeats, then one
+  // a heartbeat, three unanswered: dead), and TCP_USER_TIMEOUT on data left
+  // unacknowledged for ten heartbeats (at least 10 s). Not ZMTP pings: each
+  // answer cancels a ZeroMQ timer by a scan over every connection's timers,
+  // which at ten thousand peers cost more than the coordinator's own work.
+  const int beat_s = std::max(1, static_cast<int>(o.heartbeat_ms / 1000));
+  socket_.set(zmq::sockopt::tcp_keepalive, 1);
+  socket_.set(zmq::sockopt::tcp_keepalive_idle, 3 * beat_s);
+  socket_.set(zmq::sockopt::tcp_keepalive_intvl, beat_s);
+  socket_.set(zmq::sockopt::tcp_keepalive_cnt, 3);
+  socket_.set(zmq::sockopt::tcp_maxrt, std::max(10000, static_cast<int>(10 * o.heartbeat_ms)));
   if (o.curve) {
     auto zap = proto::SecureServer(context_, socket_, *o.curve);
     if (!zap.ok()) return Status::Error("cannot turn CURVE on: " + zap.status().message());

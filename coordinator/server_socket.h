@@ -1,6 +1,6 @@
 // The coordinator's end of the transport, one for the ES coordinator and the
 // A3C parameter server: a ROUTER socket bound under the bind-security rule,
-// with ZMTP pings and optional CURVE; messages framed with the run's header;
+// with TCP keepalive and optional CURVE; messages framed with the run's header;
 // byte totals; rejected messages counted by kind (and a reply where the peer
 // can act on it) and logged without letting a flood flood the log.
 //
