@@ -202,6 +202,7 @@ Status AppendLoadRow(const std::string& path, const bench::LoadBenchOptions& o,
                                       {"cpu_s", r.cpu_seconds},
                                       {"bytes_per_gen", r.bytes_in_median + r.bytes_out_median},
                                       {"generations", r.generations_completed},
+                                      {"full_generations", r.full_generations},
                                       {"sim_processes", r.sim_processes},
                                       {"problems", r.problems.size()}};
   std::ifstream in(path);
@@ -218,18 +219,23 @@ int RunLoad(bench::LoadBenchOptions o, const std::string& jsonl) {
     return 1;
   }
   using ull = unsigned long long;
+  const std::string full =
+      r->full_generations > 0
+          ? std::to_string(r->full_generations) + " generation(s) with all workers connected"
+          : "all generations: never all " + std::to_string(o.workers) + " connected (at most " +
+                std::to_string(r->most_workers) + "); run more --generations";
   const ull backups = r->units_sent - static_cast<ull>(r->units_per_generation) *
                                           static_cast<ull>(r->generations_completed);
   std::printf(
       "load: one coordinator process, %d simulated workers on %d threads, population %d "
       "(%d units of %d pairs), %d parameters, %d of %d generations completed\n"
-      "  coordinator per generation (median): busy %.1f ms, wall %.1f ms\n"
+      "  coordinator per generation (median of %s): busy %.1f ms, wall %.1f ms\n"
       "  coordinator peak RSS: %.1f MB; CPU (all its threads, start to end) %.2f s\n"
       "  per generation: messages in %.0f, out %.0f; bytes in %.2f MB, out %.2f MB (median)\n"
       "  units sent %llu (%llu of them backup copies), received %llu, answered %llu; "
       "rejected %llu, reassigned %llu\n",
       o.workers, o.threads, o.population, r->units_per_generation, o.pairs_per_unit, r->num_params,
-      r->generations_completed, o.generations, 1e3 * r->busy_seconds_median,
+      r->generations_completed, o.generations, full.c_str(), 1e3 * r->busy_seconds_median,
       1e3 * r->generation_seconds_median, static_cast<double>(r->peak_rss_kb) / 1024.0,
       r->cpu_seconds, r->messages_in_per_generation, r->messages_out_per_generation,
       r->bytes_in_median / 1e6, r->bytes_out_median / 1e6, static_cast<ull>(r->units_sent), backups,

@@ -178,6 +178,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     auto algo = std::make_shared<std::string>("es");
     auto a3c = std::make_shared<A3cFlags>();
     auto max_peers = std::make_shared<int>(0);
+    auto wait_workers = std::make_shared<int>(0);
     CLI::App* cmd = app.add_subcommand(
         "coordinator",
         "Run the ES coordinator (or, with --algo a3c, the A3C parameter server) alone; workers "
@@ -196,10 +197,15 @@ void RegisterEs(CLI::App& app, Commands& commands) {
                     "\"full\" (0 = what the open-file limit allows, logged at start)")
         ->check(CLI::Range(0, 1000000))
         ->capture_default_str();
+    cmd->add_option("--wait-workers", *wait_workers,
+                    "ES: start the first generation only once this many workers have joined "
+                    "(0 = at once)")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
     AddCurveServerFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
-    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, metrics, cmd] {
+    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, wait_workers, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -214,8 +220,10 @@ void RegisterEs(CLI::App& app, Commands& commands) {
                      curve->insecure, *max_peers, *metrics, "parameter_server",
                      coordinator::RunA3cServer);
       } else {
-        return Serve(CoordinatorOptionsFromFlags(*f), *bind, *quiet, *keys, curve->insecure,
-                     *max_peers, *metrics, "coordinator", coordinator::RunEsCoordinator);
+        auto es = CoordinatorOptionsFromFlags(*f);
+        if (es.ok()) es->wait_workers = *wait_workers;
+        return Serve(es, *bind, *quiet, *keys, curve->insecure, *max_peers, *metrics, "coordinator",
+                     coordinator::RunEsCoordinator);
       }
     });
   }

@@ -215,10 +215,17 @@ SimCounts ServeOnThreads(const std::string& endpoint, int first, int end, int th
 }
 
 // The coordinator's rows: medians, totals, and what was dropped.
-void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
+// The medians are over the generations run with every simulated worker
+// connected from start to end (the row before and the row itself count
+// `workers`; the coordinator waits for them all before the first one, with
+// --wait-workers), so that one presumed dead and back does not skew them.
+// If there is no such generation, over all of them (full_generations 0).
+void ReadMetrics(const std::string& run_dir, int workers, LoadBenchReport* r) {
   std::ifstream in(run_dir + "/metrics.jsonl");
   std::string line;
   std::vector<double> busy, wall, bytes_in, bytes_out;
+  std::vector<double> full_busy, full_wall, full_in, full_out;
+  int before = workers;  // connected at the end of the row before (at the start: all)
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) continue;
@@ -227,6 +234,16 @@ void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
     wall.push_back(j.value("generation_seconds", 0.0));
     bytes_in.push_back(j.value("bytes_in", 0.0));
     bytes_out.push_back(j.value("bytes_out", 0.0));
+    const int now = j.value("workers", 0);
+    r->most_workers = std::max(r->most_workers, now);
+    if (before >= workers && now >= workers) {
+      ++r->full_generations;
+      full_busy.push_back(busy.back());
+      full_wall.push_back(wall.back());
+      full_in.push_back(bytes_in.back());
+      full_out.push_back(bytes_out.back());
+    }
+    before = now;
     r->units_sent +=
         static_cast<uint64_t>(r->units_per_generation) + j.value("units_backed_up", uint64_t{0});
     r->reassigned += j.value("units_reassigned", uint64_t{0});
@@ -236,6 +253,12 @@ void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
       for (const auto& [kind, n] : j["rejected"].items()) rejected += n.get<uint64_t>();
     }
     r->rejected = rejected;  // cumulative
+  }
+  if (r->full_generations > 0) {
+    busy.swap(full_busy);
+    wall.swap(full_wall);
+    bytes_in.swap(full_in);
+    bytes_out.swap(full_out);
   }
   r->busy_seconds_median = Median(busy);
   r->generation_seconds_median = Median(wall);
@@ -387,9 +410,10 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
         " peers: lower --workers, or raise the hard limit (`ulimit -Hn` as root, LimitNOFILE)");
   }
   const int sims_per_process = o.sims_per_process > 0 ? o.sims_per_process : SimsWithin(limit.soft);
-  const pid_t pid = Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out",
-                           o.run_dir, "--config", toml, "--quiet"},
-                          o.run_dir + "/coordinator.log");
+  const pid_t pid =
+      Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out", o.run_dir,
+             "--config", toml, "--quiet", "--wait-workers", std::to_string(o.workers)},
+            o.run_dir + "/coordinator.log");
   if (pid <= 0) return Status::Error("cannot start " + o.strider_binary);
   const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
   const std::string endpoint = WaitForEndpoint(o.run_dir + "/endpoint", pid, deadline);
@@ -426,7 +450,7 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   const uint64_t in = all.messages_in, out = all.messages_out;
   r.units_received = all.units, r.results_sent = all.results;
   r.refused_by_coordinator = all.refused;
-  ReadMetrics(o.run_dir, &r);
+  ReadMetrics(o.run_dir, o.workers, &r);
   const double g = std::max(1, r.generations_completed);
   r.messages_in_per_generation = static_cast<double>(out) / g;  // into the coordinator
   r.messages_out_per_generation = static_cast<double>(in) / g;

@@ -67,7 +67,11 @@ int SimsWithin(uint64_t soft);
 struct LoadBenchReport {
   int num_params = 0;
   int units_per_generation = 0;
-  int generations_completed = 0;         // rows in metrics.jsonl
+  int generations_completed = 0;  // rows in metrics.jsonl
+  // Generations run with all simulated workers connected (the medians are
+  // over those, or over all if none), and the most connected at a row.
+  int full_generations = 0;
+  int most_workers = 0;
   double busy_seconds_median = 0;        // the coordinator's work per generation
   double generation_seconds_median = 0;  // wall time per generation
   long peak_rss_kb = 0;                  // the coordinator process's peak resident memory

@@ -49,6 +49,7 @@ class Coordinator {
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
   void WalkPeers(int64_t now);
+  void WaitForWorkers();
   void FinishGeneration();
   bool Checkpoint();
   bool failed() const { return failure_.failed(); }
@@ -308,6 +309,25 @@ void Coordinator::FinishGeneration() {
   if (new_best && !failed()) SaveBest(s);
 }
 
+// --wait-workers N: no generation starts before N workers have joined (or
+// the run is stopped); progress logged every 5 s.
+void Coordinator::WaitForWorkers() {
+  const auto wanted = static_cast<size_t>(std::max(0, options_.wait_workers));
+  if (workers_.size() >= wanted) return;
+  spdlog::info("waiting for {} workers to join before the first generation (--wait-workers)",
+               wanted);
+  int64_t logged_ms = NowMs();
+  while (workers_.size() < wanted && !stop_.load()) {
+    Poll(50);
+    Tick();
+    if (NowMs() - logged_ms >= 5000) {
+      logged_ms = NowMs();
+      spdlog::info("{} of {} workers joined; waiting (--wait-workers)", workers_.size(), wanted);
+    }
+  }
+  if (!stop_.load()) spdlog::info("{} workers joined: starting", workers_.size());
+}
+
 void Coordinator::Poll(int timeout_ms) {
   socket_.Wait(timeout_ms);
   const auto t0 = Clock::now();
@@ -322,6 +342,7 @@ RunOutcome Coordinator::Run() {
   if (!Start()) return {.exit_code = 1};
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
+  WaitForWorkers();
   while (!state_.finished() && !stop_.load() && !failed()) {
     StartGeneration();
     while (!scheduler_.done() && !stop_.load()) {

@@ -41,6 +41,9 @@ struct CoordinatorOptions {
   // The most peers held at once (0: what the open-file limit allows); a
   // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
   int max_peers = 0;
+  // The first generation starts once this many workers have joined (0: at
+  // once): a benchmark's figures then are those of all its workers.
+  int wait_workers = 0;
   // Called once the socket is bound, with the actual endpoint (a bind to
   // port * picks a free one): how `strider train` tells its workers.
   std::function<void(const std::string& endpoint)> on_listening;

@@ -40,7 +40,10 @@ TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
   EXPECT_EQ(r->reassigned, 0u);
   EXPECT_EQ(r->refused_by_coordinator, 0u);
   EXPECT_TRUE(r->problems.empty()) << r->problems.front();
-  EXPECT_GT(r->peak_rss_kb, 1000);               // the coordinator's, not zero
+  EXPECT_GT(r->peak_rss_kb, 1000);  // the coordinator's, not zero
+  EXPECT_GT(r->cpu_seconds, 0.0);   // the coordinator's CPU time, read at its exit
+  EXPECT_EQ(r->most_workers, 20);
+  EXPECT_EQ(r->full_generations, 2);  // the coordinator waited for all 20 (--wait-workers)
   EXPECT_GT(r->bytes_out_median, 20 * 11000.0);  // the parameters once per worker and generation
   EXPECT_GE(r->messages_in_per_generation, 2 * 250.0);  // a result and a request per unit
 }
