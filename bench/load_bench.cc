@@ -1,6 +1,7 @@
 #include "bench/load_bench.h"
 
 #include <signal.h>
+#include <sys/epoll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -88,11 +89,14 @@ class SimWorker {
       Handle(m, n);
     }
   }
-  void MaybeHeartbeat(int64_t now, SimCounts* n) {
+  // True if it sent one.
+  bool MaybeHeartbeat(int64_t now, SimCounts* n) {
     // Only once registered: a header without the run id would be refused.
     if (!done_ && !run_id_.empty() && now - last_sent_ms_ >= 500) {
       Send(wire::HEARTBEAT, wire::Heartbeat{}, n);
+      return true;
     }
+    return false;
   }
 
  private:
@@ -163,26 +167,44 @@ void ServeSims(const std::string& endpoint, int first, int step, int end,
     // workers on 4 threads: room for this thread's.
     ctx.set(zmq::ctxopt::max_sockets, (end - first) / step + 64);
     std::vector<std::unique_ptr<SimWorker>> sims;
-    std::vector<zmq::pollitem_t> items;
+    // One epoll set over the sockets' ZMQ_FDs: a wait is one system call,
+    // and only the sockets it names are drained (zmq::poll asked every
+    // socket, a system call each, on every turn: with thousands of them the
+    // simulator took the cores from the coordinator it measures). A socket's
+    // ZMQ_FD only says that something changed, so each is drained until
+    // nothing is left, and drained again after any send outside a drain.
+    const int ep = epoll_create1(EPOLL_CLOEXEC);
+    if (ep < 0) throw zmq::error_t();
+    struct CloseEp {
+      int fd;
+      ~CloseEp() { close(fd); }
+    } close_ep{ep};
+    std::vector<epoll_event> ready(256);
     int next = first;
+    int64_t walked_ms = 0;
     while (!stop.load()) {
       // Connect 100 more a round, so that those connected already keep
       // answering and beating while thousands connect.
       for (int k = 0; k < 100 && next < end; ++k, next += step) {
         sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, next));
-        items.push_back({sims.back()->socket().handle(), 0, ZMQ_POLLIN, 0});
+        epoll_event ev{};
+        ev.events = EPOLLIN;
+        ev.data.u64 = sims.size() - 1;
+        const int fd = sims.back()->socket().get(zmq::sockopt::fd);
+        if (epoll_ctl(ep, EPOLL_CTL_ADD, fd, &ev) != 0) throw zmq::error_t();
+        sims.back()->Drain(counts);
       }
-      try {
-        zmq::poll(items.data(), items.size(), std::chrono::milliseconds(5));
-      } catch (const zmq::error_t& e) {
-        if (e.num() != EINTR) throw;
-      }
-      bool all_done = true;
+      const int n = epoll_wait(ep, ready.data(), static_cast<int>(ready.size()), 5);
+      if (n < 0 && errno != EINTR) throw zmq::error_t();
+      for (int k = 0; k < n; ++k) sims[ready[k].data.u64]->Drain(counts);
+      // Heartbeats, and the end, every 50 ms: a walk over every socket.
       const int64_t now = NowMs();
-      for (size_t k = 0; k < sims.size(); ++k) {
-        if (items[k].revents & ZMQ_POLLIN) sims[k]->Drain(counts);
-        sims[k]->MaybeHeartbeat(now, counts);
-        all_done = all_done && sims[k]->done();
+      if (now - walked_ms < 50) continue;
+      walked_ms = now;
+      bool all_done = true;
+      for (auto& sim : sims) {
+        if (sim->MaybeHeartbeat(now, counts)) sim->Drain(counts);
+        all_done = all_done && sim->done();
       }
       if (all_done && next >= end) return;
     }
