@@ -66,6 +66,11 @@ wire::UnitResult SyntheticResult(const wire::WorkUnit& u) {
   return r;
 }
 
+// A simulated worker beats as a real one does (worker/server_link.cc), after
+// a heartbeat interval (the config's default) with nothing sent: twice as
+// often, ten thousand of them sent the coordinator 20,000 messages a second.
+constexpr int64_t kHeartbeatMs = 1000;
+
 // One simulated worker's connection.
 class SimWorker {
  public:
@@ -92,7 +97,7 @@ class SimWorker {
   // True if it sent one.
   bool MaybeHeartbeat(int64_t now, SimCounts* n) {
     // Only once registered: a header without the run id would be refused.
-    if (!done_ && !run_id_.empty() && now - last_sent_ms_ >= 500) {
+    if (!done_ && !run_id_.empty() && now - last_sent_ms_ >= kHeartbeatMs) {
       Send(wire::HEARTBEAT, wire::Heartbeat{}, n);
       return true;
     }
