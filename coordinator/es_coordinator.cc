@@ -50,6 +50,8 @@ class Coordinator {
   void Tick();
   void WalkPeers(int64_t now);
   void WaitForWorkers();
+  // Handles up to `max` received messages; backlog_ if it stopped at max.
+  void Drain(int max);
   void FinishGeneration();
   bool Checkpoint();
   bool failed() const { return failure_.failed(); }
@@ -75,6 +77,7 @@ class Coordinator {
   // the tick and the dispatch, the update.
   double busy_seconds_ = 0;
   int64_t peers_walked_ms_ = 0;  // the last liveness walk (WalkPeers)
+  bool backlog_ = false;         // the last Drain left messages queued
   std::optional<RunReporter> reporter_;
   RunFailure failure_;   // the write that failed and stopped the run, the last checkpoint
   EsVerifier verifier_;  // verified units, the referee, liars
@@ -231,7 +234,14 @@ void Coordinator::Tick() {
   const int64_t hb = options_.config.heartbeat_ms;
   // The peers are walked every tenth of a heartbeat, not on every turn of
   // the loop: with ten thousand of them the walk costs more than a turn.
-  if (now - peers_walked_ms_ >= std::max<int64_t>(1, hb / 10)) WalkPeers(now);
+  if (now - peers_walked_ms_ >= std::max<int64_t>(1, hb / 10)) {
+    // Silence is judged on what has arrived: with messages still queued (the
+    // last drain stopped at its limit), they are read first, else a peer
+    // whose heartbeat waits in the queue would be presumed dead, come back
+    // with a HELLO, and add to the load that queued it.
+    if (backlog_) Drain(100000);
+    WalkPeers(NowMs());
+  }
   dispatch_.ExpireLeases(now);
   // Verification may have settled a unit, and a liar's units may be open again.
   if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
@@ -331,11 +341,18 @@ void Coordinator::WaitForWorkers() {
 void Coordinator::Poll(int timeout_ms) {
   socket_.Wait(timeout_ms);
   const auto t0 = Clock::now();
-  socket_.Drain(1000, [this](proto::RawMessage& m) {
+  Drain(1000);
+  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void Coordinator::Drain(int max) {
+  int n = 0;
+  socket_.Drain(max, [this, &n](proto::RawMessage& m) {
+    ++n;
     Handle(m);
     return true;
   });
-  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  backlog_ = n >= max;
 }
 
 RunOutcome Coordinator::Run() {
