@@ -1,6 +1,7 @@
 #include "bench/load_bench.h"
 
 #include <signal.h>
+#include <sys/epoll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -65,6 +66,11 @@ wire::UnitResult SyntheticResult(const wire::WorkUnit& u) {
   return r;
 }
 
+// A simulated worker beats as a real one does (worker/server_link.cc), after
+// a heartbeat interval (the config's default) with nothing sent: twice as
+// often, ten thousand of them sent the coordinator 20,000 messages a second.
+constexpr int64_t kHeartbeatMs = 1000;
+
 // One simulated worker's connection.
 class SimWorker {
  public:
@@ -88,11 +94,14 @@ class SimWorker {
       Handle(m, n);
     }
   }
-  void MaybeHeartbeat(int64_t now, SimCounts* n) {
+  // True if it sent one.
+  bool MaybeHeartbeat(int64_t now, SimCounts* n) {
     // Only once registered: a header without the run id would be refused.
-    if (!done_ && !run_id_.empty() && now - last_sent_ms_ >= 500) {
+    if (!done_ && !run_id_.empty() && now - last_sent_ms_ >= kHeartbeatMs) {
       Send(wire::HEARTBEAT, wire::Heartbeat{}, n);
+      return true;
     }
+    return false;
   }
 
  private:
@@ -163,26 +172,44 @@ void ServeSims(const std::string& endpoint, int first, int step, int end,
     // workers on 4 threads: room for this thread's.
     ctx.set(zmq::ctxopt::max_sockets, (end - first) / step + 64);
     std::vector<std::unique_ptr<SimWorker>> sims;
-    std::vector<zmq::pollitem_t> items;
+    // One epoll set over the sockets' ZMQ_FDs: a wait is one system call,
+    // and only the sockets it names are drained (zmq::poll asked every
+    // socket, a system call each, on every turn: with thousands of them the
+    // simulator took the cores from the coordinator it measures). A socket's
+    // ZMQ_FD only says that something changed, so each is drained until
+    // nothing is left, and drained again after any send outside a drain.
+    const int ep = epoll_create1(EPOLL_CLOEXEC);
+    if (ep < 0) throw zmq::error_t();
+    struct CloseEp {
+      int fd;
+      ~CloseEp() { close(fd); }
+    } close_ep{ep};
+    std::vector<epoll_event> ready(256);
     int next = first;
+    int64_t walked_ms = 0;
     while (!stop.load()) {
       // Connect 100 more a round, so that those connected already keep
       // answering and beating while thousands connect.
       for (int k = 0; k < 100 && next < end; ++k, next += step) {
         sims.push_back(std::make_unique<SimWorker>(ctx, endpoint, next));
-        items.push_back({sims.back()->socket().handle(), 0, ZMQ_POLLIN, 0});
+        epoll_event ev{};
+        ev.events = EPOLLIN;
+        ev.data.u64 = sims.size() - 1;
+        const int fd = sims.back()->socket().get(zmq::sockopt::fd);
+        if (epoll_ctl(ep, EPOLL_CTL_ADD, fd, &ev) != 0) throw zmq::error_t();
+        sims.back()->Drain(counts);
       }
-      try {
-        zmq::poll(items.data(), items.size(), std::chrono::milliseconds(5));
-      } catch (const zmq::error_t& e) {
-        if (e.num() != EINTR) throw;
-      }
-      bool all_done = true;
+      const int n = epoll_wait(ep, ready.data(), static_cast<int>(ready.size()), 5);
+      if (n < 0 && errno != EINTR) throw zmq::error_t();
+      for (int k = 0; k < n; ++k) sims[ready[k].data.u64]->Drain(counts);
+      // Heartbeats, and the end, every 50 ms: a walk over every socket.
       const int64_t now = NowMs();
-      for (size_t k = 0; k < sims.size(); ++k) {
-        if (items[k].revents & ZMQ_POLLIN) sims[k]->Drain(counts);
-        sims[k]->MaybeHeartbeat(now, counts);
-        all_done = all_done && sims[k]->done();
+      if (now - walked_ms < 50) continue;
+      walked_ms = now;
+      bool all_done = true;
+      for (auto& sim : sims) {
+        if (sim->MaybeHeartbeat(now, counts)) sim->Drain(counts);
+        all_done = all_done && sim->done();
       }
       if (all_done && next >= end) return;
     }
@@ -215,10 +242,17 @@ SimCounts ServeOnThreads(const std::string& endpoint, int first, int end, int th
 }
 
 // The coordinator's rows: medians, totals, and what was dropped.
-void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
+// The medians are over the generations run with every simulated worker
+// connected from start to end (the row before and the row itself count
+// `workers`; the coordinator waits for them all before the first one, with
+// --wait-workers), so that one presumed dead and back does not skew them.
+// If there is no such generation, over all of them (full_generations 0).
+void ReadMetrics(const std::string& run_dir, int workers, LoadBenchReport* r) {
   std::ifstream in(run_dir + "/metrics.jsonl");
   std::string line;
   std::vector<double> busy, wall, bytes_in, bytes_out;
+  std::vector<double> full_busy, full_wall, full_in, full_out;
+  int before = workers;  // connected at the end of the row before (at the start: all)
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) continue;
@@ -227,6 +261,16 @@ void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
     wall.push_back(j.value("generation_seconds", 0.0));
     bytes_in.push_back(j.value("bytes_in", 0.0));
     bytes_out.push_back(j.value("bytes_out", 0.0));
+    const int now = j.value("workers", 0);
+    r->most_workers = std::max(r->most_workers, now);
+    if (before >= workers && now >= workers) {
+      ++r->full_generations;
+      full_busy.push_back(busy.back());
+      full_wall.push_back(wall.back());
+      full_in.push_back(bytes_in.back());
+      full_out.push_back(bytes_out.back());
+    }
+    before = now;
     r->units_sent +=
         static_cast<uint64_t>(r->units_per_generation) + j.value("units_backed_up", uint64_t{0});
     r->reassigned += j.value("units_reassigned", uint64_t{0});
@@ -236,6 +280,12 @@ void ReadMetrics(const std::string& run_dir, LoadBenchReport* r) {
       for (const auto& [kind, n] : j["rejected"].items()) rejected += n.get<uint64_t>();
     }
     r->rejected = rejected;  // cumulative
+  }
+  if (r->full_generations > 0) {
+    busy.swap(full_busy);
+    wall.swap(full_wall);
+    bytes_in.swap(full_in);
+    bytes_out.swap(full_out);
   }
   r->busy_seconds_median = Median(busy);
   r->generation_seconds_median = Median(wall);
@@ -268,6 +318,7 @@ void NoteExit(const LoadBenchOptions& o, const ChildExit& exit, LoadBenchReport*
   }
   r->coordinator_exit = exit.code;
   r->peak_rss_kb = exit.peak_rss_kb;
+  r->cpu_seconds = exit.cpu_seconds;
 }
 
 // The simulated workers spread over `strider bench load-sim` children of at
@@ -386,9 +437,10 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
         " peers: lower --workers, or raise the hard limit (`ulimit -Hn` as root, LimitNOFILE)");
   }
   const int sims_per_process = o.sims_per_process > 0 ? o.sims_per_process : SimsWithin(limit.soft);
-  const pid_t pid = Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out",
-                           o.run_dir, "--config", toml, "--quiet"},
-                          o.run_dir + "/coordinator.log");
+  const pid_t pid =
+      Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out", o.run_dir,
+             "--config", toml, "--quiet", "--wait-workers", std::to_string(o.workers)},
+            o.run_dir + "/coordinator.log");
   if (pid <= 0) return Status::Error("cannot start " + o.strider_binary);
   const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
   const std::string endpoint = WaitForEndpoint(o.run_dir + "/endpoint", pid, deadline);
@@ -425,7 +477,7 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   const uint64_t in = all.messages_in, out = all.messages_out;
   r.units_received = all.units, r.results_sent = all.results;
   r.refused_by_coordinator = all.refused;
-  ReadMetrics(o.run_dir, &r);
+  ReadMetrics(o.run_dir, o.workers, &r);
   const double g = std::max(1, r.generations_completed);
   r.messages_in_per_generation = static_cast<double>(out) / g;  // into the coordinator
   r.messages_out_per_generation = static_cast<double>(in) / g;

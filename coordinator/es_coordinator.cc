@@ -1,5 +1,6 @@
 #include "coordinator/es_coordinator.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <optional>
@@ -48,6 +49,10 @@ class Coordinator {
   void Handle(proto::RawMessage& m);
   void HandleResult(const std::string& identity, const wire::UnitResult& r);
   void Tick();
+  void WalkPeers(int64_t now);
+  void WaitForWorkers();
+  // Handles up to `max` received messages; backlog_ if it stopped at max.
+  void Drain(int max);
   void FinishGeneration();
   bool Checkpoint();
   bool failed() const { return failure_.failed(); }
@@ -70,7 +75,11 @@ class Coordinator {
   EsDispatch dispatch_;
 
   TrafficMark generation_start_;  // when the generation started, and the traffic then
-  double busy_seconds_ = 0;       // coordinator work this generation (outside poll waits)
+  // Coordinator work this generation, outside poll waits: handling messages,
+  // the tick and the dispatch, the update.
+  double busy_seconds_ = 0;
+  int64_t peers_walked_ms_ = 0;  // the last liveness walk (WalkPeers)
+  bool backlog_ = false;         // the last Drain left messages queued
   std::optional<RunReporter> reporter_;
   RunFailure failure_;   // the write that failed and stopped the run, the last checkpoint
   EsVerifier verifier_;  // verified units, the referee, liars
@@ -153,6 +162,7 @@ void Coordinator::Handle(proto::RawMessage& m) {
       return;
     case wire::WORK_REQUEST:
       if (w->wants < 1024) ++w->wants;
+      dispatch_.Asked(m.identity);
       return;
     case wire::UNIT_RESULT: {
       wire::UnitResult r;
@@ -225,6 +235,26 @@ void Coordinator::Tick() {
   health_.Beat();
   const int64_t now = NowMs();
   const int64_t hb = options_.config.heartbeat_ms;
+  // The peers are walked every tenth of a heartbeat, not on every turn of
+  // the loop: with ten thousand of them the walk costs more than a turn.
+  if (now - peers_walked_ms_ >= std::max<int64_t>(1, hb / 10)) {
+    // Silence is judged on what has arrived: with messages still queued (the
+    // last drain stopped at its limit), they are read first, else a peer
+    // whose heartbeat waits in the queue would be presumed dead, come back
+    // with a HELLO, and add to the load that queued it.
+    if (backlog_) Drain(100000);
+    WalkPeers(NowMs());
+  }
+  dispatch_.ExpireLeases(now);
+  // Verification may have settled a unit, and a liar's units may be open again.
+  if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
+  socket_.LogAuthFailures(now);
+}
+
+// Liveness: the silent peers are presumed dead, the others beaten.
+void Coordinator::WalkPeers(int64_t now) {
+  peers_walked_ms_ = now;
+  const int64_t hb = options_.config.heartbeat_ms;
   workers_.Tick(
       now, hb,
       [&](const std::string& identity, const EsWorker& w, int64_t silent_ms) {
@@ -234,10 +264,6 @@ void Coordinator::Tick() {
         dispatch_.Wake();
       },
       [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
-  dispatch_.ExpireLeases(now);
-  // Verification may have settled a unit, and a liar's units may be open again.
-  if (options_.config.verify > 0 && verifier_.Tick()) dispatch_.Wake();
-  socket_.LogAuthFailures(now);
 }
 
 bool Coordinator::Checkpoint() {
@@ -296,26 +322,55 @@ void Coordinator::FinishGeneration() {
   if (new_best && !failed()) SaveBest(s);
 }
 
+// --wait-workers N: no generation starts before N workers have joined (or
+// the run is stopped); progress logged every 5 s.
+void Coordinator::WaitForWorkers() {
+  const auto wanted = static_cast<size_t>(std::max(0, options_.wait_workers));
+  if (workers_.size() >= wanted) return;
+  spdlog::info("waiting for {} workers to join before the first generation (--wait-workers)",
+               wanted);
+  int64_t logged_ms = NowMs();
+  while (workers_.size() < wanted && !stop_.load()) {
+    Poll(50);
+    Tick();
+    if (NowMs() - logged_ms >= 5000) {
+      logged_ms = NowMs();
+      spdlog::info("{} of {} workers joined; waiting (--wait-workers)", workers_.size(), wanted);
+    }
+  }
+  if (!stop_.load()) spdlog::info("{} workers joined: starting", workers_.size());
+}
+
 void Coordinator::Poll(int timeout_ms) {
   socket_.Wait(timeout_ms);
   const auto t0 = Clock::now();
-  socket_.Drain(1000, [this](proto::RawMessage& m) {
+  Drain(1000);
+  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void Coordinator::Drain(int max) {
+  int n = 0;
+  socket_.Drain(max, [this, &n](proto::RawMessage& m) {
+    ++n;
     Handle(m);
     return true;
   });
-  busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  backlog_ = n >= max;
 }
 
 RunOutcome Coordinator::Run() {
   if (!Start()) return {.exit_code = 1};
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
                socket_.endpoint(), options_.run_dir);
+  WaitForWorkers();
   while (!state_.finished() && !stop_.load() && !failed()) {
     StartGeneration();
     while (!scheduler_.done() && !stop_.load()) {
       Poll(5);
+      const auto t0 = Clock::now();
       Tick();
       dispatch_.Serve(NowMs());
+      busy_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     if (scheduler_.done()) {
       FinishGeneration();
