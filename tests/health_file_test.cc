@@ -80,6 +80,15 @@ int Probe(const std::string& file, const std::string& log, int max_age = 3) {
   return p.Wait(20s);
 }
 
+// Whether the probe passes within `tries` attempts 100 ms apart.
+bool ProbePassesWithin(const std::string& file, const std::string& log, int tries) {
+  for (int i = 0; i < tries; ++i) {
+    std::this_thread::sleep_for(100ms);
+    if (Probe(file, log) == 0) return true;
+  }
+  return false;
+}
+
 TEST(HealthProbe, AStoppedWorkerFailsTheProbeWhileItsCoordinatorPasses) {
   const std::string dir = FreshDir("health-probe");
   Process coordinator({"coordinator", "--bind", "tcp://127.0.0.1:*", "--quiet", "--out",
@@ -110,12 +119,8 @@ TEST(HealthProbe, AStoppedWorkerFailsTheProbeWhileItsCoordinatorPasses) {
       << ReadFile(dir + "/probe-4.log");
 
   worker.Signal(SIGCONT);
-  bool again = false;
-  for (int i = 0; i < 50 && !again; ++i) {
-    std::this_thread::sleep_for(100ms);
-    again = Probe(dir + "/worker.health", dir + "/probe-5.log") == 0;
-  }
-  EXPECT_TRUE(again) << ReadFile(dir + "/probe-5.log");
+  EXPECT_TRUE(ProbePassesWithin(dir + "/worker.health", dir + "/probe-5.log", 50))
+      << ReadFile(dir + "/probe-5.log");
 
   coordinator.Signal(SIGINT);
   EXPECT_EQ(coordinator.Wait(60s), 0) << ReadFile(dir + "/coordinator.log");
@@ -135,12 +140,8 @@ TEST(HealthProbe, TheA3cParameterServerBeats) {
                  dir + "/server.log");
   ASSERT_FALSE(WaitForFile(dir + "/server.health", 20s).empty()) << ReadFile(dir + "/server.log");
   Age(dir + "/server.health", 50);
-  bool refreshed = false;
-  for (int i = 0; i < 30 && !refreshed; ++i) {
-    std::this_thread::sleep_for(100ms);
-    refreshed = Probe(dir + "/server.health", dir + "/probe.log") == 0;
-  }
-  EXPECT_TRUE(refreshed) << ReadFile(dir + "/probe.log");
+  EXPECT_TRUE(ProbePassesWithin(dir + "/server.health", dir + "/probe.log", 30))
+      << ReadFile(dir + "/probe.log");
   server.Signal(SIGINT);
   EXPECT_EQ(server.Wait(60s), 0) << ReadFile(dir + "/server.log");
 }
