@@ -11,6 +11,7 @@
 
 #include "common/a3c_config.h"
 #include "common/es_config.h"
+#include "common/es_seeds.h"
 #include "env/terrain.h"
 
 namespace strider::common {
@@ -22,12 +23,32 @@ inline double CurriculumDifficulty(double start, uint64_t length, uint64_t progr
   return start + (1.0 - start) * (static_cast<double>(progress) / static_cast<double>(length));
 }
 
-// ES: the terrain of generation `generation`'s training episodes.
+// ES: the terrain of generation `generation`'s training episodes (of those
+// not on the mix course, below).
 inline env::TerrainOptions EsTrainingTerrain(const EsConfig& c, uint64_t generation) {
   return env::TerrainOptions{
       .difficulty = CurriculumDifficulty(
           c.curriculum_start, static_cast<uint64_t>(c.curriculum_generations), generation),
       .obstacles = c.obstacles};
+}
+
+// ES: whether antithetic pair `pair` of generation `generation` runs on the
+// mix course (EsConfig::mix_share), from a hash of its environment seed.
+inline bool EsMixPair(const EsConfig& c, uint64_t generation, uint64_t pair) {
+  if (c.mix_share <= 0) return false;
+  const uint64_t h = SplitMix64(TrainEnvSeed(c.seed, generation, pair) ^ 0x6d69782d636f7572ull);
+  return static_cast<double>(h >> 11) * 0x1.0p-53 < c.mix_share;
+}
+
+// ES: the terrain of pair `pair` of generation `generation`: the mix course
+// or the main one.
+inline env::TerrainOptions EsTrainingTerrain(const EsConfig& c, uint64_t generation,
+                                             uint64_t pair) {
+  if (!EsMixPair(c, generation, pair)) return EsTrainingTerrain(c, generation);
+  return env::TerrainOptions{
+      .difficulty = CurriculumDifficulty(
+          c.mix_curriculum_start, static_cast<uint64_t>(c.curriculum_generations), generation),
+      .obstacles = c.mix_obstacles};
 }
 
 // A3C: the terrain of an episode a learner starts after `learner_steps` env

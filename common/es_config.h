@@ -48,6 +48,16 @@ struct EsConfig {
   // Obstacle kinds of the training episodes (env::kStumpBit | kStairsBit | kPitBit;
   // TOML: a list of "stump", "stairs", "pit"); validation has all three.
   uint32_t obstacles = env::kAllObstacles;
+  // A second training course for a share of the antithetic pairs (both
+  // members of a pair always share one course): mix_share of them, picked by a
+  // hash of the pair's environment seed, run on mix_obstacles only, at a
+  // difficulty ramped from mix_curriculum_start to 1 over
+  // curriculum_generations (common/curriculum.h). So a run can train on the
+  // true terrain and on, say, stump-only courses at once, learning one
+  // obstacle without forgetting the others. 0 = none.
+  double mix_share = 0;
+  uint32_t mix_obstacles = env::kAllObstacles;
+  double mix_curriculum_start = 1.0;
 
   // --- Policy: input 24*history, output 4, tanh units ---
   PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
@@ -138,6 +148,17 @@ inline Status ValidateEsConfig(const EsConfig& c) {
                                  "curriculum_generations", c.obstacles);
       !s.ok())
     return s;
+  if (!(c.mix_share >= 0 && c.mix_share <= 1))
+    return bad("mix_share must be in [0, 1] (0 = no second course)");
+  if (c.mix_share > 0) {
+    if (Status s = ValidateCurriculumKeys(c.hardcore, c.mix_curriculum_start,
+                                          c.curriculum_generations > 0, "curriculum_generations",
+                                          c.mix_obstacles);
+        !s.ok())
+      return bad("the mix course: " + s.message().substr(std::string("config: ").size()));
+  } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles) {
+    return bad("mix_obstacles and mix_curriculum_start need mix_share > 0");
+  }
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");

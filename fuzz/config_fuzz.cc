@@ -46,6 +46,8 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"curriculum_start", [](const common::EsConfig& x) { return x.curriculum_start; }},
       {"verify", [](const common::EsConfig& x) { return x.verify; }},
       {"stall_penalty", [](const common::EsConfig& x) { return x.stall_penalty; }},
+      {"mix_share", [](const common::EsConfig& x) { return x.mix_share; }},
+      {"mix_curriculum_start", [](const common::EsConfig& x) { return x.mix_curriculum_start; }},
   };
   static const std::map<std::string, B> bools = {
       {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},
@@ -77,7 +79,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
     }
     return true;
   }
-  if (key == "obstacles") {  // names, each once, as the mask
+  if (key == "obstacles" || key == "mix_obstacles") {  // names, each once, as the mask
     const toml::array* a = n.as_array();
     if (a == nullptr) return false;
     uint32_t mask = 0;
@@ -87,7 +89,7 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       if (!bit || (mask & *bit)) return false;
       mask |= *bit;
     }
-    return mask == c.obstacles;
+    return mask == (key == "obstacles" ? c.obstacles : c.mix_obstacles);
   }
   return false;  // an unknown key was accepted
 }

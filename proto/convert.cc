@@ -64,6 +64,13 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_verify(c.verify);
   out->set_stall_steps(static_cast<uint32_t>(c.stall_steps));
   out->set_stall_penalty(c.stall_penalty);
+  out->set_mix_share(c.mix_share);
+  out->set_mix_obstacles(c.mix_obstacles == env::kAllObstacles ? 0 : c.mix_obstacles);
+  if (c.mix_curriculum_start != 1.0) {
+    out->set_mix_curriculum_start(c.mix_curriculum_start);
+  } else {
+    out->clear_mix_curriculum_start();
+  }
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -102,6 +109,9 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.verify = m.verify();
   c.stall_steps = i(m.stall_steps());
   c.stall_penalty = m.stall_penalty();
+  c.mix_share = m.mix_share();
+  c.mix_obstacles = m.mix_obstacles() == 0 ? env::kAllObstacles : m.mix_obstacles();
+  c.mix_curriculum_start = m.has_mix_curriculum_start() ? m.mix_curriculum_start() : 1.0;
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

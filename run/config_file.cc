@@ -35,6 +35,9 @@ const tk::Keys<C>& Keys() {
       {"curriculum_start", tk::Real(&C::curriculum_start)},
       {"curriculum_generations", tk::Int(&C::curriculum_generations)},
       {"obstacles", tk::Obstacles(&C::obstacles)},
+      {"mix_share", tk::Real(&C::mix_share)},
+      {"mix_obstacles", tk::Obstacles(&C::mix_obstacles)},
+      {"mix_curriculum_start", tk::Real(&C::mix_curriculum_start)},
       {"verify", tk::Real(&C::verify)},
       {"stall_steps", tk::Int(&C::stall_steps)},
       {"stall_penalty", tk::Real(&C::stall_penalty)},
@@ -80,6 +83,10 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   if (c.verify != 0) o << "verify = " << c.verify << "\n";
   if (c.stall_steps != 0) o << "stall_steps = " << c.stall_steps << "\n";
   if (c.stall_penalty != 0) o << "stall_penalty = " << c.stall_penalty << "\n";
+  if (c.mix_share != 0) {
+    o << "mix_share = " << c.mix_share << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)
+      << "\nmix_curriculum_start = " << c.mix_curriculum_start << "\n";
+  }
   return o.str();
 }
 

@@ -13,6 +13,7 @@
 #include "common/mlp.h"
 #include "common/policy_shape.h"
 #include "proto/convert.h"
+#include "run/config_file.h"
 #include "worker/a3c_learner.h"
 #include "worker/unit_evaluator.h"
 
@@ -144,6 +145,122 @@ TEST(CurriculumEs, TrainingUnitsRunTheCurriculumAndValidationTheTrueTask) {
   evaluator.Evaluate(train, snap);
   EXPECT_EQ(evaluator.Evaluate(eval, snap).SerializeAsString(),
             EvaluateUnit(plain, wire::EVAL, 0).SerializeAsString());
+}
+
+EsConfig StumpMix(double share) {
+  EsConfig c = SmallHardcore();
+  c.curriculum_generations = 10;
+  c.mix_share = share;
+  c.mix_obstacles = env::kStumpBit;
+  c.mix_curriculum_start = 0.5;
+  return c;
+}
+
+TEST(CurriculumMix, PicksItsShareOfPairsByAHashOfTheirSeed) {
+  for (double share : {0.0, 0.3, 1.0}) {
+    const EsConfig c = StumpMix(share);
+    int mixed = 0;
+    for (uint64_t g = 0; g < 20; ++g)
+      for (uint64_t p = 0; p < 1000; ++p) mixed += EsMixPair(c, g, p) ? 1 : 0;
+    EXPECT_NEAR(mixed / 20000.0, share, 0.01) << share;
+  }
+  const EsConfig c = StumpMix(0.5);
+  int differs = 0;
+  for (uint64_t p = 0; p < 64; ++p) {
+    const bool mixed = EsMixPair(c, 3, p);
+    EXPECT_EQ(mixed, EsMixPair(c, 3, p));  // a pure function
+    differs += mixed != EsMixPair(c, 4, p) ? 1 : 0;
+    const env::TerrainOptions t = EsTrainingTerrain(c, 5, p);
+    if (mixed) {
+      EXPECT_EQ(EsTrainingTerrain(c, 3, p).obstacles, env::kStumpBit);
+      EXPECT_DOUBLE_EQ(EsTrainingTerrain(c, 3, p).difficulty, 0.65);  // 0.5 + 0.5 * 3 / 10
+    } else {
+      EXPECT_EQ(EsTrainingTerrain(c, 3, p), EsTrainingTerrain(c, 3));
+    }
+    EXPECT_TRUE(t.obstacles == env::kStumpBit || t.reference());
+  }
+  EXPECT_GT(differs, 10);  // another generation, other pairs
+  EsConfig other = c;
+  other.seed = 2;
+  int same = 0;
+  for (uint64_t p = 0; p < 64; ++p) same += EsMixPair(c, 3, p) == EsMixPair(other, 3, p) ? 1 : 0;
+  EXPECT_LT(same, 56);  // another run seed, other pairs
+}
+
+TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
+  // Every pair on the mix course equals the main course restricted to stumps
+  // with the mix course's ramp; the half-mixed unit's pairs each equal one of
+  // the two, as EsMixPair says.
+  EsConfig stumps = SmallHardcore();
+  stumps.curriculum_generations = 10;
+  stumps.curriculum_start = 0.5;
+  stumps.obstacles = env::kStumpBit;
+  const EsConfig all_mixed = StumpMix(1.0), half = StumpMix(0.5), none = SmallHardcore();
+  auto evaluate = [](const EsConfig& config) {
+    worker::PolicySnapshot snap;
+    snap.generation = 2;
+    snap.params = Mlp(PolicyShape(config)).InitParams(3);
+    wire::WorkUnit unit;
+    unit.set_generation(2);
+    unit.set_kind(wire::TRAIN);
+    for (uint32_t p = 0; p < 12; ++p) unit.add_items(p);
+    worker::UnitEvaluator evaluator(config);
+    return evaluator.Evaluate(unit, snap);
+  };
+  const auto rs = evaluate(stumps), rm = evaluate(all_mixed), rh = evaluate(half),
+             rn = evaluate(none);
+  ASSERT_EQ(rh.outcomes_size(), 24);
+  int mixed = 0;
+  for (int k = 0; k < 24; ++k) {
+    EXPECT_EQ(rm.outcomes(k).SerializeAsString(), rs.outcomes(k).SerializeAsString()) << k;
+    const bool m = EsMixPair(half, 2, static_cast<uint64_t>(k / 2));
+    mixed += m && k % 2 == 0 ? 1 : 0;
+    EXPECT_EQ(rh.outcomes(k).SerializeAsString(),
+              (m ? rs : rn).outcomes(k).SerializeAsString())
+        << k;
+  }
+  EXPECT_GT(mixed, 0);
+  EXPECT_LT(mixed, 12);
+  EXPECT_NE(rs.SerializeAsString(), rn.SerializeAsString());
+}
+
+TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
+  const EsConfig c = StumpMix(0.25);
+  wire::EsConfigMsg m;
+  proto::ToWire(c, &m);
+  const auto back = proto::FromWire(m);
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->mix_share, 0.25);
+  EXPECT_EQ(back->mix_obstacles, env::kStumpBit);
+  EXPECT_EQ(back->mix_curriculum_start, 0.5);
+  EXPECT_TRUE(proto::SameEsConfig(*back, c));
+  EXPECT_FALSE(proto::SameEsConfig(StumpMix(0.5), c));
+  // Without a mix course the fields stay unset: the bytes of older runs.
+  wire::EsConfigMsg plain;
+  proto::ToWire(SmallHardcore(), &plain);
+  EXPECT_EQ(plain.mix_share(), 0.0);
+  EXPECT_EQ(plain.mix_obstacles(), 0u);
+  EXPECT_FALSE(plain.has_mix_curriculum_start());
+  EXPECT_EQ(run::EsConfigToToml(SmallHardcore()).find("mix_"), std::string::npos);
+
+  const auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mix.toml", EsConfig{});
+  ASSERT_TRUE(toml.ok()) << toml.status().message();
+  EXPECT_TRUE(proto::SameEsConfig(*toml, c));
+
+  for (const char* text :
+       {"hardcore = true\nmix_share = 1.5\nmix_obstacles = [\"stump\"]\n",
+        "hardcore = true\nmix_obstacles = [\"stump\"]\n",  // no share
+        "mix_share = 0.5\nmix_obstacles = [\"stump\"]\n",  // normal terrain
+        "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n"}) {  // no ramp
+    const auto bad = run::ParseEsConfig(text, "bad.toml", EsConfig{});
+    EXPECT_FALSE(bad.ok()) << text;
+    if (!bad.ok()) {
+      EXPECT_NE(bad.status().message().find("mix"), std::string::npos) << text;
+    }
+  }
+  wire::EsConfigMsg bad = m;
+  bad.set_mix_obstacles(8);
+  EXPECT_FALSE(proto::FromWire(bad).ok());
 }
 
 A3cConfig SmallA3c() {

@@ -33,10 +33,10 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
     }
     return out;
   }
-  runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation()));
   common::ObsStats stats(common::kPolicyObsSize);
   const auto sigma = static_cast<float>(config_.sigma);
   for (uint32_t pair : unit.items()) {
+    runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation(), pair));
     noise_.Fill(unit.generation(), pair, eps_.data(), eps_.size());
     const uint64_t seed = common::TrainEnvSeed(config_.seed, unit.generation(), pair);
     for (int sign : {+1, -1}) {
