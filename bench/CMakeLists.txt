@@ -11,8 +11,10 @@ target_include_directories(strider_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strider_worker strider_proto
                       strider_child_process nlohmann_json::nlohmann_json)
 
-# Google Benchmark microbenchmarks of the environment's parts.
+# Google Benchmark microbenchmarks of the environment's parts and of the ES update.
 if(STRIDER_TESTS)
   add_executable(bench_env bench_env.cc)
   target_link_libraries(bench_env PRIVATE strider_env benchmark::benchmark)
+  add_executable(bench_es bench_es.cc)
+  target_link_libraries(bench_es PRIVATE strider_common benchmark::benchmark)
 endif()

@@ -20,6 +20,7 @@ add_library(strider_common
   lstm_policy.cc
   mlp.cc
   noise.cc
+  philox_lanes.cc
   normalizer.cc
   obs_history.cc
   policy_network.cc

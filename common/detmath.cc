@@ -174,7 +174,14 @@ double DetExp(double x) {
       InvFactorial(10), InvFactorial(11), InvFactorial(12), InvFactorial(13)};
   double p = kC[13];
   for (int i = 12; i >= 0; --i) p = kC[i] + r * p;
-  return std::ldexp(p, static_cast<int>(k));  // exact, or one rounding to a subnormal
+  // p * 2^k: exact while the result is normal (p is in [0.7, 1.5]), where
+  // multiplying by the power of two built from its bits is the same and
+  // cheaper; ldexp for the rest (one rounding to a subnormal, or infinity).
+  const int ki = static_cast<int>(k);
+  if (ki >= -1021 && ki <= 1022) {
+    return p * std::bit_cast<double>(static_cast<uint64_t>(ki + 1023) << 52);
+  }
+  return std::ldexp(p, ki);
 }
 
 double DetCos(double x) { return Trig(x, /*want_sin=*/false); }

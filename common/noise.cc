@@ -7,6 +7,7 @@
 #include <Random123/philox.h>
 
 #include "common/detmath.h"
+#include "common/philox_lanes.h"
 
 namespace strider::common {
 namespace {
@@ -90,23 +91,35 @@ void NoiseSource::FillRange(uint64_t generation, uint64_t index, size_t begin, f
   const Philox philox;
   const Philox::key_type key = {{static_cast<uint32_t>(seed_), static_cast<uint32_t>(seed_ >> 32)}};
   const Ziggurat& z = Tables();
+  // Sample k from its block's words: the fast path inline; Sample() repeats
+  // it and handles the rest. Block b holds samples 3b, 3b+1, 3b+2: values in
+  // words 0, 1, 2 and their layers in bits 0-6, 8-14, 16-22 of word 3.
+  auto one = [&](size_t k, uint32_t value, uint32_t layers) {
+    const size_t s = k % 3;
+    const auto hz = static_cast<int32_t>(value);
+    const uint32_t iz = (layers >> (8 * s)) & 127u;
+    const auto habs = static_cast<uint32_t>(hz < 0 ? -static_cast<int64_t>(hz) : hz);
+    const double v = habs < z.k[iz] ? hz * z.w[iz]
+                                    : Sample(z, philox, key, generation, index,
+                                             static_cast<uint32_t>(k), value, iz);
+    return static_cast<float>(v);
+  };
   size_t k = begin;
   const size_t end = begin + n;
+  // Whole runs of kPhiloxLanes blocks at once, the rest block by block.
   while (k < end) {
-    // Block b holds samples 3b, 3b+1, 3b+2: values in words 0, 1, 2 and
-    // their layers in bits 0-6, 8-14, 16-22 of word 3.
     const auto b = static_cast<uint32_t>(k / 3);
-    const auto words = philox(Counter(b, index, generation, 0), key);
-    for (size_t s = k % 3; s < 3 && k < end; ++s, ++k) {
-      // The fast path inline; Sample() repeats it and handles the rest.
-      const auto hz = static_cast<int32_t>(words[s]);
-      const uint32_t iz = (words[3] >> (8 * s)) & 127u;
-      const auto habs = static_cast<uint32_t>(hz < 0 ? -static_cast<int64_t>(hz) : hz);
-      const double v = habs < z.k[iz] ? hz * z.w[iz]
-                                      : Sample(z, philox, key, generation, index,
-                                               static_cast<uint32_t>(k), words[s], iz);
-      *out++ = static_cast<float>(v);
+    if (k % 3 == 0 && end - k >= 3 * kPhiloxLanes) {
+      PhiloxLaneWords words;
+      Philox4x32Lanes(b, static_cast<uint32_t>(index), static_cast<uint32_t>(generation), 0,
+                      key[0], key[1], &words);
+      for (int l = 0; l < kPhiloxLanes; ++l) {
+        for (size_t s = 0; s < 3; ++s, ++k) *out++ = one(k, words.w[s][l], words.w[3][l]);
+      }
+      continue;
     }
+    const auto words = philox(Counter(b, index, generation, 0), key);
+    for (size_t s = k % 3; s < 3 && k < end; ++s, ++k) *out++ = one(k, words[s], words[3]);
   }
 }
 

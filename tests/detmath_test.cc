@@ -3,6 +3,7 @@
 #include "common/detmath.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -89,6 +90,28 @@ TEST(DetMath, ExpMatchesLibm) {
     worst = std::max(worst, RelErr(DetExp(z), std::exp(z)));
   }
   EXPECT_LE(worst, 1e-12);
+}
+
+// The bits of DetExp over its whole range, pinned: a change in how it
+// computes must not change one result (the noise, the policies and every
+// recorded run depend on them). Includes the exponents where the final
+// scaling goes from normal to subnormal results.
+TEST(DetMath, ExpBitsArePinned) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](double x) {
+    h = (h ^ std::bit_cast<uint64_t>(DetExp(x))) * 1099511628211ull;
+  };
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> any(-746.0, 710.0), small(-20.0, 20.0);
+  for (int i = 0; i < 200000; ++i) {
+    mix(any(rng));
+    mix(small(rng));
+  }
+  for (int k : {-1075, -1074, -1023, -1022, -1021, -1020, 1021, 1022, 1023}) {
+    const double x = k * 0.6931471805599453;
+    for (double d : {-0.4, -0.3466, -1e-9, 0.0, 1e-9, 0.3466, 0.4}) mix(x + d);
+  }
+  EXPECT_EQ(h, 15108103371314043781ull);  // recorded with the ldexp-only version
 }
 
 TEST(DetMath, ExpSpecialValues) {
