@@ -45,7 +45,7 @@ void FakeWorker(const std::string& endpoint, int index, const std::atomic<bool>&
     zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
     if (!proto::PollIn(item, 20)) continue;
     proto::RawMessage m;
-    while (proto::Receive(s, false, &m) == proto::RecvStatus::kOk) {
+    while (proto::Receive(s, false, &m, /*split_body=*/true) == proto::RecvStatus::kOk) {
       wire::Header h;
       if (!proto::DecodeHeader(m.header, limits, "", &h).ok()) continue;
       if (h.kind() == wire::WELCOME) {

@@ -43,7 +43,7 @@ class Hoarder {
   void Drain() {
     for (;;) {
       proto::RawMessage m;
-      const proto::RecvStatus st = proto::Receive(socket_, false, &m);
+      const proto::RecvStatus st = proto::Receive(socket_, false, &m, /*split_body=*/true);
       if (st == proto::RecvStatus::kNone) return;
       wire::Header h;
       if (st != proto::RecvStatus::kOk || !proto::DecodeHeader(m.header, limits_, "", &h).ok())

@@ -87,7 +87,7 @@ class SimWorker {
     proto::RawMessage m;
     for (;;) {
       m = proto::RawMessage{};
-      const proto::RecvStatus st = proto::Receive(socket_, false, &m);
+      const proto::RecvStatus st = proto::Receive(socket_, false, &m, /*split_body=*/true);
       if (st == proto::RecvStatus::kNone) return;
       ++n->messages_in;
       if (st != proto::RecvStatus::kOk) continue;

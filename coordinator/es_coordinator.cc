@@ -35,8 +35,9 @@ class Coordinator {
         stop_(stop),
         state_(o.config),
         dispatch_({options_, scheduler_, state_, workers_,
-                   [this](const std::string& identity, const wire::WorkUnit& unit) {
-                     SendTo(identity, wire::WORK_UNIT, unit);
+                   [this](const std::string& identity, const wire::WorkUnit& unit,
+                          zmq::message_t* data) {
+                     SendTo(identity, wire::WORK_UNIT, unit, data);
                    }}),
         verifier_({options_, scheduler_, state_, socket_, workers_, record_.totals}) {}
 
@@ -61,7 +62,7 @@ class Coordinator {
     socket_.Reject(kind, identity, why);
   }
   void SendTo(const std::string& identity, wire::Kind kind,
-              const google::protobuf::MessageLite& body);
+              const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
 
   CoordinatorOptions options_;
   const std::atomic<bool>& stop_;                 // set by the caller: checkpoint and stop
@@ -86,8 +87,8 @@ class Coordinator {
 };
 
 void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
-                         const google::protobuf::MessageLite& body) {
-  socket_.Send(identity, kind, body);
+                         const google::protobuf::MessageLite& body, zmq::message_t* shared_tail) {
+  socket_.Send(identity, kind, body, shared_tail);
   workers_.Sent(identity, NowMs());
 }
 

@@ -52,12 +52,22 @@ void EsDispatch::SendUnit(const std::string& identity, EsWorker& w, const UnitSp
   msg.set_unit_id(unit.id);
   msg.set_kind(unit.kind == UnitKindTag::kTrain ? wire::TRAIN : wire::EVAL);
   msg.mutable_items()->Assign(unit.items.begin(), unit.items.end());
+  zmq::message_t* data = nullptr;
   if (w.generation_sent != generation) {
-    p_.state.FillGenerationData(msg.mutable_data());
+    if (data_frame_generation_ != generation) {
+      // A WorkUnit with only its data field set encodes as that field alone:
+      // appended to another WorkUnit's bytes, it sets that one's data.
+      wire::WorkUnit only_data;
+      p_.state.FillGenerationData(only_data.mutable_data());
+      const std::string bytes = only_data.SerializeAsString();
+      data_frame_.rebuild(bytes.data(), bytes.size());
+      data_frame_generation_ = generation;
+    }
+    data = &data_frame_;
     w.generation_sent = generation;
   }
   --w.wants;
-  p_.send(identity, msg);
+  p_.send(identity, msg, data);
 }
 
 void EsDispatch::Miss(const std::string& identity, const char* why) {

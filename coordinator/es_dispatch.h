@@ -4,7 +4,10 @@
 //    worker per round, trusted workers first; probation workers get pending
 //    units only, or, while no trusted worker is connected, copies of units no
 //    trusted worker holds (unit_scheduler.h). A worker's first unit of a
-//    generation carries that generation's data.
+//    generation carries that generation's data: one encoded frame per
+//    generation that every such message shares (ZeroMQ sends it by
+//    reference), so ten thousand workers do not queue ten thousand copies of
+//    the parameters.
 //  - The workers that asked are walked when something may free or want work
 //    (Wake: any message but a heartbeat, a new generation, units taken back),
 //    and every 50 ms in any case, and none while the scheduler has nothing
@@ -21,6 +24,8 @@
 #include <set>
 #include <string>
 
+#include <zmq.hpp>
+
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
@@ -35,8 +40,11 @@ struct EsDispatchParts {
   UnitScheduler& scheduler;
   const EsState& state;  // the generation's data
   PeerTable<EsWorker>& workers;
-  // Sends a unit to the worker of `identity`.
-  std::function<void(const std::string& identity, const wire::WorkUnit& unit)> send;
+  // Sends a unit to the worker of `identity`, with `data` (null: none) as its
+  // body's shared second frame (proto::Send).
+  std::function<void(const std::string& identity, const wire::WorkUnit& unit,
+                     zmq::message_t* data)>
+      send;
 };
 
 class EsDispatch {
@@ -73,6 +81,9 @@ class EsDispatch {
   // peer table's order); Serve drops those gone or served.
   std::set<std::string> asking_;
   uint64_t logged_misses_ = 0;
+  // The generation data's encoded WorkUnit field, and the generation it is of.
+  zmq::message_t data_frame_;
+  int64_t data_frame_generation_ = -1;
 };
 
 }  // namespace strider::coordinator

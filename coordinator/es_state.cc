@@ -117,8 +117,14 @@ void EsState::StoreResult(const UnitSpec& unit, const CheckedResult& r) {
       ret_neg_[p] = r.returns[2 * k + 1];
       steps_neg_[p] = r.steps[2 * k + 1];
     }
+    if (unit.id < stats_merged_) return;  // merged already (a unit is stored once)
     if (unit_stats_.size() <= unit.id) unit_stats_.resize(unit.id + 1);
     unit_stats_[unit.id] = r.obs_stats;
+    if (!merged_) merged_ = obs_totals_;
+    for (; stats_merged_ < unit_stats_.size() && unit_stats_[stats_merged_]; ++stats_merged_) {
+      merged_->Merge(*unit_stats_[stats_merged_]);
+      unit_stats_[stats_merged_].reset();
+    }
   } else {
     if (eval_returns_.size() < static_cast<size_t>(config_.eval_episodes)) {
       eval_returns_.assign(config_.eval_episodes, 0);
@@ -167,9 +173,14 @@ GenerationStats EsState::Update() {
                         .threads = static_cast<int>(std::thread::hardware_concurrency())});
   adam_.Step(grad, params_);
 
-  for (auto& st : unit_stats_) {  // in unit order
-    if (st) obs_totals_.Merge(*st);
+  if (merged_) {
+    for (size_t k = stats_merged_; k < unit_stats_.size(); ++k) {  // in unit order
+      if (unit_stats_[k]) merged_->Merge(*unit_stats_[k]);
+    }
+    obs_totals_ = std::move(*merged_);
   }
+  merged_.reset();
+  stats_merged_ = 0;
   normalizer_.Update(obs_totals_);
   if (config_.adaptive_episode_cap) {
     episode_step_cap_ = static_cast<int>(2 * s.train_steps / (2 * static_cast<uint64_t>(pairs)));
@@ -208,6 +219,9 @@ Status EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
     return Status::CorruptData("warm-start checkpoint: " + params.status().message());
   params_ = std::move(*params);
   obs_totals_ = *stats;
+  merged_.reset();
+  stats_merged_ = 0;
+  unit_stats_.clear();
   normalizer_.Update(obs_totals_);
   return Status::Ok();
 }
@@ -233,6 +247,9 @@ Status EsState::RestoreFrom(const wire::EsCheckpoint& c) {
   generation_ = c.generation();
   params_.assign(c.params().begin(), c.params().end());
   obs_totals_ = *stats;
+  merged_.reset();
+  stats_merged_ = 0;
+  unit_stats_.clear();
   normalizer_.Update(obs_totals_);
   episode_step_cap_ = static_cast<int>(c.episode_step_cap());
   return Status::Ok();

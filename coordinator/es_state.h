@@ -94,7 +94,14 @@ class EsState {
   // The current generation's results, by pair and by unit.
   std::vector<double> ret_pos_, ret_neg_;
   std::vector<uint32_t> steps_pos_, steps_neg_;
-  std::vector<std::optional<common::ObsStats>> unit_stats_;  // train units, by unit id
+  // Train units' observation sums, by unit id, merged in unit order as soon
+  // as every unit before them is in: into a copy of obs_totals_ (merged_),
+  // which Update makes the new total. The same additions in the same order
+  // as merging them all at the end, so the same bits; only the units that
+  // came before an earlier one wait here, not a whole generation's.
+  std::vector<std::optional<common::ObsStats>> unit_stats_;
+  std::optional<common::ObsStats> merged_;  // obs_totals_ + units [0, stats_merged_)
+  size_t stats_merged_ = 0;
   std::vector<double> eval_returns_;
   std::vector<uint32_t> eval_steps_;
 };

@@ -79,9 +79,10 @@ class ServerSocket {
   const std::string& run_id() const { return run_id_; }
   const proto::WireLimits& limits() const { return limits_; }
 
-  // Sends a message with the run's header; returns the bytes sent (0: dropped).
+  // Sends a message with the run's header, and `shared_tail` as the second
+  // frame of its body if given (proto::Send); returns the bytes sent (0: dropped).
   size_t Send(const std::string& identity, wire::Kind kind,
-              const google::protobuf::MessageLite& body);
+              const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
   // Counts a rejected message by kind and logs the first few of each kind, then
   // every 1000th. Unexpected and wrong-run messages (and `fatal` ones) get a
   // REJECT reply: the peer can register again, or must stop.

@@ -20,7 +20,9 @@ namespace strider::proto {
 // 2: the run configs carry the policy kind (MLP or LSTM), the history and the
 // terrain curriculum; a version-1 peer would ignore them and run other
 // episodes than the coordinator's, so it is refused as wrong_version.
-inline constexpr uint32_t kProtocolVersion = 2;
+// 3: the ES config's mix course (a version-2 worker would run its pairs on
+// the main course), and a body may arrive in two frames (transport.h).
+inline constexpr uint32_t kProtocolVersion = 3;
 
 // Size limits, per frame (common/size_limits.h). The socket-level cap
 // (ZMQ_MAXMSGSIZE) is the sum.

@@ -33,7 +33,7 @@ bool PollIn(zmq::pollitem_t& item, int timeout_ms) {
   }
 }
 
-RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out) {
+RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out, bool split_body) {
   std::vector<zmq::message_t> frames;
   zmq::message_t msg;
   try {
@@ -61,7 +61,8 @@ RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out) {
   }
   const size_t want = router ? 3 : 2;
   if (router && !frames.empty()) out->identity = frames[0].to_string();
-  if (frames.size() != want) return RecvStatus::kBadFrames;
+  if (frames.size() != want && !(split_body && frames.size() == want + 1))
+    return RecvStatus::kBadFrames;
   const size_t h = router ? 1 : 0;
   if (router) {
     // zmq_msg_gets: NULL (EINVAL) when the connection carries no ZAP user id.
@@ -69,24 +70,33 @@ RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out) {
   }
   out->header = frames[h].to_string();
   out->body = frames[h + 1].to_string();
+  if (frames.size() == want + 1) out->body.append(frames[h + 2].data<char>(), frames[h + 2].size());
   return RecvStatus::kOk;
 }
 
 size_t Send(zmq::socket_t& socket, const std::string* identity, const wire::Header& header,
-            const google::protobuf::MessageLite& body) {
+            const google::protobuf::MessageLite& body, zmq::message_t* shared_tail) {
   const std::string h = header.SerializeAsString();
   const std::string b = body.SerializeAsString();
   size_t bytes = h.size() + b.size();
+  const auto last = zmq::send_flags::dontwait;
+  const auto more = zmq::send_flags::sndmore | zmq::send_flags::dontwait;
   try {
     if (identity != nullptr) {
-      if (!socket.send(zmq::buffer(*identity),
-                       zmq::send_flags::sndmore | zmq::send_flags::dontwait))
-        return 0;
+      if (!socket.send(zmq::buffer(*identity), more)) return 0;
       bytes += identity->size();
     }
-    if (!socket.send(zmq::buffer(h), zmq::send_flags::sndmore | zmq::send_flags::dontwait))
-      return 0;
-    socket.send(zmq::buffer(b), zmq::send_flags::dontwait);
+    if (!socket.send(zmq::buffer(h), more)) return 0;
+    if (shared_tail == nullptr) {
+      socket.send(zmq::buffer(b), last);
+    } else {
+      // Parts of a message queue together: once the first is taken, so is the rest.
+      socket.send(zmq::buffer(b), more);
+      zmq::message_t tail;
+      tail.copy(*shared_tail);  // a reference to the same bytes, not a copy of them
+      socket.send(tail, last);
+      bytes += shared_tail->size();
+    }
   } catch (const zmq::error_t&) {
     return 0;  // EHOSTUNREACH on a ROUTER for a peer that has gone: drop
   }

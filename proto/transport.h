@@ -40,12 +40,19 @@ void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits);
 bool PollIn(zmq::pollitem_t& item, int timeout_ms);
 
 // Receives one message without blocking. kBadFrames: the frames were drained
-// but their count was wrong (out->bytes still counts them).
-RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out);
+// but their count was wrong (out->bytes still counts them). With
+// `split_body` (the workers' side: only the coordinator sends so), a body
+// sent in two frames (Send's shared_tail) is received as one: the frames
+// concatenated, which for a protobuf body is the message with the tail's
+// fields merged in; without it a third frame is a wrong count.
+RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out, bool split_body = false);
 
-// Sends header + body (prefixed by `identity` on a ROUTER). Returns the bytes
-// sent, 0 if the socket could not take it now (the message is dropped).
+// Sends header + body (prefixed by `identity` on a ROUTER), then, if given,
+// `shared_tail` as the body's second frame: encoded fields of the body's
+// message that many messages share (the ES coordinator's generation data),
+// which ZeroMQ sends by reference instead of one copy per message. Returns the
+// bytes sent, 0 if the socket could not take it now (the message is dropped).
 size_t Send(zmq::socket_t& socket, const std::string* identity, const wire::Header& header,
-            const google::protobuf::MessageLite& body);
+            const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
 
 }  // namespace strider::proto

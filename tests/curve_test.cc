@@ -243,7 +243,8 @@ class Stranger {
       zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
       if (!proto::PollIn(item, 20)) continue;
       proto::RawMessage m;
-      while (proto::Receive(socket_, false, &m) != proto::RecvStatus::kNone) ++received;
+      while (proto::Receive(socket_, false, &m, /*split_body=*/true) != proto::RecvStatus::kNone)
+        ++received;
     }
     return received;
   }

@@ -44,9 +44,22 @@ class EsDispatchTest : public ::testing::Test {
   PeerTable<EsWorker> workers_;
   std::vector<Dispatched> sent_;
   EsDispatch dispatch_{{options_, scheduler_, state_, workers_,
-                        [this](const std::string& identity, const wire::WorkUnit& u) {
-                          sent_.push_back({identity, u.unit_id(), u.has_data()});
+                        [this](const std::string& identity, const wire::WorkUnit& u,
+                               zmq::message_t* data) {
+                          EXPECT_FALSE(u.has_data());  // it travels in the shared frame
+                          sent_.push_back({identity, u.unit_id(), data != nullptr});
+                          if (data == nullptr) return;
+                          frames_.push_back(data);
+                          // The unit's bytes and the frame: the unit with its data.
+                          wire::WorkUnit whole;
+                          EXPECT_TRUE(whole.ParseFromString(u.SerializeAsString() +
+                                                            data->to_string()));
+                          EXPECT_EQ(whole.unit_id(), u.unit_id());
+                          wire::GenerationData want;
+                          state_.FillGenerationData(&want);
+                          EXPECT_EQ(whole.data().SerializeAsString(), want.SerializeAsString());
                         }}};
+  std::vector<const zmq::message_t*> frames_;
 };
 
 TEST_F(EsDispatchTest, WaitingWorkersGetUnitsUpToTheirRoomTrustedFirst) {
@@ -61,6 +74,8 @@ TEST_F(EsDispatchTest, WaitingWorkersGetUnitsUpToTheirRoomTrustedFirst) {
   EXPECT_FALSE(sent_[1].has_data);
   EXPECT_FALSE(sent_[2].has_data);
   EXPECT_TRUE(sent_[3].has_data);
+  ASSERT_EQ(frames_.size(), 2u);
+  EXPECT_EQ(frames_[0], frames_[1]);  // one frame for the generation, shared
   EXPECT_EQ(workers_.Find("trusted")->wants, 0);
   EXPECT_EQ(workers_.Find("probation")->wants, 2);  // no room for more
   EXPECT_EQ(scheduler_.num_pending(), 1u);

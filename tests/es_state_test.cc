@@ -66,6 +66,53 @@ TEST(EsState, ValidationRefusesWrongCountsNaNAndImpossibleStatistics) {
   EXPECT_FALSE(s.CheckResult(u, r).ok());
 }
 
+// Units' observation sums with values whose sum depends on the order of
+// addition, so that a merge out of unit order would show in the bits.
+wire::UnitResult SkewedResult(const UnitSpec& u) {
+  wire::UnitResult r = GoodResult(u);
+  for (int k = 0; k < 24; ++k) {
+    const double x = 1.0 / (3.0 + static_cast<double>(u.id * 7 % 11)) + 0.01 * k;
+    r.mutable_obs_stats()->set_sum(k, 20 * x);
+    r.mutable_obs_stats()->set_sumsq(k, 20 * x * x);
+  }
+  return r;
+}
+
+TEST(EsState, ResultsInAnyOrderGiveTheSameBits) {
+  common::EsConfig c = Small();
+  c.population = 40;  // 10 train units
+  c.eval_every = 0;
+  std::string want;
+  for (const std::vector<size_t>& order :
+       {std::vector<size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+        std::vector<size_t>{9, 8, 7, 6, 5, 4, 3, 2, 1, 0},
+        std::vector<size_t>{3, 0, 1, 7, 2, 9, 4, 8, 6, 5}}) {
+    EsState s(c);
+    for (int g = 0; g < 2; ++g) {
+      const auto units = s.MakeUnits();
+      const double before = s.obs_totals().count;
+      for (size_t k = 0; k < order.size(); ++k) {
+        const UnitSpec& u = units[order[k]];
+        auto checked = s.CheckResult(u, SkewedResult(u));
+        ASSERT_TRUE(checked.ok()) << checked.status().message();
+        s.StoreResult(u, *checked);
+        // Mid-generation the total a checkpoint would save is the last
+        // generation's: nothing of this one merged into it yet.
+        EXPECT_EQ(s.obs_totals().count, before);
+      }
+      s.Update();
+    }
+    EXPECT_GT(s.obs_totals().count, 0);
+    wire::EsCheckpoint ckpt;
+    s.SaveTo(&ckpt);
+    if (want.empty()) {
+      want = ckpt.SerializeAsString();
+    } else {
+      EXPECT_EQ(ckpt.SerializeAsString(), want);
+    }
+  }
+}
+
 TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
   EsState a(Small());
   for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, *a.CheckResult(u, GoodResult(u)));

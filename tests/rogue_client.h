@@ -32,7 +32,7 @@ class Rogue : public RawDealer {
       zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
       if (!proto::PollIn(item, 20)) continue;
       proto::RawMessage m;
-      while (proto::Receive(socket_, false, &m) == proto::RecvStatus::kOk) {
+      while (proto::Receive(socket_, false, &m, /*split_body=*/true) == proto::RecvStatus::kOk) {
         wire::Header h;
         h.ParseFromString(m.header);
         if (h.kind() == wire::WELCOME) run_id_ = h.run_id();

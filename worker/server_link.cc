@@ -64,7 +64,7 @@ bool ServerLink::Drain(int timeout_ms, const std::function<bool(proto::RawMessag
   proto::PollIn(item, timeout_ms);
   for (;;) {
     proto::RawMessage m;
-    const auto st = proto::Receive(*socket_, false, &m);
+    const auto st = proto::Receive(*socket_, false, &m, /*split_body=*/true);
     if (st == proto::RecvStatus::kNone) return true;
     if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m.bytes));
     if (st == proto::RecvStatus::kBadFrames) {
