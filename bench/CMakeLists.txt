@@ -15,6 +15,8 @@ target_link_libraries(strider_bench PUBLIC strider_env strider_coordinator strid
 if(STRIDER_TESTS)
   add_executable(bench_env bench_env.cc)
   target_link_libraries(bench_env PRIVATE strider_env benchmark::benchmark)
+  add_executable(bench_zmq_connection_memory zmq_connection_memory.cc)
+  target_link_libraries(bench_zmq_connection_memory PRIVATE cppzmq)
   add_executable(bench_es bench_es.cc)
   target_link_libraries(bench_es PRIVATE strider_common benchmark::benchmark)
 endif()
