@@ -62,8 +62,9 @@ int main(int argc, char** argv) {
   rl.rlim_cur = rl.rlim_max;
   setrlimit(RLIMIT_NOFILE, &rl);
   if (static_cast<rlim_t>(2 * n + 64) > rl.rlim_cur) {
-    std::fprintf(stderr, "%d connections need about %d descriptors, the limit is %llu: ask for fewer\n",
-                 n, 2 * n + 64, static_cast<unsigned long long>(rl.rlim_cur));
+    std::fprintf(stderr,
+                 "%d connections need about %d descriptors, the limit is %llu: ask for fewer\n", n,
+                 2 * n + 64, static_cast<unsigned long long>(rl.rlim_cur));
     return 2;
   }
   zmq::context_t ctx(1);

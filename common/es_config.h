@@ -151,9 +151,9 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (!(c.mix_share >= 0 && c.mix_share <= 1))
     return bad("mix_share must be in [0, 1] (0 = no second course)");
   if (c.mix_share > 0) {
-    if (Status s = ValidateCurriculumKeys(c.hardcore, c.mix_curriculum_start,
-                                          c.curriculum_generations > 0, "curriculum_generations",
-                                          c.mix_obstacles);
+    if (Status s =
+            ValidateCurriculumKeys(c.hardcore, c.mix_curriculum_start, c.curriculum_generations > 0,
+                                   "curriculum_generations", c.mix_obstacles);
         !s.ok())
       return bad("the mix course: " + s.message().substr(std::string("config: ").size()));
   } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles) {

@@ -111,8 +111,8 @@ void NoiseSource::FillRange(uint64_t generation, uint64_t index, size_t begin, f
     const auto b = static_cast<uint32_t>(k / 3);
     if (k % 3 == 0 && end - k >= 3 * kPhiloxLanes) {
       PhiloxLaneWords words;
-      Philox4x32Lanes(b, static_cast<uint32_t>(index), static_cast<uint32_t>(generation), 0,
-                      key[0], key[1], &words);
+      Philox4x32Lanes(b, static_cast<uint32_t>(index), static_cast<uint32_t>(generation), 0, key[0],
+                      key[1], &words);
       for (int l = 0; l < kPhiloxLanes; ++l) {
         for (size_t s = 0; s < 3; ++s, ++k) *out++ = one(k, words.w[s][l], words.w[3][l]);
       }

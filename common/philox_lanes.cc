@@ -31,8 +31,8 @@ namespace {
 
 // The 32x32 -> 64 products of each 32-bit lane of x with m: (hi, lo) words.
 __attribute__((target("avx2"))) inline void MulHiLo(__m256i x, __m256i m, __m256i* hi,
-                                                     __m256i* lo) {
-  const __m256i even = _mm256_mul_epu32(x, m);                         // lanes 0, 2, 4, 6
+                                                    __m256i* lo) {
+  const __m256i even = _mm256_mul_epu32(x, m);                        // lanes 0, 2, 4, 6
   const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(x, 32), m);  // lanes 1, 3, 5, 7
   *lo = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xaa);
   *hi = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xaa);
@@ -41,8 +41,8 @@ __attribute__((target("avx2"))) inline void MulHiLo(__m256i x, __m256i m, __m256
 }  // namespace
 
 __attribute__((target("avx2"))) void LanesAvx2(uint32_t first, uint32_t c1, uint32_t c2,
-                                                uint32_t c3, uint32_t k0, uint32_t k1,
-                                                PhiloxLaneWords* out) {
+                                               uint32_t c3, uint32_t k0, uint32_t k1,
+                                               PhiloxLaneWords* out) {
   __m256i x0 = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(first)),
                                 _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
   __m256i x1 = _mm256_set1_epi32(static_cast<int>(c1));

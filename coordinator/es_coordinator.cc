@@ -34,11 +34,11 @@ class Coordinator {
       : options_(o),
         stop_(stop),
         state_(o.config),
-        dispatch_({options_, scheduler_, state_, workers_,
-                   [this](const std::string& identity, const wire::WorkUnit& unit,
-                          zmq::message_t* data) {
-                     SendTo(identity, wire::WORK_UNIT, unit, data);
-                   }}),
+        dispatch_(
+            {options_, scheduler_, state_, workers_,
+             [this](const std::string& identity, const wire::WorkUnit& unit, zmq::message_t* data) {
+               SendTo(identity, wire::WORK_UNIT, unit, data);
+             }}),
         verifier_({options_, scheduler_, state_, socket_, workers_, record_.totals}) {}
 
   RunOutcome Run();

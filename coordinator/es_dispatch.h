@@ -42,8 +42,7 @@ struct EsDispatchParts {
   PeerTable<EsWorker>& workers;
   // Sends a unit to the worker of `identity`, with `data` (null: none) as its
   // body's shared second frame (proto::Send).
-  std::function<void(const std::string& identity, const wire::WorkUnit& unit,
-                     zmq::message_t* data)>
+  std::function<void(const std::string& identity, const wire::WorkUnit& unit, zmq::message_t* data)>
       send;
 };
 

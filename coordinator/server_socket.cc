@@ -71,10 +71,9 @@ void ServerSocket::Announce(const std::string& run_dir,
 }
 
 size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
-                          const google::protobuf::MessageLite& body,
-                          zmq::message_t* shared_tail) {
-  const size_t n = proto::Send(socket_, &identity, proto::MakeHeader(kind, run_id_, ++seq_), body,
-                               shared_tail);
+                          const google::protobuf::MessageLite& body, zmq::message_t* shared_tail) {
+  const size_t n =
+      proto::Send(socket_, &identity, proto::MakeHeader(kind, run_id_, ++seq_), body, shared_tail);
   bytes_out_ += n;
   if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
   return n;

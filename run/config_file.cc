@@ -84,7 +84,8 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   if (c.stall_steps != 0) o << "stall_steps = " << c.stall_steps << "\n";
   if (c.stall_penalty != 0) o << "stall_penalty = " << c.stall_penalty << "\n";
   if (c.mix_share != 0) {
-    o << "mix_share = " << c.mix_share << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)
+    o << "mix_share = " << c.mix_share
+      << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)
       << "\nmix_curriculum_start = " << c.mix_curriculum_start << "\n";
   }
   return o.str();

@@ -215,8 +215,7 @@ TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
     EXPECT_EQ(rm.outcomes(k).SerializeAsString(), rs.outcomes(k).SerializeAsString()) << k;
     const bool m = EsMixPair(half, 2, static_cast<uint64_t>(k / 2));
     mixed += m && k % 2 == 0 ? 1 : 0;
-    EXPECT_EQ(rh.outcomes(k).SerializeAsString(),
-              (m ? rs : rn).outcomes(k).SerializeAsString())
+    EXPECT_EQ(rh.outcomes(k).SerializeAsString(), (m ? rs : rn).outcomes(k).SerializeAsString())
         << k;
   }
   EXPECT_GT(mixed, 0);
@@ -249,8 +248,8 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
 
   for (const char* text :
        {"hardcore = true\nmix_share = 1.5\nmix_obstacles = [\"stump\"]\n",
-        "hardcore = true\nmix_obstacles = [\"stump\"]\n",  // no share
-        "mix_share = 0.5\nmix_obstacles = [\"stump\"]\n",  // normal terrain
+        "hardcore = true\nmix_obstacles = [\"stump\"]\n",                     // no share
+        "mix_share = 0.5\nmix_obstacles = [\"stump\"]\n",                     // normal terrain
         "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n"}) {  // no ramp
     const auto bad = run::ParseEsConfig(text, "bad.toml", EsConfig{});
     EXPECT_FALSE(bad.ok()) << text;

@@ -98,9 +98,7 @@ TEST(DetMath, ExpMatchesLibm) {
 // scaling goes from normal to subnormal results.
 TEST(DetMath, ExpBitsArePinned) {
   uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](double x) {
-    h = (h ^ std::bit_cast<uint64_t>(DetExp(x))) * 1099511628211ull;
-  };
+  auto mix = [&h](double x) { h = (h ^ std::bit_cast<uint64_t>(DetExp(x))) * 1099511628211ull; };
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> any(-746.0, 710.0), small(-20.0, 20.0);
   for (int i = 0; i < 200000; ++i) {

@@ -213,5 +213,29 @@ TEST(EsClusterCurriculum, SameParametersWithOneAndTwoWorkers) {
   EXPECT_EQ(difficulty, (std::vector<double>{0.0, 1.0 / 3, 2.0 / 3}));
 }
 
+// Half the pairs on a stump-only course ramped from 0 (common/curriculum.h's
+// EsMixPair picks them from their seeds): the same bits with one and two
+// workers, other bits than without it, and its difficulty in the metrics.
+TEST(EsClusterCurriculum, MixCourseSameParametersWithOneAndTwoWorkers) {
+  const std::string mix =
+      "curriculum_generations = 3\nmix_share = 0.5\nmix_obstacles = [\"stump\"]\n"
+      "mix_curriculum_start = 0.0\n";
+  const std::string one = TrainHardcore("mix1", 1, mix);
+  const std::string two = TrainHardcore("mix2", 2, mix);
+  const std::string none = TrainHardcore("no_mix", 1, "curriculum_generations = 3\n");
+  ASSERT_EQ(EsParams(one).rfind("missing", 0), std::string::npos) << EsParams(one);
+  EXPECT_EQ(EsParams(two), EsParams(one));
+  EXPECT_NE(EsParams(none), EsParams(one));
+  std::vector<double> main_course, mix_course;
+  std::istringstream rows(testing::ReadFile(two + "/metrics.jsonl"));
+  for (std::string row; std::getline(rows, row);) {
+    const auto j = nlohmann::json::parse(row);
+    main_course.push_back(j["train_difficulty"].get<double>());
+    mix_course.push_back(j["mix_difficulty"].get<double>());
+  }
+  EXPECT_EQ(main_course, (std::vector<double>{1.0, 1.0, 1.0}));
+  EXPECT_EQ(mix_course, (std::vector<double>{0.0, 1.0 / 3, 2.0 / 3}));
+}
+
 }  // namespace
 }  // namespace strider

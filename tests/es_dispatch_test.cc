@@ -43,22 +43,21 @@ class EsDispatchTest : public ::testing::Test {
   UnitScheduler scheduler_;
   PeerTable<EsWorker> workers_;
   std::vector<Dispatched> sent_;
-  EsDispatch dispatch_{{options_, scheduler_, state_, workers_,
-                        [this](const std::string& identity, const wire::WorkUnit& u,
-                               zmq::message_t* data) {
-                          EXPECT_FALSE(u.has_data());  // it travels in the shared frame
-                          sent_.push_back({identity, u.unit_id(), data != nullptr});
-                          if (data == nullptr) return;
-                          frames_.push_back(data);
-                          // The unit's bytes and the frame: the unit with its data.
-                          wire::WorkUnit whole;
-                          EXPECT_TRUE(whole.ParseFromString(u.SerializeAsString() +
-                                                            data->to_string()));
-                          EXPECT_EQ(whole.unit_id(), u.unit_id());
-                          wire::GenerationData want;
-                          state_.FillGenerationData(&want);
-                          EXPECT_EQ(whole.data().SerializeAsString(), want.SerializeAsString());
-                        }}};
+  EsDispatch dispatch_{
+      {options_, scheduler_, state_, workers_,
+       [this](const std::string& identity, const wire::WorkUnit& u, zmq::message_t* data) {
+         EXPECT_FALSE(u.has_data());  // it travels in the shared frame
+         sent_.push_back({identity, u.unit_id(), data != nullptr});
+         if (data == nullptr) return;
+         frames_.push_back(data);
+         // The unit's bytes and the frame: the unit with its data.
+         wire::WorkUnit whole;
+         EXPECT_TRUE(whole.ParseFromString(u.SerializeAsString() + data->to_string()));
+         EXPECT_EQ(whole.unit_id(), u.unit_id());
+         wire::GenerationData want;
+         state_.FillGenerationData(&want);
+         EXPECT_EQ(whole.data().SerializeAsString(), want.SerializeAsString());
+       }}};
   std::vector<const zmq::message_t*> frames_;
 };
 

@@ -83,10 +83,9 @@ TEST(EsState, ResultsInAnyOrderGiveTheSameBits) {
   c.population = 40;  // 10 train units
   c.eval_every = 0;
   std::string want;
-  for (const std::vector<size_t>& order :
-       {std::vector<size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
-        std::vector<size_t>{9, 8, 7, 6, 5, 4, 3, 2, 1, 0},
-        std::vector<size_t>{3, 0, 1, 7, 2, 9, 4, 8, 6, 5}}) {
+  for (const std::vector<size_t>& order : {std::vector<size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+                                           std::vector<size_t>{9, 8, 7, 6, 5, 4, 3, 2, 1, 0},
+                                           std::vector<size_t>{3, 0, 1, 7, 2, 9, 4, 8, 6, 5}}) {
     EsState s(c);
     for (int g = 0; g < 2; ++g) {
       const auto units = s.MakeUnits();

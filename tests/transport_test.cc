@@ -53,7 +53,8 @@ class Sockets : public ::testing::Test {
 
 TEST_F(Sockets, ABodyWithASharedTailArrivesWholeAtEveryPeer) {
   wire::WorkUnit only_data;
-  for (int k = 0; k < 3000; ++k) only_data.mutable_data()->add_params(0.25f * static_cast<float>(k));
+  for (int k = 0; k < 3000; ++k)
+    only_data.mutable_data()->add_params(0.25f * static_cast<float>(k));
   only_data.mutable_data()->set_generation(7);
   const std::string tail_bytes = only_data.SerializeAsString();
   zmq::message_t tail(tail_bytes.data(), tail_bytes.size());
