@@ -40,15 +40,20 @@ inline bool EsMixPair(const EsConfig& c, uint64_t generation, uint64_t pair) {
   return static_cast<double>(h >> 11) * 0x1.0p-53 < c.mix_share;
 }
 
-// ES: the terrain of pair `pair` of generation `generation`: the mix course
-// or the main one.
-inline env::TerrainOptions EsTrainingTerrain(const EsConfig& c, uint64_t generation,
-                                             uint64_t pair) {
-  if (!EsMixPair(c, generation, pair)) return EsTrainingTerrain(c, generation);
+// ES: the mix course's terrain in generation `generation`.
+inline env::TerrainOptions EsMixTerrain(const EsConfig& c, uint64_t generation) {
   return env::TerrainOptions{
       .difficulty = CurriculumDifficulty(
           c.mix_curriculum_start, static_cast<uint64_t>(c.curriculum_generations), generation),
       .obstacles = c.mix_obstacles};
+}
+
+// ES: the terrain of pair `pair` of generation `generation`: the mix course
+// or the main one.
+inline env::TerrainOptions EsTrainingTerrain(const EsConfig& c, uint64_t generation,
+                                             uint64_t pair) {
+  return EsMixPair(c, generation, pair) ? EsMixTerrain(c, generation)
+                                        : EsTrainingTerrain(c, generation);
 }
 
 // A3C: the terrain of an episode a learner starts after `learner_steps` env

@@ -114,19 +114,21 @@ inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) 
 
 // The terrain-curriculum keys both algorithms' configs share; `ramp_key`
 // names the ramp's length (generations for ES, steps for A3C), `has_ramp`
-// whether it is set.
+// whether it is set; `prefix` is put before the start's and the obstacles'
+// key names ("mix_": ES's mix course).
 inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
-                                     const char* ramp_key, uint32_t obstacles) {
+                                     const char* ramp_key, uint32_t obstacles,
+                                     const std::string& prefix = "") {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
-  if (!(start >= 0 && start <= 1))
-    return bad("curriculum_start must be in [0, 1] (1 = no curriculum)");
+  const std::string start_key = prefix + "curriculum_start", obstacles_key = prefix + "obstacles";
+  if (!(start >= 0 && start <= 1)) return bad(start_key + " must be in [0, 1] (1 = no curriculum)");
   if (start < 1 && !has_ramp)
-    return bad(std::string("curriculum_start < 1 needs ") + ramp_key + " > 0, the ramp's length");
+    return bad(start_key + " < 1 needs " + ramp_key + " > 0, the ramp's length");
   if (obstacles == 0 || (obstacles & ~env::kAllObstacles) != 0)
-    return bad("obstacles must list one or more of \"stump\", \"stairs\", \"pit\"");
+    return bad(obstacles_key + " must list one or more of \"stump\", \"stairs\", \"pit\"");
   if (!hardcore && (start < 1 || obstacles != env::kAllObstacles))
-    return bad(
-        "curriculum_start and obstacles apply to hardcore terrain only; set hardcore = true");
+    return bad(start_key + " and " + obstacles_key +
+               " apply to hardcore terrain only; set hardcore = true");
   return Status::Ok();
 }
 
@@ -153,9 +155,9 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   if (c.mix_share > 0) {
     if (Status s =
             ValidateCurriculumKeys(c.hardcore, c.mix_curriculum_start, c.curriculum_generations > 0,
-                                   "curriculum_generations", c.mix_obstacles);
+                                   "curriculum_generations", c.mix_obstacles, "mix_");
         !s.ok())
-      return bad("the mix course: " + s.message().substr(std::string("config: ").size()));
+      return s;
   } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles) {
     return bad("mix_obstacles and mix_curriculum_start need mix_share > 0");
   }

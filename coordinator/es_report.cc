@@ -24,10 +24,7 @@ RunReport EsGenerationReport(const common::EsConfig& config, const EsGenerationF
     // The terrain the workers ran this generation's training episodes on.
     r.Add("train_difficulty", common::EsTrainingTerrain(config, s.generation).difficulty);
     if (config.mix_share > 0) {  // the mix course's, for its share of the pairs
-      r.Add("mix_difficulty",
-            common::CurriculumDifficulty(config.mix_curriculum_start,
-                                         static_cast<uint64_t>(config.curriculum_generations),
-                                         s.generation));
+      r.Add("mix_difficulty", common::EsMixTerrain(config, s.generation).difficulty);
     }
   }
   r.Add("workers", f.workers, "run/workers")

@@ -108,6 +108,12 @@ StatusOr<CheckedResult> EsState::CheckResult(const UnitSpec& unit,
   return checked;
 }
 
+void EsState::ClearUnitStats() {
+  unit_stats_.clear();
+  merged_.reset();
+  stats_merged_ = 0;
+}
+
 void EsState::StoreResult(const UnitSpec& unit, const CheckedResult& r) {
   if (unit.kind == UnitKindTag::kTrain) {
     for (size_t k = 0; k < unit.items.size(); ++k) {
@@ -179,14 +185,12 @@ GenerationStats EsState::Update() {
     }
     obs_totals_ = std::move(*merged_);
   }
-  merged_.reset();
-  stats_merged_ = 0;
+  ClearUnitStats();
   normalizer_.Update(obs_totals_);
   if (config_.adaptive_episode_cap) {
     episode_step_cap_ = static_cast<int>(2 * s.train_steps / (2 * static_cast<uint64_t>(pairs)));
   }
 
-  unit_stats_.clear();
   eval_returns_.clear();
   eval_steps_.clear();
   ++generation_;
@@ -219,9 +223,7 @@ Status EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
     return Status::CorruptData("warm-start checkpoint: " + params.status().message());
   params_ = std::move(*params);
   obs_totals_ = *stats;
-  merged_.reset();
-  stats_merged_ = 0;
-  unit_stats_.clear();
+  ClearUnitStats();
   normalizer_.Update(obs_totals_);
   return Status::Ok();
 }
@@ -247,9 +249,7 @@ Status EsState::RestoreFrom(const wire::EsCheckpoint& c) {
   generation_ = c.generation();
   params_.assign(c.params().begin(), c.params().end());
   obs_totals_ = *stats;
-  merged_.reset();
-  stats_merged_ = 0;
-  unit_stats_.clear();
+  ClearUnitStats();
   normalizer_.Update(obs_totals_);
   episode_step_cap_ = static_cast<int>(c.episode_step_cap());
   return Status::Ok();

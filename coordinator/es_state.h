@@ -81,6 +81,9 @@ class EsState {
   Status WarmStartFrom(const wire::EsCheckpoint& ckpt);
 
  private:
+  // No unit's observation statistics in yet: a generation's start.
+  void ClearUnitStats();
+
   common::EsConfig config_;
   common::NoiseSource noise_;
   int num_params_;
