@@ -13,6 +13,7 @@ void EsDispatch::Serve(int64_t now_ms) {
   served_ms_ = now_ms;
   if (!p_.scheduler.HasWork()) return;  // nothing for anyone: the tail of a generation
   const bool any_trusted = p_.workers.AnyTrusted();
+  bool any_room = false;  // among the workers that asked
   for (const bool trusted : {true, false}) {
     const Standing standing = trusted       ? Standing::kTrusted
                               : any_trusted ? Standing::kProbation
@@ -24,6 +25,7 @@ void EsDispatch::Serve(int64_t now_ms) {
         it = asking_.erase(it);
         continue;
       }
+      any_room = any_room || w->standing.room() > 0;
       if (w->standing.room() > 0 && w->standing.trusted() == trusted) {
         waiting.emplace_back(&*it, w);
       }
@@ -41,6 +43,28 @@ void EsDispatch::Serve(int64_t now_ms) {
         waiting[kept++] = {identity, w};
       }
       waiting.resize(kept);
+    }
+  }
+  // Work waits and workers ask for it, but not one connected worker has room:
+  // nothing can ever finish the generation. Rather than stall the run for
+  // good, each (unbanned) worker gets room for one unit again. A hoarder
+  // loses it again with its next miss; while any worker has room this never
+  // happens, so a hoarder beside honest workers stays cut off.
+  if (!any_room && !asking_.empty() && p_.workers.WithRoom() == 0) {
+    int given = 0;
+    for (auto& [identity, w] : p_.workers) {
+      if (w.standing.banned()) continue;
+      w.standing.Alive();
+      ++given;
+    }
+    if (given > 0) {
+      ++second_chances_;
+      Wake();
+      spdlog::warn(
+          "no connected worker has room for work (each missed: a lease ran out, or it held units "
+          "through a generation) and work waits: {} worker(s) get room for one unit again ({} "
+          "time(s) so far); if this repeats, the workers lose their units (check their logs)",
+          given, second_chances_);
     }
   }
 }

@@ -14,7 +14,9 @@
 //    to give (a generation's tail): with ten thousand peers connected, the
 //    loop does not walk them all on every message.
 //  - A worker that held work and did not answer (Miss) is given less, then
-//    nothing (peer_standing.h).
+//    nothing (peer_standing.h); but when no connected worker has room while
+//    work waits, which would stall the run for good, each gets room for one
+//    unit again (a second chance, logged and counted).
 // Time is passed in; units go out through `send`. Uses the coordinator's
 // scheduler, state and peer table by reference. Not thread-safe.
 #pragma once
@@ -69,6 +71,9 @@ class EsDispatch {
   // At the end of a generation: a miss for each worker that took units and
   // returned nothing while the others did it (UnitScheduler::Slackers).
   void JudgeSlackers();
+  // How often every connected worker had lost its room while work waited,
+  // and each got room for one unit again.
+  uint64_t second_chances() const { return second_chances_; }
 
  private:
   void SendUnit(const std::string& identity, EsWorker& w, const UnitSpec& unit);
@@ -80,6 +85,7 @@ class EsDispatch {
   // peer table's order); Serve drops those gone or served.
   std::set<std::string> asking_;
   uint64_t logged_misses_ = 0;
+  uint64_t second_chances_ = 0;
   // The generation data's encoded WorkUnit field, and the generation it is of.
   zmq::message_t data_frame_;
   int64_t data_frame_generation_ = -1;

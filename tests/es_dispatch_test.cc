@@ -119,7 +119,8 @@ TEST_F(EsDispatchTest, OnlyWorkersThatAskedAreServedAndNoneOnceNothingIsLeft) {
 }
 
 TEST_F(EsDispatchTest, MissesTakeRoomAwayUntilTheWorkerGetsNothing) {
-  EsWorker& w = Join("hoarder", 5);  // room 1
+  EsWorker& w = Join("hoarder", 5);   // room 1
+  Join("honest", 0, /*accepted=*/1);  // busy (asks nothing now), with room
   dispatch_.Miss("hoarder", "let a lease run out");
   EXPECT_EQ(w.standing.room(), 0);
   dispatch_.Miss("gone", "let a lease run out");  // never connected: no record to count it on
@@ -127,6 +128,35 @@ TEST_F(EsDispatchTest, MissesTakeRoomAwayUntilTheWorkerGetsNothing) {
   dispatch_.Wake();
   dispatch_.Serve(1000);
   EXPECT_TRUE(sent_.empty());
+  EXPECT_EQ(w.standing.room(), 0);  // someone else has room: no second chance
+  EXPECT_EQ(dispatch_.second_chances(), 0u);
+}
+
+// Every connected worker missed (their units were lost, say) while work
+// waits: nothing could ever finish the generation, so each gets room for one
+// unit again, once per such stall; banned workers get nothing.
+TEST_F(EsDispatchTest, WhenNoConnectedWorkerHasRoomEachGetsRoomForOneAgain) {
+  EsWorker& a = Join("a", 2);
+  EsWorker& b = Join("b", 2);
+  EsWorker& liar = Join("liar", 2);
+  workers_.Ban("liar");
+  dispatch_.Miss("a", "took units and returned nothing");
+  dispatch_.Miss("b", "took units and returned nothing");
+  ASSERT_EQ(a.standing.room(), 0);
+  ASSERT_EQ(b.standing.room(), 0);
+  dispatch_.Serve(1000);
+  EXPECT_EQ(dispatch_.second_chances(), 1u);
+  EXPECT_EQ(a.standing.room(), 1);
+  EXPECT_EQ(b.standing.room(), 1);
+  EXPECT_EQ(liar.standing.room(), 0);
+  dispatch_.Serve(1001);  // woken by the second chance: each gets its one unit
+  ASSERT_EQ(sent_.size(), 2u);
+  EXPECT_EQ(sent_[0].identity, "a");
+  EXPECT_EQ(sent_[1].identity, "b");
+  dispatch_.Wake();
+  dispatch_.Serve(1002);  // both have room (held in full): no second chance more
+  EXPECT_EQ(dispatch_.second_chances(), 1u);
+  EXPECT_EQ(sent_.size(), 2u);
 }
 
 TEST_F(EsDispatchTest, UnitsPastTheirLeaseAreTakenBackAndTheHolderMisses) {

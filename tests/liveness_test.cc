@@ -20,10 +20,13 @@ using namespace testing;  // tests/process.h and the other tests/ helpers
 
 // From the committed walking policy, so that episodes run long (~0.5 s a
 // generation on 2 cores) and a kill lands mid-run; run.toml checkpoints every
-// generation, so a resume starts where the kill struck.
+// generation, so a resume starts where the kill struck. Long enough that the
+// survivor alone cannot finish the run before the victim's silence (3 s) is
+// noticed: on a quiet machine 8 generations could, and then nothing is
+// presumed dead at all.
 const std::vector<std::string> kRun = {
     "--seed",        "3",
-    "--generations", "8",
+    "--generations", "16",
     "--init-from",   STRIDER_SOURCE_DIR "/policies/es_bipedal_walker.pb",
     "--population",  "16",
     "--eval-every",  "0"};
@@ -94,10 +97,14 @@ TEST_F(Liveness, KilledWorkerIsPresumedDeadWithinSecondsAndItsUnitsRedone) {
   auto survivor = Worker(endpoint, "survivor");
   ASSERT_GE(WaitFor(log(), "worker survivor joined", 1, 20s), 0);
   ASSERT_GE(WaitFor(log(), "worker victim joined", 1, 20s), 0);
-  ASSERT_GE(WaitFor(run() + "/metrics.jsonl", "\n", 2, 60s), 0);
+  ASSERT_GE(WaitFor(run() + "/metrics.jsonl", "\n", 1, 60s), 0);
   victim->Signal(SIGKILL);
+  const size_t rows_at_kill = Lines(run() + "/metrics.jsonl");
   const double detected = WaitFor(log(), "presumed dead", 1, 20s);
   ASSERT_EQ(c->Wait(120s), 0) << ReadFile(log());
+  EXPECT_GE(detected, 0) << "the run ended (" << Lines(run() + "/metrics.jsonl") << " generations, "
+                         << rows_at_kill << " at the kill) without the victim presumed dead:\n"
+                         << ReadFile(log());
   std::printf("worker SIGKILL -> presumed dead: %.2f s\n", detected);
   RecordProperty("worker_death_detected_ms", static_cast<int>(detected * 1000));
   EXPECT_GT(detected, 2.0);  // three silent heartbeat intervals of 1 s...
@@ -117,7 +124,7 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   const size_t rows_at_kill = Lines(run() + "/metrics.jsonl");
   uint64_t resumed_from = 0;
   EsParams(run(), &resumed_from);
-  EXPECT_LT(resumed_from, 8u);
+  EXPECT_LT(resumed_from, 16u);
   // Down long enough for the workers to notice (3 heartbeats) and back off.
   std::this_thread::sleep_for(5s);
   const auto restart = Clock::now();
@@ -147,8 +154,8 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   EXPECT_EQ(b->Wait(20s), 0);
   uint64_t g = 0;
   EXPECT_EQ(EsParams(run(), &g), *reference_);
-  EXPECT_EQ(g, 8u);
-  EXPECT_EQ(Lines(run() + "/metrics.jsonl"), 8u);  // no generation listed twice
+  EXPECT_EQ(g, 16u);
+  EXPECT_EQ(Lines(run() + "/metrics.jsonl"), 16u);  // no generation listed twice
 }
 
 }  // namespace

@@ -188,7 +188,10 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
       link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
       break;
     case wire::WORK_UNIT:
-      if (!registered_ || h.run_id() != link_.run_id()) break;
+      // Also while registering again (a refusal makes the worker say HELLO
+      // once more): a unit of this run sent before the coordinator heard that
+      // HELLO is still this worker's, and the coordinator waits for its result.
+      if (!pool_ || link_.run_id().empty() || h.run_id() != link_.run_id()) break;
       link_.DecodeThen<wire::WorkUnit>(m, [&](wire::WorkUnit& u) { HandleUnit(u); });
       break;
     case wire::HEARTBEAT:

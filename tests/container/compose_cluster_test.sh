@@ -177,15 +177,41 @@ compose up -d --no-deps coordinator >>"$tmp/up.log" 2>&1 || {
 coordinator=$(compose ps -q coordinator)
 [ -n "$coordinator" ] || fail "docker-compose ps shows no coordinator container"
 
+# What a stuck cluster looks like, for the failure message: every container's
+# state and last log lines, and whether the workers can resolve the
+# coordinator's name (the compose network's DNS, aardvark-dns).
+dump_cluster() {
+  local id
+  echo "--- containers:"
+  podman ps -a --filter "label=com.docker.compose.project=$project" \
+    --format '{{.ID}} {{.Names}} {{.Status}}' 2>&1
+  for id in $(podman ps -aq --filter "label=com.docker.compose.project=$project" 2>/dev/null); do
+    echo "--- $(podman inspect --format '{{.Name}}' "$id" 2>/dev/null), its last log lines:"
+    podman logs "$id" 2>&1 | tail -n 15
+  done
+  for id in $(compose ps -q worker 2>/dev/null); do
+    if [ "$(container_state "$id")" = running ]; then
+      echo "--- name lookup of 'coordinator' from worker ${id:0:12}:"
+      timeout 10 podman exec "$id" getent hosts coordinator 2>&1 || echo "(does not resolve)"
+      break
+    fi
+  done
+  echo "--- aardvark-dns processes:"
+  pgrep -a aardvark-dns 2>&1 || echo "(none)"
+}
+
 # Waits until the coordinator has written $1 metrics rows (generations).
 wait_rows() {
   local want=$1
   while [ "$(rows)" -lt "$want" ]; do
     if [ "$(container_state "$coordinator")" != running ]; then
-      podman logs "$coordinator" 2>&1 | tail -n 20
+      dump_cluster
       fail "the coordinator stopped after $(rows) generation(s), before $want (its log above)"
     fi
-    [ $SECONDS -lt $run_deadline ] || fail "no $want generations after 360 s ($(rows) done)"
+    if [ $SECONDS -ge $run_deadline ]; then
+      dump_cluster
+      fail "no $want generations after 360 s ($(rows) done; the cluster's state above)"
+    fi
     sleep 0.5
   done
 }
@@ -207,8 +233,10 @@ at_kill=$(rows)
   fail "the run had finished before the kill: make it longer (more generations)"
 
 say "waiting for the coordinator to finish"
-coordinator_rc=$(timeout $((run_deadline - SECONDS)) podman wait "$coordinator") ||
-  fail "the coordinator did not finish within 360 s ($(rows) generations done)"
+coordinator_rc=$(timeout $((run_deadline - SECONDS)) podman wait "$coordinator") || {
+  dump_cluster
+  fail "the coordinator did not finish within 360 s ($(rows) generations done; the cluster's state above)"
+}
 podman logs "$coordinator" >"$tmp/coordinator.log" 2>&1
 [ "$coordinator_rc" = 0 ] || {
   tail -n 20 "$tmp/coordinator.log"
