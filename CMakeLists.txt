@@ -82,6 +82,7 @@ if(STRIDER_FUZZ)
 endif()
 add_subdirectory(parity)
 add_subdirectory(render)
+add_subdirectory(relay)
 add_subdirectory(app)
 add_subdirectory(bench)
 

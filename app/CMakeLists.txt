@@ -24,6 +24,7 @@ add_library(strider_app
   cmd_keygen.cc
   cmd_parity.cc
   cmd_plot.cc
+  cmd_relay.cc
   cmd_render.cc
   cmd_rollout.cc
   curve_flags.cc
@@ -37,7 +38,7 @@ add_library(strider_app
 )
 target_include_directories(strider_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_app PUBLIC strider_checkpoint_policy strider_env strider_parity
-                      strider_bench strider_coordinator strider_run strider_worker strider_render
+                      strider_bench strider_coordinator strider_relay strider_run strider_worker strider_render
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The one command-line program, with a subcommand per job.

@@ -193,18 +193,22 @@ int RunCoordinator(const bench::CoordinatorBenchOptions& o, int metrics_pairs) {
 // (rewritten atomically), numbers only, for scripts/bench_load_sweep.sh.
 Status AppendLoadRow(const std::string& path, const bench::LoadBenchOptions& o,
                      const bench::LoadBenchReport& r) {
-  const nlohmann::ordered_json row = {{"workers", o.workers},
-                                      {"population", o.population},
-                                      {"params", r.num_params},
-                                      {"busy_ms", 1e3 * r.busy_seconds_median},
-                                      {"wall_ms", 1e3 * r.generation_seconds_median},
-                                      {"peak_mb", static_cast<double>(r.peak_rss_kb) / 1024.0},
-                                      {"cpu_s", r.cpu_seconds},
-                                      {"bytes_per_gen", r.bytes_in_median + r.bytes_out_median},
-                                      {"generations", r.generations_completed},
-                                      {"full_generations", r.full_generations},
-                                      {"sim_processes", r.sim_processes},
-                                      {"problems", r.problems.size()}};
+  const nlohmann::ordered_json row = {
+      {"workers", o.workers},
+      {"population", o.population},
+      {"params", r.num_params},
+      {"busy_ms", 1e3 * r.busy_seconds_median},
+      {"wall_ms", 1e3 * r.generation_seconds_median},
+      {"loop_cpu_ms", 1e3 * r.loop_cpu_seconds_median},
+      {"peak_mb", static_cast<double>(r.peak_rss_kb) / 1024.0},
+      {"cpu_s", r.cpu_seconds},
+      {"bytes_per_gen", r.bytes_in_median + r.bytes_out_median},
+      {"generations", r.generations_completed},
+      {"full_generations", r.full_generations},
+      {"sim_processes", r.sim_processes},
+      {"relays", r.relays},
+      {"relay_peak_mb", static_cast<double>(r.relay_peak_rss_kb) / 1024.0},
+      {"problems", r.problems.size()}};
   std::ifstream in(path);
   std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return run::WriteFileAtomically(path, old + row.dump() + "\n");
@@ -229,21 +233,29 @@ int RunLoad(bench::LoadBenchOptions o, const std::string& jsonl) {
   std::printf(
       "load: one coordinator process, %d simulated workers on %d threads, population %d "
       "(%d units of %d pairs), %d parameters, %d of %d generations completed\n"
-      "  coordinator per generation (median of %s): busy %.1f ms, wall %.1f ms\n"
+      "  coordinator per generation (median of %s): busy %.1f ms, wall %.1f ms; its loop "
+      "thread's CPU %.1f ms\n"
       "  coordinator peak RSS: %.1f MB; CPU (all its threads, start to end) %.2f s\n"
       "  per generation: messages in %.0f, out %.0f; bytes in %.2f MB, out %.2f MB (median)\n"
       "  units sent %llu (%llu of them backup copies), received %llu, answered %llu; "
       "rejected %llu, reassigned %llu\n",
       o.workers, o.threads, o.population, r->units_per_generation, o.pairs_per_unit, r->num_params,
       r->generations_completed, o.generations, full.c_str(), 1e3 * r->busy_seconds_median,
-      1e3 * r->generation_seconds_median, static_cast<double>(r->peak_rss_kb) / 1024.0,
-      r->cpu_seconds, r->messages_in_per_generation, r->messages_out_per_generation,
-      r->bytes_in_median / 1e6, r->bytes_out_median / 1e6, static_cast<ull>(r->units_sent), backups,
-      static_cast<ull>(r->units_received), static_cast<ull>(r->results_sent),
-      static_cast<ull>(r->rejected), static_cast<ull>(r->reassigned));
+      1e3 * r->generation_seconds_median, 1e3 * r->loop_cpu_seconds_median,
+      static_cast<double>(r->peak_rss_kb) / 1024.0, r->cpu_seconds, r->messages_in_per_generation,
+      r->messages_out_per_generation, r->bytes_in_median / 1e6, r->bytes_out_median / 1e6,
+      static_cast<ull>(r->units_sent), backups, static_cast<ull>(r->units_received),
+      static_cast<ull>(r->results_sent), static_cast<ull>(r->rejected),
+      static_cast<ull>(r->reassigned));
   if (r->sim_processes > 0) {
     std::printf("  simulated workers spread over %d `strider bench load-sim` processes\n",
                 r->sim_processes);
+  }
+  if (r->relays > 0) {
+    std::printf(
+        "  through %d `strider relay` processes (the coordinator holds %d connections); the "
+        "largest relay's peak RSS %.1f MB\n",
+        r->relays, r->relays, static_cast<double>(r->relay_peak_rss_kb) / 1024.0);
   }
   for (const std::string& p : r->problems) std::printf("  DROPPED: %s\n", p.c_str());
   if (r->problems.empty()) std::printf("  nothing dropped\n");
@@ -359,6 +371,11 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   load->add_option("--jsonl", *load_jsonl,
                    "Also append the figures as one JSON line to this file (for "
                    "scripts/bench_load_sweep.sh)");
+  load->add_option("--relays", lopts->relays,
+                   "`strider relay` processes between the simulated workers and the "
+                   "coordinator (0 = none: every worker connects to it)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   load->add_option("--sims-per-process", lopts->sims_per_process,
                    "Simulated workers per process; more run in child processes (0 = as many as "
                    "the open-file limit allows)")

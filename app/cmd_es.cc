@@ -130,7 +130,8 @@ int RunTrain(const TrainOptions& o) {
 // `strider coordinator`'s run: `options` (what the flags resolve to, or
 // their error) served by `run` on --bind with the CURVE keys.
 template <typename ServerOptions, typename RunFn>
-int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool quiet,
+int Serve(const StatusOr<ServerOptions>& options, const std::string& bind,
+          const std::string& relay_bind, bool quiet,
           const std::optional<proto::CurveServerKeys>& keys, bool insecure, int max_peers,
           const std::string& health_file, const MetricsFlags& metrics_flags,
           const std::string& role, RunFn run) {
@@ -146,6 +147,7 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind, bool 
   ServerOptions so = *options;
   so.metrics = *metrics;
   so.bind = bind;
+  so.relay_bind = relay_bind;
   so.quiet = quiet;
   so.curve = keys;
   so.insecure = insecure;
@@ -187,6 +189,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
   {
     auto f = std::make_shared<EsFlags>();
     auto bind = std::make_shared<std::string>("tcp://127.0.0.1:5555");
+    auto relay_bind = std::make_shared<std::string>();
     auto quiet = std::make_shared<bool>(false);
     auto curve = std::make_shared<CurveServerFlags>();
     auto algo = std::make_shared<std::string>("es");
@@ -205,6 +208,9 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     cmd->add_option("--bind", *bind,
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
+    cmd->add_option("--relay-bind", *relay_bind,
+                    "Also bind this endpoint for relays (`strider relay`), each carrying many "
+                    "workers over one connection; the same security rule and CURVE keys");
     cmd->add_flag("--quiet", *quiet, "No status line per generation");
     AddMaxPeersFlag(cmd, max_peers.get());
     cmd->add_option("--wait-workers", *wait_workers,
@@ -217,8 +223,8 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     AddMetricsFlags(cmd, metrics.get());
     auto health = std::make_shared<std::string>();
     AddHealthFileFlag(cmd, health.get());
-    commands.Set(cmd, [f, bind, quiet, curve, algo, a3c, max_peers, wait_workers, health, metrics,
-                       cmd] {
+    commands.Set(cmd, [f, bind, relay_bind, quiet, curve, algo, a3c, max_peers, wait_workers,
+                       health, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
@@ -229,14 +235,14 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         return 2;
       }
       if (*algo == "a3c") {
-        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *quiet, *keys,
+        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *relay_bind, *quiet, *keys,
                      curve->insecure, *max_peers, *health, *metrics, "parameter_server",
                      coordinator::RunA3cServer);
       } else {
         auto es = CoordinatorOptionsFromFlags(*f);
         if (es.ok()) es->wait_workers = *wait_workers;
-        return Serve(es, *bind, *quiet, *keys, curve->insecure, *max_peers, *health, *metrics,
-                     "coordinator", coordinator::RunEsCoordinator);
+        return Serve(es, *bind, *relay_bind, *quiet, *keys, curve->insecure, *max_peers, *health,
+                     *metrics, "coordinator", coordinator::RunEsCoordinator);
       }
     });
   }

@@ -44,5 +44,6 @@ void RegisterCompare(CLI::App& app, Commands& commands);  // compare (ES versus 
 void RegisterKeygen(CLI::App& app, Commands& commands);   // keygen (CURVE key pairs)
 void RegisterSeal(CLI::App& app, Commands& commands);     // seal (checksums for older checkpoints)
 void RegisterHealth(CLI::App& app, Commands& commands);   // health (the liveness probe)
+void RegisterRelay(CLI::App& app, Commands& commands);    // relay (relay/)
 
 }  // namespace strider::app

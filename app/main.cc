@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterKeygen(app, commands);
   strider::app::RegisterSeal(app, commands);
   strider::app::RegisterHealth(app, commands);
+  strider::app::RegisterRelay(app, commands);
   CLI11_PARSE(app, argc, argv);
   return commands.RunChosen(app);
 }

@@ -36,9 +36,6 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
-namespace {
-
-// The VmHWM line of /proc/PID/status, in kB (0 if it cannot be read).
 long VmHwmKb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   for (std::string line; std::getline(in, line);) {
@@ -46,8 +43,6 @@ long VmHwmKb(pid_t pid) {
   }
   return 0;
 }
-
-}  // namespace
 
 ChildExit WaitChild(pid_t pid, int64_t deadline_ms) {
   ChildExit e;

@@ -33,6 +33,10 @@ struct ChildExit {
 // Waits for `pid` until the steady clock reaches deadline_ms, then kills it.
 ChildExit WaitChild(pid_t pid, int64_t deadline_ms);
 
+// The VmHWM (peak resident memory) of a running process, in kB; 0 if it
+// cannot be read.
+long VmHwmKb(pid_t pid);
+
 // The file's contents without trailing newlines and spaces ("" if missing).
 std::string ReadTrimmed(const std::string& path);
 

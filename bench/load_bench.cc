@@ -250,14 +250,15 @@ SimCounts ServeOnThreads(const std::string& endpoint, int first, int end, int th
 void ReadMetrics(const std::string& run_dir, int workers, LoadBenchReport* r) {
   std::ifstream in(run_dir + "/metrics.jsonl");
   std::string line;
-  std::vector<double> busy, wall, bytes_in, bytes_out;
-  std::vector<double> full_busy, full_wall, full_in, full_out;
+  std::vector<double> busy, cpu, wall, bytes_in, bytes_out;
+  std::vector<double> full_busy, full_cpu, full_wall, full_in, full_out;
   int before = workers;  // connected at the end of the row before (at the start: all)
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) continue;
     ++r->generations_completed;
     busy.push_back(j.value("coordinator_busy_seconds", 0.0));
+    cpu.push_back(j.value("coordinator_cpu_seconds", 0.0));
     wall.push_back(j.value("generation_seconds", 0.0));
     bytes_in.push_back(j.value("bytes_in", 0.0));
     bytes_out.push_back(j.value("bytes_out", 0.0));
@@ -266,6 +267,7 @@ void ReadMetrics(const std::string& run_dir, int workers, LoadBenchReport* r) {
     if (before >= workers && now >= workers) {
       ++r->full_generations;
       full_busy.push_back(busy.back());
+      full_cpu.push_back(cpu.back());
       full_wall.push_back(wall.back());
       full_in.push_back(bytes_in.back());
       full_out.push_back(bytes_out.back());
@@ -283,11 +285,13 @@ void ReadMetrics(const std::string& run_dir, int workers, LoadBenchReport* r) {
   }
   if (r->full_generations > 0) {
     busy.swap(full_busy);
+    cpu.swap(full_cpu);
     wall.swap(full_wall);
     bytes_in.swap(full_in);
     bytes_out.swap(full_out);
   }
   r->busy_seconds_median = Median(busy);
+  r->loop_cpu_seconds_median = Median(cpu);
   r->generation_seconds_median = Median(wall);
   r->bytes_in_median = Median(bytes_in);
   r->bytes_out_median = Median(bytes_out);
@@ -311,6 +315,44 @@ void FindProblems(const LoadBenchOptions& o, LoadBenchReport* r) {
   if (r->refused_by_coordinator != 0) problem("the coordinator refused simulated workers");
 }
 
+// `o.relays` relay processes for the coordinator `coordinator` (its run
+// folder's relay-endpoint), each on a loopback port of its own: their
+// endpoints, and their pids in *pids (also on failure, to kill).
+StatusOr<std::vector<std::string>> StartRelays(const LoadBenchOptions& o, pid_t coordinator,
+                                               int64_t deadline, std::vector<pid_t>* pids) {
+  const std::string upstream =
+      WaitForEndpoint(o.run_dir + "/relay-endpoint", coordinator, deadline);
+  if (upstream.empty()) {
+    return Status::Error("the coordinator wrote no relay endpoint; see " + o.run_dir +
+                         "/coordinator.log");
+  }
+  std::vector<std::string> endpoints;
+  for (int k = 0; k < o.relays; ++k) {
+    const std::string file = o.run_dir + "/relay-" + std::to_string(k) + ".endpoint";
+    const std::string log = o.run_dir + "/relay-" + std::to_string(k) + ".log";
+    const pid_t p = Spawn({o.strider_binary, "relay", "--connect", upstream, "--bind",
+                           "tcp://127.0.0.1:*", "--endpoint-file", file},
+                          log);
+    if (p <= 0) return Status::Error("cannot start relay " + std::to_string(k));
+    pids->push_back(p);
+    endpoints.push_back(WaitForEndpoint(file, p, deadline));
+    if (endpoints.back().empty()) {
+      return Status::Error("relay " + std::to_string(k) + " wrote no endpoint; see " + log);
+    }
+  }
+  return endpoints;
+}
+
+// Reads each relay's peak memory, then stops it (SIGTERM, then SIGKILL after
+// 5 s): the largest peak, in kB.
+long StopRelays(const std::vector<pid_t>& pids) {
+  long peak = 0;
+  for (pid_t p : pids) peak = std::max(peak, VmHwmKb(p));
+  for (pid_t p : pids) kill(p, SIGTERM);
+  for (pid_t p : pids) (void)WaitChild(p, SteadyMs() + 5000);  // kills it past that
+  return peak;
+}
+
 void NoteExit(const LoadBenchOptions& o, const ChildExit& exit, LoadBenchReport* r) {
   if (exit.timed_out) {
     r->problems.push_back("the coordinator did not finish within " +
@@ -326,10 +368,12 @@ void NoteExit(const LoadBenchOptions& o, const ChildExit& exit, LoadBenchReport*
 // that fails stops the coordinator at once. Once it has exited, children
 // still running get 3 s to see their BYE, then SIGTERM (they write what they
 // counted), then 2 s more before SIGKILL.
-StatusOr<SimCounts> RunSimProcesses(const LoadBenchOptions& o, const std::string& endpoint,
-                                    int per_process, pid_t coordinator, int64_t deadline,
-                                    LoadBenchReport* r) {
-  const int n = (o.workers + per_process - 1) / per_process;
+StatusOr<SimCounts> RunSimProcesses(const LoadBenchOptions& o,
+                                    const std::vector<std::string>& endpoints, int per_process,
+                                    pid_t coordinator, int64_t deadline, LoadBenchReport* r) {
+  // At least one simulator process per endpoint (per relay), each on one.
+  const int n =
+      std::max((o.workers + per_process - 1) / per_process, static_cast<int>(endpoints.size()));
   const int threads = std::max(1, o.threads / n);
   std::vector<pid_t> kids;
   std::vector<std::string> outs, logs;
@@ -338,6 +382,7 @@ StatusOr<SimCounts> RunSimProcesses(const LoadBenchOptions& o, const std::string
     const int end = static_cast<int>(int64_t{k + 1} * o.workers / n);
     outs.push_back(o.run_dir + "/sim-" + std::to_string(k) + ".json");
     logs.push_back(o.run_dir + "/sim-" + std::to_string(k) + ".log");
+    const std::string& endpoint = endpoints[static_cast<size_t>(k) % endpoints.size()];
     const pid_t kid = Spawn({o.strider_binary, "bench", "load-sim", "--endpoint", endpoint,
                              "--first", std::to_string(first), "--count",
                              std::to_string(end - first), "--threads", std::to_string(threads),
@@ -426,9 +471,10 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   }
   // The coordinator (a child: it inherits the raised limit) holds a
   // descriptor per worker; this process, two per simulated worker.
+  // (With relays: a descriptor per relay; each relay, one per worker behind it.)
   const proto::DescriptorLimit limit = proto::RaiseDescriptorLimit();
   const int coordinator_room = proto::PeersWithin(limit.soft);
-  if (o.workers > coordinator_room) {
+  if (o.workers > coordinator_room * std::max(1, o.relays)) {
     return Status::Error(
         std::to_string(o.workers) +
         " simulated workers need as many descriptors in the "
@@ -437,10 +483,21 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
         " peers: lower --workers, or raise the hard limit (`ulimit -Hn` as root, LimitNOFILE)");
   }
   const int sims_per_process = o.sims_per_process > 0 ? o.sims_per_process : SimsWithin(limit.soft);
-  const pid_t pid =
-      Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out", o.run_dir,
-             "--config", toml, "--quiet", "--wait-workers", std::to_string(o.workers)},
-            o.run_dir + "/coordinator.log");
+  std::vector<std::string> coordinator_args = {o.strider_binary,
+                                               "coordinator",
+                                               "--bind",
+                                               "tcp://127.0.0.1:*",
+                                               "--out",
+                                               o.run_dir,
+                                               "--config",
+                                               toml,
+                                               "--quiet",
+                                               "--wait-workers",
+                                               std::to_string(o.workers)};
+  if (o.relays > 0) {
+    coordinator_args.insert(coordinator_args.end(), {"--relay-bind", "tcp://127.0.0.1:*"});
+  }
+  const pid_t pid = Spawn(coordinator_args, o.run_dir + "/coordinator.log");
   if (pid <= 0) return Status::Error("cannot start " + o.strider_binary);
   const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
   const std::string endpoint = WaitForEndpoint(o.run_dir + "/endpoint", pid, deadline);
@@ -451,9 +508,23 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
                          "/coordinator.log");
   }
 
+  std::vector<pid_t> relays;
+  std::vector<std::string> endpoints = {endpoint};
+  if (o.relays > 0) {
+    auto started = StartRelays(o, pid, deadline, &relays);
+    if (!started.ok()) {
+      for (pid_t p : relays) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+      return started.status();
+    }
+    endpoints = *started;
+    r.relays = o.relays;
+  }
+
   std::atomic<bool> stop{false};
   SimCounts all;
-  if (sims_per_process >= o.workers) {
+  if (sims_per_process >= o.workers && o.relays == 0) {
     SimCounts counts;
     std::thread serve([&] {
       counts =
@@ -468,7 +539,8 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
     serve.join();
     all = counts;
   } else {
-    auto sims = RunSimProcesses(o, endpoint, sims_per_process, pid, deadline, &r);
+    auto sims = RunSimProcesses(o, endpoints, sims_per_process, pid, deadline, &r);
+    r.relay_peak_rss_kb = StopRelays(relays);
     if (!sims.ok()) return sims.status();
     all = *sims;
   }

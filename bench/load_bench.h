@@ -38,6 +38,10 @@ struct LoadBenchOptions {
   // Simulated workers per process (0: as many as the open-file limit allows);
   // beyond, they run in `strider bench load-sim` child processes.
   int sims_per_process = 0;
+  // `strider relay` processes between the simulated workers and the
+  // coordinator (0: none, every worker connects to it directly); the
+  // workers spread evenly over them.
+  int relays = 0;
 };
 
 // What simulated workers counted (one thread's, one process's, or all).
@@ -72,7 +76,10 @@ struct LoadBenchReport {
   // over those, or over all if none), and the most connected at a row.
   int full_generations = 0;
   int most_workers = 0;
-  double busy_seconds_median = 0;        // the coordinator's work per generation
+  double busy_seconds_median = 0;  // the coordinator's work per generation
+  // Its loop thread's CPU time per generation: the same work, not inflated
+  // when other processes (simulators, relays) take the cores meanwhile.
+  double loop_cpu_seconds_median = 0;
   double generation_seconds_median = 0;  // wall time per generation
   long peak_rss_kb = 0;                  // the coordinator process's peak resident memory
   // The coordinator process's CPU time (user + system, all its threads, start
@@ -90,6 +97,8 @@ struct LoadBenchReport {
   uint64_t late_copies = 0;     // slower copies of backed-up units (expected, not dropped)
   uint64_t refused_by_coordinator = 0;  // REJECTs the simulated workers received
   int sim_processes = 0;                // child processes serving simulated workers (0: this one)
+  int relays = 0;                       // relay processes between them and the coordinator
+  long relay_peak_rss_kb = 0;           // the largest relay's peak resident memory
   int coordinator_exit = -1;
   // What went wrong, if anything: empty when every generation completed,
   // every unit sent was received and answered, and nothing was rejected,
@@ -99,6 +108,7 @@ struct LoadBenchReport {
 
 // Fails if the benchmark could not run (no binary, no endpoint) or hit a
 // limit (descriptors, sockets): the error names the limit and what to do.
+// With relays, the coordinator's memory is its own, the relays' apart.
 StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& options);
 
 }  // namespace strider::bench

@@ -66,6 +66,8 @@ struct A3cServerOptions {
   // The most peers held at once (0: what the open-file limit allows); a
   // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
   int max_peers = 0;
+  // Also bind this endpoint for relays (relay/relay.h; empty: none).
+  std::string relay_bind;
   // Called once the socket is bound, with the actual endpoint.
   std::function<void(const std::string& endpoint)> on_listening;
   // Serves /metrics (--metrics-listen): the socket's counters and every

@@ -79,6 +79,7 @@ class Coordinator {
   // Coordinator work this generation, outside poll waits: handling messages,
   // the tick and the dispatch, the update.
   double busy_seconds_ = 0;
+  double cpu_at_start_ = 0;      // the loop thread's CPU time when the generation started
   int64_t peers_walked_ms_ = 0;  // the last liveness walk (WalkPeers)
   bool backlog_ = false;         // the last Drain left messages queued
   std::optional<RunReporter> reporter_;
@@ -117,6 +118,7 @@ void Coordinator::StartGeneration() {
   generation_start_ = socket_.Mark();
   record_.generation_start = record_.totals;
   busy_seconds_ = 0;
+  cpu_at_start_ = common::ThreadCpuSeconds();
 }
 
 void Coordinator::Handle(proto::RawMessage& m) {
@@ -304,6 +306,7 @@ void Coordinator::FinishGeneration() {
                               .bytes_out = socket_.bytes_out() - generation_start_.bytes_out,
                               .generation_seconds = gen_seconds,
                               .coordinator_busy_seconds = busy_seconds_,
+                              .coordinator_cpu_seconds = common::ThreadCpuSeconds() - cpu_at_start_,
                               .elapsed_seconds = elapsed,
                               .rejected = socket_.RejectsJson(),
                               .auth = socket_.AuthJson(),

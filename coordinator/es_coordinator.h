@@ -41,6 +41,8 @@ struct CoordinatorOptions {
   // The most peers held at once (0: what the open-file limit allows); a
   // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
   int max_peers = 0;
+  // Also bind this endpoint for relays (relay/relay.h; empty: none).
+  std::string relay_bind;
   // The first generation starts once this many workers have joined (0: at
   // once): a benchmark's figures then are those of all its workers.
   int wait_workers = 0;

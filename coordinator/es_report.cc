@@ -35,6 +35,7 @@ RunReport EsGenerationReport(const common::EsConfig& config, const EsGenerationF
       .Add("bytes_out", f.bytes_out)
       .Add("generation_seconds", f.generation_seconds, "perf/generation_seconds")
       .Add("coordinator_busy_seconds", f.coordinator_busy_seconds)
+      .Add("coordinator_cpu_seconds", f.coordinator_cpu_seconds)
       .Add("elapsed_seconds", f.elapsed_seconds)
       .Add("rejected", f.rejected)
       .Add("auth", f.auth)

@@ -25,8 +25,11 @@ struct EsGenerationFigures {
   uint64_t late_backup_results = 0;  // this session
   uint64_t bytes_in = 0;             // this generation's wire traffic
   uint64_t bytes_out = 0;
-  double generation_seconds = 0;                         // its wall time
-  double coordinator_busy_seconds = 0;                   // outside poll waits
+  double generation_seconds = 0;        // its wall time
+  double coordinator_busy_seconds = 0;  // outside poll waits
+  // The coordinator loop's thread's CPU time in the generation: its work
+  // whether or not other processes took the cores meanwhile.
+  double coordinator_cpu_seconds = 0;
   double elapsed_seconds = 0;                            // the run's, over all sessions
   nlohmann::ordered_json rejected, auth, peers, verify;  // the socket's, the peers', verification's
 };

@@ -65,7 +65,8 @@ struct OpenRunOptions {
 template <typename ServerOptions>
 OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, std::string peers,
                                 std::function<bool()> first_checkpoint) {
-  return {.bind = {o.bind, o.curve, o.insecure, heartbeat_ms, std::move(peers), o.max_peers},
+  return {.bind = {o.bind, o.curve, o.insecure, heartbeat_ms, std::move(peers), o.max_peers,
+                   o.relay_bind},
           .run_dir = o.run_dir,
           .quiet = o.quiet,
           .first_checkpoint = o.resume ? std::function<bool()>() : std::move(first_checkpoint),

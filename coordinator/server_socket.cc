@@ -1,6 +1,8 @@
 #include "coordinator/server_socket.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 
 #include <spdlog/spdlog.h>
 
@@ -34,20 +36,7 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   }
   spdlog::info("open-file limit {}: holds at most {} {}s{}", proto::Describe(limit), max_peers_,
                o.peers, o.max_peers > 0 ? " (--max-peers)" : "");
-  proto::ConfigureSocket(socket_, limits_);
-  // The kernel closes connections whose peer went silent (a cut link, a
-  // SIGKILLed host), so that dead peers do not pile up in the socket: TCP
-  // keepalive probes on an idle connection (after three heartbeats, then one
-  // a heartbeat, three unanswered: dead), and TCP_USER_TIMEOUT on data left
-  // unacknowledged for ten heartbeats (at least 10 s). Not ZMTP pings: each
-  // answer cancels a ZeroMQ timer by a scan over every connection's timers,
-  // which at ten thousand peers cost more than the coordinator's own work.
-  const int beat_s = std::max(1, static_cast<int>(o.heartbeat_ms / 1000));
-  socket_.set(zmq::sockopt::tcp_keepalive, 1);
-  socket_.set(zmq::sockopt::tcp_keepalive_idle, 3 * beat_s);
-  socket_.set(zmq::sockopt::tcp_keepalive_intvl, beat_s);
-  socket_.set(zmq::sockopt::tcp_keepalive_cnt, 3);
-  socket_.set(zmq::sockopt::tcp_maxrt, std::max(10000, static_cast<int>(10 * o.heartbeat_ms)));
+  Configure(socket_, o.heartbeat_ms);
   if (o.curve) {
     auto zap = proto::SecureServer(context_, socket_, *o.curve);
     if (!zap.ok()) return Status::Error("cannot turn CURVE on: " + zap.status().message());
@@ -61,19 +50,73 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
                          "; pick a free port with --bind");
   }
   endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  if (o.relay_bind.empty()) return Status::Ok();
+  if (Status s = proto::CheckBindSecurity(o.relay_bind, o.curve.has_value(), o.insecure); !s.ok()) {
+    return Status::Error("--relay-bind: " + s.message());
+  }
+  relays_.emplace(context_, zmq::socket_type::router);
+  Configure(*relays_, o.heartbeat_ms);
+  // One relay's connection queues what a direct socket would queue for each
+  // of its workers (ConfigureSocket: 10,000 messages a peer); past its
+  // high-water mark a ROUTER drops, so a generation's burst of units for
+  // thousands of workers behind one relay needs room for all of them.
+  relays_->set(zmq::sockopt::sndhwm, proto::kRelayHwm);
+  relays_->set(zmq::sockopt::rcvhwm, proto::kRelayHwm);
+  // The context's ZAP handler (above) checks relays' keys against the same list.
+  if (o.curve) proto::ApplyCurveServer(*relays_, o.curve->own);
+  try {
+    relays_->bind(o.relay_bind);
+  } catch (const zmq::error_t& e) {
+    return Status::Error("cannot bind the relay endpoint " + o.relay_bind + ": " + e.what() +
+                         "; pick a free port with --relay-bind");
+  }
+  relay_endpoint_ = relays_->get(zmq::sockopt::last_endpoint);
+  spdlog::info("relays connect to {}", relay_endpoint_);
   return Status::Ok();
+}
+
+void ServerSocket::Configure(zmq::socket_t& socket, int64_t heartbeat_ms) {
+  proto::ConfigureSocket(socket, limits_);
+  // The kernel closes connections whose peer went silent (a cut link, a
+  // SIGKILLed host), so that dead peers do not pile up in the socket: TCP
+  // keepalive probes on an idle connection (after three heartbeats, then one
+  // a heartbeat, three unanswered: dead), and TCP_USER_TIMEOUT on data left
+  // unacknowledged for ten heartbeats (at least 10 s). Not ZMTP pings: each
+  // answer cancels a ZeroMQ timer by a scan over every connection's timers,
+  // which at ten thousand peers cost more than the coordinator's own work.
+  const int beat_s = std::max(1, static_cast<int>(heartbeat_ms / 1000));
+  socket.set(zmq::sockopt::tcp_keepalive, 1);
+  socket.set(zmq::sockopt::tcp_keepalive_idle, 3 * beat_s);
+  socket.set(zmq::sockopt::tcp_keepalive_intvl, beat_s);
+  socket.set(zmq::sockopt::tcp_keepalive_cnt, 3);
+  socket.set(zmq::sockopt::tcp_maxrt, std::max(10000, static_cast<int>(10 * heartbeat_ms)));
 }
 
 void ServerSocket::Announce(const std::string& run_dir,
                             const std::function<void(const std::string&)>& on_listening) {
   (void)run::WriteFileAtomically(run_dir + "/endpoint", endpoint_ + "\n");
+  if (!relay_endpoint_.empty()) {
+    (void)run::WriteFileAtomically(run_dir + "/relay-endpoint", relay_endpoint_ + "\n");
+  }
   if (on_listening) on_listening(endpoint_);
 }
 
 size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
                           const google::protobuf::MessageLite& body, zmq::message_t* shared_tail) {
-  const size_t n =
-      proto::Send(socket_, &identity, proto::MakeHeader(kind, run_id_, ++seq_), body, shared_tail);
+  const wire::Header header = proto::MakeHeader(kind, run_id_, ++seq_);
+  size_t n = 0;
+  if (!proto::IsRelayedIdentity(identity)) {
+    n = proto::Send(socket_, &identity, header, body, shared_tail);
+  } else if (relays_) {
+    n = proto::SendRelayed(*relays_, identity, header, body, shared_tail);
+  }
+  bytes_out_ += n;
+  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
+  return n;
+}
+
+size_t ServerSocket::Forward(std::vector<zmq::message_t>& frames) {
+  const size_t n = proto::SendFrames(socket_, frames);
   bytes_out_ += n;
   if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
   return n;
@@ -132,22 +175,55 @@ bool ServerSocket::DecodeBody(const proto::RawMessage& m, google::protobuf::Mess
 }
 
 void ServerSocket::Wait(int timeout_ms) {
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-  proto::PollIn(item, timeout_ms);
+  if (!relays_) {
+    zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+    proto::PollIn(item, timeout_ms);
+    return;
+  }
+  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
+                             {relays_->handle(), 0, ZMQ_POLLIN, 0}};
+  try {
+    zmq::poll(items, 2, std::chrono::milliseconds(timeout_ms));
+  } catch (const zmq::error_t& e) {
+    if (e.num() != EINTR) throw;
+  }
+}
+
+bool ServerSocket::DrainOne(zmq::socket_t& socket, bool relayed, proto::RawMessage* m,
+                            proto::RecvStatus* status) {
+  *status = relayed ? proto::ReceiveRelayed(socket, m) : proto::Receive(socket, true, m);
+  if (*status == proto::RecvStatus::kNone) return false;
+  bytes_in_ += m->bytes;
+  if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m->bytes));
+  return true;
 }
 
 void ServerSocket::Drain(int max, const std::function<bool(proto::RawMessage&)>& handle) {
-  for (int k = 0; k < max; ++k) {
-    proto::RawMessage m;
-    const proto::RecvStatus st = proto::Receive(socket_, true, &m);
-    if (st == proto::RecvStatus::kNone) return;
-    bytes_in_ += m.bytes;
-    if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m.bytes));
-    if (st == proto::RecvStatus::kBadFrames) {
-      Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
-      continue;
+  // Direct peers and relays in turn, until both are empty or `max` is handled.
+  bool direct_empty = false, relays_empty = !relays_;
+  for (int k = 0; k < max && !(direct_empty && relays_empty);) {
+    for (const bool relayed : {false, true}) {
+      if (relayed ? relays_empty : direct_empty) continue;
+      proto::RawMessage m;
+      proto::RecvStatus st{};
+      if (!DrainOne(relayed ? *relays_ : socket_, relayed, &m, &st)) {
+        (relayed ? relays_empty : direct_empty) = true;
+        continue;
+      }
+      ++k;
+      if (st == proto::RecvStatus::kBadFrames) {
+        Reject(proto::Reject::kTruncated, m.identity, "a message with the wrong number of frames");
+        continue;
+      }
+      if (!relayed && proto::IsRelayedIdentity(m.identity)) {
+        // Not answered: the answer would go to the worker behind the relay.
+        Reject(proto::Reject::kInvalid, m.identity,
+               "a direct peer under a relayed worker's identity (its own routing id starts "
+               "with 'R')");
+        continue;
+      }
+      if (!handle(m)) return;
     }
-    if (!handle(m)) return;
   }
 }
 

@@ -8,6 +8,11 @@
 //   if (Status st = s.Bind({bind, curve, insecure, heartbeat_ms, "worker"}); !st.ok()) ...
 //   ... write the initial checkpoint ...
 //   s.Announce(run_dir, on_listening);         // run_dir/endpoint: the actual endpoint
+//
+// With a relay endpoint (ServerSocketOptions::relay_bind) a second ROUTER
+// takes relays' connections (relay/relay.h), each carrying many workers:
+// their messages come and go under relayed identities (proto::
+// RelayedIdentity), and Send, Drain and Reject treat them as any peer's.
 //   while (...) { s.Wait(5); s.Drain(1000, [&](proto::RawMessage& m) { ...; return true; }); }
 #pragma once
 
@@ -18,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
@@ -51,6 +57,9 @@ struct ServerSocketOptions {
   // The most peers held at once (0: as many as the descriptor limit allows,
   // proto/descriptor_limit.h); a HELLO beyond is refused (RefuseIfFull).
   int max_peers = 0;
+  // Also bind this endpoint for relays (empty: none), under the same
+  // security rule and CURVE keys: an allowed relay key lets a relay in.
+  std::string relay_bind;
 };
 
 class ServerSocket {
@@ -74,6 +83,9 @@ class ServerSocket {
   void Announce(const std::string& run_dir,
                 const std::function<void(const std::string&)>& on_listening);
   const std::string& endpoint() const { return endpoint_; }
+  // The relay endpoint as bound (empty: none); Announce writes it to
+  // run_dir/relay-endpoint.
+  const std::string& relay_endpoint() const { return relay_endpoint_; }
 
   void set_run_id(std::string id) { run_id_ = std::move(id); }
   const std::string& run_id() const { return run_id_; }
@@ -83,6 +95,12 @@ class ServerSocket {
   // frame of its body if given (proto::Send); returns the bytes sent (0: dropped).
   size_t Send(const std::string& identity, wire::Kind kind,
               const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
+  // Sends raw frames, the first naming the peer (a relay's answers, passed
+  // on unread); the bytes sent, 0 if dropped.
+  size_t Forward(std::vector<zmq::message_t>& frames);
+  // The direct socket, to poll beside other sockets (a relay's).
+  zmq::pollitem_t PollItem() { return {socket_.handle(), 0, ZMQ_POLLIN, 0}; }
+
   // Counts a rejected message by kind and logs the first few of each kind, then
   // every 1000th. Unexpected and wrong-run messages (and `fatal` ones) get a
   // REJECT reply: the peer can register again, or must stop.
@@ -127,13 +145,14 @@ class ServerSocket {
   proto::WireLimits limits_;
   zmq::context_t context_{1};
   zmq::socket_t socket_;
+  std::optional<zmq::socket_t> relays_;  // the relay endpoint's, if bound
   // CURVE's ZAP handler, if on; declared after the socket, so destroyed first.
   std::unique_ptr<proto::ZapAuthenticator> zap_;
   proto::ZapAuthenticator::Counts zap_logged_;  // counts already logged
   int64_t zap_logged_ms_ = 0;
   proto::RejectCounters rejects_;
   std::array<uint64_t, proto::kRejectKinds> logged_{};
-  std::string run_id_, endpoint_, peers_ = "worker";
+  std::string run_id_, endpoint_, relay_endpoint_, peers_ = "worker";
   uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
   // /metrics (AttachMetrics): the wire counters, and CURVE's by kind with the
   // counts they were last brought up to.
@@ -144,6 +163,11 @@ class ServerSocket {
   std::optional<AuthCounters> auth_metrics_;
   proto::ZapAuthenticator::Counts auth_published_;
   void PublishAuth();
+  // Applies the options every ROUTER of this server takes (limits, keepalive).
+  void Configure(zmq::socket_t& socket, int64_t heartbeat_ms);
+  // One message from the relay socket into `m`; false when none waits.
+  bool DrainOne(zmq::socket_t& socket, bool relayed, proto::RawMessage* m,
+                proto::RecvStatus* status);
   int max_peers_ = 0;
   int64_t full_logged_ms_ = -1;  // when a refusal as full was last logged
   uint64_t full_logged_ = 0;     // refusals as full counted then

@@ -20,7 +20,8 @@ const std::map<std::string, std::string, std::less<>>& Help() {
       {"units_reassigned", "ES: work units of the generation given to another worker"},
       {"units_backed_up", "ES: work units of the generation also given to a backup worker"},
       {"generation_seconds", "ES: wall time of the generation"},
-      {"coordinator_busy_seconds", "ES: coordinator CPU-busy time in the generation"},
+      {"coordinator_busy_seconds", "ES: coordinator busy time (wall) in the generation"},
+      {"coordinator_cpu_seconds", "ES: the coordinator loop thread's CPU time in the generation"},
       {"elapsed_seconds", "Wall time since the run (or its resume) started"},
       {"staleness_mean", "A3C: mean staleness of the pushes so far"},
   };

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <zmq.hpp>
 
@@ -54,5 +56,40 @@ RecvStatus Receive(zmq::socket_t& socket, bool router, RawMessage* out, bool spl
 // bytes sent, 0 if the socket could not take it now (the message is dropped).
 size_t Send(zmq::socket_t& socket, const std::string* identity, const wire::Header& header,
             const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
+
+// Receives one message's frames without blocking (kNone: nothing waiting).
+// More than 8 frames: the rest are drained, kBadFrames. `bytes`: all frames.
+RecvStatus ReceiveFrames(zmq::socket_t& socket, std::vector<zmq::message_t>* frames, size_t* bytes);
+// Sends `frames` as one message without blocking (they are moved out); the
+// bytes sent, 0 if the socket could not take it now.
+size_t SendFrames(zmq::socket_t& socket, std::vector<zmq::message_t>& frames);
+
+// Relays (relay/relay.h). A relay carries many workers' messages over one
+// connection to the coordinator's relay socket, each prefixed by the
+// worker's identity at the relay: [relay, worker, header, body] at the
+// coordinator's ROUTER. The coordinator knows such a worker by
+// RelayedIdentity(relay, worker), which starts with 'R': an identity
+// libzmq makes for a direct peer starts with a zero byte, and a direct
+// message under a relayed identity is refused (ServerSocket).
+std::string RelayedIdentity(std::string_view relay, std::string_view worker);
+// The high-water mark (messages) of both ends of a relay's connection. A
+// ROUTER drops past it, and one relay's connection carries a generation's
+// burst for all its workers (a few messages each in flight): room for a
+// hundred thousand workers behind one relay, where a direct peer gets
+// 10,000 messages (ConfigureSocket).
+inline constexpr int kRelayHwm = 1000000;
+bool IsRelayedIdentity(std::string_view identity);
+// The relay's and the worker's identities in a RelayedIdentity; false if it
+// is not one.
+bool SplitRelayedIdentity(std::string_view identity, std::string* relay, std::string* worker);
+// Receives one message on a coordinator's relay socket: [relay, worker,
+// header, body], the identity RelayedIdentity(relay, worker), no peer key
+// (the relay's key only says which relay). Any other frame count: kBadFrames.
+RecvStatus ReceiveRelayed(zmq::socket_t& socket, RawMessage* out);
+// Send, to the worker behind a relay (`relayed`: a RelayedIdentity) through
+// the coordinator's relay socket. 0 if `relayed` is not one.
+size_t SendRelayed(zmq::socket_t& socket, const std::string& relayed, const wire::Header& header,
+                   const google::protobuf::MessageLite& body,
+                   zmq::message_t* shared_tail = nullptr);
 
 }  // namespace strider::proto

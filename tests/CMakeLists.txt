@@ -84,6 +84,12 @@ add_dependencies(es_hostile_test strider)
 strider_test(es_rogue_peers_test es_rogue_peers_test.cc)
 target_link_libraries(es_rogue_peers_test PRIVATE strider_coordinator strider_worker)
 add_dependencies(es_rogue_peers_test strider)
+# Relays: workers behind `strider relay` processes, a relay killed and
+# restarted, CURVE on both its sides, a forged relayed identity.
+strider_test(relay_test relay_test.cc)
+target_link_libraries(relay_test PRIVATE strider_coordinator strider_worker nlohmann_json::nlohmann_json)
+target_compile_definitions(relay_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(relay_test strider)
 strider_test(es_worker_reregister_test es_worker_reregister_test.cc)
 target_link_libraries(es_worker_reregister_test PRIVATE strider_coordinator)
 add_dependencies(es_worker_reregister_test strider)

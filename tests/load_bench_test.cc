@@ -73,6 +73,33 @@ TEST(LoadBench, ThirtyWorkersInThreeSimulatorProcessesCompleteWithNothingDropped
   }
 }
 
+// Through relays: 30 simulated workers behind 3 `strider relay` processes
+// (one simulator process each); the coordinator sees all 30 and nothing is
+// dropped on the way through.
+TEST(LoadBench, ThirtyWorkersBehindThreeRelaysCompleteWithNothingDropped) {
+  bench::LoadBenchOptions o = TwoGenerations("load-bench-relays");
+  o.workers = 30;
+  o.threads = 3;
+  o.relays = 3;
+  o.population = 400;
+  const auto r = bench::RunLoadBench(o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->relays, 3);
+  EXPECT_EQ(r->sim_processes, 3);
+  EXPECT_EQ(r->generations_completed, 2);
+  EXPECT_EQ(r->most_workers, 30);
+  EXPECT_EQ(r->units_received, r->units_sent);
+  EXPECT_EQ(r->results_sent, r->units_received);
+  EXPECT_TRUE(r->problems.empty()) << r->problems.front();
+  EXPECT_GT(r->relay_peak_rss_kb, 1000);  // read from the running relays
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NE(testing::ReadFile(o.run_dir + "/relay-" + std::to_string(k) + ".log")
+                  .find("relay: stopping"),
+              std::string::npos)
+        << k;  // each was stopped (SIGTERM), not killed
+  }
+}
+
 // A limit the benchmark cannot raise stops it at once, naming the limit:
 // with a hard open-file limit of 200 (this test's process only), the
 // coordinator could hold 136 peers, not 500.

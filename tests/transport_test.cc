@@ -2,7 +2,8 @@
 // loopback): a body sent with a shared tail frame arrives as one body, the
 // message with the tail's fields merged in, at every peer it went to; the
 // tail stays intact for the next message; the coordinator's side refuses a
-// split body, and a frame too many is refused everywhere.
+// split body, and a frame too many is refused everywhere; a relay's envelope
+// round-trips under the relayed identity.
 #include "proto/transport.h"
 
 #include <chrono>
@@ -106,6 +107,58 @@ TEST_F(Sockets, AFrameTooManyIsRefusedAndTheNextMessageStillArrives) {
   RawMessage next;
   EXPECT_EQ(Next(router_, true, &next), RecvStatus::kOk);
   EXPECT_EQ(next.identity, "d0");
+}
+
+// A relay's envelope: the worker's identity at the relay, then header and
+// body. The coordinator's relay socket reads it as one peer per (relay,
+// worker); an answer sent to that identity reaches the relay with the
+// worker's identity first, and anything but four frames is refused.
+TEST_F(Sockets, ARelayedMessageArrivesUnderItsWorkersIdentityAndTheAnswerGoesBack) {
+  const std::string worker = std::string("\0w7", 3);
+  Send(dealers_[1], &worker, MakeHeader(wire::HEARTBEAT, "run", 9), wire::Heartbeat{});
+  RawMessage m;
+  zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
+  ASSERT_TRUE(PollIn(item, 10000));
+  ASSERT_EQ(ReceiveRelayed(router_, &m), RecvStatus::kOk);
+  EXPECT_EQ(m.identity, RelayedIdentity("d1", worker));
+  EXPECT_TRUE(IsRelayedIdentity(m.identity));
+  EXPECT_FALSE(IsRelayedIdentity(std::string("\0abcd", 5)));  // what libzmq makes for a peer
+  std::string relay, back;
+  ASSERT_TRUE(SplitRelayedIdentity(m.identity, &relay, &back));
+  EXPECT_EQ(relay, "d1");
+  EXPECT_EQ(back, worker);
+  EXPECT_FALSE(
+      SplitRelayedIdentity(std::string("R\x09") + "ab", &relay, &back));  // says 9 bytes, has 2
+  wire::Header h;
+  ASSERT_TRUE(h.ParseFromString(m.header));
+  EXPECT_EQ(h.seq(), 9u);
+
+  wire::WorkUnit only_data;
+  only_data.mutable_data()->set_generation(4);
+  zmq::message_t tail = zmq::message_t(only_data.SerializeAsString());
+  EXPECT_GT(SendRelayed(router_, m.identity, MakeHeader(wire::WORK_UNIT, "run", 1),
+                        wire::WorkUnit{}, &tail),
+            0u);
+  EXPECT_EQ(
+      SendRelayed(router_, "not relayed", MakeHeader(wire::HEARTBEAT, "run", 2), wire::Heartbeat{}),
+      0u);
+  // The relay (a DEALER here) gets [worker, header, body, tail].
+  std::vector<zmq::message_t> frames;
+  size_t bytes = 0;
+  zmq::pollitem_t at_relay{dealers_[1].handle(), 0, ZMQ_POLLIN, 0};
+  ASSERT_TRUE(PollIn(at_relay, 10000));
+  ASSERT_EQ(ReceiveFrames(dealers_[1], &frames, &bytes), RecvStatus::kOk);
+  ASSERT_EQ(frames.size(), 4u);
+  EXPECT_EQ(frames[0].to_string(), worker);
+  wire::WorkUnit unit;
+  ASSERT_TRUE(unit.ParseFromString(frames[2].to_string() + frames[3].to_string()));
+  EXPECT_EQ(unit.data().generation(), 4u);
+
+  // Without the worker's identity: three frames at the relay socket, refused.
+  Send(dealers_[1], nullptr, MakeHeader(wire::HEARTBEAT, "run", 10), wire::Heartbeat{});
+  ASSERT_TRUE(PollIn(item, 10000));
+  RawMessage short_one;
+  EXPECT_EQ(ReceiveRelayed(router_, &short_one), RecvStatus::kBadFrames);
 }
 
 }  // namespace
