@@ -376,6 +376,11 @@ void RegisterBench(CLI::App& app, Commands& commands) {
                    "coordinator (0 = none: every worker connects to it)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  load->add_option("--coordinator-nice", lopts->coordinator_nice,
+                   "The coordinator's nice value: -10 gives it the cores before the simulators "
+                   "and relays beside it, as on a host of its own (below 0 needs root)")
+      ->check(CLI::Range(-20, 19))
+      ->capture_default_str();
   load->add_option("--sims-per-process", lopts->sims_per_process,
                    "Simulated workers per process; more run in child processes (0 = as many as "
                    "the open-file limit allows)")

@@ -483,17 +483,15 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
         " peers: lower --workers, or raise the hard limit (`ulimit -Hn` as root, LimitNOFILE)");
   }
   const int sims_per_process = o.sims_per_process > 0 ? o.sims_per_process : SimsWithin(limit.soft);
-  std::vector<std::string> coordinator_args = {o.strider_binary,
-                                               "coordinator",
-                                               "--bind",
-                                               "tcp://127.0.0.1:*",
-                                               "--out",
-                                               o.run_dir,
-                                               "--config",
-                                               toml,
-                                               "--quiet",
-                                               "--wait-workers",
-                                               std::to_string(o.workers)};
+  std::vector<std::string> coordinator_args;
+  if (o.coordinator_nice != 0) {
+    // nice execs the coordinator: the same pid, whose memory is read.
+    coordinator_args = {"/usr/bin/nice", "-n", std::to_string(o.coordinator_nice)};
+  }
+  coordinator_args.insert(
+      coordinator_args.end(),
+      {o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*", "--out", o.run_dir,
+       "--config", toml, "--quiet", "--wait-workers", std::to_string(o.workers)});
   if (o.relays > 0) {
     coordinator_args.insert(coordinator_args.end(), {"--relay-bind", "tcp://127.0.0.1:*"});
   }

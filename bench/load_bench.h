@@ -42,6 +42,10 @@ struct LoadBenchOptions {
   // coordinator (0: none, every worker connects to it directly); the
   // workers spread evenly over them.
   int relays = 0;
+  // The coordinator's nice value (0: as this process's): -10 gives it the
+  // cores before the simulators and relays beside it, as a coordinator on
+  // a host of its own has them. Below 0 needs root.
+  int coordinator_nice = 0;
 };
 
 // What simulated workers counted (one thread's, one process's, or all).

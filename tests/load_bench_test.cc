@@ -82,6 +82,7 @@ TEST(LoadBench, ThirtyWorkersBehindThreeRelaysCompleteWithNothingDropped) {
   o.threads = 3;
   o.relays = 3;
   o.population = 400;
+  o.coordinator_nice = 5;  // through nice(1): the same pid, its memory still read
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->relays, 3);
