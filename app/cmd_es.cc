@@ -110,7 +110,7 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
   const int workers = LocalWorkerCount(o);
   LocalWorkers local;
   so.on_listening = [&](const std::string& endpoint) {
-    local.Start(endpoint, workers, o.threads, worker_args);
+    local.Start(endpoint, workers, o.threads, worker_args, /*respawn=*/true);
   };
   const coordinator::RunOutcome outcome = run(so, WatchStopSignals());
   local.Reap(outcome.finished ? 5000 : 0);

@@ -5,8 +5,12 @@
 
 #include <sys/types.h>
 
+#include <atomic>
+#include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/stop_signals.h"
@@ -18,15 +22,35 @@ class LocalWorkers {
   ~LocalWorkers() { Reap(0); }
   // Starts `count` workers with `threads` evaluation threads each (A3C:
   // learner threads), with `extra_args` appended (e.g. {"--algo", "a3c"}).
+  // With `respawn` (`strider train`), a worker that dies (a signal, the OOM
+  // killer, a crash: any exit but 0, which is the run's end) is started
+  // again under the same name, logged; one that dies 5 times within a
+  // minute is left dead, with an error that says so.
   void Start(const std::string& endpoint, int count, int threads,
-             const std::vector<std::string>& extra_args = {});
+             const std::vector<std::string>& extra_args = {}, bool respawn = false);
   // Waits up to `grace_ms` for them to exit (they do on the coordinator's
-  // BYE, when the run is over), then terminates the rest.
+  // BYE, when the run is over), then terminates the rest. No more respawns.
   void Reap(int grace_ms = 5000);
-  size_t size() const { return pids_.size(); }
+  size_t size() const;
+  // Workers started again so far.
+  int respawned() const { return respawned_.load(); }
 
  private:
-  std::vector<pid_t> pids_;
+  struct Slot {
+    pid_t pid = -1;                    // -1: not running (could not start, exited, or given up)
+    std::vector<int64_t> restarts_ms;  // when it was started again, the last minute
+  };
+  pid_t SpawnOne(int k) const;
+  void Watch();
+
+  std::string exe_, endpoint_;
+  int threads_ = 1;
+  std::vector<std::string> extra_args_;
+  mutable std::mutex mutex_;  // slots_, between Watch's thread and the rest
+  std::vector<Slot> slots_;
+  std::atomic<bool> stopping_{false};
+  std::atomic<int> respawned_{0};
+  std::thread watcher_;
 };
 
 // A measured run on this machine (`strider bench cluster`, `bench a3c`,

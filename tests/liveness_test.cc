@@ -112,6 +112,28 @@ TEST_F(Liveness, KilledWorkerIsPresumedDeadWithinSecondsAndItsUnitsRedone) {
   EXPECT_EQ(EsParams(run()), *reference_);
 }
 
+// `strider train` starts a local worker that dies (SIGKILL here; the OOM
+// killer, a crash) again under the same name, and the run ends as if nothing
+// had happened.
+TEST_F(Liveness, TrainStartsAKilledLocalWorkerAgainAndTheBitsHold) {
+  Process train(
+      With({"train", "--workers", "2", "--quiet", "--out", run(), "--config", dir_ + "/run.toml"},
+           kRun),
+      log());
+  ASSERT_GE(WaitFor(run() + "/metrics.jsonl", "\n", 1, 60s), 0) << ReadFile(log());
+  // Its children: the two local workers.
+  const std::string children = ReadFile("/proc/" + std::to_string(train.pid()) + "/task/" +
+                                        std::to_string(train.pid()) + "/children");
+  std::istringstream in(children);
+  pid_t victim = 0;
+  ASSERT_TRUE(in >> victim) << "no children of strider train: '" << children << "'";
+  ASSERT_EQ(kill(victim, SIGKILL), 0);
+  ASSERT_GE(WaitFor(log(), "started it again", 1, 10s), 0) << ReadFile(log());
+  ASSERT_EQ(train.Wait(120s), 0) << ReadFile(log());
+  EXPECT_NE(ReadFile(log()).find("was killed by signal 9"), std::string::npos) << ReadFile(log());
+  EXPECT_EQ(EsParams(run()), *reference_);
+}
+
 TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   auto c = Coordinator("tcp://127.0.0.1:*", false);
   const std::string endpoint = testing::WaitForFile(run() + "/endpoint", 10s);

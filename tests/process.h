@@ -41,6 +41,7 @@ class Process {
     }
   }
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   void Signal(int sig) { kill(pid_, sig); }
   // The exit code, or -1 if it did not exit within `timeout` (or was killed).
   int Wait(std::chrono::milliseconds timeout) {
