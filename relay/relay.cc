@@ -41,6 +41,11 @@ int RunRelay(const RelayOptions& o, const std::atomic<bool>& stop) {
   up.set(zmq::sockopt::sndhwm, proto::kRelayHwm);
   up.set(zmq::sockopt::rcvhwm, proto::kRelayHwm);
   up.set(zmq::sockopt::tcp_keepalive, 1);
+  // Nothing queued while the coordinator is not connected: its workers'
+  // heartbeats and HELLOs would pile up, and reach a restarted coordinator
+  // as a flood of stale messages. Dropped instead (counted, in the progress
+  // line); the workers keep saying HELLO until it is back.
+  up.set(zmq::sockopt::immediate, 1);
   if (o.upstream_curve) proto::ApplyCurveClient(up, *o.upstream_curve);
   try {
     up.connect(o.connect);
@@ -102,7 +107,8 @@ int RunRelay(const RelayOptions& o, const std::atomic<bool>& stop) {
           static_cast<double>(c.down - reported.down) / s,
           c.dropped_up > reported.dropped_up
               ? "; " + std::to_string(c.dropped_up - reported.dropped_up) +
-                    " dropped: the coordinator's connection was full (is it up?)"
+                    " dropped: the coordinator is not connected, or its connection is full (is it "
+                    "up, at --connect?)"
               : "",
           c.bad_frames > reported.bad_frames
               ? "; " + std::to_string(c.bad_frames - reported.bad_frames) +

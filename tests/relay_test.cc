@@ -3,8 +3,8 @@
 // same bits as `strider train`; a SIGKILLed relay restarted on its endpoint
 // gets its workers back and the run still ends bit-identical; CURVE holds on
 // both of a relay's sides (a worker whose key the relay does not allow gets
-// nothing); and a direct peer that names itself as a worker behind a relay is
-// refused, unanswered.
+// nothing); a direct peer that names itself as a worker behind a relay is
+// refused, unanswered; and a relay without its coordinator queues nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -196,6 +196,29 @@ TEST_F(Relay, ADirectPeerUnderARelayedIdentityIsRefusedUnanswered) {
   ASSERT_EQ(c->Wait(120s), 0) << log();
   EXPECT_EQ(EsParams(run()), *reference_);
   EXPECT_GE(Rows(run()).back()["rejected"]["invalid"].get<int>(), 1);
+}
+
+// With no coordinator connected a relay queues nothing (a restarted one would
+// get a flood of stale messages): what its workers send is dropped, counted
+// and said, and the relay stops cleanly.
+TEST_F(Relay, WithoutItsCoordinatorARelayDropsCountsAndSaysSo) {
+  relay_endpoint_ = "tcp://127.0.0.1:1";  // nothing listens there
+  std::string relayed;
+  auto relay = StartRelay("tcp://127.0.0.1:*", &relayed);
+  ASSERT_FALSE(relayed.empty()) << ReadFile(dir_ + "/relay.log");
+  zmq::context_t ctx(1);
+  zmq::socket_t worker(ctx, zmq::socket_type::dealer);
+  worker.set(zmq::sockopt::linger, 0);
+  worker.connect(relayed);
+  for (uint64_t k = 0; k < 5; ++k) {
+    proto::Send(worker, nullptr, proto::MakeHeader(wire::HEARTBEAT, "", k), wire::Heartbeat{});
+  }
+  std::this_thread::sleep_for(1s);
+  relay->Signal(SIGINT);
+  ASSERT_EQ(relay->Wait(10s), 0);
+  EXPECT_NE(ReadFile(dir_ + "/relay.log").find("0 message(s) carried up, 0 down, 5 dropped"),
+            std::string::npos)
+      << ReadFile(dir_ + "/relay.log");
 }
 
 }  // namespace
