@@ -58,6 +58,11 @@ struct EsConfig {
   double mix_share = 0;
   uint32_t mix_obstacles = env::kAllObstacles;
   double mix_curriculum_start = 1.0;
+  // The fall penalty on the mix course's pairs (unset: fall_penalty's, as
+  // on the main course). false with fall_penalty true: trying an obstacle on
+  // the mix course costs no more than standing before it, while the main
+  // course keeps the true reward. Training only, as fall_penalty.
+  std::optional<bool> mix_fall_penalty = std::nullopt;
 
   // --- Policy: input 24*history, output 4, tanh units ---
   PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
@@ -158,8 +163,9 @@ inline Status ValidateEsConfig(const EsConfig& c) {
                                    "curriculum_generations", c.mix_obstacles, "mix_");
         !s.ok())
       return s;
-  } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles) {
-    return bad("mix_obstacles and mix_curriculum_start need mix_share > 0");
+  } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles ||
+             c.mix_fall_penalty.has_value()) {
+    return bad("mix_obstacles, mix_curriculum_start and mix_fall_penalty need mix_share > 0");
   }
   if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
   for (int h : c.hidden)

@@ -53,6 +53,8 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},
       {"fall_penalty", [](const common::EsConfig& x) { return x.fall_penalty; }},
       {"adaptive_episode_cap", [](const common::EsConfig& x) { return x.adaptive_episode_cap; }},
+      {"mix_fall_penalty",
+       [](const common::EsConfig& x) { return x.mix_fall_penalty.value_or(false); }},
   };
   if (auto it = ints.find(key); it != ints.end()) {
     const auto v = n.value<int64_t>();

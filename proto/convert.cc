@@ -71,6 +71,11 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   } else {
     out->clear_mix_curriculum_start();
   }
+  if (c.mix_fall_penalty) {
+    out->set_mix_fall_penalty(*c.mix_fall_penalty);
+  } else {
+    out->clear_mix_fall_penalty();
+  }
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -112,6 +117,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.mix_share = m.mix_share();
   c.mix_obstacles = m.mix_obstacles() == 0 ? env::kAllObstacles : m.mix_obstacles();
   c.mix_curriculum_start = m.has_mix_curriculum_start() ? m.mix_curriculum_start() : 1.0;
+  if (m.has_mix_fall_penalty()) c.mix_fall_penalty = m.mix_fall_penalty();
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }

@@ -38,6 +38,7 @@ const tk::Keys<C>& Keys() {
       {"mix_share", tk::Real(&C::mix_share)},
       {"mix_obstacles", tk::Obstacles(&C::mix_obstacles)},
       {"mix_curriculum_start", tk::Real(&C::mix_curriculum_start)},
+      {"mix_fall_penalty", tk::OptionalBool(&C::mix_fall_penalty)},
       {"verify", tk::Real(&C::verify)},
       {"stall_steps", tk::Int(&C::stall_steps)},
       {"stall_penalty", tk::Real(&C::stall_penalty)},
@@ -87,6 +88,9 @@ std::string EsConfigToToml(const common::EsConfig& c) {
     o << "mix_share = " << c.mix_share
       << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)
       << "\nmix_curriculum_start = " << c.mix_curriculum_start << "\n";
+    if (c.mix_fall_penalty) {
+      o << "mix_fall_penalty = " << (*c.mix_fall_penalty ? "true" : "false") << "\n";
+    }
   }
   return o.str();
 }

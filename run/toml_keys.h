@@ -63,6 +63,16 @@ Setter<C> Bool(bool C::*field) {
   };
 }
 
+// true or false into an optional (unset unless the key is given).
+template <typename C>
+Setter<C> OptionalBool(std::optional<bool> C::*field) {
+  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+    if (!n.is_boolean()) return "must be true or false";
+    c.*field = *n.value<bool>();
+    return std::nullopt;
+  };
+}
+
 // A string naming an enum value: `parse` maps a name to its value (nullopt
 // for an unknown one); `choices` lists the names for the error.
 template <typename C, typename E>

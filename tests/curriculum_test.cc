@@ -223,6 +223,44 @@ TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
   EXPECT_NE(rs.SerializeAsString(), rn.SerializeAsString());
 }
 
+// mix_fall_penalty = false with fall_penalty = true: a fall costs nothing on
+// the mix course's pairs and the true -100 on the main course's. Each
+// mix-course episode's return is the true one plus 100 if it fell; every
+// main-course episode is unchanged.
+TEST(CurriculumMix, ItsFallPenaltyAppliesToItsPairsOnly) {
+  EsConfig truth = StumpMix(0.5);
+  truth.fall_penalty = true;
+  EsConfig shaped = truth;
+  shaped.mix_fall_penalty = false;
+  auto evaluate = [](const EsConfig& config) {
+    worker::PolicySnapshot snap;
+    snap.generation = 2;
+    snap.params = Mlp(PolicyShape(config)).InitParams(5);
+    wire::WorkUnit unit;
+    unit.set_generation(2);
+    unit.set_kind(wire::TRAIN);
+    for (uint32_t p = 0; p < 16; ++p) unit.add_items(p);
+    worker::UnitEvaluator evaluator(config);
+    return evaluator.Evaluate(unit, snap);
+  };
+  const auto rt = evaluate(truth), rs = evaluate(shaped);
+  ASSERT_EQ(rt.outcomes_size(), 32);
+  int mix_falls = 0, main_episodes = 0;
+  for (int k = 0; k < 32; ++k) {
+    const double diff = rs.outcomes(k).ret() - rt.outcomes(k).ret();
+    EXPECT_EQ(rs.outcomes(k).steps(), rt.outcomes(k).steps()) << k;
+    if (EsMixPair(truth, 2, static_cast<uint64_t>(k / 2))) {
+      EXPECT_TRUE(diff == 0 || std::abs(diff - 100) < 1e-9) << k << ": " << diff;
+      mix_falls += diff > 50 ? 1 : 0;
+    } else {
+      EXPECT_EQ(diff, 0) << k;
+      ++main_episodes;
+    }
+  }
+  EXPECT_GT(mix_falls, 0);  // some fell on the mix course, and that cost them nothing
+  EXPECT_GT(main_episodes, 0);
+}
+
 TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   const EsConfig c = StumpMix(0.25);
   wire::EsConfigMsg m;
@@ -245,12 +283,28 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   const auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mix.toml", EsConfig{});
   ASSERT_TRUE(toml.ok()) << toml.status().message();
   EXPECT_TRUE(proto::SameEsConfig(*toml, c));
+  EXPECT_FALSE(back->mix_fall_penalty.has_value());  // unset: the main course's
+  EXPECT_FALSE(m.has_mix_fall_penalty());
+  EXPECT_EQ(run::EsConfigToToml(c).find("mix_fall_penalty"), std::string::npos);
+  EsConfig shaped = c;
+  shaped.mix_fall_penalty = false;
+  wire::EsConfigMsg ms;
+  proto::ToWire(shaped, &ms);
+  const auto shaped_back = proto::FromWire(ms);
+  ASSERT_TRUE(shaped_back.ok()) << shaped_back.status().message();
+  EXPECT_EQ(shaped_back->mix_fall_penalty, std::optional<bool>(false));
+  EXPECT_FALSE(proto::SameEsConfig(shaped, c));
+  const auto shaped_toml = run::ParseEsConfig(run::EsConfigToToml(shaped), "m.toml", EsConfig{});
+  ASSERT_TRUE(shaped_toml.ok()) << shaped_toml.status().message();
+  EXPECT_EQ(shaped_toml->mix_fall_penalty, std::optional<bool>(false));
 
   for (const char* text :
        {"hardcore = true\nmix_share = 1.5\nmix_obstacles = [\"stump\"]\n",
-        "hardcore = true\nmix_obstacles = [\"stump\"]\n",                     // no share
-        "mix_share = 0.5\nmix_obstacles = [\"stump\"]\n",                     // normal terrain
-        "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n"}) {  // no ramp
+        "hardcore = true\nmix_obstacles = [\"stump\"]\n",                  // no share
+        "mix_share = 0.5\nmix_obstacles = [\"stump\"]\n",                  // normal terrain
+        "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n",  // no ramp
+        "hardcore = true\nmix_fall_penalty = false\n",                     // no share
+        "hardcore = true\nmix_share = 0.5\nmix_fall_penalty = 0\n"}) {     // not a bool
     const auto bad = run::ParseEsConfig(text, "bad.toml", EsConfig{});
     EXPECT_FALSE(bad.ok()) << text;
     if (!bad.ok()) {

@@ -37,6 +37,9 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
   const auto sigma = static_cast<float>(config_.sigma);
   for (uint32_t pair : unit.items()) {
     runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation(), pair));
+    const bool fall_penalty = common::EsMixPair(config_, unit.generation(), pair)
+                                  ? config_.mix_fall_penalty.value_or(config_.fall_penalty)
+                                  : config_.fall_penalty;
     noise_.Fill(unit.generation(), pair, eps_.data(), eps_.size());
     const uint64_t seed = common::TrainEnvSeed(config_.seed, unit.generation(), pair);
     for (int sign : {+1, -1}) {
@@ -44,8 +47,8 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
         perturbed_[k] = theta[k] + static_cast<float>(sign) * sigma * eps_[k];
       }
       const EpisodeOutcome o =
-          runner_.Run(perturbed_.data(), snapshot, seed, snapshot.episode_step_cap,
-                      config_.fall_penalty, &stats, config_.stall_steps, config_.stall_penalty);
+          runner_.Run(perturbed_.data(), snapshot, seed, snapshot.episode_step_cap, fall_penalty,
+                      &stats, config_.stall_steps, config_.stall_penalty);
       auto* w = out.add_outcomes();
       w->set_ret(o.ret);
       w->set_steps(static_cast<uint32_t>(o.steps));
