@@ -156,6 +156,20 @@ EsConfig StumpMix(double share) {
   return c;
 }
 
+// A train unit of generation 2 with pairs 0 .. pairs - 1, evaluated with
+// `config` on the initial parameters of `init_seed`.
+wire::UnitResult EvaluatePairs(const EsConfig& config, uint32_t pairs, uint64_t init_seed) {
+  worker::PolicySnapshot snap;
+  snap.generation = 2;
+  snap.params = Mlp(PolicyShape(config)).InitParams(init_seed);
+  wire::WorkUnit unit;
+  unit.set_generation(2);
+  unit.set_kind(wire::TRAIN);
+  for (uint32_t p = 0; p < pairs; ++p) unit.add_items(p);
+  worker::UnitEvaluator evaluator(config);
+  return evaluator.Evaluate(unit, snap);
+}
+
 TEST(CurriculumMix, PicksItsShareOfPairsByAHashOfTheirSeed) {
   for (double share : {0.0, 0.3, 1.0}) {
     const EsConfig c = StumpMix(share);
@@ -196,17 +210,7 @@ TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
   stumps.curriculum_start = 0.5;
   stumps.obstacles = env::kStumpBit;
   const EsConfig all_mixed = StumpMix(1.0), half = StumpMix(0.5), none = SmallHardcore();
-  auto evaluate = [](const EsConfig& config) {
-    worker::PolicySnapshot snap;
-    snap.generation = 2;
-    snap.params = Mlp(PolicyShape(config)).InitParams(3);
-    wire::WorkUnit unit;
-    unit.set_generation(2);
-    unit.set_kind(wire::TRAIN);
-    for (uint32_t p = 0; p < 12; ++p) unit.add_items(p);
-    worker::UnitEvaluator evaluator(config);
-    return evaluator.Evaluate(unit, snap);
-  };
+  auto evaluate = [](const EsConfig& config) { return EvaluatePairs(config, 12, 3); };
   const auto rs = evaluate(stumps), rm = evaluate(all_mixed), rh = evaluate(half),
              rn = evaluate(none);
   ASSERT_EQ(rh.outcomes_size(), 24);
@@ -232,17 +236,7 @@ TEST(CurriculumMix, ItsFallPenaltyAppliesToItsPairsOnly) {
   truth.fall_penalty = true;
   EsConfig shaped = truth;
   shaped.mix_fall_penalty = false;
-  auto evaluate = [](const EsConfig& config) {
-    worker::PolicySnapshot snap;
-    snap.generation = 2;
-    snap.params = Mlp(PolicyShape(config)).InitParams(5);
-    wire::WorkUnit unit;
-    unit.set_generation(2);
-    unit.set_kind(wire::TRAIN);
-    for (uint32_t p = 0; p < 16; ++p) unit.add_items(p);
-    worker::UnitEvaluator evaluator(config);
-    return evaluator.Evaluate(unit, snap);
-  };
+  auto evaluate = [](const EsConfig& config) { return EvaluatePairs(config, 16, 5); };
   const auto rt = evaluate(truth), rs = evaluate(shaped);
   ASSERT_EQ(rt.outcomes_size(), 32);
   int mix_falls = 0, main_episodes = 0;
