@@ -4,7 +4,8 @@
 // gets its workers back and the run still ends bit-identical; CURVE holds on
 // both of a relay's sides (a worker whose key the relay does not allow gets
 // nothing); a direct peer that names itself as a worker behind a relay is
-// refused, unanswered; and a relay without its coordinator queues nothing.
+// refused, unanswered; a relay without its coordinator queues nothing; and
+// A3C learners go through a relay as ES workers do.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -196,6 +197,29 @@ TEST_F(Relay, ADirectPeerUnderARelayedIdentityIsRefusedUnanswered) {
   ASSERT_EQ(c->Wait(120s), 0) << log();
   EXPECT_EQ(EsParams(run()), *reference_);
   EXPECT_GE(Rows(run()).back()["rejected"]["invalid"].get<int>(), 1);
+}
+
+// A relay carries A3C learners as well: a parameter server with a relay
+// endpoint, one learner behind a relay, a short run to its end.
+TEST_F(Relay, AnA3cLearnerBehindARelayPushesToTheEndOfTheRun) {
+  Process server({"coordinator", "--algo", "a3c", "--bind", "tcp://127.0.0.1:*", "--relay-bind",
+                  "tcp://127.0.0.1:*", "--out", run(), "--total-steps", "20000",
+                  "--eval-every-steps", "0", "--quiet"},
+                 dir_ + "/coordinator.log");
+  relay_endpoint_ = WaitForFile(run() + "/relay-endpoint", 10s);
+  ASSERT_FALSE(relay_endpoint_.empty()) << log();
+  std::string relayed;
+  auto relay = StartRelay("tcp://127.0.0.1:*", &relayed);
+  ASSERT_FALSE(relayed.empty()) << ReadFile(dir_ + "/relay.log");
+  auto learner = Worker(relayed, "learner", {"--algo", "a3c"});
+  ASSERT_EQ(server.Wait(120s), 0) << log();
+  const std::string text = log();
+  EXPECT_NE(text.find("learner learner joined"), std::string::npos) << text;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(\d+ pushes \((\d+) applied)"))) << text;
+  EXPECT_GT(std::stoi(m[1]), 0) << text;
+  EXPECT_NE(text.find("rejected messages: none"), std::string::npos) << text;
+  EXPECT_EQ(learner->Wait(20s), 0);
 }
 
 // With no coordinator connected a relay queues nothing (a restarted one would
