@@ -1,8 +1,6 @@
 #include "coordinator/server_socket.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 
 #include <spdlog/spdlog.h>
 
@@ -110,15 +108,13 @@ size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
   } else if (relays_) {
     n = proto::SendRelayed(*relays_, identity, header, body, shared_tail);
   }
-  bytes_out_ += n;
-  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
+  CountOut(n);
   return n;
 }
 
 size_t ServerSocket::Forward(std::vector<zmq::message_t>& frames) {
   const size_t n = proto::SendFrames(socket_, frames);
-  bytes_out_ += n;
-  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(n));
+  CountOut(n);
   return n;
 }
 
@@ -175,26 +171,26 @@ bool ServerSocket::DecodeBody(const proto::RawMessage& m, google::protobuf::Mess
 }
 
 void ServerSocket::Wait(int timeout_ms) {
-  if (!relays_) {
-    zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-    proto::PollIn(item, timeout_ms);
-    return;
-  }
   zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
-                             {relays_->handle(), 0, ZMQ_POLLIN, 0}};
-  try {
-    zmq::poll(items, 2, std::chrono::milliseconds(timeout_ms));
-  } catch (const zmq::error_t& e) {
-    if (e.num() != EINTR) throw;
-  }
+                             {relays_ ? relays_->handle() : nullptr, 0, ZMQ_POLLIN, 0}};
+  proto::PollIn(items, relays_ ? 2 : 1, timeout_ms);
+}
+
+void ServerSocket::CountIn(size_t bytes) {
+  bytes_in_ += bytes;
+  if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(bytes));
+}
+
+void ServerSocket::CountOut(size_t bytes) {
+  bytes_out_ += bytes;
+  if (wire_metrics_) wire_metrics_->bytes_out->Increment(static_cast<double>(bytes));
 }
 
 bool ServerSocket::DrainOne(zmq::socket_t& socket, bool relayed, proto::RawMessage* m,
                             proto::RecvStatus* status) {
   *status = relayed ? proto::ReceiveRelayed(socket, m) : proto::Receive(socket, true, m);
   if (*status == proto::RecvStatus::kNone) return false;
-  bytes_in_ += m->bytes;
-  if (wire_metrics_) wire_metrics_->bytes_in->Increment(static_cast<double>(m->bytes));
+  CountIn(m->bytes);
   return true;
 }
 

@@ -165,7 +165,11 @@ class ServerSocket {
   void PublishAuth();
   // Applies the options every ROUTER of this server takes (limits, keepalive).
   void Configure(zmq::socket_t& socket, int64_t heartbeat_ms);
-  // One message from the relay socket into `m`; false when none waits.
+  // Bytes received and sent: the totals, and /metrics if attached.
+  void CountIn(size_t bytes);
+  void CountOut(size_t bytes);
+  // One message from `socket` (the relay socket if `relayed`) into `m`,
+  // counted; false when none waits.
   bool DrainOne(zmq::socket_t& socket, bool relayed, proto::RawMessage* m,
                 proto::RecvStatus* status);
   int max_peers_ = 0;

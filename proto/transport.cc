@@ -26,14 +26,16 @@ void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits) {
   socket.set(zmq::sockopt::rcvhwm, 10000);
 }
 
-bool PollIn(zmq::pollitem_t& item, int timeout_ms) {
+bool PollIn(zmq::pollitem_t* items, int n, int timeout_ms) {
   try {
-    return zmq::poll(&item, 1, std::chrono::milliseconds(timeout_ms)) > 0;
+    return zmq::poll(items, static_cast<size_t>(n), std::chrono::milliseconds(timeout_ms)) > 0;
   } catch (const zmq::error_t& e) {
     if (e.num() == EINTR) return false;
     throw;
   }
 }
+
+bool PollIn(zmq::pollitem_t& item, int timeout_ms) { return PollIn(&item, 1, timeout_ms); }
 
 RecvStatus ReceiveFrames(zmq::socket_t& socket, std::vector<zmq::message_t>* frames,
                          size_t* bytes) {

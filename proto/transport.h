@@ -40,6 +40,8 @@ void ConfigureSocket(zmq::socket_t& socket, const WireLimits& limits);
 // Waits up to timeout_ms for input on one poll item; a signal ends the wait
 // early (returns false) instead of throwing.
 bool PollIn(zmq::pollitem_t& item, int timeout_ms);
+// The same for `n` items at once (a server's sockets, a relay's two sides).
+bool PollIn(zmq::pollitem_t* items, int n, int timeout_ms);
 
 // Receives one message without blocking. kBadFrames: the frames were drained
 // but their count was wrong (out->bytes still counts them). With

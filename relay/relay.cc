@@ -1,7 +1,5 @@
 #include "relay/relay.h"
 
-#include <cerrno>
-#include <chrono>
 #include <set>
 #include <vector>
 
@@ -14,17 +12,6 @@
 #include "run/atomic_file.h"
 
 namespace strider::relay {
-namespace {
-
-void Poll(zmq::pollitem_t* items, int n, int timeout_ms) {
-  try {
-    zmq::poll(items, n, std::chrono::milliseconds(timeout_ms));
-  } catch (const zmq::error_t& e) {
-    if (e.num() != EINTR) throw;
-  }
-}
-
-}  // namespace
 
 int RunRelay(const RelayOptions& o, const std::atomic<bool>& stop) {
   const proto::WireLimits limits;
@@ -71,7 +58,7 @@ int RunRelay(const RelayOptions& o, const std::atomic<bool>& stop) {
   std::vector<zmq::message_t> frames;
   while (!stop.load()) {
     zmq::pollitem_t items[] = {front.PollItem(), {up.handle(), 0, ZMQ_POLLIN, 0}};
-    Poll(items, 2, 5);
+    proto::PollIn(items, 2, 5);
     front.Drain(1000, [&](proto::RawMessage& m) {
       frames.clear();
       frames.emplace_back(m.identity.data(), m.identity.size());
