@@ -20,6 +20,8 @@ add_library(strider_app
   cmd_evaluate.cc
   cmd_health.cc
   cmd_inspect.cc
+  cmd_mix.cc
+  mixture_builder.cc
   cmd_seal.cc
   cmd_keygen.cc
   cmd_parity.cc

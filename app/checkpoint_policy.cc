@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -30,6 +31,7 @@ StatusOr<CheckpointPolicy> FromA3c(const run::CheckpointBytes& file) {
   assert(n == common::PolicyNumParams(p.config));
   p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
   p.normalizer.Update(ckpt->obs_totals);
+  p.obs_totals = ckpt->obs_totals;
   p.generation = ckpt->message.env_steps();
   return p;
 }
@@ -56,6 +58,7 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   p.config = *config;
   p.params.assign(ckpt->params().begin(), ckpt->params().end());
   p.normalizer.Update(*stats);
+  p.obs_totals = *stats;
   p.generation = ckpt->generation();
   p.checksummed = file->checksummed;
   const int want = common::PolicyNumParams(p.config);
@@ -64,6 +67,27 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
                          " parameters, its configuration's network has " + std::to_string(want));
   }
   return p;
+}
+
+void ForEachEpisode(size_t count, int threads,
+                    const std::function<std::function<void(size_t k)>()>& make_episode,
+                    const std::function<void(size_t done)>& progress) {
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex mu;
+  auto work = [&] {
+    const std::function<void(size_t)> episode = make_episode();
+    for (size_t k; (k = next.fetch_add(1)) < count;) {
+      episode(k);
+      const size_t d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> l(mu);
+        progress(d);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
 }
 
 std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
@@ -82,23 +106,16 @@ std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
   snap.params = policy.params;
   snap.normalizer = policy.normalizer;
   std::vector<worker::EpisodeOutcome> outcomes(seeds.size());
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex mu;
-  auto work = [&] {
-    worker::EpisodeRunner runner(policy.config);
-    runner.set_terrain(terrain);
-    for (size_t k; (k = next.fetch_add(1)) < seeds.size();) {
-      outcomes[k] = runner.Run(snap.params.data(), snap, seeds[k], 0, true, nullptr);
-      const size_t d = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> l(mu);
-        progress(d);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
+  ForEachEpisode(
+      seeds.size(), threads,
+      [&]() -> std::function<void(size_t)> {
+        auto runner = std::make_shared<worker::EpisodeRunner>(policy.config);
+        runner->set_terrain(terrain);
+        return [&, runner](size_t k) {
+          outcomes[k] = runner->Run(snap.params.data(), snap, seeds[k], 0, true, nullptr);
+        };
+      },
+      progress);
   return outcomes;
 }
 

@@ -38,6 +38,7 @@ void RegisterBenchVerify(CLI::App* bench, Commands& commands);  // bench verify 
 void RegisterEs(CLI::App& app, Commands& commands);             // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app, Commands& commands);
 void RegisterInspect(CLI::App& app, Commands& commands);
+void RegisterMix(CLI::App& app, Commands& commands);      // mix (mixture_builder.h)
 void RegisterRender(CLI::App& app, Commands& commands);   // render (render/)
 void RegisterPlot(CLI::App& app, Commands& commands);     // plot (gnuplot)
 void RegisterCompare(CLI::App& app, Commands& commands);  // compare (ES versus A3C)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterEs(app, commands);
   strider::app::RegisterEvaluate(app, commands);
   strider::app::RegisterInspect(app, commands);
+  strider::app::RegisterMix(app, commands);
   strider::app::RegisterRender(app, commands);
   strider::app::RegisterPlot(app, commands);
   strider::app::RegisterCompare(app, commands);

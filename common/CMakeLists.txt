@@ -16,8 +16,10 @@ add_library(strider_common
   dense_net.cc
   detmath.cc
   es.cc
+  gate_fit.cc
   lstm_cell.cc
   lstm_policy.cc
+  mixture_policy.cc
   mlp.cc
   noise.cc
   philox_lanes.cc

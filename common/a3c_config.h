@@ -19,6 +19,15 @@
 
 namespace strider::common {
 
+// The policy kinds A3C trains ("mlp", "lstm"; a mixture is ES's alone), for
+// its config files.
+inline std::optional<PolicyKind> ParseA3cPolicyKind(std::string_view name) {
+  const auto kind = ParsePolicyKind(name);
+  if (kind == PolicyKind::kMixture) return std::nullopt;
+  return kind;
+}
+inline constexpr const char* kA3cPolicyKindChoices = "\"mlp\" or \"lstm\"";
+
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
@@ -75,6 +84,9 @@ struct A3cConfig {
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
+  if (c.policy == PolicyKind::kMixture)
+    return bad(
+        "policy = \"mixture\" is for ES only (strider mix builds one); use \"mlp\" or \"lstm\"");
   if (Status s = ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_steps > 0,
                                         "curriculum_steps", c.obstacles);
       !s.ok())

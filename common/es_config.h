@@ -22,16 +22,20 @@ namespace strider::common {
 enum class PolicyKind {
   kMlp,   // common/mlp.h: feed-forward; memory only through `history`
   kLstm,  // common/lstm_policy.h: an LSTM cell, its state reset at episode start, then an MLP head
+  kMixture,  // common/mixture_policy.h: two LSTM experts and a gate (ES only; `strider mix`)
 };
 
-// "mlp" / "lstm": the names of config files and flags.
-inline const char* PolicyKindName(PolicyKind k) { return k == PolicyKind::kLstm ? "lstm" : "mlp"; }
+// "mlp" / "lstm" / "mixture": the names of config files and flags.
+inline const char* PolicyKindName(PolicyKind k) {
+  return k == PolicyKind::kLstm ? "lstm" : k == PolicyKind::kMixture ? "mixture" : "mlp";
+}
 inline std::optional<PolicyKind> ParsePolicyKind(std::string_view name) {
   if (name == "mlp") return PolicyKind::kMlp;
   if (name == "lstm") return PolicyKind::kLstm;
+  if (name == "mixture") return PolicyKind::kMixture;
   return std::nullopt;
 }
-inline constexpr const char* kPolicyKindChoices = "\"mlp\" or \"lstm\"";
+inline constexpr const char* kPolicyKindChoices = "\"mlp\", \"lstm\" or \"mixture\"";
 
 struct EsConfig {
   // --- Environment ---
@@ -67,7 +71,8 @@ struct EsConfig {
   // --- Policy: input 24*history, output 4, tanh units ---
   PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
   std::vector<int> hidden = {40, 40};    // the MLP's hidden layers (for kLstm: the head's)
-  int lstm_size = 32;                    // kLstm: H, floats in the cell's h and c; else unused
+  int lstm_size = 32;                    // kLstm, kMixture: H, floats in the cell's h and c
+  int gate_hidden = 16;                  // kMixture: the gate's hidden units; else unused
 
   // --- Evolution Strategies ---
   uint64_t seed = 1;        // run seed: noise, environment seeds, initial parameters
@@ -111,7 +116,7 @@ struct EsConfig {
 inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (history < 1 || history > 64) return bad("history must be in [1, 64]");
-  if (policy != PolicyKind::kMlp && policy != PolicyKind::kLstm)
+  if (policy != PolicyKind::kMlp && policy != PolicyKind::kLstm && policy != PolicyKind::kMixture)
     return bad(std::string("policy must be ") + kPolicyKindChoices);
   if (lstm_size < 1 || lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
   return Status::Ok();
@@ -141,6 +146,7 @@ inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
 inline Status ValidateEsConfig(const EsConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
+  if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
   if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");

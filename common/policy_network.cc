@@ -10,12 +10,16 @@ PolicyNetwork::PolicyNetwork(const EsConfig& config)
     : input_size_(kPolicyObsSize * config.history) {
   if (config.policy == PolicyKind::kLstm) {
     lstm_.emplace(PolicyLstmShape(config));
+  } else if (config.policy == PolicyKind::kMixture) {
+    mixture_.emplace(
+        MixtureShape{.expert = PolicyLstmShape(config), .gate_hidden = config.gate_hidden});
   } else {
     mlp_.emplace(PolicyShape(config));
   }
 }
 
 std::vector<float> PolicyNetwork::InitParams(uint64_t seed) const {
+  if (mixture_) return mixture_->InitParams(seed);
   return lstm_ ? lstm_->InitParams(seed) : mlp_->InitParams(seed);
 }
 
@@ -23,6 +27,8 @@ void PolicyNetwork::Step(const float* params, const float* input, float* state,
                          float* action) const {
   if (lstm_) {
     lstm_->Step(params, input, state, action);
+  } else if (mixture_) {
+    mixture_->Step(params, input, state, action);
   } else {
     mlp_->Forward(params, input, action);
   }
@@ -35,6 +41,10 @@ std::string DescribePolicy(const EsConfig& c) {
   // on `"literal" + std::string&&` once inlined here, which -Werror would fail.
   std::string s = PolicyKindName(c.policy);
   if (c.policy == PolicyKind::kLstm) s.append(" ").append(std::to_string(c.lstm_size));
+  if (c.policy == PolicyKind::kMixture) {
+    s.append(" of lstm ").append(std::to_string(c.lstm_size));
+    s.append(", gate ").append(std::to_string(c.gate_hidden));
+  }
   s.append(", history ").append(std::to_string(c.history)).append(", hidden [");
   for (size_t k = 0; k < c.hidden.size(); ++k) {
     s.append(k ? ", " : "").append(std::to_string(c.hidden[k]));
@@ -53,7 +63,8 @@ StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
   }
   const bool same_stack = from.history == to.history && from.hidden == to.hidden;
   if (same_stack && from.policy == to.policy &&
-      (to.policy == PolicyKind::kMlp || from.lstm_size == to.lstm_size)) {
+      (to.policy == PolicyKind::kMlp || from.lstm_size == to.lstm_size) &&
+      (to.policy != PolicyKind::kMixture || from.gate_hidden == to.gate_hidden)) {
     return from_params;
   }
   if (same_stack && from.policy == PolicyKind::kMlp && to.policy == PolicyKind::kLstm) {

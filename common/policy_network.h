@@ -14,6 +14,7 @@
 
 #include "common/es_config.h"
 #include "common/lstm_policy.h"
+#include "common/mixture_policy.h"
 #include "common/mlp.h"
 #include "common/status.h"
 
@@ -24,18 +25,25 @@ class PolicyNetwork {
   // `config` is valid (ValidateEsConfig).
   explicit PolicyNetwork(const EsConfig& config);
 
-  PolicyKind kind() const { return lstm_ ? PolicyKind::kLstm : PolicyKind::kMlp; }
-  int num_params() const { return lstm_ ? lstm_->num_params() : mlp_->num_params(); }
+  PolicyKind kind() const {
+    return lstm_ ? PolicyKind::kLstm : mixture_ ? PolicyKind::kMixture : PolicyKind::kMlp;
+  }
+  int num_params() const {
+    return lstm_ ? lstm_->num_params() : mixture_ ? mixture_->num_params() : mlp_->num_params();
+  }
   // Floats of the network's input: 24 * history.
   int input_size() const { return input_size_; }
   // Floats of the recurrent state carried from step to step (0 for an MLP;
-  // [h | c] for an LSTM), zero at an episode's start.
-  int state_size() const { return lstm_ ? lstm_->state_size() : 0; }
-  // The network of either kind; the other is null.
+  // [h | c] for an LSTM, both experts' for a mixture), zero at an episode's start.
+  int state_size() const {
+    return lstm_ ? lstm_->state_size() : mixture_ ? mixture_->state_size() : 0;
+  }
+  // The network of its kind; the others are null.
   const Mlp* mlp() const { return mlp_ ? &*mlp_ : nullptr; }
   const LstmPolicy* lstm() const { return lstm_ ? &*lstm_ : nullptr; }
+  const MixturePolicy* mixture() const { return mixture_ ? &*mixture_ : nullptr; }
 
-  // Mlp::InitParams or LstmPolicy::InitParams of `seed`.
+  // The InitParams of `seed` of its kind's network.
   std::vector<float> InitParams(uint64_t seed) const;
   // One step: params num_params() floats, input input_size(), state
   // state_size() (read and replaced; ignored for an MLP), action 4 floats.
@@ -46,19 +54,22 @@ class PolicyNetwork {
   int input_size_;
   std::optional<Mlp> mlp_;
   std::optional<LstmPolicy> lstm_;
+  std::optional<MixturePolicy> mixture_;
 };
 
 // PolicyNetwork(config).num_params().
 int PolicyNumParams(const EsConfig& config);
 
-// "mlp, history 1, hidden [40, 40]" / "lstm 32, history 1, hidden [40, 40]":
-// the network of a config, for messages.
+// "mlp, history 1, hidden [40, 40]" / "lstm 32, history 1, hidden [40, 40]" /
+// "mixture of lstm 32, gate 16, history 1, hidden [40, 40]": the network of a
+// config, for messages.
 std::string DescribePolicy(const EsConfig& config);
 
 // The parameters a run of config `to` starts from when warm-started from a
 // policy of config `from` with parameters `from_params` (PolicyNumParams(from)
 // floats), given the run's own initial parameters `to_init`:
-//  - the same network (kind, history, hidden, and lstm_size for an LSTM):
+//  - the same network (kind, history, hidden, and lstm_size for an LSTM,
+//    with gate_hidden for a mixture):
 //    from_params as they are;
 //  - an MLP into an LSTM with the same history and hidden layers: LstmFromMlp
 //    (lstm_policy.h) with the cell's weights from to_init, which acts exactly

@@ -68,6 +68,14 @@ CourseFeature ObstacleAt(const Terrain& terrain, double hull_x) {
   return best;
 }
 
+bool FeatureNear(const std::vector<CourseObstacle>& obstacles, CourseFeature feature, double hull_x,
+                 double behind, double ahead) {
+  for (const CourseObstacle& o : obstacles) {
+    if (o.feature == feature && o.x1 >= hull_x - behind && o.x0 <= hull_x + ahead) return true;
+  }
+  return false;
+}
+
 double CourseShare(double hull_x) { return std::clamp(hull_x / kCourseLength, 0.0, 1.0); }
 
 const char* EpisodeEndName(EpisodeEnd end) {

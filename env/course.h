@@ -49,6 +49,13 @@ std::vector<CourseObstacle> CourseObstacles(const Terrain& terrain);
 // off a stump it could not climb still counts as fallen at the stump.
 CourseFeature ObstacleAt(const Terrain& terrain, double hull_x);
 
+// Whether an obstacle of kind `feature` (of `obstacles`, CourseObstacles'
+// list) has some of its extent within [hull_x - behind, hull_x + ahead]:
+// what `strider mix` labels the states where a gate should pick its
+// obstacle's expert.
+bool FeatureNear(const std::vector<CourseObstacle>& obstacles, CourseFeature feature, double hull_x,
+                 double behind, double ahead);
+
 // The share of the course covered by a hull at `hull_x`: hull_x /
 // kCourseLength, clamped to [0, 1] (a finished episode covers 1).
 double CourseShare(double hull_x);

@@ -18,7 +18,14 @@ void SetCurriculum(double start, uint32_t obstacles, Msg* out) {
 }
 
 wire::PolicyKind PolicyToWire(common::PolicyKind kind) {
-  return kind == common::PolicyKind::kLstm ? wire::POLICY_LSTM : wire::POLICY_MLP;
+  switch (kind) {
+    case common::PolicyKind::kLstm:
+      return wire::POLICY_LSTM;
+    case common::PolicyKind::kMixture:
+      return wire::POLICY_MIXTURE;
+    default:
+      return wire::POLICY_MLP;
+  }
 }
 
 // The wire's policy enum is open: any number may arrive.
@@ -28,6 +35,8 @@ StatusOr<common::PolicyKind> PolicyFromWire(int kind) {
       return common::PolicyKind::kMlp;
     case wire::POLICY_LSTM:
       return common::PolicyKind::kLstm;
+    case wire::POLICY_MIXTURE:
+      return common::PolicyKind::kMixture;
     default:
       return Status::Error("config: policy " + std::to_string(kind) + " is unknown (" +
                            common::kPolicyKindChoices +
@@ -59,6 +68,9 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
   out->set_policy(PolicyToWire(c.policy));
   out->set_lstm_size(static_cast<uint32_t>(c.lstm_size));
+  // Only a mixture has a gate: other configs' bytes stay as they were.
+  out->set_gate_hidden(
+      c.policy == common::PolicyKind::kMixture ? static_cast<uint32_t>(c.gate_hidden) : 0);
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_generations(static_cast<uint32_t>(c.curriculum_generations));
   out->set_verify(c.verify);
@@ -108,6 +120,10 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   // Older writers sent no lstm_size: theirs are MLP configs, and the field is
   // then unused; an LSTM config must carry it.
   if (m.lstm_size() != 0 || c.policy == common::PolicyKind::kLstm) c.lstm_size = i(m.lstm_size());
+  if (c.policy == common::PolicyKind::kMixture) c.lstm_size = i(m.lstm_size());
+  // A mixture must carry its gate's size (0 is refused by validation).
+  if (m.gate_hidden() != 0 || c.policy == common::PolicyKind::kMixture)
+    c.gate_hidden = i(m.gate_hidden());
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_generations = i(m.curriculum_generations());
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();

@@ -15,7 +15,7 @@ const tk::Keys<C>& Keys() {
   static const tk::Keys<C> keys = {
       {"hardcore", tk::Bool(&C::hardcore)},
       {"history", tk::Int(&C::history)},
-      {"policy", tk::Choice(&C::policy, common::ParsePolicyKind, common::kPolicyKindChoices)},
+      {"policy", tk::Choice(&C::policy, common::ParseA3cPolicyKind, common::kA3cPolicyKindChoices)},
       {"lstm_size", tk::Int(&C::lstm_size)},
       {"hidden", tk::Layers(&C::hidden)},
       {"initial_log_std", tk::Real(&C::initial_log_std)},

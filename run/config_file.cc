@@ -18,6 +18,7 @@ const tk::Keys<C>& Keys() {
       {"policy", tk::Choice(&C::policy, common::ParsePolicyKind, common::kPolicyKindChoices)},
       {"hidden", tk::Layers(&C::hidden)},
       {"lstm_size", tk::Int(&C::lstm_size)},
+      {"gate_hidden", tk::Int(&C::gate_hidden)},
       {"seed", tk::Int(&C::seed)},
       {"population", tk::Int(&C::population)},
       {"pairs_per_unit", tk::Int(&C::pairs_per_unit)},
@@ -69,9 +70,11 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   o << "policy = \"" << common::PolicyKindName(c.policy) << "\"\n";
   o << "hidden = [";
   for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];
-  o << "]\nlstm_size = " << c.lstm_size << "\nseed = " << c.seed
-    << "\npopulation = " << c.population << "\npairs_per_unit = " << c.pairs_per_unit
-    << "\nsigma = " << c.sigma << "\nstep_size = " << c.step_size << "\nl2_coeff = " << c.l2_coeff
+  o << "]\nlstm_size = " << c.lstm_size << "\n";
+  if (c.policy == common::PolicyKind::kMixture) o << "gate_hidden = " << c.gate_hidden << "\n";
+  o << "seed = " << c.seed << "\npopulation = " << c.population
+    << "\npairs_per_unit = " << c.pairs_per_unit << "\nsigma = " << c.sigma
+    << "\nstep_size = " << c.step_size << "\nl2_coeff = " << c.l2_coeff
     << "\nfall_penalty = " << (c.fall_penalty ? "true" : "false")
     << "\nadaptive_episode_cap = " << (c.adaptive_episode_cap ? "true" : "false")
     << "\ngenerations = " << c.generations << "\neval_every = " << c.eval_every

@@ -87,10 +87,14 @@ TEST(A3cConfigWire, DefaultsStayUnsetAndRoundTrip) {
 TEST(A3cConfigWire, AnUnknownPolicyOrABadSizeIsRefused) {
   wire::A3cConfigMsg m;
   proto::ToWire(A3cConfig{}, &m);
-  m.set_policy(static_cast<wire::PolicyKind>(2));
+  m.set_policy(static_cast<wire::PolicyKind>(7));
   auto c = proto::FromWire(m);
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.status().message().find("policy 2"), std::string::npos) << c.status().message();
+  EXPECT_NE(c.status().message().find("policy 7"), std::string::npos) << c.status().message();
+  m.set_policy(wire::POLICY_MIXTURE);  // an ES policy kind
+  c = proto::FromWire(m);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("for ES only"), std::string::npos) << c.status().message();
   m.set_policy(wire::POLICY_LSTM);
   m.set_lstm_size(5000);
   EXPECT_FALSE(proto::FromWire(m).ok());

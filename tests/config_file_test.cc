@@ -74,7 +74,7 @@ TEST(ConfigFile, WrittenConfigReadsBackEqual) {
   EXPECT_EQ(back->lstm_size, 19);
 }
 
-TEST(ConfigFile, PolicyIsMlpOrLstmAndAnythingElseListsTheChoices) {
+TEST(ConfigFile, PolicyIsMlpLstmOrMixtureAndAnythingElseListsTheChoices) {
   EXPECT_EQ(common::EsConfig{}.policy, common::PolicyKind::kMlp);
   const auto lstm = LoadEsConfigFile(Write("lstm.toml", "policy = \"lstm\"\nlstm_size = 16\n"), {});
   ASSERT_TRUE(lstm.ok()) << lstm.status().message();
@@ -83,7 +83,8 @@ TEST(ConfigFile, PolicyIsMlpOrLstmAndAnythingElseListsTheChoices) {
   for (const char* bad : {"policy = \"gru\"\n", "policy = 1\n", "policy = [\"lstm\"]\n"}) {
     const auto c = LoadEsConfigFile(Write("bad-policy.toml", bad), {});
     ASSERT_FALSE(c.ok()) << bad;
-    EXPECT_NE(c.status().message().find("policy must be \"mlp\" or \"lstm\""), std::string::npos)
+    EXPECT_NE(c.status().message().find("policy must be \"mlp\", \"lstm\" or \"mixture\""),
+              std::string::npos)
         << c.status().message();
   }
   for (const char* bad : {"lstm_size = 0\n", "lstm_size = 1025\n"}) {
