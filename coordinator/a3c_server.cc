@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <optional>
+#include <set>
 
 #include <spdlog/spdlog.h>
 
@@ -11,6 +12,7 @@
 #include "coordinator/a3c_evaluations.h"
 #include "coordinator/a3c_report.h"
 #include "coordinator/a3c_run_record.h"
+#include "coordinator/farewell.h"
 #include "coordinator/param_server.h"
 #include "coordinator/peer_table.h"
 #include "coordinator/run_failure.h"
@@ -323,7 +325,12 @@ RunOutcome Server::Run() {
   const bool finished = run_.Done() && !failed();
   if (finished) {
     // The run is over: learners leave, then the final evaluation.
-    for (const auto& [identity, l] : learners_) SendTo(identity, wire::BYE, wire::Bye{});
+    std::set<std::string> peers;
+    for (const auto& [identity, l] : learners_) peers.insert(identity);
+    const FarewellCounts f = SayFarewell(socket_, peers, 2 * run_.config.heartbeat_ms);
+    spdlog::info("told {} learner(s) the run is over: {} answered{}", f.told, f.answered,
+                 f.late > 0 ? ", " + std::to_string(f.late) + " more BYE(s) in answer to others"
+                            : std::string());
     Report();
     evals_.DueAtEnd(run_.counters.env_steps);  // a final evaluation of the final parameters
     MaybeSnapshotForEvaluation();

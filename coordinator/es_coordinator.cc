@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <optional>
+#include <set>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "coordinator/es_run_record.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
+#include "coordinator/farewell.h"
 #include "coordinator/run_failure.h"
 #include "coordinator/run_reporter.h"
 #include "coordinator/run_start.h"
@@ -395,7 +397,12 @@ RunOutcome Coordinator::Run() {
   }
   // BYE only when the run is over: after a stop, workers wait for the resume.
   if (state_.finished()) {
-    for (const auto& [identity, w] : workers_) SendTo(identity, wire::BYE, wire::Bye{});
+    std::set<std::string> peers;
+    for (const auto& [identity, w] : workers_) peers.insert(identity);
+    const FarewellCounts f = SayFarewell(socket_, peers, 2 * options_.config.heartbeat_ms);
+    spdlog::info("told {} worker(s) the run is over: {} answered{}", f.told, f.answered,
+                 f.late > 0 ? ", " + std::to_string(f.late) + " more BYE(s) in answer to others"
+                            : std::string());
   }
   spdlog::info("run {} {} after generation {}; rejected messages: {}", socket_.run_id(),
                state_.finished() ? "finished" : "stopped", state_.generation(),

@@ -73,6 +73,11 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   return Status::Ok();
 }
 
+void ServerSocket::LingerOnClose(int ms) {
+  socket_.set(zmq::sockopt::linger, ms);
+  if (relays_) relays_->set(zmq::sockopt::linger, ms);
+}
+
 void ServerSocket::Configure(zmq::socket_t& socket, int64_t heartbeat_ms) {
   proto::ConfigureSocket(socket, limits_);
   // The kernel closes connections whose peer went silent (a cut link, a

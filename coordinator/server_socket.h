@@ -113,6 +113,12 @@ class ServerSocket {
   bool DecodeHeader(const proto::RawMessage& m, wire::Header* header);
   bool DecodeBody(const proto::RawMessage& m, google::protobuf::MessageLite* body);
 
+  // The server's last messages (the BYEs at the end of a run) leave before
+  // its sockets close: closing waits up to `ms` for what is still queued
+  // (ZMQ_LINGER) instead of dropping it, which under load could lose a
+  // BYE and leave its worker waiting for a coordinator that is gone.
+  void LingerOnClose(int ms);
+
   // Waits up to timeout_ms for input (a signal ends the wait early).
   void Wait(int timeout_ms);
   // Hands up to `max` received messages to `handle`, which returns false to

@@ -80,6 +80,11 @@ std::string RelayedIdentity(std::string_view relay, std::string_view worker);
 // hundred thousand workers behind one relay, where a direct peer gets
 // 10,000 messages (ConfigureSocket).
 inline constexpr int kRelayHwm = 1000000;
+
+// How long a process that said BYE (a server at the end of its run, a worker
+// that stops) lets its sockets deliver what is still queued before they
+// close; every other close drops it (ConfigureSocket: no linger).
+inline constexpr int kByeLingerMs = 2000;
 bool IsRelayedIdentity(std::string_view identity);
 // The relay's and the worker's identities in a RelayedIdentity; false if it
 // is not one.

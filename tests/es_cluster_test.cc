@@ -95,7 +95,19 @@ TEST_F(EsCluster, SameParametersWhenAWorkerIsKilledMidGeneration) {
   victim->Signal(SIGKILL);
   ASSERT_EQ(c.coordinator->Wait(120s), 0) << testing::ReadFile(c.dir + "/coordinator.log");
   EXPECT_EQ(EsParams(c.dir), Reference());
-  EXPECT_NE(testing::ReadFile(c.dir + "/coordinator.log").find("presumed dead"), std::string::npos);
+  // The victim's units were redone one way or the other: reassigned once it
+  // was presumed dead (300 ms of silence), or, on a machine where the rest of
+  // the run takes less than that, backed up on the idle survivor first (the
+  // Liveness tests hold the first way to its bound).
+  int backed_up = 0;
+  std::ifstream metrics(c.dir + "/metrics.jsonl");
+  for (std::string line; std::getline(metrics, line);) {
+    const auto row = nlohmann::json::parse(line);
+    if (row["generation"].get<int>() >= 1) backed_up += row["units_backed_up"].get<int>();
+  }
+  const bool presumed_dead =
+      testing::ReadFile(c.dir + "/coordinator.log").find("presumed dead") != std::string::npos;
+  EXPECT_TRUE(presumed_dead || backed_up > 0) << testing::ReadFile(c.dir + "/coordinator.log");
 }
 
 TEST_F(EsCluster, SameParametersWhenWorkersJoinMidRun) {

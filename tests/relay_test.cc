@@ -8,8 +8,12 @@
 // A3C learners go through a relay as ES workers do.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <iomanip>
 #include <regex>
+#include <sstream>
 
 #include <zmq.hpp>
 
@@ -33,6 +37,23 @@ const std::vector<std::string> kRun = {
     "--init-from",   STRIDER_SOURCE_DIR "/policies/es_bipedal_walker.pb",
     "--population",  "16",
     "--eval-every",  "0"};
+
+// The times (ms since the epoch, UTC) of the log lines that contain `needle`,
+// from their spdlog stamps "[YYYY-mm-dd HH:MM:SS.mmm]".
+std::vector<int64_t> LogTimesMs(const std::string& text, const std::string& needle) {
+  std::vector<int64_t> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find(needle) == std::string::npos || line.size() < 25 || line[0] != '[') continue;
+    std::tm tm{};
+    std::istringstream stamp(line.substr(1, 19));
+    stamp >> std::get_time(&tm, "%Y-%m-%d %H:%M:%S");
+    if (stamp.fail()) continue;
+    out.push_back(static_cast<int64_t>(timegm(&tm)) * 1000 + std::stoi(line.substr(21, 3)));
+  }
+  return out;
+}
 
 class Relay : public ::testing::Test {
  protected:
@@ -75,6 +96,15 @@ class Relay : public ::testing::Test {
   }
   std::string run() const { return dir_ + "/run"; }
   std::string log() const { return ReadFile(dir_ + "/coordinator.log"); }
+  // Every process's log, for a failure's message: what each saw and when.
+  std::string Logs() const {
+    std::string all;
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+      if (e.path().extension() != ".log") continue;
+      all += "\n===== " + e.path().filename().string() + "\n" + ReadFile(e.path().string());
+    }
+    return all;
+  }
 
   static std::string* reference_;
   std::string dir_, endpoint_, relay_endpoint_;
@@ -106,6 +136,15 @@ TEST_F(Relay, WorkersBehindARelayAndOneDirectTrainTheSameBits) {
   EXPECT_EQ(d->Wait(20s), 0);
 }
 
+// The bound docs/cluster.md states: a worker behind a relay that died and
+// listens again is registered again within 2 heartbeats of the relay
+// listening (its socket reconnects every 100 ms; its next heartbeat is refused
+// as an unknown peer's, and it says HELLO). Measured between the processes'
+// own log timestamps (tens of ms here, loaded or not). And when the run is
+// over, every worker leaves on the coordinator's BYE, which the coordinator
+// delivers before its sockets close (proto::kByeLingerMs): under load a BYE
+// still queued at exit was dropped, and its workers waited for a coordinator
+// that was gone (issue 29).
 TEST_F(Relay, AKilledRelayRestartedOnItsEndpointGetsItsWorkersBackAndTheBitsHold) {
   auto c = Coordinator();
   ASSERT_FALSE(relay_endpoint_.empty()) << log();
@@ -122,15 +161,31 @@ TEST_F(Relay, AKilledRelayRestartedOnItsEndpointGetsItsWorkersBackAndTheBitsHold
   std::string again;
   auto restarted = StartRelay(relayed, &again);  // the same endpoint
   ASSERT_EQ(again, relayed) << ReadFile(dir_ + "/relay.log");
-  ASSERT_EQ(c->Wait(120s), 0) << log();
+  ASSERT_EQ(c->Wait(120s), 0) << Logs();
   EXPECT_EQ(EsParams(run()), *reference_);
-  const std::string text = log();
-  // Both came back through the new relay (a second HELLO each), unless the
-  // run ended first; at least one did on every machine this was run on.
-  const size_t back = Count(text, "worker behind-1 joined") + Count(text, "worker behind-2 joined");
-  EXPECT_GE(back, 3u) << text;
-  EXPECT_EQ(a->Wait(20s), 0);
-  EXPECT_EQ(b->Wait(20s), 0);
+  // Every worker leaves on the coordinator's BYE.
+  EXPECT_EQ(a->Wait(20s), 0) << Logs();
+  EXPECT_EQ(b->Wait(20s), 0) << Logs();
+  EXPECT_EQ(d->Wait(20s), 0) << Logs();
+
+  // When the new relay listened: its "workers connect to" line, the second in the log.
+  const std::vector<int64_t> listening =
+      LogTimesMs(ReadFile(dir_ + "/relay.log"), "relay: workers connect to");
+  ASSERT_EQ(listening.size(), 2u) << Logs();
+  constexpr int64_t kHeartbeatMs = 1000;  // the run's (the default)
+  for (const char* name : {"behind-1", "behind-2"}) {
+    int64_t back_ms = -1;
+    for (int64_t t : LogTimesMs(log(), std::string("worker ") + name + " joined")) {
+      if (t >= listening[1]) {
+        back_ms = t - listening[1];
+        break;
+      }
+    }
+    ASSERT_GE(back_ms, 0) << name << " never registered again through the new relay\n" << Logs();
+    EXPECT_LE(back_ms, 2 * kHeartbeatMs) << name << Logs();
+    std::printf("%s registered again %lld ms after the relay listened again\n", name,
+                static_cast<long long>(back_ms));
+  }
 }
 
 TEST_F(Relay, CurveOnBothSidesAndAWorkerTheRelayDoesNotAllowGetsNothing) {

@@ -146,6 +146,7 @@ Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
     case wire::BYE:
       spdlog::info("{}: the server says the run is over; {} pushes, {} env steps", name_, pushes_,
                    steps_);
+      link_.SayBye();  // the answer the server waits for (coordinator/farewell.h)
       return Exit::kDone;
     default:
       link_.rejects().Add(proto::Reject::kUnexpected);
@@ -169,7 +170,7 @@ int LearnerLoop::Run() {
     if (have_params_ && registered_) PushRollout();
     if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return 1;
   }
-  link_.Send(wire::BYE, wire::Bye{});
+  link_.SayBye();
   return 0;
 }
 

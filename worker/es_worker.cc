@@ -204,6 +204,7 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
       break;
     case wire::BYE:
       spdlog::info("coordinator says the run is over; {} unit(s) done", units_done_);
+      link_.SayBye();  // the answer the coordinator waits for (coordinator/farewell.h)
       return false;
     default:
       link_.rejects().Add(proto::Reject::kUnexpected);
@@ -239,7 +240,7 @@ int Worker::Run() {
     }
     if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return 1;
   }
-  link_.Send(wire::BYE, wire::Bye{});
+  link_.SayBye();
   return 0;
 }
 

@@ -54,6 +54,11 @@ void ServerLink::Send(wire::Kind kind, const google::protobuf::MessageLite& body
   last_sent_ms_ = NowMs();
 }
 
+void ServerLink::SayBye() {
+  Send(wire::BYE, wire::Bye{});
+  socket_->set(zmq::sockopt::linger, proto::kByeLingerMs);
+}
+
 void ServerLink::Welcomed(const std::string& run_id) {
   run_id_ = run_id;
   backoff_ms_ = 100;

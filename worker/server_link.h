@@ -44,6 +44,9 @@ class ServerLink {
   // A new socket, then hello().
   void Connect();
   void Send(wire::Kind kind, const google::protobuf::MessageLite& body);
+  // The last message: BYE, which the socket delivers on close (up to
+  // proto::kByeLingerMs) rather than dropping it.
+  void SayBye();
   const std::string& run_id() const { return run_id_; }
   // On WELCOME: the run it names, and the back-off starts again from its floor.
   void Welcomed(const std::string& run_id);

@@ -1,0 +1,35 @@
+#include "coordinator/farewell.h"
+
+#include <algorithm>
+
+#include "common/clock.h"
+#include "proto/transport.h"
+
+namespace strider::coordinator {
+
+FarewellCounts SayFarewell(ServerSocket& socket, const std::set<std::string>& peers,
+                           int64_t window_ms) {
+  FarewellCounts counts;
+  std::set<std::string> waiting = peers;
+  for (const std::string& identity : peers) socket.Send(identity, wire::BYE, wire::Bye{});
+  counts.told = peers.size();
+  const int64_t end = common::NowMs() + window_ms;
+  for (int64_t now = common::NowMs(); !waiting.empty() && now < end; now = common::NowMs()) {
+    socket.Wait(static_cast<int>(std::min<int64_t>(end - now, 50)));
+    socket.Drain(1000, [&](proto::RawMessage& m) {
+      wire::Header h;
+      if (!socket.DecodeHeader(m, &h)) return true;  // counted and answered as ever
+      if (h.kind() == wire::BYE) {
+        counts.answered += waiting.erase(m.identity);
+        return true;
+      }
+      socket.Send(m.identity, wire::BYE, wire::Bye{});
+      ++counts.late;
+      return true;
+    });
+  }
+  socket.LingerOnClose(proto::kByeLingerMs);
+  return counts;
+}
+
+}  // namespace strider::coordinator
