@@ -1,13 +1,21 @@
 cmake_minimum_required(VERSION 3.25)
 project(strider VERSION 0.1.0 LANGUAGES CXX)
 
-# strider: BipedalWalker (normal + hardcore) on Box2D 2.4, trained with ES and A3C
-# over ZeroMQ. One library per top-level folder; the `strider` program in app/.
+# strider: BipedalWalker (normal + hardcore) on Box2D 2.3 (the reference's),
+# trained with ES and A3C over ZeroMQ. One library per top-level folder; the `strider` program in app/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# ccache, where installed (the `build` package set): a fresh clone on a machine
+# that built strider before (CI's) recompiles only what changed. Paths are
+# hashed relative to the clone (CCACHE_BASEDIR), so another folder hits too.
+option(STRIDER_CCACHE "Compile through ccache when it is installed" ON)
+find_program(STRIDER_CCACHE_PROGRAM ccache)
+if(STRIDER_CCACHE AND STRIDER_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${STRIDER_CCACHE_PROGRAM})
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -44,8 +52,10 @@ if(STRIDER_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Every library comes from a Debian 12 package (scripts/install-deps.sh).
-find_package(box2d 2.4.1 REQUIRED CONFIG)
+# Every library comes from a Debian 12 package (scripts/install-deps.sh), but
+# one: Box2D 2.3, the reference's physics, fetched as pybox2d 2.3.10's release
+# and built with flags of its own (env/box2d.cmake).
+include(env/box2d.cmake)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

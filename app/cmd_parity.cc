@@ -1,7 +1,7 @@
 // strider parity FILE...: checks the environment against files in the
 // reference's golden format (docs/parity.md). One line per case, then a
-// summary; exit code 1 if any exact check, required tolerance or input
-// failed, 2 on a usage error.
+// summary; exit code 1 if any exact check or input failed, 2 on a usage
+// error.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -46,8 +46,9 @@ void RegisterParity(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<ParityOptions>();
   CLI::App* cmd = app.add_subcommand(
       "parity",
-      "Check the environment against golden files (rng, terrain and trajectory lines): exact "
-      "checks, mass tolerance, and open-loop replay drift; exit 1 if a required check fails");
+      "Check the environment against golden files (rng, terrain and trajectory lines): every "
+      "trajectory replayed from reset(seed) and every other value compared bit for bit; exit 1 "
+      "if any differs");
   cmd->add_option("files", opts->files, "Golden JSON Lines files")->required();
   cmd->add_flag("--quiet", opts->quiet, "Print only failed cases and the summary");
   cmd->add_option("--max-cases", opts->max_cases, "Stop after N cases (0 = all)")

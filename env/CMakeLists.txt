@@ -1,5 +1,5 @@
-# strider_env: the walker on Box2D. Knows nothing of sockets, protobuf, threads
-# or training.
+# strider_env: the walker on Box2D 2.3 (strider_box2d, env/box2d.cmake). Knows
+# nothing of sockets, protobuf, threads or training.
 add_library(strider_env
   bodies.cc
   contact_detector.cc
@@ -14,4 +14,4 @@ add_library(strider_env
   walker.cc
 )
 target_include_directories(strider_env PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_env PUBLIC box2d::box2d strider_status)
+target_link_libraries(strider_env PUBLIC strider_box2d strider_status)

@@ -38,8 +38,9 @@ b2Body* CreateDynamic(b2World& world, b2Vec2 position, float angle, const b2Fixt
   return body;
 }
 
-// pybox2d's b2RevoluteJointDef sets referenceAngle = angleB - angleA itself;
-// plain Box2D leaves it 0, which would shift every joint angle.
+// pybox2d's b2RevoluteJointDef sets referenceAngle = angleB - angleA itself
+// (in Python, so in double); plain Box2D leaves it 0, which would shift every
+// joint angle.
 b2RevoluteJoint* CreateLegJoint(b2World& world, b2Body* a, b2Body* b, double anchor_a_y,
                                 double anchor_b_y, float motor_speed, float lower, float upper) {
   b2RevoluteJointDef jd;
@@ -60,7 +61,9 @@ b2RevoluteJoint* CreateLegJoint(b2World& world, b2Body* a, b2Body* b, double anc
 
 }  // namespace
 
-void CreateTerrainBodies(b2World& world, const Terrain& terrain) {
+std::vector<b2Body*> CreateTerrainBodies(b2World& world, const Terrain& terrain) {
+  std::vector<b2Body*> bodies;
+  bodies.reserve(terrain.obstacles.size() + kTerrainLength - 1);
   b2BodyDef bd;  // static, at the origin
   for (const Obstacle& o : terrain.obstacles) {
     b2Vec2 v[4];
@@ -68,14 +71,17 @@ void CreateTerrainBodies(b2World& world, const Terrain& terrain) {
     b2PolygonShape poly;
     poly.Set(v, 4);
     const b2FixtureDef fd = TerrainFixture(&poly);
-    world.CreateBody(&bd)->CreateFixture(&fd);
+    bodies.push_back(world.CreateBody(&bd));
+    bodies.back()->CreateFixture(&fd);
   }
   for (int i = 0; i + 1 < kTerrainLength; ++i) {
     b2EdgeShape edge;
-    edge.SetTwoSided(ToVec(terrain.x[i], terrain.y[i]), ToVec(terrain.x[i + 1], terrain.y[i + 1]));
+    edge.Set(ToVec(terrain.x[i], terrain.y[i]), ToVec(terrain.x[i + 1], terrain.y[i + 1]));
     const b2FixtureDef fd = TerrainFixture(&edge);
-    world.CreateBody(&bd)->CreateFixture(&fd);
+    bodies.push_back(world.CreateBody(&bd));
+    bodies.back()->CreateFixture(&fd);
   }
+  return bodies;
 }
 
 WalkerBodies CreateWalker(b2World& world, double init_force_x) {

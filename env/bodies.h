@@ -4,8 +4,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "env/terrain.h"
 
@@ -23,8 +24,9 @@ struct WalkerBodies {
   std::array<b2RevoluteJoint*, 4> joints{};
 };
 
-// Obstacle polygons in creation order, then the 199 two-sided ground edges.
-void CreateTerrainBodies(b2World& world, const Terrain& terrain);
+// Obstacle polygons in creation order, then the 199 ground edges (two-sided:
+// b2EdgeShape::Set, no ghost vertices); returns the bodies in that order.
+std::vector<b2Body*> CreateTerrainBodies(b2World& world, const Terrain& terrain);
 
 // Hull, then for the L and R leg: thigh, hip joint, shin, knee joint. Applies
 // the initial force (init_force_x, 0) to the hull's centre and wakes it.

@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 namespace strider::env {
 

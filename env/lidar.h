@@ -5,7 +5,7 @@
 // double and rounded to float, as the reference passes it to Box2D.
 #pragma once
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "env/observation.h"
 

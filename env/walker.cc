@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "env/bodies.h"
 #include "env/constants.h"
@@ -53,13 +53,28 @@ Observation BipedalWalker::ResetWithTerrain(const Terrain& terrain) {
   return BuildEpisode();
 }
 
-Observation BipedalWalker::BuildEpisode() {
-  // Listener and bodies go before the world; the world's destructor fires no
-  // EndContact, matching the reference's listener-less _destroy().
+void BipedalWalker::ClearEpisode() {
+  if (options_.world == WorldLifetime::kReused && world_ != nullptr && bodies_ != nullptr) {
+    // The reference's _destroy(): no EndContact fires, env.terrain is the
+    // creation order reversed, then the hull and legs[0..3] (joints go with them).
+    world_->SetContactListener(nullptr);
+    for (auto it = terrain_bodies_.rbegin(); it != terrain_bodies_.rend(); ++it) {
+      world_->DestroyBody(*it);
+    }
+    world_->DestroyBody(bodies_->hull);
+    for (b2Body* leg : bodies_->legs) world_->DestroyBody(leg);
+  } else {
+    // The world's destructor fires no EndContact either.
+    world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
+  }
+  terrain_bodies_.clear();
   contacts_.reset();
   bodies_.reset();
-  world_ = std::make_unique<b2World>(b2Vec2(0.0f, -10.0f));
-  CreateTerrainBodies(*world_, terrain_);
+}
+
+Observation BipedalWalker::BuildEpisode() {
+  ClearEpisode();
+  terrain_bodies_ = CreateTerrainBodies(*world_, terrain_);
   bodies_ = std::make_unique<WalkerBodies>(CreateWalker(*world_, terrain_.init_force_x));
   contacts_ = std::make_unique<ContactDetector>(bodies_->hull, bodies_->legs[1], bodies_->legs[3]);
   world_->SetContactListener(contacts_.get());
@@ -90,14 +105,8 @@ StatusOr<StepResult> BipedalWalker::Step(const Action& action) {
 }
 
 StepResult BipedalWalker::StepPhysics(const Action& action) {
-  // Box2D 2.3's motor setters wake both bodies every call; 2.4.1's only on a
-  // change of value, and its SetAwake(true) resets the sleep timer even on an
-  // awake body. Waking only the sleeping bodies reproduces 2.3 (section 9).
-  b2Body* walker[5] = {bodies_->hull, bodies_->legs[0], bodies_->legs[1], bodies_->legs[2],
-                       bodies_->legs[3]};
-  for (b2Body* b : walker) {
-    if (!b->IsAwake()) b->SetAwake(true);
-  }
+  // speed[0], torque[0], speed[1], ... as the reference sets them; each
+  // setter wakes both of the joint's bodies (section 9).
   for (int j = 0; j < kActionSize; ++j) {
     const double speed = (j % 2 == 0) ? kSpeedHip : kSpeedKnee;
     bodies_->joints[j]->SetMotorSpeed(static_cast<float>(speed * Sign(action[j])));

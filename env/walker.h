@@ -1,10 +1,13 @@
 // BipedalWalker-v3 and BipedalWalkerHardcore-v3 with the reference semantics
-// (SEMANTICS.md), on Box2D 2.4.1.
+// (SEMANTICS.md), on the reference's own Box2D 2.3 (env/box2d.cmake): every
+// trajectory is bit-identical to Gymnasium's from reset(seed).
 //
-// Every reset builds a new b2World, so an episode depends only on its terrain,
-// initial force and actions, never on the episodes that ran before (the
-// reference reuses its world, which makes it history-dependent; section 14).
-// Step() performs no heap allocation.
+// By default every reset builds a new b2World, so an episode depends only on
+// its terrain, initial force and actions, as on a fresh gym.make, never on the
+// episodes that ran before. The reference keeps one world for the env's life,
+// which makes its later episodes depend on the earlier ones (section 14);
+// WorldLifetime::kReused does the same, for the bits of one Gymnasium env
+// reset again and again. Step() performs no heap allocation.
 //
 // Not thread-safe: one BipedalWalker per thread. Movable, not copyable.
 #pragma once
@@ -12,12 +15,14 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "common/status.h"
 #include "env/observation.h"
 #include "env/rng.h"
 #include "env/terrain.h"
 
+class b2Body;
 class b2World;
 
 namespace strider::env {
@@ -25,12 +30,27 @@ namespace strider::env {
 class ContactDetector;
 struct WalkerBodies;
 
+// How long the walker's b2World lives (SEMANTICS.md section 14).
+enum class WorldLifetime {
+  // A new world at every reset: the episode is that of a fresh
+  // gym.make(...).reset(seed=...), whatever ran before. Training and
+  // evaluation use it, so that no result depends on a worker's history.
+  kPerEpisode,
+  // One world for the walker's life; each reset destroys the last episode's
+  // bodies in the reference's order (_destroy(): listener off, terrain in
+  // reverse, hull, legs) and builds the next in the same world, whose
+  // broad-phase keeps its node pool: the bits of one Gymnasium env through
+  // all its resets.
+  kReused,
+};
+
 struct WalkerOptions {
   bool hardcore = false;      // stumps, stairs and pits (BipedalWalkerHardcore-v3)
   int max_episode_steps = 0;  // TimeLimit in user steps; 0 = 1600 normal, 2000 hardcore
   // Hardcore only: how often, how big and which obstacles (validated; the
   // default is the reference's terrain; see TerrainOptions).
   TerrainOptions terrain{};
+  WorldLifetime world = WorldLifetime::kPerEpisode;
 };
 
 // The episode's TimeLimit under `options`: its own, or the registered one
@@ -103,7 +123,11 @@ class BipedalWalker {
   WalkerOptions options_;
   Generator rng_;
   Terrain terrain_;
+  // Destroys the last episode's bodies (kReused) or the world (kPerEpisode).
+  void ClearEpisode();
+
   std::unique_ptr<b2World> world_;
+  std::vector<b2Body*> terrain_bodies_;  // in creation order
   std::unique_ptr<WalkerBodies> bodies_;
   std::unique_ptr<ContactDetector> contacts_;
   std::optional<double> prev_shaping_;

@@ -6,7 +6,7 @@ add_library(strider_parity
   parity_box2d.cc
   parity_episode.cc
   parity_format.cc
-  parity_replay.cc
+  parity_trajectory.cc
   parity_report.cc
   parity_rng.cc
   parity_terrain.cc

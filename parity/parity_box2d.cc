@@ -76,10 +76,10 @@ void ExpectFixture(CheckGroup& group, const b2Fixture& fixture, const Field& gol
   if (golden.Has("groupIndex")) group.ExpectInt(filter.groupIndex, golden["groupIndex"]);
   if (golden.Has("isSensor")) group.ExpectBool(fixture.IsSensor(), golden["isSensor"]);
   if (shape.GetType() == b2Shape::e_edge) {
-    // 2.3's hasVertex0/3 = false (no ghost vertices) is 2.4.1's two-sided edge.
-    const bool one_sided = static_cast<const b2EdgeShape&>(shape).m_oneSided;
-    if (golden.Has("hasVertex0")) group.ExpectBool(one_sided, golden["hasVertex0"]);
-    if (golden.Has("hasVertex3")) group.ExpectBool(one_sided, golden["hasVertex3"]);
+    // No ghost vertices: pybox2d's two-vertex setter clears both flags.
+    const auto& edge = static_cast<const b2EdgeShape&>(shape);
+    if (golden.Has("hasVertex0")) group.ExpectBool(edge.m_hasVertex0, golden["hasVertex0"]);
+    if (golden.Has("hasVertex3")) group.ExpectBool(edge.m_hasVertex3, golden["hasVertex3"]);
   }
   if (golden.Has("vertices_f32") && shape.GetType() == b2Shape::e_polygon) {
     ExpectShapeVertices(group, shape, golden["vertices_f32"]);

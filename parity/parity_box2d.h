@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "parity/golden_json.h"
 #include "parity/parity_report.h"
@@ -24,8 +24,8 @@ struct TerrainFixtures {
 TerrainFixtures ReadTerrainFixtures(const b2World& world, size_t obstacles, CheckGroup& group);
 
 // Compares whichever of shape, radius, density, friction, restitution,
-// categoryBits, maskBits, groupIndex, isSensor, hasVertex0/3 (edges: Box2D
-// 2.4.1's m_oneSided) and vertices_f32 (polygons) `golden` has.
+// categoryBits, maskBits, groupIndex, isSensor, hasVertex0/3 (edges) and
+// vertices_f32 (polygons) `golden` has.
 void ExpectFixture(CheckGroup& group, const b2Fixture& fixture, const Field& golden);
 
 // Compares Box2D's stored vertices (polygon: in its order; edge: vertex 1, 2)

@@ -7,20 +7,30 @@
 #include <optional>
 #include <string>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "env/bodies.h"
 #include "env/scripted_policy.h"
 #include "env/walker.h"
 #include "parity/parity_box2d.h"
-#include "parity/parity_replay.h"
 #include "parity/parity_rng.h"
 #include "parity/parity_terrain.h"
+#include "parity/parity_trajectory.h"
 
 namespace strider::parity {
 namespace {
 
 constexpr const char* kBodyNames[5] = {"hull", "thigh_L", "shin_L", "thigh_R", "shin_R"};
+
+// One step line's values (zeros where the line could not be read).
+struct RecordedStep {
+  env::Action action{};
+  env::Observation obs{};
+  float hull_x = 0;
+  double reward = 0;
+  bool terminated = false;
+  bool truncated = false;
+};
 
 // Our five walker bodies in the golden order.
 std::array<const b2Body*, 5> WalkerBodyList(const env::BipedalWalker& walker) {
@@ -149,9 +159,9 @@ class EpisodeChecker {
   void CheckBodies(const env::BipedalWalker& walker);
   void CheckJoints(const env::BipedalWalker& walker);
   void CheckPrestep(const env::BipedalWalker& walker);
-  // Observation, reward, termination and actions from the recorded state;
-  // fills recorded_.
-  void CheckFormulas(env::ScriptedPolicy& policy);
+  // Observation, reward, termination and actions from the recorded state
+  // (fills recorded_), and the trajectory of `replay`, step by step.
+  void CheckFormulas(env::ScriptedPolicy& policy, TrajectoryReplay& replay);
   void CheckEnd();
 
   const EpisodeLines& lines_;
@@ -159,7 +169,7 @@ class EpisodeChecker {
   Field reset_;
   EpisodeHeader header_;
   EpisodeMeasures measures_;
-  RecordedEpisode recorded_;
+  std::vector<RecordedStep> recorded_;
 };
 
 void EpisodeChecker::Run() {
@@ -174,8 +184,8 @@ void EpisodeChecker::Run() {
   measures_.policy = header_.policy_name;
   measures_.seed = static_cast<int64_t>(header_.seed);
   // The group order is the order of the case line.
-  for (const char* g :
-       {"terrain", "rng", "bodies", "joints", "prestep", "formulas", "policy", "end line"}) {
+  for (const char* g : {"terrain", "rng", "bodies", "joints", "prestep", "trajectory", "formulas",
+                        "policy", "end line"}) {
     report_.Group(g);
   }
 
@@ -187,11 +197,13 @@ void EpisodeChecker::Run() {
   CheckJoints(walker);
   CheckPrestep(walker);
 
+  TrajectoryReplay replay(walker, reset_obs, report_.Group("trajectory"));
+  replay.CompareReset(reset_);
   env::ScriptedPolicy policy(header_.policy.value_or(env::ScriptedPolicyKind::kZero));
   policy.Reset(header_.seed);
-  CheckFormulas(policy);
+  CheckFormulas(policy, replay);
   CheckEnd();
-  measures_.replay = Replay(walker, reset_obs, recorded_, policy);
+  measures_.trajectory = replay.measures();
   report_.episode = measures_;
 }
 
@@ -243,7 +255,6 @@ void EpisodeChecker::CheckBodies(const env::BipedalWalker& walker) {
   const Field fixtures = reset_["body_fixtures_and_mass"];
   if (!fixtures.ExpectSize(5)) return;
   const auto bodies = WalkerBodyList(walker);
-  double worst_rel = 0, worst_abs = 0;
   for (size_t k = 0; k < 5; ++k) {
     const Field f = fixtures[k];
     const b2Body& body = *bodies[k];
@@ -252,34 +263,11 @@ void EpisodeChecker::CheckBodies(const env::BipedalWalker& walker) {
     g.Expect(fixture != nullptr && fixture->GetNext() == nullptr,
              f.Where() + ": our " + kBodyNames[k] + " does not have exactly one fixture");
     if (fixture != nullptr) ExpectFixture(g, *fixture, f);
-
-    // Mass data: a tolerance, not exact (Box2D 2.4.1 integrates the polygon
-    // from vertex 0, 2.3 from the vertex average; SEMANTICS.md 16.12). Mass
-    // and inertia relative; the centre, whose coordinates are near 0, in metres.
-    const Field center = f["localCenter"];
-    const size_t errors = f.error_count();
-    const double want[4] = {f["mass"].F32(), f["inertia_about_origin"].F32(), center[0].F32(),
-                            center[1].F32()};
-    if (f.error_count() != errors) continue;
-    const double ours[4] = {body.GetMass(), body.GetInertia(), body.GetLocalCenter().x,
-                            body.GetLocalCenter().y};
-    const char* what[4] = {"mass", "inertia_about_origin", "localCenter[0]", "localCenter[1]"};
-    for (int q = 0; q < 4; ++q) {
-      const bool relative = q < 2;
-      const double d = std::abs(ours[q] - want[q]);
-      const double e = relative ? d / std::abs(want[q]) : d;
-      (relative ? worst_rel : worst_abs) = std::max(relative ? worst_rel : worst_abs, e);
-      if (!(e <= EpisodeMeasures::kMassTolerance)) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, ": %s %s ours %.9g, golden %.9g, %s error %.2g > %.0e",
-                      kBodyNames[k], what[q], ours[q], want[q], relative ? "relative" : "absolute",
-                      e, EpisodeMeasures::kMassTolerance);
-        report_.tolerance_failures.push_back(f.Where() + buf);
-      }
-    }
+    // Box2D 2.3's mass data, bit for bit.
+    g.ExpectF32(body.GetMass(), f["mass"]);
+    g.ExpectF32(body.GetInertia(), f["inertia_about_origin"]);
+    ExpectVec2(g, body.GetLocalCenter(), f["localCenter"]);
   }
-  measures_.mass_rel_error = worst_rel;
-  measures_.center_abs_error = worst_abs;
 }
 
 void EpisodeChecker::CheckJoints(const env::BipedalWalker& walker) {
@@ -321,17 +309,18 @@ void EpisodeChecker::CheckPrestep(const env::BipedalWalker& walker) {
   }
 }
 
-void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy) {
+void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy, TrajectoryReplay& replay) {
   CheckGroup& g = report_.Group("formulas");
   CheckGroup& p = report_.Group("policy");
 
   // Recorded state after reset.
+  std::array<env::BodyState, 5> state_after_reset{};
   const Field state = reset_["state_after_reset"];
   if (state.ExpectSize(5)) {
-    for (size_t k = 0; k < 5; ++k) recorded_.state_after_reset[k] = ReadBodyState(state[k]);
+    for (size_t k = 0; k < 5; ++k) state_after_reset[k] = ReadBodyState(state[k]);
   }
   const size_t errors_before_reset_obs = reset_.error_count();
-  recorded_.reset_obs = ReadObservation(reset_["obs"]);
+  const env::Observation reset_obs = ReadObservation(reset_["obs"]);
   const bool reset_obs_ok = reset_.error_count() == errors_before_reset_obs;
   const std::array<env::JointState, 4> reset_joints =
       ReadJointStates(reset_["joint_state_after_reset"]);
@@ -357,7 +346,7 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy) {
     world->ResetWithTerrain(golden_terrain);
   }
 
-  const env::BodyState& hull0 = recorded_.state_after_reset[0];
+  const env::BodyState& hull0 = state_after_reset[0];
   if (world != nullptr && reset_obs_ok) {
     const env::Observation obs = env::MakeObservation(hull0, reset_joints, reset_contacts,
                                                       world->CastLidarFrom(hull0.x, hull0.y));
@@ -373,7 +362,7 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy) {
     if (reset_.error_count() == errors) prev_shaping = golden;  // check steps independently
   }
 
-  env::Observation prev_obs = recorded_.reset_obs;
+  env::Observation prev_obs = reset_obs;
   for (size_t k = 0; k < lines_.steps.size(); ++k) {
     const Field step(*lines_.steps[k], report_.input_errors);
     const size_t errors = step.error_count();
@@ -393,6 +382,7 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy) {
     rec.truncated = step["truncated"].Bool();
     const bool game_over = step["game_over"].Bool();
     const bool state_ok = step.error_count() == errors;
+    if (action_ok) replay.Step(rec.action, step);
 
     if (world != nullptr && state_ok) {
       const std::array<bool, 2> contacts = {rec.obs[8] != 0.0f, rec.obs[13] != 0.0f};
@@ -419,35 +409,33 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy) {
       }
     }
     if (obs_ok) prev_obs = rec.obs;
-    recorded_.steps.push_back(rec);
+    recorded_.push_back(rec);
   }
 }
 
 void EpisodeChecker::CheckEnd() {
   CheckGroup& g = report_.Group("end line");
-  recorded_.steps_total = static_cast<int>(recorded_.steps.size());
   double ret = 0;  // the rewards summed in step order from 0.0, as the recorder did
-  for (size_t k = 0; k < recorded_.steps.size(); ++k) {
-    const RecordedStep& s = recorded_.steps[k];
+  for (size_t k = 0; k < recorded_.size(); ++k) {
+    const RecordedStep& s = recorded_[k];
     ret += s.reward;
-    if (k + 1 < recorded_.steps.size() && (s.terminated || s.truncated)) {
+    if (k + 1 < recorded_.size() && (s.terminated || s.truncated)) {
       g.Expect(false, lines_.steps[k]->file + ":" + std::to_string(lines_.steps[k]->number) +
                           ": the episode goes on after terminated or truncated");
     }
   }
-  recorded_.ret = ret;
-  recorded_.terminated = !recorded_.steps.empty() && recorded_.steps.back().terminated;
   if (lines_.end == nullptr) {
     reset_.Error("the episode has no end line (the file ends, or a reset line comes, first)");
     return;
   }
   const Field end(*lines_.end, report_.input_errors);
-  g.ExpectInt(static_cast<int64_t>(recorded_.steps.size()), end["steps"]);
+  const bool terminated = !recorded_.empty() && recorded_.back().terminated;
+  const bool truncated = !recorded_.empty() && recorded_.back().truncated;
+  g.ExpectInt(static_cast<int64_t>(recorded_.size()), end["steps"]);
   g.ExpectF64(ret, end["return"]);
-  const bool last_truncated = !recorded_.steps.empty() && recorded_.steps.back().truncated;
-  g.ExpectBool(recorded_.terminated, end["terminated"]);
-  g.ExpectBool(last_truncated, end["truncated"]);
-  if (!recorded_.steps.empty()) g.ExpectF32(recorded_.steps.back().hull_x, end["final_hull_x"]);
+  g.ExpectBool(terminated, end["terminated"]);
+  g.ExpectBool(truncated, end["truncated"]);
+  if (!recorded_.empty()) g.ExpectF32(recorded_.back().hull_x, end["final_hull_x"]);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-// Parity of one recorded episode (a reset line, its step lines, an end line):
-//   exact      terrain, RNG, bodies, joints and the pre-step state of our
-//              environment on the episode's seed; the observation, reward and
-//              termination recomputed from the RECORDED state of every step;
-//              the policy's actions recomputed from the recorded observations;
-//   tolerance  mass data within 1e-6 (Box2D 2.4.1 computes it differently);
-//   measured   an open-loop replay of the recorded actions (parity_replay.h).
+// Parity of one recorded episode (a reset line, its step lines, an end line),
+// every check exact: terrain, RNG, bodies (mass data included), joints and
+// the pre-step state of our environment on the episode's seed; the
+// trajectory from reset(seed) with the recorded actions, every step
+// (parity_trajectory.h); and, as the diagnostic that says where a trajectory
+// mismatch starts, the observation, reward and termination recomputed from
+// the RECORDED state of every step, and the policy's actions recomputed from
+// the recorded observations.
 #pragma once
 
 #include <vector>

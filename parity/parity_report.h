@@ -1,6 +1,6 @@
 // What one parity case measured: groups of exact comparisons (each counted,
-// with the first mismatches kept), input errors, and for episodes the
-// tolerance and replay measurements. Formatting is in parity_format.h.
+// with the first mismatches kept), input errors, and for episodes where the
+// trajectory first differed. Formatting is in parity_format.h.
 #pragma once
 
 #include <cstdint>
@@ -48,27 +48,18 @@ class CheckGroup {
   std::vector<std::string> messages_;
 };
 
-// Replay of an episode on our environment with the recorded actions (open
-// loop), compared with the recording. Drifts are max |ours - golden| over the
-// 24 observation entries (or the 5x6 body states); -1 when not measured.
-struct ReplayMeasures {
-  double reset_state_drift = -1;  // state_after_reset vs our state after Reset
-  double reset_obs_drift = -1;    // reset observation
-  double step1_drift = -1;
-  double steps1_10_drift = -1;         // max over steps 1..min(10, common length)
-  double steps1_10_hull_x_drift = -1;  // |hull x| over the same steps
-  int first_over_1e3 = 0;              // first step whose obs drift exceeds 1e-3; 0 = never
-  int first_over_1e1 = 0;              // the same for 1e-1
-  int common_steps = 0;                // steps both episodes have
-  int our_steps = 0;
-  int ref_steps = 0;
-  double our_return = 0;
+// The trajectory from reset(seed) with the recorded actions
+// (parity_trajectory.h); every value of it is an exact check of the
+// "trajectory" group, these are what the report says about it.
+struct TrajectoryMeasures {
+  int ref_steps = 0;        // recorded step lines
+  int our_steps = 0;        // steps our episode ran (it stops at its own end)
+  int first_mismatch = -1;  // -1: none; 0: the state after reset; t: step t
+  // max |ours - recorded| over the observation at the first mismatch (0 if
+  // only a flag or the state differed there).
+  double first_mismatch_obs_drift = 0;
+  double our_return = 0;  // rewards summed in step order from 0.0
   double ref_return = 0;
-  bool our_terminated = false;
-  bool ref_terminated = false;
-  // Steps past the recording were driven by the policy itself (zero and random
-  // are open loop; heuristic continues on our observations).
-  bool continued_past_recording = false;
 };
 
 struct EpisodeMeasures {
@@ -76,13 +67,7 @@ struct EpisodeMeasures {
   std::string policy;   // "zero" / "random" / "heuristic"
   int64_t seed = 0;
   int formula_steps = 0;  // step lines whose obs/reward/termination were recomputed
-  // Box2D mass data vs the golden (2.3) values: the max relative error of mass
-  // and inertia_about_origin, and the max absolute error (metres) of the
-  // localCenter coordinates, which are near 0. -1 when not measured.
-  double mass_rel_error = -1;
-  double center_abs_error = -1;
-  static constexpr double kMassTolerance = 1e-6;  // both, required
-  ReplayMeasures replay;
+  TrajectoryMeasures trajectory;
 };
 
 struct CaseReport {
@@ -94,12 +79,10 @@ struct CaseReport {
   InputErrors input_errors;
   std::deque<CheckGroup> groups;  // a deque: Group() keeps references valid
   std::optional<EpisodeMeasures> episode;
-  // Failures of tolerance checks that are required (mass data).
-  std::vector<std::string> tolerance_failures;
 
   CheckGroup& Group(const std::string& name);
   bool exact_ok() const;
-  bool ok() const { return exact_ok() && input_errors.empty() && tolerance_failures.empty(); }
+  bool ok() const { return exact_ok() && input_errors.empty(); }
   int64_t exact_compared() const;
   int64_t exact_mismatches() const;
 };

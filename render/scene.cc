@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include <box2d/box2d.h>
+#include <Box2D/Box2D.h>
 
 #include "env/bodies.h"
 #include "env/constants.h"

@@ -7,6 +7,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
+source scripts/offline-sources.sh
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=ON \
+      "${STRIDER_OFFLINE_CMAKE_ARGS[@]}" \
       -DSTRIDER_WERROR="${STRIDER_WERROR:-OFF}" >/dev/null
 cmake --build "$BUILD_DIR" -- -j"$(nproc)"

@@ -22,7 +22,8 @@ fi
 DIR=${FUZZ_BUILD_DIR:-build-fuzz-clang}
 CXX_CLANG=${CXX_CLANG:-clang++-14}
 
-cmake -S . -B "$DIR" -G Ninja -DSTRIDER_FUZZ=ON -DCMAKE_CXX_COMPILER="$CXX_CLANG" \
+source scripts/offline-sources.sh
+cmake -S . -B "$DIR" -G Ninja "${STRIDER_OFFLINE_CMAKE_ARGS[@]}" -DSTRIDER_FUZZ=ON -DCMAKE_CXX_COMPILER="$CXX_CLANG" \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1" >/dev/null
 cmake --build "$DIR" --target fuzz_all -- -j"$(nproc)" >"$DIR/fuzz-build.log" 2>&1 ||
   { tail -50 "$DIR/fuzz-build.log"; exit 1; }

@@ -23,7 +23,6 @@ set -euo pipefail
 # starts to use it.
 STRIDER_PACKAGES=(
   g++ cmake ninja-build pkg-config   # toolchain
-  libbox2d-dev                       # physics (Box2D 2.4.1)
   libcli11-dev                       # command line of `strider`
   nlohmann-json3-dev                 # golden files, --jsonl output
   libeigen3-dev librandom123-dev     # common/: policy maths, counter-based Philox noise
@@ -45,6 +44,8 @@ TEST_PACKAGES=(
   python3-dev pybind11-dev           # python/: the module (built only when both are there)
   python3-numpy python3-pytest       # python/: its arrays and its tests
   python3-pip python3-venv           # python/tests: the offline pip install into a venv
+  swig python3-pygame                # python/tests: pybox2d 2.3.10 built, and Gymnasium's box2d package imported, to run the real Gymnasium
+  ccache                             # recompiles only what changed, across clones (CMakeLists.txt)
 )
 # fuzz/ under libFuzzer (scripts/fuzz.sh, run by scripts/test.sh): clang 14;
 # libclang-rt-14-dev holds libFuzzer (libclang_rt.fuzzer-x86_64.a) and the

@@ -42,7 +42,8 @@ end_phase packages
 
 echo "== build: the strider target in Release into $BUILD_DIR"
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  options=(-G Ninja -DCMAKE_BUILD_TYPE=Release)
+  source scripts/offline-sources.sh
+  options=(-G Ninja -DCMAKE_BUILD_TYPE=Release "${STRIDER_OFFLINE_CMAKE_ARGS[@]}")
   [ -f "$BUILD_DIR/CMakeCache.txt" ] || options+=(-DSTRIDER_TESTS=OFF)
   cmake -S . -B "$BUILD_DIR" "${options[@]}" >/dev/null
 fi

@@ -24,7 +24,7 @@ strider_test(course_test course_test.cc)
 strider_test(walker_test walker_test.cc)
 strider_test(determinism_test determinism_test.cc)
 add_dependencies(determinism_test strider)
-strider_test(statistics_test statistics_test.cc)
+strider_test(episode_stats_test episode_stats_test.cc)
 strider_test(allocation_test allocation_test.cc)
 
 # common/: the training maths.
@@ -252,6 +252,12 @@ set_tests_properties(Quickstart.StriderPackagesBringTheStriderBuild PROPERTIES
 
 # The documentation: every relative link of README.md and docs/ resolves (file
 # and heading); docs/usage.md's flags are the binary's --help.
+# Box2D 2.3's objects hold no FMA/AVX instruction, even when the user's
+# flags ask for them (env/box2d.cmake): the reference's bits.
+add_test(NAME Box2D.FlagsKeepTheReferencesBits
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/box2d_flags_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(Box2D.FlagsKeepTheReferencesBits PROPERTIES TIMEOUT 300)
 add_test(NAME Docs.RelativeLinksResolve
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/doc_links_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Docs.UsageListsEveryFlag

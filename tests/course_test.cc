@@ -141,10 +141,10 @@ TEST(Course, HeuristicFallsAtTheOnlyKindOnTheCourse) {
 }
 
 TEST(Course, HeuristicFinishesNormalTerrain) {
-  // Seed 4: the heuristic passes the finish line at step 1582 (seed 0 it
-  // misses by a metre at the time limit, and times out).
-  EXPECT_EQ(Play(ScriptedPolicyKind::kHeuristic, {}, 4).end, EpisodeEnd::kFinished);
-  EXPECT_EQ(Play(ScriptedPolicyKind::kHeuristic, {}, 0).end, EpisodeEnd::kTimedOut);
+  // As in the reference (episode_stats_seeds_0_199.jsonl): seed 3 passes the
+  // finish line at step 1596; seed 21 is 1.3 m short of it at the time limit.
+  EXPECT_EQ(Play(ScriptedPolicyKind::kHeuristic, {}, 3).end, EpisodeEnd::kFinished);
+  EXPECT_EQ(Play(ScriptedPolicyKind::kHeuristic, {}, 21).end, EpisodeEnd::kTimedOut);
 }
 
 TEST(Course, ShortTimeLimitTimesOut) {

@@ -21,10 +21,11 @@ uint64_t FreshHash(uint64_t seed, ScriptedPolicyKind kind, bool hardcore) {
   return Hash(w, seed, kind);
 }
 
-// Pinned from this port (Box2D 2.4.1 as Debian 12 ships it, -ffp-contract=off).
-// A change here means the simulation changed: every recorded result moves.
-constexpr uint64_t kHeuristicNormalSeed0 = 0xeb391ae4693dd80eull;
-constexpr uint64_t kRandomHardcoreSeed1 = 0x48a2c1f2e9dc3048ull;
+// Pinned from this port on Box2D 2.3 (env/box2d.cmake), whose trajectories
+// are the reference's bit for bit (parity_test, the Gymnasium side-by-side
+// test). A change here means the simulation changed: every recorded result moves.
+constexpr uint64_t kHeuristicNormalSeed0 = 0xcf6db728080e8defull;
+constexpr uint64_t kRandomHardcoreSeed1 = 0xb8c4a3bb0edb469bull;
 
 TEST(Determinism, GoldenHashOfSeededRollouts) {
   EXPECT_EQ(FreshHash(0, ScriptedPolicyKind::kHeuristic, false), kHeuristicNormalSeed0);
@@ -33,7 +34,7 @@ TEST(Determinism, GoldenHashOfSeededRollouts) {
 
 TEST(Determinism, EarlierEpisodesDoNotChangeAnEpisode) {
   // The reference's reused world makes it history-dependent (SEMANTICS 14);
-  // this port builds a new world per reset.
+  // by default this port builds a new world per reset.
   for (bool hardcore : {false, true}) {
     BipedalWalker w({.hardcore = hardcore});
     Hash(w, 5, ScriptedPolicyKind::kRandom);
@@ -41,6 +42,21 @@ TEST(Determinism, EarlierEpisodesDoNotChangeAnEpisode) {
     const uint64_t after_history = Hash(w, 0, ScriptedPolicyKind::kHeuristic);
     EXPECT_EQ(after_history, FreshHash(0, ScriptedPolicyKind::kHeuristic, hardcore));
   }
+}
+
+// WorldLifetime::kReused keeps the reference's history-dependence: on
+// BipedalWalker-v3, seed 0 after seeds 5 and 7 in one world differs from a
+// fresh world's from its first step (measured in Gymnasium too: the
+// side-by-side test, python/tests/test_gymnasium_parity.py, matches both).
+// After one earlier reset it does not differ yet (SEMANTICS 14).
+TEST(Determinism, AReusedWorldDependsOnItsHistoryAsTheReferencesDoes) {
+  BipedalWalker w({.world = WorldLifetime::kReused});
+  const uint64_t first = Hash(w, 5, ScriptedPolicyKind::kRandom);
+  EXPECT_EQ(first, FreshHash(5, ScriptedPolicyKind::kRandom, false));
+  EXPECT_EQ(Hash(w, 7, ScriptedPolicyKind::kRandom),
+            FreshHash(7, ScriptedPolicyKind::kRandom, false));
+  EXPECT_NE(Hash(w, 0, ScriptedPolicyKind::kRandom),
+            FreshHash(0, ScriptedPolicyKind::kRandom, false));
 }
 
 TEST(Determinism, SameSeedTwiceInOneProcessIsBitIdentical) {

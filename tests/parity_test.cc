@@ -1,12 +1,14 @@
 // The parity checker (parity/parity.h) on the reference's golden files: every
-// exact check passes on every case and step, mass data is within tolerance,
-// and the open-loop replay stays within bounds measured on these files
-// (docs/parity.md explains each bound). Also: bad input fails cleanly, and the
-// `strider parity` program's exit code reports an exact mismatch.
+// exact check passes on every case and step, and every episode's trajectory
+// from reset(seed), stepped with the recorded actions, is bit-identical to
+// the recording at every step. Also: bad input fails cleanly, and the
+// `strider parity` program's exit code reports an exact mismatch, in the
+// trajectory as in the formulas.
 #include "parity/parity.h"
 
 #include <sys/wait.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -45,7 +47,6 @@ TEST_P(ParityGoldenFile, EveryExactCheckPassesOnEveryCase) {
     SCOPED_TRACE(Describe(r));
     EXPECT_TRUE(r.input_errors.empty());
     EXPECT_TRUE(r.exact_ok());
-    EXPECT_TRUE(r.tolerance_failures.empty());
     EXPECT_GT(r.exact_compared(), 0);
     for (const CheckGroup& g : r.groups) {
       // Every group of checks really compared something.
@@ -68,64 +69,35 @@ INSTANTIATE_TEST_SUITE_P(Golden, ParityGoldenFile,
                          FileStem);
 
 // ---------------------------------------------------------------------------
-// Episodes: formulas on every step, mass tolerance, replay bounds.
+// Episodes: the whole trajectory from reset, and the formulas, on every step.
 
 class ParityEpisodes : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(ParityEpisodes, FormulasOnEveryStepMassWithinToleranceReplayWithinBounds) {
+TEST_P(ParityEpisodes, EveryStepOfEveryEpisodeFromResetIsBitIdentical) {
   const std::string name = GetParam();
   const std::vector<CaseReport> reports = CheckGoldenFile(testing::GoldenPath(name));
   ASSERT_EQ(reports.size(), 7u) << "seeds 0..6 expected in " << name;
-  const bool zero = name.find("_zero") != std::string::npos;
-  const bool random = name.find("_random") != std::string::npos;
   for (size_t k = 0; k < reports.size(); ++k) {
     const CaseReport& r = reports[k];
     SCOPED_TRACE(Describe(r));
     ASSERT_TRUE(r.ok());
     ASSERT_TRUE(r.episode.has_value());
     const EpisodeMeasures& e = *r.episode;
-    const ReplayMeasures& m = e.replay;
+    const TrajectoryMeasures& m = e.trajectory;
     EXPECT_EQ(e.seed, static_cast<int64_t>(k));
-    // Every recorded step had its observation, reward and flags recomputed.
-    EXPECT_GT(e.formula_steps, 0);
+    // Every recorded step was stepped and compared, and recomputed from its state.
+    EXPECT_GT(m.ref_steps, 0);
+    EXPECT_EQ(m.our_steps, m.ref_steps);
     EXPECT_EQ(e.formula_steps, m.ref_steps);
-
-    // Mass data: 2.4.1 vs 2.3 differ in the last bits only (measured: mass
-    // and inertia 3.3e-7 relative, centre 6e-8 m).
-    EXPECT_GE(e.mass_rel_error, 0);
-    EXPECT_LE(e.mass_rel_error, EpisodeMeasures::kMassTolerance);
-    EXPECT_LE(e.center_abs_error, EpisodeMeasures::kMassTolerance);
-
-    // Right after reset (one internal zero-action step, no contact solved
-    // yet): measured at most 9.5e-7 state and 1.9e-6 observation drift.
-    EXPECT_LE(m.reset_state_drift, 1e-5);
-    EXPECT_LE(m.reset_obs_drift, 1e-5);
-
-    if (random) {
-      // Random torques on step 1: Box2D 2.3 lets a joint whose limit was
-      // inactive overshoot it within the step (up to 0.84 rad in the golden
-      // data), 2.4.1's speculative limit does not; observed obs drift up to
-      // 1.6 (knee angle) but the hull stays within 3.3e-2 m over 10 steps.
-      EXPECT_LE(m.step1_drift, 2.5);
-      EXPECT_LE(m.steps1_10_hull_x_drift, 0.1);
-    } else {
-      // Zero action on step 1 (zero and heuristic policies): the first step
-      // that solves foot contacts; measured 3.5e-2..3.6e-2 obs drift in every
-      // episode, hull x within 8.5e-5 m over 10 steps.
-      EXPECT_LE(m.step1_drift, 0.05);
-      EXPECT_LE(m.steps1_10_drift, 0.05);
-      EXPECT_LE(m.steps1_10_hull_x_drift, 1e-3);
-      // Drift past 0.1 (a contact flag flipping, mostly) came at t = 11..12
-      // for zero and t = 51 for heuristic in every episode.
-      EXPECT_TRUE(m.first_over_1e1 == 0 || m.first_over_1e1 >= (zero ? 8 : 30)) << m.first_over_1e1;
+    EXPECT_EQ(m.first_mismatch, -1);
+    EXPECT_EQ(std::bit_cast<uint64_t>(m.our_return), std::bit_cast<uint64_t>(m.ref_return));
+    // 24 + 5 flags + 6 hull + 8 joint values a step, and the state after reset.
+    const CheckGroup* trajectory = nullptr;
+    for (const CheckGroup& g : r.groups) {
+      if (g.name() == "trajectory") trajectory = &g;
     }
-    if (zero) {
-      // The zero policy falls after 111..122 steps; measured length
-      // differences up to 5 steps and return differences up to 0.26.
-      EXPECT_TRUE(m.our_terminated);
-      EXPECT_LE(std::abs(m.our_steps - m.ref_steps), 8);
-      EXPECT_LE(std::abs(m.our_return - m.ref_return), 1.0);
-    }
+    ASSERT_NE(trajectory, nullptr);
+    EXPECT_GE(trajectory->compared(), 43 * m.ref_steps + 30);
   }
 }
 
@@ -247,6 +219,36 @@ TEST(ParityProgram, ExitsZeroOnAGoldenFileAndNonZeroOnATamperedCopy) {
   // And the untampered first episode alone still passes.
   lines = GoldenLines("hardcore_zero.jsonl", 117);
   EXPECT_EQ(RunStrider(WriteTemp("untampered.jsonl", lines)), 0);
+}
+
+// A trajectory that differs from the recording is a failure, and the report
+// says at which step it starts: here the recorded action of step 40 is
+// changed, so our trajectory (stepped with it) leaves the recording there,
+// while the formulas (recomputed from the recorded state) still hold.
+TEST(ParityProgram, ADifferentActionMakesTheTrajectoryDifferFromThatStep) {
+  std::vector<std::string> lines = GoldenLines("normal_random.jsonl", 2000);
+  size_t end = 1;
+  while (end < lines.size() && nlohmann::json::parse(lines[end])["type"] != "end") ++end;
+  ASSERT_LT(end, lines.size());
+  lines.resize(end + 1);  // the first episode
+  auto step = nlohmann::json::parse(lines[40]);
+  ASSERT_EQ(step["t"], 40);
+  step["action"][0] = -step["action"][0].get<double>();
+  lines[40] = step.dump();
+  const auto reports = CheckGoldenFile(WriteTemp("other_action.jsonl", lines));
+  ASSERT_EQ(reports.size(), 1u);
+  const CaseReport& r = reports[0];
+  EXPECT_FALSE(r.ok());
+  ASSERT_TRUE(r.episode.has_value());
+  EXPECT_EQ(r.episode->trajectory.first_mismatch, 40) << Describe(r);
+  for (const CheckGroup& g : r.groups) {
+    if (g.name() == "trajectory") {
+      EXPECT_GT(g.mismatches(), 0);
+    } else if (g.name() != "policy") {  // the random policy's recomputed action differs too
+      EXPECT_TRUE(g.ok()) << g.name() << ": " << Describe(r);
+    }
+  }
+  EXPECT_NE(Describe(r).find("first differs at step 40"), std::string::npos) << Describe(r);
 }
 
 }  // namespace

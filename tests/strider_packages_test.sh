@@ -81,7 +81,9 @@ objects=$(ninja -t inputs app/strider | grep '\.o$')
 }
 # (-DSTRIDER_PYTHON=OFF: the Python module is optional and its packages are
 # the build set's; with them installed the configure would find them.)
+source "$src/scripts/offline-sources.sh"
 cmake -S "$src" -B "$work/configure" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=OFF \
+  "${STRIDER_OFFLINE_CMAKE_ARGS[@]}" \
   -DSTRIDER_PYTHON=OFF >"$work/configure.log" 2>&1 || {
   cat "$work/configure.log"
   echo "FAIL: the configure with -DSTRIDER_TESTS=OFF failed (log above)"

@@ -37,9 +37,12 @@ EnvSpec MakeEnvSpec(bool hardcore, int history, int max_episode_steps, double di
 }
 
 EnvSlot::EnvSlot(const EnvSpec& spec)
+    // One b2World for the env's life, as Gymnasium's: the same bits as its
+    // env through every reset, not only the first (env/walker.h).
     : walker_(env::WalkerOptions{.hardcore = spec.hardcore,
                                  .max_episode_steps = spec.max_episode_steps,
-                                 .terrain = spec.terrain}),
+                                 .terrain = spec.terrain,
+                                 .world = env::WorldLifetime::kReused}),
       history_(spec.history) {}
 
 void EnvSlot::Write(float* obs) const {

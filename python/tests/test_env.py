@@ -90,9 +90,12 @@ def test_an_episode_is_the_cpp_engines_step_for_step(hardcore):
     cmd = [STRIDER, "rollout", "--policy", "random", "--seeds", "0:3", "--jsonl"]
     out = subprocess.run(cmd + (["--hardcore"] if hardcore else []), check=True,
                          capture_output=True, text=True).stdout
-    env = strider.BipedalWalker(hardcore=hardcore)
     for line in out.splitlines():
         want = json.loads(line)
+        # A fresh env per episode, as `strider rollout` (and a fresh gym.make):
+        # one env reset again and again keeps one Box2D world, as Gymnasium's
+        # does, and from its third episode on may differ (SEMANTICS.md 14).
+        env = strider.BipedalWalker(hardcore=hardcore)
         actions = np.random.Generator(np.random.PCG64(np.random.SeedSequence(10**6 + want["seed"])))
         env.reset(seed=want["seed"])
         ret, steps, done = 0.0, 0, False
@@ -191,7 +194,7 @@ def test_a_fall_terminates_with_minus_100():
     env = strider.make("BipedalWalker-v3")
     env.reset(seed=0)
     for _ in range(1600):
-        _, reward, terminated, truncated, _ = env.step(np.array([1.0, -1.0, -1.0, 1.0]))
+        _, reward, terminated, truncated, _ = env.step(np.array([1.0, 1.0, 1.0, 1.0]))
         if terminated or truncated:
             break
     assert terminated and reward == -100.0

@@ -23,9 +23,12 @@ def cli_returns(path, seeds):
 
 
 def python_returns(policy, seeds, hardcore=False):
-    env = strider.BipedalWalker(hardcore=hardcore)
     returns = []
     for seed in seeds:
+        # A fresh env per episode, as `strider evaluate`: one env keeps one
+        # Box2D world through its resets, as Gymnasium's does, so its third
+        # episode on may depend on the earlier ones (SEMANTICS.md 14).
+        env = strider.BipedalWalker(hardcore=hardcore)
         obs, _ = env.reset(seed=seed)
         policy.reset()
         ret, done = 0.0, False
