@@ -95,6 +95,20 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   list(APPEND STRIDER_BOX2D_OPTIONS -march=x86-64 -mtune=generic -mfpmath=sse -mno-sse3 -mno-sse4a
        -mno-avx -mno-fma -mno-fma4 -mno-xop)
 endif()
+# A compiler that does not know an option (clang has no -fno-cx-limited-range,
+# which is its default anyway) goes without it, and says so.
+include(CheckCXXCompilerFlag)
+set(_box2d_kept "")
+foreach(_flag IN LISTS STRIDER_BOX2D_OPTIONS)
+  string(MAKE_C_IDENTIFIER "STRIDER_CXX_HAS${_flag}" _var)
+  check_cxx_compiler_flag("${_flag}" ${_var})
+  if(${_var})
+    list(APPEND _box2d_kept "${_flag}")
+  else()
+    message(STATUS "Box2D 2.3: ${CMAKE_CXX_COMPILER_ID} does not take ${_flag}; built without it")
+  endif()
+endforeach()
+set(STRIDER_BOX2D_OPTIONS ${_box2d_kept})
 set_target_properties(strider_box2d PROPERTIES
   COMPILE_OPTIONS "${STRIDER_BOX2D_OPTIONS}"
   INTERPROCEDURAL_OPTIMIZATION OFF
