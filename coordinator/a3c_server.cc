@@ -327,10 +327,7 @@ RunOutcome Server::Run() {
     // The run is over: learners leave, then the final evaluation.
     std::set<std::string> peers;
     for (const auto& [identity, l] : learners_) peers.insert(identity);
-    const FarewellCounts f = SayFarewell(socket_, peers, 2 * run_.config.heartbeat_ms);
-    spdlog::info("told {} learner(s) the run is over: {} answered{}", f.told, f.answered,
-                 f.late > 0 ? ", " + std::to_string(f.late) + " more BYE(s) in answer to others"
-                            : std::string());
+    SayFarewell(socket_, peers, 2 * run_.config.heartbeat_ms, "learner");
     Report();
     evals_.DueAtEnd(run_.counters.env_steps);  // a final evaluation of the final parameters
     MaybeSnapshotForEvaluation();

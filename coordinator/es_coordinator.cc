@@ -399,10 +399,7 @@ RunOutcome Coordinator::Run() {
   if (state_.finished()) {
     std::set<std::string> peers;
     for (const auto& [identity, w] : workers_) peers.insert(identity);
-    const FarewellCounts f = SayFarewell(socket_, peers, 2 * options_.config.heartbeat_ms);
-    spdlog::info("told {} worker(s) the run is over: {} answered{}", f.told, f.answered,
-                 f.late > 0 ? ", " + std::to_string(f.late) + " more BYE(s) in answer to others"
-                            : std::string());
+    SayFarewell(socket_, peers, 2 * options_.config.heartbeat_ms, "worker");
   }
   spdlog::info("run {} {} after generation {}; rejected messages: {}", socket_.run_id(),
                state_.finished() ? "finished" : "stopped", state_.generation(),

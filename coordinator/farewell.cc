@@ -2,13 +2,15 @@
 
 #include <algorithm>
 
+#include <spdlog/spdlog.h>
+
 #include "common/clock.h"
 #include "proto/transport.h"
 
 namespace strider::coordinator {
 
 FarewellCounts SayFarewell(ServerSocket& socket, const std::set<std::string>& peers,
-                           int64_t window_ms) {
+                           int64_t window_ms, const std::string& what) {
   FarewellCounts counts;
   std::set<std::string> waiting = peers;
   for (const std::string& identity : peers) socket.Send(identity, wire::BYE, wire::Bye{});
@@ -29,6 +31,10 @@ FarewellCounts SayFarewell(ServerSocket& socket, const std::set<std::string>& pe
     });
   }
   socket.LingerOnClose(proto::kByeLingerMs);
+  spdlog::info("told {} {}(s) the run is over: {} answered{}", counts.told, what, counts.answered,
+               counts.late > 0
+                   ? ", " + std::to_string(counts.late) + " more BYE(s) in answer to others"
+                   : std::string());
   return counts;
 }
 

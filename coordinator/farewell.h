@@ -25,8 +25,10 @@ struct FarewellCounts {
   size_t late = 0;      // BYEs sent in answer to other messages in the window
 };
 
-// Sends BYE to each of `peers` (identities), then serves the farewell window.
+// Sends BYE to each of `peers` (identities), then serves the farewell window,
+// and logs "told N <what>(s) the run is over: A answered[, L more BYE(s) in
+// answer to others]".
 FarewellCounts SayFarewell(ServerSocket& socket, const std::set<std::string>& peers,
-                           int64_t window_ms);
+                           int64_t window_ms, const std::string& what);
 
 }  // namespace strider::coordinator

@@ -41,57 +41,61 @@ Told ReadTold(const std::string& log) {
   return t;
 }
 
-TEST(Farewell, APeerThatMissedItsByeIsToldAgainWhenItSpeaks) {
-  const std::string dir = FreshDir("farewell-missed");
-  std::string endpoint;
-  auto c = StartCoordinator(dir, kRun, &endpoint);
-  ASSERT_FALSE(endpoint.empty()) << ReadFile(dir + "/coordinator.log");
-  Rogue peer(endpoint);
+// A run of a real coordinator and a real worker, with a scripted peer
+// registered beside them that takes no work and heartbeats until the run is
+// over (its first BYE).
+struct RunWithPeer {
+  std::string dir, endpoint;
+  std::unique_ptr<Process> coordinator, worker;
+  std::unique_ptr<Rogue> peer;
+  std::string log() const { return ReadFile(dir + "/coordinator.log"); }
+};
+void StartRunWithPeer(const std::string& name, RunWithPeer* r) {
+  r->dir = FreshDir(name);
+  r->coordinator = StartCoordinator(r->dir, kRun, &r->endpoint);
+  ASSERT_FALSE(r->endpoint.empty()) << r->log();
+  r->peer = std::make_unique<Rogue>(r->endpoint);
   wire::Welcome welcome;
-  Register(peer, &welcome);
-  auto w = StartWorker(dir, endpoint, "real");
-  // It heartbeats (it takes no work) until the run is over.
+  Register(*r->peer, &welcome);
+  r->worker = StartWorker(r->dir, r->endpoint, "real");
+}
+bool HeartbeatUntilBye(Rogue& peer) {
   std::string body;
-  bool first = false;
-  for (int k = 0; k < 600 && !first; ++k) {
+  for (int k = 0; k < 600; ++k) {
     peer.Send(wire::HEARTBEAT, wire::Heartbeat{});
-    first = peer.Expect(wire::BYE, &body, 200ms);
+    if (peer.Expect(wire::BYE, &body, 200ms)) return true;
   }
-  ASSERT_TRUE(first) << ReadFile(dir + "/coordinator.log");
+  return false;
+}
+
+TEST(Farewell, APeerThatMissedItsByeIsToldAgainWhenItSpeaks) {
+  RunWithPeer r;
+  ASSERT_NO_FATAL_FAILURE(StartRunWithPeer("farewell-missed", &r));
+  Rogue& peer = *r.peer;
+  ASSERT_TRUE(HeartbeatUntilBye(peer)) << r.log();
+  std::string body;
   // The first BYE "lost": unanswered. It speaks again and is told again.
   peer.Send(wire::HEARTBEAT, wire::Heartbeat{});
-  EXPECT_TRUE(peer.Expect(wire::BYE, &body, 1500ms)) << ReadFile(dir + "/coordinator.log");
+  EXPECT_TRUE(peer.Expect(wire::BYE, &body, 1500ms)) << r.log();
   peer.Send(wire::BYE, wire::Bye{});
-  ASSERT_EQ(c->Wait(10s), 0) << ReadFile(dir + "/coordinator.log");
-  EXPECT_EQ(w->Wait(10s), 0) << ReadFile(dir + "/real.log");
-  const Told t = ReadTold(ReadFile(dir + "/coordinator.log"));
-  EXPECT_EQ(t.told, 2) << ReadFile(dir + "/coordinator.log");
+  ASSERT_EQ(r.coordinator->Wait(10s), 0) << r.log();
+  EXPECT_EQ(r.worker->Wait(10s), 0) << ReadFile(r.dir + "/real.log");
+  const Told t = ReadTold(r.log());
+  EXPECT_EQ(t.told, 2) << r.log();
   EXPECT_EQ(t.answered, 2);  // the real worker, and the peer at last
   EXPECT_GE(t.late, 1);
 }
 
 TEST(Farewell, APeerThatNeverAnswersHoldsTheExitForAtMostTheWindow) {
-  const std::string dir = FreshDir("farewell-silent");
-  std::string endpoint;
-  auto c = StartCoordinator(dir, kRun, &endpoint);
-  ASSERT_FALSE(endpoint.empty()) << ReadFile(dir + "/coordinator.log");
-  Rogue peer(endpoint);
-  wire::Welcome welcome;
-  Register(peer, &welcome);
-  auto w = StartWorker(dir, endpoint, "real");
-  std::string body;
-  bool bye = false;
-  for (int k = 0; k < 600 && !bye; ++k) {
-    peer.Send(wire::HEARTBEAT, wire::Heartbeat{});
-    bye = peer.Expect(wire::BYE, &body, 200ms);
-  }
-  ASSERT_TRUE(bye) << ReadFile(dir + "/coordinator.log");
+  RunWithPeer r;
+  ASSERT_NO_FATAL_FAILURE(StartRunWithPeer("farewell-silent", &r));
+  ASSERT_TRUE(HeartbeatUntilBye(*r.peer)) << r.log();
   // Silent from here on: the coordinator exits once its window (2 s with the
   // default 1 s heartbeat) has passed, and says who did not answer.
-  ASSERT_EQ(c->Wait(15s), 0) << ReadFile(dir + "/coordinator.log");
-  EXPECT_EQ(w->Wait(10s), 0);
-  const Told t = ReadTold(ReadFile(dir + "/coordinator.log"));
-  EXPECT_EQ(t.told, 2) << ReadFile(dir + "/coordinator.log");
+  ASSERT_EQ(r.coordinator->Wait(15s), 0) << r.log();
+  EXPECT_EQ(r.worker->Wait(10s), 0);
+  const Told t = ReadTold(r.log());
+  EXPECT_EQ(t.told, 2) << r.log();
   EXPECT_EQ(t.answered, 1);
 }
 

@@ -107,14 +107,16 @@ def test_an_episode_is_the_cpp_engines_step_for_step(hardcore):
             want["steps"], want["ret"], want["terminated"], want["truncated"]), want
 
 
-def test_the_reset_observation_is_the_references_to_float_rounding():
-    """The first observation comes after one physics step, where Box2D 2.4.1
-    and the reference's 2.3 round differently (docs/parity.md): close, not equal."""
-    env = strider.BipedalWalker()
+def test_the_reset_observation_is_the_references_bit_for_bit():
+    """The first observation comes after one physics step, on the reference's
+    own Box2D 2.3 (docs/parity.md): the golden reset observations, every bit
+    (python/tests/test_gymnasium_parity.py steps whole episodes beside the
+    real Gymnasium)."""
     for rec in golden_lines("normal_zero.jsonl"):
         if rec["type"] == "reset":
+            env = strider.BipedalWalker()
             obs, _ = env.reset(seed=rec["seed"])
-            assert np.allclose(obs, np.array(rec["obs"], np.float32), atol=1e-4)
+            assert obs.tobytes() == np.array(rec["obs"], np.float32).tobytes(), rec["seed"]
 
 
 def test_float32_and_list_actions_step_like_float64():
