@@ -20,3 +20,20 @@ if(STRIDER_TESTS)
   add_executable(bench_es bench_es.cc)
   target_link_libraries(bench_es PRIVATE strider_common benchmark::benchmark)
 endif()
+
+# strider's BipedalWalker against EnvPool's on the same Box2D 2.3 (issue 25):
+# only with -DSTRIDER_ENVPOOL_DIR=<an EnvPool source tree>, whose two walker
+# files are compiled here against stand-ins for its core and OpenCV
+# (envpool_stubs/); docs/benchmarks.md#envpool.
+set(STRIDER_ENVPOOL_DIR "" CACHE PATH "An EnvPool source tree, for bench_envpool_walker")
+if(STRIDER_ENVPOOL_DIR)
+  add_executable(bench_envpool_walker envpool_walker.cc
+                 ${STRIDER_ENVPOOL_DIR}/envpool/box2d/bipedal_walker_env.cc
+                 ${STRIDER_ENVPOOL_DIR}/envpool/box2d/utils.cc)
+  target_include_directories(bench_envpool_walker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/envpool_stubs)
+  target_include_directories(bench_envpool_walker SYSTEM PRIVATE ${STRIDER_ENVPOOL_DIR})
+  set_source_files_properties(${STRIDER_ENVPOOL_DIR}/envpool/box2d/bipedal_walker_env.cc
+                              ${STRIDER_ENVPOOL_DIR}/envpool/box2d/utils.cc
+                              PROPERTIES COMPILE_OPTIONS "-w")
+  target_link_libraries(bench_envpool_walker PRIVATE strider_env strider_box2d)
+endif()

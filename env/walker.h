@@ -118,14 +118,13 @@ class BipedalWalker {
 
  private:
   Observation BuildEpisode();
+  // Destroys the last episode's bodies (kReused) or the world (kPerEpisode).
+  void ClearEpisode();
   StepResult StepPhysics(const Action& action);
 
   WalkerOptions options_;
   Generator rng_;
   Terrain terrain_;
-  // Destroys the last episode's bodies (kReused) or the world (kPerEpisode).
-  void ClearEpisode();
-
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> terrain_bodies_;  // in creation order
   std::unique_ptr<WalkerBodies> bodies_;
