@@ -42,6 +42,9 @@ class Pcg64 {
   // (Next64() >> 11) * 2^-53; ignores the 32-bit cache.
   double NextDouble();
   const Pcg64State& state() const { return s_; }
+  // Continues from another generator's state (numpy's bit_generator.state
+  // set by hand: the Python env's np_random). inc must be odd, as PCG64's.
+  void set_state(const Pcg64State& s) { s_ = s; }
 
  private:
   void Advance();

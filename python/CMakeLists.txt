@@ -21,14 +21,16 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 # The package in the build tree: build/python/strider/ holds the extension
-# beside copies of python/strider/*.py, so that PYTHONPATH=build/python
-# imports it.
+# beside copies of python/strider/*.py, and build/python/ a copy of
+# strider_gymnasium.py, so that PYTHONPATH=build/python imports it.
 set(STRIDER_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/strider)
 # NO_EXTRAS: no LTO (the libraries it links are not LTO objects) and no strip.
 pybind11_add_module(strider_python MODULE NO_EXTRAS
   src/module.cc
   src/action_input.cc
   src/env_slot.cc
+  src/frame_renderer.cc
+  src/generator_state.cc
   src/single_env.cc
   src/step_pool.cc
   src/vector_env.cc
@@ -46,6 +48,10 @@ foreach(f ${STRIDER_PY_FILES})
   get_filename_component(name ${f} NAME)
   configure_file(${f} ${STRIDER_PY_DIR}/${name} COPYONLY)
 endforeach()
+# Beside the package: the ids' registration, importable without strider
+# (gymnasium's plugin hooks; see strider_gymnasium.py).
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strider_gymnasium.py
+               ${CMAKE_CURRENT_BINARY_DIR}/strider_gymnasium.py COPYONLY)
 
 if(STRIDER_TESTS)
   add_subdirectory(tests)

@@ -1,5 +1,7 @@
 """Packages the extension CMake built (setuptools compiles nothing): the
-wheel holds python/strider/*.py and build/python/strider/_strider*.so.
+wheel holds python/strider/*.py, build/python/strider/_strider*.so,
+strider_gymnasium.py and strider_gymnasium.pth (which registers the ids when
+a process imports gymnasium: Gymnasium 1.x loads no plugin entry points).
 Setuptools' own build and egg-info folders go to a temporary folder, so that
 an install leaves the checkout as it was."""
 
@@ -29,6 +31,8 @@ class BuildPyWithExtension(build_py):
         target = pathlib.Path(self.build_lib) / "strider"
         target.mkdir(parents=True, exist_ok=True)
         shutil.copy2(built[-1], target / built[-1].name)
+        # At the top of site-packages, where site.py runs a .pth file's line.
+        shutil.copy2(HERE / "strider_gymnasium.pth", pathlib.Path(self.build_lib))
 
 
 class BinaryDistribution(Distribution):

@@ -44,6 +44,7 @@ TEST_PACKAGES=(
   python3-dev pybind11-dev           # python/: the module (built only when both are there)
   python3-numpy python3-pytest       # python/: its arrays and its tests
   python3-pip python3-venv           # python/tests: the offline pip install into a venv
+  python3-cloudpickle python3-typing-extensions  # python/tests: the real Gymnasium imports (AsyncVectorEnv pickles with cloudpickle)
   swig python3-pygame                # python/tests: pybox2d 2.3.10 built, and Gymnasium's box2d package imported, to run the real Gymnasium
   ccache                             # recompiles only what changed, across clones (CMakeLists.txt)
 )

@@ -1,8 +1,13 @@
+// The Python environments' walker slot (env_slot.h): the keywords checked,
+// the terrain drawn from the slot's own generator, the history and the
+// episode's return and length kept.
 #include "python/src/env_slot.h"
 
 #include <algorithm>
 
 #include <pybind11/pybind11.h>
+
+#include "python/src/generator_state.h"
 
 namespace strider::python {
 
@@ -50,8 +55,15 @@ void EnvSlot::Write(float* obs) const {
   std::copy(s.begin(), s.end(), obs);
 }
 
+void EnvSlot::set_rng_state(const env::Pcg64State& state) { rng_.bits().set_state(state); }
+
 void EnvSlot::Reset(std::optional<uint64_t> seed, float* obs) {
-  const env::Observation first = seed ? walker_.Reset(*seed) : walker_.Reset();
+  // What walker_.Reset(seed) and Reset() do, with the generator kept here:
+  // reset(seed=s) is a new Generator(s), reset() continues it.
+  if (seed) rng_ = env::Generator(*seed);
+  const env::WalkerOptions& options = walker_.options();
+  const env::Observation first =
+      walker_.ResetWithTerrain(env::GenerateTerrain(rng_, options.hardcore, options.terrain));
   history_.Reset(first.data());
   started_ = true;
   over_ = false;

@@ -1,9 +1,11 @@
-// One walker as the Python environments see it: the C++ BipedalWalker, the
-// optional observation history (the last k observations stacked, oldest
-// first, zero-padded after a reset: common::ObservationHistory on the raw
-// observation), the running episode return and length, and whether the
-// episode is over. The single and the vector environment are made of these.
-// Not thread-safe: one thread at a time per slot.
+// One walker as the Python environments see it: the C++ BipedalWalker, its
+// terrain generator (numpy's PCG64, readable and settable, so that the single
+// env's np_random can be the same generator), the optional observation
+// history (the last k observations stacked, oldest first, zero-padded after a
+// reset: common::ObservationHistory on the raw observation), the running
+// episode return and length, and whether the episode is over. The single and
+// the vector environment are made of these. Not thread-safe: one thread at a
+// time per slot.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +46,11 @@ class EnvSlot {
   // Starts an episode (seeded, or continuing the generator of the last seeded
   // reset as the reference does) and writes its observation, obs_size() floats.
   void Reset(std::optional<uint64_t> seed, float* obs);
+  // The terrain generator: the reference's np_random. Reset draws the next
+  // terrain from it; set_rng_state makes the next unseeded Reset continue
+  // from another generator's state.
+  const env::Pcg64State& rng_state() const { return rng_.state(); }
+  void set_rng_state(const env::Pcg64State& state);
   // One step of a finite action; requires an episode that is not over.
   SlotStep Step(const env::Action& action, float* obs);
 
@@ -57,6 +64,7 @@ class EnvSlot {
   void Write(float* obs) const;
 
   env::BipedalWalker walker_;
+  env::Generator rng_{0};  // a seed of 0 until the first seeded reset, as the walker's
   common::ObservationHistory history_;
   bool started_ = false;
   bool over_ = false;

@@ -1,6 +1,7 @@
 // strider._strider.Env: one walker with Gymnasium's Env calls (the Python
 // class strider.BipedalWalker wraps it with the spaces and the seeding rules).
-#include <memory>
+// reset() draws the terrain from the generator state Python passes (its
+// np_random's), and rng_state gives the state after the draws back.
 #include <optional>
 #include <string>
 
@@ -10,7 +11,8 @@
 #include "python/src/action_input.h"
 #include "python/src/bindings.h"
 #include "python/src/env_slot.h"
-#include "render/scene.h"
+#include "python/src/frame_renderer.h"
+#include "python/src/generator_state.h"
 
 namespace strider::python {
 namespace {
@@ -19,11 +21,15 @@ class SingleEnv {
  public:
   explicit SingleEnv(const EnvSpec& spec) : spec_(spec), slot_(spec) {}
 
-  py::tuple Reset(std::optional<uint64_t> seed) {
+  // An episode on the terrain drawn from `rng_state` (numpy's PCG64 state).
+  py::tuple Reset(const StateTuple& rng_state) {
+    slot_.set_rng_state(FromTuple(rng_state));
     py::array_t<float> obs(slot_.obs_size());
-    slot_.Reset(seed, obs.mutable_data());
+    slot_.Reset(std::nullopt, obs.mutable_data());
     return py::make_tuple(std::move(obs), py::dict());
   }
+
+  StateTuple rng_state() const { return ToTuple(slot_.rng_state()); }
 
   py::tuple Step(py::handle action) {
     if (!slot_.started()) throw ResetNeeded("step() before reset(): call reset() first");
@@ -44,23 +50,7 @@ class SingleEnv {
     return py::make_tuple(std::move(obs), r.reward, r.terminated, r.truncated, py::dict());
   }
 
-  py::array_t<uint8_t> Render(double scale) {
-    if (!slot_.started()) throw ResetNeeded("render() before reset(): call reset() first");
-    if (!(scale > 0 && scale <= 4)) {
-      throw py::value_error("render scale " + std::to_string(scale) + ": must be in (0, 4]");
-    }
-    if (!renderer_ || renderer_scale_ != scale) {
-      renderer_ = std::make_unique<render::SceneRenderer>(scale);
-      renderer_scale_ = scale;
-    }
-    const render::RgbImage image =
-        renderer_->Draw(slot_.walker(), render::Overlay{.step = slot_.episode_length(),
-                                                        .ret = slot_.episode_return(),
-                                                        .policy = "strider (Python)"});
-    py::array_t<uint8_t> frame({image.height, image.width, 3});
-    std::copy(image.rgb.begin(), image.rgb.end(), frame.mutable_data());
-    return frame;
-  }
+  py::array_t<uint8_t> Render(double scale) { return frames_.Draw(slot_, scale); }
 
   // The current episode's terrain: the reference's terrain_x, terrain_y, the
   // obstacles' polygons and the initial force.
@@ -88,6 +78,8 @@ class SingleEnv {
   }
 
   int obs_size() const { return slot_.obs_size(); }
+  bool started() const { return slot_.started(); }
+  bool over() const { return slot_.over(); }
   int max_episode_steps() const { return slot_.walker().max_episode_steps(); }
   int elapsed_steps() const { return slot_.episode_length(); }
   double episode_return() const { return slot_.episode_return(); }
@@ -95,8 +87,7 @@ class SingleEnv {
  private:
   EnvSpec spec_;
   EnvSlot slot_;
-  std::unique_ptr<render::SceneRenderer> renderer_;
-  double renderer_scale_ = 0;
+  FrameRenderer frames_;
 };
 
 }  // namespace
@@ -110,15 +101,20 @@ void BindSingleEnv(py::module_& m) {
            }),
            py::arg("hardcore") = false, py::arg("history") = 1, py::arg("max_episode_steps") = 0,
            py::arg("difficulty") = 1.0, py::arg("obstacles") = "all")
-      .def("reset", &SingleEnv::Reset, py::arg("seed") = py::none(),
-           "Starts an episode: seeded, or continuing the generator of the last seeded reset. "
-           "Returns (obs, info).")
+      .def("reset", &SingleEnv::Reset, py::arg("rng_state"),
+           "Starts an episode on the terrain drawn from rng_state, numpy's PCG64 state as "
+           "(state_hi, state_lo, inc_hi, inc_lo, has_uint32, uinteger). Returns (obs, info).")
+      .def_property_readonly("rng_state", &SingleEnv::rng_state,
+                             "The generator's state after the last reset's draws (a tuple as "
+                             "reset takes).")
       .def("step", &SingleEnv::Step, py::arg("action"),
            "Returns (obs, reward, terminated, truncated, info).")
       .def("render", &SingleEnv::Render, py::arg("scale") = 1.0,
            "The current frame as a (400*scale, 600*scale, 3) uint8 RGB array.")
       .def("terrain", &SingleEnv::Terrain)
       .def_property_readonly("obs_size", &SingleEnv::obs_size)
+      .def_property_readonly("started", &SingleEnv::started)
+      .def_property_readonly("over", &SingleEnv::over)
       .def_property_readonly("max_episode_steps", &SingleEnv::max_episode_steps)
       .def_property_readonly("elapsed_steps", &SingleEnv::elapsed_steps)
       .def_property_readonly("episode_return", &SingleEnv::episode_return);

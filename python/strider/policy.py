@@ -2,8 +2,6 @@
 
 import os
 
-import numpy as np
-
 from . import _strider
 from .seeds import check_seed
 
@@ -17,9 +15,13 @@ def load_policy(path):
     It is stateful like the runs that trained it: row i's episode starts at
     its first call (the history and recurrent state restart) and continues on
     the next calls; pass episode_start (bool, one per row) where a new
-    episode begins (a vector env's autoreset: terminated | truncated of the
-    previous step), or call policy.reset(). A new batch size restarts every
-    row."""
+    episode begins, or call policy.reset(). A new batch size restarts every
+    row. On a vector env, episode_start for the call on the observations
+    that step k returned is, by autoreset mode:
+      NEXT_STEP (the default): terminated | truncated of step k - 1 (step k
+        was those rows' reset);
+      SAME_STEP: terminated | truncated of step k;
+      DISABLED: the reset_mask of the reset that followed step k."""
     return _strider.Policy(os.fspath(path))
 
 

@@ -1,21 +1,21 @@
-"""The ids in gymnasium's registry, when gymnasium is importable."""
+"""The ids in gymnasium's registry, when gymnasium is importable; the spec a
+strider.make / make_vec env carries (as gymnasium.make's would)."""
+
+import dataclasses
+
+from strider_gymnasium import IDS, register_envs
+
+__all__ = ["IDS", "register_envs", "env_spec"]
 
 
-def register_envs():
-    """Registers strider/BipedalWalker-v3 and strider/BipedalWalkerHardcore-v3
-    (and their vector entry points); True if gymnasium was there to take them."""
+def env_spec(env_id, kwargs, max_episode_steps=None, vector=False):
+    """The gymnasium EnvSpec of `env_id` made with `kwargs` (None without
+    gymnasium), as gymnasium.make and make_vec set on the env they make."""
     try:
         import gymnasium
     except ImportError:
-        return False
-    for env_id, hardcore in (("strider/BipedalWalker-v3", False),
-                             ("strider/BipedalWalkerHardcore-v3", True)):
-        if env_id in gymnasium.registry:
-            continue
-        kwargs = dict(id=env_id, entry_point="strider.env:BipedalWalker",
-                      kwargs={"hardcore": hardcore})
-        try:
-            gymnasium.register(vector_entry_point="strider.vector:VectorEnv", **kwargs)
-        except TypeError:  # gymnasium < 1.0 has no vector entry points
-            gymnasium.register(**kwargs)
-    return True
+        return None
+    spec = gymnasium.spec(env_id)
+    extra = {"vectorization_mode": "vector_entry_point"} if vector else {}
+    return dataclasses.replace(spec, kwargs={**spec.kwargs, **kwargs, **extra},
+                               max_episode_steps=max_episode_steps)

@@ -1,14 +1,17 @@
 """strider.BipedalWalker: Gymnasium's Env API, seed-exact with the reference
 (the golden recordings in ../shared/reference/golden), bad input refused."""
 
+import ast
 import json
+import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import strider
-from conftest import STRIDER, golden_lines
+from conftest import BUILD_DIR, STRIDER, golden_lines, require_gymnasium
 
 
 def test_spaces_are_the_references():
@@ -230,12 +233,48 @@ def test_render_returns_an_rgb_frame():
 
 
 def test_gymnasium_sees_the_registered_ids():
-    gymnasium = pytest.importorskip(
-        "gymnasium", reason="gymnasium is not installed (Debian 12 has no package of it): "
-        "strider uses its own Box; the registration is untested here")
+    gymnasium = require_gymnasium()
     env = gymnasium.make("strider/BipedalWalker-v3")
     assert isinstance(env.observation_space, gymnasium.spaces.Box)
     obs, _ = env.reset(seed=0)
-    assert obs.shape == (24,)
+    assert obs.tobytes() == strider.make("BipedalWalker-v3").reset(seed=0)[0].tobytes()
     envs = gymnasium.make_vec("strider/BipedalWalkerHardcore-v3", num_envs=2)
-    assert envs.num_envs == 2
+    assert isinstance(envs, strider.VectorEnv) and envs.num_envs == 2
+
+
+WITHOUT_GYMNASIUM = """
+import pickle, sys
+import numpy as np
+import strider
+assert "gymnasium" not in sys.modules and strider.GYMNASIUM is False
+env = strider.make("BipedalWalkerHardcore-v3", max_episode_steps=2)
+assert isinstance(env.observation_space, strider.spaces.Box) and env.spec is None
+obs = [env.reset(seed=5)[0], env.reset()[0]]
+state = env.np_random.bit_generator.state
+assert env.step(np.zeros(4))[3] is False and env.step(np.zeros(4))[3] is True
+copied = pickle.loads(pickle.dumps(env))  # after the episode's end
+obs.append(copied.reset()[0])
+envs = strider.make_vec("BipedalWalker-v3", 2, seed=9, max_episode_steps=1)
+assert envs.metadata["autoreset_mode"] is strider.AutoresetMode.NEXT_STEP
+envs.reset()
+steps = [envs.step(np.zeros((2, 4))) for _ in range(2)]
+assert steps[0][3].all() and not steps[1][3].any() and not steps[1][1].any()
+same = strider.make_vec("BipedalWalker-v3", 2, seed=9, max_episode_steps=1, autoreset_mode="SameStep")
+same.reset()
+assert sorted(same.step(np.zeros((2, 4)))[4]) == ["_final_info", "_final_obs", "final_info", "final_obs"]
+print(repr(([o.tobytes() for o in obs], state)))
+"""
+
+
+def test_the_module_works_without_gymnasium():
+    # A process of its own: conftest.py put gymnasium on this one's path.
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["PYTHONPATH"] = str(BUILD_DIR / "python")
+    out = subprocess.run([sys.executable, "-c", WITHOUT_GYMNASIUM], env=env,
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    obs, state = ast.literal_eval(out.stdout)  # bytes and a dict of ints, by repr
+    here = strider.make("BipedalWalkerHardcore-v3")
+    want = [here.reset(seed=5)[0].tobytes(), here.reset()[0].tobytes()]
+    assert obs[:2] == want and state == here.np_random.bit_generator.state
+    assert obs[2] == here.reset()[0].tobytes()  # the copy continued the generator

@@ -3,10 +3,10 @@
 The reference is Gymnasium's BipedalWalker-v3 / BipedalWalkerHardcore-v3
 (Gymnasium 1.4.0, ../shared/third_party/gymnasium-3f0476a8) on pybox2d 2.3.10
 (../shared/third_party/pybox2d-2.3.10, built here by scripts/pybox2d.sh into
-$STRIDER_BUILD_DIR/pybox2d). This test runs it beside strider's Python
-environment with the same actions and compares every step bit for bit: the
-observation's float32 bytes, the reward's float64 bits, terminated and
-truncated. The golden files check recorded episodes; this checks any seed and
+$STRIDER_BUILD_DIR/pybox2d: conftest.py's `reference` fixture). This test runs
+it beside strider's Python environment with the same actions and compares
+every step bit for bit: the observation's float32 bytes, the reward's float64
+bits, terminated and truncated. The golden files check recorded episodes; this checks any seed and
 any policy against the live reference:
 
 - one fresh env of each per episode (the reference's trajectory of
@@ -22,72 +22,18 @@ Skipped, with the reason, when ../shared, swig, python3-dev or pygame (which
 gymnasium.envs.box2d imports at import time) is missing.
 """
 
-import os
 import struct
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import strider
-from conftest import BUILD_DIR, SHARED_DIR, SOURCE_DIR
 
-GYMNASIUM_DIR = SHARED_DIR / "third_party" / "gymnasium-3f0476a8"
-PYBOX2D_SOURCE = SHARED_DIR / "third_party" / "pybox2d-2.3.10"
-PYBOX2D_SCRIPT = SOURCE_DIR / "scripts" / "pybox2d.sh"
 IDS = ["BipedalWalker-v3", "BipedalWalkerHardcore-v3"]
 POLICIES = ["zero", "heuristic", "random"]
 SEEDS = range(50)
 # Through resets: None is reset() without a seed (the generator goes on).
 RESET_SEEDS = [5, 7, 0, 3, None, None, 11, 2, 2, None, 42, 9, 0, None]
-
-
-# --- the reference: pybox2d built, Gymnasium imported ------------------------
-
-def build_pybox2d():
-    """The folder holding pybox2d's package Box2D; skips when a prerequisite
-    is missing (scripts/pybox2d.sh exits 2 and says which)."""
-    if not PYBOX2D_SOURCE.is_dir():
-        pytest.skip(f"{PYBOX2D_SOURCE} is missing: the test needs ../shared beside the "
-                    "checkout (or STRIDER_SHARED_DIR)")
-    proc = subprocess.run(
-        ["bash", str(PYBOX2D_SCRIPT), str(BUILD_DIR / "pybox2d"), str(PYBOX2D_SOURCE)],
-        env={**os.environ, "PYTHON": sys.executable},
-        capture_output=True, text=True, timeout=900)
-    if proc.returncode == 2:
-        pytest.skip(proc.stderr.strip().splitlines()[-1])
-    if proc.returncode != 0:
-        pytest.fail(f"scripts/pybox2d.sh failed ({proc.returncode}):\n{proc.stderr}")
-    return proc.stdout.strip().splitlines()[-1]
-
-
-def import_reference(pybox2d_lib):
-    """gymnasium (the shared copy) on pybox2d_lib's Box2D; its bipedal_walker module."""
-    if not GYMNASIUM_DIR.is_dir():
-        pytest.skip(f"{GYMNASIUM_DIR} is missing: the test needs ../shared beside the "
-                    "checkout (or STRIDER_SHARED_DIR)")
-    sys.path[:0] = [pybox2d_lib, str(GYMNASIUM_DIR)]
-    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    import Box2D
-    import gymnasium
-    for module, folder in ((Box2D, pybox2d_lib), (gymnasium, str(GYMNASIUM_DIR))):
-        assert module.__file__.startswith(folder + os.sep), \
-            f"{module.__name__} comes from {module.__file__}, not from {folder}"
-    assert Box2D.__version__ == "2.3.10" and gymnasium.__version__ == "1.4.0"
-    try:
-        import pygame  # noqa: F401  gymnasium.envs.box2d imports it (car_racing.py)
-    except ImportError:
-        pytest.skip("pygame is missing: gymnasium.envs.box2d imports it at import time "
-                    "(its car_racing.py), even without rendering (apt-get install python3-pygame)")
-    from gymnasium.envs.box2d import bipedal_walker
-    return gymnasium, bipedal_walker
-
-
-@pytest.fixture(scope="module")
-def reference():
-    """(gymnasium, gymnasium.envs.box2d.bipedal_walker)."""
-    return import_reference(build_pybox2d())
 
 
 # --- policies: the same float64 action to both -------------------------------

@@ -22,22 +22,25 @@ def cli_returns(path, seeds):
     return [d["ret"] for d in lines]
 
 
+def episode_return(env, policy, seed):
+    """reset(seed) (None: continue the generator), the policy restarted, one
+    episode to its end: its return."""
+    obs, _ = env.reset(seed=seed)
+    policy.reset()
+    ret, done = 0.0, False
+    while not done:
+        obs, reward, terminated, truncated, _ = env.step(policy(obs))
+        ret += reward
+        done = terminated or truncated
+    return ret
+
+
 def python_returns(policy, seeds, hardcore=False):
-    returns = []
-    for seed in seeds:
-        # A fresh env per episode, as `strider evaluate`: one env keeps one
-        # Box2D world through its resets, as Gymnasium's does, so its third
-        # episode on may depend on the earlier ones (SEMANTICS.md 14).
-        env = strider.BipedalWalker(hardcore=hardcore)
-        obs, _ = env.reset(seed=seed)
-        policy.reset()
-        ret, done = 0.0, False
-        while not done:
-            obs, reward, terminated, truncated, _ = env.step(policy(obs))
-            ret += reward
-            done = terminated or truncated
-        returns.append(ret)
-    return returns
+    # A fresh env per episode, as `strider evaluate`: one env keeps one Box2D
+    # world through its resets, as Gymnasium's does, so its third episode on
+    # may depend on the earlier ones (SEMANTICS.md 14).
+    return [episode_return(strider.BipedalWalker(hardcore=hardcore), policy, seed)
+            for seed in seeds]
 
 
 @pytest.fixture(scope="module")
@@ -70,20 +73,59 @@ def test_a_python_loop_returns_what_strider_evaluate_returns(checkpoints, kind):
         assert min(want) > 300  # the committed walkers walk
 
 
-def test_batched_calls_on_the_vector_env_give_the_same_returns(checkpoints):
-    path = checkpoints["es_lstm"]
+def two_episodes_by_hand(path, seed):
+    """A single env's first two episodes (reset(seed), then reset()), the
+    policy restarted at each: what a vector env's row should give."""
+    env, policy = strider.make("BipedalWalker-v3"), strider.load_policy(path)
+    return [episode_return(env, policy, reset_seed) for reset_seed in (seed, None)]
+
+
+def vector_episodes(path, mode, rule):
+    """The first two returns of each row of a vector env in `mode`, the
+    policy told of episode starts by `rule` ("next_step", "same_step" or
+    "disabled": docs/python.md)."""
     policy = strider.load_policy(path)
-    envs = strider.make_vec("BipedalWalker-v3", len(SEEDS), seed=SEEDS[0], num_threads=2)
+    envs = strider.make_vec("BipedalWalker-v3", len(SEEDS), seed=SEEDS[0], num_threads=2,
+                            autoreset_mode=mode)
     obs, _ = envs.reset()
-    returns = np.zeros(len(SEEDS))
-    first = np.ones(len(SEEDS), dtype=bool)  # still in its first episode
-    start = np.ones(len(SEEDS), dtype=bool)
-    while first.any():
+    n = len(SEEDS)
+    returns, ret = [[] for _ in range(n)], np.zeros(n)
+    start = np.ones(n, dtype=bool)  # the first call starts every row
+    ended = np.zeros(n, dtype=bool)  # ended at the last step
+    while min(len(r) for r in returns) < 2:
         obs, rewards, terminated, truncated, _ = envs.step(policy(obs, episode_start=start))
-        returns += np.where(first, rewards, 0.0)
-        start = terminated | truncated
-        first &= ~start
-    assert list(returns) == cli_returns(path, SEEDS)
+        ret += np.where(ended & (mode == strider.AutoresetMode.NEXT_STEP), 0.0, rewards)
+        done = terminated | truncated
+        for i in np.flatnonzero(done):
+            returns[i].append(ret[i])
+        ret[done] = 0.0
+        if rule == "next_step":
+            start = ended  # this step was the reset of the rows that ended before it
+        elif rule == "same_step":
+            start = done  # the rows that ended were reset in this step
+        else:
+            start = done  # disabled: the rows reset by hand just below
+            if done.any():
+                obs, _ = envs.reset(options={"reset_mask": done})
+        ended = done
+    return [r[:2] for r in returns]
+
+
+@pytest.mark.parametrize("mode", list(strider.AutoresetMode), ids=lambda m: m.value)
+def test_episode_start_on_the_vector_env_in_each_autoreset_mode(checkpoints, mode):
+    # An LSTM, whose state makes a missed or early episode start show.
+    path = checkpoints["es_lstm"]
+    rule = {strider.AutoresetMode.NEXT_STEP: "next_step",
+            strider.AutoresetMode.SAME_STEP: "same_step",
+            strider.AutoresetMode.DISABLED: "disabled"}[mode]
+    got = vector_episodes(path, mode, rule)
+    want = [two_episodes_by_hand(path, s) for s in SEEDS]
+    assert got == want
+    assert [r[0] for r in got] == cli_returns(path, SEEDS)
+    if mode == strider.AutoresetMode.NEXT_STEP:  # SAME_STEP's rule is wrong here
+        wrong = vector_episodes(path, mode, "same_step")
+        assert [r[0] for r in wrong] == [r[0] for r in want]
+        assert [r[1] for r in wrong] != [r[1] for r in want]
 
 
 def test_the_policy_is_deterministic_and_checks_its_input():
