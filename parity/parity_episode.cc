@@ -74,12 +74,6 @@ env::Action ReadAction(const Field& f) {
   return a;
 }
 
-void ExpectBodyState(CheckGroup& group, const env::BodyState& ours, const Field& golden) {
-  if (!golden.ExpectSize(6)) return;
-  const float v[6] = {ours.x, ours.y, ours.angle, ours.vx, ours.vy, ours.omega};
-  for (size_t j = 0; j < 6; ++j) group.ExpectF32(v[j], golden[j]);
-}
-
 // The header of the case: seed, variant, policy, limits. False if unusable.
 struct EpisodeHeader {
   uint64_t seed = 0;
@@ -350,7 +344,7 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy, TrajectoryReplay
   if (world != nullptr && reset_obs_ok) {
     const env::Observation obs = env::MakeObservation(hull0, reset_joints, reset_contacts,
                                                       world->CastLidarFrom(hull0.x, hull0.y));
-    for (size_t k = 0; k < obs.size(); ++k) g.ExpectF32(obs[k], reset_["obs"][k]);
+    ExpectObservation(g, obs, reset_["obs"]);
   }
   // reset()'s internal step sets prev_shaping; the first reward is against it.
   std::optional<double> prev_shaping;
@@ -388,7 +382,7 @@ void EpisodeChecker::CheckFormulas(env::ScriptedPolicy& policy, TrajectoryReplay
       const std::array<bool, 2> contacts = {rec.obs[8] != 0.0f, rec.obs[13] != 0.0f};
       const env::Observation obs =
           env::MakeObservation(hull, joints, contacts, world->CastLidarFrom(hull.x, hull.y));
-      for (size_t i = 0; i < obs.size(); ++i) g.ExpectF32(obs[i], step["obs"][i]);
+      ExpectObservation(g, obs, step["obs"]);
     }
     if (state_ok) {
       const env::RewardResult r =

@@ -5,7 +5,6 @@
 #include <string>
 
 namespace strider::parity {
-namespace {
 
 void ExpectBodyState(CheckGroup& g, const env::BodyState& ours, const Field& golden) {
   if (!golden.ExpectSize(6)) return;
@@ -27,6 +26,8 @@ void ExpectObservation(CheckGroup& g, const env::Observation& ours, const Field&
   if (!golden.ExpectSize(env::kObsSize)) return;
   for (size_t k = 0; k < ours.size(); ++k) g.ExpectF32(ours[k], golden[k]);
 }
+
+namespace {
 
 // max |ours - golden| over the observation; 0 if the golden cannot be read.
 double ObsDrift(const env::Observation& ours, const Field& golden) {

@@ -6,11 +6,20 @@
 // strider does (env/box2d.cmake), so nothing here has a tolerance.
 #pragma once
 
+#include <array>
+
 #include "env/walker.h"
 #include "parity/golden_json.h"
 #include "parity/parity_report.h"
 
 namespace strider::parity {
+
+// Bitwise comparisons of our state with a golden line's: a body's
+// [x, y, angle, vx, vy, omega], the 4 joints' [angle, speed], an observation.
+void ExpectBodyState(CheckGroup& g, const env::BodyState& ours, const Field& golden);
+void ExpectJointStates(CheckGroup& g, const std::array<env::JointState, 4>& ours,
+                       const Field& golden);
+void ExpectObservation(CheckGroup& g, const env::Observation& ours, const Field& golden);
 
 class TrajectoryReplay {
  public:
