@@ -75,9 +75,19 @@ struct EsConfig {
   int gate_hidden = 16;                  // kMixture: the gate's hidden units; else unused
 
   // --- Evolution Strategies ---
-  uint64_t seed = 1;        // run seed: noise, environment seeds, initial parameters
-  int population = 128;     // episodes per generation: population/2 antithetic pairs
-  int pairs_per_unit = 2;   // pairs in one work unit (fixed, so results never depend on workers)
+  uint64_t seed = 1;     // run seed: noise, environment seeds, initial parameters
+  int population = 128;  // episodes per generation: population/2 antithetic pairs
+  // Robust fitness: every perturbation is scored by its mean return over this
+  // many training terrains, both members of an antithetic pair on the same
+  // ones, drawn from (seed, generation, pair, terrain) (common/es_seeds.h);
+  // ranks are over the means. A generation runs population *
+  // episodes_per_candidate episodes.
+  int episodes_per_candidate = 1;
+  // Episode pairs (one antithetic pair on one terrain) in one work unit
+  // (fixed, so results never depend on workers). A generation has
+  // population / 2 * episodes_per_candidate of them, so units stay small
+  // however many terrains a candidate is scored on.
+  int pairs_per_unit = 2;
   double sigma = 0.05;      // noise standard deviation
   double step_size = 0.02;  // Adam step size
   double l2_coeff = 0.005;  // L2 weight decay coefficient
@@ -178,6 +188,10 @@ inline Status ValidateEsConfig(const EsConfig& c) {
     if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
   if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
     return bad("population must be even and in [2, 1000000] (antithetic pairs)");
+  if (c.episodes_per_candidate < 1 || c.episodes_per_candidate > 1024)
+    return bad("episodes_per_candidate must be in [1, 1024] (1 = one terrain per candidate)");
+  if (static_cast<int64_t>(c.population) / 2 * c.episodes_per_candidate > 1000000)
+    return bad("population / 2 * episodes_per_candidate must be at most 1000000 episode pairs");
   if (c.pairs_per_unit < 1 || c.pairs_per_unit > 1024)
     return bad("pairs_per_unit must be in [1, 1024]");
   if (!(c.sigma > 0 && c.sigma < 10)) return bad("sigma must be in (0, 10)");

@@ -39,6 +39,17 @@ inline uint64_t TrainEnvSeed(uint64_t run_seed, uint64_t generation, uint64_t pa
   return h & (kValidationSeedBase - 1);
 }
 
+// Terrain `terrain` of antithetic pair `pair` (ES with episodes_per_candidate
+// > 1): terrain 0 is TrainEnvSeed's, so one terrain per candidate is the run
+// it always was; the others are further hashes of it.
+inline uint64_t TrainEnvSeed(uint64_t run_seed, uint64_t generation, uint64_t pair,
+                             uint64_t terrain) {
+  const uint64_t first = TrainEnvSeed(run_seed, generation, pair);
+  if (terrain == 0) return first;
+  return SplitMix64(SplitMix64(first ^ 0x7465727261696e00ull) ^ terrain) &
+         (kValidationSeedBase - 1);
+}
+
 // Validation episode j (j < 2^30): the evaluations during a run.
 inline uint64_t ValidationEnvSeed(uint64_t j) { return kValidationSeedBase + j; }
 

@@ -34,10 +34,10 @@ EsState::EsState(const common::EsConfig& config)
       adam_(num_params_, common::AdamOptions{.step_size = config.step_size}),
       obs_totals_(kObsDim),
       normalizer_(kObsDim) {
-  ret_pos_.assign(num_pairs(), 0);
-  ret_neg_.assign(num_pairs(), 0);
-  steps_pos_.assign(num_pairs(), 0);
-  steps_neg_.assign(num_pairs(), 0);
+  ret_pos_.assign(num_episode_pairs(), 0);
+  ret_neg_.assign(num_episode_pairs(), 0);
+  steps_pos_.assign(num_episode_pairs(), 0);
+  steps_neg_.assign(num_episode_pairs(), 0);
 }
 
 bool EsState::evaluates_this_generation() const {
@@ -55,7 +55,7 @@ void EsState::FillGenerationData(wire::GenerationData* out) const {
 
 std::vector<UnitSpec> EsState::MakeUnits() const {
   std::vector<UnitSpec> units;
-  const int pairs = num_pairs();
+  const int pairs = num_episode_pairs();
   for (int first = 0; first < pairs; first += config_.pairs_per_unit) {
     UnitSpec u;
     u.id = units.size();
@@ -148,18 +148,20 @@ GenerationStats EsState::Update() {
   s.generation = generation_;
   s.episode_step_cap = episode_step_cap_;
   const int pairs = num_pairs();
+  const int terrains = config_.episodes_per_candidate;
+  const int episode_pairs = num_episode_pairs();
   s.max_return = -INFINITY;
   s.min_return = INFINITY;
   double sum = 0;
-  for (int p = 0; p < pairs; ++p) {
-    for (double r : {ret_pos_[p], ret_neg_[p]}) {
+  for (int q = 0; q < episode_pairs; ++q) {
+    for (double r : {ret_pos_[q], ret_neg_[q]}) {
       sum += r;
       s.max_return = std::max(s.max_return, r);
       s.min_return = std::min(s.min_return, r);
     }
-    s.train_steps += steps_pos_[p] + steps_neg_[p];
+    s.train_steps += steps_pos_[q] + steps_neg_[q];
   }
-  s.mean_return = sum / (2.0 * pairs);
+  s.mean_return = sum / (2.0 * episode_pairs);
   if (!eval_returns_.empty()) {
     double es = 0, es2 = 0;
     for (size_t j = 0; j < eval_returns_.size(); ++j) {
@@ -172,8 +174,20 @@ GenerationStats EsState::Update() {
     s.eval_std = std::sqrt(std::max(0.0, es2 / n - (es / n) * (es / n)));
   }
 
+  // A candidate's fitness: its mean over its terrains, summed in terrain
+  // order (with one terrain, the return itself, bit for bit).
+  std::vector<double> fit_pos(static_cast<size_t>(pairs)), fit_neg(static_cast<size_t>(pairs));
+  for (int p = 0; p < pairs; ++p) {
+    double pos = 0, neg = 0;
+    for (int t = 0; t < terrains; ++t) {
+      pos += ret_pos_[static_cast<size_t>(p * terrains + t)];
+      neg += ret_neg_[static_cast<size_t>(p * terrains + t)];
+    }
+    fit_pos[static_cast<size_t>(p)] = pos / terrains;  // exact for one terrain
+    fit_neg[static_cast<size_t>(p)] = neg / terrains;
+  }
   const std::vector<double> grad = common::EsGradient(
-      noise_, generation_, ret_pos_, ret_neg_, params_,
+      noise_, generation_, fit_pos, fit_neg, params_,
       common::EsOptions{.sigma = config_.sigma,
                         .l2_coeff = config_.l2_coeff,
                         .threads = static_cast<int>(std::thread::hardware_concurrency())});
@@ -188,7 +202,8 @@ GenerationStats EsState::Update() {
   ClearUnitStats();
   normalizer_.Update(obs_totals_);
   if (config_.adaptive_episode_cap) {
-    episode_step_cap_ = static_cast<int>(2 * s.train_steps / (2 * static_cast<uint64_t>(pairs)));
+    episode_step_cap_ =
+        static_cast<int>(2 * s.train_steps / (2 * static_cast<uint64_t>(episode_pairs)));
   }
 
   eval_returns_.clear();

@@ -34,7 +34,8 @@ struct GenerationStats {
 // A unit's result, checked against its unit and converted from the wire
 // once (EsState::CheckResult): what StoreResult keeps and the coordinator counts.
 struct CheckedResult {
-  std::vector<double> returns;  // by outcome: a train unit's pairs (+, -), an eval unit's episodes
+  std::vector<double>
+      returns;  // by outcome: a train unit's episode pairs (+, -), an eval unit's episodes
   std::vector<uint32_t> steps;  // the same outcomes' step counts
   common::ObsStats obs_stats;   // a train unit's observation sums (eval units: empty)
   uint64_t total_steps = 0;     // the sum of `steps`
@@ -51,11 +52,16 @@ class EsState {
   const std::vector<float>& params() const { return params_; }
   const common::ObsStats& obs_totals() const { return obs_totals_; }
   int num_pairs() const { return config_.population / 2; }
+  // Episode pairs a generation trains on: each antithetic pair on each of its
+  // episodes_per_candidate terrains. Episode pair q is pair q / k on terrain
+  // q % k (k = episodes_per_candidate): a train unit's items.
+  int num_episode_pairs() const { return num_pairs() * config_.episodes_per_candidate; }
   bool evaluates_this_generation() const;
 
   // The data every episode of the current generation is evaluated with.
   void FillGenerationData(wire::GenerationData* out) const;
-  // The current generation's units: train units of pairs_per_unit pairs, then,
+  // The current generation's units: train units of pairs_per_unit episode
+  // pairs, then,
   // when it evaluates, eval units of two episodes each.
   std::vector<UnitSpec> MakeUnits() const;
 
@@ -94,7 +100,7 @@ class EsState {
   common::ObsNormalizer normalizer_;
   int episode_step_cap_ = 0;
 
-  // The current generation's results, by pair and by unit.
+  // The current generation's results, by episode pair and by unit.
   std::vector<double> ret_pos_, ret_neg_;
   std::vector<uint32_t> steps_pos_, steps_neg_;
   // Train units' observation sums, by unit id, merged in unit order as soon

@@ -28,6 +28,8 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
       {"seed", [](const common::EsConfig& x) { return static_cast<int64_t>(x.seed); }},
       {"population", [](const common::EsConfig& x) { return x.population; }},
       {"pairs_per_unit", [](const common::EsConfig& x) { return x.pairs_per_unit; }},
+      {"episodes_per_candidate",
+       [](const common::EsConfig& x) { return x.episodes_per_candidate; }},
       {"generations", [](const common::EsConfig& x) { return x.generations; }},
       {"eval_every", [](const common::EsConfig& x) { return x.eval_every; }},
       {"eval_episodes", [](const common::EsConfig& x) { return x.eval_episodes; }},

@@ -55,6 +55,8 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_seed(c.seed);
   out->set_population(static_cast<uint32_t>(c.population));
   out->set_pairs_per_unit(static_cast<uint32_t>(c.pairs_per_unit));
+  if (c.episodes_per_candidate != 1)
+    out->set_episodes_per_candidate(static_cast<uint32_t>(c.episodes_per_candidate));
   out->set_sigma(c.sigma);
   out->set_step_size(c.step_size);
   out->set_l2_coeff(c.l2_coeff);
@@ -103,6 +105,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.seed = m.seed();
   c.population = i(m.population());
   c.pairs_per_unit = i(m.pairs_per_unit());
+  c.episodes_per_candidate = m.episodes_per_candidate() == 0 ? 1 : i(m.episodes_per_candidate());
   c.sigma = m.sigma();
   c.step_size = m.step_size();
   c.l2_coeff = m.l2_coeff();

@@ -22,6 +22,7 @@ const tk::Keys<C>& Keys() {
       {"seed", tk::Int(&C::seed)},
       {"population", tk::Int(&C::population)},
       {"pairs_per_unit", tk::Int(&C::pairs_per_unit)},
+      {"episodes_per_candidate", tk::Int(&C::episodes_per_candidate)},
       {"sigma", tk::Real(&C::sigma)},
       {"step_size", tk::Real(&C::step_size)},
       {"l2_coeff", tk::Real(&C::l2_coeff)},
@@ -87,6 +88,8 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   if (c.verify != 0) o << "verify = " << c.verify << "\n";
   if (c.stall_steps != 0) o << "stall_steps = " << c.stall_steps << "\n";
   if (c.stall_penalty != 0) o << "stall_penalty = " << c.stall_penalty << "\n";
+  if (c.episodes_per_candidate != 1)
+    o << "episodes_per_candidate = " << c.episodes_per_candidate << "\n";
   if (c.mix_share != 0) {
     o << "mix_share = " << c.mix_share
       << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)

@@ -271,6 +271,10 @@ if(CLANG_FORMAT)
                    -P ${PROJECT_SOURCE_DIR}/tests/format_check.cmake)
 endif()
 # EsConfig::stall_steps: the cut of a standing walker's training episode.
+# episodes_per_candidate: seeds, units, ranks over means, the worker, real runs.
+strider_test(robust_fitness_test robust_fitness_test.cc)
+target_link_libraries(robust_fitness_test PRIVATE strider_coordinator strider_worker strider_run)
+add_dependencies(robust_fitness_test strider)
 strider_test(stall_test stall_test.cc)
 target_link_libraries(stall_test PRIVATE strider_worker strider_run)
 target_compile_definitions(stall_test PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 #include "worker/unit_evaluator.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "common/curriculum.h"
 #include "common/es_seeds.h"
@@ -35,13 +36,19 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
   }
   common::ObsStats stats(common::kPolicyObsSize);
   const auto sigma = static_cast<float>(config_.sigma);
-  for (uint32_t pair : unit.items()) {
+  const auto terrains = static_cast<uint32_t>(config_.episodes_per_candidate);
+  uint32_t filled_pair = UINT32_MAX;
+  for (uint32_t episode_pair : unit.items()) {
+    const uint32_t pair = episode_pair / terrains, terrain = episode_pair % terrains;
     runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation(), pair));
     const bool fall_penalty = common::EsMixPair(config_, unit.generation(), pair)
                                   ? config_.mix_fall_penalty.value_or(config_.fall_penalty)
                                   : config_.fall_penalty;
-    noise_.Fill(unit.generation(), pair, eps_.data(), eps_.size());
-    const uint64_t seed = common::TrainEnvSeed(config_.seed, unit.generation(), pair);
+    if (pair != filled_pair) {  // a unit's episode pairs of one pair share its noise
+      noise_.Fill(unit.generation(), pair, eps_.data(), eps_.size());
+      filled_pair = pair;
+    }
+    const uint64_t seed = common::TrainEnvSeed(config_.seed, unit.generation(), pair, terrain);
     for (int sign : {+1, -1}) {
       for (size_t k = 0; k < eps_.size(); ++k) {
         perturbed_[k] = theta[k] + static_cast<float>(sign) * sigma * eps_[k];

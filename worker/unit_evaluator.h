@@ -1,6 +1,7 @@
-// Evaluates one work unit: for a TRAIN unit, each antithetic pair's two
-// episodes (theta + sigma*eps, theta - sigma*eps) on the pair's environment
-// seed, on the generation's curriculum terrain (common/curriculum.h); for an
+// Evaluates one work unit: for a TRAIN unit, each episode pair's two
+// episodes (theta + sigma*eps, theta - sigma*eps) on its environment seed
+// (episode pair q: antithetic pair q / k on terrain q % k, k =
+// episodes_per_candidate), on the generation's curriculum terrain (common/curriculum.h); for an
 // EVAL unit, the noise-free policy on validation seeds with the true reward,
 // no episode cap and the unmodified terrain. Owned by one thread.
 #pragma once
