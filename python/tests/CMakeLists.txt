@@ -8,9 +8,9 @@ set(strider_python_test_env
 # single envs bit for bit. The first of them to run builds pybox2d 2.3.10 into
 # build/pybox2d (scripts/pybox2d.sh, about 40 s, once; the other waits on its
 # lock); then about 12 s and 30 s of stepping on 2 cores.
-foreach(name env vector policy pip_install gymnasium gymnasium_parity)
+foreach(name env vector policy pip_install gymnasium gymnasium_parity anchors)
   set(timeout 120)
-  if(name MATCHES "^gymnasium")
+  if(name MATCHES "^gymnasium|anchors")
     set(timeout 400)
   endif()
   add_test(NAME Python.${name}
