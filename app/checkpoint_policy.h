@@ -1,8 +1,8 @@
 // A checkpoint read as a policy to run: its configuration, parameters and the
 // observation normaliser built from its statistics, all validated (the
 // parameters must fit the configuration's network). Shared by `evaluate` and
-// `render`. An A3C checkpoint gives its noise-free policy: the tanh mean
-// network, which is an ES policy network.
+// `render`. An A3C checkpoint gives its noise-free policy: the mean network
+// (tanh or softsign output), which is an ES policy network of the same keys.
 #pragma once
 
 #include <cstdint>

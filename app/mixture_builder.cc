@@ -33,6 +33,14 @@ StatusOr<CheckpointPolicy> MixExperts(const CheckpointPolicy& a, const Checkpoin
   for (const CheckpointPolicy* p : {&a, &b}) {
     if (p->config.policy == common::PolicyKind::kMixture)
       return Status::Error("an expert is a mixture already; mix MLP or LSTM policies");
+    const common::EsConfig& c = p->config;
+    if (!c.conv.empty() || c.activation != common::Activation::kTanh ||
+        c.mean_output != common::MeanOutput::kTanh ||
+        c.obs_transform != common::ObsTransform::kNormalize) {
+      return Status::Error("an expert (" + common::DescribePolicy(c) +
+                           ") has convolutions, other units or another input transform; mix "
+                           "tanh MLP or LSTM policies on the normalised input");
+    }
   }
   if (a.config.history != b.config.history || a.config.hidden != b.config.hidden) {
     return Status::Error("the experts' networks differ (" + common::DescribePolicy(a.config) +

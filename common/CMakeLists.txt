@@ -13,6 +13,8 @@ add_library(strider_common
   actor_critic.cc
   adam.cc
   advantages.cc
+  conv_net.cc
+  conv_stack.cc
   dense_net.cc
   detmath.cc
   es.cc
@@ -25,6 +27,7 @@ add_library(strider_common
   philox_lanes.cc
   normalizer.cc
   obs_history.cc
+  obs_transform.cc
   policy_network.cc
   policy_runner.cc
   ranks.cc

@@ -31,14 +31,30 @@ inline constexpr const char* kA3cPolicyKindChoices = "\"mlp\" or \"lstm\"";
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
-  int history = 1;        // normalised observations stacked as the input (1 = none), as ES's
-  // --- Model: policy mean and value networks (tanh), separate (common/actor_critic.h) ---
+  int history = 1;        // observations stacked as the input (1 = none), as ES's
+  // --- Model: policy mean and value networks, separate (common/actor_critic.h) ---
   // mlp: the mean is an MLP of the input; lstm: an LSTM cell, then an MLP
-  // head over [input ; cell output] (common/actor_critic.h).
+  // head over [input ; cell output] (common/actor_critic.h). Tanh units
+  // unless the keys below say otherwise.
   PolicyKind policy = PolicyKind::kMlp;
   int lstm_size = 32;                  // the LSTM's state size H (policy = lstm only)
   std::vector<int> hidden = {64, 64};  // the mean MLP's (or the LSTM head's) and the value net's
-  double initial_log_std = -0.5;       // the policy's standard deviation starts at exp(this)
+  // policy = lstm only: 1-D convolutions before the cell, over the input seen
+  // as `history` channels of 24 features (stride 1, padding kernel / 2, a
+  // leaky ReLU after each; common/conv_stack.h): each layer's output
+  // channels, and its kernel width. Empty = none. As ES's keys of the same
+  // names; the head and the value net still read [input ; cell output].
+  std::vector<int> conv = {};
+  std::vector<int> conv_kernels = {};
+  // The hidden layers' unit, of the mean MLP (or head) and of the value net
+  // ("tanh" or "leaky_relu"), and the mean's output squashing ("tanh" or
+  // "softsign"; common/units.h), as ES's keys.
+  Activation activation = Activation::kTanh;
+  MeanOutput mean_output = MeanOutput::kTanh;
+  // The input stage (common/obs_transform.h): "normalize" with the statistics
+  // the server merges, or "clip_scale" (clamp to +-3.15, scaled onto +-10).
+  ObsTransform obs_transform = ObsTransform::kNormalize;
+  double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
   // Curriculum over the hardcore terrain's difficulty, for training episodes
   // only (the server's evaluations always run the true task): an episode a
   // learner starts after s env steps of its own (all its walkers together)
@@ -87,6 +103,10 @@ inline Status ValidateA3cConfig(const A3cConfig& c) {
   if (c.policy == PolicyKind::kMixture)
     return bad(
         "policy = \"mixture\" is for ES only (strider mix builds one); use \"mlp\" or \"lstm\"");
+  if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
+                                     c.obs_transform);
+      !s.ok())
+    return s;
   if (Status s = ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_steps > 0,
                                         "curriculum_steps", c.obstacles);
       !s.ok())

@@ -1,7 +1,8 @@
 // The actor-critic network an A3C config describes: input 24 * history, the
-// configured hidden layers for both the policy mean (or the LSTM's head) and
-// the value network, 4 actions, a tanh mean (so that the mean network is the
-// ES policy network of the same kind).
+// configured hidden layers and activation for both the policy mean (or the
+// LSTM's head) and the value network, the convolutions before the LSTM, 4
+// actions, a tanh or softsign mean (so that the mean network is the ES policy
+// network of the same kind and keys: PolicyConfigOf).
 #pragma once
 
 #include "common/a3c_config.h"
@@ -17,13 +18,18 @@ inline ActorCriticShape A3cShape(const A3cConfig& c) {
   s.policy_hidden = c.hidden;
   s.value_hidden = c.hidden;
   s.initial_log_std = c.initial_log_std;
-  s.squash_mean = true;
+  s.mean_unit = UnitOf(c.mean_output);
+  s.hidden_unit = UnitOf(c.activation);
   s.lstm_size = c.policy == PolicyKind::kLstm ? c.lstm_size : 0;
+  s.conv = ConvShape{.channels = c.history,
+                     .length = kPolicyObsSize,
+                     .filters = c.conv,
+                     .kernels = c.conv_kernels};
   return s;
 }
 
-// The ES view of an A3C policy: the same network on the same stacked input
-// (evaluate and render run it as they run an ES policy).
+// The ES view of an A3C policy: the same network on the same stacked input,
+// transformed alike (evaluate and render run it as they run an ES policy).
 inline EsConfig PolicyConfigOf(const A3cConfig& c) {
   EsConfig e;
   e.hardcore = c.hardcore;
@@ -31,6 +37,11 @@ inline EsConfig PolicyConfigOf(const A3cConfig& c) {
   e.policy = c.policy;
   e.hidden = c.hidden;
   e.lstm_size = c.lstm_size;
+  e.conv = c.conv;
+  e.conv_kernels = c.conv_kernels;
+  e.activation = c.activation;
+  e.mean_output = c.mean_output;
+  e.obs_transform = c.obs_transform;
   return e;
 }
 

@@ -24,13 +24,22 @@ ActorCritic::ActorCritic(ActorCriticShape shape) : shape_(std::move(shape)) {
   const int h = shape_.lstm_size;
   int offset = 0;
   if (h > 0) {
-    cell_ = LstmCell(shape_.obs_dim, h, 0);
-    offset = cell_.num_params();
+    int cell_input = shape_.obs_dim;
+    if (shape_.conv.layers() > 0) {
+      assert(shape_.conv.input_size() == shape_.obs_dim);
+      conv_ = ConvNet(shape_.conv, 0);
+      offset = conv_.size();
+      cell_input = conv_.output_size();
+    }
+    cell_ = LstmCell(cell_input, h, offset);
+    offset += cell_.num_params();
   }
-  policy_ = DenseNet(Widths(shape_.obs_dim + h, shape_.policy_hidden, shape_.action_dim), offset);
+  assert(h > 0 || shape_.conv.layers() == 0);
+  policy_ = DenseNet(Widths(shape_.obs_dim + h, shape_.policy_hidden, shape_.action_dim), offset,
+                     shape_.hidden_unit);
   policy_params_ = offset + policy_.size();
   value_ = DenseNet(Widths(shape_.obs_dim + h, shape_.value_hidden, 1),
-                    policy_params_ + shape_.action_dim);
+                    policy_params_ + shape_.action_dim, shape_.hidden_unit);
   num_params_ = value_.offset() + value_.size();
 }
 
@@ -38,7 +47,10 @@ std::vector<float> ActorCritic::InitParams(uint64_t seed) const {
   std::vector<float> p(static_cast<size_t>(num_params_), 0.0f);
   const NoiseSource noise(seed);
   uint64_t block = 0;
-  if (recurrent()) cell_.Init(noise, &block, p.data());
+  if (recurrent()) {
+    conv_.Init(noise, &block, p.data());  // no blocks drawn without convolutions
+    cell_.Init(noise, &block, p.data());
+  }
   policy_.Init(noise, &block, 0.01, p.data());
   value_.Init(noise, &block, 1.0, p.data());
   for (int k = 0; k < shape_.action_dim; ++k) {
@@ -53,11 +65,11 @@ void ActorCritic::Forward(const std::vector<double>& params, const Eigen::Matrix
   assert(!recurrent());
   std::vector<Eigen::MatrixXd> acts;
   if (mean != nullptr) {
-    policy_.Forward(params, obs, shape_.squash_mean, &acts);
+    policy_.Forward(params, obs, shape_.mean_unit, &acts);
     *mean = acts.back();
   }
   if (value != nullptr) {
-    value_.Forward(params, obs, false, &acts);
+    value_.Forward(params, obs, Unit::kLinear, &acts);
     *value = acts.back().col(0);
   }
 }
@@ -67,20 +79,28 @@ void ActorCritic::Step(const std::vector<double>& params, const Eigen::MatrixXd&
   if (!recurrent()) return Forward(params, obs, mean, value);
   assert(static_cast<int>(params.size()) == num_params_);
   Eigen::MatrixXd h, c;
-  cell_.Step(params, obs, state->h, state->c, &h, &c, nullptr);
+  std::vector<Eigen::MatrixXd> acts;
+  cell_.Step(params, CellInput(params, obs, &acts), state->h, state->c, &h, &c, nullptr);
   Eigen::MatrixXd in(obs.rows(), shape_.obs_dim + shape_.lstm_size);
   in << obs, h;
-  std::vector<Eigen::MatrixXd> acts;
   if (mean != nullptr) {
-    policy_.Forward(params, in, shape_.squash_mean, &acts);
+    policy_.Forward(params, in, shape_.mean_unit, &acts);
     *mean = acts.back();
   }
   if (value != nullptr) {
-    value_.Forward(params, in, false, &acts);
+    value_.Forward(params, in, Unit::kLinear, &acts);
     *value = acts.back().col(0);
   }
   state->h = std::move(h);
   state->c = std::move(c);
+}
+
+const Eigen::MatrixXd& ActorCritic::CellInput(const std::vector<double>& params,
+                                              const Eigen::MatrixXd& obs,
+                                              std::vector<Eigen::MatrixXd>* acts) const {
+  if (conv_.layers() == 0) return obs;
+  conv_.Forward(params, obs, acts);
+  return acts->back();
 }
 
 Eigen::VectorXd ActorCritic::LogProb(const std::vector<double>& params, const Eigen::MatrixXd& obs,
@@ -113,7 +133,7 @@ Eigen::MatrixXd ActorCritic::PolicyLoss(const std::vector<double>& params,
   // d policy / d mean = -(A / T) (a - mu) / sigma^2.
   Eigen::ArrayXXd d_mean =
       (z.rowwise() * inv_std.transpose()).colwise() * (-batch.advantages.array() / t_count);
-  if (shape_.squash_mean) d_mean *= 1.0 - mean.array().square();  // through the output tanh
+  d_mean *= UnitSlope(shape_.mean_unit, mean);  // through the output unit
   // d policy / d log_std_k = -(1/T) sum_t A_t (z_tk^2 - 1); d entropy / d log_std_k = 1.
   for (int k = 0; k < shape_.action_dim; ++k) {
     const double g =
@@ -134,12 +154,12 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
   ActorCriticLoss loss;
 
   std::vector<Eigen::MatrixXd> acts;
-  policy_.Forward(params, batch.obs, shape_.squash_mean, &acts);
+  policy_.Forward(params, batch.obs, shape_.mean_unit, &acts);
   const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
   policy_.Backward(params, acts, d_mean, grad, nullptr);
 
   // Value: mean((V - R)^2).
-  value_.Forward(params, batch.obs, false, &acts);
+  value_.Forward(params, batch.obs, Unit::kLinear, &acts);
   const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
   loss.value = err.squaredNorm() / t_count;
   const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
@@ -154,7 +174,7 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
                                                       const ActorCriticLossOptions& o,
                                                       std::vector<double>* grad) const {
   const int rows = static_cast<int>(batch.obs.rows()), steps = batch.steps;
-  const int hs = shape_.lstm_size, n = shape_.obs_dim;
+  const int hs = shape_.lstm_size, n = shape_.obs_dim, f = cell_.input();
   assert(steps > 0 && rows % steps == 0 && static_cast<int>(batch.ends.size()) == rows);
   const int envs = rows / steps;
   assert(batch.initial.h.rows() == envs && batch.initial.h.cols() == hs);
@@ -163,14 +183,28 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
   auto row = [steps](int e, int t) { return e * steps + t; };
   ActorCriticLoss loss;
 
-  // Forward through time, all sequences side by side: in = [x ; h'] per row.
+  // The convolutions of every row at once (they hold no state), and then
+  // their wide output's projection by Wx too, in one product rather than one
+  // per step; then forward through time, all sequences side by side:
+  // in = [x ; h'] per row.
+  const bool conv = conv_.layers() > 0;
+  std::vector<Eigen::MatrixXd> conv_acts;
+  const Eigen::MatrixXd& u = CellInput(params, batch.obs, &conv_acts);
+  const Eigen::MatrixXd zx = conv ? cell_.ProjectInput(params, u) : Eigen::MatrixXd();
   Eigen::MatrixXd in(rows, n + hs);
   in.leftCols(n) = batch.obs;
   std::vector<LstmCell::Cache> caches(static_cast<size_t>(steps));
-  Eigen::MatrixXd h = batch.initial.h, c = batch.initial.c, h_next, c_next, x(envs, n);
+  Eigen::MatrixXd h = batch.initial.h, c = batch.initial.c, h_next, c_next;
+  Eigen::MatrixXd x(envs, conv ? 4 * hs : f);
   for (int t = 0; t < steps; ++t) {
-    for (int e = 0; e < envs; ++e) x.row(e) = batch.obs.row(row(e, t));
-    cell_.Step(params, x, h, c, &h_next, &c_next, &caches[static_cast<size_t>(t)]);
+    LstmCell::Cache& cache = caches[static_cast<size_t>(t)];
+    if (conv) {
+      for (int e = 0; e < envs; ++e) x.row(e) = zx.row(row(e, t));
+      cell_.StepFromProjection(params, x, h, c, &h_next, &c_next, &cache);
+    } else {
+      for (int e = 0; e < envs; ++e) x.row(e) = u.row(row(e, t));
+      cell_.Step(params, x, h, c, &h_next, &c_next, &cache);
+    }
     for (int e = 0; e < envs; ++e) {
       in.row(row(e, t)).tail(hs) = h_next.row(e);
       if (batch.ends[static_cast<size_t>(row(e, t))]) {  // the next episode starts at 0
@@ -183,24 +217,31 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
   }
 
   std::vector<Eigen::MatrixXd> acts;
-  policy_.Forward(params, in, shape_.squash_mean, &acts);
+  policy_.Forward(params, in, shape_.mean_unit, &acts);
   const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
   Eigen::MatrixXd d_in;
   policy_.Backward(params, acts, d_mean, grad, &d_in);
 
   // Value: mean((V - R)^2), with h' a constant (no gradient into the cell).
-  value_.Forward(params, in, false, &acts);
+  value_.Forward(params, in, Unit::kLinear, &acts);
   const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
   loss.value = err.squaredNorm() / t_count;
   const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
   value_.Backward(params, acts, d_value, grad, nullptr);
 
   // Backward through time: d h'_t = the Head's + the next step's (unless an
-  // episode ended at t: the next step started from a constant 0).
+  // episode ended at t: the next step started from a constant 0). With
+  // convolutions, each step's d z is kept for Wx's part and their backward
+  // pass, done for every row at once after the loop.
   Eigen::MatrixXd dh = Eigen::MatrixXd::Zero(envs, hs), dc = dh, dh_out(envs, hs), dh_prev, dc_prev;
+  Eigen::MatrixXd dz_all = conv ? Eigen::MatrixXd(rows, 4 * hs) : Eigen::MatrixXd(), dz;
   for (int t = steps; t-- > 0;) {
     for (int e = 0; e < envs; ++e) dh_out.row(e) = d_in.row(row(e, t)).tail(hs) + dh.row(e);
-    cell_.Backward(params, caches[static_cast<size_t>(t)], dh_out, dc, grad, &dh_prev, &dc_prev);
+    cell_.Backward(params, caches[static_cast<size_t>(t)], dh_out, dc, grad, &dh_prev, &dc_prev,
+                   conv ? &dz : nullptr);
+    if (conv) {
+      for (int e = 0; e < envs; ++e) dz_all.row(row(e, t)) = dz.row(e);
+    }
     if (t == 0) break;  // the initial state is a constant
     for (int e = 0; e < envs; ++e) {
       if (batch.ends[static_cast<size_t>(row(e, t - 1))]) {
@@ -210,6 +251,11 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
     }
     std::swap(dh, dh_prev);
     std::swap(dc, dc_prev);
+  }
+  if (conv) {
+    Eigen::MatrixXd du;
+    cell_.BackwardInput(params, u, dz_all, grad, &du);
+    conv_.Backward(params, conv_acts, std::move(du), grad);
   }
 
   loss.total = loss.policy + o.value_coeff * loss.value - o.entropy_coeff * loss.entropy;

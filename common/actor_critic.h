@@ -1,25 +1,30 @@
 // The actor-critic model for A3C, forward and backward by hand on Eigen:
 // a Gaussian policy whose mean comes from a network of the observation x
-// (tanh hidden layers, and a tanh output unless squash_mean is off) with a
+// (hidden layers of the shape's hidden unit, tanh or leaky ReLU, and an
+// output squashed by its mean unit: tanh, softsign, or linear) with a
 // learned, state-independent log standard deviation per action, and a value
-// function from a separate MLP (tanh hidden, linear output). Two kinds:
+// function from a separate MLP (the same hidden unit, linear output). Two
+// kinds:
 //
 // - Feed-forward (lstm_size 0): mean = MLP(x), V = MLP_v(x).
 // - Recurrent (lstm_size H > 0): an LSTM cell (common/lstm_cell.h) carries a
 //   state (h, c) through an episode, zero at its start;
-//   h' = cell(x, h, c), mean = Head([x ; h']) with Head an MLP over n + H
+//   h' = cell(u, h, c) with u = x, or u = Conv(x) when the shape has
+//   convolutions (common/conv_net.h: 1-D, leaky ReLU, over x seen as frames
+//   x 24 features), mean = Head([x ; h']) with Head an MLP over n + H
 //   inputs, V = MLP_v([x ; h']). The value loss treats h' as a constant
-//   (stop-gradient): the cell learns from the policy loss only, for the same
-//   reason as the separate nets below. The gradient goes back through time
-//   over each sequence of a batch, truncated at its start (the initial state
-//   is a constant) and at the episode ends inside it.
+//   (stop-gradient): the cell and the convolutions learn from the policy
+//   loss only, for the same reason as the separate nets below. The gradient
+//   goes back through time over each sequence of a batch, truncated at its
+//   start (the initial state is a constant) and at the episode ends inside
+//   it; the convolutions, which hold no state, get the sum over the steps.
 //
-// With the tanh output, the policy's mean network is exactly the ES policy
-// network of the same layout (common::Mlp, or the ES LSTM policy: the cell,
-// then the Head as an Mlp): the noise-free A3C policy is an ES policy, so
-// `strider evaluate`, `render` and the ES evaluation path run it unchanged.
-// The mean lies in [-1, 1], the action space; samples outside it saturate in
-// the environment.
+// With a tanh or softsign output, the policy's mean network is exactly the
+// ES policy network of the same layout (common::Mlp, or the ES LSTM policy:
+// the convolutions, the cell, then the Head as an Mlp, with the same units):
+// the noise-free A3C policy is an ES policy, so `strider evaluate`, `render`
+// and the ES evaluation path run it unchanged. The mean lies in [-1, 1], the
+// action space; samples outside it saturate in the environment.
 //
 // Separate networks rather than a shared trunk: the value loss has a scale
 // (returns in the hundreds) unrelated to the policy's, and with a shared
@@ -30,9 +35,11 @@
 //
 // Flat parameter layout (floats on the wire, doubles inside):
 //   feed-forward: [policy MLP][log_std (action_dim)][value MLP]
-//   recurrent:    [Wx 4H x n][Wh 4H x H][b 4H][Head MLP][log_std][value MLP]
-// where each MLP is, layer by layer, W (out x in, row-major) then b, and the
-// cell's blocks are as common/lstm_cell.h lays them out (the gates [i|f|g|o]).
+//   recurrent:    [conv][Wx 4H x F][Wh 4H x H][b 4H][Head MLP][log_std][value MLP]
+// where each MLP is, layer by layer, W (out x in, row-major) then b, the
+// convolutions (none, F = n, without them; else F their output size) are as
+// common/conv_stack.h lays them out, and the cell's blocks as
+// common/lstm_cell.h does (the gates [i|f|g|o]).
 //
 // Computation in double; not bit-reproducible across machines (A3C is
 // asynchronous anyway), but the same inputs give the same bits on one
@@ -45,8 +52,10 @@
 
 #include <Eigen/Dense>
 
+#include "common/conv_net.h"
 #include "common/dense_net.h"
 #include "common/lstm_cell.h"
+#include "common/units.h"
 
 namespace strider::common {
 
@@ -55,9 +64,13 @@ struct ActorCriticShape {
   int action_dim = 4;
   std::vector<int> policy_hidden = {64, 64};  // the mean MLP's, or the LSTM Head's
   std::vector<int> value_hidden = {64, 64};
-  double initial_log_std = -0.5;  // sigma about 0.6 at the start
-  bool squash_mean = true;        // tanh on the mean's output layer
-  int lstm_size = 0;              // H: 0 = feed-forward, else the LSTM cell's state size
+  double initial_log_std = -0.5;   // sigma about 0.6 at the start
+  Unit mean_unit = Unit::kTanh;    // the mean's output layer: tanh, softsign or linear
+  Unit hidden_unit = Unit::kTanh;  // every hidden layer of the mean and value nets
+  int lstm_size = 0;               // H: 0 = feed-forward, else the LSTM cell's state size
+  // Recurrent only: convolutions before the cell (no filters: none), with
+  // conv.input_size() == obs_dim.
+  ConvShape conv = {};
 };
 
 // The recurrent model's state for E environments: rows are environments,
@@ -78,7 +91,7 @@ struct ActorCriticLossOptions {
 
 // A batch of transitions: row r of each matrix is one step.
 struct ActorCriticBatch {
-  Eigen::MatrixXd obs;         // rows x obs_dim (already normalised and stacked)
+  Eigen::MatrixXd obs;         // rows x obs_dim (already transformed and stacked)
   Eigen::MatrixXd actions;     // rows x action_dim (as sampled, before any clipping)
   Eigen::VectorXd advantages;  // rows
   Eigen::VectorXd returns;     // rows: targets for the value function
@@ -110,7 +123,8 @@ class ActorCritic {
 
   // Weights ~ N(0, 1/fan_in) from a counter-based generator, biases 0,
   // log_std = initial_log_std; the policy's output layer scaled by 0.01 so
-  // that the initial mean is near 0. Recurrent: the cell as LstmCell::Init.
+  // that the initial mean is near 0. Recurrent: the convolutions as
+  // ConvNet::Init, then the cell as LstmCell::Init.
   std::vector<float> InitParams(uint64_t seed) const;
 
   // Feed-forward models: policy mean (rows x action_dim) and values (rows)
@@ -143,13 +157,18 @@ class ActorCritic {
   Eigen::MatrixXd PolicyLoss(const std::vector<double>& params, const Eigen::MatrixXd& mean,
                              const ActorCriticBatch& batch, const ActorCriticLossOptions& o,
                              ActorCriticLoss* loss, std::vector<double>* grad) const;
+  // The cell's input for the rows of obs: obs itself, or the convolutions'
+  // output (their activations kept in *acts for the backward pass).
+  const Eigen::MatrixXd& CellInput(const std::vector<double>& params, const Eigen::MatrixXd& obs,
+                                   std::vector<Eigen::MatrixXd>* acts) const;
   ActorCriticLoss RecurrentLossAndGradient(const std::vector<double>& params,
                                            const ActorCriticBatch& batch,
                                            const ActorCriticLossOptions& o,
                                            std::vector<double>* grad) const;
 
   ActorCriticShape shape_;
-  LstmCell cell_;            // recurrent only: at offset 0
+  ConvNet conv_;             // recurrent with convolutions only: at offset 0
+  LstmCell cell_;            // recurrent only: after the convolutions
   DenseNet policy_, value_;  // the mean MLP (or Head), the value MLP
   int policy_params_ = 0;
   int num_params_ = 0;

@@ -11,14 +11,44 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 
 }  // namespace
 
-DenseNet::DenseNet(std::vector<int> widths, int offset)
-    : widths_(std::move(widths)), offset_(offset) {
+Eigen::MatrixXd ApplyUnit(Unit unit, const Eigen::MatrixXd& z) {
+  switch (unit) {
+    case Unit::kTanh:
+      return z.array().tanh().matrix();
+    case Unit::kLeakyRelu:
+      return (z.array() > 0).select(z, static_cast<double>(kLeakySlope) * z);
+    case Unit::kSoftsign:
+      return (z.array() / (1.0 + z.array().abs())).matrix();
+    case Unit::kLinear:
+      break;
+  }
+  return z;
+}
+
+Eigen::ArrayXXd UnitSlope(Unit unit, const Eigen::MatrixXd& y) {
+  switch (unit) {
+    case Unit::kTanh:
+      return 1.0 - y.array().square();
+    case Unit::kLeakyRelu:
+      return (y.array() > 0)
+          .select(Eigen::ArrayXXd::Ones(y.rows(), y.cols()),
+                  Eigen::ArrayXXd::Constant(y.rows(), y.cols(), static_cast<double>(kLeakySlope)));
+    case Unit::kSoftsign:
+      return (1.0 - y.array().abs()).square();
+    case Unit::kLinear:
+      break;
+  }
+  return Eigen::ArrayXXd::Ones(y.rows(), y.cols());
+}
+
+DenseNet::DenseNet(std::vector<int> widths, int offset, Unit hidden_unit)
+    : widths_(std::move(widths)), offset_(offset), hidden_unit_(hidden_unit) {
   assert(widths_.size() >= 2);
   for (size_t l = 0; l + 1 < widths_.size(); ++l)
     size_ += widths_[l + 1] * widths_[l] + widths_[l + 1];
 }
 
-void DenseNet::Forward(const std::vector<double>& p, const Eigen::MatrixXd& x, bool tanh_output,
+void DenseNet::Forward(const std::vector<double>& p, const Eigen::MatrixXd& x, Unit output_unit,
                        std::vector<Eigen::MatrixXd>* acts) const {
   acts->resize(widths_.size());
   (*acts)[0] = x;
@@ -30,7 +60,7 @@ void DenseNet::Forward(const std::vector<double>& p, const Eigen::MatrixXd& x, b
     Eigen::Map<const Eigen::VectorXd> b(p.data() + off + out * in, out);
     Eigen::MatrixXd z = (*acts)[l] * w.transpose();
     z.rowwise() += b.transpose();
-    (*acts)[l + 1] = l + 1 < layers || tanh_output ? Eigen::MatrixXd(z.array().tanh()) : z;
+    (*acts)[l + 1] = ApplyUnit(l + 1 < layers ? hidden_unit_ : output_unit, z);
     off += out * in + out;
   }
 }
@@ -56,8 +86,8 @@ void DenseNet::Backward(const std::vector<double>& p, const std::vector<Eigen::M
       if (d_input != nullptr) *d_input = d * w;  // the input has no activation
       break;
     }
-    const Eigen::MatrixXd da = d * w;  // through the layer's input, a tanh output
-    d = (da.array() * (1.0 - acts[l].array().square())).matrix();
+    const Eigen::MatrixXd da = d * w;  // through the layer's input, a hidden unit's output
+    d = (da.array() * UnitSlope(hidden_unit_, acts[l])).matrix();
   }
 }
 

@@ -12,8 +12,10 @@
 #include <string_view>
 #include <vector>
 
+#include "common/obs_transform.h"
 #include "common/size_limits.h"
 #include "common/status.h"
+#include "common/units.h"
 #include "env/terrain.h"
 
 namespace strider::common {
@@ -68,11 +70,25 @@ struct EsConfig {
   // course keeps the true reward. Training only, as fall_penalty.
   std::optional<bool> mix_fall_penalty = std::nullopt;
 
-  // --- Policy: input 24*history, output 4, tanh units ---
+  // --- Policy: input 24*history, output 4, tanh units by default ---
   PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
   std::vector<int> hidden = {40, 40};    // the MLP's hidden layers (for kLstm: the head's)
   int lstm_size = 32;                    // kLstm, kMixture: H, floats in the cell's h and c
   int gate_hidden = 16;                  // kMixture: the gate's hidden units; else unused
+  // kLstm only: 1-D convolutions before the cell, over the input seen as
+  // `history` channels of 24 features (stride 1, padding kernel / 2, each
+  // with a leaky ReLU; common/conv_stack.h): each layer's output channels,
+  // and its kernel width (as many as conv). Empty = none: the cell reads the
+  // input itself. The head still reads [input ; h'] (common/lstm_policy.h).
+  std::vector<int> conv = {};
+  std::vector<int> conv_kernels = {};
+  // kMlp, kLstm: the hidden layers' unit (the MLP's, the head's) and the
+  // output layer's squashing (common/units.h).
+  Activation activation = Activation::kTanh;
+  MeanOutput mean_output = MeanOutput::kTanh;
+  // kMlp, kLstm: what each raw observation becomes before the history stack
+  // (common/obs_transform.h): the running normaliser, or a fixed clip and scale.
+  ObsTransform obs_transform = ObsTransform::kNormalize;
 
   // --- Evolution Strategies ---
   uint64_t seed = 1;     // run seed: noise, environment seeds, initial parameters
@@ -132,6 +148,40 @@ inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) 
   return Status::Ok();
 }
 
+// The network keys both algorithms' configs share beyond the memory keys:
+// the convolutions, the units and the input stage.
+inline Status ValidateNetworkKeys(PolicyKind policy, const std::vector<int>& conv,
+                                  const std::vector<int>& conv_kernels, Activation activation,
+                                  MeanOutput mean_output, ObsTransform obs_transform) {
+  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  if (conv.size() > 8) return bad("conv must list at most 8 layers' channels (empty = none)");
+  if (conv.size() != conv_kernels.size())
+    return bad("conv_kernels must give one kernel width per conv layer (conv has " +
+               std::to_string(conv.size()) + ", conv_kernels " +
+               std::to_string(conv_kernels.size()) + ")");
+  for (int c : conv)
+    if (c < 1 || c > 1024) return bad("each conv layer's channels must be in [1, 1024]");
+  for (int k : conv_kernels)
+    if (k < 1 || k > 24)
+      return bad("each conv kernel width must be in [1, 24] (a frame's features)");
+  if (!conv.empty() && policy != PolicyKind::kLstm)
+    return bad("conv needs policy = \"lstm\" (the convolutions feed the LSTM cell)");
+  if (activation != Activation::kTanh && activation != Activation::kLeakyRelu)
+    return bad(std::string("activation must be ") + kActivationChoices);
+  if (mean_output != MeanOutput::kTanh && mean_output != MeanOutput::kSoftsign)
+    return bad(std::string("mean_output must be ") + kMeanOutputChoices);
+  if (obs_transform != ObsTransform::kNormalize && obs_transform != ObsTransform::kClipScale)
+    return bad(std::string("obs_transform must be ") + kObsTransformChoices);
+  if (policy == PolicyKind::kMixture &&
+      (activation != Activation::kTanh || mean_output != MeanOutput::kTanh ||
+       obs_transform != ObsTransform::kNormalize))
+    return bad(
+        "activation, mean_output and obs_transform are for policy = \"mlp\" or \"lstm\": a "
+        "mixture's experts and gate are tanh networks on the normalised input; leave them at "
+        "their defaults");
+  return Status::Ok();
+}
+
 // The terrain-curriculum keys both algorithms' configs share; `ramp_key`
 // names the ramp's length (generations for ES, steps for A3C), `has_ramp`
 // whether it is set; `prefix` is put before the start's and the obstacles'
@@ -156,6 +206,10 @@ inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
 inline Status ValidateEsConfig(const EsConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
+  if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
+                                     c.obs_transform);
+      !s.ok())
+    return s;
   if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");

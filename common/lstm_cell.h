@@ -45,12 +45,29 @@ class LstmCell {
             const Eigen::MatrixXd& c, Eigen::MatrixXd* h_out, Eigen::MatrixXd* c_out,
             Cache* cache) const;
 
+  // The same split in two, for a wide input seen at many steps at once: its
+  // projection x Wx^T (rows x 4H) for every row in one product, then a step
+  // from E rows of it (Step is exactly this, bit for bit). The cache of
+  // StepFromProjection holds no x: its Backward must be given dz_out, and
+  // the rows' BackwardInput done by the caller.
+  Eigen::MatrixXd ProjectInput(const std::vector<double>& p, const Eigen::MatrixXd& x) const;
+  void StepFromProjection(const std::vector<double>& p, Eigen::MatrixXd zx,
+                          const Eigen::MatrixXd& h, const Eigen::MatrixXd& c,
+                          Eigen::MatrixXd* h_out, Eigen::MatrixXd* c_out, Cache* cache) const;
+
   // The backward pass of one step: given d loss / d h' and d loss / d c'
   // (E x H), adds d loss / d (Wx, Wh, b) to grad (all num_params) and returns
-  // d loss / d h and d loss / d c of the step's input state.
+  // d loss / d h and d loss / d c of the step's input state. With dz_out
+  // non-null, Wx's part is left out and d loss / d z (E x 4H) returned
+  // instead, for BackwardInput.
   void Backward(const std::vector<double>& p, const Cache& cache, const Eigen::MatrixXd& dh_out,
                 const Eigen::MatrixXd& dc_out, std::vector<double>* grad, Eigen::MatrixXd* dh_prev,
-                Eigen::MatrixXd* dc_prev) const;
+                Eigen::MatrixXd* dc_prev, Eigen::MatrixXd* dz_out = nullptr) const;
+  // Wx's part for many rows at once: adds dz^T x to Wx's gradient and returns
+  // d loss / d x = dz Wx (rows x n), given the rows' inputs and their d z.
+  void BackwardInput(const std::vector<double>& p, const Eigen::MatrixXd& x,
+                     const Eigen::MatrixXd& dz, std::vector<double>* grad,
+                     Eigen::MatrixXd* dx) const;
 
   // Wx ~ N(0, 1/n) and Wh ~ N(0, 1/H) from noise.Fill(0, *block, ...) (one
   // block number each, incremented), b = 0 except the forget block = 1 (the

@@ -20,16 +20,23 @@ float Sigmoid(float v) { return 0.5f + 0.5f * DetTanh(0.5f * v); }
 }  // namespace
 
 MlpShape LstmHeadShape(const LstmShape& shape) {
-  return MlpShape{
-      .input = shape.input + shape.cell, .hidden = shape.head_hidden, .output = shape.output};
+  return MlpShape{.input = shape.input + shape.cell,
+                  .hidden = shape.head_hidden,
+                  .output = shape.output,
+                  .hidden_unit = shape.hidden_unit,
+                  .output_unit = shape.output_unit};
 }
 
 LstmPolicy::LstmPolicy(LstmShape shape)
     : shape_(std::move(shape)),
+      conv_(shape_.conv),
       head_(LstmHeadShape(shape_)),
+      cell_input_(shape_.conv.layers() > 0 ? shape_.conv.output_size() : shape_.input),
+      features_(shape_.conv.layers() > 0 ? static_cast<size_t>(cell_input_) : 0),
       z_(4 * static_cast<size_t>(shape_.cell)),
       head_in_(static_cast<size_t>(shape_.input + shape_.cell)) {
   assert(shape_.input >= 1 && shape_.cell >= 1 && shape_.output >= 1);
+  assert(shape_.conv.layers() == 0 || shape_.conv.input_size() == shape_.input);
   num_params_ = head_offset() + head_.num_params();
 }
 
@@ -38,8 +45,14 @@ void LstmPolicy::Step(const float* params, const float* input, float* state, flo
   const int hs = shape_.cell;
   float* h = state;
   float* c = state + hs;
+  const float* u = input;
+  if (!features_.empty()) {
+    conv_.Forward(params + conv_offset(), input, features_.data());
+    u = features_.data();
+  }
   VecMap z(z_.data(), 4 * hs);
-  z.noalias() = RowMajorMap(params + wx_offset(), 4 * hs, n) * ConstVecMap(input, n);
+  z.noalias() =
+      RowMajorMap(params + wx_offset(), 4 * hs, cell_input_) * ConstVecMap(u, cell_input_);
   z.noalias() += RowMajorMap(params + wh_offset(), 4 * hs, hs) * ConstVecMap(h, hs);
   z += ConstVecMap(params + bias_offset(), 4 * hs);
   for (int k = 0; k < hs; ++k) {
@@ -59,7 +72,8 @@ std::vector<float> LstmPolicy::InitParams(uint64_t seed) const {
   std::vector<float> p(static_cast<size_t>(num_params_));
   const auto cell_weights = static_cast<size_t>(bias_offset());
   NoiseSource(seed).Fill(0, 0, p.data(), cell_weights);
-  const float sx = 1.0f / std::sqrt(static_cast<float>(shape_.input));  // sqrt: correctly rounded
+  conv_.ScaleInit(p.data() + conv_offset());
+  const float sx = 1.0f / std::sqrt(static_cast<float>(cell_input_));  // sqrt: correctly rounded
   const float sh = 1.0f / std::sqrt(static_cast<float>(shape_.cell));
   for (int k = wx_offset(); k < wh_offset(); ++k) p[k] *= sx;
   for (int k = wh_offset(); k < bias_offset(); ++k) p[k] *= sh;
@@ -76,6 +90,7 @@ std::vector<float> LstmFromMlp(const LstmPolicy& lstm, const std::vector<float>&
   const LstmShape& s = lstm.shape();
   const MlpShape& m = mlp.shape();
   if (m.input != s.input || m.hidden != s.head_hidden || m.output != s.output ||
+      m.hidden_unit != s.hidden_unit || m.output_unit != s.output_unit ||
       static_cast<int>(lstm_init.size()) != lstm.num_params()) {
     return {};
   }

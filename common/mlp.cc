@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 
-#include "common/detmath.h"
 #include "common/float_maps.h"
 #include "common/noise.h"
 
@@ -47,7 +46,7 @@ void Mlp::Forward(const float* params, const float* input, float* output) const 
       y[0] = acc;
     }
     yv += b;
-    for (int o = 0; o < out; ++o) y[o] = DetTanh(y[o]);
+    ApplyUnit(l + 1 == n_layers ? shape_.output_unit : shape_.hidden_unit, y, out);
     params += static_cast<size_t>(out) * in + out;
     x = y;
   }

@@ -1,11 +1,13 @@
-// A fully connected tanh network over a flat float parameter vector: the
-// policy that ES perturbs as one vector and that workers evaluate per step.
+// A fully connected network over a flat float parameter vector: the policy
+// that ES perturbs as one vector and that workers evaluate per step.
 //
 // Parameter layout (num_params() floats): for each layer l = 0..L-1 in order
 // (input -> hidden[0] -> ... -> hidden[k-1] -> output), the weights W_l
 // (out_l x in_l, row-major: W_l[o][i] at offset_l + o * in_l + i), then the
-// biases b_l (out_l floats). y_l = DetTanh(W_l y_{l-1} + b_l) on every layer,
-// including the output, so actions lie in [-1, 1].
+// biases b_l (out_l floats). y_l = u(W_l y_{l-1} + b_l), with u the shape's
+// hidden unit on the hidden layers and its output unit on the last
+// (common/units.h; both DetTanh by default, config keys `activation` and
+// `mean_output`): with tanh or softsign the actions lie in [-1, 1].
 //
 // Determinism: the products are Eigen 3.4 row-major GEMV over Maps, whose
 // summation order depends only on the sizes and the compile-time SIMD width
@@ -15,7 +17,8 @@
 // is summed in index order instead). With -ffp-contract=off and DetTanh,
 // Forward is the same bits on every x86-64 machine running the same build
 // (building with -march=native or another Eigen version may change them;
-// tests/mlp_test.cc pins them). It is not the naive loop's order, so it
+// tests/mlp_test.cc pins them; leaky ReLU and softsign are exact IEEE
+// operations, so they keep this). It is not the naive loop's order, so it
 // agrees with a hand-written loop only to rounding.
 //
 // Thread-safety: Forward writes a per-object scratch buffer, so an Mlp must
@@ -26,12 +29,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/units.h"
+
 namespace strider::common {
 
 struct MlpShape {
   int input = 24;
   std::vector<int> hidden = {40, 40};
   int output = 4;
+  Unit hidden_unit = Unit::kTanh;  // on every hidden layer
+  Unit output_unit = Unit::kTanh;  // on the output layer
 };
 
 class Mlp {

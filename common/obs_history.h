@@ -1,10 +1,11 @@
-// Observation history: the last k normalised observations stacked, oldest
-// first, newest last, zero-padded after a reset (k = 1 is the plain
-// observation). This is the short-term memory that feed-forward policies use
-// to infer velocities and gait phase; the policy runner (common/policy_runner.h)
-// feeds it. Holds a fixed buffer; Push() does not allocate. Lives in common/
-// beside the runner (not in env/) because it is the policy's input stage:
-// common/ does not depend on env/.
+// Observation history: the last k transformed observations (normalised by
+// default; common/obs_transform.h) stacked, oldest first, newest last,
+// zero-padded after a reset (k = 1 is the plain observation). This is the
+// short-term memory that feed-forward policies use to infer velocities and
+// gait phase; the policy runner (common/policy_runner.h) feeds it. Holds a
+// fixed buffer; Push() does not allocate. Lives in common/ beside the runner
+// (not in env/) because it is the policy's input stage: common/ does not
+// depend on env/.
 #pragma once
 
 #include <vector>

@@ -61,19 +61,24 @@ class PolicyNetwork {
 int PolicyNumParams(const EsConfig& config);
 
 // "mlp, history 1, hidden [40, 40]" / "lstm 32, history 1, hidden [40, 40]" /
-// "mixture of lstm 32, gate 16, history 1, hidden [40, 40]": the network of a
-// config, for messages.
+// "mixture of lstm 32, gate 16, history 1, hidden [40, 40]" /
+// "lstm 128, conv [32, 64] kernels [3, 2], history 4, hidden [64], activation
+// leaky_relu, mean_output softsign, obs_transform clip_scale": the network of
+// a config (every key that shapes it or its input; the last three only where
+// not the defaults), for messages.
 std::string DescribePolicy(const EsConfig& config);
 
 // The parameters a run of config `to` starts from when warm-started from a
 // policy of config `from` with parameters `from_params` (PolicyNumParams(from)
 // floats), given the run's own initial parameters `to_init`:
-//  - the same network (kind, history, hidden, and lstm_size for an LSTM,
-//    with gate_hidden for a mixture):
-//    from_params as they are;
-//  - an MLP into an LSTM with the same history and hidden layers: LstmFromMlp
-//    (lstm_policy.h) with the cell's weights from to_init, which acts exactly
-//    as the MLP until training changes it;
+//  - the same network (kind, history, hidden, activation, mean_output,
+//    obs_transform, and lstm_size, conv and conv_kernels for an LSTM, with
+//    gate_hidden for a mixture): from_params as they are;
+//  - an MLP into an LSTM with the same history, hidden layers, activation,
+//    mean_output and obs_transform (whatever the LSTM's convolutions):
+//    LstmFromMlp (lstm_policy.h) with the convolutions' and the cell's
+//    parameters from to_init, which acts exactly as the MLP until training
+//    changes it;
 //  - anything else: an error naming both networks.
 StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
                                              const std::vector<float>& from_params,

@@ -7,6 +7,7 @@ namespace strider::common {
 
 PolicyRunner::PolicyRunner(const EsConfig& config)
     : network_(config),
+      transform_(config.obs_transform),
       history_(config.history),
       state_(static_cast<size_t>(network_.state_size()), 0.0f) {}
 
@@ -16,15 +17,15 @@ PolicyAction PolicyRunner::Reset(const float* params, const ObsNormalizer& norma
   params_ = params;
   normalizer_ = &normalizer;
   std::fill(state_.begin(), state_.end(), 0.0f);
-  normalizer.Apply(obs, normalized_.data());
-  history_.Reset(normalized_.data());
+  TransformObs(transform_, normalizer, obs, transformed_.data());
+  history_.Reset(transformed_.data());
   return Forward();
 }
 
 PolicyAction PolicyRunner::Act(const float* obs) {
   assert(params_ != nullptr);
-  normalizer_->Apply(obs, normalized_.data());
-  history_.Push(normalized_.data());
+  TransformObs(transform_, *normalizer_, obs, transformed_.data());
+  history_.Push(transformed_.data());
   return Forward();
 }
 

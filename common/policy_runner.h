@@ -1,6 +1,8 @@
 // The one place a trained policy turns observations into actions, for every
-// caller (the ES evaluator, `evaluate`, `render`, the A3C in-run evaluation):
-//   raw observation (24 floats) -> normaliser -> history stack (24 * history)
+// caller (the ES evaluator, `evaluate`, `render`, the A3C in-run evaluation,
+// the Python policy):
+//   raw observation (24 floats) -> input transform (the normaliser, or
+//   clip_scale: common/obs_transform.h) -> history stack (24 * history)
 //   -> policy network (MLP, or LSTM with its state) -> action (4 floats in [-1, 1])
 // It holds the per-episode state: the history and the recurrent state, both
 // restarted by Reset at an episode's reset observation.
@@ -20,6 +22,7 @@
 #include "common/es_config.h"
 #include "common/normalizer.h"
 #include "common/obs_history.h"
+#include "common/obs_transform.h"
 #include "common/policy_network.h"
 #include "common/policy_shape.h"
 
@@ -29,7 +32,8 @@ using PolicyAction = std::array<float, kPolicyActionSize>;
 
 class PolicyRunner {
  public:
-  // `config` is valid (ValidateEsConfig); it fixes the network and history.
+  // `config` is valid (ValidateEsConfig); it fixes the network, the history
+  // and the input transform.
   explicit PolicyRunner(const EsConfig& config);
 
   const PolicyNetwork& network() const { return network_; }
@@ -37,8 +41,8 @@ class PolicyRunner {
 
   // Starts an episode at its reset observation `obs` (kPolicyObsSize raw
   // floats): the history restarts with it, the recurrent state is zero.
-  // `params`: num_params() floats; `normalizer`: dim kPolicyObsSize. Returns
-  // the first action.
+  // `params`: num_params() floats; `normalizer`: dim kPolicyObsSize (read
+  // only with obs_transform = normalize). Returns the first action.
   PolicyAction Reset(const float* params, const ObsNormalizer& normalizer, const float* obs);
   // The next action, given the observation the previous action led to.
   // Requires a Reset before.
@@ -48,9 +52,10 @@ class PolicyRunner {
   PolicyAction Forward();
 
   PolicyNetwork network_;
+  ObsTransform transform_;
   ObservationHistory history_;
   std::vector<float> state_;  // network_.state_size() floats
-  std::array<float, kPolicyObsSize> normalized_{};
+  std::array<float, kPolicyObsSize> transformed_{};
   const float* params_ = nullptr;              // borrowed from Reset
   const ObsNormalizer* normalizer_ = nullptr;  // borrowed from Reset
 };

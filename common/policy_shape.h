@@ -1,6 +1,8 @@
 // The network an ES config implies: input 24 * history, output 4 (one torque
 // command per joint); for policy = mlp an MLP with the configured hidden
-// layers, for policy = lstm an LSTM cell of lstm_size then a head with them.
+// layers, for policy = lstm the configured convolutions (if any) and an LSTM
+// cell of lstm_size, then a head with them; the units as `activation` and
+// `mean_output` say.
 // common/policy_network.h runs either.
 #pragma once
 
@@ -25,7 +27,17 @@ inline MlpShape PolicyShape(const EsConfig& config) {
   s.input = kPolicyObsSize * config.history;
   s.hidden = config.hidden;
   s.output = kPolicyActionSize;
+  s.hidden_unit = UnitOf(config.activation);
+  s.output_unit = UnitOf(config.mean_output);
   return s;
+}
+
+// The convolutions of `config` over its input: history channels of 24 features.
+inline ConvShape PolicyConvShape(const EsConfig& config) {
+  return ConvShape{.channels = config.history,
+                   .length = kPolicyObsSize,
+                   .filters = config.conv,
+                   .kernels = config.conv_kernels};
 }
 
 inline LstmShape PolicyLstmShape(const EsConfig& config) {
@@ -34,6 +46,9 @@ inline LstmShape PolicyLstmShape(const EsConfig& config) {
   s.cell = config.lstm_size;
   s.head_hidden = config.hidden;
   s.output = kPolicyActionSize;
+  s.conv = PolicyConvShape(config);
+  s.hidden_unit = UnitOf(config.activation);
+  s.output_unit = UnitOf(config.mean_output);
   return s;
 }
 

@@ -22,12 +22,6 @@ std::string Mb(uint64_t bytes) {
   return buf;
 }
 
-std::string Layers(const std::vector<int>& hidden) {
-  std::string s = "[";
-  for (size_t k = 0; k < hidden.size(); ++k) s += (k ? ", " : "") + std::to_string(hidden[k]);
-  return s + "]";
-}
-
 // The refusal for `sizes` over a limit; OK if within both.
 Status Check(const RunSizes& sizes, const std::string& network, const char* message_kind,
              uint64_t params_per_checkpoint_byte_divisor, const std::string& fix) {
@@ -83,12 +77,16 @@ RunSizes A3cRunSizes(const A3cConfig& c) {
 Status CheckEsSizes(const EsConfig& c) {
   return Check(EsRunSizes(c), "the policy network (" + DescribePolicy(c) + ")",
                "each generation's parameters", 20,
-               "use fewer or smaller hidden layers, a shorter history or a smaller lstm_size");
+               "use fewer or smaller hidden layers, a shorter history, a smaller lstm_size or "
+               "fewer conv channels");
 }
 
 Status CheckA3cSizes(const A3cConfig& c) {
-  return Check(A3cRunSizes(c), "the actor-critic (hidden = " + Layers(c.hidden) + ")",
-               "the parameters sent to each learner", 12, "use fewer or smaller hidden layers");
+  return Check(A3cRunSizes(c),
+               "the actor-critic (" + DescribePolicy(PolicyConfigOf(c)) + ", and its value net)",
+               "the parameters sent to each learner", 12,
+               "use fewer or smaller hidden layers, a shorter history, a smaller lstm_size or "
+               "fewer conv channels");
 }
 
 }  // namespace strider::common

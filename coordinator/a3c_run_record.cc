@@ -26,7 +26,8 @@ Status WarmStart(const std::string& path, A3cRunRecord* run) {
   if (theirs != ours) {
     return Status::Error("its policy is " + theirs + ", this run's " + ours +
                          "; warm-start from a run with the same model keys (history, policy, "
-                         "lstm_size, hidden)");
+                         "lstm_size, hidden, conv, conv_kernels, activation, mean_output, "
+                         "obs_transform)");
   }
   const auto& p = init->message.params();
   run->ps = ParamServer({p.begin(), p.end()}, RulesOf(run->config));

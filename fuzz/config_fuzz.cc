@@ -74,12 +74,22 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
     const auto v = n.value<std::string>();
     return n.is_string() && v && common::ParsePolicyKind(*v) == c.policy;
   }
-  if (key == "hidden") {
+  if (key == "activation" || key == "mean_output" || key == "obs_transform") {
+    const auto v = n.value<std::string>();
+    if (!n.is_string() || !v) return false;
+    if (key == "activation") return common::ParseActivation(*v) == c.activation;
+    if (key == "mean_output") return common::ParseMeanOutput(*v) == c.mean_output;
+    return common::ParseObsTransform(*v) == c.obs_transform;
+  }
+  if (key == "hidden" || key == "conv" || key == "conv_kernels") {
+    const std::vector<int>& field = key == "hidden" ? c.hidden
+                                    : key == "conv" ? c.conv
+                                                    : c.conv_kernels;
     const toml::array* a = n.as_array();
-    if (a == nullptr || a->size() != c.hidden.size()) return false;
+    if (a == nullptr || a->size() != field.size()) return false;
     for (size_t k = 0; k < a->size(); ++k) {
       const auto v = (*a)[k].value<int64_t>();
-      if (!v || *v != c.hidden[k]) return false;
+      if (!v || *v != field[k]) return false;
     }
     return true;
   }

@@ -44,6 +44,74 @@ StatusOr<common::PolicyKind> PolicyFromWire(int kind) {
   }
 }
 
+// The network keys both configs carry (conv, units, input stage); each left
+// unset at its default, so that a config without them has the bytes it had
+// before the fields existed.
+template <typename Config, typename Msg>
+void SetNetworkKeys(const Config& c, Msg* out) {
+  out->clear_conv();
+  for (int v : c.conv) out->add_conv(static_cast<uint32_t>(v));
+  out->clear_conv_kernels();
+  for (int v : c.conv_kernels) out->add_conv_kernels(static_cast<uint32_t>(v));
+  out->set_activation(c.activation == common::Activation::kLeakyRelu ? wire::ACTIVATION_LEAKY_RELU
+                                                                     : wire::ACTIVATION_TANH);
+  out->set_mean_output(c.mean_output == common::MeanOutput::kSoftsign ? wire::MEAN_OUTPUT_SOFTSIGN
+                                                                      : wire::MEAN_OUTPUT_TANH);
+  out->set_obs_transform(c.obs_transform == common::ObsTransform::kClipScale
+                             ? wire::OBS_TRANSFORM_CLIP_SCALE
+                             : wire::OBS_TRANSFORM_NORMALIZE);
+}
+
+Status NewerEnum(const char* key, int value, const char* choices) {
+  return Status::Error(std::string("config: ") + key + " " + std::to_string(value) +
+                       " is unknown (" + choices +
+                       " are); the peer or file is from a newer strider: upgrade this one");
+}
+
+// The network keys of `m` into `c`; the wire's enums are open, and a list
+// longer than validation allows is refused before it is copied.
+template <typename Msg, typename Config>
+Status GetNetworkKeys(const Msg& m, Config* c) {
+  if (m.conv_size() > 8 || m.conv_kernels_size() > 8)
+    return Status::Error("config: conv and conv_kernels must list at most 8 layers");
+  auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
+  c->conv.clear();
+  for (uint32_t v : m.conv()) c->conv.push_back(i(v));
+  c->conv_kernels.clear();
+  for (uint32_t v : m.conv_kernels()) c->conv_kernels.push_back(i(v));
+  switch (m.activation()) {
+    case wire::ACTIVATION_TANH:
+      c->activation = common::Activation::kTanh;
+      break;
+    case wire::ACTIVATION_LEAKY_RELU:
+      c->activation = common::Activation::kLeakyRelu;
+      break;
+    default:
+      return NewerEnum("activation", m.activation(), common::kActivationChoices);
+  }
+  switch (m.mean_output()) {
+    case wire::MEAN_OUTPUT_TANH:
+      c->mean_output = common::MeanOutput::kTanh;
+      break;
+    case wire::MEAN_OUTPUT_SOFTSIGN:
+      c->mean_output = common::MeanOutput::kSoftsign;
+      break;
+    default:
+      return NewerEnum("mean_output", m.mean_output(), common::kMeanOutputChoices);
+  }
+  switch (m.obs_transform()) {
+    case wire::OBS_TRANSFORM_NORMALIZE:
+      c->obs_transform = common::ObsTransform::kNormalize;
+      break;
+    case wire::OBS_TRANSFORM_CLIP_SCALE:
+      c->obs_transform = common::ObsTransform::kClipScale;
+      break;
+    default:
+      return NewerEnum("obs_transform", m.obs_transform(), common::kObsTransformChoices);
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
@@ -90,6 +158,7 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   } else {
     out->clear_mix_fall_penalty();
   }
+  SetNetworkKeys(c, out);
 }
 
 StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
@@ -137,6 +206,7 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.mix_obstacles = m.mix_obstacles() == 0 ? env::kAllObstacles : m.mix_obstacles();
   c.mix_curriculum_start = m.has_mix_curriculum_start() ? m.mix_curriculum_start() : 1.0;
   if (m.has_mix_fall_penalty()) c.mix_fall_penalty = m.mix_fall_penalty();
+  if (Status s = GetNetworkKeys(m, &c); !s.ok()) return s;
   if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
@@ -183,6 +253,7 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_steps(c.curriculum_steps);
+  SetNetworkKeys(c, out);
 }
 
 StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
@@ -223,6 +294,7 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_steps = m.curriculum_steps();
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
+  if (Status s = GetNetworkKeys(m, &c); !s.ok()) return s;
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }

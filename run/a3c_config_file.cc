@@ -12,7 +12,7 @@ using C = common::A3cConfig;
 namespace tk = toml_keys;
 
 const tk::Keys<C>& Keys() {
-  static const tk::Keys<C> keys = {
+  static const tk::Keys<C> keys = tk::WithNetworkKeys<C>({
       {"hardcore", tk::Bool(&C::hardcore)},
       {"history", tk::Int(&C::history)},
       {"policy", tk::Choice(&C::policy, common::ParseA3cPolicyKind, common::kA3cPolicyKindChoices)},
@@ -44,7 +44,7 @@ const tk::Keys<C>& Keys() {
       {"curriculum_start", tk::Real(&C::curriculum_start)},
       {"curriculum_steps", tk::Int(&C::curriculum_steps)},
       {"obstacles", tk::Obstacles(&C::obstacles)},
-  };
+  });
   return keys;
 }
 
@@ -84,6 +84,7 @@ std::string A3cConfigToToml(const C& c) {
     << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
   o << "curriculum_start = " << c.curriculum_start << "\ncurriculum_steps = " << c.curriculum_steps
     << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
+  o << tk::NetworkKeysToToml(c);
   return o.str();
 }
 

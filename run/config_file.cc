@@ -11,7 +11,7 @@ using C = common::EsConfig;
 namespace tk = toml_keys;
 
 const tk::Keys<C>& Keys() {
-  static const tk::Keys<C> keys = {
+  static const tk::Keys<C> keys = tk::WithNetworkKeys<C>({
       {"hardcore", tk::Bool(&C::hardcore)},
       {"history", tk::Int(&C::history)},
       {"max_episode_steps", tk::Int(&C::max_episode_steps)},
@@ -44,7 +44,7 @@ const tk::Keys<C>& Keys() {
       {"verify", tk::Real(&C::verify)},
       {"stall_steps", tk::Int(&C::stall_steps)},
       {"stall_penalty", tk::Real(&C::stall_penalty)},
-  };
+  });
   return keys;
 }
 
@@ -90,6 +90,7 @@ std::string EsConfigToToml(const common::EsConfig& c) {
   if (c.stall_penalty != 0) o << "stall_penalty = " << c.stall_penalty << "\n";
   if (c.episodes_per_candidate != 1)
     o << "episodes_per_candidate = " << c.episodes_per_candidate << "\n";
+  o << tk::NetworkKeysToToml(c);
   if (c.mix_share != 0) {
     o << "mix_share = " << c.mix_share
       << "\nmix_obstacles = " << tk::ObstaclesToToml(c.mix_obstacles)

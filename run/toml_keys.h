@@ -18,7 +18,9 @@
 
 #include <toml++/toml.h>
 
+#include "common/obs_transform.h"
 #include "common/status.h"
+#include "common/units.h"
 #include "env/terrain.h"
 
 namespace strider::run::toml_keys {
@@ -86,20 +88,38 @@ Setter<C> Choice(E C::*field, std::optional<E> (*parse)(std::string_view), const
   };
 }
 
-// A list of 1 to 8 layer sizes in [1, 4096].
+// A list of at most `most` integers in [lo, hi], and at least one if
+// `nonempty`.
 template <typename C>
-Setter<C> Layers(std::vector<int> C::*field) {
-  return [field](const toml::node& n, C& c) -> std::optional<std::string> {
+Setter<C> IntList(std::vector<int> C::*field, bool nonempty, size_t most, int lo, int hi) {
+  return [=](const toml::node& n, C& c) -> std::optional<std::string> {
     const toml::array* a = n.as_array();
-    if (a == nullptr || a->empty() || a->size() > 8) return "must be a list of 1 to 8 sizes";
+    if (a == nullptr || (nonempty && a->empty()) || a->size() > most) {
+      return std::string("must be a list of ") + (nonempty ? "1 to " : "at most ") +
+             std::to_string(most) + " sizes";
+    }
     (c.*field).clear();
     for (const auto& e : *a) {
       const auto v = e.is_integer() ? e.value<int64_t>() : std::nullopt;
-      if (!v || *v < 1 || *v > 4096) return "sizes must be integers in [1, 4096]";
+      if (!v || *v < lo || *v > hi)
+        return "sizes must be integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
       (c.*field).push_back(static_cast<int>(*v));
     }
     return std::nullopt;
   };
+}
+
+// A list of 1 to 8 layer sizes in [1, 4096].
+template <typename C>
+Setter<C> Layers(std::vector<int> C::*field) {
+  return IntList(field, true, 8, 1, 4096);
+}
+
+// The TOML form of a list of integers: [1, 2, 3].
+inline std::string IntsToToml(const std::vector<int>& v) {
+  std::string out = "[";
+  for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + std::to_string(v[k]);
+  return out + "]";
 }
 
 // A non-empty list of obstacle kind names ("stump", "stairs", "pit"), each at
@@ -134,6 +154,39 @@ inline std::string ObstaclesToToml(uint32_t mask) {
     out += '"';
   }
   return out + "]";
+}
+
+// `keys` with the network keys both configs have, by the same names
+// (common/es_config.h, common/a3c_config.h): the convolutions, the units and
+// the input stage.
+template <typename C>
+Keys<C> WithNetworkKeys(Keys<C> keys) {
+  keys.emplace("conv", IntList(&C::conv, false, 8, 1, 1024));
+  keys.emplace("conv_kernels", IntList(&C::conv_kernels, false, 8, 1, 24));
+  keys.emplace("activation",
+               Choice(&C::activation, common::ParseActivation, common::kActivationChoices));
+  keys.emplace("mean_output",
+               Choice(&C::mean_output, common::ParseMeanOutput, common::kMeanOutputChoices));
+  keys.emplace("obs_transform",
+               Choice(&C::obs_transform, common::ParseObsTransform, common::kObsTransformChoices));
+  return keys;
+}
+
+// Their TOML lines, each only where it is not the default (so that the saved
+// config of a run without them is what it was before they existed).
+template <typename C>
+std::string NetworkKeysToToml(const C& c) {
+  std::string o;
+  if (!c.conv.empty()) {
+    o += "conv = " + IntsToToml(c.conv) + "\nconv_kernels = " + IntsToToml(c.conv_kernels) + "\n";
+  }
+  if (c.activation != common::Activation::kTanh)
+    o += std::string("activation = \"") + common::ActivationName(c.activation) + "\"\n";
+  if (c.mean_output != common::MeanOutput::kTanh)
+    o += std::string("mean_output = \"") + common::MeanOutputName(c.mean_output) + "\"\n";
+  if (c.obs_transform != common::ObsTransform::kNormalize)
+    o += std::string("obs_transform = \"") + common::ObsTransformName(c.obs_transform) + "\"\n";
+  return o;
 }
 
 // Parses `text` (at most max_bytes) and applies its keys on top of `c`;

@@ -45,9 +45,27 @@ common::A3cConfig LstmConfig() {
   return c;
 }
 
-class A3cLearnerKinds : public ::testing::TestWithParam<bool> {
+// The source's architecture in small: convolutions before the cell, leaky
+// ReLU hidden layers, a softsign mean, clip_scale inputs.
+common::A3cConfig ConvLstmConfig() {
+  common::A3cConfig c = LstmConfig();
+  c.conv = {4, 3};
+  c.conv_kernels = {3, 2};
+  c.activation = common::Activation::kLeakyRelu;
+  c.mean_output = common::MeanOutput::kSoftsign;
+  c.obs_transform = common::ObsTransform::kClipScale;
+  return c;
+}
+
+enum class Kind { kMlp, kLstm, kConvLstm };
+
+class A3cLearnerKinds : public ::testing::TestWithParam<Kind> {
  protected:
-  common::A3cConfig Config() const { return GetParam() ? LstmConfig() : SmallConfig(); }
+  common::A3cConfig Config() const {
+    return GetParam() == Kind::kMlp    ? SmallConfig()
+           : GetParam() == Kind::kLstm ? LstmConfig()
+                                       : ConvLstmConfig();
+  }
 };
 
 TEST_P(A3cLearnerKinds, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
@@ -68,7 +86,7 @@ TEST_P(A3cLearnerKinds, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer)
 TEST_P(A3cLearnerKinds, RolloutGradientIsFiniteAndOfTheModelsSize) {
   A3cLearner learner(Config(), 0);
   const auto init = learner.model().InitParams(1);
-  EXPECT_EQ(learner.model().recurrent(), GetParam());
+  EXPECT_EQ(learner.model().recurrent(), GetParam() != Kind::kMlp);
   EXPECT_EQ(learner.model().shape().obs_dim, 24 * Config().history);
   for (int k = 0; k < 3; ++k) {
     const auto r = learner.Rollout({init.begin(), init.end()});
@@ -78,13 +96,20 @@ TEST_P(A3cLearnerKinds, RolloutGradientIsFiniteAndOfTheModelsSize) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(MlpAndLstm, A3cLearnerKinds, ::testing::Bool(),
-                         [](const auto& kind) { return kind.param ? "Lstm" : "Mlp"; });
+INSTANTIATE_TEST_SUITE_P(Kinds, A3cLearnerKinds,
+                         ::testing::Values(Kind::kMlp, Kind::kLstm, Kind::kConvLstm),
+                         [](const auto& kind) {
+                           return kind.param == Kind::kMlp    ? "Mlp"
+                                  : kind.param == Kind::kLstm ? "Lstm"
+                                                              : "ConvLstm";
+                         });
 
 // The noise-free A3C policy is an ES policy: over a whole episode the
-// learner's deterministic evaluation (double precision, its own stacking and
-// LSTM state) and the ES policy runner on PolicyConfigOf (float, DetTanh)
-// given the first policy_params() parameters take the same actions to 1e-5.
+// learner's deterministic evaluation (double precision, its own input
+// transform, stacking and LSTM state) and the ES policy runner on
+// PolicyConfigOf (float, DetTanh) given the first policy_params() parameters
+// take the same actions to 1e-5, for each kind (with the convolutions, leaky
+// ReLU, softsign and clip_scale too).
 TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
   common::A3cConfig c = Config();
   c.history = 3;

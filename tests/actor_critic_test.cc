@@ -1,6 +1,8 @@
 // The actor-critic's hand-written gradient against central finite
 // differences, block by block: policy weights and biases of every layer, the
-// log standard deviations, the value network's weights and biases.
+// log standard deviations, the value network's weights and biases, for each
+// pair of units (tanh or leaky ReLU hidden layers; a tanh, softsign or
+// linear mean); and the squashed mean network against common::Mlp.
 #include "common/actor_critic.h"
 
 #include <cmath>
@@ -56,12 +58,19 @@ TEST(ActorCritic, ParameterCountAndLayout) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(p[static_cast<size_t>(policy + k)], -0.5f);
 }
 
-class ActorCriticGradient : public ::testing::TestWithParam<bool> {};
+// The hidden layers' unit and the mean's output unit of one case.
+struct Units {
+  Unit hidden, mean;
+  const char* name;
+};
 
-// With and without the tanh on the mean's output layer.
+class ActorCriticGradient : public ::testing::TestWithParam<Units> {};
+
+// With and without a squashing of the mean's output layer, and with each unit.
 TEST_P(ActorCriticGradient, MatchesFiniteDifferencesForEveryBlock) {
   ActorCriticShape shape = SmallShape();
-  shape.squash_mean = GetParam();
+  shape.hidden_unit = GetParam().hidden;
+  shape.mean_unit = GetParam().mean;
   const ActorCritic ac(shape);
   std::vector<double> p = ToDouble(ac.InitParams(3));
   // Move the policy's output layer and log-stds off their special start.
@@ -96,16 +105,30 @@ TEST_P(ActorCriticGradient, MatchesFiniteDifferencesForEveryBlock) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SquashMean, ActorCriticGradient, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(
+    Units, ActorCriticGradient,
+    ::testing::Values(Units{Unit::kTanh, Unit::kTanh, "TanhMean"},
+                      Units{Unit::kTanh, Unit::kLinear, "LinearMean"},
+                      Units{Unit::kLeakyRelu, Unit::kSoftsign, "LeakyReluSoftsignMean"},
+                      Units{Unit::kLeakyRelu, Unit::kTanh, "LeakyReluTanhMean"}),
+    [](const auto& kind) { return std::string(kind.param.name); });
 
-// The squashed mean network is common::Mlp: same layout, same function (to
-// rounding: Mlp computes in float with DetTanh).
-TEST(ActorCritic, SquashedMeanIsTheEsPolicyNetwork) {
-  const ActorCriticShape s = SmallShape();
+class ActorCriticMean : public ::testing::TestWithParam<Units> {};
+
+// The squashed mean network is common::Mlp of the same units: same layout,
+// same function (to rounding: Mlp computes in float with DetTanh).
+TEST_P(ActorCriticMean, SquashedMeanIsTheEsPolicyNetwork) {
+  ActorCriticShape s = SmallShape();
+  s.hidden_unit = GetParam().hidden;
+  s.mean_unit = GetParam().mean;
   const ActorCritic ac(s);
   std::vector<float> pf = ac.InitParams(11);
   for (size_t k = 0; k < pf.size(); ++k) pf[k] *= 1.0f + 0.05f * static_cast<float>(k % 7);
-  const Mlp mlp(MlpShape{.input = s.obs_dim, .hidden = s.policy_hidden, .output = s.action_dim});
+  const Mlp mlp(MlpShape{.input = s.obs_dim,
+                         .hidden = s.policy_hidden,
+                         .output = s.action_dim,
+                         .hidden_unit = s.hidden_unit,
+                         .output_unit = s.mean_unit});
   ASSERT_EQ(mlp.num_params(), ac.policy_params());
   const ActorCriticBatch b = RandomBatch(s, 6, 4);
   Eigen::MatrixXd mean;
@@ -119,6 +142,12 @@ TEST(ActorCritic, SquashedMeanIsTheEsPolicyNetwork) {
       EXPECT_NEAR(out[static_cast<size_t>(k)], mean(t, k), 1e-5);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Units, ActorCriticMean,
+                         ::testing::Values(Units{Unit::kTanh, Unit::kTanh, "Tanh"},
+                                           Units{Unit::kLeakyRelu, Unit::kSoftsign,
+                                                 "LeakyReluSoftsign"}),
+                         [](const auto& kind) { return std::string(kind.param.name); });
 
 TEST(ActorCritic, LogProbIsTheGaussianDensity) {
   ActorCriticShape s = SmallShape();

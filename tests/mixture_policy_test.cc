@@ -206,6 +206,13 @@ TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
   auto bad = app::MixExperts(*a, *b, 16, 1);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("hidden [20]"), std::string::npos);
+  // A mixture's experts are tanh networks on the normalised input.
+  b->config.hidden = a->config.hidden;
+  b->config.activation = common::Activation::kLeakyRelu;
+  bad = app::MixExperts(*a, *b, 16, 1);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("activation leaky_relu"), std::string::npos)
+      << bad.status().message();
 }
 
 // The committed experts, read, and their mixture with a fresh gate.

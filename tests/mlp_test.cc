@@ -1,5 +1,6 @@
-// Mlp: parameter count, Forward against a naive loop, alignment-independent
-// bits, no allocation per call, deterministic initialisation.
+// Mlp: parameter count, Forward against a naive loop (tanh, and leaky ReLU
+// hidden layers with a softsign output), alignment-independent bits, no
+// allocation per call, deterministic initialisation.
 #include "common/mlp.h"
 
 #include <atomic>
@@ -74,6 +75,38 @@ TEST(Mlp, ForwardMatchesNaiveLoop) {
         EXPECT_LE(y[o], 1.0f);
       }
     }
+  }
+}
+
+// The other units: v > 0 ? v : 0.1 v on the hidden layers, v / (1 + |v|)
+// on the output, written out plainly in double.
+TEST(Mlp, LeakyReluHiddenLayersAndASoftsignOutputMatchNaiveLoop) {
+  const MlpShape shape{.input = 13,
+                       .hidden = {9, 17},
+                       .output = 4,
+                       .hidden_unit = Unit::kLeakyRelu,
+                       .output_unit = Unit::kSoftsign};
+  const Mlp mlp(shape);
+  const auto p = RandomVector(12, static_cast<size_t>(mlp.num_params()), 0.5f);
+  for (uint64_t k = 0; k < 20; ++k) {
+    const auto x = RandomVector(200 + k, 13, 2.0f);
+    std::vector<double> h(x.begin(), x.end());
+    size_t off = 0;
+    const int widths[] = {13, 9, 17, 4};
+    for (int l = 0; l < 3; ++l) {
+      const int in = widths[l], out = widths[l + 1];
+      std::vector<double> next(static_cast<size_t>(out));
+      for (int o = 0; o < out; ++o) {
+        double acc = p[off + static_cast<size_t>(out * in + o)];
+        for (int i = 0; i < in; ++i) acc += static_cast<double>(p[off + o * in + i]) * h[i];
+        next[o] = l == 2 ? acc / (1 + std::abs(acc)) : (acc > 0 ? acc : 0.1 * acc);
+      }
+      off += static_cast<size_t>(out * in + out);
+      h = next;
+    }
+    std::vector<float> y(4);
+    mlp.Forward(p.data(), x.data(), y.data());
+    for (size_t o = 0; o < 4; ++o) EXPECT_NEAR(y[o], h[o], 2e-6) << k << " " << o;
   }
 }
 

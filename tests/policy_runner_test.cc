@@ -1,7 +1,9 @@
 // common::PolicyRunner on real walker episodes: the MLP path is the old
 // pipeline bit for bit, an LSTM's state restarts at every episode, nothing is
-// allocated per step, and an MLP checkpoint warm-started into an LSTM run acts
-// exactly as the MLP (coordinator::EsState::WarmStartFrom on the committed policy).
+// allocated per step, and an MLP checkpoint warm-started into an LSTM run
+// (with or without convolutions before its cell) acts exactly as the MLP
+// (coordinator::EsState::WarmStartFrom on the committed policy), while other
+// units or input transforms are refused.
 #include "common/policy_runner.h"
 
 #include <cstring>
@@ -177,6 +179,54 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   EXPECT_EQ(r1.ret, r2.ret);
   EXPECT_EQ(r1.steps, r2.steps);
   EXPECT_GT(r1.ret, 300);
+}
+
+// The head reads the raw input, so the MLP fits an LSTM with convolutions
+// too: they and the cell start from the run's own initial parameters.
+TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
+  const wire::EsCheckpoint ckpt = Committed();
+  const auto mlp_config = proto::FromWire(ckpt.config());
+  ASSERT_TRUE(mlp_config.ok());
+  EsConfig conv = *mlp_config;
+  conv.policy = PolicyKind::kLstm;
+  conv.lstm_size = 8;
+  conv.conv = {6, 4};
+  conv.conv_kernels = {3, 2};
+  ASSERT_TRUE(ValidateEsConfig(conv).ok()) << ValidateEsConfig(conv).message();
+  coordinator::EsState state(conv);
+  ASSERT_TRUE(state.WarmStartFrom(ckpt).ok());
+  const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
+  ObsNormalizer norm(kPolicyObsSize);
+  norm.Update(*proto::FromWire(ckpt.obs_totals(), kPolicyObsSize));
+  PolicyRunner mlp(*mlp_config), lstm(conv);
+  const auto want = Episode(mlp, mlp_params.data(), norm, ValidationEnvSeed(1), 400);
+  const auto got = Episode(lstm, state.params().data(), norm, ValidationEnvSeed(1), 400);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t t = 0; t < want.size(); ++t) ASSERT_TRUE(SameBits(got[t], want[t])) << "step " << t;
+
+  // Another activation, mean output or input transform is another function.
+  for (auto change : {+[](EsConfig* c) { c->activation = Activation::kLeakyRelu; },
+                      +[](EsConfig* c) { c->mean_output = MeanOutput::kSoftsign; },
+                      +[](EsConfig* c) { c->obs_transform = ObsTransform::kClipScale; }}) {
+    EsConfig other = conv;
+    change(&other);
+    const Status err = coordinator::EsState(other).WarmStartFrom(ckpt);
+    ASSERT_FALSE(err.ok());
+    EXPECT_NE(err.message().find(DescribePolicy(other)), std::string::npos) << err.message();
+    EXPECT_NE(err.message().find("activation, mean_output and obs_transform"), std::string::npos)
+        << err.message();
+  }
+  // A convolutional LSTM goes into the same one only.
+  wire::EsCheckpoint conv_ckpt;
+  state.SaveTo(&conv_ckpt);
+  EsConfig wider = conv;
+  wider.conv = {6, 5};
+  EXPECT_FALSE(coordinator::EsState(wider).WarmStartFrom(conv_ckpt).ok());
+  EsConfig same = conv;
+  same.seed = 99;
+  coordinator::EsState again(same);
+  ASSERT_TRUE(again.WarmStartFrom(conv_ckpt).ok());
+  EXPECT_EQ(again.params(), state.params());
 }
 
 TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {

@@ -3,12 +3,15 @@
 // loss's, and the hand-written gradient through time against central finite
 // differences block by block (Wx, Wh, b, the head's layers, log_std, the
 // value net's layers) over sequences with an episode end inside and a
-// nonzero initial state.
+// nonzero initial state; and the same with convolutions before the cell,
+// leaky ReLU hidden layers and a softsign mean (the convolutions' layers as
+// blocks too), whose mean is the ES float LSTM policy of the same keys.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "common/actor_critic.h"
+#include "common/lstm_policy.h"
 #include "common/mlp.h"
 #include "common/noise.h"
 #include "tests/finite_difference.h"
@@ -37,11 +40,12 @@ Eigen::MatrixXd Random(int rows, int cols, uint64_t index, double scale) {
   return m;
 }
 
-// E sequences of T steps; environment 0's episode ends at step 2, 1's at 4.
-ActorCriticBatch Sequences(int envs, int steps) {
+// E sequences of T steps of n inputs; environment 0's episode ends at step
+// 2, 1's at 4.
+ActorCriticBatch Sequences(int envs, int steps, int n = kN) {
   ActorCriticBatch b;
   const int rows = envs * steps;
-  b.obs = Random(rows, kN, 0, 1.0);
+  b.obs = Random(rows, n, 0, 1.0);
   b.actions = Random(rows, kA, 1, 0.8);
   b.advantages = Random(rows, 1, 2, 2.0).col(0);
   b.returns = Random(rows, 1, 3, 3.0).col(0);
@@ -65,6 +69,20 @@ std::vector<double> Params(const ActorCritic& ac) {
 }
 
 double Sig(double v) { return 0.5 + 0.5 * std::tanh(0.5 * v); }
+
+// With convolutions: 2 frames of 5 features, conv [3, 2] kernels [3, 2]
+// (lengths 5, 5, 6: F = 12), leaky ReLU hidden layers, a softsign mean.
+constexpr int kFrames = 2, kFeatures = 5, kConvIn = kFrames * kFeatures, kF = 2 * 6;
+
+ActorCriticShape ConvLstmShape() {
+  ActorCriticShape s = Shape();
+  s.obs_dim = kConvIn;
+  s.conv =
+      ConvShape{.channels = kFrames, .length = kFeatures, .filters = {3, 2}, .kernels = {3, 2}};
+  s.hidden_unit = Unit::kLeakyRelu;
+  s.mean_unit = Unit::kSoftsign;
+  return s;
+}
 
 TEST(RecurrentActorCritic, ParameterCountAndInitialisation) {
   const ActorCritic ac(Shape());
@@ -239,6 +257,128 @@ TEST(RecurrentActorCritic, AnEpisodeEndIsAsTwoSequences) {
   EXPECT_NEAR(l1.total, l2.total, 1e-12);
   ASSERT_EQ(g1.size(), g2.size());
   for (size_t k = 0; k < g1.size(); ++k) EXPECT_NEAR(g1[k], g2[k], 1e-12) << k;
+}
+
+}  // namespace
+}  // namespace strider::common
+
+namespace strider::common {
+namespace {
+
+TEST(ConvRecurrentActorCritic, LayoutPutsTheConvolutionsBeforeTheCell) {
+  const ActorCritic ac(ConvLstmShape());
+  const int conv = (3 * 2 * 3 + 3) + (2 * 3 * 2 + 2);
+  const int cell = 4 * kH * (kF + kH + 1);
+  const int head = (6 * (kConvIn + kH) + 6) + (kA * 6 + kA);  // the head reads [x ; h']
+  EXPECT_EQ(ac.policy_params(), conv + cell + head);
+  const auto p = ac.InitParams(1);
+  const int b = conv + 4 * kH * (kF + kH);
+  for (int k = 0; k < 4 * kH; ++k) {
+    EXPECT_EQ(p[static_cast<size_t>(b + k)], k >= kH && k < 2 * kH ? 1.0f : 0.0f) << k;
+  }
+  EXPECT_EQ(p[18], 0.0f);  // the first convolution's first bias
+}
+
+// The mean network is the ES LSTM policy with the same convolutions and
+// units (float, DetTanh) over a few steps with the state carried.
+TEST(ConvRecurrentActorCritic, MeanIsTheEsLstmPolicyOfTheSameKeys) {
+  const ActorCriticShape s = ConvLstmShape();
+  const ActorCritic ac(s);
+  const std::vector<double> p = Params(ac);
+  const LstmPolicy es(LstmShape{.input = kConvIn,
+                                .cell = kH,
+                                .head_hidden = s.policy_hidden,
+                                .output = kA,
+                                .conv = s.conv,
+                                .hidden_unit = s.hidden_unit,
+                                .output_unit = s.mean_unit});
+  ASSERT_EQ(es.num_params(), ac.policy_params());
+  const std::vector<float> pf(p.begin(), p.begin() + ac.policy_params());
+  LstmState state = LstmState::Zero(1, kH);
+  std::vector<float> es_state(2 * kH, 0.0f), action(kA);
+  Eigen::MatrixXd mean;
+  double largest = 0;
+  for (int t = 0; t < 8; ++t) {
+    const Eigen::MatrixXd x = Random(1, kConvIn, 30 + static_cast<uint64_t>(t), 1.5);
+    std::vector<float> xf(kConvIn);
+    for (int k = 0; k < kConvIn; ++k) xf[static_cast<size_t>(k)] = static_cast<float>(x(0, k));
+    ac.Step(p, x, &state, &mean, nullptr);
+    es.Step(pf.data(), xf.data(), es_state.data(), action.data());
+    for (int k = 0; k < kA; ++k) {
+      EXPECT_NEAR(mean(0, k), action[static_cast<size_t>(k)], 1e-5) << t << " " << k;
+      largest = std::max(largest, std::abs(mean(0, k)));
+    }
+    for (int k = 0; k < kH; ++k) EXPECT_NEAR(state.h(0, k), es_state[static_cast<size_t>(k)], 1e-5);
+  }
+  EXPECT_GT(largest, 0.05);  // the means were not all near 0
+}
+
+TEST(ConvRecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
+  const ActorCritic ac(ConvLstmShape());
+  const std::vector<double> p = Params(ac);
+  const ActorCriticBatch batch = Sequences(2, 7, kConvIn);
+  const ActorCriticLossOptions o{.value_coeff = 0.4, .entropy_coeff = 0.01};
+  std::vector<double> grad;
+  ac.LossAndGradient(p, batch, o, &grad);
+
+  const int cw1 = 3 * 2 * 3, cb1 = cw1 + 3, cw2 = cb1 + 2 * 3 * 2, cb2 = cw2 + 2;
+  const int wx = cb2 + 4 * kH * kF, wh = wx + 4 * kH * kH, b = wh + 4 * kH;
+  const int w1 = b + 6 * (kConvIn + kH), b1 = w1 + 6, w2 = b1 + kA * 6, b2 = w2 + kA;
+  const int ls = ac.policy_params(), vo = ac.value_offset();
+  const int v1 = vo + 4 * (kConvIn + kH), vb1 = v1 + 4, v2 = vb1 + 4, vb2 = v2 + 1;
+  ASSERT_EQ(b2, ls);
+  ASSERT_EQ(vb2, ac.num_params());
+  // The convolutions and the cell learn from the policy loss only.
+  const struct {
+    const char* name;
+    int begin, end;
+    bool trunk;
+  } blocks[] = {
+      {"conv W1", 0, cw1, true},   {"conv b1", cw1, cb1, true},  {"conv W2", cb1, cw2, true},
+      {"conv b2", cw2, cb2, true}, {"Wx", cb2, wx, true},        {"Wh", wx, wh, true},
+      {"b", wh, b, true},          {"head W1", b, w1, false},    {"head b1", w1, b1, false},
+      {"head W2", b1, w2, false},  {"head b2", w2, b2, false},   {"log_std", ls, ls + kA, false},
+      {"value W1", vo, v1, false}, {"value b1", v1, vb1, false}, {"value W2", vb1, v2, false},
+      {"value b2", v2, vb2, false}};
+  auto objective = [&](const std::vector<double>& q, bool trunk) {
+    std::vector<double> unused;
+    const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
+    return trunk ? l.total - o.value_coeff * l.value : l.total;
+  };
+  for (const auto& blk : blocks) {
+    const testing::BlockError e = testing::CompareWithFiniteDifferences(
+        p, grad, blk.begin, blk.end,
+        [&](const std::vector<double>& q) { return objective(q, blk.trunk); });
+    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
+    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
+  }
+}
+
+// Step by step (state reset after an episode end) gives the values the loss
+// computes on the same sequences, with the convolutions run row by row.
+TEST(ConvRecurrentActorCritic, StepwiseForwardIsTheLossForward) {
+  const ActorCritic ac(ConvLstmShape());
+  const std::vector<double> p = Params(ac);
+  const int envs = 2, steps = 6;
+  const ActorCriticBatch b = Sequences(envs, steps, kConvIn);
+  LstmState s = b.initial;
+  Eigen::MatrixXd mean, x(envs, kConvIn);
+  Eigen::VectorXd value;
+  double sq = 0;
+  for (int t = 0; t < steps; ++t) {
+    for (int e = 0; e < envs; ++e) x.row(e) = b.obs.row(e * steps + t);
+    ac.Step(p, x, &s, &mean, &value);
+    for (int e = 0; e < envs; ++e) {
+      const double err = value(e) - b.returns(e * steps + t);
+      sq += err * err;
+      if (b.ends[static_cast<size_t>(e * steps + t)]) {
+        s.h.row(e).setZero();
+        s.c.row(e).setZero();
+      }
+    }
+  }
+  std::vector<double> grad;
+  EXPECT_NEAR(ac.LossAndGradient(p, b, {}, &grad).value, sq / (envs * steps), 1e-12);
 }
 
 }  // namespace

@@ -80,6 +80,34 @@ TEST(SizeLimits, AnA3cNetworkTooLargeForAMessageIsRefused) {
   EXPECT_NE(s.message().find("limit on a message"), std::string::npos) << s.message();
 }
 
+// The convolutions are counted, and the refusal names them and says how
+// many parameters would fit.
+TEST(SizeLimits, AConvolutionalNetworkIsSizedWithItsConvolutionsAndTheRefusalSaysWhatFits) {
+  common::A3cConfig c;
+  c.policy = common::PolicyKind::kLstm;
+  c.history = 4;
+  c.lstm_size = 128;
+  c.conv = {32, 32, 64, 64};
+  c.conv_kernels = {3, 3, 2, 1};
+  ASSERT_TRUE(common::ValidateA3cConfig(c).ok()) << common::ValidateA3cConfig(c).message();
+  const int64_t source = common::A3cRunSizes(c).params;
+  EXPECT_GT(source, 11840 + 885248);  // the convolutions and the cell, then the heads
+  EXPECT_LT(source, 1000000);
+  common::EsConfig es = common::PolicyConfigOf(c);
+  ASSERT_TRUE(common::ValidateEsConfig(es).ok());
+  EXPECT_EQ(common::EsRunSizes(es).params, common::PolicyNumParams(es));
+  c.conv = {1024, 1024};  // 25 M convolution weights, a 13.6 M cell
+  c.conv_kernels = {24, 24};
+  for (const Status& s :
+       {common::ValidateA3cConfig(c), common::ValidateEsConfig(common::PolicyConfigOf(c))}) {
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.message().find("conv [1024, 1024] kernels [24, 24]"), std::string::npos)
+        << s.message();
+    EXPECT_NE(s.message().find("parameters fit)"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find("fewer conv channels"), std::string::npos) << s.message();
+  }
+}
+
 TEST(SizeLimits, TheComputedSizesBoundTheRealMessageAndCheckpointClosely) {
   common::EsConfig c;
   c.hidden = {64, 32};

@@ -7,12 +7,13 @@
 #include "common/advantages.h"
 #include "common/curriculum.h"
 #include "common/es_seeds.h"
+#include "common/obs_transform.h"
 
 namespace strider::worker {
 namespace {
 
-// Pushes `normed` into h (an episode's first observation restarts it, as in
-// ES's runner) and writes the stacked input to row r of `rows`.
+// Pushes `normed` (the transformed observation) into h (an episode's first observation restarts it,
+// as in ES's runner) and writes the stacked input to row r of `rows`.
 void Stack(common::ObservationHistory& h, bool restart, const env::Observation& normed,
            Eigen::MatrixXd* rows, int r) {
   if (restart) {
@@ -31,7 +32,7 @@ struct A3cLearner::Env {
       : walker(env::WalkerOptions{.hardcore = hardcore}), history(stacked) {}
   env::BipedalWalker walker;
   env::Observation obs{};              // raw: the next step's
-  common::ObservationHistory history;  // normalised: the inputs of the episode's steps so far
+  common::ObservationHistory history;  // transformed: the inputs of the episode's steps so far
   bool fresh = true;                   // obs is the episode's reset observation
   double episode_return = 0;           // true reward
   int episode_length = 0;
@@ -63,6 +64,10 @@ void A3cLearner::StartEpisode(Env& e) {
   e.episode_return = 0;
   e.episode_length = 0;
   e.discounted = 0;
+}
+
+void A3cLearner::Transform(const float* obs, float* out) const {
+  common::TransformObs(config_.obs_transform, normalizer_, obs, out);
 }
 
 void A3cLearner::SetNormalizer(std::vector<float> mean, std::vector<float> std) {
@@ -115,7 +120,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
     for (int e = 0; e < e_count; ++e) {
       Env& env = *envs_[static_cast<size_t>(e)];
       stats_.Add(env.obs.data());
-      normalizer_.Apply(env.obs.data(), normed.data());
+      Transform(env.obs.data(), normed.data());
       Stack(env.history, env.fresh, normed, &step_obs, e);
       env.fresh = false;
     }
@@ -130,7 +135,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
         batch.actions(row, k) = mean(e, k) + sd[k] * eps[static_cast<size_t>(e * a_dim + k)];
         a[static_cast<size_t>(k)] = batch.actions(row, k);
       }
-      const auto r = env.walker.Step(a);  // finite: tanh mean, clamped sd
+      const auto r = env.walker.Step(a);  // finite: bounded mean, clamped sd
       values[static_cast<size_t>(row)] = value(e);
       double reward = ScaleReward(env, r->reward);
       env.episode_return += r->reward;
@@ -141,7 +146,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
       if (r->truncated && !r->terminated) {
         // A time limit is not an end: bootstrap from the value of the state it
         // cut at (the episode's input history and LSTM state carried on to it).
-        normalizer_.Apply(r->obs.data(), normed.data());
+        Transform(r->obs.data(), normed.data());
         common::ObservationHistory h = env.history;
         Stack(h, false, normed, &cut, 0);
         common::LstmState s{state_.h.row(e), state_.c.row(e)};
@@ -163,7 +168,7 @@ RolloutResult A3cLearner::Rollout(const std::vector<double>& params) {
   // stays as it is for the next rollout), then GAE per environment.
   for (int e = 0; e < e_count; ++e) {
     const Env& env = *envs_[static_cast<size_t>(e)];
-    normalizer_.Apply(env.obs.data(), normed.data());
+    Transform(env.obs.data(), normed.data());
     common::ObservationHistory h = env.history;
     Stack(h, env.fresh, normed, &step_obs, e);
   }
@@ -201,7 +206,7 @@ double A3cLearner::EvaluateDeterministic(const std::vector<double>& params, uint
   Eigen::MatrixXd row(1, model_.shape().obs_dim), mean;
   double ret = 0;
   for (bool first = true;; first = false) {
-    normalizer_.Apply(obs.data(), normed.data());
+    Transform(obs.data(), normed.data());
     Stack(history, first, normed, &row, 0);
     model_.Step(params, row, &state, &mean, nullptr);
     const env::Action a{mean(0, 0), mean(0, 1), mean(0, 2), mean(0, 3)};

@@ -1,14 +1,14 @@
 // An A3C learner's rollouts: `envs_per_learner` walkers stepped side by side
 // for n steps with the actor-critic's Gaussian policy (episodes continue
 // across rollouts), then GAE advantages and the gradient of the A2C loss on
-// all those steps: one push's worth. Observations are normalised with the
-// normaliser the parameter server publishes (SetNormalizer) when the policy
-// uses them, and the last `history` normalised ones are stacked as its input
-// (common::ObservationHistory, as ES does: restarted at each episode's reset
-// observation); the raw observations seen are summed for the server to merge
-// (TakeObsStats). Rewards are scaled by the running standard deviation of
-// each environment's discounted return (VecNormalize's scheme), kept by the
-// learner itself.
+// all those steps: one push's worth. Observations go through the config's
+// input transform when the policy uses them (common/obs_transform.h, the
+// function the ES policy runner applies: the normaliser the parameter server
+// publishes (SetNormalizer), or clip_scale), and the last `history`
+// transformed ones are stacked as its input (common::ObservationHistory, as
+// ES does: restarted at each episode's reset observation); the raw observations seen are summed for
+// the server to merge (TakeObsStats). Rewards are scaled by the running standard deviation of each
+// environment's discounted return (VecNormalize's scheme), kept by the learner itself.
 //
 // Recurrent policies: each environment's LSTM state is carried across the
 // rollouts of one episode and reset to 0 at its start; a rollout's gradient
@@ -70,6 +70,8 @@ class A3cLearner {
  private:
   struct Env;
   void StartEpisode(Env& e);
+  // The config's input transform of one raw observation (24 floats).
+  void Transform(const float* obs, float* out) const;
   double ScaleReward(Env& e, double reward);
 
   common::A3cConfig config_;

@@ -1,6 +1,7 @@
 // Runs walker episodes with a trained policy (MLP or LSTM, common/policy_runner.h:
-// raw observation -> normaliser -> history stack -> network -> action). One
-// runner per thread: it owns its environment and its policy runner.
+// raw observation -> input transform (the normaliser, or clip_scale) -> history
+// stack -> network -> action). One runner per thread: it owns its environment
+// and its policy runner.
 #pragma once
 
 #include <cstdint>

@@ -43,28 +43,50 @@ def python_returns(policy, seeds, hardcore=False):
             for seed in seeds]
 
 
+# configs/a3c_hardcore_conv.toml's network keys in small: convolutions before
+# the LSTM, leaky ReLU, a softsign mean, clip_scale inputs.
+CONV_KEYS = ('policy = "lstm"\nlstm_size = 8\nhistory = 2\nhidden = [16]\nconv = [6, 4]\n'
+             'conv_kernels = [3, 2]\nactivation = "leaky_relu"\nmean_output = "softsign"\n'
+             'obs_transform = "clip_scale"\n')
+
+
 @pytest.fixture(scope="module")
 def checkpoints(tmp_path_factory):
-    """Every kind: the committed ES MLP and A3C walkers, and generation 0 of an
-    LSTM run and of a history-3 MLP run (random initial parameters)."""
+    """Every kind: the committed ES MLP and A3C walkers, generation 0 of an
+    LSTM run, of a history-3 MLP run and of a convolutional LSTM run (random
+    initial parameters), and a short A3C run of the convolutional LSTM."""
     tmp = tmp_path_factory.mktemp("runs")
     kinds = {"es_mlp": ES_POLICY, "a3c": A3C_POLICY}
+    conv = tmp / "conv.toml"
+    conv.write_text(CONV_KEYS)
     for name, flags in (("es_lstm", ["--policy", "lstm", "--lstm-size", "8"]),
-                        ("es_mlp_history3", ["--history", "3"])):
+                        ("es_mlp_history3", ["--history", "3"]),
+                        ("es_conv", ["--config", str(conv)])):
         run = tmp / name
         subprocess.run([STRIDER, "train", "--workers", "1", "--quiet", "--out", str(run),
                         "--generations", "0", "--seed", "3"] + flags,
                        check=True, capture_output=True, text=True)
         kinds[name] = run
+    run = tmp / "a3c_conv"
+    subprocess.run([STRIDER, "train", "--algo", "a3c", "--workers", "1", "--quiet", "--out",
+                    str(run), "--config", str(conv), "--seed", "3", "--total-steps", "2000",
+                    "--envs-per-learner", "2", "--eval-every-steps", "0"],
+                   check=True, capture_output=True, text=True)
+    kinds["a3c_conv"] = run
     return kinds
 
 
-@pytest.mark.parametrize("kind", ["es_mlp", "a3c", "es_lstm", "es_mlp_history3"])
+@pytest.mark.parametrize("kind",
+                         ["es_mlp", "a3c", "es_lstm", "es_mlp_history3", "es_conv", "a3c_conv"])
 def test_a_python_loop_returns_what_strider_evaluate_returns(checkpoints, kind):
     path = checkpoints[kind]
     policy = strider.load_policy(path)
-    assert policy.algorithm == ("a3c" if kind == "a3c" else "es")
-    assert policy.kind == ("lstm" if kind == "es_lstm" else "mlp")
+    assert policy.algorithm == ("a3c" if kind.startswith("a3c") else "es")
+    assert policy.kind == ("lstm" if kind in ("es_lstm", "es_conv", "a3c_conv") else "mlp")
+    if kind.endswith("conv"):
+        assert policy.description == (
+            "lstm 8, conv [6, 4] kernels [3, 2], history 2, hidden [16], activation "
+            "leaky_relu, mean_output softsign, obs_transform clip_scale")
     want = cli_returns(path, SEEDS)
     assert python_returns(policy, SEEDS) == want
     assert list(strider.evaluate(path, SEEDS)) == want
