@@ -88,6 +88,12 @@ struct A3cConfig {
   double max_grad_norm = 0.5;            // each push clipped to this L2 norm (0 = off)
   int max_staleness = 8;                 // pushes computed on older parameters are dropped
   bool stale_inverse_weighting = false;  // else applied with weight 1
+  // The run's first env steps (all learners together) in which only the value
+  // network learns: the server zeroes each push's policy part (the mean
+  // network and log_std) before applying it, so that a warm-started policy
+  // meets a critic that has learned its returns before the policy gradient,
+  // whose advantages that critic makes, moves it. 0 = none.
+  uint64_t value_warmup_steps = 0;
   // --- Run length, evaluation, run folder ---
   uint64_t total_steps = 10'000'000;    // env steps of training, then the run ends
   uint64_t eval_every_steps = 250'000;  // evaluate the noise-free policy this often (0 = never)
@@ -135,6 +141,8 @@ inline Status ValidateA3cConfig(const A3cConfig& c) {
     return bad("max_staleness must be in [0, 1000]");
   if (c.total_steps < 1 || c.total_steps > 100'000'000'000ull)
     return bad("total_steps must be in [1, 1e11]");
+  if (c.value_warmup_steps > c.total_steps)
+    return bad("value_warmup_steps must be at most total_steps (0 = no warm-up)");
   if (c.eval_episodes < 1 || c.eval_episodes > 100000)
     return bad("eval_episodes must be in [1, 100000]");
   if (c.checkpoint_every_s < 1) return bad("checkpoint_every_s must be >= 1");

@@ -14,10 +14,51 @@
 namespace strider::coordinator {
 namespace {
 
+constexpr const char* kModelKeys =
+    "history, policy, lstm_size, hidden, conv, conv_kernels, activation, mean_output, "
+    "obs_transform";
+
+// A warm start from an ES checkpoint whose policy is this run's mean network
+// (common/actor_critic.h: the same layout, float for float): the mean network
+// takes its parameters, log_std and the value network keep this run's own
+// initial ones, the observation statistics are the ES run's.
+Status WarmStartFromEs(const run::CheckpointBytes& file, A3cRunRecord* run) {
+  auto init = run::ParseCheckpoint(file.bytes, file.path);
+  if (!init.ok()) return init.status();
+  auto es = proto::FromWire(init->config());
+  if (!es.ok()) return Status::CorruptData("its configuration: " + es.status().message());
+  const std::string theirs = common::DescribePolicy(*es);
+  const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
+  if (theirs != ours) {
+    return Status::Error("its ES policy is " + theirs + ", this run's mean network " + ours +
+                         "; warm-start from an ES run whose policy has this run's model keys (" +
+                         kModelKeys + ")");
+  }
+  auto stats = proto::FromWire(init->obs_totals(), common::kPolicyObsSize);
+  if (!stats.ok()) return Status::CorruptData("its " + stats.status().message());
+  std::vector<float> params = run->ps.params();
+  const int n = run->model.policy_params();
+  if (init->params_size() != n) {
+    return Status::CorruptData("it holds " + std::to_string(init->params_size()) +
+                               " parameters, this run's mean network has " + std::to_string(n));
+  }
+  std::copy(init->params().begin(), init->params().end(), params.begin());
+  run->ps = ParamServer(std::move(params), RulesOf(run->config));
+  run->obs_totals = *stats;
+  run->normalizer.Update(run->obs_totals);
+  return Status::Ok();
+}
+
 // A warm start's parameters and observation statistics from the checkpoint at
-// `path`, with a fresh optimizer.
+// `path` (an A3C run's: all of them; an ES run's: the mean network's), with a
+// fresh optimizer.
 Status WarmStart(const std::string& path, A3cRunRecord* run) {
-  auto init = run::LoadA3cCheckpoint(path);
+  auto file = run::ReadCheckpointBytes(path);
+  if (!file.ok()) return file.status();
+  auto kind = run::CheckpointAlgorithm(file->bytes, file->path);
+  if (!kind.ok()) return kind.status();
+  if (*kind == run::CheckpointKind::kEs) return WarmStartFromEs(*file, run);
+  auto init = run::ParseA3cCheckpoint(file->bytes, file->path);
   if (!init.ok()) return init.status();
   // The same model keys give the same networks (A3cShape), so the
   // parameters fit; the description names every key that shapes them.
@@ -25,9 +66,7 @@ Status WarmStart(const std::string& path, A3cRunRecord* run) {
   const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
   if (theirs != ours) {
     return Status::Error("its policy is " + theirs + ", this run's " + ours +
-                         "; warm-start from a run with the same model keys (history, policy, "
-                         "lstm_size, hidden, conv, conv_kernels, activation, mean_output, "
-                         "obs_transform)");
+                         "; warm-start from a run with the same model keys (" + kModelKeys + ")");
   }
   const auto& p = init->message.params();
   run->ps = ParamServer({p.begin(), p.end()}, RulesOf(run->config));
@@ -65,8 +104,10 @@ Status A3cRunRecord::Check(const Push& p) {
   return Status::Ok();
 }
 
-PushOutcome A3cRunRecord::Take(const Push& p, const wire::A3cPush& push,
-                               const common::ObsStats& stats) {
+PushOutcome A3cRunRecord::Take(Push p, const wire::A3cPush& push, const common::ObsStats& stats) {
+  if (WarmingUpValue()) {
+    std::fill(p.gradient.begin(), p.gradient.begin() + model.value_offset(), 0.0);
+  }
   const PushOutcome outcome = ps.Apply(p, LrScale());
   obs_totals.Merge(stats);
   normalizer.Update(obs_totals);

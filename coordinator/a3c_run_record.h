@@ -64,8 +64,12 @@ struct A3cRunRecord {
   // its gradient applied (or dropped, too stale), its observation sums
   // `stats` merged, its steps and episodes counted. The rollout's steps and
   // observations are real either way; only a too-stale push's gradient is
-  // dropped.
-  PushOutcome Take(const Push& p, const wire::A3cPush& push, const common::ObsStats& stats);
+  // dropped. While the run is within config.value_warmup_steps, the
+  // gradient's policy part (the mean network and log_std) is zeroed first:
+  // only the value network learns.
+  PushOutcome Take(Push p, const wire::A3cPush& push, const common::ObsStats& stats);
+  // Whether a push taken now has its policy part held (value warm-up).
+  bool WarmingUpValue() const { return counters.env_steps < config.value_warmup_steps; }
 
   // The current parameters and normaliser, as a learner is sent them.
   wire::A3cParams Params() const;

@@ -212,7 +212,7 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
   auto stats = proto::ValidateA3cPush(run_.config, n, push);
   if (!stats.ok()) return refuse(proto::Reject::kInvalid, stats.status().message());
   for (int k = 0; k < n; ++k) gradient_[static_cast<size_t>(k)] = push.gradient(k);
-  const Push p{identity, push.push_seq(), push.version(), gradient_};
+  Push p{identity, push.push_seq(), push.version(), gradient_};
   if (Status s = run_.Check(p); !s.ok()) return refuse(s.code(), s.message());
   bool answer = false;
   if (Status s = l.admission.Push(push.push_seq(), push.version(), now, &answer); !s.ok()) {
@@ -221,7 +221,7 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
     return;
   }
   const uint64_t version = run_.ps.version();  // Check refused any push from the future
-  const PushOutcome outcome = run_.Take(p, push, *stats);
+  const PushOutcome outcome = run_.Take(std::move(p), push, *stats);
   interval_.Count(push);
   recent_returns_.Add(push);
   MaybeSnapshotForEvaluation();

@@ -253,6 +253,7 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_steps(c.curriculum_steps);
+  out->set_value_warmup_steps(c.value_warmup_steps);
   SetNetworkKeys(c, out);
 }
 
@@ -293,6 +294,7 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_steps = m.curriculum_steps();
+  c.value_warmup_steps = m.value_warmup_steps();
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = GetNetworkKeys(m, &c); !s.ok()) return s;
   if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;

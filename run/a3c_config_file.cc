@@ -43,6 +43,7 @@ const tk::Keys<C>& Keys() {
       {"heartbeat_ms", tk::Int(&C::heartbeat_ms)},
       {"curriculum_start", tk::Real(&C::curriculum_start)},
       {"curriculum_steps", tk::Int(&C::curriculum_steps)},
+      {"value_warmup_steps", tk::Int(&C::value_warmup_steps)},
       {"obstacles", tk::Obstacles(&C::obstacles)},
   });
   return keys;
@@ -84,6 +85,8 @@ std::string A3cConfigToToml(const C& c) {
     << "\nheartbeat_ms = " << c.heartbeat_ms << "\n";
   o << "curriculum_start = " << c.curriculum_start << "\ncurriculum_steps = " << c.curriculum_steps
     << "\nobstacles = " << tk::ObstaclesToToml(c.obstacles) << "\n";
+  // Only when set, so that the files of runs without it stay as they were.
+  if (c.value_warmup_steps != 0) o << "value_warmup_steps = " << c.value_warmup_steps << "\n";
   o << tk::NetworkKeysToToml(c);
   return o.str();
 }

@@ -15,6 +15,7 @@
 #include "proto/convert.h"
 #include "proto/transport.h"
 #include "run/a3c_checkpoint.h"
+#include "run/run_files.h"
 #include "tests/process.h"
 #include "tests/raw_dealer.h"
 
@@ -421,6 +422,57 @@ TEST(A3cCluster, WarmStartBeginsFromTheCheckpointsPolicy) {
       testing::ReadFile(other + "/log").find("warm-start from a run with the same model keys"),
       std::string::npos)
       << testing::ReadFile(other + "/log");
+}
+
+// --init-from an ES checkpoint (the committed normal walker, a 40-40 MLP):
+// the mean network starts as the ES policy, float for float, with log_std
+// and the value network the run's own; with value_warmup_steps covering the
+// whole run only the value network moves, without it the policy does too. An
+// ES policy of another network is refused, naming both.
+TEST(A3cCluster, WarmStartFromAnEsPolicyAndAValueWarmUp) {
+  const std::string es_walker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb";
+  auto es = run::LoadCheckpoint(es_walker);
+  ASSERT_TRUE(es.ok()) << es.status().message();
+  const std::string es_params(reinterpret_cast<const char*>(es->params().data()),
+                              sizeof(float) * static_cast<size_t>(es->params_size()));
+  auto train = [&](const std::string& name, const std::string& toml) {
+    const std::string dir = FreshDir(name);
+    std::ofstream(dir + "/es.toml") << "hidden = [40, 40]\n" << toml;
+    Process p(With({"train", "--workers", "1", "--quiet", "--config", dir + "/es.toml", "--out",
+                    dir, "--init-from", es_walker},
+                   RunFlags(2000, 0)),
+              dir + "/log");
+    EXPECT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
+    return dir;
+  };
+  auto policy_part = [&](const run::A3cCheckpointData& c) {
+    return ParamBytes(c).substr(0, es_params.size());
+  };
+  auto rest = [&](const run::A3cCheckpointData& c) {
+    return ParamBytes(c).substr(es_params.size());
+  };
+  const std::string held = train("a3c-es-warm-held", "value_warmup_steps = 2000\n");
+  auto start = run::LoadA3cCheckpoint(held + "/checkpoints/steps-0000000000.pb");
+  ASSERT_TRUE(start.ok()) << start.status().message();
+  EXPECT_EQ(policy_part(*start), es_params);
+  EXPECT_EQ(start->message.obs_totals().SerializeAsString(), es->obs_totals().SerializeAsString());
+  const auto end = Final(held);
+  EXPECT_EQ(end.config.value_warmup_steps, 2000u);
+  EXPECT_EQ(policy_part(end), es_params) << "the warm-up moved the policy";
+  EXPECT_NE(rest(end), rest(*start)) << "the warm-up did not train the value network";
+
+  const std::string free = train("a3c-es-warm-free", "");
+  EXPECT_NE(policy_part(Final(free)), es_params);
+
+  const std::string other = FreshDir("a3c-es-warm-other");
+  Process q({"train", "--algo", "a3c", "--workers", "1", "--quiet", "--out", other, "--init-from",
+             std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb"},
+            other + "/log");
+  EXPECT_NE(q.Wait(60s), 0);
+  const std::string log = testing::ReadFile(other + "/log");
+  EXPECT_NE(log.find("its ES policy is mixture of lstm 32"), std::string::npos) << log;
+  EXPECT_NE(log.find("this run's mean network mlp, history 1, hidden [64, 64]"), std::string::npos)
+      << log;
 }
 
 }  // namespace

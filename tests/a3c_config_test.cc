@@ -32,9 +32,17 @@ TEST(A3cConfigFile, SavedConfigReadsBackTheSame) {
   c.policy = PolicyKind::kLstm;
   c.lstm_size = 7;
   c.hidden = {8};
+  c.value_warmup_steps = 5000;
   const auto back = ParseA3cConfig(A3cConfigToToml(c), "saved.toml", {});
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_TRUE(proto::SameA3cConfig(c, *back));
+  EXPECT_EQ(back->value_warmup_steps, 5000u);
+  EXPECT_EQ(A3cConfigToToml(A3cConfig{}).find("value_warmup_steps"), std::string::npos);
+  const auto beyond = ParseA3cConfig("total_steps = 100\nvalue_warmup_steps = 101\n", "w.toml", {});
+  ASSERT_FALSE(beyond.ok());
+  EXPECT_NE(beyond.status().message().find("value_warmup_steps must be at most total_steps"),
+            std::string::npos)
+      << beyond.status().message();
   EXPECT_EQ(back->policy, PolicyKind::kLstm);
   EXPECT_EQ(back->lstm_size, 7);
   EXPECT_EQ(back->history, 4);
