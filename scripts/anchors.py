@@ -49,6 +49,8 @@ import subprocess
 import sys
 import time
 
+from reference_gymnasium import import_gymnasium
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SHARED = pathlib.Path(os.environ.get("STRIDER_SHARED_DIR", ROOT.parent / "shared"))
 TEST_SEED_BASE = 1 << 31
@@ -196,30 +198,6 @@ class DgriffPolicy:
         return self.torch.clamp(mean, -1.0, 1.0).numpy()[0]
 
 
-class StriderPolicy:
-    def __init__(self, strider, path):
-        self.policy = strider.load_policy(path)
-
-    def reset(self):
-        self.policy.reset()
-
-    def __call__(self, obs):
-        return self.policy(obs)
-
-
-def import_gymnasium(args):
-    out = subprocess.run(["bash", str(ROOT / "scripts" / "pybox2d.sh"),
-                          str(args.build_dir / "pybox2d")],
-                         env={**os.environ, "PYTHON": sys.executable},
-                         capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"anchors: pybox2d: {out.stderr.strip()}")
-    sys.path[:0] = [out.stdout.strip().splitlines()[-1], str(args.gymnasium)]
-    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    import gymnasium
-    return gymnasium
-
-
 def episode(env, policy, seed):
     """(return, steps, how it ended: 'fall', 'finish' or 'time-out')."""
     import numpy as np
@@ -242,7 +220,8 @@ def main():
     envs = [e for e in args.envs.split(",") if e]
     if any(e not in ("strider", "gymnasium") for e in envs):
         sys.exit(f"anchors: --envs takes strider and/or gymnasium, not {args.envs}")
-    gymnasium = import_gymnasium(args) if "gymnasium" in envs else None
+    gymnasium = (import_gymnasium(args.build_dir, args.gymnasium, "anchors")
+                 if "gymnasium" in envs else None)
     import strider  # after gymnasium: strider's env is then a gymnasium.Env
 
     walkers = {}
@@ -262,7 +241,8 @@ def main():
         print("anchors: no --dgriff mirror, so dgriff777/a3c_continuous's walker is left out")
     for path in args.strider:
         if path.exists():
-            walkers[f"strider {path.name}"] = lambda p=path: StriderPolicy(strider, p)
+            # load_policy's callable has reset() and __call__(obs), as the others.
+            walkers[f"strider {path.name}"] = lambda p=path: strider.load_policy(p)
         else:
             print(f"anchors: {path} is missing, left out")
 

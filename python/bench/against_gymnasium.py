@@ -21,11 +21,12 @@ import argparse
 import os
 import pathlib
 import statistics
-import subprocess
 import sys
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+from reference_gymnasium import import_gymnasium  # noqa: E402
 SHARED = pathlib.Path(os.environ.get("STRIDER_SHARED_DIR", ROOT.parent / "shared"))
 
 
@@ -40,20 +41,6 @@ def parse_args():
     p.add_argument("--gymnasium", type=pathlib.Path,
                    default=SHARED / "third_party" / "gymnasium-3f0476a8")
     return p.parse_args()
-
-
-def import_gymnasium(args):
-    """gymnasium (the given copy) on pybox2d 2.3.10, built if need be."""
-    out = subprocess.run(["bash", str(ROOT / "scripts" / "pybox2d.sh"),
-                          str(args.build_dir / "pybox2d")],
-                         env={**os.environ, "PYTHON": sys.executable},
-                         capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"pybox2d: {out.stderr.strip()}")
-    sys.path[:0] = [out.stdout.strip().splitlines()[-1], str(args.gymnasium)]
-    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    import gymnasium
-    return gymnasium
 
 
 def contenders(args, gymnasium):
@@ -96,7 +83,7 @@ def steps_per_second(envs, actions, seconds):
 
 def main():
     args = parse_args()
-    gymnasium = import_gymnasium(args)
+    gymnasium = import_gymnasium(args.build_dir, args.gymnasium, "against_gymnasium")
     import numpy as np
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (500, args.num_envs, 4)).astype(np.float32)
