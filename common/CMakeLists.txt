@@ -21,6 +21,7 @@ add_library(strider_common
   gate_fit.cc
   lstm_cell.cc
   lstm_policy.cc
+  mixture_mean.cc
   mixture_policy.cc
   mlp.cc
   noise.cc

@@ -23,22 +23,35 @@ std::vector<int> Widths(int input, const std::vector<int>& hidden, int output) {
 ActorCritic::ActorCritic(ActorCriticShape shape) : shape_(std::move(shape)) {
   const int h = shape_.lstm_size;
   int offset = 0;
-  if (h > 0) {
-    int cell_input = shape_.obs_dim;
-    if (shape_.conv.layers() > 0) {
-      assert(shape_.conv.input_size() == shape_.obs_dim);
-      conv_ = ConvNet(shape_.conv, 0);
-      offset = conv_.size();
-      cell_input = conv_.output_size();
+  if (mixture()) {
+    assert(h > 0 && shape_.conv.layers() == 0);
+    mixture_ = MixtureMean(MixtureMeanShape{.input = shape_.obs_dim,
+                                            .cell = h,
+                                            .head_hidden = shape_.policy_hidden,
+                                            .output = shape_.action_dim,
+                                            .gate_hidden = shape_.gate_hidden,
+                                            .hidden_unit = shape_.hidden_unit,
+                                            .output_unit = shape_.mean_unit},
+                           0);
+    policy_params_ = mixture_.size();
+  } else {
+    if (h > 0) {
+      int cell_input = shape_.obs_dim;
+      if (shape_.conv.layers() > 0) {
+        assert(shape_.conv.input_size() == shape_.obs_dim);
+        conv_ = ConvNet(shape_.conv, 0);
+        offset = conv_.size();
+        cell_input = conv_.output_size();
+      }
+      cell_ = LstmCell(cell_input, h, offset);
+      offset += cell_.num_params();
     }
-    cell_ = LstmCell(cell_input, h, offset);
-    offset += cell_.num_params();
+    assert(h > 0 || shape_.conv.layers() == 0);
+    policy_ = DenseNet(Widths(shape_.obs_dim + h, shape_.policy_hidden, shape_.action_dim), offset,
+                       shape_.hidden_unit);
+    policy_params_ = offset + policy_.size();
   }
-  assert(h > 0 || shape_.conv.layers() == 0);
-  policy_ = DenseNet(Widths(shape_.obs_dim + h, shape_.policy_hidden, shape_.action_dim), offset,
-                     shape_.hidden_unit);
-  policy_params_ = offset + policy_.size();
-  value_ = DenseNet(Widths(shape_.obs_dim + h, shape_.value_hidden, 1),
+  value_ = DenseNet(Widths(shape_.obs_dim + state_size(), shape_.value_hidden, 1),
                     policy_params_ + shape_.action_dim, shape_.hidden_unit);
   num_params_ = value_.offset() + value_.size();
 }
@@ -47,11 +60,13 @@ std::vector<float> ActorCritic::InitParams(uint64_t seed) const {
   std::vector<float> p(static_cast<size_t>(num_params_), 0.0f);
   const NoiseSource noise(seed);
   uint64_t block = 0;
-  if (recurrent()) {
+  if (mixture()) {
+    mixture_.Init(noise, &block, p.data());
+  } else if (recurrent()) {
     conv_.Init(noise, &block, p.data());  // no blocks drawn without convolutions
     cell_.Init(noise, &block, p.data());
   }
-  policy_.Init(noise, &block, 0.01, p.data());
+  if (!mixture()) policy_.Init(noise, &block, 0.01, p.data());
   value_.Init(noise, &block, 1.0, p.data());
   for (int k = 0; k < shape_.action_dim; ++k) {
     p[static_cast<size_t>(policy_params_ + k)] = static_cast<float>(shape_.initial_log_std);
@@ -78,6 +93,17 @@ void ActorCritic::Step(const std::vector<double>& params, const Eigen::MatrixXd&
                        LstmState* state, Eigen::MatrixXd* mean, Eigen::VectorXd* value) const {
   if (!recurrent()) return Forward(params, obs, mean, value);
   assert(static_cast<int>(params.size()) == num_params_);
+  if (mixture()) {
+    mixture_.Step(params, obs, &state->h, &state->c, mean);
+    if (value != nullptr) {
+      Eigen::MatrixXd in(obs.rows(), shape_.obs_dim + state_size());
+      in << obs, state->h;
+      std::vector<Eigen::MatrixXd> acts;
+      value_.Forward(params, in, Unit::kLinear, &acts);
+      *value = acts.back().col(0);
+    }
+    return;
+  }
   Eigen::MatrixXd h, c;
   std::vector<Eigen::MatrixXd> acts;
   cell_.Step(params, CellInput(params, obs, &acts), state->h, state->c, &h, &c, nullptr);
@@ -133,7 +159,6 @@ Eigen::MatrixXd ActorCritic::PolicyLoss(const std::vector<double>& params,
   // d policy / d mean = -(A / T) (a - mu) / sigma^2.
   Eigen::ArrayXXd d_mean =
       (z.rowwise() * inv_std.transpose()).colwise() * (-batch.advantages.array() / t_count);
-  d_mean *= UnitSlope(shape_.mean_unit, mean);  // through the output unit
   // d policy / d log_std_k = -(1/T) sum_t A_t (z_tk^2 - 1); d entropy / d log_std_k = 1.
   for (int k = 0; k < shape_.action_dim; ++k) {
     const double g =
@@ -149,22 +174,52 @@ ActorCriticLoss ActorCritic::LossAndGradient(const std::vector<double>& params,
                                              std::vector<double>* grad) const {
   assert(static_cast<int>(params.size()) == num_params_);
   grad->assign(static_cast<size_t>(num_params_), 0.0);
+  if (mixture()) return MixtureLossAndGradient(params, batch, o, grad);
   if (recurrent()) return RecurrentLossAndGradient(params, batch, o, grad);
-  const auto t_count = static_cast<double>(batch.obs.rows());
   ActorCriticLoss loss;
 
   std::vector<Eigen::MatrixXd> acts;
   policy_.Forward(params, batch.obs, shape_.mean_unit, &acts);
   const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
-  policy_.Backward(params, acts, d_mean, grad, nullptr);
+  policy_.Backward(params, acts,
+                   (d_mean.array() * UnitSlope(shape_.mean_unit, acts.back())).matrix(), grad,
+                   nullptr);
+  ValueLoss(params, batch.obs, batch, o, &loss, grad);
+  loss.total = loss.policy + o.value_coeff * loss.value - o.entropy_coeff * loss.entropy;
+  return loss;
+}
 
-  // Value: mean((V - R)^2).
-  value_.Forward(params, batch.obs, Unit::kLinear, &acts);
+void ActorCritic::ValueLoss(const std::vector<double>& params, const Eigen::MatrixXd& in,
+                            const ActorCriticBatch& batch, const ActorCriticLossOptions& o,
+                            ActorCriticLoss* loss, std::vector<double>* grad) const {
+  // mean((V - R)^2).
+  const auto t_count = static_cast<double>(batch.obs.rows());
+  std::vector<Eigen::MatrixXd> acts;
+  value_.Forward(params, in, Unit::kLinear, &acts);
   const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
-  loss.value = err.squaredNorm() / t_count;
+  loss->value = err.squaredNorm() / t_count;
   const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
   value_.Backward(params, acts, d_value, grad, nullptr);
+}
 
+ActorCriticLoss ActorCritic::MixtureLossAndGradient(const std::vector<double>& params,
+                                                    const ActorCriticBatch& batch,
+                                                    const ActorCriticLossOptions& o,
+                                                    std::vector<double>* grad) const {
+  const int rows = static_cast<int>(batch.obs.rows()), steps = batch.steps;
+  assert(steps > 0 && rows % steps == 0 && static_cast<int>(batch.ends.size()) == rows);
+  assert(batch.initial.h.rows() == rows / steps && batch.initial.h.cols() == state_size());
+  assert(batch.initial.c.rows() == rows / steps && batch.initial.c.cols() == state_size());
+  ActorCriticLoss loss;
+  MixtureMean::Trace trace;
+  Eigen::MatrixXd mean, h;
+  mixture_.Forward(params, batch.obs, steps, batch.ends, batch.initial.h, batch.initial.c, &trace,
+                   &mean, &h);
+  mixture_.Backward(params, trace, PolicyLoss(params, mean, batch, o, &loss, grad), grad);
+  // The value net reads [x ; hA' ; hB'], both h' constants (no gradient into the cells).
+  Eigen::MatrixXd in(rows, shape_.obs_dim + state_size());
+  in << batch.obs, h;
+  ValueLoss(params, in, batch, o, &loss, grad);
   loss.total = loss.policy + o.value_coeff * loss.value - o.entropy_coeff * loss.entropy;
   return loss;
 }
@@ -179,7 +234,6 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
   const int envs = rows / steps;
   assert(batch.initial.h.rows() == envs && batch.initial.h.cols() == hs);
   assert(batch.initial.c.rows() == envs && batch.initial.c.cols() == hs);
-  const auto t_count = static_cast<double>(rows);
   auto row = [steps](int e, int t) { return e * steps + t; };
   ActorCriticLoss loss;
 
@@ -220,14 +274,11 @@ ActorCriticLoss ActorCritic::RecurrentLossAndGradient(const std::vector<double>&
   policy_.Forward(params, in, shape_.mean_unit, &acts);
   const Eigen::MatrixXd d_mean = PolicyLoss(params, acts.back(), batch, o, &loss, grad);
   Eigen::MatrixXd d_in;
-  policy_.Backward(params, acts, d_mean, grad, &d_in);
-
-  // Value: mean((V - R)^2), with h' a constant (no gradient into the cell).
-  value_.Forward(params, in, Unit::kLinear, &acts);
-  const Eigen::VectorXd err = acts.back().col(0) - batch.returns;
-  loss.value = err.squaredNorm() / t_count;
-  const Eigen::MatrixXd d_value = (2.0 * o.value_coeff / t_count) * err;
-  value_.Backward(params, acts, d_value, grad, nullptr);
+  policy_.Backward(params, acts,
+                   (d_mean.array() * UnitSlope(shape_.mean_unit, acts.back())).matrix(), grad,
+                   &d_in);
+  // The value, with h' a constant (no gradient into the cell).
+  ValueLoss(params, in, batch, o, &loss, grad);
 
   // Backward through time: d h'_t = the Head's + the next step's (unless an
   // episode ended at t: the next step started from a constant 0). With

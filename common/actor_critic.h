@@ -18,10 +18,17 @@
 //   goes back through time over each sequence of a batch, truncated at its
 //   start (the initial state is a constant) and at the episode ends inside
 //   it; the convolutions, which hold no state, get the sum over the steps.
+// - Mixture (gate_hidden > 0, lstm_size H > 0, no convolutions): the mean is
+//   ES's mixture of two recurrent experts A and B and a gate
+//   (common/mixture_mean.h: both experts' cells and heads, B's input map
+//   scale and shift, the gate, all learned), the state both experts' (h, c),
+//   h = [hA | hB] and c = [cA | cB] (E x 2H each), V = MLP_v([x ; hA' ;
+//   hB']), both h' constants in the value loss as above.
 //
 // With a tanh or softsign output, the policy's mean network is exactly the
 // ES policy network of the same layout (common::Mlp, or the ES LSTM policy:
-// the convolutions, the cell, then the Head as an Mlp, with the same units):
+// the convolutions, the cell, then the Head as an Mlp, with the same units;
+// or the ES MixturePolicy):
 // the noise-free A3C policy is an ES policy, so `strider evaluate`, `render`
 // and the ES evaluation path run it unchanged. The mean lies in [-1, 1], the
 // action space; samples outside it saturate in the environment.
@@ -36,6 +43,8 @@
 // Flat parameter layout (floats on the wire, doubles inside):
 //   feed-forward: [policy MLP][log_std (action_dim)][value MLP]
 //   recurrent:    [conv][Wx 4H x F][Wh 4H x H][b 4H][Head MLP][log_std][value MLP]
+//   mixture:      [A][B][scale n][shift n][gate MLP][log_std][value MLP], the
+//                 first five MixturePolicy's (each expert [Wx][Wh][b][Head])
 // where each MLP is, layer by layer, W (out x in, row-major) then b, the
 // convolutions (none, F = n, without them; else F their output size) are as
 // common/conv_stack.h lays them out, and the cell's blocks as
@@ -55,6 +64,7 @@
 #include "common/conv_net.h"
 #include "common/dense_net.h"
 #include "common/lstm_cell.h"
+#include "common/mixture_mean.h"
 #include "common/units.h"
 
 namespace strider::common {
@@ -71,11 +81,14 @@ struct ActorCriticShape {
   // Recurrent only: convolutions before the cell (no filters: none), with
   // conv.input_size() == obs_dim.
   ConvShape conv = {};
+  // > 0: the mixture, its gate's hidden units (lstm_size > 0, no convolutions;
+  // policy_hidden are each expert head's, hidden_unit and mean_unit their units).
+  int gate_hidden = 0;
 };
 
 // The recurrent model's state for E environments: rows are environments,
-// E x lstm_size each (E x 0 for the feed-forward model). Zero at an episode's
-// start.
+// E x state_size() each (lstm_size; 2 lstm_size for the mixture, [A | B]; E x
+// 0 for the feed-forward model). Zero at an episode's start.
 struct LstmState {
   Eigen::MatrixXd h, c;
   static LstmState Zero(int envs, int size) {
@@ -100,7 +113,7 @@ struct ActorCriticBatch {
   // e * steps + t); the feed-forward model ignores these.
   int steps = 0;
   std::vector<bool> ends;  // per row: an episode ended at this step (the next starts at state 0)
-  LstmState initial;       // E x lstm_size: the state before each sequence's first step
+  LstmState initial;       // E x state_size(): the state before each sequence's first step
 };
 
 struct ActorCriticLoss {
@@ -119,12 +132,14 @@ class ActorCritic {
   int policy_params() const { return policy_params_; }  // offset of log_std
   int value_offset() const { return policy_params_ + shape_.action_dim; }
   bool recurrent() const { return shape_.lstm_size > 0; }
-  int state_size() const { return shape_.lstm_size; }  // H (0: feed-forward)
+  bool mixture() const { return shape_.gate_hidden > 0; }
+  // Columns of LstmState's h and c: H, 2H for the mixture (0: feed-forward).
+  int state_size() const { return mixture() ? 2 * shape_.lstm_size : shape_.lstm_size; }
 
   // Weights ~ N(0, 1/fan_in) from a counter-based generator, biases 0,
   // log_std = initial_log_std; the policy's output layer scaled by 0.01 so
   // that the initial mean is near 0. Recurrent: the convolutions as
-  // ConvNet::Init, then the cell as LstmCell::Init.
+  // ConvNet::Init, then the cell as LstmCell::Init. Mixture: MixtureMean::Init.
   std::vector<float> InitParams(uint64_t seed) const;
 
   // Feed-forward models: policy mean (rows x action_dim) and values (rows)
@@ -152,8 +167,7 @@ class ActorCritic {
 
  private:
   // The policy part of the loss (and the entropy) given the mean network's
-  // output: adds the log_std gradient to grad and returns d loss / d the
-  // mean network's output pre-activation.
+  // output: adds the log_std gradient to grad and returns d loss / d mean.
   Eigen::MatrixXd PolicyLoss(const std::vector<double>& params, const Eigen::MatrixXd& mean,
                              const ActorCriticBatch& batch, const ActorCriticLossOptions& o,
                              ActorCriticLoss* loss, std::vector<double>* grad) const;
@@ -161,6 +175,14 @@ class ActorCritic {
   // output (their activations kept in *acts for the backward pass).
   const Eigen::MatrixXd& CellInput(const std::vector<double>& params, const Eigen::MatrixXd& obs,
                                    std::vector<Eigen::MatrixXd>* acts) const;
+  // The value part of the loss: the value net on `in`, its gradient added.
+  void ValueLoss(const std::vector<double>& params, const Eigen::MatrixXd& in,
+                 const ActorCriticBatch& batch, const ActorCriticLossOptions& o,
+                 ActorCriticLoss* loss, std::vector<double>* grad) const;
+  ActorCriticLoss MixtureLossAndGradient(const std::vector<double>& params,
+                                         const ActorCriticBatch& batch,
+                                         const ActorCriticLossOptions& o,
+                                         std::vector<double>* grad) const;
   ActorCriticLoss RecurrentLossAndGradient(const std::vector<double>& params,
                                            const ActorCriticBatch& batch,
                                            const ActorCriticLossOptions& o,
@@ -169,7 +191,8 @@ class ActorCritic {
   ActorCriticShape shape_;
   ConvNet conv_;             // recurrent with convolutions only: at offset 0
   LstmCell cell_;            // recurrent only: after the convolutions
-  DenseNet policy_, value_;  // the mean MLP (or Head), the value MLP
+  MixtureMean mixture_;      // mixture only: the whole mean network, at offset 0
+  DenseNet policy_, value_;  // the mean MLP (or Head; unused by the mixture), the value MLP
   int policy_params_ = 0;
   int num_params_ = 0;
 };
