@@ -19,31 +19,26 @@
 
 namespace strider::common {
 
-// The policy kinds A3C trains ("mlp", "lstm"; a mixture is ES's alone), for
-// its config files.
-inline std::optional<PolicyKind> ParseA3cPolicyKind(std::string_view name) {
-  const auto kind = ParsePolicyKind(name);
-  if (kind == PolicyKind::kMixture) return std::nullopt;
-  return kind;
-}
-inline constexpr const char* kA3cPolicyKindChoices = "\"mlp\" or \"lstm\"";
-
 struct A3cConfig {
   // --- Environment ---
   bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
   int history = 1;        // observations stacked as the input (1 = none), as ES's
   // --- Model: policy mean and value networks, separate (common/actor_critic.h) ---
   // mlp: the mean is an MLP of the input; lstm: an LSTM cell, then an MLP
-  // head over [input ; cell output] (common/actor_critic.h). Tanh units
+  // head over [input ; cell output]; mixture: ES's mixture of two such LSTM
+  // experts and a gate (common/mixture_mean.h), e.g. to go on training a
+  // `strider mix` or ES mixture walker (common/actor_critic.h). Tanh units
   // unless the keys below say otherwise.
   PolicyKind policy = PolicyKind::kMlp;
-  int lstm_size = 32;                  // the LSTM's state size H (policy = lstm only)
-  std::vector<int> hidden = {64, 64};  // the mean MLP's (or the LSTM head's) and the value net's
-  // policy = lstm only: 1-D convolutions before the cell, over the input seen
-  // as `history` channels of 24 features (stride 1, padding kernel / 2, a
-  // leaky ReLU after each; common/conv_stack.h): each layer's output
-  // channels, and its kernel width. Empty = none. As ES's keys of the same
-  // names; the head and the value net still read [input ; cell output].
+  int lstm_size = 32;  // the LSTM's state size H (policy = lstm; mixture: each expert's)
+  std::vector<int> hidden = {64, 64};  // the mean MLP's (or each LSTM head's) and the value net's
+  int gate_hidden = 16;                // policy = mixture only: the gate's hidden units, as ES's
+  // policy = lstm only (a mixture's experts read the input itself, as ES's):
+  // 1-D convolutions before the cell, over the input seen as `history`
+  // channels of 24 features (stride 1, padding kernel / 2, a leaky ReLU after
+  // each; common/conv_stack.h): each layer's output channels, and its kernel
+  // width. Empty = none. As ES's keys of the same names; the head and the
+  // value net still read [input ; cell output].
   std::vector<int> conv = {};
   std::vector<int> conv_kernels = {};
   // The hidden layers' unit, of the mean MLP (or head) and of the value net
@@ -106,9 +101,7 @@ struct A3cConfig {
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
-  if (c.policy == PolicyKind::kMixture)
-    return bad(
-        "policy = \"mixture\" is for ES only (strider mix builds one); use \"mlp\" or \"lstm\"");
+  if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
   if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
                                      c.obs_transform);
       !s.ok())

@@ -1,8 +1,9 @@
 // The actor-critic network an A3C config describes: input 24 * history, the
 // configured hidden layers and activation for both the policy mean (or the
-// LSTM's head) and the value network, the convolutions before the LSTM, 4
-// actions, a tanh or softsign mean (so that the mean network is the ES policy
-// network of the same kind and keys: PolicyConfigOf).
+// LSTM's head, or each mixture expert's) and the value network, the
+// convolutions before the LSTM, the mixture's gate, 4 actions, a tanh or
+// softsign mean (so that the mean network is the ES policy network of the
+// same kind and keys: PolicyConfigOf).
 #pragma once
 
 #include "common/a3c_config.h"
@@ -20,7 +21,8 @@ inline ActorCriticShape A3cShape(const A3cConfig& c) {
   s.initial_log_std = c.initial_log_std;
   s.mean_unit = UnitOf(c.mean_output);
   s.hidden_unit = UnitOf(c.activation);
-  s.lstm_size = c.policy == PolicyKind::kLstm ? c.lstm_size : 0;
+  s.lstm_size = c.policy == PolicyKind::kMlp ? 0 : c.lstm_size;
+  s.gate_hidden = c.policy == PolicyKind::kMixture ? c.gate_hidden : 0;
   s.conv = ConvShape{.channels = c.history,
                      .length = kPolicyObsSize,
                      .filters = c.conv,
@@ -37,6 +39,7 @@ inline EsConfig PolicyConfigOf(const A3cConfig& c) {
   e.policy = c.policy;
   e.hidden = c.hidden;
   e.lstm_size = c.lstm_size;
+  e.gate_hidden = c.gate_hidden;
   e.conv = c.conv;
   e.conv_kernels = c.conv_kernels;
   e.activation = c.activation;

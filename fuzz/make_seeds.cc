@@ -205,7 +205,7 @@ std::string A3cCheckpointBytes(const common::A3cConfig& c, const common::ObsStat
 }
 
 // fuzz/a3c_fuzz.cc's inputs: a mode byte, then a checkpoint (also of an LSTM
-// config with a history), a config, a push or parameters of its small run
+// config with a history, and of a mixture), a config, a push or parameters of its small run
 // (hidden {4}, 1 walker, 4 steps).
 void A3cSeeds(Writer& w) {
   common::A3cConfig c;
@@ -224,6 +224,11 @@ void A3cSeeds(Writer& w) {
   w.Put("a3c", "checkpoint", std::string(1, '\0') + A3cCheckpointBytes(c, stats));
   w.Put("a3c", "checkpoint-lstm", std::string(1, '\0') + A3cCheckpointBytes(lstm, stats));
   w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + run::A3cConfigToToml(lstm));
+  common::A3cConfig mixture = lstm;
+  mixture.policy = common::PolicyKind::kMixture;
+  mixture.gate_hidden = 2;
+  w.Put("a3c", "checkpoint-mixture", std::string(1, '\0') + A3cCheckpointBytes(mixture, stats));
+  w.Put("a3c", "config-mixture.toml", std::string(1, '\1') + run::A3cConfigToToml(mixture));
   w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + run::A3cConfigToToml({}));
   w.Put("a3c", "config-small.toml", std::string(1, '\1') + run::A3cConfigToToml(c));
   common::A3cConfig curriculum = c;

@@ -254,6 +254,9 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   SetCurriculum(c.curriculum_start, c.obstacles, out);
   out->set_curriculum_steps(c.curriculum_steps);
   out->set_value_warmup_steps(c.value_warmup_steps);
+  // Only for a mixture (as EsConfigMsg's), so other runs' bytes stay as they were.
+  out->set_gate_hidden(
+      c.policy == common::PolicyKind::kMixture ? static_cast<uint32_t>(c.gate_hidden) : 0);
   SetNetworkKeys(c, out);
 }
 
@@ -292,6 +295,9 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   if (!policy.ok()) return policy.status();
   c.policy = *policy;
   if (m.lstm_size() != 0) c.lstm_size = i(m.lstm_size());
+  // A mixture without its gate's size is refused (0 fails validation).
+  if (m.gate_hidden() != 0 || c.policy == common::PolicyKind::kMixture)
+    c.gate_hidden = i(m.gate_hidden());
   c.curriculum_start = m.has_curriculum_start() ? m.curriculum_start() : 1.0;
   c.curriculum_steps = m.curriculum_steps();
   c.value_warmup_steps = m.value_warmup_steps();

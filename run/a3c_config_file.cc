@@ -15,9 +15,10 @@ const tk::Keys<C>& Keys() {
   static const tk::Keys<C> keys = tk::WithNetworkKeys<C>({
       {"hardcore", tk::Bool(&C::hardcore)},
       {"history", tk::Int(&C::history)},
-      {"policy", tk::Choice(&C::policy, common::ParseA3cPolicyKind, common::kA3cPolicyKindChoices)},
+      {"policy", tk::Choice(&C::policy, common::ParsePolicyKind, common::kPolicyKindChoices)},
       {"lstm_size", tk::Int(&C::lstm_size)},
       {"hidden", tk::Layers(&C::hidden)},
+      {"gate_hidden", tk::Int(&C::gate_hidden)},
       {"initial_log_std", tk::Real(&C::initial_log_std)},
       {"seed", tk::Int(&C::seed)},
       {"envs_per_learner", tk::Int(&C::envs_per_learner)},
@@ -70,7 +71,10 @@ std::string A3cConfigToToml(const C& c) {
   o << "hardcore = " << b(c.hardcore) << "\nhistory = " << c.history << "\npolicy = \""
     << common::PolicyKindName(c.policy) << "\"\nlstm_size = " << c.lstm_size << "\nhidden = [";
   for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];
-  o << "]\ninitial_log_std = " << c.initial_log_std << "\nseed = " << c.seed
+  o << "]\n";
+  // Only for a mixture, as ES's files, so that other runs' files stay as they were.
+  if (c.policy == common::PolicyKind::kMixture) o << "gate_hidden = " << c.gate_hidden << "\n";
+  o << "initial_log_std = " << c.initial_log_std << "\nseed = " << c.seed
     << "\nenvs_per_learner = " << c.envs_per_learner << "\nn_steps = " << c.n_steps
     << "\ngamma = " << c.gamma << "\ngae_lambda = " << c.gae_lambda
     << "\nvalue_coeff = " << c.value_coeff << "\nentropy_coeff = " << c.entropy_coeff

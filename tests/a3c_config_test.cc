@@ -1,9 +1,15 @@
-// The A3C configuration's memory keys (history, policy, lstm_size): read from
-// TOML, saved and read back, refused out of range, and on the wire, where the
-// defaults stay unset so that a config without memory keeps its old bytes.
+// The A3C configuration's memory keys (history, policy, lstm_size, and a
+// mixture's gate_hidden): read from TOML, saved and read back, refused out of
+// range, and on the wire, where the defaults stay unset so that a config
+// without memory keeps its old bytes.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "common/a3c_shape.h"
+#include "common/policy_network.h"
 #include "proto/convert.h"
 #include "run/a3c_config_file.h"
 
@@ -51,7 +57,8 @@ TEST(A3cConfigFile, SavedConfigReadsBackTheSame) {
 TEST(A3cConfigFile, BadMemoryValuesAreErrorsThatSayWhatIsAllowed) {
   const auto policy = ParseA3cConfig("policy = \"gru\"\n", "p.toml", {});
   ASSERT_FALSE(policy.ok());
-  EXPECT_NE(policy.status().message().find("policy must be \"mlp\" or \"lstm\""), std::string::npos)
+  EXPECT_NE(policy.status().message().find("policy must be \"mlp\", \"lstm\" or \"mixture\""),
+            std::string::npos)
       << policy.status().message();
   const auto history = ParseA3cConfig("history = 65\n", "h.toml", {});
   ASSERT_FALSE(history.ok());
@@ -99,16 +106,63 @@ TEST(A3cConfigWire, AnUnknownPolicyOrABadSizeIsRefused) {
   auto c = proto::FromWire(m);
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.status().message().find("policy 7"), std::string::npos) << c.status().message();
-  m.set_policy(wire::POLICY_MIXTURE);  // an ES policy kind
+  m.set_policy(wire::POLICY_MIXTURE);  // without its gate's size
   c = proto::FromWire(m);
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.status().message().find("for ES only"), std::string::npos) << c.status().message();
+  EXPECT_NE(c.status().message().find("gate_hidden must be in [1, 1024]"), std::string::npos)
+      << c.status().message();
   m.set_policy(wire::POLICY_LSTM);
   m.set_lstm_size(5000);
   EXPECT_FALSE(proto::FromWire(m).ok());
   m.set_lstm_size(0);
   m.set_history(1u << 31);
   EXPECT_FALSE(proto::FromWire(m).ok());
+}
+
+// A mixture: gate_hidden in its saved TOML and on the wire, and in no other
+// kind's (their files and bytes stay as they were); it takes no convolutions
+// and no other units, each refusal saying so.
+TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
+  const auto c = ParseA3cConfig(
+      "policy = \"mixture\"\nlstm_size = 6\nhidden = [7]\ngate_hidden = 5\nhistory = 2\n", "m.toml",
+      {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_EQ(c->policy, PolicyKind::kMixture);
+  EXPECT_EQ(c->gate_hidden, 5);
+  const std::string toml = A3cConfigToToml(*c);
+  EXPECT_NE(toml.find("gate_hidden = 5\n"), std::string::npos) << toml;
+  EXPECT_EQ(A3cConfigToToml(A3cConfig{}).find("gate_hidden"), std::string::npos);
+  const auto back = ParseA3cConfig(toml, "saved.toml", {});
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_TRUE(proto::SameA3cConfig(*c, *back));
+
+  wire::A3cConfigMsg m;
+  proto::ToWire(*c, &m);
+  EXPECT_EQ(m.policy(), wire::POLICY_MIXTURE);
+  EXPECT_EQ(m.gate_hidden(), 5u);
+  auto wire_back = proto::FromWire(m);
+  ASSERT_TRUE(wire_back.ok()) << wire_back.status().message();
+  EXPECT_EQ(wire_back->gate_hidden, 5);
+  EXPECT_TRUE(proto::SameA3cConfig(*c, *wire_back));
+  A3cConfig lstm = *c;
+  lstm.policy = PolicyKind::kLstm;
+  proto::ToWire(lstm, &m);
+  EXPECT_EQ(m.gate_hidden(), 0u);
+
+  EXPECT_EQ(common::A3cShape(*c).gate_hidden, 5);
+  EXPECT_EQ(common::A3cShape(*c).lstm_size, 6);
+  EXPECT_EQ(common::A3cShape(lstm).gate_hidden, 0);
+  EXPECT_EQ(common::DescribePolicy(common::PolicyConfigOf(*c)),
+            "mixture of lstm 6, gate 5, history 2, hidden [7]");
+
+  for (const auto& [extra, says] : std::vector<std::pair<std::string, std::string>>{
+           {"conv = [3]\nconv_kernels = [3]\n", "conv needs policy = \"lstm\""},
+           {"activation = \"leaky_relu\"\n", "a mixture's experts and gate are tanh networks"},
+           {"gate_hidden = 0\n", "gate_hidden must be in [1, 1024]"}}) {
+    const auto bad = ParseA3cConfig("policy = \"mixture\"\n" + extra, "bad.toml", {});
+    ASSERT_FALSE(bad.ok()) << extra;
+    EXPECT_NE(bad.status().message().find(says), std::string::npos) << bad.status().message();
+  }
 }
 
 // The network a memory config describes: input 24 * history, an LSTM of

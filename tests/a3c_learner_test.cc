@@ -57,14 +57,30 @@ common::A3cConfig ConvLstmConfig() {
   return c;
 }
 
-enum class Kind { kMlp, kLstm, kConvLstm };
+// ES's mixture of two LSTM experts and a gate, in small.
+common::A3cConfig MixtureConfig() {
+  common::A3cConfig c = LstmConfig();
+  c.policy = common::PolicyKind::kMixture;
+  c.gate_hidden = 4;
+  return c;
+}
+
+enum class Kind { kMlp, kLstm, kConvLstm, kMixture };
 
 class A3cLearnerKinds : public ::testing::TestWithParam<Kind> {
  protected:
   common::A3cConfig Config() const {
-    return GetParam() == Kind::kMlp    ? SmallConfig()
-           : GetParam() == Kind::kLstm ? LstmConfig()
-                                       : ConvLstmConfig();
+    switch (GetParam()) {
+      case Kind::kMlp:
+        return SmallConfig();
+      case Kind::kLstm:
+        return LstmConfig();
+      case Kind::kConvLstm:
+        return ConvLstmConfig();
+      case Kind::kMixture:
+        break;
+    }
+    return MixtureConfig();
   }
 };
 
@@ -97,11 +113,13 @@ TEST_P(A3cLearnerKinds, RolloutGradientIsFiniteAndOfTheModelsSize) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, A3cLearnerKinds,
-                         ::testing::Values(Kind::kMlp, Kind::kLstm, Kind::kConvLstm),
+                         ::testing::Values(Kind::kMlp, Kind::kLstm, Kind::kConvLstm,
+                                           Kind::kMixture),
                          [](const auto& kind) {
-                           return kind.param == Kind::kMlp    ? "Mlp"
-                                  : kind.param == Kind::kLstm ? "Lstm"
-                                                              : "ConvLstm";
+                           return kind.param == Kind::kMlp        ? "Mlp"
+                                  : kind.param == Kind::kLstm     ? "Lstm"
+                                  : kind.param == Kind::kConvLstm ? "ConvLstm"
+                                                                  : "Mixture";
                          });
 
 // The noise-free A3C policy is an ES policy: over a whole episode the
@@ -109,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, A3cLearnerKinds,
 // transform, stacking and LSTM state) and the ES policy runner on
 // PolicyConfigOf (float, DetTanh) given the first policy_params() parameters
 // take the same actions to 1e-5, for each kind (with the convolutions, leaky
-// ReLU, softsign and clip_scale too).
+// ReLU, softsign and clip_scale too; and the mixture, both experts' states).
 TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
   common::A3cConfig c = Config();
   c.history = 3;
@@ -208,15 +226,18 @@ TEST(A3cLearner, StacksTheLastHistoryNormalisedObservations) {
 
 // The LSTM state a rollout starts from is the one the previous rollout's
 // steps ended in (stepping the model over its inputs, reset to 0 after each
-// episode end), and 0 before the first.
-TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
-  const common::A3cConfig c = LstmConfig();
+// episode end), and 0 before the first; for an LSTM and for a mixture, whose
+// state is both experts' (E x 2H).
+void ExpectTheStateCarriedAcrossRollouts(const common::A3cConfig& c) {
   A3cLearner learner(c, 0);
   const common::ActorCritic& model = learner.model();
   const auto init = model.InitParams(1);
   const std::vector<double> p(init.begin(), init.end());
   const int n = c.n_steps, e_count = c.envs_per_learner;
   auto previous = learner.Rollout(p);
+  const int width = c.policy == common::PolicyKind::kMixture ? 2 * c.lstm_size : c.lstm_size;
+  EXPECT_EQ(previous.batch.initial.h.cols(), width);
+  EXPECT_EQ(previous.batch.initial.c.cols(), width);
   EXPECT_TRUE(previous.batch.initial.h.isZero());
   EXPECT_TRUE(previous.batch.initial.c.isZero());
   int carried = 0, reset = 0;
@@ -247,6 +268,14 @@ TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
   }
   EXPECT_GT(carried, 50);
   EXPECT_GT(reset, 0);
+}
+
+TEST(A3cLearner, CarriesTheLstmStateAcrossRolloutsAndResetsItAtEpisodeStart) {
+  ExpectTheStateCarriedAcrossRollouts(LstmConfig());
+}
+
+TEST(A3cLearner, CarriesBothExpertsStatesAcrossRolloutsAndResetsThemAtEpisodeStart) {
+  ExpectTheStateCarriedAcrossRollouts(MixtureConfig());
 }
 
 // Episode lengths of a one-learner run of `pushes` pushes: the mean of the

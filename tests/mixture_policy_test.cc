@@ -130,7 +130,7 @@ TEST(MixturePolicy, ShiftedCopiesAndSeparateObjectsGiveTheSameBits) {
   }
 }
 
-TEST(MixtureConfig, RoundTripsThroughTheWireAndTomlAndA3cRefusesIt) {
+TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   common::EsConfig c = MixtureConfig();
   c.hardcore = true;
   wire::EsConfigMsg m;
@@ -153,11 +153,10 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndTomlAndA3cRefusesIt) {
   auto bad = run::ParseEsConfig("policy = \"mixture\"\ngate_hidden = 0\n", "bad.toml", {});
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("gate_hidden must be in [1, 1024]"), std::string::npos);
+  // A3C trains a mixture too (tests/mixture_actor_critic_test.cc).
   common::A3cConfig a3c;
   a3c.policy = common::PolicyKind::kMixture;
-  const Status s = common::ValidateA3cConfig(a3c);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("for ES only"), std::string::npos) << s.message();
+  EXPECT_TRUE(common::ValidateA3cConfig(a3c).ok());
 }
 
 TEST(GateFit, LearnsARuleItCanRepresentAndRepeatsItself) {

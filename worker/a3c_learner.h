@@ -10,10 +10,11 @@
 // the server to merge (TakeObsStats). Rewards are scaled by the running standard deviation of each
 // environment's discounted return (VecNormalize's scheme), kept by the learner itself.
 //
-// Recurrent policies: each environment's LSTM state is carried across the
-// rollouts of one episode and reset to 0 at its start; a rollout's gradient
-// goes back through its own steps only (its initial states are constants),
-// and the value at its end bootstraps from the state after its last step.
+// Recurrent policies (an LSTM, or a mixture's two experts; common/actor_critic.h):
+// each environment's LSTM state is carried across the rollouts of one
+// episode and reset to 0 at its start; a rollout's gradient goes back
+// through its own steps only (its initial states are constants), and the
+// value at its end bootstraps from the state after its last step.
 //
 // Determinism: the action noise is counter-based on (learner index, step),
 // environment seeds follow (run seed, learner index, episode), and so does
@@ -81,7 +82,9 @@ class A3cLearner {
   common::NoiseSource noise_;
   common::ObsStats stats_;
   common::ObsNormalizer normalizer_;
-  common::LstmState state_;  // row k: environment k's (E x H; E x 0 for the MLP)
+  // Row k: environment k's (E x model_.state_size(): H, 2H for a mixture
+  // [A | B], 0 for the MLP).
+  common::LstmState state_;
   uint64_t episodes_ = 0, steps_ = 0;
   // Running variance of the discounted returns (parallel Welford), for the
   // reward scaling; starts at mean 0, variance 1, count 1e-4 like VecNormalize.
