@@ -15,13 +15,14 @@ namespace strider::coordinator {
 namespace {
 
 constexpr const char* kModelKeys =
-    "history, policy, lstm_size, hidden, conv, conv_kernels, activation, mean_output, "
-    "obs_transform";
+    "history, policy, lstm_size, hidden, gate_hidden, conv, conv_kernels, activation, "
+    "mean_output, obs_transform";
 
 // A warm start from an ES checkpoint whose policy is this run's mean network
-// (common/actor_critic.h: the same layout, float for float): the mean network
-// takes its parameters, log_std and the value network keep this run's own
-// initial ones, the observation statistics are the ES run's.
+// (common/actor_critic.h: the same layout, float for float; an MLP, an LSTM
+// or a mixture): the mean network takes its parameters, log_std and the
+// value network keep this run's own initial ones, the observation statistics
+// are the ES run's.
 Status WarmStartFromEs(const run::CheckpointBytes& file, A3cRunRecord* run) {
   auto init = run::ParseCheckpoint(file.bytes, file.path);
   if (!init.ok()) return init.status();

@@ -4,12 +4,14 @@
 // noticed and the run goes on with a learner that joins; a stopped parameter
 // server resumes from its checkpoint and its learners rejoin by themselves;
 // a seeded one-learner run's evaluation return improves; `strider evaluate`
-// runs an A3C checkpoint; an ES worker is refused with a clear message.
+// runs an A3C checkpoint; an ES worker is refused with a clear message; an
+// A3C mixture warm-started from the committed ES mixture evaluates as it.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "common/a3c_shape.h"
+#include "common/es_seeds.h"
 #include "common/normalizer.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -473,6 +475,76 @@ TEST(A3cCluster, WarmStartFromAnEsPolicyAndAValueWarmUp) {
   EXPECT_NE(log.find("its ES policy is mixture of lstm 32"), std::string::npos) << log;
   EXPECT_NE(log.find("this run's mean network mlp, history 1, hidden [64, 64]"), std::string::npos)
       << log;
+}
+
+// `strider evaluate PATH --seeds A:A+1 --jsonl`'s return, for one seed.
+double EvaluateOnSeed(const std::string& path, uint64_t seed, const std::string& log) {
+  Process p({"evaluate", path, "--seeds", std::to_string(seed) + ":" + std::to_string(seed + 1),
+             "--jsonl", "--threads", "1"},
+            log);
+  EXPECT_EQ(p.Wait(120s), 0) << testing::ReadFile(log);
+  const std::string out = testing::ReadFile(log);
+  const size_t at = out.find("{\"");
+  if (at == std::string::npos) return -1e9;
+  const auto j = nlohmann::json::parse(out.substr(at, out.find('\n', at) - at), nullptr, false);
+  EXPECT_TRUE(j.is_object()) << out;
+  EXPECT_EQ(j.value("seed", uint64_t{0}), seed) << out;
+  return j.is_object() ? j.value("ret", -1e9) : -1e9;
+}
+
+// --init-from the committed hardcore walker, an ES mixture (two LSTM 32
+// experts, [40, 40] heads, a gate of 16), into an A3C mixture run of the same
+// keys: its mean network starts as the ES policy float for float, the run's
+// evaluation of the initial parameters (the first validation seed) is the
+// return `strider evaluate` gives the ES checkpoint there, bit for bit, and
+// so is the run's initial checkpoint's; after the value warm-up the policy
+// trains. Its checkpoint is a policy inspect names and render runs.
+TEST(A3cCluster, WarmStartAMixtureFromTheCommittedEsMixture) {
+  const std::string es_walker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
+  auto es = run::LoadCheckpoint(es_walker);
+  ASSERT_TRUE(es.ok()) << es.status().message();
+  const std::string es_params(reinterpret_cast<const char*>(es->params().data()),
+                              sizeof(float) * static_cast<size_t>(es->params_size()));
+  const std::string dir = FreshDir("a3c-es-mixture");
+  std::ofstream(dir + "/mixture.toml")
+      << "hardcore = true\npolicy = \"mixture\"\nlstm_size = 32\nhidden = [40, 40]\n"
+         "gate_hidden = 16\ninitial_log_std = -1.6\nvalue_warmup_steps = 1000\n";
+  Process p(With({"train", "--workers", "1", "--quiet", "--config", dir + "/mixture.toml", "--out",
+                  dir, "--init-from", es_walker},
+                 RunFlags(2000, 2000)),
+            dir + "/log");
+  ASSERT_EQ(p.Wait(180s), 0) << testing::ReadFile(dir + "/log");
+  const std::string first = dir + "/checkpoints/steps-0000000000.pb";
+  auto start = run::LoadA3cCheckpoint(first);
+  ASSERT_TRUE(start.ok()) << start.status().message();
+  EXPECT_EQ(start->config.policy, common::PolicyKind::kMixture);
+  EXPECT_EQ(ParamBytes(*start).substr(0, es_params.size()), es_params);
+  EXPECT_EQ(start->message.obs_totals().SerializeAsString(), es->obs_totals().SerializeAsString());
+  EXPECT_NE(ParamBytes(Final(dir)).substr(0, es_params.size()), es_params)
+      << "the policy did not train after the warm-up";
+
+  const auto evals = Rows(dir, "eval");
+  ASSERT_GE(evals.size(), 1u);
+  EXPECT_EQ(evals[0].value("env_steps_total", uint64_t{1}), 0u);
+  const uint64_t seed = common::ValidationEnvSeed(0);
+  const double es_return = EvaluateOnSeed(es_walker, seed, dir + "/eval-es.log");
+  EXPECT_EQ(evals[0].value("eval_return", -1e9), es_return);
+  EXPECT_EQ(EvaluateOnSeed(first, seed, dir + "/eval-a3c.log"), es_return);
+  std::printf("validation seed %llu: the ES walker %.6f, the A3C run's initial evaluation %.6f\n",
+              static_cast<unsigned long long>(seed), es_return,
+              evals[0].value("eval_return", -1e9));
+
+  Process inspect({"inspect", dir}, dir + "/inspect.log");
+  EXPECT_EQ(inspect.Wait(30s), 0) << testing::ReadFile(dir + "/inspect.log");
+  EXPECT_NE(testing::ReadFile(dir + "/inspect.log")
+                .find("policy mixture of lstm 32, gate 16, history 1, hidden [40, 40]"),
+            std::string::npos)
+      << testing::ReadFile(dir + "/inspect.log");
+  Process render({"render", dir, "--max-steps", "20", "--every", "10", "--scale", "0.2", "--out",
+                  dir + "/episode.gif"},
+                 dir + "/render.log");
+  EXPECT_EQ(render.Wait(60s), 0) << testing::ReadFile(dir + "/render.log");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/episode.gif"));
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 // The A3C run as its checkpoints record it: a push checked and taken into
 // the parameter server, normaliser and counters; a checkpoint that resumes to
-// the same run (through real files); a warm start that needs the same network.
+// the same run (through real files); a warm start that needs the same network
+// (an A3C run's, or an ES policy's: the committed ES mixture walker).
 #include "coordinator/a3c_run_record.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -134,6 +136,42 @@ TEST(A3cRunRecord, AWarmStartTakesTheParametersOfTheSameNetworkOnly) {
   const Status s = StartA3cRun(path, &other, &socket);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message().rfind("cannot warm-start from " + path + ": its policy is ", 0), 0u)
+      << s.message();
+}
+
+// The committed hardcore walker (an ES mixture: lstm 32, gate 16, hidden
+// [40, 40]) into an A3C mixture of its keys: the mean network takes its
+// parameters float for float, log_std and the value net stay the run's own,
+// the observation statistics are the ES run's. Another gate is refused,
+// naming both networks.
+TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
+  const std::string path = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
+  auto es = run::LoadCheckpoint(path);
+  ASSERT_TRUE(es.ok()) << es.status().message();
+  common::A3cConfig c = Small();
+  c.hardcore = true;
+  c.policy = common::PolicyKind::kMixture;
+  c.lstm_size = 32;
+  c.hidden = {40, 40};
+  c.gate_hidden = 16;
+  A3cRunRecord run(c);
+  const std::vector<float> init = run.ps.params();
+  ServerSocket socket;
+  ASSERT_TRUE(StartA3cRun(path, &run, &socket).ok());
+  const std::vector<float>& p = run.ps.params();
+  ASSERT_EQ(run.model.policy_params(), es->params_size());
+  EXPECT_TRUE(std::equal(es->params().begin(), es->params().end(), p.begin()));
+  EXPECT_TRUE(std::equal(p.begin() + run.model.policy_params(), p.end(),
+                         init.begin() + run.model.policy_params()));
+  EXPECT_EQ(run.obs_totals.count, es->obs_totals().count());
+
+  c.gate_hidden = 8;
+  A3cRunRecord other(c);
+  const Status s = StartA3cRun(path, &other, &socket);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("its ES policy is mixture of lstm 32, gate 16, history 1, hidden "
+                             "[40, 40], this run's mean network mixture of lstm 32, gate 8"),
+            std::string::npos)
       << s.message();
 }
 

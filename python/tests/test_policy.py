@@ -48,13 +48,16 @@ def python_returns(policy, seeds, hardcore=False):
 CONV_KEYS = ('policy = "lstm"\nlstm_size = 8\nhistory = 2\nhidden = [16]\nconv = [6, 4]\n'
              'conv_kernels = [3, 2]\nactivation = "leaky_relu"\nmean_output = "softsign"\n'
              'obs_transform = "clip_scale"\n')
+# An A3C mixture (two LSTM experts and a gate, as ES's) in small.
+MIXTURE_KEYS = 'policy = "mixture"\nlstm_size = 8\nhidden = [16]\ngate_hidden = 4\n'
 
 
 @pytest.fixture(scope="module")
 def checkpoints(tmp_path_factory):
     """Every kind: the committed ES MLP and A3C walkers, generation 0 of an
     LSTM run, of a history-3 MLP run and of a convolutional LSTM run (random
-    initial parameters), and a short A3C run of the convolutional LSTM."""
+    initial parameters), and short A3C runs of the convolutional LSTM and of a
+    mixture."""
     tmp = tmp_path_factory.mktemp("runs")
     kinds = {"es_mlp": ES_POLICY, "a3c": A3C_POLICY}
     conv = tmp / "conv.toml"
@@ -67,22 +70,28 @@ def checkpoints(tmp_path_factory):
                         "--generations", "0", "--seed", "3"] + flags,
                        check=True, capture_output=True, text=True)
         kinds[name] = run
-    run = tmp / "a3c_conv"
-    subprocess.run([STRIDER, "train", "--algo", "a3c", "--workers", "1", "--quiet", "--out",
-                    str(run), "--config", str(conv), "--seed", "3", "--total-steps", "2000",
-                    "--envs-per-learner", "2", "--eval-every-steps", "0"],
-                   check=True, capture_output=True, text=True)
-    kinds["a3c_conv"] = run
+    mixture = tmp / "mixture.toml"
+    mixture.write_text(MIXTURE_KEYS)
+    for name, keys in (("a3c_conv", conv), ("a3c_mixture", mixture)):
+        run = tmp / name
+        subprocess.run([STRIDER, "train", "--algo", "a3c", "--workers", "1", "--quiet", "--out",
+                        str(run), "--config", str(keys), "--seed", "3", "--total-steps", "2000",
+                        "--envs-per-learner", "2", "--eval-every-steps", "0"],
+                       check=True, capture_output=True, text=True)
+        kinds[name] = run
     return kinds
 
 
-@pytest.mark.parametrize("kind",
-                         ["es_mlp", "a3c", "es_lstm", "es_mlp_history3", "es_conv", "a3c_conv"])
+@pytest.mark.parametrize("kind", ["es_mlp", "a3c", "es_lstm", "es_mlp_history3", "es_conv",
+                                  "a3c_conv", "a3c_mixture"])
 def test_a_python_loop_returns_what_strider_evaluate_returns(checkpoints, kind):
     path = checkpoints[kind]
     policy = strider.load_policy(path)
     assert policy.algorithm == ("a3c" if kind.startswith("a3c") else "es")
-    assert policy.kind == ("lstm" if kind in ("es_lstm", "es_conv", "a3c_conv") else "mlp")
+    assert policy.kind == ("lstm" if kind in ("es_lstm", "es_conv", "a3c_conv") else
+                           "mixture" if kind == "a3c_mixture" else "mlp")
+    if kind == "a3c_mixture":
+        assert policy.description == "mixture of lstm 8, gate 4, history 1, hidden [16]"
     if kind.endswith("conv"):
         assert policy.description == (
             "lstm 8, conv [6, 4] kernels [3, 2], history 2, hidden [16], activation "
