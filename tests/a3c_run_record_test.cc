@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "run/a3c_checkpoint.h"
+#include "run/a3c_config_file.h"
 #include "run/run_files.h"
 #include "tests/process.h"
 #include "tests/resumed_run.h"
@@ -173,6 +174,20 @@ TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
                              "[40, 40], this run's mean network mixture of lstm 32, gate 8"),
             std::string::npos)
       << s.message();
+}
+
+// configs/a3c_hardcore_mixture.toml is the committed walker's network: the
+// run it describes warm-starts from it.
+TEST(A3cRunRecord, TheMixtureConfigWarmStartsFromTheCommittedWalker) {
+  const std::string source(STRIDER_SOURCE_DIR);
+  auto c = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture.toml", {});
+  ASSERT_TRUE(c.ok()) << c.status().message();
+  EXPECT_TRUE(c->hardcore);
+  EXPECT_GT(c->value_warmup_steps, 0u);
+  A3cRunRecord run(*c);
+  ServerSocket socket;
+  const Status s = StartA3cRun(source + "/policies/es_hardcore_walker.pb", &run, &socket);
+  EXPECT_TRUE(s.ok()) << s.message();
 }
 
 }  // namespace
