@@ -18,6 +18,7 @@ add_library(strider_app
   cmd_compare.cc
   cmd_es.cc
   cmd_evaluate.cc
+  exit_codes.cc
   cmd_health.cc
   cmd_inspect.cc
   cmd_mix.cc

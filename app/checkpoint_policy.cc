@@ -51,9 +51,9 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   auto ckpt = run::ParseCheckpoint(file->bytes, file->path);
   if (!ckpt.ok()) return ckpt.status();
   auto config = proto::FromWire(ckpt->config());
-  if (!config.ok()) return Status::Error("checkpoint " + path + ": " + config.status().message());
+  if (!config.ok()) return config.status().Context("checkpoint " + path);
   auto stats = proto::FromWire(ckpt->obs_totals(), common::kPolicyObsSize);
-  if (!stats.ok()) return Status::Error("checkpoint " + path + ": " + stats.status().message());
+  if (!stats.ok()) return stats.status().Context("checkpoint " + path);
   CheckpointPolicy p;
   p.config = *config;
   p.params.assign(ckpt->params().begin(), ckpt->params().end());
@@ -63,8 +63,9 @@ StatusOr<CheckpointPolicy> LoadCheckpointPolicy(const std::string& path) {
   p.checksummed = file->checksummed;
   const int want = common::PolicyNumParams(p.config);
   if (static_cast<int>(p.params.size()) != want) {
-    return Status::Error("checkpoint " + path + " holds " + std::to_string(p.params.size()) +
-                         " parameters, its configuration's network has " + std::to_string(want));
+    return Status::CorruptData("checkpoint " + path + " holds " + std::to_string(p.params.size()) +
+                               " parameters, its configuration's network has " +
+                               std::to_string(want));
   }
   return p;
 }

@@ -6,6 +6,7 @@
 
 #include "app/bench_flags.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/local_workers.h"
 #include "bench/a3c_bench.h"
 #include "bench/median.h"
@@ -73,8 +74,7 @@ int RunThroughput(const ThroughputOptions& o) {
   if (!o.config_file.empty()) {
     auto loaded = run::LoadA3cConfigFile(o.config_file, config);
     if (!loaded.ok()) {
-      std::fprintf(stderr, "strider bench a3c: %s\n", loaded.status().message().c_str());
-      return 2;
+      return Fail("bench a3c", loaded.status());
     }
     config = *loaded;
   }

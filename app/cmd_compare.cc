@@ -26,6 +26,7 @@
 #include "app/a3c_evaluator.h"
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/local_workers.h"
 #include "app/plot.h"
 #include "app/stop_signals.h"
@@ -51,11 +52,6 @@ struct CompareOptions {
   std::string es_config, a3c_config;
   std::string es_init_from, a3c_init_from;
 };
-
-int Fail(const Status& s) {
-  std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
-  return 2;
-}
 
 struct RunSummary {
   std::string name;
@@ -187,7 +183,7 @@ RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
   coordinator::CoordinatorOptions co;
   co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
-  co.init_from = o.es_init_from;
+  co.server.init_from = o.es_init_from;
   return RunForBudget(o, "ES", "es", co, run::EsConfigToToml, {}, coordinator::RunEsCoordinator,
                       RequestStop, [](const std::string& dir, RunSummary* s) {
                         auto c = run::LoadCheckpoint(dir);
@@ -198,7 +194,7 @@ RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
 RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
   coordinator::A3cServerOptions so;
   so.config = config;
-  so.init_from = o.a3c_init_from;
+  so.server.init_from = o.a3c_init_from;
   so.evaluate = MakeA3cEvaluator();
   return RunForBudget(o, "A3C", "a3c", so, run::A3cConfigToToml, {"--algo", "a3c"},
                       coordinator::RunA3cServer, RequestStop,
@@ -268,19 +264,21 @@ int RunCompare(const CompareOptions& o) {
   common::A3cConfig a3c_config;
   if (!o.es_config.empty()) {
     auto c = run::LoadEsConfigFile(o.es_config, es_config);
-    if (!c.ok()) return Fail(c.status());
+    if (!c.ok()) return Fail("compare", c.status());
     es_config = *c;
   }
   if (!o.a3c_config.empty()) {
     auto c = run::LoadA3cConfigFile(o.a3c_config, a3c_config);
-    if (!c.ok()) return Fail(c.status());
+    if (!c.ok()) return Fail("compare", c.status());
     a3c_config = *c;
   }
   if (es_config.hardcore != a3c_config.hardcore) {
-    return Fail(Status::Error(
-        "the ES config trains on " + std::string(es_config.hardcore ? "hardcore" : "normal") +
-        " terrain and the A3C config on " + (a3c_config.hardcore ? "hardcore" : "normal") +
-        ": set `hardcore` the same in both, so that they are compared on one task"));
+    return Fail(
+        "compare",
+        Status::InvalidArgument(
+            "the ES config trains on " + std::string(es_config.hardcore ? "hardcore" : "normal") +
+            " terrain and the A3C config on " + (a3c_config.hardcore ? "hardcore" : "normal") +
+            ": set `hardcore` the same in both, so that they are compared on one task"));
   }
   const char* task = es_config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3";
   std::printf(
@@ -305,8 +303,7 @@ int RunCompare(const CompareOptions& o) {
      << o.workers << " local worker process(es), one run after the other.\n\n"
      << table << "\n![evaluation return against wall-clock time](comparison.png)\n";
   if (Status s = run::WriteFileAtomically(o.out + "/comparison.md", md.str()); !s.ok()) {
-    std::fprintf(stderr, "strider compare: %s\n", s.message().c_str());
-    return 1;
+    return Fail("compare", s);
   }
   const int rc = PlotRuns({o.out + "/es", o.out + "/a3c"}, o.out + "/comparison.png", "time");
   std::printf("table: %s/comparison.md, plot: %s/comparison.png\n", o.out.c_str(), o.out.c_str());

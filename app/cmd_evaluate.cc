@@ -15,6 +15,7 @@
 
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/fall_table.h"
 #include "app/seed_range.h"
 #include "common/es_seeds.h"
@@ -51,7 +52,8 @@ StatusOr<std::vector<uint64_t>> ChooseSeeds(const EvaluateOptions& o, std::strin
   auto r = ParseSeedRange(o.seeds);
   if (!r.ok()) return r.status();
   if (r->end - r->begin > 1000000) {
-    return Status::Error("seed range '" + o.seeds + "' holds more than 1000000 seeds; narrow it");
+    return Status::InvalidArgument("seed range '" + o.seeds +
+                                   "' holds more than 1000000 seeds; narrow it");
   }
   for (uint64_t s = r->begin; s < r->end; ++s) seeds.push_back(s);
   std::string sets;
@@ -87,12 +89,9 @@ void PrintEpisodeJson(uint64_t seed, const worker::EpisodeOutcome& e) {
 }
 
 int RunEvaluate(const EvaluateOptions& o) {
-  auto fail = [](const std::string& m) {
-    std::fprintf(stderr, "strider evaluate: %s\n", m.c_str());
-    return 2;
-  };
+  auto fail = [](const Status& s) { return Fail("evaluate", s); };
   auto ckpt = LoadCheckpointPolicy(o.checkpoint);
-  if (!ckpt.ok()) return fail(ckpt.status().message());
+  if (!ckpt.ok()) return fail(ckpt.status());
   if (!ckpt->checksummed) {
     std::fprintf(stderr,
                  "strider evaluate: note: %s has no checksum (written by an older strider): it "
@@ -104,16 +103,17 @@ int RunEvaluate(const EvaluateOptions& o) {
   env::TerrainOptions terrain{.difficulty = o.difficulty};
   if (!o.obstacles.empty()) {
     auto mask = env::ParseObstacleMask(o.obstacles);
-    if (!mask.ok()) return fail(mask.status().message());
+    if (!mask.ok()) return fail(mask.status());
     terrain.obstacles = *mask;
   }
-  if (Status s = env::ValidateTerrainOptions(terrain); !s.ok()) return fail(s.message());
+  if (Status s = env::ValidateTerrainOptions(terrain); !s.ok()) return fail(s);
   if (!terrain.reference() && !config.hardcore) {
-    return fail("--obstacles and --difficulty change the hardcore course; add --hardcore");
+    return fail(Status::InvalidArgument(
+        "--obstacles and --difficulty change the hardcore course; add --hardcore"));
   }
   std::string where;
   auto seeds = ChooseSeeds(o, &where);
-  if (!seeds.ok()) return fail(seeds.status().message());
+  if (!seeds.ok()) return fail(seeds.status());
   // With --jsonl stdout holds only the episodes' JSON Lines.
   std::FILE* info = o.jsonl ? stderr : stdout;
   const int threads = std::max(

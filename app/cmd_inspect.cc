@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "common/a3c_shape.h"
 #include "common/policy_network.h"
 #include "proto/convert.h"
@@ -100,10 +101,7 @@ int InspectA3c(const wire::A3cCheckpoint& c, const common::A3cConfig& config) {
 }
 
 int RunInspect(const std::string& path) {
-  auto fail = [](const Status& s) {
-    std::fprintf(stderr, "strider inspect: %s\n", s.message().c_str());
-    return 2;
-  };
+  auto fail = [](const Status& s) { return Fail("inspect", s); };
   auto file = run::ReadCheckpointBytes(path);
   if (!file.ok()) return fail(file.status());
   if (!file->checksummed) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "proto/curve_keys.h"
 #include "run/key_files.h"
 
@@ -18,12 +19,10 @@ struct KeygenOptions {
 int RunKeygen(const KeygenOptions& o) {
   auto keys = proto::GenerateCurveKeyPair();
   if (!keys.ok()) {
-    std::fprintf(stderr, "strider keygen: %s\n", keys.status().message().c_str());
-    return 1;
+    return Fail("keygen", keys.status());
   }
   if (Status s = run::SaveCurveKeyPair(*keys, o.out, o.overwrite); !s.ok()) {
-    std::fprintf(stderr, "strider keygen: %s\n", s.message().c_str());
-    return 1;
+    return Fail("keygen", s);
   }
   std::printf(
       "%s.key  key pair (secret, mode 0600): --curve-secret of the program it belongs to\n"

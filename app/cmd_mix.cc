@@ -15,6 +15,7 @@
 
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/mixture_builder.h"
 #include "common/es_seeds.h"
 #include "common/mixture_policy.h"
@@ -43,14 +44,11 @@ double Mean(const std::vector<double>& v) {
 }
 
 int RunMix(const MixOptions& o) {
-  auto fail = [](const std::string& m) {
-    std::fprintf(stderr, "strider mix: %s\n", m.c_str());
-    return 2;
-  };
+  auto fail = [](const Status& s) { return Fail("mix", s); };
   auto a = LoadCheckpointPolicy(o.a);
-  if (!a.ok()) return fail(a.status().message());
+  if (!a.ok()) return fail(a.status());
   auto b = LoadCheckpointPolicy(o.b);
-  if (!b.ok()) return fail(b.status().message());
+  if (!b.ok()) return fail(b.status());
   GateLabel label{.behind = o.behind, .ahead = o.ahead};
   auto feature = [](const std::string& name) -> std::optional<env::CourseFeature> {
     for (auto f :
@@ -62,19 +60,21 @@ int RunMix(const MixOptions& o) {
   if (auto f = feature(o.feature)) {
     label.feature = *f;
   } else {
-    return fail("--feature must be stump, stairs or pit, not '" + o.feature + "'");
+    return fail(
+        Status::InvalidArgument("--feature must be stump, stairs or pit, not '" + o.feature + "'"));
   }
   if (!o.except.empty()) {
     auto f = feature(o.except);
     if (!f || *f == label.feature)
-      return fail("--except must be stump, stairs or pit, and not --feature's, not '" + o.except +
-                  "'");
+      return fail(Status::InvalidArgument(
+          "--except must be stump, stairs or pit, and not --feature's, not '" + o.except + "'"));
     label.except = *f;
   }
   auto mix = MixExperts(*a, *b, o.gate_hidden, o.seed);
-  if (!mix.ok()) return fail("cannot mix " + o.a + " and " + o.b + ": " + mix.status().message());
+  if (!mix.ok()) return fail(mix.status().Context("cannot mix " + o.a + " and " + o.b));
   if (!mix->config.hardcore)
-    return fail("expert A was not trained on hardcore; mix hardcore walkers");
+    return fail(
+        Status::InvalidArgument("expert A was not trained on hardcore; mix hardcore walkers"));
   const int threads = std::max(
       1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
   const common::PolicyNetwork net(mix->config);
@@ -142,7 +142,7 @@ int RunMix(const MixOptions& o) {
     }
   }
   SetGateParams(best_params, &*mix);
-  if (Status s = WriteMixtureCheckpoint(*mix, o.out); !s.ok()) return fail(s.message());
+  if (Status s = WriteMixtureCheckpoint(*mix, o.out); !s.ok()) return fail(s);
   std::printf(
       "wrote %s: round %d's gate, validation %.2f over %zu episodes; score it on the test "
       "seeds with `strider evaluate %s`\n",

@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/plot.h"
 #include "bench/child_process.h"
 #include "common/status.h"
@@ -65,9 +66,10 @@ StatusOr<Run> ReadRun(const std::string& dir) {
   if (fs::is_directory(path)) path /= "metrics.jsonl";
   std::ifstream in(path);
   if (!in) {
-    return Status::Error(
+    const std::string what =
         "cannot read " + path.string() +
-        "; give run folders that hold a metrics.jsonl (as `strider train` writes)");
+        "; give run folders that hold a metrics.jsonl (as `strider train` writes)";
+    return fs::exists(path) ? Status::IoError(what) : Status::NotFound(what);
   }
   Run run;
   fs::path label_of = fs::is_directory(dir) ? fs::path(dir) : fs::path(dir).parent_path();
@@ -79,30 +81,32 @@ StatusOr<Run> ReadRun(const std::string& dir) {
     const std::string where = path.string() + " line " + std::to_string(n);
     nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded() || !j.is_object()) {
-      return Status::Error(where +
-                           " is not a JSON object; the metrics file is damaged "
-                           "(remove or fix that line)");
+      return Status::CorruptData(where +
+                                 " is not a JSON object; the metrics file is damaged "
+                                 "(remove or fix that line)");
     }
     MetricsRow r;
     for (auto [key, dst] :
          {std::pair{"env_steps_total", &r.steps}, std::pair{"elapsed_seconds", &r.seconds},
           std::pair{"mean_return", &r.mean}}) {
       if (!j.contains(key) || !j[key].is_number()) {
-        return Status::Error(where + " has no numeric \"" + key +
-                             "\"; is this a strider metrics.jsonl?");
+        return Status::CorruptData(where + " has no numeric \"" + key +
+                                   "\"; is this a strider metrics.jsonl?");
       }
       *dst = j[key].get<double>();
     }
     if (j.contains("eval_return") && !j["eval_return"].is_null()) {
       if (!j["eval_return"].is_number()) {
-        return Status::Error(where + " has an \"eval_return\" that is neither a number nor null");
+        return Status::CorruptData(where +
+                                   " has an \"eval_return\" that is neither a number nor null");
       }
       r.has_eval = true;
       r.eval = j["eval_return"].get<double>();
     }
     run.rows.push_back(r);
   }
-  if (run.rows.empty()) return Status::Error(path.string() + " has no rows; nothing to plot yet");
+  if (run.rows.empty())
+    return Status::InvalidArgument(path.string() + " has no rows; nothing to plot yet");
   // In step order: an A3C run writes each evaluation's row when it finishes,
   // a little after the progress rows of the steps it was taken at.
   std::stable_sort(run.rows.begin(), run.rows.end(),
@@ -187,8 +191,7 @@ int RunPlot(const PlotOptions& o) {
   for (const std::string& dir : o.runs) {
     auto r = ReadRun(dir);
     if (!r.ok()) {
-      std::fprintf(stderr, "strider plot: %s\n", r.status().message().c_str());
-      return 2;
+      return Fail("plot", r.status());
     }
     runs.push_back(std::move(*r));
   }

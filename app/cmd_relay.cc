@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "app/curve_flags.h"
+#include "app/exit_codes.h"
 #include "app/stop_signals.h"
 #include "relay/relay.h"
 
@@ -18,26 +19,23 @@ struct RelayFlags {
 };
 
 int RunRelayCommand(RelayFlags& f) {
-  auto fail = [](const std::string& why) {
-    std::fprintf(stderr, "strider relay: %s\n", why.c_str());
-    return 2;
-  };
+  auto fail = [](const Status& s) { return Fail("relay", s); };
   // One key pair, this relay's, serves both sides: the workers' (with
   // --curve-allow) and the coordinator's (with --curve-server-key).
   if (!f.front.secret_file.empty() && f.front.allow.empty() && f.server_key_file.empty()) {
-    return fail(
+    return fail(Status::InvalidArgument(
         "--curve-secret needs --curve-allow (CURVE with the workers) and/or --curve-server-key "
-        "(CURVE with the coordinator)");
+        "(CURVE with the coordinator)"));
   }
   if (!f.front.allow.empty()) {
     auto keys = LoadCurveServerKeys(f.front);
-    if (!keys.ok()) return fail(keys.status().message());
+    if (!keys.ok()) return fail(keys.status());
     f.options.front.curve = *keys;
   }
   f.options.front.insecure = f.front.insecure;
   if (!f.server_key_file.empty()) {
     auto keys = LoadCurveClientKeys({f.front.secret_file, f.server_key_file});
-    if (!keys.ok()) return fail(keys.status().message());
+    if (!keys.ok()) return fail(keys.status());
     f.options.upstream_curve = *keys;
   }
   return relay::RunRelay(f.options, WatchStopSignals());

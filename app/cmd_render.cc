@@ -8,6 +8,7 @@
 #include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/env_flags.h"
+#include "app/exit_codes.h"
 #include "common/es_seeds.h"
 #include "common/policy_shape.h"
 #include "render/episode_render.h"
@@ -35,7 +36,8 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
   if (!o.policy.empty()) {
     const auto kind = env::ParseScriptedPolicy(o.policy);
     if (!kind) {
-      return Status::Error("unknown policy '" + o.policy + "'; use zero, random or heuristic");
+      return Status::InvalidArgument("unknown policy '" + o.policy +
+                                     "'; use zero, random or heuristic");
     }
     return std::unique_ptr<render::EpisodePolicy>(new render::ScriptedEpisodePolicy(*kind));
   }
@@ -52,7 +54,7 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
   auto p =
       render::TrainedEpisodePolicy::Create(std::filesystem::path(o.checkpoint).filename().string(),
                                            ckpt->config, std::move(ckpt->params), ckpt->normalizer);
-  if (!p.ok()) return Status::Error("checkpoint " + o.checkpoint + ": " + p.status().message());
+  if (!p.ok()) return p.status().Context("checkpoint " + o.checkpoint);
   return std::unique_ptr<render::EpisodePolicy>(std::move(*p));
 }
 
@@ -67,8 +69,7 @@ int RunRender(const RenderCmdOptions& o) {
   render::RenderOptions r;
   auto policy = MakePolicy(o, &r.walker);
   if (!policy.ok()) {
-    std::fprintf(stderr, "strider render: %s\n", policy.status().message().c_str());
-    return 2;
+    return Fail("render", policy.status());
   }
   r.seed = o.seed;
   r.max_steps = o.max_steps;
@@ -78,8 +79,7 @@ int RunRender(const RenderCmdOptions& o) {
   r.frames_dir = o.frames;
   const auto sum = render::RenderEpisode(r, **policy);
   if (!sum.ok()) {
-    std::fprintf(stderr, "strider render: %s\n", sum.status().message().c_str());
-    return 1;
+    return Fail("render", sum.status());
   }
   std::printf(
       "rendered %s seed=%llu steps=%d ret=%.3f terminated=%d truncated=%d: %d frames of "

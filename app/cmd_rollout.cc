@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/env_flags.h"
+#include "app/exit_codes.h"
 #include "app/seed_range.h"
 #include "env/episode.h"
 
@@ -49,8 +50,7 @@ void PrintEpisode(const env::EpisodeResult& e, bool jsonl, bool hash) {
 int Run(const RolloutOptions& o) {
   const auto range = ParseSeedRange(o.seeds);
   if (!range.ok()) {
-    std::fprintf(stderr, "strider rollout: %s\n", range.status().message().c_str());
-    return 2;
+    return Fail("rollout", range.status());
   }
   const auto kind = env::ParseScriptedPolicy(o.policy);
   if (!kind) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "run/a3c_checkpoint.h"
 #include "run/checkpoint_file.h"
 #include "run/run_files.h"
@@ -18,29 +19,26 @@
 namespace strider::app {
 namespace {
 
-// 0 sealed or already sealed, 2 refused.
+// 0 sealed or already sealed, else the exit code of why not (app/exit_codes.h).
 int SealOne(const std::string& path) {
-  auto fail = [&](const std::string& why) {
-    std::fprintf(stderr, "strider seal: %s\n", why.c_str());
-    return 2;
-  };
+  auto fail = [](const Status& s) { return Fail("seal", s); };
   auto file = run::ReadCheckpointBytes(path);
-  if (!file.ok()) return fail(file.status().message());
+  if (!file.ok()) return fail(file.status());
   if (file->checksummed) {
     std::printf("%s: already checksummed, left as it is\n", file->path.c_str());
     return 0;
   }
   auto kind = run::CheckpointAlgorithm(file->bytes, file->path);
-  if (!kind.ok()) return fail(kind.status().message());
+  if (!kind.ok()) return fail(kind.status());
   if (*kind == run::CheckpointKind::kA3c) {
     auto c = run::ParseA3cCheckpoint(file->bytes, file->path);
-    if (!c.ok()) return fail(c.status().message());
+    if (!c.ok()) return fail(c.status());
   } else {
     auto c = run::ParseCheckpoint(file->bytes, file->path);
-    if (!c.ok()) return fail(c.status().message());
+    if (!c.ok()) return fail(c.status());
   }
   const Status s = run::WriteFileAtomically(file->path, run::SealCheckpoint(file->bytes));
-  if (!s.ok()) return fail(s.message() + " (the file is unchanged)");
+  if (!s.ok()) return fail(Status::Error(s.code(), s.message() + " (the file is unchanged)"));
   std::printf("%s: sealed (%s checkpoint, %zu bytes of message, CRC32C added)\n",
               file->path.c_str(), *kind == run::CheckpointKind::kA3c ? "A3C" : "ES",
               file->bytes.size());

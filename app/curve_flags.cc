@@ -24,16 +24,16 @@ void AddCurveClientFlags(CLI::App* cmd, CurveClientFlags* f) {
 StatusOr<std::optional<proto::CurveServerKeys>> LoadCurveServerKeys(const CurveServerFlags& f) {
   if (f.secret_file.empty() && f.allow.empty()) return std::optional<proto::CurveServerKeys>();
   if (f.secret_file.empty() || f.allow.empty()) {
-    return Status::Error(
+    return Status::InvalidArgument(
         "CURVE needs both --curve-secret (this server's PREFIX.key) and --curve-allow (the "
         "workers' public keys); make keys with `strider keygen --out PREFIX`");
   }
   proto::CurveServerKeys keys;
   auto own = proto::LoadCurveKeyPair(f.secret_file);
-  if (!own.ok()) return Status::Error("--curve-secret: " + own.status().message());
+  if (!own.ok()) return own.status().Context("--curve-secret");
   keys.own = *own;
   auto allowed = proto::LoadCurveAllowlist(f.allow);
-  if (!allowed.ok()) return Status::Error("--curve-allow: " + allowed.status().message());
+  if (!allowed.ok()) return allowed.status().Context("--curve-allow");
   keys.allowed = *allowed;
   return std::optional<proto::CurveServerKeys>(std::move(keys));
 }
@@ -43,16 +43,16 @@ StatusOr<std::optional<proto::CurveClientKeys>> LoadCurveClientKeys(const CurveC
     return std::optional<proto::CurveClientKeys>();
   }
   if (f.secret_file.empty() || f.server_key_file.empty()) {
-    return Status::Error(
+    return Status::InvalidArgument(
         "CURVE needs both --curve-secret (this worker's PREFIX.key) and --curve-server-key (the "
         "server's PREFIX.pub); make keys with `strider keygen --out PREFIX`");
   }
   proto::CurveClientKeys keys;
   auto own = proto::LoadCurveKeyPair(f.secret_file);
-  if (!own.ok()) return Status::Error("--curve-secret: " + own.status().message());
+  if (!own.ok()) return own.status().Context("--curve-secret");
   keys.own = *own;
   auto server = proto::LoadCurvePublicKey(f.server_key_file);
-  if (!server.ok()) return Status::Error("--curve-server-key: " + server.status().message());
+  if (!server.ok()) return server.status().Context("--curve-server-key");
   keys.server_public = *server;
   return std::optional<proto::CurveClientKeys>(std::move(keys));
 }

@@ -22,7 +22,8 @@ StatusOr<std::vector<float>> AsLstmExpert(const CheckpointPolicy& p, const commo
   const common::PolicyNetwork mlp(p.config), lstm(expert);
   std::vector<float> out =
       common::LstmFromMlp(*lstm.lstm(), lstm.InitParams(seed), *mlp.mlp(), p.params.data());
-  if (out.empty()) return Status::Error("the MLP expert does not fit the mixture's LSTM shape");
+  if (out.empty())
+    return Status::InvalidArgument("the MLP expert does not fit the mixture's LSTM shape");
   return out;
 }
 
@@ -32,30 +33,31 @@ StatusOr<CheckpointPolicy> MixExperts(const CheckpointPolicy& a, const Checkpoin
                                       int gate_hidden, uint64_t seed) {
   for (const CheckpointPolicy* p : {&a, &b}) {
     if (p->config.policy == common::PolicyKind::kMixture)
-      return Status::Error("an expert is a mixture already; mix MLP or LSTM policies");
+      return Status::InvalidArgument("an expert is a mixture already; mix MLP or LSTM policies");
     const common::EsConfig& c = p->config;
     if (!c.conv.empty() || c.activation != common::Activation::kTanh ||
         c.mean_output != common::MeanOutput::kTanh ||
         c.obs_transform != common::ObsTransform::kNormalize) {
-      return Status::Error("an expert (" + common::DescribePolicy(c) +
-                           ") has convolutions, other units or another input transform; mix "
-                           "tanh MLP or LSTM policies on the normalised input");
+      return Status::InvalidArgument(
+          "an expert (" + common::DescribePolicy(c) +
+          ") has convolutions, other units or another input transform; mix "
+          "tanh MLP or LSTM policies on the normalised input");
     }
   }
   if (a.config.history != b.config.history || a.config.hidden != b.config.hidden) {
-    return Status::Error("the experts' networks differ (" + common::DescribePolicy(a.config) +
-                         " and " + common::DescribePolicy(b.config) +
-                         "); mix policies of the same history and hidden layers");
+    return Status::InvalidArgument(
+        "the experts' networks differ (" + common::DescribePolicy(a.config) + " and " +
+        common::DescribePolicy(b.config) + "); mix policies of the same history and hidden layers");
   }
   const bool a_lstm = a.config.policy == common::PolicyKind::kLstm;
   const bool b_lstm = b.config.policy == common::PolicyKind::kLstm;
   if (a_lstm && b_lstm && a.config.lstm_size != b.config.lstm_size) {
-    return Status::Error("the experts' LSTM cells differ in size (" +
-                         std::to_string(a.config.lstm_size) + " and " +
-                         std::to_string(b.config.lstm_size) + ")");
+    return Status::InvalidArgument("the experts' LSTM cells differ in size (" +
+                                   std::to_string(a.config.lstm_size) + " and " +
+                                   std::to_string(b.config.lstm_size) + ")");
   }
   if (gate_hidden < 1 || gate_hidden > 1024)
-    return Status::Error("gate_hidden must be in [1, 1024]");
+    return Status::InvalidArgument("gate_hidden must be in [1, 1024]");
   CheckpointPolicy mix;
   mix.config = a.config;
   mix.config.policy = common::PolicyKind::kMixture;

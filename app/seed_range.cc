@@ -15,8 +15,8 @@ bool ParseU64(const std::string& s, uint64_t& out) {
 
 StatusOr<SeedRange> ParseSeedRange(const std::string& text) {
   const auto bad = [&text](const std::string& why) {
-    return Status::Error("bad seed range '" + text + "': " + why +
-                         "; write A:B for seeds A..B-1, or one seed A");
+    return Status::InvalidArgument("bad seed range '" + text + "': " + why +
+                                   "; write A:B for seeds A..B-1, or one seed A");
   };
   const size_t colon = text.find(':');
   SeedRange r;

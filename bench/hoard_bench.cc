@@ -142,7 +142,7 @@ StatusOr<HoardRun> RunOnce(const HoardBenchOptions& o, const std::string& dir, i
   std::error_code ec;
   fs::remove_all(dir, ec);
   fs::create_directories(dir, ec);
-  if (ec) return Status::Error("cannot create " + dir + ": " + ec.message());
+  if (ec) return Status::FileError(ec, "cannot create " + dir + ": " + ec.message());
   const std::string toml = dir + "/bench.toml";
   {
     std::ofstream t(toml);
@@ -154,12 +154,12 @@ StatusOr<HoardRun> RunOnce(const HoardBenchOptions& o, const std::string& dir, i
   const pid_t coordinator = Spawn({o.strider_binary, "coordinator", "--bind", "tcp://127.0.0.1:*",
                                    "--out", dir, "--config", toml, "--quiet"},
                                   dir + "/coordinator.log");
-  if (coordinator <= 0) return Status::Error("cannot start " + o.strider_binary);
+  if (coordinator <= 0) return Status::IoError("cannot start " + o.strider_binary);
   const std::string endpoint = WaitForEndpoint(dir + "/endpoint", coordinator, deadline);
   if (endpoint.empty()) {
     kill(coordinator, SIGKILL);
     waitpid(coordinator, nullptr, 0);
-    return Status::Error("the coordinator wrote no endpoint; see " + dir + "/coordinator.log");
+    return Status::NotFound("the coordinator wrote no endpoint; see " + dir + "/coordinator.log");
   }
   HoardRun run;
   std::atomic<bool> stop{false};

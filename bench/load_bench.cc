@@ -323,8 +323,8 @@ StatusOr<std::vector<std::string>> StartRelays(const LoadBenchOptions& o, pid_t 
   const std::string upstream =
       WaitForEndpoint(o.run_dir + "/relay-endpoint", coordinator, deadline);
   if (upstream.empty()) {
-    return Status::Error("the coordinator wrote no relay endpoint; see " + o.run_dir +
-                         "/coordinator.log");
+    return Status::NotFound("the coordinator wrote no relay endpoint; see " + o.run_dir +
+                            "/coordinator.log");
   }
   std::vector<std::string> endpoints;
   for (int k = 0; k < o.relays; ++k) {
@@ -333,11 +333,11 @@ StatusOr<std::vector<std::string>> StartRelays(const LoadBenchOptions& o, pid_t 
     const pid_t p = Spawn({o.strider_binary, "relay", "--connect", upstream, "--bind",
                            "tcp://127.0.0.1:*", "--endpoint-file", file},
                           log);
-    if (p <= 0) return Status::Error("cannot start relay " + std::to_string(k));
+    if (p <= 0) return Status::IoError("cannot start relay " + std::to_string(k));
     pids->push_back(p);
     endpoints.push_back(WaitForEndpoint(file, p, deadline));
     if (endpoints.back().empty()) {
-      return Status::Error("relay " + std::to_string(k) + " wrote no endpoint; see " + log);
+      return Status::NotFound("relay " + std::to_string(k) + " wrote no endpoint; see " + log);
     }
   }
   return endpoints;
@@ -392,8 +392,9 @@ StatusOr<SimCounts> RunSimProcesses(const LoadBenchOptions& o,
       for (pid_t p : kids) kill(p, SIGKILL), waitpid(p, nullptr, 0);
       kill(coordinator, SIGKILL);
       waitpid(coordinator, nullptr, 0);
-      return Status::Error("cannot start simulator process " + std::to_string(k) + " (" +
-                           o.strider_binary + " bench load-sim): the process limit (`ulimit -u`)?");
+      return Status::IoError("cannot start simulator process " + std::to_string(k) + " (" +
+                             o.strider_binary +
+                             " bench load-sim): the process limit (`ulimit -u`)?");
     }
     kids.push_back(kid);
   }
@@ -459,7 +460,7 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   std::error_code ec;
   fs::remove_all(o.run_dir, ec);
   fs::create_directories(o.run_dir, ec);
-  if (ec) return Status::Error("cannot create " + o.run_dir + ": " + ec.message());
+  if (ec) return Status::FileError(ec, "cannot create " + o.run_dir + ": " + ec.message());
   const std::string toml = o.run_dir + "/bench.toml";
   {
     std::ofstream t(toml);
@@ -475,7 +476,7 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
   const proto::DescriptorLimit limit = proto::RaiseDescriptorLimit();
   const int coordinator_room = proto::PeersWithin(limit.soft);
   if (o.workers > coordinator_room * std::max(1, o.relays)) {
-    return Status::Error(
+    return Status::InvalidArgument(
         std::to_string(o.workers) +
         " simulated workers need as many descriptors in the "
         "coordinator, whose open-file limit " +
@@ -496,14 +497,14 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
     coordinator_args.insert(coordinator_args.end(), {"--relay-bind", "tcp://127.0.0.1:*"});
   }
   const pid_t pid = Spawn(coordinator_args, o.run_dir + "/coordinator.log");
-  if (pid <= 0) return Status::Error("cannot start " + o.strider_binary);
+  if (pid <= 0) return Status::IoError("cannot start " + o.strider_binary);
   const int64_t deadline = NowMs() + 1000LL * o.timeout_seconds;
   const std::string endpoint = WaitForEndpoint(o.run_dir + "/endpoint", pid, deadline);
   if (endpoint.empty()) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
-    return Status::Error("the coordinator wrote no endpoint or exited at start; see " + o.run_dir +
-                         "/coordinator.log");
+    return Status::NotFound("the coordinator wrote no endpoint or exited at start; see " +
+                            o.run_dir + "/coordinator.log");
   }
 
   std::vector<pid_t> relays;
@@ -542,7 +543,7 @@ StatusOr<LoadBenchReport> RunLoadBench(const LoadBenchOptions& o) {
     if (!sims.ok()) return sims.status();
     all = *sims;
   }
-  if (!all.error.empty()) return Status::Error(all.error);
+  if (!all.error.empty()) return Status::IoError(all.error);
 
   const uint64_t in = all.messages_in, out = all.messages_out;
   r.units_received = all.units, r.results_sent = all.results;

@@ -34,16 +34,16 @@ void Adam::Step(const std::vector<double>& gradient, std::vector<float>& params)
 
 Status Adam::Restore(int64_t t, std::vector<double> m, std::vector<double> v) {
   if (t < 0 || t > kMaxSteps) {
-    return Status::Error("adam: step count " + std::to_string(t) + " outside [0, 2^40]");
+    return Status::CorruptData("adam: step count " + std::to_string(t) + " outside [0, 2^40]");
   }
   if (m.size() != static_cast<size_t>(n_) || v.size() != static_cast<size_t>(n_)) {
-    return Status::Error("adam: state has " + std::to_string(m.size()) + " / " +
-                         std::to_string(v.size()) + " moments, the optimiser " +
-                         std::to_string(n_) + " parameters");
+    return Status::CorruptData("adam: state has " + std::to_string(m.size()) + " / " +
+                               std::to_string(v.size()) + " moments, the optimiser " +
+                               std::to_string(n_) + " parameters");
   }
   for (size_t i = 0; i < m.size(); ++i) {
     if (!std::isfinite(m[i]) || !std::isfinite(v[i]) || v[i] < 0.0) {
-      return Status::Error("adam: moment " + std::to_string(i) + " is not finite (or v < 0)");
+      return Status::CorruptData("adam: moment " + std::to_string(i) + " is not finite (or v < 0)");
     }
   }
   // Moments that Step made satisfy m^2 <= C v with C = (1 - b1)^2 / ((1 - b2)
@@ -56,8 +56,8 @@ Status Adam::Restore(int64_t t, std::vector<double> m, std::vector<double> v) {
     const double c = (1 - b1) * (1 - b1) / ((1 - b2) * (1 - b1 * b1 / b2));
     for (size_t i = 0; i < m.size(); ++i) {
       if (m[i] * m[i] > 2 * c * v[i] + 1e-300) {
-        return Status::Error("adam: moment " + std::to_string(i) +
-                             " is larger than its second moment allows (not Adam's state)");
+        return Status::CorruptData("adam: moment " + std::to_string(i) +
+                                   " is larger than its second moment allows (not Adam's state)");
       }
     }
   }

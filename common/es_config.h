@@ -140,7 +140,7 @@ struct EsConfig {
 
 // The memory keys both algorithms' configs share.
 inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) {
-  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
   if (history < 1 || history > 64) return bad("history must be in [1, 64]");
   if (policy != PolicyKind::kMlp && policy != PolicyKind::kLstm && policy != PolicyKind::kMixture)
     return bad(std::string("policy must be ") + kPolicyKindChoices);
@@ -153,7 +153,7 @@ inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) 
 inline Status ValidateNetworkKeys(PolicyKind policy, const std::vector<int>& conv,
                                   const std::vector<int>& conv_kernels, Activation activation,
                                   MeanOutput mean_output, ObsTransform obs_transform) {
-  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
   if (conv.size() > 8) return bad("conv must list at most 8 layers' channels (empty = none)");
   if (conv.size() != conv_kernels.size())
     return bad("conv_kernels must give one kernel width per conv layer (conv has " +
@@ -189,7 +189,7 @@ inline Status ValidateNetworkKeys(PolicyKind policy, const std::vector<int>& con
 inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
                                      const char* ramp_key, uint32_t obstacles,
                                      const std::string& prefix = "") {
-  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
   const std::string start_key = prefix + "curriculum_start", obstacles_key = prefix + "obstacles";
   if (!(start >= 0 && start <= 1)) return bad(start_key + " must be in [0, 1] (1 = no curriculum)");
   if (start < 1 && !has_ramp)
@@ -204,7 +204,7 @@ inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
 
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateEsConfig(const EsConfig& c) {
-  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
   if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
                                      c.obs_transform);

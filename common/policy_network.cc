@@ -80,9 +80,10 @@ StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
                                              const EsConfig& to,
                                              const std::vector<float>& to_init) {
   if (static_cast<int>(from_params.size()) != PolicyNumParams(from)) {
-    return Status::Error("it holds " + std::to_string(from_params.size()) +
-                         " parameters, its configuration's network has " +
-                         std::to_string(PolicyNumParams(from)) + "; the checkpoint is damaged");
+    return Status::InvalidArgument("it holds " + std::to_string(from_params.size()) +
+                                   " parameters, its configuration's network has " +
+                                   std::to_string(PolicyNumParams(from)) +
+                                   "; the checkpoint is damaged");
   }
   // The same input stage and units, or the parameters would mean another function.
   const bool same_stack = from.history == to.history && from.hidden == to.hidden &&
@@ -101,10 +102,10 @@ StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
     std::vector<float> p = LstmFromMlp(*lstm.lstm(), to_init, *mlp.mlp(), from_params.data());
     if (!p.empty()) return p;
   }
-  return Status::Error("its policy (" + DescribePolicy(from) + ") does not fit this run's (" +
-                       DescribePolicy(to) +
-                       "); warm starts need the same network, or an MLP into an LSTM with the "
-                       "same history, hidden layers, activation, mean_output and obs_transform");
+  return Status::InvalidArgument(
+      "its policy (" + DescribePolicy(from) + ") does not fit this run's (" + DescribePolicy(to) +
+      "); warm starts need the same network, or an MLP into an LSTM with the "
+      "same history, hidden layers, activation, mean_output and obs_transform");
 }
 
 }  // namespace strider::common

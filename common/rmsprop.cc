@@ -17,11 +17,12 @@ void RmsProp::Step(const std::vector<double>& g, std::vector<float>& params, dou
 
 Status RmsProp::Restore(std::vector<double> v) {
   if (v.size() != v_.size()) {
-    return Status::Error("RMSProp state has " + std::to_string(v.size()) + " entries, expected " +
-                         std::to_string(v_.size()));
+    return Status::CorruptData("RMSProp state has " + std::to_string(v.size()) +
+                               " entries, expected " + std::to_string(v_.size()));
   }
   for (double x : v) {
-    if (!std::isfinite(x) || x < 0) return Status::Error("RMSProp state is not finite and >= 0");
+    if (!std::isfinite(x) || x < 0)
+      return Status::CorruptData("RMSProp state is not finite and >= 0");
   }
   v_ = std::move(v);
   return Status::Ok();

@@ -39,9 +39,9 @@ Status Check(const RunSizes& sizes, const std::string& network, const char* mess
   const uint64_t fits =
       std::min((kMaxBodyBytes - kScalars) / 4,
                (kMaxCheckpointBytes - kScalars) / params_per_checkpoint_byte_divisor);
-  return Status::Error("config: " + network + " has " + std::to_string(sizes.params) +
-                       " parameters: " + over + " (common/size_limits.h); " + fix +
-                       " (at most about " + std::to_string(fits) + " parameters fit)");
+  return Status::InvalidArgument("config: " + network + " has " + std::to_string(sizes.params) +
+                                 " parameters: " + over + " (common/size_limits.h); " + fix +
+                                 " (at most about " + std::to_string(fits) + " parameters fit)");
 }
 
 }  // namespace

@@ -8,8 +8,11 @@
 #pragma once
 
 #include <cassert>
+#include <cerrno>
+#include <cstring>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <variant>
 
@@ -51,6 +54,9 @@ class Status {
   static Status Error(std::string message) {
     return Status(StatusCode::kInvalidArgument, std::move(message));
   }
+  static Status InvalidArgument(std::string message) {
+    return Status(StatusCode::kInvalidArgument, std::move(message));
+  }
   static Status CorruptData(std::string message) {
     return Status(StatusCode::kCorruptData, std::move(message));
   }
@@ -59,6 +65,22 @@ class Status {
   }
   static Status NotFound(std::string message) {
     return Status(StatusCode::kNotFound, std::move(message));
+  }
+  // The failure of a file operation by its system error: kNotFound when
+  // the file or a folder on its path is not there (ENOENT), else kIoError.
+  static Status FileError(std::error_code ec, std::string message) {
+    const bool missing = ec == std::errc::no_such_file_or_directory;
+    return Status(missing ? StatusCode::kNotFound : StatusCode::kIoError, std::move(message));
+  }
+  static Status FileError(int err, std::string message) {
+    return FileError(std::error_code(err, std::generic_category()), std::move(message));
+  }
+  // A system call on `path` that failed with errno (read here, so call it
+  // straight after the call): "what path: <the system's reason>", of the
+  // kind FileError gives.
+  static Status FromErrno(const std::string& what, const std::string& path) {
+    const int err = errno;
+    return FileError(err, what + " " + path + ": " + std::strerror(err));
   }
 
   bool ok() const { return code_ == StatusCode::kOk; }

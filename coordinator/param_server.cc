@@ -79,10 +79,11 @@ Status ParamServer::Restore(uint64_t version, std::vector<double> optimizer_stat
                             const std::vector<uint64_t>& histogram,
                             const std::vector<uint64_t>& counts) {
   if (histogram.size() != histogram_.size()) {
-    return Status::Error("the staleness histogram has " + std::to_string(histogram.size()) +
-                         " bins, the configuration gives " + std::to_string(histogram_.size()));
+    return Status::CorruptData("the staleness histogram has " + std::to_string(histogram.size()) +
+                               " bins, the configuration gives " +
+                               std::to_string(histogram_.size()));
   }
-  if (counts.size() != 4) return Status::Error("the push counts must have 4 entries");
+  if (counts.size() != 4) return Status::CorruptData("the push counts must have 4 entries");
   common::RmsProp restored = optimizer_;
   if (Status s = restored.Restore(std::move(optimizer_state)); !s.ok()) return s;
   optimizer_ = std::move(restored);

@@ -191,10 +191,11 @@ const char* ObstacleKindName(ObstacleKind kind) {
 
 Status ValidateTerrainOptions(const TerrainOptions& o) {
   if (!(o.difficulty >= 0.0 && o.difficulty <= 1.0)) {
-    return Status::Error("terrain difficulty must be in [0, 1] (1 = the reference's obstacles)");
+    return Status::InvalidArgument(
+        "terrain difficulty must be in [0, 1] (1 = the reference's obstacles)");
   }
   if (o.obstacles == 0 || (o.obstacles & ~kAllObstacles) != 0) {
-    return Status::Error(
+    return Status::InvalidArgument(
         "terrain obstacles must name one or more of stump, stairs and pit (mask 1..7)");
   }
   return Status::Ok();
@@ -235,9 +236,9 @@ StatusOr<uint32_t> ParseObstacleMask(std::string_view csv) {
     const std::string_view name = csv.substr(begin, end - begin);
     const auto bit = ObstacleBitFromName(name);
     if (!bit) {
-      return Status::Error("unknown obstacle kind '" + std::string(name) + "' in '" +
-                           std::string(csv) +
-                           "'; write stump, stairs, pit (comma-separated) or all");
+      return Status::InvalidArgument("unknown obstacle kind '" + std::string(name) + "' in '" +
+                                     std::string(csv) +
+                                     "'; write stump, stairs, pit (comma-separated) or all");
     }
     mask |= *bit;
     begin = end + 1;

@@ -87,9 +87,9 @@ Observation BipedalWalker::BuildEpisode() {
 Status ValidateAction(const Action& action) {
   for (int j = 0; j < kActionSize; ++j) {
     if (!std::isfinite(action[j])) {
-      return Status::Error("action[" + std::to_string(j) + "] is " +
-                           (std::isnan(action[j]) ? "NaN" : "infinite") +
-                           "; every action entry must be a finite number (nominally in [-1, 1])");
+      return Status::InvalidArgument(
+          "action[" + std::to_string(j) + "] is " + (std::isnan(action[j]) ? "NaN" : "infinite") +
+          "; every action entry must be a finite number (nominally in [-1, 1])");
     }
   }
   return Status::Ok();

@@ -22,8 +22,9 @@ bool IsLoopbackHost(const std::string& host) {
 
 StatusOr<ListenAddress> ParseListenAddress(const std::string& text, bool allow_remote) {
   const auto bad = [&](const std::string& why) {
-    return Status::Error("--metrics-listen " + text + ": " + why +
-                         "; give HOST:PORT, e.g. 127.0.0.1:9464 (port 0 = any free port)");
+    return Status::InvalidArgument(
+        "--metrics-listen " + text + ": " + why +
+        "; give HOST:PORT, e.g. 127.0.0.1:9464 (port 0 = any free port)");
   };
   ListenAddress a;
   std::string port;
@@ -53,10 +54,11 @@ StatusOr<ListenAddress> ParseListenAddress(const std::string& text, bool allow_r
     return bad("the port must be a number from 0 to 65535");
   }
   if (!allow_remote && !IsLoopbackHost(a.host)) {
-    return Status::Error("--metrics-listen " + text +
-                         ": refusing a non-loopback address (the metrics endpoint has no "
-                         "authentication); listen on 127.0.0.1 and scrape through a tunnel or a "
-                         "local Prometheus, or pass --metrics-allow-remote on a network you trust");
+    return Status::InvalidArgument(
+        "--metrics-listen " + text +
+        ": refusing a non-loopback address (the metrics endpoint has no "
+        "authentication); listen on 127.0.0.1 and scrape through a tunnel or a "
+        "local Prometheus, or pass --metrics-allow-remote on a network you trust");
   }
   return a;
 }

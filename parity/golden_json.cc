@@ -10,7 +10,7 @@ namespace strider::parity {
 Status GoldenLineReader::Open(const std::string& path) {
   path_ = path;
   in_.open(path, std::ios::binary);
-  if (!in_) status_ = Status::Error(path + ": cannot open: " + std::strerror(errno));
+  if (!in_) status_ = Status::FileError(errno, path + ": cannot open: " + std::strerror(errno));
   return status_;
 }
 
@@ -33,7 +33,7 @@ bool GoldenLineReader::Next(GoldenLine& line) {
     return true;
   }
   if (in_.bad()) {
-    status_ = Status::Error(path_ + ": read error after line " + std::to_string(number_));
+    status_ = Status::IoError(path_ + ": read error after line " + std::to_string(number_));
   }
   return false;
 }

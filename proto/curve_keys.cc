@@ -19,10 +19,6 @@ namespace fs = std::filesystem;
 
 constexpr char kHowToMake[] = "make key files with `strider keygen --out PREFIX`";
 
-std::string Errno(const std::string& what, const std::string& path) {
-  return what + " " + path + ": " + std::strerror(errno);
-}
-
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) {
     s.remove_prefix(1);
@@ -44,7 +40,7 @@ std::string_view Content(std::string_view line) {
 template <typename F>
 Status ForEachLine(std::string_view text, const std::string& name, F f) {
   if (text.find('\0') != std::string_view::npos) {
-    return Status::Error(name + " is not a text file (it holds a NUL byte); " + kHowToMake);
+    return Status::CorruptData(name + " is not a text file (it holds a NUL byte); " + kHowToMake);
   }
   int number = 0;
   while (!text.empty()) {
@@ -62,16 +58,16 @@ Status ForEachLine(std::string_view text, const std::string& name, F f) {
 // Reads a whole file of at most `limit` bytes.
 StatusOr<std::string> ReadSmallFile(const std::string& path, size_t limit, struct stat* st) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Status::Error(Errno("cannot open", path));
+  if (fd < 0) return Status::FromErrno("cannot open", path);
   if (::fstat(fd, st) != 0 || !S_ISREG(st->st_mode)) {
     ::close(fd);
-    return Status::Error(path + " is not a regular file; " + kHowToMake);
+    return Status::InvalidArgument(path + " is not a regular file; " + kHowToMake);
   }
   if (static_cast<size_t>(st->st_size) > limit) {
     ::close(fd);
-    return Status::Error(path + " is " + std::to_string(st->st_size) +
-                         " bytes, over the limit of " + std::to_string(limit) +
-                         " for a key file; is it the right file?");
+    return Status::InvalidArgument(path + " is " + std::to_string(st->st_size) +
+                                   " bytes, over the limit of " + std::to_string(limit) +
+                                   " for a key file; is it the right file?");
   }
   std::string out(limit + 1, '\0');
   size_t got = 0;
@@ -79,7 +75,7 @@ StatusOr<std::string> ReadSmallFile(const std::string& path, size_t limit, struc
     const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      const Status s = Status::Error(Errno("cannot read", path));
+      const Status s = Status::FromErrno("cannot read", path);
       ::close(fd);
       return s;
     }
@@ -87,7 +83,8 @@ StatusOr<std::string> ReadSmallFile(const std::string& path, size_t limit, struc
     got += static_cast<size_t>(n);
   }
   ::close(fd);
-  if (got > limit) return Status::Error(path + " grew over " + std::to_string(limit) + " bytes");
+  if (got > limit)
+    return Status::CorruptData(path + " grew over " + std::to_string(limit) + " bytes");
   out.resize(got);
   return out;
 }
@@ -97,21 +94,21 @@ StatusOr<std::string> ReadSmallFile(const std::string& path, size_t limit, struc
 Status ValidateZ85Key(std::string_view key, std::string_view what) {
   const std::string w(what);
   if (key.size() != kCurveKeyZ85Chars) {
-    return Status::Error(w + ": a CURVE key is 40 Z85 characters, this is " +
-                         std::to_string(key.size()) + "; " + kHowToMake);
+    return Status::CorruptData(w + ": a CURVE key is 40 Z85 characters, this is " +
+                               std::to_string(key.size()) + "; " + kHowToMake);
   }
   static constexpr std::string_view kZ85 =
       "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ.-:+=^!/*?&<>()[]{}@%$#";
   for (size_t i = 0; i < key.size(); ++i) {
     if (kZ85.find(key[i]) == std::string_view::npos) {
-      return Status::Error(w + ": character " + std::to_string(i + 1) +
-                           " is not in the Z85 alphabet; " + kHowToMake);
+      return Status::CorruptData(w + ": character " + std::to_string(i + 1) +
+                                 " is not in the Z85 alphabet; " + kHowToMake);
     }
   }
   uint8_t bytes[32];
   const std::string z(key);
   if (zmq_z85_decode(bytes, z.c_str()) == nullptr) {
-    return Status::Error(w + ": not a valid Z85 key (a group of 5 overflows); " + kHowToMake);
+    return Status::CorruptData(w + ": not a valid Z85 key (a group of 5 overflows); " + kHowToMake);
   }
   return Status::Ok();
 }
@@ -119,8 +116,8 @@ Status ValidateZ85Key(std::string_view key, std::string_view what) {
 StatusOr<CurveKeyPair> GenerateCurveKeyPair() {
   char pub[41], sec[41];
   if (zmq_curve_keypair(pub, sec) != 0) {
-    return Status::Error(std::string("cannot make a CURVE key pair: ") + zmq_strerror(zmq_errno()) +
-                         " (is libzmq built with libsodium?)");
+    return Status::IoError(std::string("cannot make a CURVE key pair: ") +
+                           zmq_strerror(zmq_errno()) + " (is libzmq built with libsodium?)");
   }
   return CurveKeyPair{pub, sec};
 }
@@ -130,7 +127,7 @@ StatusOr<std::string> PublicKeyOf(std::string_view secret_z85) {
   char pub[41];
   const std::string sec(secret_z85);
   if (zmq_curve_public(pub, sec.c_str()) != 0) {
-    return Status::Error(std::string("cannot derive a public key: ") + zmq_strerror(zmq_errno()));
+    return Status::IoError(std::string("cannot derive a public key: ") + zmq_strerror(zmq_errno()));
   }
   return std::string(pub);
 }
@@ -152,8 +149,8 @@ StatusOr<CurveKeyPair> ParseCurveKeyPair(std::string_view text, const std::strin
     const std::string where = name + " line " + std::to_string(n);
     const size_t eq = c.find('=');
     if (eq == std::string_view::npos) {
-      return Status::Error(where + ": expected `public-key = ...` or `secret-key = ...`; " +
-                           kHowToMake);
+      return Status::CorruptData(where + ": expected `public-key = ...` or `secret-key = ...`; " +
+                                 kHowToMake);
     }
     const std::string_view key = Trim(c.substr(0, eq));
     const std::string_view value = Trim(c.substr(eq + 1));
@@ -161,24 +158,26 @@ StatusOr<CurveKeyPair> ParseCurveKeyPair(std::string_view text, const std::strin
                          : key == "secret-key" ? &k.secret_key
                                                : nullptr;
     if (field == nullptr) {
-      return Status::Error(where + ": unknown name `" + std::string(key.substr(0, 40)) +
-                           "` (only public-key and secret-key)");
+      return Status::CorruptData(where + ": unknown name `" + std::string(key.substr(0, 40)) +
+                                 "` (only public-key and secret-key)");
     }
-    if (!field->empty()) return Status::Error(where + ": " + std::string(key) + " given twice");
+    if (!field->empty())
+      return Status::CorruptData(where + ": " + std::string(key) + " given twice");
     if (Status v = ValidateZ85Key(value, where); !v.ok()) return v;
     *field = std::string(value);
     return Status::Ok();
   });
   if (!s.ok()) return s;
   if (k.secret_key.empty()) {
-    return Status::Error(name + " holds no secret-key (is it a .pub file? pass the .key file)");
+    return Status::InvalidArgument(name +
+                                   " holds no secret-key (is it a .pub file? pass the .key file)");
   }
   auto derived = PublicKeyOf(k.secret_key);
-  if (!derived.ok()) return Status::Error(name + ": " + derived.status().message());
+  if (!derived.ok()) return derived.status().Context(name);
   if (k.public_key.empty()) k.public_key = *derived;
   if (k.public_key != *derived) {
-    return Status::Error(name + ": its public-key does not belong to its secret-key; " +
-                         kHowToMake);
+    return Status::CorruptData(name + ": its public-key does not belong to its secret-key; " +
+                               kHowToMake);
   }
   return k;
 }
@@ -190,8 +189,9 @@ StatusOr<CurveKeyPair> LoadCurveKeyPair(const std::string& path) {
   if ((st.st_mode & 077) != 0) {
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-    return Status::Error(path + " holds a secret key but group or others may access it (mode " +
-                         mode + "): run chmod 600 " + path);
+    return Status::InvalidArgument(path +
+                                   " holds a secret key but group or others may access it (mode " +
+                                   mode + "): run chmod 600 " + path);
   }
   return ParseCurveKeyPair(*text, path);
 }
@@ -205,25 +205,26 @@ StatusOr<std::vector<std::string>> ParseCurveAllowlist(std::string_view text,
     const std::string_view key = c.substr(0, c.find_first_of(" \t"));
     const std::string_view rest = Trim(c.substr(key.size()));
     if (key == "public-key" || key == "secret-key") {
-      return Status::Error(where +
-                           ": looks like a key pair (.key) file; list public keys "
-                           "(.pub files) only, and never copy a secret key");
+      return Status::CorruptData(where +
+                                 ": looks like a key pair (.key) file; list public keys "
+                                 "(.pub files) only, and never copy a secret key");
     }
     if (!rest.empty() && rest.front() != '#') {
-      return Status::Error(where + ": one key per line (a comment after it starts with #)");
+      return Status::CorruptData(where + ": one key per line (a comment after it starts with #)");
     }
     if (Status v = ValidateZ85Key(key, where); !v.ok()) return v;
     if (keys.size() >= kMaxAllowlistKeys) {
-      return Status::Error(name + ": more than " + std::to_string(kMaxAllowlistKeys) + " keys");
+      return Status::CorruptData(name + ": more than " + std::to_string(kMaxAllowlistKeys) +
+                                 " keys");
     }
     if (seen.insert(std::string(key)).second) keys.emplace_back(key);
     return Status::Ok();
   });
   if (!s.ok()) return s;
   if (keys.empty()) {
-    return Status::Error(name +
-                         " lists no public key: no worker could connect; add the workers' "
-                         ".pub files");
+    return Status::CorruptData(name +
+                               " lists no public key: no worker could connect; add the workers' "
+                               ".pub files");
   }
   return keys;
 }
@@ -235,8 +236,8 @@ StatusOr<std::string> LoadCurvePublicKey(const std::string& path) {
   auto keys = ParseCurveAllowlist(*text, path);
   if (!keys.ok()) return keys.status();
   if (keys->size() != 1) {
-    return Status::Error(path + " holds " + std::to_string(keys->size()) +
-                         " keys; a public key file holds one");
+    return Status::InvalidArgument(path + " holds " + std::to_string(keys->size()) +
+                                   " keys; a public key file holds one");
   }
   return keys->front();
 }
@@ -253,12 +254,12 @@ StatusOr<std::vector<std::string>> LoadCurveAllowlist(const std::string& file_or
   for (fs::directory_iterator it(file_or_dir, ec), end; !ec && it != end; it.increment(ec)) {
     if (it->path().extension() != ".pub") continue;
     if (files.size() >= kMaxAllowlistKeys) {
-      return Status::Error(file_or_dir + ": more than " + std::to_string(kMaxAllowlistKeys) +
-                           " .pub files");
+      return Status::InvalidArgument(file_or_dir + ": more than " +
+                                     std::to_string(kMaxAllowlistKeys) + " .pub files");
     }
     files.push_back(it->path().string());
   }
-  if (ec) return Status::Error("cannot list " + file_or_dir + ": " + ec.message());
+  if (ec) return Status::FileError(ec, "cannot list " + file_or_dir + ": " + ec.message());
   std::sort(files.begin(), files.end());
   std::vector<std::string> keys;
   std::set<std::string> seen;
@@ -268,9 +269,9 @@ StatusOr<std::vector<std::string>> LoadCurveAllowlist(const std::string& file_or
     if (seen.insert(*key).second) keys.push_back(*key);
   }
   if (keys.empty()) {
-    return Status::Error(file_or_dir +
-                         " holds no .pub file: no worker could connect; copy the "
-                         "workers' PREFIX.pub files into it");
+    return Status::InvalidArgument(file_or_dir +
+                                   " holds no .pub file: no worker could connect; copy the "
+                                   "workers' PREFIX.pub files into it");
   }
   return keys;
 }

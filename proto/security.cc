@@ -95,13 +95,13 @@ StatusOr<std::unique_ptr<ZapAuthenticator>> ZapAuthenticator::Start(
     zmq_z85_decode(reinterpret_cast<uint8_t*>(b.data()), allowed[i].c_str());
     binary.push_back(std::move(b));
   }
-  if (binary.empty()) return Status::Error("no allowed client key: nobody could connect");
+  if (binary.empty()) return Status::InvalidArgument("no allowed client key: nobody could connect");
   std::unique_ptr<ZapAuthenticator> z(new ZapAuthenticator(context, std::move(binary)));
   try {
     z->rep_.bind(kZapEndpoint);
   } catch (const zmq::error_t& e) {
-    return Status::Error(std::string("cannot start the ZAP handler on ") + kZapEndpoint + ": " +
-                         e.what() + " (one context takes one handler)");
+    return Status::IoError(std::string("cannot start the ZAP handler on ") + kZapEndpoint + ": " +
+                           e.what() + " (one context takes one handler)");
   }
   // The thread owns rep_ from here on (creating the thread is the barrier).
   z->thread_ = std::thread([p = z.get()] { p->Loop(); });
@@ -272,7 +272,8 @@ StatusOr<std::unique_ptr<ZapAuthenticator>> SecureServer(zmq::context_t& context
 StatusOr<bool> IsLoopbackEndpoint(const std::string& endpoint) {
   const size_t sep = endpoint.find("://");
   if (sep == std::string::npos) {
-    return Status::Error(Printable(endpoint) + " is not a ZeroMQ endpoint (tcp://HOST:PORT)");
+    return Status::InvalidArgument(Printable(endpoint) +
+                                   " is not a ZeroMQ endpoint (tcp://HOST:PORT)");
   }
   const std::string transport = endpoint.substr(0, sep);
   if (transport == "ipc" || transport == "inproc") return true;
@@ -281,12 +282,13 @@ StatusOr<bool> IsLoopbackEndpoint(const std::string& endpoint) {
   std::string host;
   if (!rest.empty() && rest.front() == '[') {
     const size_t close = rest.find(']');
-    if (close == std::string::npos) return Status::Error(Printable(endpoint) + ": no closing ]");
+    if (close == std::string::npos)
+      return Status::InvalidArgument(Printable(endpoint) + ": no closing ]");
     host = rest.substr(1, close - 1);
   } else {
     const size_t colon = rest.rfind(':');
     if (colon == std::string::npos) {
-      return Status::Error(Printable(endpoint) + " has no port (tcp://HOST:PORT)");
+      return Status::InvalidArgument(Printable(endpoint) + " has no port (tcp://HOST:PORT)");
     }
     host = rest.substr(0, colon);
   }
@@ -317,7 +319,7 @@ Status CheckBindSecurity(const std::string& endpoint, bool curve, bool insecure)
   auto lo = IsLoopbackEndpoint(endpoint);
   if (!lo.ok()) return lo.status();
   if (*lo) return Status::Ok();
-  return Status::Error(
+  return Status::InvalidArgument(
       "refusing to bind " + endpoint +
       " without CURVE: other machines can reach it, and anyone who can would be able to join "
       "the run and send it results. To fix it, either (1) turn CURVE on: run `strider keygen "

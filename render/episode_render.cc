@@ -13,15 +13,17 @@ namespace strider::render {
 
 StatusOr<RenderSummary> RenderEpisode(const RenderOptions& o, EpisodePolicy& policy) {
   if (o.every < 1)
-    return Status::Error("--every must be at least 1, not " + std::to_string(o.every));
+    return Status::InvalidArgument("--every must be at least 1, not " + std::to_string(o.every));
   if (o.out.empty() && o.frames_dir.empty()) {
-    return Status::Error("nothing to write: give an output file (.gif or .mp4) or a frames folder");
+    return Status::InvalidArgument(
+        "nothing to write: give an output file (.gif or .mp4) or a frames folder");
   }
   if (!o.frames_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.frames_dir, ec);
     if (ec)
-      return Status::Error("cannot create frames folder " + o.frames_dir + ": " + ec.message());
+      return Status::FileError(ec,
+                               "cannot create frames folder " + o.frames_dir + ": " + ec.message());
   }
   SceneRenderer scene(o.scale);
   std::unique_ptr<VideoSink> video;
@@ -58,7 +60,7 @@ StatusOr<RenderSummary> RenderEpisode(const RenderOptions& o, EpisodePolicy& pol
   if (Status s = emit(); !s.ok()) return s;
   while (o.max_steps <= 0 || sum.steps < o.max_steps) {
     const auto r = walker.Step(policy.Act(obs));
-    if (!r.ok()) return Status::Error("the policy's action was refused: " + r.status().message());
+    if (!r.ok()) return r.status().Context("the policy's action was refused");
     ++sum.steps;
     sum.ret += r->reward;
     obs = r->obs;

@@ -64,20 +64,20 @@ uint8_t GifWriter::IndexOf(Rgb c) {
 StatusOr<std::unique_ptr<GifWriter>> GifWriter::Open(const std::string& path, int width, int height,
                                                      double frame_seconds) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535) {
-    return Status::Error("GIF frames must be 1..65535 pixels wide and high, not " +
-                         std::to_string(width) + "x" + std::to_string(height));
+    return Status::InvalidArgument("GIF frames must be 1..65535 pixels wide and high, not " +
+                                   std::to_string(width) + "x" + std::to_string(height));
   }
   // Opened here rather than by EGifOpenFileName, which makes the file 0600.
   const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
   if (fd < 0) {
-    return Status::Error("cannot create GIF " + path + ": " + std::strerror(errno) +
-                         "; check that its folder exists and is writable");
+    return Status::FileError(errno, "cannot create GIF " + path + ": " + std::strerror(errno) +
+                                        "; check that its folder exists and is writable");
   }
   int err = 0;
   GifFileType* gif = EGifOpenFileHandle(fd, &err);  // owns fd from here on
   if (gif == nullptr) {
     close(fd);
-    return Status::Error("cannot start GIF " + path + ": " + GifError(err));
+    return Status::IoError("cannot start GIF " + path + ": " + GifError(err));
   }
   EGifSetGifVersion(gif, true);  // GIF89a: frame delays and looping
   GifColorType colors[256];
@@ -95,7 +95,7 @@ StatusOr<std::unique_ptr<GifWriter>> GifWriter::Open(const std::string& path, in
   if (!looped) {
     const std::string why = GifError(gif->Error);
     EGifCloseFile(gif, &err);
-    return Status::Error("cannot write the GIF header of " + path + ": " + why);
+    return Status::IoError("cannot write the GIF header of " + path + ": " + why);
   }
   return std::unique_ptr<GifWriter>(new GifWriter(gif, path, width, height, frame_seconds));
 }
@@ -117,11 +117,11 @@ GifWriter::~GifWriter() {
 }
 
 Status GifWriter::Add(const RgbImage& frame) {
-  if (gif_ == nullptr) return Status::Error("GIF " + path_ + " is already finished");
+  if (gif_ == nullptr) return Status::InvalidArgument("GIF " + path_ + " is already finished");
   if (frame.width != width_ || frame.height != height_) {
-    return Status::Error("frame is " + std::to_string(frame.width) + "x" +
-                         std::to_string(frame.height) + " but GIF " + path_ + " is " +
-                         std::to_string(width_) + "x" + std::to_string(height_));
+    return Status::InvalidArgument("frame is " + std::to_string(frame.width) + "x" +
+                                   std::to_string(frame.height) + " but GIF " + path_ + " is " +
+                                   std::to_string(width_) + "x" + std::to_string(height_));
   }
   shown_centis_ += frame_centis_;
   const long long until = std::llround(shown_centis_);
@@ -141,16 +141,16 @@ Status GifWriter::Add(const RgbImage& frame) {
     ok = EGifPutLine(gif_, row_.data(), width_) == GIF_OK;
   }
   if (!ok)
-    return Status::Error("cannot write a frame to GIF " + path_ + ": " + GifError(gif_->Error));
+    return Status::IoError("cannot write a frame to GIF " + path_ + ": " + GifError(gif_->Error));
   return Status::Ok();
 }
 
 Status GifWriter::Finish() {
-  if (gif_ == nullptr) return Status::Error("GIF " + path_ + " is already finished");
+  if (gif_ == nullptr) return Status::InvalidArgument("GIF " + path_ + " is already finished");
   int err = 0;
   const int rc = EGifCloseFile(gif_, &err);
   gif_ = nullptr;
-  if (rc != GIF_OK) return Status::Error("cannot complete GIF " + path_ + ": " + GifError(err));
+  if (rc != GIF_OK) return Status::IoError("cannot complete GIF " + path_ + ": " + GifError(err));
   return Status::Ok();
 }
 

@@ -8,8 +8,8 @@ Status WritePng(const RgbImage& image, const std::string& path) {
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height);
   if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(s);
-    return Status::Error("cannot allocate a " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height) + " image for " + path);
+    return Status::IoError("cannot allocate a " + std::to_string(image.width) + "x" +
+                           std::to_string(image.height) + " image for " + path);
   }
   cairo_surface_flush(s);
   unsigned char* data = cairo_image_surface_get_data(s);
@@ -25,23 +25,23 @@ Status WritePng(const RgbImage& image, const std::string& path) {
   const cairo_status_t st = cairo_surface_write_to_png(s, path.c_str());
   cairo_surface_destroy(s);
   if (st != CAIRO_STATUS_SUCCESS) {
-    return Status::Error("cannot write PNG " + path + ": " + cairo_status_to_string(st) +
-                         "; check that its folder exists and is writable");
+    return Status::IoError("cannot write PNG " + path + ": " + cairo_status_to_string(st) +
+                           "; check that its folder exists and is writable");
   }
   return Status::Ok();
 }
 
 StatusOr<RgbImage> ReadPng(const std::string& path) {
   cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
-    const std::string why = cairo_status_to_string(cairo_surface_status(s));
+  if (const cairo_status_t st = cairo_surface_status(s); st != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(s);
-    return Status::Error("cannot read PNG " + path + ": " + why);
+    const std::string what = "cannot read PNG " + path + ": " + cairo_status_to_string(st);
+    return st == CAIRO_STATUS_FILE_NOT_FOUND ? Status::NotFound(what) : Status::CorruptData(what);
   }
   const cairo_format_t f = cairo_image_surface_get_format(s);
   if (f != CAIRO_FORMAT_RGB24 && f != CAIRO_FORMAT_ARGB32) {
     cairo_surface_destroy(s);
-    return Status::Error("PNG " + path + " is not an 8-bit colour image");
+    return Status::CorruptData("PNG " + path + " is not an 8-bit colour image");
   }
   RgbImage img(cairo_image_surface_get_width(s), cairo_image_surface_get_height(s));
   const unsigned char* data = cairo_image_surface_get_data(s);

@@ -62,13 +62,13 @@ StatusOr<std::unique_ptr<Mp4Pipe>> Mp4Pipe::Open(const std::string& path, int wi
                                                  double fps) {
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) {
-    return Status::Error("writing " + path +
-                         " needs the ffmpeg program, which is not on PATH; "
-                         "install it (apt-get install ffmpeg) or write a .gif instead");
+    return Status::NotFound("writing " + path +
+                            " needs the ffmpeg program, which is not on PATH; "
+                            "install it (apt-get install ffmpeg) or write a .gif instead");
   }
   int fds[2];
   if (pipe(fds) != 0)
-    return Status::Error(std::string("cannot create a pipe to ffmpeg: ") + std::strerror(errno));
+    return Status::IoError(std::string("cannot create a pipe to ffmpeg: ") + std::strerror(errno));
   char size[32], rate[32];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.6g", fps);
@@ -106,7 +106,7 @@ StatusOr<std::unique_ptr<Mp4Pipe>> Mp4Pipe::Open(const std::string& path, int wi
   close(fds[0]);
   if (rc != 0) {
     close(fds[1]);
-    return Status::Error("cannot start " + ffmpeg + ": " + std::strerror(rc));
+    return Status::IoError("cannot start " + ffmpeg + ": " + std::strerror(rc));
   }
   return std::unique_ptr<Mp4Pipe>(new Mp4Pipe(pid, fds[1], path, width, height));
 }
@@ -116,11 +116,11 @@ Mp4Pipe::~Mp4Pipe() {
 }
 
 Status Mp4Pipe::Add(const RgbImage& frame) {
-  if (fd_ < 0) return Status::Error("MP4 " + path_ + " is already finished");
+  if (fd_ < 0) return Status::InvalidArgument("MP4 " + path_ + " is already finished");
   if (frame.width != width_ || frame.height != height_) {
-    return Status::Error("frame is " + std::to_string(frame.width) + "x" +
-                         std::to_string(frame.height) + " but MP4 " + path_ + " is " +
-                         std::to_string(width_) + "x" + std::to_string(height_));
+    return Status::InvalidArgument("frame is " + std::to_string(frame.width) + "x" +
+                                   std::to_string(frame.height) + " but MP4 " + path_ + " is " +
+                                   std::to_string(width_) + "x" + std::to_string(height_));
   }
   const uint8_t* p = frame.rgb.data();
   size_t left = frame.rgb.size();
@@ -128,8 +128,8 @@ Status Mp4Pipe::Add(const RgbImage& frame) {
     const ssize_t n = WriteWithoutSigpipe(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      return Status::Error("ffmpeg stopped reading frames for " + path_ + " (" +
-                           std::strerror(errno) + "); see its messages above");
+      return Status::IoError("ffmpeg stopped reading frames for " + path_ + " (" +
+                             std::strerror(errno) + "); see its messages above");
     }
     p += n;
     left -= static_cast<size_t>(n);
@@ -144,15 +144,15 @@ Status Mp4Pipe::Close() {
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    return Status::Error("ffmpeg failed to encode " + path_ + " (exit status " +
-                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                         "); see its messages above");
+    return Status::IoError("ffmpeg failed to encode " + path_ + " (exit status " +
+                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                           "); see its messages above");
   }
   return Status::Ok();
 }
 
 Status Mp4Pipe::Finish() {
-  if (fd_ < 0) return Status::Error("MP4 " + path_ + " is already finished");
+  if (fd_ < 0) return Status::InvalidArgument("MP4 " + path_ + " is already finished");
   return Close();
 }
 

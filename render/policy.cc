@@ -9,14 +9,14 @@ StatusOr<std::unique_ptr<TrainedEpisodePolicy>> TrainedEpisodePolicy::Create(
     common::ObsNormalizer normalizer) {
   const int want = common::PolicyNumParams(config);
   if (static_cast<int>(params.size()) != want) {
-    return Status::Error("the policy has " + std::to_string(params.size()) +
-                         " parameters but its network needs " + std::to_string(want) +
-                         "; the checkpoint is damaged or from another version");
+    return Status::InvalidArgument("the policy has " + std::to_string(params.size()) +
+                                   " parameters but its network needs " + std::to_string(want) +
+                                   "; the checkpoint is damaged or from another version");
   }
   if (normalizer.dim() != common::kPolicyObsSize) {
-    return Status::Error("the policy's observation normaliser has " +
-                         std::to_string(normalizer.dim()) + " entries, not " +
-                         std::to_string(common::kPolicyObsSize));
+    return Status::InvalidArgument("the policy's observation normaliser has " +
+                                   std::to_string(normalizer.dim()) + " entries, not " +
+                                   std::to_string(common::kPolicyObsSize));
   }
   return std::unique_ptr<TrainedEpisodePolicy>(
       new TrainedEpisodePolicy(std::move(name), config, std::move(params), std::move(normalizer)));

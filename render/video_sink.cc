@@ -29,9 +29,9 @@ StatusOr<std::unique_ptr<VideoSink>> OpenVideo(const std::string& path, int widt
     if (!p.ok()) return p.status();
     return std::unique_ptr<VideoSink>(std::move(*p));
   }
-  return Status::Error("output " + path +
-                       " has an unknown extension; use a name ending in .gif "
-                       "or .mp4");
+  return Status::InvalidArgument("output " + path +
+                                 " has an unknown extension; use a name ending in .gif "
+                                 "or .mp4");
 }
 
 }  // namespace strider::render

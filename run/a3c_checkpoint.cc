@@ -21,12 +21,12 @@ namespace {
 StatusOr<uint32_t> FormatVersion(std::string_view bytes, const std::string& name) {
   wire::CheckpointProbe probe;  // field 1 is format_version in both messages
   if (bytes.size() > kMaxCheckpointBytes) {
-    return Status::Error("checkpoint " + name + " is " + std::to_string(bytes.size()) +
-                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+    return Status::CorruptData("checkpoint " + name + " is " + std::to_string(bytes.size()) +
+                               " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
   }
   if (!probe.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Status::Error("checkpoint " + name +
-                         " does not parse (truncated or not a strider checkpoint)");
+    return Status::CorruptData("checkpoint " + name +
+                               " does not parse (truncated or not a strider checkpoint)");
   }
   return probe.format_version();
 }
@@ -38,16 +38,16 @@ StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::
   if (!v.ok()) return v.status();
   if (*v == kCheckpointFormat) return CheckpointKind::kEs;
   if (*v == kA3cCheckpointFormat) return CheckpointKind::kA3c;
-  return Status::Error("checkpoint " + name + " has format version " + std::to_string(*v) +
-                       "; this build reads " + std::to_string(kCheckpointFormat) + " (ES) and " +
-                       std::to_string(kA3cCheckpointFormat) + " (A3C)");
+  return Status::CorruptData("checkpoint " + name + " has format version " + std::to_string(*v) +
+                             "; this build reads " + std::to_string(kCheckpointFormat) +
+                             " (ES) and " + std::to_string(kA3cCheckpointFormat) + " (A3C)");
 }
 
 StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name) {
   auto v = FormatVersion(bytes, name);
   if (!v.ok()) return v.status();
   auto bad = [&](const std::string& what) {
-    return Status::Error("checkpoint " + name + ": " + what);
+    return Status::CorruptData("checkpoint " + name + ": " + what);
   };
   if (*v != kA3cCheckpointFormat) {
     return bad("format version " + std::to_string(*v) + " is not an A3C checkpoint's (" +

@@ -9,28 +9,20 @@
 #include <filesystem>
 
 namespace strider::run {
-namespace {
-
 namespace fs = std::filesystem;
-
-std::string Errno(const std::string& what, const std::string& path) {
-  return what + " " + path + ": " + std::strerror(errno);
-}
-
-}  // namespace
 
 Status WriteFileAtomically(const std::string& path, std::string_view contents,
                            const AtomicWriteOptions& options) {
   std::error_code ec;
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) return Status::Error("cannot create folder " + parent.string() + ": " + ec.message());
+  if (ec) return Status::IoError("cannot create folder " + parent.string() + ": " + ec.message());
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, options.mode);
-  if (fd < 0) return Status::Error(Errno("cannot create", tmp));
+  if (fd < 0) return Status::FromErrno("cannot create", tmp);
   // On any failure the temporary file goes and `path` keeps what it held.
   auto fail = [&](const char* what, bool close_fd) {
-    const Status s = Status::Error(Errno(what, tmp));
+    const Status s = Status::FromErrno(what, tmp);
     if (close_fd) ::close(fd);
     ::unlink(tmp.c_str());
     return s;
@@ -52,10 +44,10 @@ Status WriteFileAtomically(const std::string& path, std::string_view contents,
   // The rename itself is durable once the folder is flushed.
   const std::string dir = parent.empty() ? "." : parent.string();
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0) return Status::Error(Errno("cannot open folder", dir));
+  if (dfd < 0) return Status::FromErrno("cannot open folder", dir);
   const bool synced = ::fsync(dfd) == 0;
   ::close(dfd);
-  if (!synced) return Status::Error(Errno("cannot flush folder", dir));
+  if (!synced) return Status::FromErrno("cannot flush folder", dir);
   return Status::Ok();
 }
 

@@ -46,18 +46,18 @@ std::string SealCheckpoint(std::string_view message) {
 StatusOr<UnsealedCheckpoint> UnsealCheckpoint(std::string_view file, const std::string& name) {
   if (!file.empty() && file[0] == '\x08') return UnsealedCheckpoint{file, false};
   auto damaged = [&](const std::string& what) {
-    return Status::Error("checkpoint " + name + " is damaged: " + what +
-                         "; it cannot be used. Take an earlier checkpoint of the run (its "
-                         "checkpoints/ folder keeps one per save)");
+    return Status::CorruptData("checkpoint " + name + " is damaged: " + what +
+                               "; it cannot be used. Take an earlier checkpoint of the run (its "
+                               "checkpoints/ folder keeps one per save)");
   };
   if (file.size() < kCheckpointHeaderBytes ||
       std::memcmp(file.data(), kCheckpointMagic, kMagicBytes) != 0) {
     if (file.size() >= kMagicBytes && MagicDistance(file) <= 4) {
       return damaged("its header's magic bytes are wrong");
     }
-    return Status::Error("checkpoint " + name +
-                         " is not a strider checkpoint (no checkpoint header; truncated, or "
-                         "another kind of file)");
+    return Status::CorruptData("checkpoint " + name +
+                               " is not a strider checkpoint (no checkpoint header; truncated, or "
+                               "another kind of file)");
   }
   const uint32_t version = DecodeFixed32(file.data() + kMagicBytes);
   const uint64_t length = DecodeFixed64(file.data() + 12);
@@ -66,10 +66,10 @@ StatusOr<UnsealedCheckpoint> UnsealCheckpoint(std::string_view file, const std::
   if (version != kCheckpointEnvelopeVersion) {
     // A future version, or a damaged one: the checksum tells which.
     if (Checksum(file, message) == stored) {
-      return Status::Error("checkpoint " + name + " has envelope version " +
-                           std::to_string(version) + "; this build reads " +
-                           std::to_string(kCheckpointEnvelopeVersion) +
-                           ": read it with the strider that wrote it");
+      return Status::CorruptData("checkpoint " + name + " has envelope version " +
+                                 std::to_string(version) + "; this build reads " +
+                                 std::to_string(kCheckpointEnvelopeVersion) +
+                                 ": read it with the strider that wrote it");
     }
     return damaged("its header's version field does not match its checksum");
   }

@@ -46,12 +46,12 @@ StatusOr<double> HealthAgeSeconds(const std::string& path) {
   if (stat(path.c_str(), &st) != 0) {
     const int e = errno;
     if (e == ENOENT) {
-      return Status::Error("no health file " + path +
-                           ": the process has not reached its main loop yet, has exited, or "
-                           "runs without --health-file " +
-                           path);
+      return Status::NotFound("no health file " + path +
+                              ": the process has not reached its main loop yet, has exited, or "
+                              "runs without --health-file " +
+                              path);
     }
-    return Status::Error("cannot read the health file " + path + ": " + std::strerror(e));
+    return Status::FileError(e, "cannot read the health file " + path + ": " + std::strerror(e));
   }
   timespec now{};
   clock_gettime(CLOCK_REALTIME, &now);

@@ -14,9 +14,9 @@ Status SaveCurveKeyPair(const proto::CurveKeyPair& keys, const std::string& pref
     std::error_code ec;
     for (const char* ext : {".key", ".pub"}) {
       if (std::filesystem::exists(prefix + ext, ec)) {
-        return Status::Error(prefix + ext +
-                             " exists; remove it or pick another --out (keys are never "
-                             "overwritten silently)");
+        return Status::InvalidArgument(prefix + ext +
+                                       " exists; remove it or pick another --out (keys are never "
+                                       "overwritten silently)");
       }
     }
   }

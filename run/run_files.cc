@@ -28,14 +28,6 @@ std::string NewRunId() {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string Errno(const std::string& what, const std::string& path) {
-  return what + " " + path + ": " + std::strerror(errno);
-}
-
-}  // namespace
-
 Status WriteCheckpointFile(const std::string& path, const google::protobuf::MessageLite& ckpt) {
   return WriteFileAtomically(path, SealCheckpoint(ckpt.SerializeAsString()));
 }
@@ -61,16 +53,17 @@ StatusOr<CheckpointBytes> ReadCheckpointBytes(const std::string& path_or_run_dir
   if (fs::is_directory(path, ec)) path = path / "checkpoints" / "latest.pb";
   const auto size = fs::file_size(path, ec);
   if (ec) {
-    return Status::Error("cannot read checkpoint " + path.string() + ": " + ec.message() +
-                         "; pass a checkpoint file or a run folder holding checkpoints/latest.pb");
+    return Status::FileError(
+        ec, "cannot read checkpoint " + path.string() + ": " + ec.message() +
+                "; pass a checkpoint file or a run folder holding checkpoints/latest.pb");
   }
   if (size > kMaxCheckpointBytes) {
-    return Status::Error("checkpoint " + path.string() + " is " + std::to_string(size) +
-                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+    return Status::CorruptData("checkpoint " + path.string() + " is " + std::to_string(size) +
+                               " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
   }
   std::ifstream in(path, std::ios::binary);
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) return Status::Error("cannot read checkpoint " + path.string());
+  if (!in.good() && !in.eof()) return Status::IoError("cannot read checkpoint " + path.string());
   auto unsealed = UnsealCheckpoint(file, path.string());
   if (!unsealed.ok()) return unsealed.status();
   return CheckpointBytes{path.string(), std::string(unsealed->message), unsealed->checksummed};
@@ -91,8 +84,9 @@ StatusOr<std::string> NewestGoodCheckpoint(
     auto file = ReadCheckpointBytes((dir / name).string());
     if (file.ok() && check(*file).ok()) return (dir / name).string();
   }
-  return Status::Error("no good checkpoint in " + dir.string() + " (none of its " + prefix +
-                       "*.pb reads and checks)");
+  const std::string what = "no good checkpoint in " + dir.string() + " (none of its " + prefix +
+                           "*.pb reads and checks)";
+  return names.empty() ? Status::NotFound(what) : Status::CorruptData(what);
 }
 
 StatusOr<ResumePoint> FindResumePoint(const std::string& run_dir, const std::string& prefix,
@@ -109,11 +103,13 @@ StatusOr<ResumePoint> FindResumePoint(const std::string& run_dir, const std::str
   }
   if (!fs::exists(latest)) return bad;  // not a damaged run: a folder without one
   auto good = NewestGoodCheckpoint(run_dir, prefix, check);
-  if (!good.ok()) return Status::Error(bad.message() + "; and " + good.status().message());
+  if (!good.ok())
+    return Status::Error(bad.code(), bad.message() + "; and " + good.status().message());
   if (!fall_back) {
-    return Status::Error(bad.message() + ". The newest good checkpoint is " + *good +
-                         ": pass --fall-back with --resume to resume from it (what came after "
-                         "it is done again)");
+    return Status::Error(bad.code(),
+                         bad.message() + ". The newest good checkpoint is " + *good +
+                             ": pass --fall-back with --resume to resume from it (what came after "
+                             "it is done again)");
   }
   return ResumePoint{*good, bad.message() + "; resuming from " + *good +
                                 " instead (--fall-back): what came after it is done again"};
@@ -128,18 +124,18 @@ StatusOr<wire::EsCheckpoint> LoadCheckpoint(const std::string& path_or_run_dir, 
 
 StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::string& name) {
   if (bytes.size() > kMaxCheckpointBytes) {
-    return Status::Error("checkpoint " + name + " is " + std::to_string(bytes.size()) +
-                         " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
+    return Status::CorruptData("checkpoint " + name + " is " + std::to_string(bytes.size()) +
+                               " bytes, over the limit of " + std::to_string(kMaxCheckpointBytes));
   }
   wire::EsCheckpoint ckpt;
   if (!ckpt.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Status::Error("checkpoint " + name +
-                         " does not parse (truncated or not a strider checkpoint)");
+    return Status::CorruptData("checkpoint " + name +
+                               " does not parse (truncated or not a strider checkpoint)");
   }
   if (ckpt.format_version() != kCheckpointFormat) {
-    return Status::Error("checkpoint " + name + " has format version " +
-                         std::to_string(ckpt.format_version()) + ", this build reads " +
-                         std::to_string(kCheckpointFormat));
+    return Status::CorruptData("checkpoint " + name + " has format version " +
+                               std::to_string(ckpt.format_version()) + ", this build reads " +
+                               std::to_string(kCheckpointFormat));
   }
   return ckpt;
 }
@@ -147,20 +143,20 @@ StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::
 Status AppendMetricsLine(const std::string& run_dir, const std::string& json_line) {
   const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) return Status::Error(Errno("cannot open", path));
+  if (fd < 0) return Status::FromErrno("cannot open", path);
   const off_t before = ::lseek(fd, 0, SEEK_END);
   const std::string line = json_line + "\n";
   const ssize_t n = ::write(fd, line.data(), line.size());  // one write: no torn lines
   if (n != static_cast<ssize_t>(line.size())) {
-    const Status s =
-        Status::Error(n < 0 ? Errno("cannot append to", path)
-                            : "cannot append to " + path + ": the disk took " + std::to_string(n) +
-                                  " of " + std::to_string(line.size()) + " bytes (full?)");
+    const Status s = n < 0 ? Status::FromErrno("cannot append to", path)
+                           : Status::IoError("cannot append to " + path + ": the disk took " +
+                                             std::to_string(n) + " of " +
+                                             std::to_string(line.size()) + " bytes (full?)");
     if (n > 0 && before >= 0) (void)::ftruncate(fd, before);  // no torn line left behind
     ::close(fd);
     return s;
   }
-  if (::close(fd) != 0) return Status::Error(Errno("cannot append to", path));
+  if (::close(fd) != 0) return Status::FromErrno("cannot append to", path);
   return Status::Ok();
 }
 

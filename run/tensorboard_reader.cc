@@ -13,8 +13,8 @@ namespace strider::run {
 namespace {
 
 Status RecordError(const std::string& path, size_t index, size_t offset, const std::string& what) {
-  return Status::Error(path + ": record " + std::to_string(index) + " (at byte " +
-                       std::to_string(offset) + "): " + what);
+  return Status::CorruptData(path + ": record " + std::to_string(index) + " (at byte " +
+                             std::to_string(offset) + "): " + what);
 }
 
 std::string Hex(uint32_t v) {
@@ -28,17 +28,17 @@ std::string Hex(uint32_t v) {
 StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path) {
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return Status::Error("cannot read " + path + ": " + ec.message());
+  if (ec) return Status::FileError(ec, "cannot read " + path + ": " + ec.message());
   if (size > kMaxEventFileBytes) {
-    return Status::Error(path + ": " + std::to_string(size) + " bytes, over the limit of " +
-                         std::to_string(kMaxEventFileBytes));
+    return Status::CorruptData(path + ": " + std::to_string(size) + " bytes, over the limit of " +
+                               std::to_string(kMaxEventFileBytes));
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error("cannot open " + path);
+  if (!in) return Status::IoError("cannot open " + path);
   std::string bytes(static_cast<size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (static_cast<size_t>(in.gcount()) != bytes.size()) {
-    return Status::Error("cannot read " + path + ": short read");
+    return Status::IoError("cannot read " + path + ": short read");
   }
   return ParseEventRecords(bytes, path);
 }
@@ -46,8 +46,8 @@ StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path) {
 StatusOr<std::vector<tb::Event>> ParseEventRecords(std::string_view bytes,
                                                    const std::string& path) {
   if (bytes.size() > kMaxEventFileBytes) {
-    return Status::Error(path + ": " + std::to_string(bytes.size()) + " bytes, over the limit of " +
-                         std::to_string(kMaxEventFileBytes));
+    return Status::CorruptData(path + ": " + std::to_string(bytes.size()) +
+                               " bytes, over the limit of " + std::to_string(kMaxEventFileBytes));
   }
   std::vector<tb::Event> events;
   size_t pos = 0;

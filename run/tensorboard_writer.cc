@@ -29,14 +29,14 @@ double NowSeconds() {
 StatusOr<TensorBoardWriter> TensorBoardWriter::Open(const std::string& run_dir) {
   std::error_code ec;
   std::filesystem::create_directories(run_dir, ec);
-  if (ec) return Status::Error("cannot create " + run_dir + ": " + ec.message());
+  if (ec) return Status::IoError("cannot create " + run_dir + ": " + ec.message());
   const double now = NowSeconds();
   const std::string base = run_dir + "/events.out.tfevents." +
                            std::to_string(static_cast<int64_t>(now)) + "." + HostName();
   std::string path = base;
   for (int k = 1; std::filesystem::exists(path, ec); ++k) path = base + "." + std::to_string(k);
   std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (f == nullptr) return Status::Error("cannot open " + path + ": " + std::strerror(errno));
+  if (f == nullptr) return Status::IoError("cannot open " + path + ": " + std::strerror(errno));
   TensorBoardWriter w(path, f);
   tb::Event e;
   e.set_wall_time(now);
@@ -63,14 +63,14 @@ Status TensorBoardWriter::AddScalars(int64_t step, double wall_time,
 Status TensorBoardWriter::Append(const std::string& event_bytes) {
   const std::string record = FrameTfRecord(event_bytes);
   if (std::fwrite(record.data(), 1, record.size(), file_.get()) != record.size()) {
-    return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
+    return Status::IoError("cannot write " + path_ + ": " + std::strerror(errno));
   }
   return Status::Ok();
 }
 
 Status TensorBoardWriter::Flush() {
   if (std::fflush(file_.get()) != 0) {
-    return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
+    return Status::IoError("cannot write " + path_ + ": " + std::strerror(errno));
   }
   return Status::Ok();
 }

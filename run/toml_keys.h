@@ -195,8 +195,8 @@ template <typename C>
 StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>& keys, C c,
                   size_t max_bytes) {
   if (text.size() > max_bytes) {
-    return Status::Error("config " + name + " is larger than " + std::to_string(max_bytes) +
-                         " bytes");
+    return Status::InvalidArgument("config " + name + " is larger than " +
+                                   std::to_string(max_bytes) + " bytes");
   }
   toml::table table;
   try {  // this toml++ build reports syntax errors by exception; none escapes here
@@ -204,7 +204,7 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << "config " << name << ":" << e.source().begin.line << ": " << e.description();
-    return Status::Error(msg.str());
+    return Status::InvalidArgument(msg.str());
   }
   for (const auto& [key, node] : table) {
     const std::string k(key.str());
@@ -212,10 +212,11 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
     if (it == keys.end()) {
       std::string known;
       for (const auto& [known_key, setter] : keys) known += (known.empty() ? "" : ", ") + known_key;
-      return Status::Error("config " + name + ": unknown key '" + k + "'; known keys: " + known);
+      return Status::InvalidArgument("config " + name + ": unknown key '" + k +
+                                     "'; known keys: " + known);
     }
     if (auto err = it->second(node, c))
-      return Status::Error("config " + name + ": " + k + " " + *err);
+      return Status::InvalidArgument("config " + name + ": " + k + " " + *err);
   }
   return c;
 }
@@ -227,7 +228,7 @@ StatusOr<C> ApplyValidated(std::string_view text, const std::string& name, const
   auto parsed = Apply(text, name, keys, std::move(c), max_bytes);
   if (!parsed.ok()) return parsed;
   if (Status s = validate(*parsed); !s.ok()) {
-    return Status::Error(s.message() + " (in " + name + ")");
+    return Status::Error(s.code(), s.message() + " (in " + name + ")");
   }
   return parsed;
 }
@@ -236,10 +237,10 @@ StatusOr<C> ApplyValidated(std::string_view text, const std::string& name, const
 inline StatusOr<std::string> ReadConfigText(const std::string& path, size_t max_bytes) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return Status::Error("cannot read config " + path + ": " + ec.message());
+  if (ec) return Status::FileError(ec, "cannot read config " + path + ": " + ec.message());
   if (size > max_bytes) {
-    return Status::Error("config " + path + " is larger than " + std::to_string(max_bytes) +
-                         " bytes");
+    return Status::InvalidArgument("config " + path + " is larger than " +
+                                   std::to_string(max_bytes) + " bytes");
   }
   std::ifstream in(path);
   std::stringstream text;

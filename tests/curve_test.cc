@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "app/exit_codes.h"
 #include "proto/curve_keys.h"
 #include "proto/security.h"
 #include "proto/transport.h"
@@ -74,9 +75,10 @@ TEST(CurveKeys, KeygenFilesRoundTrip) {
   auto listed = proto::LoadCurveAllowlist(dir + "/list.txt");
   ASSERT_TRUE(listed.ok()) << listed.status().message();
   EXPECT_EQ(*listed, *allowed);
-  // keygen never overwrites keys.
+  // keygen never overwrites keys: an --out that names keys already there is
+  // bad input.
   std::string out;
-  EXPECT_EQ(Strider({"keygen", "--out", dir + "/a"}, dir, &out), 1);
+  EXPECT_EQ(Strider({"keygen", "--out", dir + "/a"}, dir, &out), app::kExitBadInput);
   EXPECT_NE(out.find("exists"), std::string::npos) << out;
   EXPECT_EQ(*proto::LoadCurveKeyPair(dir + "/a.key"), *pair);
 }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/exit_codes.h"
 #include "tests/process.h"
 
 namespace {
@@ -51,7 +52,7 @@ TEST(Inspect, ATruncatedCheckpointIsRefused) {
   std::ofstream(dir + "/cut.pb", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   int rc = -1;
   const std::string out = Inspect(dir + "/cut.pb", dir + "/log", &rc);
-  EXPECT_EQ(rc, 2) << out;
+  EXPECT_EQ(rc, strider::app::kExitFailed) << out;  // damaged: as train and evaluate refuse it
   EXPECT_NE(out.find("strider inspect: "), std::string::npos) << out;
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -65,6 +66,18 @@ class Process {
 inline std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Runs strider with `args` to its exit (at most `timeout`); its exit code
+// (-1 for none), and its output (written to `log`, emptied first) in *out.
+inline int RunStrider(const std::vector<std::string>& args, const std::string& log,
+                      std::string* out,
+                      std::chrono::milliseconds timeout = std::chrono::seconds(120)) {
+  std::remove(log.c_str());
+  Process p(args, log);
+  const int rc = p.Wait(timeout);
+  *out = ReadFile(log);
+  return rc;
 }
 
 // A command line `a` with the flags `b` after it.

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/exit_codes.h"
 #include "run/checkpoint_file.h"
 #include "tests/process.h"
 
@@ -75,9 +76,9 @@ TEST(Seal, AnOldCheckpointIsSealedInPlaceAndReadsTheSame) {
     flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x10);
     Write(file, flipped);
     const std::string bad = Strider({"inspect", file}, file + ".bad.log", &rc);
-    EXPECT_EQ(rc, 2) << bad;
+    EXPECT_EQ(rc, strider::app::kExitFailed) << bad;  // a damaged file
     const std::string bad_seal = Strider({"seal", file}, file + ".bad-seal.log", &rc);
-    EXPECT_EQ(rc, 2) << bad_seal;
+    EXPECT_EQ(rc, strider::app::kExitFailed) << bad_seal;
     EXPECT_EQ(ReadFile(file), flipped);
   }
 }
@@ -89,7 +90,7 @@ TEST(Seal, GarbageIsNotSealed) {
   Write(file, junk);
   int rc = -1;
   const std::string out = Strider({"seal", file}, dir + "/log", &rc);
-  EXPECT_EQ(rc, 2) << out;
+  EXPECT_EQ(rc, strider::app::kExitFailed) << out;
   EXPECT_NE(out.find("strider seal: "), std::string::npos) << out;
   EXPECT_EQ(ReadFile(file), junk);
 }

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 
 #include "python/src/generator_state.h"
+#include "python/src/status_error.h"
 
 namespace strider::python {
 
@@ -18,7 +19,7 @@ EnvSpec MakeEnvSpec(bool hardcore, int history, int max_episode_steps, double di
                .max_episode_steps = max_episode_steps,
                .terrain = {.difficulty = difficulty}};
   auto mask = env::ParseObstacleMask(obstacles);
-  if (!mask.ok()) throw pybind11::value_error(mask.status().message());
+  if (!mask.ok()) ThrowStatus(mask.status());
   spec.terrain.obstacles = *mask;
   if (spec.history < 1 || spec.history > kMaxHistory) {
     throw pybind11::value_error("history " + std::to_string(spec.history) +
@@ -31,7 +32,7 @@ EnvSpec MakeEnvSpec(bool hardcore, int history, int max_episode_steps, double di
                                 "2000 hardcore)");
   }
   if (Status s = env::ValidateTerrainOptions(spec.terrain); !s.ok()) {
-    throw pybind11::value_error(s.message());
+    ThrowStatus(s);
   }
   if (!spec.terrain.reference() && !spec.hardcore) {
     throw pybind11::value_error(

@@ -20,6 +20,7 @@
 #include "common/policy_network.h"
 #include "common/policy_runner.h"
 #include "python/src/bindings.h"
+#include "python/src/status_error.h"
 
 namespace strider::python {
 namespace {
@@ -30,7 +31,7 @@ class Policy {
  public:
   explicit Policy(const std::string& path) {
     auto loaded = app::LoadCheckpointPolicy(path);
-    if (!loaded.ok()) throw py::value_error(loaded.status().message());
+    if (!loaded.ok()) ThrowStatus(loaded.status());
     policy_ = std::move(*loaded);
   }
 
@@ -108,7 +109,7 @@ class Policy {
 py::array_t<double> Evaluate(const std::string& path, const std::vector<uint64_t>& seeds,
                              int threads, std::optional<bool> hardcore) {
   auto policy = app::LoadCheckpointPolicy(path);
-  if (!policy.ok()) throw py::value_error(policy.status().message());
+  if (!policy.ok()) ThrowStatus(policy.status());
   if (hardcore) policy->config.hardcore = *hardcore;
   if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core)");
   if (threads == 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -179,14 +179,18 @@ def test_the_policy_is_deterministic_and_checks_its_input():
         policy(batch, episode_start=np.ones(3, bool))
 
 
-def test_a_missing_or_damaged_checkpoint_raises_naming_the_file(tmp_path):
-    with pytest.raises(ValueError, match="nowhere.pb"):
+def test_a_missing_or_damaged_checkpoint_raises_its_kind_naming_the_file(tmp_path):
+    # The Status's kind picks the exception: not there, FileNotFoundError (an
+    # OSError); damaged, ValueError.
+    with pytest.raises(FileNotFoundError, match="nowhere.pb"):
         strider.load_policy(tmp_path / "nowhere.pb")
+    with pytest.raises(FileNotFoundError, match="latest.pb"):
+        strider.load_policy(tmp_path)  # a run folder without checkpoints/latest.pb
     bad = tmp_path / "bad.pb"
     bad.write_bytes(ES_POLICY.read_bytes()[:100])
     with pytest.raises(ValueError, match="bad.pb"):
         strider.load_policy(bad)
-    with pytest.raises(ValueError, match="nowhere.pb"):
+    with pytest.raises(FileNotFoundError, match="nowhere.pb"):
         strider.evaluate(tmp_path / "nowhere.pb", [1])
     with pytest.raises(ValueError, match=r"seeds\[1\] -3 is out of range"):
         strider.evaluate(ES_POLICY, [1, -3])
