@@ -1,5 +1,7 @@
 #include "app/a3c_flags.h"
 
+#include <utility>
+
 #include "app/a3c_evaluator.h"
 #include "app/run_config.h"
 #include "run/a3c_config_file.h"
@@ -39,9 +41,8 @@ StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& 
                           });
 }
 
-StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
-                                                                  const EsFlags& es,
-                                                                  const A3cFlags& f) {
+StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
+    const CLI::App& cmd, const EsFlags& es, const A3cFlags& f, coordinator::ServerOptions server) {
   for (const char* flag :
        {"--generations", "--population", "--eval-every", "--sigma", "--step-size"}) {
     if (cmd.count(flag) > 0) {
@@ -53,13 +54,14 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App
     }
   }
   coordinator::A3cServerOptions o;
-  o.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
-  o.resume = es.resume;
-  o.init_from = es.init_from;
-  o.fall_back = es.fall_back;
+  o.server = std::move(server);
+  o.server.run_dir = cmd.count("--out") > 0 ? es.out : "runs/a3c";
+  o.server.resume = es.resume;
+  o.server.init_from = es.init_from;
+  o.server.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
   if (!es.resume) {
-    auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.run_dir, run::A3cConfigToToml);
+    auto config = SaveNewRunConfig(ResolveA3cConfig(es, f), o.server.run_dir, run::A3cConfigToToml);
     if (!config.ok()) return config.status();
     o.config = *config;
   }

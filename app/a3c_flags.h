@@ -27,11 +27,13 @@ void AddA3cFlags(CLI::App* cmd, A3cFlags* flags);
 // Defaults <- config file <- flags, validated.
 StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& shared, const A3cFlags& flags);
 
-// The server's options: on a new run the resolved config, also saved as
-// OUT/config.toml; on --resume the checkpoint's. `cmd` tells which flags were
-// given (ES-only ones are refused; --out defaults to runs/a3c).
-StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(const CLI::App& cmd,
-                                                                  const EsFlags& shared,
-                                                                  const A3cFlags& flags);
+// The server's options: `server` (the command's bind, CURVE, /metrics...)
+// with the run folder, --resume and --init-from of the flags; on a new run
+// the resolved config, also saved as OUT/config.toml; on --resume the
+// checkpoint's. `cmd` tells which flags were given (ES-only ones are
+// refused; --out defaults to runs/a3c).
+StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
+    const CLI::App& cmd, const EsFlags& shared, const A3cFlags& flags,
+    coordinator::ServerOptions server = {});
 
 }  // namespace strider::app

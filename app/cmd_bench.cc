@@ -102,7 +102,7 @@ int RunCluster(const BenchClusterOptions& o) {
     for (int workers : {1, 2}) {
       coordinator::CoordinatorOptions co;
       co.config = config;
-      co.init_from = o.init_from;
+      co.server.init_from = o.init_from;
       const std::string dir = o.out + "/workers-" + std::to_string(workers);
       RunLocalCluster(co, dir, workers, {}, 5000, coordinator::RunEsCoordinator);
       const auto rows = bench::ReadGenerationFigures(dir, 0);

@@ -32,13 +32,12 @@ struct TrainOptions {
   EsFlags es;
   int workers = 0;  // 0 = one per core
   int threads = 1;  // evaluation threads per worker
-  std::string bind = "tcp://127.0.0.1:*";
-  bool quiet = false;
-  bool insecure = false;  // allow a non-loopback --bind (the local workers have no CURVE)
+  // --bind, --quiet, --insecure (a non-loopback --bind: the local workers
+  // have no CURVE), --max-peers; the run folder and start are the EsFlags'.
+  coordinator::ServerOptions server{.bind = "tcp://127.0.0.1:*"};
   std::string algo = "es";
   A3cFlags a3c;
   MetricsFlags metrics;           // the coordinator's (parameter server's) /metrics only
-  int max_peers = 0;              // 0 = what the open-file limit allows
   const CLI::App* cmd = nullptr;  // which flags were given
 };
 
@@ -53,13 +52,13 @@ void AddMaxPeersFlag(CLI::App* cmd, int* max_peers) {
 
 // The local workers connect without CURVE: a non-loopback bind needs --insecure.
 bool LocalBindAllowed(const TrainOptions& o) {
-  if (Status s = proto::CheckBindSecurity(o.bind, false, o.insecure); !s.ok()) {
+  if (Status s = proto::CheckBindSecurity(o.server.bind, false, o.server.insecure); !s.ok()) {
     std::fprintf(stderr,
                  "strider train: refusing to bind %s: its local workers connect without CURVE. "
                  "Bind a loopback address (the default, tcp://127.0.0.1:*), or run `strider "
                  "coordinator` with --curve-secret/--curve-allow for workers on other machines, "
                  "or pass --insecure on a network you trust.\n",
-                 o.bind.c_str());
+                 o.server.bind.c_str());
     return false;
   }
   return true;
@@ -83,13 +82,13 @@ void PrintNextSteps(const std::string& run_dir, bool a3c, bool finished) {
 }
 
 // `strider train`'s run: `options` (what the flags resolve to, or their
-// error) served by `run` on --bind with the local workers (`worker_args`
-// appended). After a finished run the workers leave on BYE; after a stop
+// error, with TrainOptions::server) served by `run` with the local workers
+// (`worker_args` appended). After a finished run the workers leave on BYE; after a stop
 // (SIGINT or SIGTERM) they would wait for a resume, so they are ended at
 // once. A run that ended well (finished or stopped, exit code 0) ends with
 // the commands that look at it.
-template <typename ServerOptions, typename RunFn>
-int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& options,
+template <typename Options, typename RunFn>
+int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<Options>& options,
                           const std::vector<std::string>& worker_args, RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
@@ -101,39 +100,33 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<ServerOptions>& 
     std::fprintf(stderr, "strider train: %s\n", metrics.status().message().c_str());
     return 2;
   }
-  ServerOptions so = *options;
-  so.metrics = *metrics;
-  so.bind = o.bind;
-  so.quiet = o.quiet;
-  so.insecure = o.insecure;
-  so.max_peers = o.max_peers;
+  Options so = *options;
+  so.server.metrics = *metrics;
   const int workers = LocalWorkerCount(o);
   LocalWorkers local;
-  so.on_listening = [&](const std::string& endpoint) {
+  so.server.on_listening = [&](const std::string& endpoint) {
     local.Start(endpoint, workers, o.threads, worker_args, /*respawn=*/true);
   };
   const coordinator::RunOutcome outcome = run(so, WatchStopSignals());
   local.Reap(outcome.finished ? 5000 : 0);
-  if (outcome.exit_code == 0) PrintNextSteps(so.run_dir, o.algo == "a3c", outcome.finished);
+  if (outcome.exit_code == 0) PrintNextSteps(so.server.run_dir, o.algo == "a3c", outcome.finished);
   return outcome.exit_code;
 }
 
 int RunTrain(const TrainOptions& o) {
   if (o.algo == "a3c") {
-    return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c),
+    return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c, o.server),
                                  {"--algo", "a3c"}, coordinator::RunA3cServer);
   }
-  return TrainWithLocalWorkers(o, CoordinatorOptionsFromFlags(o.es), {},
+  return TrainWithLocalWorkers(o, CoordinatorOptionsFromFlags(o.es, o.server), {},
                                coordinator::RunEsCoordinator);
 }
 
-// `strider coordinator`'s run: `options` (what the flags resolve to, or
-// their error) served by `run` on --bind with the CURVE keys.
-template <typename ServerOptions, typename RunFn>
-int Serve(const StatusOr<ServerOptions>& options, const std::string& bind,
-          const std::string& relay_bind, bool quiet,
-          const std::optional<proto::CurveServerKeys>& keys, bool insecure, int max_peers,
-          const std::string& health_file, const MetricsFlags& metrics_flags,
+// `strider coordinator`'s run: `options` (what the flags resolve to, with
+// the command's coordinator::ServerOptions, or their error) served by `run`,
+// with /metrics as `metrics_flags` ask, for a server in `role`.
+template <typename Options, typename RunFn>
+int Serve(const StatusOr<Options>& options, const MetricsFlags& metrics_flags,
           const std::string& role, RunFn run) {
   if (!options.ok()) {
     std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
@@ -144,15 +137,8 @@ int Serve(const StatusOr<ServerOptions>& options, const std::string& bind,
     std::fprintf(stderr, "strider coordinator: %s\n", metrics.status().message().c_str());
     return 2;
   }
-  ServerOptions so = *options;
-  so.metrics = *metrics;
-  so.bind = bind;
-  so.relay_bind = relay_bind;
-  so.quiet = quiet;
-  so.curve = keys;
-  so.insecure = insecure;
-  so.max_peers = max_peers;
-  so.health_file = health_file;
+  Options so = *options;
+  so.server.metrics = *metrics;
   return run(so, WatchStopSignals()).exit_code;
 }
 
@@ -172,15 +158,15 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     cmd->add_option("--threads", o->threads, "Evaluation threads per worker")
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
-    cmd->add_option("--bind", o->bind, "Coordinator endpoint (port * = any free port)")
+    cmd->add_option("--bind", o->server.bind, "Coordinator endpoint (port * = any free port)")
         ->capture_default_str();
-    cmd->add_flag("--quiet", o->quiet, "No status line per generation");
-    cmd->add_flag("--insecure", o->insecure,
+    cmd->add_flag("--quiet", o->server.quiet, "No status line per generation");
+    cmd->add_flag("--insecure", o->server.insecure,
                   "Allow a non-loopback --bind without CURVE (only on a trusted network)");
     cmd->add_option("--algo", o->algo, "Algorithm: es or a3c")
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
-    AddMaxPeersFlag(cmd, &o->max_peers);
+    AddMaxPeersFlag(cmd, &o->server.max_peers);
     AddA3cFlags(cmd, &o->a3c);
     AddMetricsFlags(cmd, &o->metrics);
     o->cmd = cmd;
@@ -188,13 +174,11 @@ void RegisterEs(CLI::App& app, Commands& commands) {
   }
   {
     auto f = std::make_shared<EsFlags>();
-    auto bind = std::make_shared<std::string>("tcp://127.0.0.1:5555");
-    auto relay_bind = std::make_shared<std::string>();
-    auto quiet = std::make_shared<bool>(false);
+    // --bind, --relay-bind, --quiet, --max-peers, --health-file; CURVE below.
+    auto server = std::make_shared<coordinator::ServerOptions>();
     auto curve = std::make_shared<CurveServerFlags>();
     auto algo = std::make_shared<std::string>("es");
     auto a3c = std::make_shared<A3cFlags>();
-    auto max_peers = std::make_shared<int>(0);
     auto wait_workers = std::make_shared<int>(0);
     CLI::App* cmd = app.add_subcommand(
         "coordinator",
@@ -205,14 +189,14 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
     AddA3cFlags(cmd, a3c.get());
-    cmd->add_option("--bind", *bind,
+    cmd->add_option("--bind", server->bind,
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
-    cmd->add_option("--relay-bind", *relay_bind,
+    cmd->add_option("--relay-bind", server->relay_bind,
                     "Also bind this endpoint for relays (`strider relay`), each carrying many "
                     "workers over one connection; the same security rule and CURVE keys");
-    cmd->add_flag("--quiet", *quiet, "No status line per generation");
-    AddMaxPeersFlag(cmd, max_peers.get());
+    cmd->add_flag("--quiet", server->quiet, "No status line per generation");
+    AddMaxPeersFlag(cmd, &server->max_peers);
     cmd->add_option("--wait-workers", *wait_workers,
                     "ES: start the first generation only once this many workers have joined "
                     "(0 = at once)")
@@ -221,29 +205,27 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     AddCurveServerFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
-    auto health = std::make_shared<std::string>();
-    AddHealthFileFlag(cmd, health.get());
-    commands.Set(cmd, [f, bind, relay_bind, quiet, curve, algo, a3c, max_peers, wait_workers,
-                       health, metrics, cmd] {
+    AddHealthFileFlag(cmd, &server->health_file);
+    commands.Set(cmd, [f, server, curve, algo, a3c, wait_workers, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
         return 2;
       }
-      if (Status s = proto::CheckBindSecurity(*bind, keys->has_value(), curve->insecure); !s.ok()) {
+      if (Status s = proto::CheckBindSecurity(server->bind, keys->has_value(), curve->insecure);
+          !s.ok()) {
         std::fprintf(stderr, "strider coordinator: %s\n", s.message().c_str());
         return 2;
       }
+      server->curve = *keys;
+      server->insecure = curve->insecure;
       if (*algo == "a3c") {
-        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c), *bind, *relay_bind, *quiet, *keys,
-                     curve->insecure, *max_peers, *health, *metrics, "parameter_server",
-                     coordinator::RunA3cServer);
-      } else {
-        auto es = CoordinatorOptionsFromFlags(*f);
-        if (es.ok()) es->wait_workers = *wait_workers;
-        return Serve(es, *bind, *relay_bind, *quiet, *keys, curve->insecure, *max_peers, *health,
-                     *metrics, "coordinator", coordinator::RunEsCoordinator);
+        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c, *server), *metrics,
+                     "parameter_server", coordinator::RunA3cServer);
       }
+      auto es = CoordinatorOptionsFromFlags(*f, *server);
+      if (es.ok()) es->wait_workers = *wait_workers;
+      return Serve(es, *metrics, "coordinator", coordinator::RunEsCoordinator);
     });
   }
   {

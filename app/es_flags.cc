@@ -1,5 +1,7 @@
 #include "app/es_flags.h"
 
+#include <utility>
+
 #include "app/run_config.h"
 #include "app/unit_referee.h"
 #include "run/config_file.h"
@@ -52,18 +54,20 @@ StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
                           });
 }
 
-StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& f) {
+StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
+    const EsFlags& f, coordinator::ServerOptions server) {
   coordinator::CoordinatorOptions co;
+  co.server = std::move(server);
   if (!f.resume) {
     auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, run::EsConfigToToml);
     if (!config.ok()) return config.status();
     co.config = *config;
   }
-  co.init_from = f.init_from;
+  co.server.init_from = f.init_from;
   co.referee = MakeUnitReferee();
-  co.run_dir = f.out;
-  co.resume = f.resume;
-  co.fall_back = f.fall_back;
+  co.server.run_dir = f.out;
+  co.server.resume = f.resume;
+  co.server.fall_back = f.fall_back;
   return co;
 }
 

@@ -32,8 +32,11 @@ void AddEsFlags(CLI::App* cmd, EsFlags* flags);
 // Defaults <- config file <- flags, validated.
 StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& flags);
 
-// The coordinator's options the flags describe: on a new run the resolved
-// config, also saved as OUT/config.toml; on --resume the checkpoint's.
-StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(const EsFlags& flags);
+// The coordinator's options the flags describe: `server` (the command's
+// bind, CURVE, /metrics...) with the run folder, --resume and --init-from of
+// the flags; on a new run the resolved config, also saved as
+// OUT/config.toml; on --resume the checkpoint's.
+StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
+    const EsFlags& flags, coordinator::ServerOptions server = {});
 
 }  // namespace strider::app

@@ -64,12 +64,12 @@ class LocalWorkers {
 template <typename ServerOptions, typename RunFn>
 void RunLocalCluster(ServerOptions options, const std::string& run_dir, int count,
                      const std::vector<std::string>& worker_args, int grace_ms, RunFn run) {
-  options.bind = "tcp://127.0.0.1:*";
-  options.run_dir = run_dir;
-  options.quiet = true;
+  options.server.bind = "tcp://127.0.0.1:*";
+  options.server.run_dir = run_dir;
+  options.server.quiet = true;
   std::filesystem::remove_all(run_dir);
   LocalWorkers local;
-  options.on_listening = [&](const std::string& endpoint) {
+  options.server.on_listening = [&](const std::string& endpoint) {
     local.Start(endpoint, count, 1, worker_args);
   };
   run(options, WatchStopSignals());

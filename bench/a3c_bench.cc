@@ -126,9 +126,9 @@ std::vector<nlohmann::json> ProgressRows(const std::string& run_dir) {
 
 A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
   coordinator::A3cServerOptions so;
-  so.bind = "tcp://127.0.0.1:*";
-  so.run_dir = o.run_dir;
-  so.quiet = true;
+  so.server.bind = "tcp://127.0.0.1:*";
+  so.server.run_dir = o.run_dir;
+  so.server.quiet = true;
   so.config.hidden = o.hidden;
   so.config.total_steps = 100'000'000'000ull;  // stopped by the benchmark
   so.config.eval_every_steps = 0;
@@ -137,7 +137,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
   std::mutex mu;
   std::condition_variable cv;
   std::string endpoint;
-  so.on_listening = [&](const std::string& ep) {
+  so.server.on_listening = [&](const std::string& ep) {
     {
       std::lock_guard<std::mutex> l(mu);
       endpoint = ep;

@@ -150,19 +150,19 @@ std::vector<GenerationFigures> RunCoordinatorBench(const CoordinatorBenchOptions
                                                    int* num_params) {
   std::filesystem::remove_all(o.run_dir);
   coordinator::CoordinatorOptions co;
-  co.bind = "tcp://127.0.0.1:*";
-  co.run_dir = o.run_dir;
-  co.quiet = true;
+  co.server.bind = "tcp://127.0.0.1:*";
+  co.server.run_dir = o.run_dir;
+  co.server.quiet = true;
   co.config.population = o.population;
   co.config.hidden = o.hidden;
   co.config.generations = o.generations;
   co.config.eval_every = 0;
   co.config.checkpoint_every = 1000000;
-  co.metrics = o.metrics;
+  co.server.metrics = o.metrics;
   *num_params = common::PolicyNumParams(co.config);
   std::atomic<bool> stop{false};
   std::vector<std::thread> fakes;
-  co.on_listening = [&](const std::string& endpoint) {
+  co.server.on_listening = [&](const std::string& endpoint) {
     for (int k = 0; k < o.fake_workers; ++k) {
       fakes.emplace_back([endpoint, k, &stop] { FakeWorker(endpoint, k, stop); });
     }

@@ -74,8 +74,8 @@ class Server {
   void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
-  const std::atomic<bool>& stop_;                 // set by the caller: checkpoint and stop
-  run::HealthFile health_{options_.health_file};  // beaten by every Tick
+  const std::atomic<bool>& stop_;                        // set by the caller: checkpoint and stop
+  run::HealthFile health_{options_.server.health_file};  // beaten by every Tick
   A3cRunRecord run_;  // config, parameters, normaliser, counters (checkpointed)
   ServerSocket socket_;
   PeerTable<Learner> learners_;
@@ -97,18 +97,20 @@ void Server::SendTo(const std::string& identity, wire::Kind kind,
 }
 
 bool Server::Start() {
-  const Status started =
-      options_.resume ? ResumeA3cRun(options_.run_dir, options_.fall_back, &run_, &evals_, &socket_)
-                      : StartA3cRun(options_.init_from, &run_, &socket_);
+  const Status started = options_.server.resume
+                             ? ResumeA3cRun(options_.server.run_dir, options_.server.fall_back,
+                                            &run_, &evals_, &socket_)
+                             : StartA3cRun(options_.server.init_from, &run_, &socket_);
   if (!started.ok()) return CannotStart(started);
   const auto initial_state = [this] { return Checkpoint(); };
-  if (!OpenRun(OpenRunOptionsOf(options_, run_.config.heartbeat_ms, "learner", initial_state),
-               &socket_, &reporter_)) {
+  if (!OpenRun(
+          OpenRunOptionsOf(options_.server, run_.config.heartbeat_ms, "learner", initial_state),
+          &socket_, &reporter_)) {
     return false;
   }
   gradient_.resize(static_cast<size_t>(run_.model.num_params()));
-  if (options_.metrics)
-    push_metrics_ = metrics::PushHistograms::Register(options_.metrics->registry());
+  if (options_.server.metrics)
+    push_metrics_ = metrics::PushHistograms::Register(options_.server.metrics->registry());
   StartInterval();
   return true;
 }
@@ -269,7 +271,7 @@ void Server::Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r) {
   if (r.mean <= best) return;
   best = r.mean;
   const wire::A3cCheckpoint c = MakeA3cBestCheckpoint(run_, s, evals_, socket_);
-  if (Status st = run::WriteCheckpointFile(options_.run_dir + "/checkpoints/best.pb", c);
+  if (Status st = run::WriteCheckpointFile(options_.server.run_dir + "/checkpoints/best.pb", c);
       !st.ok()) {
     failure_.Fail("best checkpoint", st);
   }
@@ -302,7 +304,7 @@ bool Server::Checkpoint() {
   last_checkpoint_ = Clock::now();
   return failure_.Checkpointed(
       std::to_string(run_.counters.env_steps) + " env steps",
-      run::SaveA3cCheckpoint(options_.run_dir, MakeA3cCheckpoint(run_, evals_, socket_)));
+      run::SaveA3cCheckpoint(options_.server.run_dir, MakeA3cCheckpoint(run_, evals_, socket_)));
 }
 
 void Server::Poll(int timeout_ms) {
@@ -316,7 +318,8 @@ void Server::Poll(int timeout_ms) {
 RunOutcome Server::Run() {
   if (!Start()) return {.exit_code = 1};
   spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
-               socket_.run_id(), socket_.endpoint(), options_.run_dir, run_.model.num_params());
+               socket_.run_id(), socket_.endpoint(), options_.server.run_dir,
+               run_.model.num_params());
   MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
   while (!run_.Done() && !stop_.load() && !failed()) {
     Poll(5);
@@ -342,7 +345,7 @@ RunOutcome Server::Run() {
   if (failed()) {
     spdlog::error("{}", failure_.LastWords("A3C run " + socket_.run_id(),
                                            std::to_string(run_.counters.env_steps) + " env steps",
-                                           options_.run_dir));
+                                           options_.server.run_dir));
     socket_.LogAuthSummary();
     return {.exit_code = run::kExitWriteFailed};
   }

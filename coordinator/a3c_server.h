@@ -18,16 +18,13 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
-#include <memory>
-#include <optional>
-#include <string>
 #include <vector>
 
 #include "common/a3c_config.h"
 #include "coordinator/run_outcome.h"
-#include "metrics/exporter.h"
-#include "proto/curve_keys.h"
+#include "coordinator/server_options.h"
 
 namespace strider::coordinator {
 
@@ -45,37 +42,13 @@ using A3cEvaluator = std::function<A3cEvalResult(
     const std::vector<float>& obs_mean, const std::vector<float>& obs_std)>;
 
 struct A3cServerOptions {
-  std::string bind = "tcp://127.0.0.1:5555";
-  std::string run_dir = "runs/a3c";
-  bool resume = false;  // continue from run_dir's latest checkpoint
-  // With resume: if latest.pb is damaged, resume from the newest good
-  // checkpoint with a warning (else refuse, naming it).
-  bool fall_back = false;
+  // Bind, run folder, resume, warm start, CURVE, /metrics. A warm start
+  // (init_from, new runs only) begins from that checkpoint's parameters and
+  // observation statistics with a fresh optimizer (StartA3cRun,
+  // a3c_run_record.h); its network must be the config's.
+  ServerOptions server{.run_dir = "runs/a3c"};
   common::A3cConfig config;  // ignored on resume (the checkpoint's is used)
-  // Warm start (new runs only): begin from this A3C checkpoint's parameters
-  // (policy, log-std and value network) and observation statistics, with a
-  // fresh optimizer; its network must be the config's.
-  std::string init_from;
-  bool quiet = false;     // no status line
-  A3cEvaluator evaluate;  // none: no evaluations
-  // CURVE: the server's key pair and the learners' public keys it lets in
-  // (proto/security.h). Without it, only a loopback bind is allowed, unless
-  // `insecure`.
-  std::optional<proto::CurveServerKeys> curve;
-  bool insecure = false;
-  // The most peers held at once (0: what the open-file limit allows); a
-  // HELLO beyond is refused, counted as "full" (coordinator/server_socket.h).
-  int max_peers = 0;
-  // Also bind this endpoint for relays (relay/relay.h; empty: none).
-  std::string relay_bind;
-  // Called once the socket is bound, with the actual endpoint.
-  std::function<void(const std::string& endpoint)> on_listening;
-  // Serves /metrics (--metrics-listen): the socket's counters and every
-  // report row's numbers; none: off. Shared: app/ keeps it up until exit.
-  std::shared_ptr<metrics::Exporter> metrics;
-  // Refreshed on every turn of the main loop (--health-file, for a liveness
-  // probe: run/health_file.h); empty: none.
-  std::string health_file;
+  A3cEvaluator evaluate;     // none: no evaluations
 };
 
 // Runs until total_steps env steps are done or `stop` is set (then it

@@ -67,8 +67,8 @@ class Coordinator {
               const google::protobuf::MessageLite& body, zmq::message_t* shared_tail = nullptr);
 
   CoordinatorOptions options_;
-  const std::atomic<bool>& stop_;                 // set by the caller: checkpoint and stop
-  run::HealthFile health_{options_.health_file};  // beaten by every Tick
+  const std::atomic<bool>& stop_;                        // set by the caller: checkpoint and stop
+  run::HealthFile health_{options_.server.health_file};  // beaten by every Tick
   EsState state_;
   UnitScheduler scheduler_;
   ServerSocket socket_;
@@ -96,9 +96,10 @@ void Coordinator::SendTo(const std::string& identity, wire::Kind kind,
 }
 
 bool Coordinator::Start() {
-  const Status started = options_.resume ? ResumeEsRun(options_.run_dir, options_.fall_back,
-                                                       &state_, &record_, &socket_)
-                                         : StartEsRun(options_.init_from, &state_, &socket_);
+  const Status started = options_.server.resume
+                             ? ResumeEsRun(options_.server.run_dir, options_.server.fall_back,
+                                           &state_, &record_, &socket_)
+                             : StartEsRun(options_.server.init_from, &state_, &socket_);
   if (!started.ok()) return CannotStart(started);
   options_.config = state_.config();  // the checkpoint's, on resume
   if (options_.config.verify > 0 && !options_.referee) {
@@ -109,8 +110,9 @@ bool Coordinator::Start() {
     return false;
   }
   const auto generation_0 = [this] { return Checkpoint(); };
-  return OpenRun(OpenRunOptionsOf(options_, options_.config.heartbeat_ms, "worker", generation_0),
-                 &socket_, &reporter_);
+  return OpenRun(
+      OpenRunOptionsOf(options_.server, options_.config.heartbeat_ms, "worker", generation_0),
+      &socket_, &reporter_);
 }
 
 void Coordinator::StartGeneration() {
@@ -274,14 +276,14 @@ void Coordinator::WalkPeers(int64_t now) {
 bool Coordinator::Checkpoint() {
   return failure_.Checkpointed(
       "generation " + std::to_string(state_.generation()),
-      run::SaveCheckpoint(options_.run_dir, MakeEsCheckpoint(state_, record_, socket_)));
+      run::SaveCheckpoint(options_.server.run_dir, MakeEsCheckpoint(state_, record_, socket_)));
 }
 
 // The parameters that were just evaluated (those of the finished generation)
 // with the statistics they were evaluated under, as checkpoints/best.pb.
 void Coordinator::SaveBest(const GenerationStats& s) {
   const wire::EsCheckpoint c = MakeEsBestCheckpoint(state_, record_, socket_, s.generation);
-  const std::string path = options_.run_dir + "/checkpoints/best.pb";
+  const std::string path = options_.server.run_dir + "/checkpoints/best.pb";
   if (Status st = run::WriteCheckpointFile(path, c); !st.ok()) failure_.Fail("best checkpoint", st);
 }
 
@@ -367,7 +369,7 @@ void Coordinator::Drain(int max) {
 RunOutcome Coordinator::Run() {
   if (!Start()) return {.exit_code = 1};
   spdlog::info("coordinator of run {} listening on {}; run folder {}", socket_.run_id(),
-               socket_.endpoint(), options_.run_dir);
+               socket_.endpoint(), options_.server.run_dir);
   WaitForWorkers();
   while (!state_.finished() && !stop_.load() && !failed()) {
     StartGeneration();
@@ -391,7 +393,7 @@ RunOutcome Coordinator::Run() {
   if (failed()) {
     spdlog::error("{}", failure_.LastWords("run " + socket_.run_id(),
                                            "generation " + std::to_string(state_.generation()),
-                                           options_.run_dir));
+                                           options_.server.run_dir));
     socket_.LogAuthSummary();
     return {.exit_code = run::kExitWriteFailed};
   }

@@ -18,6 +18,17 @@ bool CannotStart(const Status& why) {
   return false;
 }
 
+OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, std::string peers,
+                                std::function<bool()> first_checkpoint) {
+  return {.bind = {o.bind, o.curve, o.insecure, heartbeat_ms, std::move(peers), o.max_peers,
+                   o.relay_bind},
+          .run_dir = o.run_dir,
+          .quiet = o.quiet,
+          .first_checkpoint = o.resume ? std::function<bool()>() : std::move(first_checkpoint),
+          .on_listening = o.on_listening,
+          .metrics = o.metrics};
+}
+
 bool OpenRun(const OpenRunOptions& options, ServerSocket* socket,
              std::optional<RunReporter>* reporter) {
   if (Status s = socket->Bind(options.bind); !s.ok()) {

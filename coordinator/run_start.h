@@ -12,6 +12,7 @@
 
 #include "common/status.h"
 #include "coordinator/run_reporter.h"
+#include "coordinator/server_options.h"
 #include "coordinator/server_socket.h"
 #include "run/run_files.h"
 
@@ -50,29 +51,18 @@ struct OpenRunOptions {
   // A new run's first checkpoint (so a run can always resume), false if it
   // failed (it logs why); none for a resumed run.
   std::function<bool()> first_checkpoint;
-  // Called with the actual endpoint once bound (CoordinatorOptions::on_listening).
+  // Called with the actual endpoint once bound (ServerOptions::on_listening).
   std::function<void(const std::string& endpoint)> on_listening;
   // The /metrics endpoint the socket's counters and the reporter's rows go
-  // to (CoordinatorOptions::metrics); none: off.
+  // to (ServerOptions::metrics); none: off.
   std::shared_ptr<metrics::Exporter> metrics;
 };
 
-// The OpenRunOptions of a server's options `o` (CoordinatorOptions,
-// A3cServerOptions): its bind and CURVE with `heartbeat_ms` for peers called
-// `peers`, its run folder, `first_checkpoint` unless it resumes, and its
-// /metrics endpoint (every field of OpenRunOptions is carried here: one left
-// out is silently off).
-template <typename ServerOptions>
+// The OpenRunOptions of a server's options `o`: its bind and CURVE with
+// `heartbeat_ms` for peers called `peers`, its run folder, `first_checkpoint`
+// unless it resumes, and its /metrics endpoint.
 OpenRunOptions OpenRunOptionsOf(const ServerOptions& o, int64_t heartbeat_ms, std::string peers,
-                                std::function<bool()> first_checkpoint) {
-  return {.bind = {o.bind, o.curve, o.insecure, heartbeat_ms, std::move(peers), o.max_peers,
-                   o.relay_bind},
-          .run_dir = o.run_dir,
-          .quiet = o.quiet,
-          .first_checkpoint = o.resume ? std::function<bool()>() : std::move(first_checkpoint),
-          .on_listening = o.on_listening,
-          .metrics = o.metrics};
-}
+                                std::function<bool()> first_checkpoint);
 
 // Binds `socket`, writes the first checkpoint, opens `*reporter` (a new
 // TensorBoard event file per session), attaches both to the /metrics
