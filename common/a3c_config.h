@@ -99,7 +99,7 @@ struct A3cConfig {
 
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateA3cConfig(const A3cConfig& c) {
-  auto bad = [](const std::string& what) { return Status::Error("config: " + what); };
+  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
   if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
   if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
   if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,

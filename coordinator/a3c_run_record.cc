@@ -31,9 +31,9 @@ Status WarmStartFromEs(const run::CheckpointBytes& file, A3cRunRecord* run) {
   const std::string theirs = common::DescribePolicy(*es);
   const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
   if (theirs != ours) {
-    return Status::Error("its ES policy is " + theirs + ", this run's mean network " + ours +
-                         "; warm-start from an ES run whose policy has this run's model keys (" +
-                         kModelKeys + ")");
+    return Status::InvalidArgument(
+        "its ES policy is " + theirs + ", this run's mean network " + ours +
+        "; warm-start from an ES run whose policy has this run's model keys (" + kModelKeys + ")");
   }
   auto stats = proto::FromWire(init->obs_totals(), common::kPolicyObsSize);
   if (!stats.ok()) return Status::CorruptData("its " + stats.status().message());
@@ -66,8 +66,9 @@ Status WarmStart(const std::string& path, A3cRunRecord* run) {
   const std::string theirs = common::DescribePolicy(common::PolicyConfigOf(init->config));
   const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
   if (theirs != ours) {
-    return Status::Error("its policy is " + theirs + ", this run's " + ours +
-                         "; warm-start from a run with the same model keys (" + kModelKeys + ")");
+    return Status::InvalidArgument("its policy is " + theirs + ", this run's " + ours +
+                                   "; warm-start from a run with the same model keys (" +
+                                   kModelKeys + ")");
   }
   const auto& p = init->message.params();
   run->ps = ParamServer({p.begin(), p.end()}, RulesOf(run->config));

@@ -38,9 +38,9 @@ StatusOr<common::PolicyKind> PolicyFromWire(int kind) {
     case wire::POLICY_MIXTURE:
       return common::PolicyKind::kMixture;
     default:
-      return Status::Error("config: policy " + std::to_string(kind) + " is unknown (" +
-                           common::kPolicyKindChoices +
-                           " are); the peer or file is from a newer strider: upgrade this one");
+      return Status::CorruptData(
+          "config: policy " + std::to_string(kind) + " is unknown (" + common::kPolicyKindChoices +
+          " are); the peer or file is from a newer strider: upgrade this one");
   }
 }
 
@@ -63,9 +63,9 @@ void SetNetworkKeys(const Config& c, Msg* out) {
 }
 
 Status NewerEnum(const char* key, int value, const char* choices) {
-  return Status::Error(std::string("config: ") + key + " " + std::to_string(value) +
-                       " is unknown (" + choices +
-                       " are); the peer or file is from a newer strider: upgrade this one");
+  return Status::CorruptData(std::string("config: ") + key + " " + std::to_string(value) +
+                             " is unknown (" + choices +
+                             " are); the peer or file is from a newer strider: upgrade this one");
 }
 
 // The network keys of `m` into `c`; the wire's enums are open, and a list
@@ -73,7 +73,7 @@ Status NewerEnum(const char* key, int value, const char* choices) {
 template <typename Msg, typename Config>
 Status GetNetworkKeys(const Msg& m, Config* c) {
   if (m.conv_size() > 8 || m.conv_kernels_size() > 8)
-    return Status::Error("config: conv and conv_kernels must list at most 8 layers");
+    return Status::CorruptData("config: conv and conv_kernels must list at most 8 layers");
   auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
   c->conv.clear();
   for (uint32_t v : m.conv()) c->conv.push_back(i(v));
@@ -168,7 +168,8 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.hardcore = m.hardcore();
   c.history = i(m.history());
   c.max_episode_steps = i(m.max_episode_steps());
-  if (m.hidden_size() > 8) return Status::Error("config: hidden must list 1 to 8 layer sizes");
+  if (m.hidden_size() > 8)
+    return Status::CorruptData("config: hidden must list 1 to 8 layer sizes");
   c.hidden.clear();
   for (uint32_t h : m.hidden()) c.hidden.push_back(i(h));
   c.seed = m.seed();
@@ -264,7 +265,8 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
   common::A3cConfig c;
   c.hardcore = m.hardcore();
-  if (m.hidden_size() > 8) return Status::Error("config: hidden must list 1 to 8 layer sizes");
+  if (m.hidden_size() > 8)
+    return Status::CorruptData("config: hidden must list 1 to 8 layer sizes");
   c.hidden.clear();
   for (uint32_t h : m.hidden()) c.hidden.push_back(i(h));
   c.initial_log_std = m.initial_log_std();
@@ -322,27 +324,27 @@ void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out) {
 
 StatusOr<common::ObsStats> FromWire(const wire::ObsStatsMsg& m, int dim) {
   if (m.sum_size() != dim || m.sumsq_size() != dim) {
-    return Status::Error("observation statistics have " + std::to_string(m.sum_size()) + "/" +
-                         std::to_string(m.sumsq_size()) + " entries, expected " +
-                         std::to_string(dim));
+    return Status::CorruptData("observation statistics have " + std::to_string(m.sum_size()) + "/" +
+                               std::to_string(m.sumsq_size()) + " entries, expected " +
+                               std::to_string(dim));
   }
   const double count = m.count();
   if (!std::isfinite(count) || count < 0 || count > 0x1p53 || std::floor(count) != count) {
-    return Status::Error("observation statistics count is not a whole number in [0, 2^53]");
+    return Status::CorruptData("observation statistics count is not a whole number in [0, 2^53]");
   }
   common::ObsStats s(dim);
   for (int k = 0; k < dim; ++k) {
     if (!std::isfinite(m.sum(k)) || !std::isfinite(m.sumsq(k)) || m.sumsq(k) < 0) {
-      return Status::Error("observation statistics entry " + std::to_string(k) +
-                           " is not finite (or its sum of squares is negative)");
+      return Status::CorruptData("observation statistics entry " + std::to_string(k) +
+                                 " is not finite (or its sum of squares is negative)");
     }
     // Bounded as sums of `count` observations within +-kMaxAbsObservation
     // are, so that the normaliser built from them (and from any merge of
     // them) is finite in float.
     if (std::abs(m.sum(k)) > count * kMaxAbsObservation ||
         m.sumsq(k) > count * kMaxAbsObservation * kMaxAbsObservation) {
-      return Status::Error("observation statistics entry " + std::to_string(k) +
-                           " is too large for " + std::to_string(count) + " observations");
+      return Status::CorruptData("observation statistics entry " + std::to_string(k) +
+                                 " is too large for " + std::to_string(count) + " observations");
     }
     s.sum[k] = m.sum(k);
     s.sumsq[k] = m.sumsq(k);
