@@ -1,6 +1,6 @@
 // Milliseconds on the steady clock, for heartbeats, leases and timeouts;
-// the calling thread's CPU time, for figures that other processes on the
-// same cores must not inflate.
+// seconds since a steady time point; the calling thread's CPU time, for figures that other
+// processes on the same cores must not inflate.
 #pragma once
 
 #include <time.h>
@@ -14,6 +14,11 @@ inline int64_t NowMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// Seconds on the steady clock since `t0`.
+inline double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The calling thread's CPU time (user and system), in seconds.

@@ -17,8 +17,8 @@ if(NOT STRIDER_FUZZ)
   target_sources(strider_coordinator PRIVATE a3c_evaluations.cc a3c_report.cc a3c_run_record.cc
                                              a3c_server.cc es_coordinator.cc es_dispatch.cc
                                              es_report.cc es_run_record.cc es_verifier.cc
-                                             farewell.cc run_failure.cc run_start.cc
-                                             server_socket.cc)
+                                             farewell.cc peer_server.cc run_failure.cc
+                                             run_start.cc server_socket.cc)
 endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto strider_run

@@ -3,7 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <optional>
-#include <set>
+#include <string>
 
 #include <spdlog/spdlog.h>
 
@@ -12,20 +12,12 @@
 #include "coordinator/a3c_evaluations.h"
 #include "coordinator/a3c_report.h"
 #include "coordinator/a3c_run_record.h"
-#include "coordinator/farewell.h"
 #include "coordinator/param_server.h"
-#include "coordinator/peer_table.h"
-#include "coordinator/run_failure.h"
-#include "coordinator/run_reporter.h"
-#include "coordinator/run_start.h"
-#include "coordinator/server_socket.h"
+#include "coordinator/peer_server.h"
 #include "metrics/push_histograms.h"
 #include "proto/a3c_messages.h"
-#include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
-#include "run/health_file.h"
-#include "run/run_files.h"
 
 namespace strider::coordinator {
 namespace {
@@ -41,128 +33,99 @@ struct Learner : Peer {
   PushAdmission admission;  // which of its pulls and pushes are answered, and when
 };
 
-class Server {
+// The A3C part of the server: pulls, pushes, the report intervals,
+// evaluations, periodic checkpoints; the rest is the peer-serving loop's
+// (peer_server.h).
+class Server : public PeerService<Learner> {
  public:
   Server(const A3cServerOptions& o, const std::atomic<bool>& stop)
-      : options_(o), stop_(stop), run_(o.config), evals_(o.evaluate) {}
+      : options_(o),
+        server_(options_.server,
+                {.server = "A3C parameter server",
+                 .a_server = "an A3C parameter server",
+                 .run = "A3C run",
+                 .peer = "learner",
+                 .checkpoint_when_finished = true},
+                stop, *this),
+        run_(o.config),
+        evals_(o.evaluate) {}
 
-  RunOutcome Run();
+  RunOutcome Run() { return server_.Run(); }
+
+  Status StartNew(const std::string& init_from, ServerSocket* socket) override {
+    return StartA3cRun(init_from, &run_, socket);
+  }
+  Status Resume(const std::string& run_dir, bool fall_back, ServerSocket* socket) override {
+    return ResumeA3cRun(run_dir, fall_back, &run_, &evals_, socket);
+  }
+  int64_t heartbeat_ms() const override { return run_.config.heartbeat_ms; }
+  std::string Position() const override {
+    return std::to_string(run_.counters.env_steps) + " env steps";
+  }
+  Status SaveCheckpoint(const std::string& run_dir) override {
+    last_checkpoint_ = Clock::now();
+    return run::SaveA3cCheckpoint(run_dir, MakeA3cCheckpoint(run_, evals_, socket_));
+  }
+  void Serve() override;
+  void Tick(int64_t now_ms) override;
+  bool Done() const override { return run_.Done(); }
+  void Finish(bool finished) override;
+  std::string ListeningNote() const override {
+    return "; " + std::to_string(run_.model.num_params()) + " parameters";
+  }
+  std::string ClosingNote() const override;
+
+  Status Admit(const std::string& key, const wire::Hello& hello) override;
+  Learner NewPeer() const override {
+    return Learner(PushRate(run_.config), run_.config.heartbeat_ms);
+  }
+  void Joined(const std::string& identity, Learner& l, bool is_new,
+              wire::Welcome* welcome) override;
+  bool Handle(const proto::RawMessage& m, wire::Kind kind, Learner& l) override;
+  void Left(const std::string& identity, Learner& /*l*/) override {
+    run_.ps.ForgetWorker(identity);
+  }
+  void Dead(const std::string& identity, const Learner& l, int64_t silent_ms) override {
+    spdlog::warn("learner {} is silent for {} ms: presumed dead", l.name, silent_ms);
+    run_.ps.ForgetWorker(identity);
+  }
 
  private:
-  bool Start();
-  void Poll(int timeout_ms);
-  void Handle(proto::RawMessage& m);
-  void HandleHello(const std::string& identity, const wire::Hello& hello);
   void HandlePull(const std::string& identity, Learner& l);
   void HandlePush(const std::string& identity, Learner& l, const wire::A3cPush& push);
   void SendParams(const std::string& identity, uint64_t push_seq, bool applied);
-  void Tick();
   void MaybeSnapshotForEvaluation();
   // An evaluation's result: its row, and best.pb if it is the best so far.
   void Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r);
   void Report();
-  bool Checkpoint();
-  bool failed() const { return failure_.failed(); }
-  void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
-              bool fatal = false) {
-    socket_.Reject(kind, identity, why, fatal);
-  }
-  void SendTo(const std::string& identity, wire::Kind kind,
-              const google::protobuf::MessageLite& body);
   void StartInterval() { interval_ = {.start = socket_.Mark()}; }
   // The report's row, scalars and line at `step` env steps (run_reporter.h).
   void Write(int64_t step, const RunReport& report, const std::string& line);
 
   A3cServerOptions options_;
-  const std::atomic<bool>& stop_;                        // set by the caller: checkpoint and stop
-  run::HealthFile health_{options_.server.health_file};  // beaten by every Tick
-  A3cRunRecord run_;  // config, parameters, normaliser, counters (checkpointed)
-  ServerSocket socket_;
-  PeerTable<Learner> learners_;
+  PeerServer<Learner> server_;
+  ServerSocket& socket_ = server_.socket();
+  PeerTable<Learner>& learners_ = server_.peers();
+  A3cRunRecord run_;              // config, parameters, normaliser, counters (checkpointed)
   std::vector<double> gradient_;  // scratch for a push's gradient in double
 
   RecentReturns recent_returns_;
   Clock::time_point last_checkpoint_ = Clock::now();
   A3cInterval interval_;
-  A3cEvaluations evals_;  // its next mark is checkpointed
-  std::optional<RunReporter> reporter_;
-  RunFailure failure_;  // the write that failed and stopped the run, the last checkpoint
+  A3cEvaluations evals_;                                 // its next mark is checkpointed
   std::optional<metrics::PushHistograms> push_metrics_;  // with --metrics-listen
 };
 
-void Server::SendTo(const std::string& identity, wire::Kind kind,
-                    const google::protobuf::MessageLite& body) {
-  socket_.Send(identity, kind, body);
-  learners_.Sent(identity, NowMs());
-}
-
-bool Server::Start() {
-  const Status started = options_.server.resume
-                             ? ResumeA3cRun(options_.server.run_dir, options_.server.fall_back,
-                                            &run_, &evals_, &socket_)
-                             : StartA3cRun(options_.server.init_from, &run_, &socket_);
-  if (!started.ok()) return CannotStart(started);
-  const auto initial_state = [this] { return Checkpoint(); };
-  if (!OpenRun(
-          OpenRunOptionsOf(options_.server, run_.config.heartbeat_ms, "learner", initial_state),
-          &socket_, &reporter_)) {
-    return false;
-  }
-  gradient_.resize(static_cast<size_t>(run_.model.num_params()));
-  if (options_.server.metrics)
-    push_metrics_ = metrics::PushHistograms::Register(options_.server.metrics->registry());
-  StartInterval();
-  return true;
-}
-
-void Server::Handle(proto::RawMessage& m) {
-  wire::Header h;
-  if (!socket_.DecodeHeader(m, &h)) return;
-  if (h.kind() == wire::HELLO) {
-    wire::Hello hello;
-    if (!socket_.DecodeBody(m, &hello)) return;
-    return HandleHello(m.identity, hello);
-  }
-  Learner* l = learners_.Find(m.identity);
-  if (l == nullptr) {
-    return Reject(proto::Reject::kUnexpected, m.identity,
-                  "message from an unregistered peer; send HELLO first");
-  }
-  learners_.Seen(*l, NowMs());
-  switch (h.kind()) {
-    case wire::HEARTBEAT:
-      return;
-    case wire::A3C_PULL:
-      return HandlePull(m.identity, *l);
-    case wire::A3C_PUSH: {
-      wire::A3cPush push;
-      if (!socket_.DecodeBody(m, &push)) return;
-      return HandlePush(m.identity, *l, push);
-    }
-    case wire::BYE:
-      spdlog::info("learner {} left", l->name);
-      run_.ps.ForgetWorker(m.identity);
-      learners_.Depart(m.identity);
-      return;
-    default:
-      return Reject(
-          proto::Reject::kUnexpected, m.identity,
-          "an A3C parameter server does not take messages of kind " + wire::Kind_Name(h.kind()));
-  }
-}
-
-void Server::HandleHello(const std::string& identity, const wire::Hello& hello) {
+Status Server::Admit(const std::string& /*key*/, const wire::Hello& hello) {
   if (hello.algorithm() != wire::ALGO_A3C) {
-    return Reject(proto::Reject::kUnexpected, identity,
-                  "this coordinator runs A3C; start the worker with `strider worker --algo a3c`",
-                  /*fatal=*/true);
+    return Status::Error(
+        "this coordinator runs A3C; start the worker with `strider worker --algo a3c`");
   }
-  if (learners_.Find(identity) == nullptr && socket_.RefuseIfFull(identity, learners_.size())) {
-    return;
-  }
-  auto [l, inserted] = learners_.Join(identity, hello.worker_name().substr(0, 128), "", NowMs(),
-                                      PushRate(run_.config), run_.config.heartbeat_ms);
-  if (inserted) {
+  return Status::Ok();
+}
+
+void Server::Joined(const std::string& identity, Learner& l, bool is_new, wire::Welcome* welcome) {
+  if (is_new) {
     l.learner_id = run_.counters.next_learner_id++;
   } else {
     run_.ps.ForgetWorker(identity);  // registering again restarts its push numbers
@@ -170,24 +133,32 @@ void Server::HandleHello(const std::string& identity, const wire::Hello& hello) 
   l.admission.Registered();  // it pulls first
   spdlog::info("learner {} joined as learner {} ({} connected)", l.name, l.learner_id,
                learners_.size());
-  wire::Welcome welcome;
-  welcome.set_run_id(socket_.run_id());
-  proto::ToWire(run_.config, welcome.mutable_a3c_config());
-  welcome.set_learner_id(l.learner_id);
-  SendTo(identity, wire::WELCOME, welcome);
+  proto::ToWire(run_.config, welcome->mutable_a3c_config());
+  welcome->set_learner_id(l.learner_id);
+}
+
+bool Server::Handle(const proto::RawMessage& m, wire::Kind kind, Learner& l) {
+  if (kind == wire::A3C_PULL) {
+    HandlePull(m.identity, l);
+    return true;
+  }
+  if (kind != wire::A3C_PUSH) return false;
+  wire::A3cPush push;
+  if (socket_.DecodeBody(m, &push)) HandlePush(m.identity, l, push);
+  return true;
 }
 
 void Server::SendParams(const std::string& identity, uint64_t push_seq, bool applied) {
   wire::A3cParams p = run_.Params();
   p.set_push_seq(push_seq);
   p.set_applied(applied);
-  SendTo(identity, wire::A3C_PARAMS, p);
+  server_.Send(identity, wire::A3C_PARAMS, p);
   if (Learner* l = learners_.Find(identity)) l->admission.Sent(run_.ps.version(), NowMs());
 }
 
 void Server::HandlePull(const std::string& identity, Learner& l) {
   if (!l.admission.Pull(NowMs())) {
-    return Reject(
+    return socket_.Reject(
         proto::Reject::kRateLimited, identity,
         "pull from " + l.name + " while it holds fresh parameters, or too often: answered later");
   }
@@ -208,7 +179,7 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
   const int64_t now = NowMs();
   const std::string which = "push " + std::to_string(push.push_seq()) + " from " + l.name + ": ";
   auto refuse = [&](proto::Reject kind, const std::string& why) {
-    Reject(kind, identity, which + why);
+    socket_.Reject(kind, identity, which + why);
     if (l.admission.AnswerRefused(now)) SendParams(identity, push.push_seq(), false);
   };
   auto stats = proto::ValidateA3cPush(run_.config, n, push);
@@ -218,7 +189,7 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
   if (Status s = run_.Check(p); !s.ok()) return refuse(s.code(), s.message());
   bool answer = false;
   if (Status s = l.admission.Push(push.push_seq(), push.version(), now, &answer); !s.ok()) {
-    Reject(s.code(), identity, which + s.message());
+    socket_.Reject(s.code(), identity, which + s.message());
     if (answer) SendParams(identity, push.push_seq(), false);
     return;
   }
@@ -230,32 +201,21 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
   SendParams(identity, push.push_seq(), outcome == PushOutcome::kApplied);
   if (push_metrics_) {
     push_metrics_->staleness->Observe(static_cast<double>(version - push.version()));
-    push_metrics_->seconds->Observe(std::chrono::duration<double>(Clock::now() - received).count());
+    push_metrics_->seconds->Observe(common::SecondsSince(received));
   }
 }
 
-void Server::Tick() {
-  health_.Beat();
-  const int64_t now = NowMs();
-  const int64_t hb = run_.config.heartbeat_ms;
-  learners_.Tick(
-      now, hb,
-      [&](const std::string& identity, const Learner& l, int64_t silent_ms) {
-        spdlog::warn("learner {} is silent for {} ms: presumed dead", l.name, silent_ms);
-        run_.ps.ForgetWorker(identity);
-      },
-      [&](const std::string& identity) { SendTo(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
+void Server::Tick(int64_t now_ms) {
   for (auto& [identity, l] : learners_) {  // answers the rate held back, as it allows
-    if (const auto seq = l.admission.Due(now)) SendParams(identity, *seq, false);
+    if (const auto seq = l.admission.Due(now_ms)) SendParams(identity, *seq, false);
   }
-  socket_.LogAuthFailures(now);
   evals_.Collect(false,
                  [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
   evals_.StartNext(run_.config, run_.model.policy_params());
-  if (!failed() && interval_.start.seconds() >= kReportSeconds) Report();
-  if (!failed() && std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >=
-                       run_.config.checkpoint_every_s) {
-    Checkpoint();
+  if (!server_.failed() && interval_.start.seconds() >= kReportSeconds) Report();
+  if (!server_.failed() &&
+      common::SecondsSince(last_checkpoint_) >= run_.config.checkpoint_every_s) {
+    server_.Checkpoint();
   }
 }
 
@@ -270,18 +230,11 @@ void Server::Evaluated(const A3cEvalSnapshot& s, const A3cEvalResult& r) {
         A3cEvalLine(s, r, run_.config.eval_episodes, best));
   if (r.mean <= best) return;
   best = r.mean;
-  const wire::A3cCheckpoint c = MakeA3cBestCheckpoint(run_, s, evals_, socket_);
-  if (Status st = run::WriteCheckpointFile(options_.server.run_dir + "/checkpoints/best.pb", c);
-      !st.ok()) {
-    failure_.Fail("best checkpoint", st);
-  }
+  server_.SaveBest(MakeA3cBestCheckpoint(run_, s, evals_, socket_));
 }
 
 void Server::Write(int64_t step, const RunReport& report, const std::string& line) {
-  if (Status st = reporter_->Write(step, report, "at " + std::to_string(step) + " env steps", line);
-      !st.ok()) {
-    failure_.Fail(st);
-  }
+  server_.Write(step, report, "at " + std::to_string(step) + " env steps", line);
 }
 
 void Server::Report() {
@@ -300,64 +253,37 @@ void Server::Report() {
   StartInterval();
 }
 
-bool Server::Checkpoint() {
-  last_checkpoint_ = Clock::now();
-  return failure_.Checkpointed(
-      std::to_string(run_.counters.env_steps) + " env steps",
-      run::SaveA3cCheckpoint(options_.server.run_dir, MakeA3cCheckpoint(run_, evals_, socket_)));
-}
-
-void Server::Poll(int timeout_ms) {
-  socket_.Wait(timeout_ms);
-  socket_.Drain(1000, [this](proto::RawMessage& m) {
-    Handle(m);
-    return !run_.Done();
-  });
-}
-
-RunOutcome Server::Run() {
-  if (!Start()) return {.exit_code = 1};
-  spdlog::info("A3C parameter server of run {} listening on {}; run folder {}; {} parameters",
-               socket_.run_id(), socket_.endpoint(), options_.server.run_dir,
-               run_.model.num_params());
-  MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
-  while (!run_.Done() && !stop_.load() && !failed()) {
-    Poll(5);
-    Tick();
+void Server::Serve() {
+  gradient_.resize(static_cast<size_t>(run_.model.num_params()));
+  if (options_.server.metrics) {
+    push_metrics_ = metrics::PushHistograms::Register(options_.server.metrics->registry());
   }
-  const bool finished = run_.Done() && !failed();
-  if (finished) {
-    // The run is over: learners leave, then the final evaluation.
-    std::set<std::string> peers;
-    for (const auto& [identity, l] : learners_) peers.insert(identity);
-    SayFarewell(socket_, peers, 2 * run_.config.heartbeat_ms, "learner");
+  StartInterval();
+  MaybeSnapshotForEvaluation();  // the initial parameters (new runs)
+  while (!run_.Done() && !server_.stopped() && !server_.failed()) {
+    server_.Poll(5);
+    server_.Tick();
+  }
+}
+
+void Server::Finish(bool finished) {
+  if (finished) {  // the learners have left: the last row, then the final evaluation
     Report();
     evals_.DueAtEnd(run_.counters.env_steps);  // a final evaluation of the final parameters
     MaybeSnapshotForEvaluation();
   }
   evals_.Finish(
-      run_.config, run_.model.policy_params(), [this] { return failed(); },
+      run_.config, run_.model.policy_params(), [this] { return server_.failed(); },
       [this](const A3cEvalSnapshot& s, const A3cEvalResult& r) { Evaluated(s, r); });
-  if (!failed() && Checkpoint() && !finished) {
-    spdlog::info("stopping at {} env steps: checkpoint written, resume with --resume",
-                 run_.counters.env_steps);
-  }
-  if (failed()) {
-    spdlog::error("{}", failure_.LastWords("A3C run " + socket_.run_id(),
-                                           std::to_string(run_.counters.env_steps) + " env steps",
-                                           options_.server.run_dir));
-    socket_.LogAuthSummary();
-    return {.exit_code = run::kExitWriteFailed};
-  }
-  spdlog::info(
-      "A3C run {} {} after {} env steps, {} pushes ({} applied, {} stale, {} duplicate, "
-      "{} invalid); rejected messages: {}",
-      socket_.run_id(), finished ? "finished" : "stopped", run_.counters.env_steps,
-      run_.counters.pushes_total, run_.ps.count(PushOutcome::kApplied),
-      run_.ps.count(PushOutcome::kDroppedStale), run_.ps.count(PushOutcome::kDuplicate),
-      run_.ps.count(PushOutcome::kInvalid), socket_.rejects().Summary());
-  socket_.LogAuthSummary();
-  return {.exit_code = 0, .finished = finished};
+}
+
+std::string Server::ClosingNote() const {
+  const ParamServer& ps = run_.ps;
+  return ", " + std::to_string(run_.counters.pushes_total) + " pushes (" +
+         std::to_string(ps.count(PushOutcome::kApplied)) + " applied, " +
+         std::to_string(ps.count(PushOutcome::kDroppedStale)) + " stale, " +
+         std::to_string(ps.count(PushOutcome::kDuplicate)) + " duplicate, " +
+         std::to_string(ps.count(PushOutcome::kInvalid)) + " invalid)";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The ES coordinator: a ROUTER socket, the generation loop, the run folder.
-// Workers register with HELLO, ask for units, return scalar results; the
+// The ES coordinator: the generation loop, on the peer-serving loop of
+// peer_server.h (the socket, HELLO, heartbeats, the run folder). Workers
+// register with HELLO, ask for units, return scalar results; the
 // coordinator reassigns the units of dead or stalled workers, drops stale,
 // duplicate and invalid messages (counting each kind), updates once every
 // pair is in, evaluates every K generations, and writes a metrics row per

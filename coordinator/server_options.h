@@ -2,7 +2,8 @@
 // to listen and to whom, which run folder to write, how the run starts, and
 // what to report outside it. Embedded as `server` in CoordinatorOptions
 // (es_coordinator.h) and A3cServerOptions (a3c_server.h), which add the
-// algorithm's config and hooks.
+// algorithm's config and hooks; read by the peer-serving loop
+// (peer_server.h).
 #pragma once
 
 #include <functional>
@@ -34,7 +35,7 @@ struct ServerOptions {
   std::optional<proto::CurveServerKeys> curve = std::nullopt;
   bool insecure = false;  // allow a non-loopback bind without CURVE (trusted network)
   // The most peers held at once (0: what the open-file limit allows); a
-  // HELLO beyond is refused, counted as "full" (server_socket.h).
+  // HELLO beyond is refused, counted as "full" (peer_server.h).
   int max_peers = 0;
   // Also bind this endpoint for relays (relay/relay.h; empty: none).
   std::string relay_bind = "";

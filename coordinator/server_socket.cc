@@ -6,7 +6,6 @@
 
 #include "common/clock.h"
 #include "proto/descriptor_limit.h"
-#include "run/run_files.h"
 
 namespace strider::coordinator {
 
@@ -95,15 +94,6 @@ void ServerSocket::Configure(zmq::socket_t& socket, int64_t heartbeat_ms) {
   socket.set(zmq::sockopt::tcp_maxrt, std::max(10000, static_cast<int>(10 * heartbeat_ms)));
 }
 
-void ServerSocket::Announce(const std::string& run_dir,
-                            const std::function<void(const std::string&)>& on_listening) {
-  (void)run::WriteFileAtomically(run_dir + "/endpoint", endpoint_ + "\n");
-  if (!relay_endpoint_.empty()) {
-    (void)run::WriteFileAtomically(run_dir + "/relay-endpoint", relay_endpoint_ + "\n");
-  }
-  if (on_listening) on_listening(endpoint_);
-}
-
 size_t ServerSocket::Send(const std::string& identity, wire::Kind kind,
                           const google::protobuf::MessageLite& body, zmq::message_t* shared_tail) {
   const wire::Header header = proto::MakeHeader(kind, run_id_, ++seq_);
@@ -139,28 +129,12 @@ void ServerSocket::Reject(proto::Reject kind, const std::string& identity, const
   }
 }
 
-bool ServerSocket::RefuseIfFull(const std::string& identity, size_t connected) {
-  if (max_peers_ <= 0 || connected < static_cast<size_t>(max_peers_)) return false;
-  rejects_.Add(proto::Reject::kFull);
-  const uint64_t n = rejects_.count(proto::Reject::kFull);
-  const int64_t now = common::NowMs();
-  // At once, then at most every 10 s: a crowd at the door must not flood the log.
-  if (full_logged_ms_ < 0 || now - full_logged_ms_ >= 10000) {
-    spdlog::warn(
-        "refused {} new {}(s) since the last report ({} in all): {} {}s held, the most this "
-        "server holds; raise --max-peers or the open-file limit (`ulimit -n`), or start "
-        "another coordinator",
-        n - full_logged_, peers_, n, connected, peers_);
-    full_logged_ms_ = now;
-    full_logged_ = n;
-  }
+void ServerSocket::Refuse(proto::Reject kind, const std::string& identity, const std::string& why) {
+  rejects_.Add(kind);
   wire::Reject r;
-  r.set_reason("the server is full: it holds " + std::to_string(connected) + " " + peers_ +
-               "s, its most (--max-peers or its open-file limit); try another coordinator, or "
-               "later");
+  r.set_reason(why);
   r.set_fatal(true);
   Send(identity, wire::REJECT, r);
-  return true;
 }
 
 bool ServerSocket::DecodeHeader(const proto::RawMessage& m, wire::Header* header) {

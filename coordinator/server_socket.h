@@ -1,19 +1,19 @@
-// The coordinator's end of the transport, one for the ES coordinator and the
-// A3C parameter server: a ROUTER socket bound under the bind-security rule,
-// with TCP keepalive and optional CURVE; messages framed with the run's header;
-// byte totals; rejected messages counted by kind (and a reply where the peer
-// can act on it) and logged without letting a flood flood the log.
+// The servers' end of the transport, one for the ES coordinator and the A3C
+// parameter server (and a relay's front): a ROUTER socket bound under the
+// bind-security rule, with TCP keepalive and optional CURVE; messages framed
+// with the run's header; byte totals; rejected messages counted by kind (and
+// a reply where the peer can act on it) and logged without letting a flood
+// flood the log. What a message means, and who may send it, is the loop's
+// (peer_server.h).
 //
 //   ServerSocket s(limits);
 //   if (Status st = s.Bind({bind, curve, insecure, heartbeat_ms, "worker"}); !st.ok()) ...
-//   ... write the initial checkpoint ...
-//   s.Announce(run_dir, on_listening);         // run_dir/endpoint: the actual endpoint
+//   while (...) { s.Wait(5); s.Drain(1000, [&](proto::RawMessage& m) { ...; return true; }); }
 //
 // With a relay endpoint (ServerSocketOptions::relay_bind) a second ROUTER
 // takes relays' connections (relay/relay.h), each carrying many workers:
 // their messages come and go under relayed identities (proto::
 // RelayedIdentity), and Send, Drain and Reject treat them as any peer's.
-//   while (...) { s.Wait(5); s.Drain(1000, [&](proto::RawMessage& m) { ...; return true; }); }
 #pragma once
 
 #include <array>
@@ -55,7 +55,7 @@ struct ServerSocketOptions {
   int64_t heartbeat_ms = 1000;
   std::string peers = "worker";  // what the clients are called in log lines
   // The most peers held at once (0: as many as the descriptor limit allows,
-  // proto/descriptor_limit.h); a HELLO beyond is refused (RefuseIfFull).
+  // proto/descriptor_limit.h): max_peers(), what the loop admits.
   int max_peers = 0;
   // Also bind this endpoint for relays (empty: none), under the same
   // security rule and CURVE keys: an allowed relay key lets a relay in.
@@ -73,18 +73,9 @@ class ServerSocket {
   // The most peers this server holds (ServerSocketOptions::max_peers, or what
   // the descriptor limit allows).
   int max_peers() const { return max_peers_; }
-  // A HELLO from a new peer when `connected` peers are held already: if that
-  // is max_peers(), it is refused (counted as "full", logged at once and then
-  // at most every 10 s, answered with a fatal REJECT saying why) and true is
-  // returned.
-  bool RefuseIfFull(const std::string& identity, size_t connected);
-  // Writes the actual endpoint (a bind to port * picks one) to
-  // run_dir/endpoint, for scripts and tests, and calls on_listening with it.
-  void Announce(const std::string& run_dir,
-                const std::function<void(const std::string&)>& on_listening);
+  // The endpoint as bound (a bind to port * picks the port).
   const std::string& endpoint() const { return endpoint_; }
-  // The relay endpoint as bound (empty: none); Announce writes it to
-  // run_dir/relay-endpoint.
+  // The relay endpoint as bound (empty: none).
   const std::string& relay_endpoint() const { return relay_endpoint_; }
 
   void set_run_id(std::string id) { run_id_ = std::move(id); }
@@ -106,6 +97,9 @@ class ServerSocket {
   // REJECT reply: the peer can register again, or must stop.
   void Reject(proto::Reject kind, const std::string& identity, const std::string& why,
               bool fatal = false);
+  // The same, fatal, and not logged: for refusals the caller logs its own
+  // way (a server that is full).
+  void Refuse(proto::Reject kind, const std::string& identity, const std::string& why);
 
   // Decodes a received message's header (proto::DecodeHeader with this
   // socket's limits and run id) or its body; one that does not decode is
@@ -179,8 +173,6 @@ class ServerSocket {
   bool DrainOne(zmq::socket_t& socket, bool relayed, proto::RawMessage* m,
                 proto::RecvStatus* status);
   int max_peers_ = 0;
-  int64_t full_logged_ms_ = -1;  // when a refusal as full was last logged
-  uint64_t full_logged_ = 0;     // refusals as full counted then
 };
 
 }  // namespace strider::coordinator
