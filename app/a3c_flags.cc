@@ -46,11 +46,12 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
   for (const char* flag :
        {"--generations", "--population", "--eval-every", "--sigma", "--step-size"}) {
     if (cmd.count(flag) > 0) {
-      return Status::Error(std::string(flag) +
-                           " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
-                           "--n-steps, --learning-rate, --eval-every-steps, --max-staleness, "
-                           "--history, --policy, --lstm-size (or a --config file with the keys of "
-                           "common/a3c_config.h)");
+      return Status::InvalidArgument(
+          std::string(flag) +
+          " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
+          "--n-steps, --learning-rate, --eval-every-steps, --max-staleness, "
+          "--history, --policy, --lstm-size (or a --config file with the keys of "
+          "common/a3c_config.h)");
     }
   }
   coordinator::A3cServerOptions o;
