@@ -29,6 +29,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 
 #include <google/protobuf/message_lite.h>
 #include <zmq.hpp>
