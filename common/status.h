@@ -24,6 +24,7 @@ enum class StatusCode : int {
   kCorruptData,      // bytes that do not decode, fail a checksum or contradict themselves
   kIoError,          // a file could not be created, written, flushed or renamed
   kNotFound,         // a file, folder or checkpoint that is not there
+  kUnavailable,      // what the job needs is taken or absent: a port in use, no ffmpeg
   // A message a peer sent that is refused, by kind: proto::Reject is this
   // range of codes (proto/codec.h names and counts them).
   kGarbage,       // does not parse as the declared message
@@ -50,10 +51,7 @@ class Status {
     assert(code != StatusCode::kOk);
     return Status(code, std::move(message));
   }
-  // An error of a caller's input: kInvalidArgument.
-  static Status Error(std::string message) {
-    return Status(StatusCode::kInvalidArgument, std::move(message));
-  }
+  // An error of a caller's input: a flag, a config key or value.
   static Status InvalidArgument(std::string message) {
     return Status(StatusCode::kInvalidArgument, std::move(message));
   }
@@ -65,6 +63,9 @@ class Status {
   }
   static Status NotFound(std::string message) {
     return Status(StatusCode::kNotFound, std::move(message));
+  }
+  static Status Unavailable(std::string message) {
+    return Status(StatusCode::kUnavailable, std::move(message));
   }
   // The failure of a file operation by its system error: kNotFound when
   // the file or a folder on its path is not there (ENOENT), else kIoError.

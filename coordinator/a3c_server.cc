@@ -119,6 +119,7 @@ class Server : public PeerService<Learner> {
 Status Server::Admit(const std::string& /*key*/, const wire::Hello& hello) {
   if (hello.algorithm() != wire::ALGO_A3C) {
     return Status::Error(
+        StatusCode::kUnexpected,
         "this coordinator runs A3C; start the worker with `strider worker --algo a3c`");
   }
   return Status::Ok();

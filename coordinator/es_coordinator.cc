@@ -64,11 +64,13 @@ class Coordinator : public PeerService<EsWorker> {
 
   Status Admit(const std::string& key, const wire::Hello& hello) override {
     if (!key.empty() && verifier_.Banned(key)) {
-      return Status::Error("key " + key +
-                           " returned false results in this run and gets no more work");
+      return Status::Error(
+          StatusCode::kUnexpected,
+          "key " + key + " returned false results in this run and gets no more work");
     }
     if (hello.algorithm() != wire::ALGO_ES) {
-      return Status::Error("this coordinator runs ES; start the worker without --algo a3c");
+      return Status::Error(StatusCode::kUnexpected,
+                           "this coordinator runs ES; start the worker without --algo a3c");
     }
     return Status::Ok();
   }
@@ -121,7 +123,7 @@ Status Coordinator::Started(const Status& started) {
   if (!started.ok()) return started;
   options_.config = state_.config();  // the checkpoint's, on resume
   if (options_.config.verify > 0 && !options_.referee) {
-    return Status::Error(
+    return Status::InvalidArgument(
         fmt::format("config: verify = {} needs the coordinator's own evaluator, which this program "
                     "does not give it; run `strider coordinator` or `strider train`",
                     options_.config.verify));

@@ -36,20 +36,20 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   Configure(socket_, o.heartbeat_ms);
   if (o.curve) {
     auto zap = proto::SecureServer(context_, socket_, *o.curve);
-    if (!zap.ok()) return Status::Error("cannot turn CURVE on: " + zap.status().message());
+    if (!zap.ok()) return zap.status().Context("cannot turn CURVE on");
     zap_ = std::move(*zap);
     spdlog::info("CURVE on: {} {} key(s) allowed", o.curve->allowed.size(), o.peers);
   }
   try {
     socket_.bind(o.bind);
   } catch (const zmq::error_t& e) {
-    return Status::Error("cannot bind " + o.bind + ": " + e.what() +
-                         "; pick a free port with --bind");
+    return Status::Unavailable("cannot bind " + o.bind + ": " + e.what() +
+                               "; pick a free port with --bind");
   }
   endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
   if (o.relay_bind.empty()) return Status::Ok();
   if (Status s = proto::CheckBindSecurity(o.relay_bind, o.curve.has_value(), o.insecure); !s.ok()) {
-    return Status::Error("--relay-bind: " + s.message());
+    return s.Context("--relay-bind");
   }
   relays_.emplace(context_, zmq::socket_type::router);
   Configure(*relays_, o.heartbeat_ms);
@@ -64,8 +64,8 @@ Status ServerSocket::Bind(const ServerSocketOptions& o) {
   try {
     relays_->bind(o.relay_bind);
   } catch (const zmq::error_t& e) {
-    return Status::Error("cannot bind the relay endpoint " + o.relay_bind + ": " + e.what() +
-                         "; pick a free port with --relay-bind");
+    return Status::Unavailable("cannot bind the relay endpoint " + o.relay_bind + ": " + e.what() +
+                               "; pick a free port with --relay-bind");
   }
   relay_endpoint_ = relays_->get(zmq::sockopt::last_endpoint);
   spdlog::info("relays connect to {}", relay_endpoint_);

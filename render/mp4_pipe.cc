@@ -62,9 +62,9 @@ StatusOr<std::unique_ptr<Mp4Pipe>> Mp4Pipe::Open(const std::string& path, int wi
                                                  double fps) {
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) {
-    return Status::NotFound("writing " + path +
-                            " needs the ffmpeg program, which is not on PATH; "
-                            "install it (apt-get install ffmpeg) or write a .gif instead");
+    return Status::Unavailable("writing " + path +
+                               " needs the ffmpeg program, which is not on PATH; "
+                               "install it (apt-get install ffmpeg) or write a .gif instead");
   }
   int fds[2];
   if (pipe(fds) != 0)

@@ -111,6 +111,7 @@ TEST_F(StatusKinds, OneExitCodeAKind) {
   EXPECT_EQ(app::ExitCodeOf(Status::NotFound("x")), app::kExitBadInput);
   EXPECT_EQ(app::ExitCodeOf(Status::CorruptData("x")), app::kExitFailed);
   EXPECT_EQ(app::ExitCodeOf(Status::IoError("x")), app::kExitIoFailed);
+  EXPECT_EQ(app::ExitCodeOf(Status::Unavailable("x")), app::kExitFailed);
   EXPECT_EQ(app::ExitCodeOf(Status::Error(StatusCode::kGarbage, "x")), app::kExitFailed);
 }
 
