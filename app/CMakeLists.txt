@@ -1,9 +1,3 @@
-# A checkpoint read as a policy, and its episodes: `evaluate`, `render` and the
-# Python module (python/) share it.
-add_library(strider_checkpoint_policy checkpoint_policy.cc)
-target_include_directories(strider_checkpoint_policy PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_checkpoint_policy PUBLIC strider_run strider_worker)
-
 # The subcommands, their flags and their wiring: everything of the program
 # but main(), as a library that the tests link (evaluate_test, curriculum_test,
 # next_steps_test) instead of compiling app/ files again.

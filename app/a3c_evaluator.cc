@@ -2,16 +2,16 @@
 
 #include <cmath>
 
-#include "common/a3c_shape.h"
 #include "common/es_seeds.h"
+#include "config/a3c_shape.h"
 #include "worker/episode_runner.h"
 
 namespace strider::app {
 
 coordinator::A3cEvaluator MakeA3cEvaluator() {
-  return [](const common::A3cConfig& config, const std::vector<float>& policy,
+  return [](const config::A3cConfig& config, const std::vector<float>& policy,
             const std::vector<float>& obs_mean, const std::vector<float>& obs_std) {
-    worker::EpisodeRunner runner(common::PolicyConfigOf(config));
+    worker::EpisodeRunner runner(config::PolicyConfigOf(config));
     worker::PolicySnapshot snap;
     snap.params = policy;
     snap.normalizer.Set(obs_mean, obs_std);

@@ -25,9 +25,9 @@ void AddA3cFlags(CLI::App* cmd, A3cFlags* f) {
       ->group(g);
 }
 
-StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
-  return ResolveRunConfig(es, run::LoadA3cConfigFile, common::ValidateA3cConfig,
-                          [&es, &f](common::A3cConfig& c) {
+StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& es, const A3cFlags& f) {
+  return ResolveRunConfig(es, run::LoadA3cConfigFile, config::ValidateA3cConfig,
+                          [&es, &f](config::A3cConfig& c) {
                             if (es.history) c.history = *es.history;
                             // checked by CLI11
                             if (es.policy) c.policy = *common::ParsePolicyKind(*es.policy);
@@ -51,7 +51,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
           " is an ES flag; A3C runs take --total-steps, --envs-per-learner, "
           "--n-steps, --learning-rate, --eval-every-steps, --max-staleness, "
           "--history, --policy, --lstm-size (or a --config file with the keys of "
-          "common/a3c_config.h)");
+          "config/a3c_config.h)");
     }
   }
   coordinator::A3cServerOptions o;

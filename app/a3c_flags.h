@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/es_flags.h"
-#include "common/a3c_config.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/a3c_config.h"
 #include "coordinator/a3c_server.h"
 
 namespace strider::app {
@@ -25,7 +25,7 @@ struct A3cFlags {
 void AddA3cFlags(CLI::App* cmd, A3cFlags* flags);
 
 // Defaults <- config file <- flags, validated.
-StatusOr<common::A3cConfig> ResolveA3cConfig(const EsFlags& shared, const A3cFlags& flags);
+StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& shared, const A3cFlags& flags);
 
 // The server's options: `server` (the command's bind, CURVE, /metrics...)
 // with the run folder, --resume and --init-from of the flags; on a new run

@@ -62,8 +62,8 @@ int RunEnv(const BenchEnvOptions& o) {
 
 struct BenchClusterOptions {
   int generations = 8;  // per worker count; the first 2 are warm-up
-  int population = common::EsConfig{}.population;
-  int pairs_per_unit = common::EsConfig{}.pairs_per_unit;
+  int population = config::EsConfig{}.population;
+  int pairs_per_unit = config::EsConfig{}.pairs_per_unit;
   double env_seconds = 2.0;
   int repetitions = 3;
   std::string init_from;  // warm start, for generations as long as a trained policy's
@@ -82,7 +82,7 @@ double TotalSeconds(const std::vector<bench::GenerationFigures>& rows, size_t sk
 // machine's drift affects both alike; each efficiency compares the same
 // generations (2..G-1, the same episodes, since runs are deterministic).
 int RunCluster(const BenchClusterOptions& o) {
-  common::EsConfig config;
+  config::EsConfig config;
   config.generations = o.generations;
   config.population = o.population;
   config.pairs_per_unit = o.pairs_per_unit;

@@ -70,7 +70,7 @@ struct ThroughputOptions {
 // Interleaved repetitions: the one-learner baseline with no transport, then
 // 1 and 2 learner processes against a real server.
 int RunThroughput(const ThroughputOptions& o) {
-  common::A3cConfig config;
+  config::A3cConfig config;
   if (!o.config_file.empty()) {
     auto loaded = run::LoadA3cConfigFile(o.config_file, config);
     if (!loaded.ok()) {
@@ -143,7 +143,7 @@ void RegisterBenchA3c(CLI::App* bench, Commands& commands) {
   AddRepetitionsFlag(a3c, &to->repetitions);
   AddBenchOutFlag(a3c, &to->out, "Folder of the runs");
   a3c->add_option("--config", to->config_file,
-                  "A3C config file to measure (keys of common/a3c_config.h); default: defaults");
+                  "A3C config file to measure (keys of config/a3c_config.h); default: defaults");
   a3c->add_flag("--baseline-only", to->baseline_only,
                 "Only the one learner without transport (no cluster runs)");
   commands.Set(a3c, [to] { return RunThroughput(*to); });

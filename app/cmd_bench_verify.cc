@@ -26,7 +26,7 @@ namespace {
 
 struct BenchVerifyOptions {
   int generations = 8;  // per run; the first 2 are warm-up
-  int population = common::EsConfig{}.population;
+  int population = config::EsConfig{}.population;
   int workers = 2;
   int repetitions = 3;
   std::string out = "runs/bench-verify";

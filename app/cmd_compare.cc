@@ -24,7 +24,6 @@
 #include <nlohmann/json.hpp>
 
 #include "app/a3c_evaluator.h"
-#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/local_workers.h"
@@ -37,6 +36,7 @@
 #include "run/a3c_config_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::app {
 namespace {
@@ -125,14 +125,14 @@ void ReadEvalRows(const std::string& dir, RunSummary* s) {
 }
 
 double FinalEvaluation(const std::string& dir, int episodes) {
-  auto policy = LoadCheckpointPolicy(dir);
+  auto policy = worker::LoadCheckpointPolicy(dir);
   if (!policy.ok()) {
     std::fprintf(stderr, "strider compare: %s\n", policy.status().message().c_str());
     return NAN;
   }
   std::vector<uint64_t> seeds;
   for (int j = 0; j < episodes; ++j) seeds.push_back(common::TestEnvSeed(static_cast<uint64_t>(j)));
-  const auto returns = RunPolicyEpisodes(
+  const auto returns = worker::RunPolicyEpisodes(
       *policy, seeds, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), {});
   double sum = 0;
   for (double r : returns) sum += r;
@@ -179,7 +179,7 @@ void SetTotals(const CheckpointMessage& c, uint64_t updates, RunSummary* s) {
   s->bytes = c.wire_bytes_in() + c.wire_bytes_out();
 }
 
-RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
+RunSummary RunEs(const CompareOptions& o, const config::EsConfig& config) {
   coordinator::CoordinatorOptions co;
   co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
@@ -191,7 +191,7 @@ RunSummary RunEs(const CompareOptions& o, const common::EsConfig& config) {
                       });
 }
 
-RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
+RunSummary RunA3c(const CompareOptions& o, const config::A3cConfig& config) {
   coordinator::A3cServerOptions so;
   so.config = config;
   so.server.init_from = o.a3c_init_from;
@@ -205,7 +205,7 @@ RunSummary RunA3c(const CompareOptions& o, const common::A3cConfig& config) {
 }
 
 std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o,
-                  const common::EsConfig& es, const common::A3cConfig& a3c) {
+                  const config::EsConfig& es, const config::A3cConfig& a3c) {
   std::ostringstream t;
   char buf[256];
   auto to = [&](const RunSummary& r, int k) {
@@ -260,8 +260,8 @@ std::string CommandLine(const CompareOptions& o) {
 }
 
 int RunCompare(const CompareOptions& o) {
-  common::EsConfig es_config;
-  common::A3cConfig a3c_config;
+  config::EsConfig es_config;
+  config::A3cConfig a3c_config;
   if (!o.es_config.empty()) {
     auto c = run::LoadEsConfigFile(o.es_config, es_config);
     if (!c.ok()) return Fail("compare", c.status());
@@ -324,10 +324,10 @@ void RegisterCompare(CLI::App& app, Commands& commands) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Run seed of both (default: each config's own)");
-  cmd->add_option("--es-config", o->es_config, "ES run configuration (TOML, common/es_config.h)")
+  cmd->add_option("--es-config", o->es_config, "ES run configuration (TOML, config/es_config.h)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--a3c-config", o->a3c_config,
-                  "A3C run configuration (TOML, common/a3c_config.h)")
+                  "A3C run configuration (TOML, config/a3c_config.h)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--es-init-from", o->es_init_from, "Warm-start ES from this ES checkpoint")
       ->check(CLI::ExistingFile);

@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "app/curve_flags.h"
 #include "app/es_flags.h"
+#include "app/exit_codes.h"
 #include "app/local_workers.h"
 #include "app/metrics_flags.h"
 #include "app/next_steps.h"
@@ -90,16 +91,10 @@ void PrintNextSteps(const std::string& run_dir, bool a3c, bool finished) {
 template <typename Options, typename RunFn>
 int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<Options>& options,
                           const std::vector<std::string>& worker_args, RunFn run) {
-  if (!options.ok()) {
-    std::fprintf(stderr, "strider train: %s\n", options.status().message().c_str());
-    return 2;
-  }
-  if (!LocalBindAllowed(o)) return 2;
+  if (!options.ok()) return Fail("train", options.status());
+  if (!LocalBindAllowed(o)) return kExitBadInput;
   auto metrics = StartMetrics(o.metrics, o.algo == "a3c" ? "parameter_server" : "coordinator");
-  if (!metrics.ok()) {
-    std::fprintf(stderr, "strider train: %s\n", metrics.status().message().c_str());
-    return 2;
-  }
+  if (!metrics.ok()) return Fail("train", metrics.status());
   Options so = *options;
   so.server.metrics = *metrics;
   const int workers = LocalWorkerCount(o);
@@ -109,8 +104,8 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<Options>& option
   };
   const coordinator::RunOutcome outcome = run(so, WatchStopSignals());
   local.Reap(outcome.finished ? 5000 : 0);
-  if (outcome.exit_code == 0) PrintNextSteps(so.server.run_dir, o.algo == "a3c", outcome.finished);
-  return outcome.exit_code;
+  if (outcome.status.ok()) PrintNextSteps(so.server.run_dir, o.algo == "a3c", outcome.finished);
+  return ExitCodeOf(outcome.status);
 }
 
 int RunTrain(const TrainOptions& o) {
@@ -128,18 +123,12 @@ int RunTrain(const TrainOptions& o) {
 template <typename Options, typename RunFn>
 int Serve(const StatusOr<Options>& options, const MetricsFlags& metrics_flags,
           const std::string& role, RunFn run) {
-  if (!options.ok()) {
-    std::fprintf(stderr, "strider coordinator: %s\n", options.status().message().c_str());
-    return 2;
-  }
+  if (!options.ok()) return Fail("coordinator", options.status());
   auto metrics = StartMetrics(metrics_flags, role);
-  if (!metrics.ok()) {
-    std::fprintf(stderr, "strider coordinator: %s\n", metrics.status().message().c_str());
-    return 2;
-  }
+  if (!metrics.ok()) return Fail("coordinator", metrics.status());
   Options so = *options;
   so.server.metrics = *metrics;
-  return run(so, WatchStopSignals()).exit_code;
+  return ExitCodeOf(run(so, WatchStopSignals()).status);
 }
 
 }  // namespace
@@ -208,15 +197,10 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     AddHealthFileFlag(cmd, &server->health_file);
     commands.Set(cmd, [f, server, curve, algo, a3c, wait_workers, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
-      if (!keys.ok()) {
-        std::fprintf(stderr, "strider coordinator: %s\n", keys.status().message().c_str());
-        return 2;
-      }
+      if (!keys.ok()) return Fail("coordinator", keys.status());
       if (Status s = proto::CheckBindSecurity(server->bind, keys->has_value(), curve->insecure);
-          !s.ok()) {
-        std::fprintf(stderr, "strider coordinator: %s\n", s.message().c_str());
-        return 2;
-      }
+          !s.ok())
+        return Fail("coordinator", s);
       server->curve = *keys;
       server->insecure = curve->insecure;
       if (*algo == "a3c") {
@@ -257,24 +241,18 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     AddHealthFileFlag(cmd, &o->connection.health_file);
     commands.Set(cmd, [o, curve, algo, metrics] {
       auto keys = LoadCurveClientKeys(*curve);
-      if (!keys.ok()) {
-        std::fprintf(stderr, "strider worker: %s\n", keys.status().message().c_str());
-        return 2;
-      }
+      if (!keys.ok()) return Fail("worker", keys.status());
       o->connection.curve = *keys;
       auto exporter = StartMetrics(*metrics, "worker");
-      if (!exporter.ok()) {
-        std::fprintf(stderr, "strider worker: %s\n", exporter.status().message().c_str());
-        return 2;
-      }
+      if (!exporter.ok()) return Fail("worker", exporter.status());
       o->connection.metrics = *exporter;
       if (*algo == "a3c") {
         worker::A3cWorkerOptions a;
         a.connection = o->connection;
         a.learners = o->threads;
-        return worker::RunA3cWorker(a, WatchStopSignals());
+        return ExitCodeOf(worker::RunA3cWorker(a, WatchStopSignals()));
       }
-      return worker::RunEsWorker(*o, WatchStopSignals());
+      return ExitCodeOf(worker::RunEsWorker(*o, WatchStopSignals()));
     });
   }
 }

@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/fall_table.h"
@@ -22,6 +21,7 @@
 #include "common/policy_network.h"
 #include "env/course.h"
 #include "env/terrain.h"
+#include "worker/checkpoint_policy.h"
 #include "worker/episode_runner.h"
 
 namespace strider::app {
@@ -90,7 +90,7 @@ void PrintEpisodeJson(uint64_t seed, const worker::EpisodeOutcome& e) {
 
 int RunEvaluate(const EvaluateOptions& o) {
   auto fail = [](const Status& s) { return Fail("evaluate", s); };
-  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
+  auto ckpt = worker::LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) return fail(ckpt.status());
   if (!ckpt->checksummed) {
     std::fprintf(stderr,
@@ -99,7 +99,7 @@ int RunEvaluate(const EvaluateOptions& o) {
                  o.checkpoint.c_str());
   }
   if (o.hardcore) ckpt->config.hardcore = true;
-  const common::EsConfig& config = ckpt->config;
+  const config::EsConfig& config = ckpt->config;
   env::TerrainOptions terrain{.difficulty = o.difficulty};
   if (!o.obstacles.empty()) {
     auto mask = env::ParseObstacleMask(o.obstacles);
@@ -132,7 +132,7 @@ int RunEvaluate(const EvaluateOptions& o) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const size_t n_seeds = seeds->size();
-  const std::vector<worker::EpisodeOutcome> outcomes = RunPolicyOutcomes(
+  const std::vector<worker::EpisodeOutcome> outcomes = worker::RunPolicyOutcomes(
       *ckpt, *seeds, threads,
       [&](size_t d) {
         if (d % 10 == 0 || d == n_seeds) {

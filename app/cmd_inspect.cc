@@ -11,8 +11,8 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
+#include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
@@ -79,7 +79,7 @@ int InspectEs(const wire::EsCheckpoint& c) {
   return 0;
 }
 
-int InspectA3c(const wire::A3cCheckpoint& c, const common::A3cConfig& config) {
+int InspectA3c(const wire::A3cCheckpoint& c, const config::A3cConfig& config) {
   Fnv1a params, rmsprop;
   params.AddAll(c.params());
   rmsprop.AddAll(c.rmsprop_v());
@@ -87,7 +87,7 @@ int InspectA3c(const wire::A3cCheckpoint& c, const common::A3cConfig& config) {
   std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
   std::printf("algorithm a3c\n");
   std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
-  std::printf("policy %s\n", common::DescribePolicy(common::PolicyConfigOf(config)).c_str());
+  std::printf("policy %s\n", common::DescribePolicy(config::PolicyConfigOf(config)).c_str());
   std::printf("version %llu\n", U(c.version()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));
   std::printf("rmsprop v fnv1a64 %016llx\n", U(rmsprop.value()));

@@ -13,13 +13,13 @@
 #include <thread>
 #include <vector>
 
-#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mixture_builder.h"
 #include "common/es_seeds.h"
 #include "common/mixture_policy.h"
 #include "common/policy_network.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::app {
 namespace {
@@ -45,9 +45,9 @@ double Mean(const std::vector<double>& v) {
 
 int RunMix(const MixOptions& o) {
   auto fail = [](const Status& s) { return Fail("mix", s); };
-  auto a = LoadCheckpointPolicy(o.a);
+  auto a = worker::LoadCheckpointPolicy(o.a);
   if (!a.ok()) return fail(a.status());
-  auto b = LoadCheckpointPolicy(o.b);
+  auto b = worker::LoadCheckpointPolicy(o.b);
   if (!b.ok()) return fail(b.status());
   GateLabel label{.behind = o.behind, .ahead = o.ahead};
   auto feature = [](const std::string& name) -> std::optional<env::CourseFeature> {
@@ -118,8 +118,8 @@ int RunMix(const MixOptions& o) {
         common::FitGate(gate, inputs, labels,
                         common::GateFitOptions{.epochs = o.epochs, .seed = o.seed + round}, params);
     SetGateParams(params, &*mix);
-    const auto v =
-        RunPolicyOutcomes(*mix, validation, threads, progress("validation", validation.size()));
+    const auto v = worker::RunPolicyOutcomes(*mix, validation, threads,
+                                             progress("validation", validation.size()));
     std::vector<double> vr;
     int finished = 0;
     for (const auto& e : v) {

@@ -30,8 +30,8 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/plot.h"
+#include "base/status.h"
 #include "bench/child_process.h"
-#include "common/status.h"
 
 namespace strider::app {
 namespace {

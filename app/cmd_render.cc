@@ -5,14 +5,14 @@
 #include <memory>
 #include <string>
 
-#include "app/checkpoint_policy.h"
 #include "app/commands.h"
 #include "app/env_flags.h"
 #include "app/exit_codes.h"
 #include "common/es_seeds.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "render/episode_render.h"
 #include "render/policy.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::app {
 namespace {
@@ -41,7 +41,7 @@ StatusOr<std::unique_ptr<render::EpisodePolicy>> MakePolicy(const RenderCmdOptio
     }
     return std::unique_ptr<render::EpisodePolicy>(new render::ScriptedEpisodePolicy(*kind));
   }
-  auto ckpt = LoadCheckpointPolicy(o.checkpoint);
+  auto ckpt = worker::LoadCheckpointPolicy(o.checkpoint);
   if (!ckpt.ok()) return ckpt.status();
   if (!ckpt->checksummed) {
     std::fprintf(stderr,

@@ -15,7 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "proto/curve_keys.h"
 
 namespace strider::app {

@@ -9,7 +9,7 @@
 namespace strider::app {
 
 void AddEsFlags(CLI::App* cmd, EsFlags* f) {
-  cmd->add_option("--config", f->config_file, "TOML run configuration (keys: common/es_config.h)")
+  cmd->add_option("--config", f->config_file, "TOML run configuration (keys: config/es_config.h)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", f->seed, "Run seed (noise, environment seeds, initial parameters)");
   cmd->add_option("--generations", f->generations, "Generations to run")
@@ -39,9 +39,9 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
                 "one (with a warning) instead of refusing");
 }
 
-StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& f) {
-  return ResolveRunConfig(f, run::LoadEsConfigFile, common::ValidateEsConfig,
-                          [&f](common::EsConfig& c) {
+StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& f) {
+  return ResolveRunConfig(f, run::LoadEsConfigFile, config::ValidateEsConfig,
+                          [&f](config::EsConfig& c) {
                             if (f.generations) c.generations = *f.generations;
                             if (f.population) c.population = *f.population;
                             if (f.history) c.history = *f.history;

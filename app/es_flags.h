@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/es_config.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/es_config.h"
 #include "coordinator/es_coordinator.h"
 
 namespace strider::app {
@@ -30,7 +30,7 @@ struct EsFlags {
 
 void AddEsFlags(CLI::App* cmd, EsFlags* flags);
 // Defaults <- config file <- flags, validated.
-StatusOr<common::EsConfig> ResolveEsConfig(const EsFlags& flags);
+StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& flags);
 
 // The coordinator's options the flags describe: `server` (the command's
 // bind, CURVE, /metrics...) with the run folder, --resume and --init-from of

@@ -3,10 +3,11 @@
 // Kubernetes manifests' pod failure policy (docs/kubernetes.md) rely on them:
 //
 //   0  finished (a stopped run that checkpointed also exits 0)
-//   1  could not do the job: a damaged checkpoint or file, a refused or
-//      failed peer, a bind, a program it needs (gnuplot, ffmpeg)
+//   1  could not do the job: a damaged checkpoint or file, a bind, a
+//      program it needs (gnuplot, ffmpeg), a worker that gave up on its server
 //   2  bad input on the command line: a flag, a config key or value, a
-//      file or folder given that is not there
+//      file or folder given that is not there, a worker its server refuses
+//      for good (another --algo, another protocol version)
 //   3  a read or write failed (disk full, read-only folder, I/O error)
 //
 // (CLI11's own codes, 100-114 and 127, are for flags the parser refuses.)
@@ -14,7 +15,7 @@
 
 #include <string_view>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::app {
 

@@ -13,7 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "metrics/exporter.h"
 
 namespace strider::app {

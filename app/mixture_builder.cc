@@ -16,8 +16,8 @@ namespace strider::app {
 namespace {
 
 // `p`'s parameters as an LSTM expert of `expert` (its own if it is one).
-StatusOr<std::vector<float>> AsLstmExpert(const CheckpointPolicy& p, const common::EsConfig& expert,
-                                          uint64_t seed) {
+StatusOr<std::vector<float>> AsLstmExpert(const worker::CheckpointPolicy& p,
+                                          const config::EsConfig& expert, uint64_t seed) {
   if (p.config.policy == common::PolicyKind::kLstm) return p.params;
   const common::PolicyNetwork mlp(p.config), lstm(expert);
   std::vector<float> out =
@@ -29,12 +29,13 @@ StatusOr<std::vector<float>> AsLstmExpert(const CheckpointPolicy& p, const commo
 
 }  // namespace
 
-StatusOr<CheckpointPolicy> MixExperts(const CheckpointPolicy& a, const CheckpointPolicy& b,
-                                      int gate_hidden, uint64_t seed) {
-  for (const CheckpointPolicy* p : {&a, &b}) {
+StatusOr<worker::CheckpointPolicy> MixExperts(const worker::CheckpointPolicy& a,
+                                              const worker::CheckpointPolicy& b, int gate_hidden,
+                                              uint64_t seed) {
+  for (const worker::CheckpointPolicy* p : {&a, &b}) {
     if (p->config.policy == common::PolicyKind::kMixture)
       return Status::InvalidArgument("an expert is a mixture already; mix MLP or LSTM policies");
-    const common::EsConfig& c = p->config;
+    const config::EsConfig& c = p->config;
     if (!c.conv.empty() || c.activation != common::Activation::kTanh ||
         c.mean_output != common::MeanOutput::kTanh ||
         c.obs_transform != common::ObsTransform::kNormalize) {
@@ -58,12 +59,12 @@ StatusOr<CheckpointPolicy> MixExperts(const CheckpointPolicy& a, const Checkpoin
   }
   if (gate_hidden < 1 || gate_hidden > 1024)
     return Status::InvalidArgument("gate_hidden must be in [1, 1024]");
-  CheckpointPolicy mix;
+  worker::CheckpointPolicy mix;
   mix.config = a.config;
   mix.config.policy = common::PolicyKind::kMixture;
   mix.config.gate_hidden = gate_hidden;
   if (!a_lstm) mix.config.lstm_size = b_lstm ? b.config.lstm_size : a.config.lstm_size;
-  common::EsConfig expert = mix.config;
+  config::EsConfig expert = mix.config;
   expert.policy = common::PolicyKind::kLstm;
   auto pa = AsLstmExpert(a, expert, seed);
   if (!pa.ok()) return pa.status();
@@ -91,13 +92,13 @@ bool WantExpertB(const std::vector<env::CourseObstacle>& obstacles, const GateLa
   return near(label.feature) && (label.except == env::CourseFeature::kGrass || !near(label.except));
 }
 
-std::vector<float> GateParams(const CheckpointPolicy& mixture) {
+std::vector<float> GateParams(const worker::CheckpointPolicy& mixture) {
   const common::PolicyNetwork net(mixture.config);
   const auto begin = mixture.params.begin() + net.mixture()->gate_offset();
   return {begin, mixture.params.end()};
 }
 
-void SetGateParams(const std::vector<float>& gate, CheckpointPolicy* mixture) {
+void SetGateParams(const std::vector<float>& gate, worker::CheckpointPolicy* mixture) {
   const common::PolicyNetwork net(mixture->config);
   std::copy(gate.begin(), gate.end(), mixture->params.begin() + net.mixture()->gate_offset());
 }
@@ -116,7 +117,7 @@ struct GateEpisode {
 // One thread's walker and mixture, which run gate-labelled episodes.
 class GateEpisodeRunner {
  public:
-  GateEpisodeRunner(const CheckpointPolicy& mixture, bool oracle)
+  GateEpisodeRunner(const worker::CheckpointPolicy& mixture, bool oracle)
       : mixture_(mixture),
         oracle_(oracle),
         net_(mixture.config),
@@ -163,7 +164,7 @@ class GateEpisodeRunner {
   }
 
  private:
-  const CheckpointPolicy& mixture_;
+  const worker::CheckpointPolicy& mixture_;
   bool oracle_;
   common::PolicyNetwork net_;
   std::vector<float> params_;
@@ -175,11 +176,11 @@ class GateEpisodeRunner {
 
 }  // namespace
 
-GateRollouts RollOutGate(const CheckpointPolicy& mixture, const std::vector<uint64_t>& seeds,
-                         bool oracle, const GateLabel& label, int threads,
-                         const std::function<void(size_t done)>& progress) {
+GateRollouts RollOutGate(const worker::CheckpointPolicy& mixture,
+                         const std::vector<uint64_t>& seeds, bool oracle, const GateLabel& label,
+                         int threads, const std::function<void(size_t done)>& progress) {
   std::vector<GateEpisode> episodes(seeds.size());
-  ForEachEpisode(
+  worker::ForEachEpisode(
       seeds.size(), threads,
       [&]() -> std::function<void(size_t)> {
         auto runner = std::make_shared<GateEpisodeRunner>(mixture, oracle);
@@ -201,7 +202,7 @@ GateRollouts RollOutGate(const CheckpointPolicy& mixture, const std::vector<uint
   return out;
 }
 
-Status WriteMixtureCheckpoint(const CheckpointPolicy& policy, const std::string& path) {
+Status WriteMixtureCheckpoint(const worker::CheckpointPolicy& policy, const std::string& path) {
   wire::EsCheckpoint c;
   c.set_format_version(1);
   c.set_run_id("mix");

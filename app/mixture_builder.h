@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "app/checkpoint_policy.h"
+#include "base/status.h"
 #include "common/gate_fit.h"
-#include "common/status.h"
 #include "env/course.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::app {
 
@@ -31,8 +31,9 @@ namespace strider::app {
 // B's normalisation carried inside (SetExpertBNormalization), A's
 // normaliser and statistics the mixture's, the gate at its initialisation
 // from `seed`. `config` is A's with policy = mixture and gate_hidden.
-StatusOr<CheckpointPolicy> MixExperts(const CheckpointPolicy& a, const CheckpointPolicy& b,
-                                      int gate_hidden, uint64_t seed);
+StatusOr<worker::CheckpointPolicy> MixExperts(const worker::CheckpointPolicy& a,
+                                              const worker::CheckpointPolicy& b, int gate_hidden,
+                                              uint64_t seed);
 
 // Where the oracle gate picks expert B.
 struct GateLabel {
@@ -61,16 +62,16 @@ struct GateRollouts {
 // terrain), on `threads` threads, the gate acting (`oracle` false) or the
 // oracle in its place (true); the data in seed order whatever the threads.
 // `progress` (may be empty) gets the episodes done so far.
-GateRollouts RollOutGate(const CheckpointPolicy& mixture, const std::vector<uint64_t>& seeds,
-                         bool oracle, const GateLabel& label, int threads,
-                         const std::function<void(size_t done)>& progress);
+GateRollouts RollOutGate(const worker::CheckpointPolicy& mixture,
+                         const std::vector<uint64_t>& seeds, bool oracle, const GateLabel& label,
+                         int threads, const std::function<void(size_t done)>& progress);
 
 // The gate's parameters of `mixture` (a copy) and back.
-std::vector<float> GateParams(const CheckpointPolicy& mixture);
-void SetGateParams(const std::vector<float>& gate, CheckpointPolicy* mixture);
+std::vector<float> GateParams(const worker::CheckpointPolicy& mixture);
+void SetGateParams(const std::vector<float>& gate, worker::CheckpointPolicy* mixture);
 
 // An ES checkpoint (generation 0, no optimiser state) of `policy`, for
 // `train --init-from` and the other commands that read checkpoints.
-Status WriteMixtureCheckpoint(const CheckpointPolicy& policy, const std::string& path);
+Status WriteMixtureCheckpoint(const worker::CheckpointPolicy& policy, const std::string& path);
 
 }  // namespace strider::app

@@ -1,5 +1,5 @@
 // A run's configuration as `strider train` and `strider coordinator` resolve
-// it, for ES (common::EsConfig) and A3C (common::A3cConfig) alike: the
+// it, for ES (config::EsConfig) and A3C (config::A3cConfig) alike: the
 // defaults, then the --config file's keys, then the flags, validated; on a new
 // run also saved as RUN_DIR/config.toml.
 #pragma once
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/es_flags.h"
-#include "common/status.h"
+#include "base/status.h"
 #include "run/run_files.h"
 
 namespace strider::app {

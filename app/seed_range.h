@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
 #include "common/es_seeds.h"
-#include "common/status.h"
 
 namespace strider::app {
 

@@ -5,7 +5,7 @@
 namespace strider::app {
 
 coordinator::UnitReferee MakeUnitReferee() {
-  return [](const common::EsConfig& config, const wire::WorkUnit& unit) {
+  return [](const config::EsConfig& config, const wire::WorkUnit& unit) {
     worker::UnitEvaluator evaluator(config);
     return evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
   };

@@ -13,8 +13,8 @@
 
 #include "bench/local_a3c.h"
 #include "bench/median.h"
-#include "common/a3c_shape.h"
 #include "common/normalizer.h"
+#include "config/a3c_shape.h"
 #include "coordinator/a3c_server.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -152,7 +152,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
     cv.wait(l, [&] { return !endpoint.empty(); });
   }
   A3cServerBenchReport r;
-  r.num_params = common::ActorCritic(common::A3cShape(so.config)).num_params();
+  r.num_params = common::ActorCritic(config::A3cShape(so.config)).num_params();
   const uint32_t steps = static_cast<uint32_t>(so.config.envs_per_learner * so.config.n_steps);
   zmq::context_t ctx(1);
   std::atomic<bool> measuring{false}, stop{false};
@@ -187,7 +187,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o) {
   return r;
 }
 
-double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps) {
+double A3cLocalBaselineStepsPerSecond(const config::A3cConfig& config, uint64_t steps) {
   LocalA3c local(config);
   uint64_t done = 0;
   const auto t0 = Clock::now();

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "common/a3c_config.h"
+#include "config/a3c_config.h"
 
 namespace strider::bench {
 
@@ -38,7 +38,7 @@ A3cServerBenchReport RunA3cServerBench(const A3cServerBenchOptions& o);
 // One learner stepping and updating in this thread with no transport (the
 // learner and the parameter server's rules called directly) for `steps` env
 // steps: the baseline an A3C cluster's throughput is compared with.
-double A3cLocalBaselineStepsPerSecond(const common::A3cConfig& config, uint64_t steps);
+double A3cLocalBaselineStepsPerSecond(const config::A3cConfig& config, uint64_t steps);
 
 // The env steps/s of a finished A3C run: total steps over the time from the
 // first progress row to the last (the start-up excluded). A run too short for

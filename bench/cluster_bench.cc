@@ -14,7 +14,7 @@
 #include <zmq.hpp>
 
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "coordinator/es_coordinator.h"
 #include "coordinator/es_state.h"
 #include "proto/codec.h"
@@ -112,7 +112,7 @@ GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows) {
   return GenerationFigures{Median(a), Median(b), Median(c), Median(d), Median(e)};
 }
 
-std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
+std::vector<GenerationFigures> RunLocalBaseline(const config::EsConfig& config,
                                                 const std::string& init_from) {
   coordinator::EsState state(config);
   if (!init_from.empty()) {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
+#include "config/es_config.h"
 #include "metrics/exporter.h"
 
 namespace strider::bench {
@@ -31,7 +31,7 @@ GenerationFigures MedianFigures(const std::vector<GenerationFigures>& rows);
 // thread with no transport at all (EsState + UnitEvaluator): the baseline the
 // cluster's throughput is compared with, on exactly the same episodes.
 // `init_from`: a checkpoint to warm-start from, or empty.
-std::vector<GenerationFigures> RunLocalBaseline(const common::EsConfig& config,
+std::vector<GenerationFigures> RunLocalBaseline(const config::EsConfig& config,
                                                 const std::string& init_from);
 
 struct CoordinatorBenchOptions {

@@ -22,7 +22,7 @@
 #include "bench/median.h"
 #include "common/es_seeds.h"
 #include "common/mlp.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "proto/codec.h"
 #include "proto/descriptor_limit.h"
 #include "proto/transport.h"

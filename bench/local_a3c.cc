@@ -1,10 +1,10 @@
 #include "bench/local_a3c.h"
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::bench {
 
-LocalA3c::LocalA3c(const common::A3cConfig& config)
+LocalA3c::LocalA3c(const config::A3cConfig& config)
     : learner_(config, 0),
       server_(learner_.model().InitParams(config.seed), coordinator::RulesOf(config)),
       total_(common::kPolicyObsSize),

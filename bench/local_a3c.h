@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/a3c_config.h"
 #include "common/normalizer.h"
+#include "config/a3c_config.h"
 #include "coordinator/param_server.h"
 #include "worker/a3c_learner.h"
 
@@ -22,7 +22,7 @@ class LocalA3c {
  public:
   // Learner 0 of `config`; the server starts from the model's
   // InitParams(config.seed) under RulesOf(config).
-  explicit LocalA3c(const common::A3cConfig& config);
+  explicit LocalA3c(const config::A3cConfig& config);
 
   struct StepResult {
     worker::RolloutResult rollout;

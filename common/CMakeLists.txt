@@ -1,14 +1,9 @@
-# strider_status: the error type that every layer returns instead of throwing.
-# Header-only and dependency-free, so that env/ may use it without depending on
-# the rest of common/.
-add_library(strider_status INTERFACE)
-target_include_directories(strider_status INTERFACE ${PROJECT_SOURCE_DIR})
-
 # strider_common: the transport-free training maths (ES noise, the policy
 # networks and their runner, ranks, Adam, observation statistics). Random123
 # is header-only from /usr/include (librandom123-dev), so it needs no target.
-# The configs name the terrain options of env/ (the layer below), so it links
-# strider_env.
+# The maths take the observation and action sizes from env/observation.h, a
+# header of constants; they link nothing of env/ (and so not Box2D). A run's
+# configuration is the layer above (config/).
 add_library(strider_common
   actor_critic.cc
   adam.cc
@@ -33,7 +28,6 @@ add_library(strider_common
   policy_runner.cc
   ranks.cc
   rmsprop.cc
-  size_limits.cc
 )
 target_include_directories(strider_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_status strider_env)
+target_link_libraries(strider_common PUBLIC Eigen3::Eigen strider_base)

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::common {
 

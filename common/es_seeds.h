@@ -17,7 +17,7 @@
 
 #include <cstdint>
 
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::common {
 

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::common {
 

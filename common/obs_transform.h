@@ -19,7 +19,7 @@
 #include <optional>
 #include <string_view>
 
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 #include "common/normalizer.h"
 
 namespace strider::common {

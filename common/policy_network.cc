@@ -2,11 +2,11 @@
 
 #include <string>
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::common {
 
-PolicyNetwork::PolicyNetwork(const EsConfig& config)
+PolicyNetwork::PolicyNetwork(const PolicySpec& config)
     : input_size_(kPolicyObsSize * config.history) {
   if (config.policy == PolicyKind::kLstm) {
     lstm_.emplace(PolicyLstmShape(config));
@@ -34,7 +34,7 @@ void PolicyNetwork::Step(const float* params, const float* input, float* state,
   }
 }
 
-int PolicyNumParams(const EsConfig& config) { return PolicyNetwork(config).num_params(); }
+int PolicyNumParams(const PolicySpec& config) { return PolicyNetwork(config).num_params(); }
 
 namespace {
 
@@ -47,7 +47,7 @@ void AppendList(const std::vector<int>& v, std::string* s) {
 
 }  // namespace
 
-std::string DescribePolicy(const EsConfig& c) {
+std::string DescribePolicy(const PolicySpec& c) {
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, GCC bug 105651)
   // on `"literal" + std::string&&` once inlined here, which -Werror would fail.
   std::string s = PolicyKindName(c.policy);
@@ -75,9 +75,9 @@ std::string DescribePolicy(const EsConfig& c) {
   return s;
 }
 
-StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
+StatusOr<std::vector<float>> WarmStartParams(const PolicySpec& from,
                                              const std::vector<float>& from_params,
-                                             const EsConfig& to,
+                                             const PolicySpec& to,
                                              const std::vector<float>& to_init) {
   if (static_cast<int>(from_params.size()) != PolicyNumParams(from)) {
     return Status::InvalidArgument("it holds " + std::to_string(from_params.size()) +

@@ -1,5 +1,5 @@
-// The policy network an ES config describes (policy_shape.h), whichever its
-// kind: an Mlp, or an LstmPolicy with its recurrent state. What every caller
+// The policy network a PolicySpec describes (common/policy_spec.h), whichever
+// its kind: an Mlp, or an LstmPolicy with its recurrent state. What every caller
 // that sizes, initialises or steps "the policy" uses, so none of them
 // switches on the kind itself.
 //
@@ -12,18 +12,18 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
+#include "base/status.h"
 #include "common/lstm_policy.h"
 #include "common/mixture_policy.h"
 #include "common/mlp.h"
-#include "common/status.h"
+#include "common/policy_spec.h"
 
 namespace strider::common {
 
 class PolicyNetwork {
  public:
-  // `config` is valid (ValidateEsConfig).
-  explicit PolicyNetwork(const EsConfig& config);
+  // `spec` is valid (its config's validation: config/es_config.h).
+  explicit PolicyNetwork(const PolicySpec& spec);
 
   PolicyKind kind() const {
     return lstm_ ? PolicyKind::kLstm : mixture_ ? PolicyKind::kMixture : PolicyKind::kMlp;
@@ -57,19 +57,19 @@ class PolicyNetwork {
   std::optional<MixturePolicy> mixture_;
 };
 
-// PolicyNetwork(config).num_params().
-int PolicyNumParams(const EsConfig& config);
+// PolicyNetwork(spec).num_params().
+int PolicyNumParams(const PolicySpec& spec);
 
 // "mlp, history 1, hidden [40, 40]" / "lstm 32, history 1, hidden [40, 40]" /
 // "mixture of lstm 32, gate 16, history 1, hidden [40, 40]" /
 // "lstm 128, conv [32, 64] kernels [3, 2], history 4, hidden [64], activation
 // leaky_relu, mean_output softsign, obs_transform clip_scale": the network of
-// a config (every key that shapes it or its input; the last three only where
+// a spec (every key that shapes it or its input; the last three only where
 // not the defaults), for messages.
-std::string DescribePolicy(const EsConfig& config);
+std::string DescribePolicy(const PolicySpec& spec);
 
-// The parameters a run of config `to` starts from when warm-started from a
-// policy of config `from` with parameters `from_params` (PolicyNumParams(from)
+// The parameters a run of spec `to` starts from when warm-started from a
+// policy of spec `from` with parameters `from_params` (PolicyNumParams(from)
 // floats), given the run's own initial parameters `to_init`:
 //  - the same network (kind, history, hidden, activation, mean_output,
 //    obs_transform, and lstm_size, conv and conv_kernels for an LSTM, with
@@ -80,8 +80,9 @@ std::string DescribePolicy(const EsConfig& config);
 //    parameters from to_init, which acts exactly as the MLP until training
 //    changes it;
 //  - anything else: an error naming both networks.
-StatusOr<std::vector<float>> WarmStartParams(const EsConfig& from,
+StatusOr<std::vector<float>> WarmStartParams(const PolicySpec& from,
                                              const std::vector<float>& from_params,
-                                             const EsConfig& to, const std::vector<float>& to_init);
+                                             const PolicySpec& to,
+                                             const std::vector<float>& to_init);
 
 }  // namespace strider::common

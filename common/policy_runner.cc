@@ -5,7 +5,7 @@
 
 namespace strider::common {
 
-PolicyRunner::PolicyRunner(const EsConfig& config)
+PolicyRunner::PolicyRunner(const PolicySpec& config)
     : network_(config),
       transform_(config.obs_transform),
       history_(config.history),

@@ -19,12 +19,11 @@
 #include <array>
 #include <vector>
 
-#include "common/es_config.h"
 #include "common/normalizer.h"
 #include "common/obs_history.h"
 #include "common/obs_transform.h"
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::common {
 
@@ -32,9 +31,9 @@ using PolicyAction = std::array<float, kPolicyActionSize>;
 
 class PolicyRunner {
  public:
-  // `config` is valid (ValidateEsConfig); it fixes the network, the history
-  // and the input transform.
-  explicit PolicyRunner(const EsConfig& config);
+  // `spec` is valid (its config's validation: config/es_config.h); it fixes
+  // the network, the history and the input transform.
+  explicit PolicyRunner(const PolicySpec& spec);
 
   const PolicyNetwork& network() const { return network_; }
   int num_params() const { return network_.num_params(); }

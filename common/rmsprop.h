@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::common {
 

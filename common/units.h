@@ -17,8 +17,8 @@
 #include <optional>
 #include <string_view>
 
+#include "base/enum_names.h"
 #include "common/detmath.h"
-#include "common/enum_names.h"
 
 namespace strider::common {
 

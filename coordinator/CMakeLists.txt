@@ -21,5 +21,5 @@ if(NOT STRIDER_FUZZ)
                                              run_start.cc server_socket.cc)
 endif()
 target_include_directories(strider_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_coordinator PUBLIC strider_common strider_proto strider_run
+target_link_libraries(strider_coordinator PUBLIC strider_config strider_proto strider_run
                       strider_metrics spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "common/a3c_config.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/a3c_config.h"
 #include "coordinator/token_bucket.h"
 
 namespace strider::coordinator {
@@ -27,7 +27,7 @@ namespace strider::coordinator {
 inline constexpr double kMaxLearnerStepsPerSecond = 200000;
 
 // Pushes a second a learner may make: no honest one gets near it.
-inline double PushRate(const common::A3cConfig& c) {
+inline double PushRate(const config::A3cConfig& c) {
   return kMaxLearnerStepsPerSecond / (static_cast<double>(c.envs_per_learner) * c.n_steps);
 }
 

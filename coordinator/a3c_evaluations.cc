@@ -10,7 +10,7 @@ void A3cEvaluations::Take(A3cEvalSnapshot snap, uint64_t every_steps) {
   queued_.push_back(std::move(snap));
 }
 
-void A3cEvaluations::StartNext(const common::A3cConfig& config, int policy_params) {
+void A3cEvaluations::StartNext(const config::A3cConfig& config, int policy_params) {
   if (future_.valid() || queued_.empty()) return;
   running_ = std::move(queued_.front());
   queued_.pop_front();
@@ -27,7 +27,7 @@ void A3cEvaluations::Collect(bool wait, const OnResult& on_result) {
   on_result(running_, r);
 }
 
-void A3cEvaluations::Finish(const common::A3cConfig& config, int policy_params,
+void A3cEvaluations::Finish(const config::A3cConfig& config, int policy_params,
                             const std::function<bool()>& stop_writing, const OnResult& on_result) {
   for (;;) {
     if (stop_writing()) {  // nothing more is written: only the running one is waited for

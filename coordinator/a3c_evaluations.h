@@ -50,14 +50,14 @@ class A3cEvaluations {
 
   // Starts the next queued snapshot's evaluation unless one is running; the
   // first `policy_params` entries of its parameters are the policy evaluated.
-  void StartNext(const common::A3cConfig& config, int policy_params);
+  void StartNext(const config::A3cConfig& config, int policy_params);
   // If the running evaluation is done (with `wait`: once it is), hands its
   // snapshot and result to `on_result`.
   void Collect(bool wait, const OnResult& on_result);
   // Evaluates what is queued, in order, handing each result to `on_result`,
   // until `stop_writing()` says a write failed: then only the running
   // evaluation is waited for.
-  void Finish(const common::A3cConfig& config, int policy_params,
+  void Finish(const config::A3cConfig& config, int policy_params,
               const std::function<bool()>& stop_writing, const OnResult& on_result);
 
   // The next mark (checkpointed, so a resumed run evaluates where it would have).

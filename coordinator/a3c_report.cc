@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::coordinator {
 namespace {

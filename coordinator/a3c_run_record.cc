@@ -4,8 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
+#include "config/a3c_shape.h"
 #include "coordinator/run_start.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
@@ -29,7 +29,7 @@ Status WarmStartFromEs(const run::CheckpointBytes& file, A3cRunRecord* run) {
   auto es = proto::FromWire(init->config());
   if (!es.ok()) return Status::CorruptData("its configuration: " + es.status().message());
   const std::string theirs = common::DescribePolicy(*es);
-  const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
+  const std::string ours = common::DescribePolicy(config::PolicyConfigOf(run->config));
   if (theirs != ours) {
     return Status::InvalidArgument(
         "its ES policy is " + theirs + ", this run's mean network " + ours +
@@ -63,8 +63,8 @@ Status WarmStart(const std::string& path, A3cRunRecord* run) {
   if (!init.ok()) return init.status();
   // The same model keys give the same networks (A3cShape), so the
   // parameters fit; the description names every key that shapes them.
-  const std::string theirs = common::DescribePolicy(common::PolicyConfigOf(init->config));
-  const std::string ours = common::DescribePolicy(common::PolicyConfigOf(run->config));
+  const std::string theirs = common::DescribePolicy(config::PolicyConfigOf(init->config));
+  const std::string ours = common::DescribePolicy(config::PolicyConfigOf(run->config));
   if (theirs != ours) {
     return Status::InvalidArgument("its policy is " + theirs + ", this run's " + ours +
                                    "; warm-start from a run with the same model keys (" +
@@ -79,8 +79,8 @@ Status WarmStart(const std::string& path, A3cRunRecord* run) {
 
 }  // namespace
 
-A3cRunRecord::A3cRunRecord(const common::A3cConfig& c)
-    : config(c), model(common::A3cShape(c)), ps(model.InitParams(c.seed), RulesOf(c)) {}
+A3cRunRecord::A3cRunRecord(const config::A3cConfig& c)
+    : config(c), model(config::A3cShape(c)), ps(model.InitParams(c.seed), RulesOf(c)) {}
 
 double A3cRunRecord::LrScale() const {
   if (!config.lr_decay) return 1.0;
@@ -185,7 +185,7 @@ Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* ru
   if (!ckpt.ok()) return ckpt.status();
   const wire::A3cCheckpoint& m = ckpt->message;
   run->config = ckpt->config;
-  run->model = common::ActorCritic(common::A3cShape(run->config));
+  run->model = common::ActorCritic(config::A3cShape(run->config));
   run->ps = ParamServer({m.params().begin(), m.params().end()}, RulesOf(run->config));
   const std::vector<uint64_t> counts = {m.pushes_applied(), m.pushes_stale(), m.pushes_duplicate(),
                                         m.pushes_invalid()};
@@ -215,7 +215,7 @@ Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* ru
 }
 
 Status StartA3cRun(const std::string& init_from, A3cRunRecord* run, ServerSocket* socket) {
-  if (Status s = common::ValidateA3cConfig(run->config); !s.ok()) return s;
+  if (Status s = config::ValidateA3cConfig(run->config); !s.ok()) return s;
   socket->set_run_id(run::NewRunId());
   if (init_from.empty()) return Status::Ok();
   if (Status s = WarmStart(init_from, run); !s.ok()) {

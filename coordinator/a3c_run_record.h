@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <string>
 
-#include "common/a3c_config.h"
+#include "base/status.h"
 #include "common/actor_critic.h"
 #include "common/normalizer.h"
-#include "common/policy_shape.h"
-#include "common/status.h"
+#include "common/policy_spec.h"
+#include "config/a3c_config.h"
 #include "coordinator/a3c_evaluations.h"
 #include "coordinator/param_server.h"
 #include "coordinator/server_socket.h"
@@ -36,10 +36,10 @@ struct A3cCounters {
 
 struct A3cRunRecord {
   // A new run of `config`: the initial parameters of config.seed.
-  explicit A3cRunRecord(const common::A3cConfig& config);
+  explicit A3cRunRecord(const config::A3cConfig& config);
 
-  common::A3cConfig config;
-  common::ActorCritic model;  // its shape: common::A3cShape(config)
+  config::A3cConfig config;
+  common::ActorCritic model;  // its shape: config::A3cShape(config)
   ParamServer ps;             // parameters, optimizer, version, staleness, push counts
   common::ObsStats obs_totals{common::kPolicyObsSize};       // every push's, merged in push order
   common::ObsNormalizer normalizer{common::kPolicyObsSize};  // made from obs_totals

@@ -22,7 +22,7 @@
 #include <functional>
 #include <vector>
 
-#include "common/a3c_config.h"
+#include "config/a3c_config.h"
 #include "coordinator/run_outcome.h"
 #include "coordinator/server_options.h"
 
@@ -38,7 +38,7 @@ struct A3cEvalResult {
 // server's evaluation thread; supplied by app/ (the episode runner lives in
 // worker/, which the coordinator does not depend on).
 using A3cEvaluator = std::function<A3cEvalResult(
-    const common::A3cConfig& config, const std::vector<float>& policy_params,
+    const config::A3cConfig& config, const std::vector<float>& policy_params,
     const std::vector<float>& obs_mean, const std::vector<float>& obs_std)>;
 
 struct A3cServerOptions {
@@ -47,7 +47,7 @@ struct A3cServerOptions {
   // observation statistics with a fresh optimizer (StartA3cRun,
   // a3c_run_record.h); its network must be the config's.
   ServerOptions server{.run_dir = "runs/a3c"};
-  common::A3cConfig config;  // ignored on resume (the checkpoint's is used)
+  config::A3cConfig config;  // ignored on resume (the checkpoint's is used)
   A3cEvaluator evaluate;     // none: no evaluations
 };
 

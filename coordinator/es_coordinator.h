@@ -10,7 +10,7 @@
 #include <atomic>
 #include <functional>
 
-#include "common/es_config.h"
+#include "config/es_config.h"
 #include "coordinator/run_outcome.h"
 #include "coordinator/server_options.h"
 #include "proto/wire.pb.h"
@@ -18,13 +18,13 @@
 namespace strider::coordinator {
 
 using UnitReferee =
-    std::function<wire::UnitResult(const common::EsConfig& config, const wire::WorkUnit& unit)>;
+    std::function<wire::UnitResult(const config::EsConfig& config, const wire::WorkUnit& unit)>;
 
 struct CoordinatorOptions {
   // Bind, run folder, resume, warm start (init_from: StartEsRun,
   // es_run_record.h), CURVE, /metrics.
   ServerOptions server{.run_dir = "runs/es"};
-  common::EsConfig config;  // ignored on resume (the checkpoint's is used)
+  config::EsConfig config;  // ignored on resume (the checkpoint's is used)
   // The first generation starts once this many workers have joined (0: at
   // once): a benchmark's figures then are those of all its workers.
   int wait_workers = 0;

@@ -2,11 +2,11 @@
 
 #include <cstdio>
 
-#include "common/curriculum.h"
+#include "config/curriculum.h"
 
 namespace strider::coordinator {
 
-RunReport EsGenerationReport(const common::EsConfig& config, const EsGenerationFigures& f) {
+RunReport EsGenerationReport(const config::EsConfig& config, const EsGenerationFigures& f) {
   const GenerationStats& s = f.stats;
   RunReport r;
   r.Add("generation", s.generation)
@@ -22,9 +22,9 @@ RunReport EsGenerationReport(const common::EsConfig& config, const EsGenerationF
       .Add("episode_step_cap", s.episode_step_cap);
   if (config.hardcore) {
     // The terrain the workers ran this generation's training episodes on.
-    r.Add("train_difficulty", common::EsTrainingTerrain(config, s.generation).difficulty);
+    r.Add("train_difficulty", config::EsTrainingTerrain(config, s.generation).difficulty);
     if (config.mix_share > 0) {  // the mix course's, for its share of the pairs
-      r.Add("mix_difficulty", common::EsMixTerrain(config, s.generation).difficulty);
+      r.Add("mix_difficulty", config::EsMixTerrain(config, s.generation).difficulty);
     }
   }
   r.Add("workers", f.workers, "run/workers")

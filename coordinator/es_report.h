@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/es_config.h"
+#include "config/es_config.h"
 #include "coordinator/es_state.h"
 #include "coordinator/run_reporter.h"
 
@@ -35,7 +35,7 @@ struct EsGenerationFigures {
 };
 
 // The row and scalars of `f`; `config` gives the hardcore terrain key.
-RunReport EsGenerationReport(const common::EsConfig& config, const EsGenerationFigures& f);
+RunReport EsGenerationReport(const config::EsConfig& config, const EsGenerationFigures& f);
 // The console status line of `f` (tests grep its format).
 std::string EsGenerationLine(const EsGenerationFigures& f);
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
-#include "common/status.h"
+#include "config/es_config.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
 #include "coordinator/server_socket.h"

@@ -7,7 +7,7 @@
 #include "common/es.h"
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "env/observation.h"
 #include "env/walker.h"
 #include "proto/convert.h"
@@ -18,13 +18,13 @@ namespace {
 constexpr int kEvalEpisodesPerUnit = 2;
 constexpr int kObsDim = env::kObsSize;
 
-int MaxSteps(const common::EsConfig& c) {
+int MaxSteps(const config::EsConfig& c) {
   return env::MaxEpisodeSteps({.hardcore = c.hardcore, .max_episode_steps = c.max_episode_steps});
 }
 
 }  // namespace
 
-EsState::EsState(const common::EsConfig& config)
+EsState::EsState(const config::EsConfig& config)
     : config_(config),
       noise_(config.seed),
       num_params_(common::PolicyNumParams(config)),

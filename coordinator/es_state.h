@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "common/adam.h"
-#include "common/es_config.h"
 #include "common/noise.h"
 #include "common/normalizer.h"
+#include "config/es_config.h"
 #include "coordinator/unit_scheduler.h"
 #include "proto/checkpoint.pb.h"
 #include "proto/wire.pb.h"
@@ -44,9 +44,9 @@ struct CheckedResult {
 
 class EsState {
  public:
-  explicit EsState(const common::EsConfig& config);
+  explicit EsState(const config::EsConfig& config);
 
-  const common::EsConfig& config() const { return config_; }
+  const config::EsConfig& config() const { return config_; }
   uint64_t generation() const { return generation_; }
   bool finished() const { return generation_ >= static_cast<uint64_t>(config_.generations); }
   const std::vector<float>& params() const { return params_; }
@@ -90,7 +90,7 @@ class EsState {
   // No unit's observation statistics in yet: a generation's start.
   void ClearUnitStats();
 
-  common::EsConfig config_;
+  config::EsConfig config_;
   common::NoiseSource noise_;
   int num_params_;
   uint64_t generation_ = 0;

@@ -4,7 +4,7 @@
 
 namespace strider::coordinator {
 
-ParamServerOptions RulesOf(const common::A3cConfig& c) {
+ParamServerOptions RulesOf(const config::A3cConfig& c) {
   ParamServerOptions o;
   o.max_staleness = c.max_staleness;
   o.weighting = c.stale_inverse_weighting ? StaleWeighting::kInverse : StaleWeighting::kNone;

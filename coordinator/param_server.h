@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "common/a3c_config.h"
+#include "base/status.h"
 #include "common/rmsprop.h"
-#include "common/status.h"
+#include "config/a3c_config.h"
 
 namespace strider::coordinator {
 
@@ -34,7 +34,7 @@ struct ParamServerOptions {
 
 // The rules an A3C run's configuration sets (staleness bound and weighting,
 // clipping, RMSProp's step size, rho and epsilon).
-ParamServerOptions RulesOf(const common::A3cConfig& config);
+ParamServerOptions RulesOf(const config::A3cConfig& config);
 
 struct Push {
   std::string worker;

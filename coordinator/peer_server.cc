@@ -20,33 +20,33 @@ PeerServerBase::PeerServerBase(const ServerOptions& options, ServerNames names,
       service_(service),
       health_(options.health_file) {}
 
-bool PeerServerBase::Open() {
+Status PeerServerBase::Open() {
   const Status started = options_.resume
                              ? service_.Resume(options_.run_dir, options_.fall_back, &socket_)
                              : service_.StartNew(options_.init_from, &socket_);
   if (!started.ok()) {
     spdlog::error("{}", started.message());
-    return false;
+    return started;
   }
   const ServerSocketOptions bind{options_.bind,           options_.curve, options_.insecure,
                                  service_.heartbeat_ms(), names_.peer,    options_.max_peers,
                                  options_.relay_bind};
   if (Status s = socket_.Bind(bind); !s.ok()) {
     spdlog::error("{}", s.message());
-    return false;
+    return s;
   }
   // A new run's first checkpoint: a run can always resume.
-  if (!options_.resume && !Checkpoint()) return false;
+  if (!options_.resume && !Checkpoint()) return failure_.failure();
   socket_.AttachMetrics(options_.metrics.get());
   auto opened = RunReporter::Open(options_.run_dir, options_.quiet, options_.metrics);
   if (!opened.ok()) {
-    spdlog::error("tensorboard: {}; check that the run folder is writable and has free space",
-                  opened.status().message());
-    return false;
+    const Status s = opened.status().Context("tensorboard");
+    spdlog::error("{}; check that the run folder is writable and has free space", s.message());
+    return s;
   }
   reporter_.emplace(std::move(*opened));
   Announce();
-  return true;
+  return Status::Ok();
 }
 
 void PeerServerBase::Announce() {
@@ -59,7 +59,7 @@ void PeerServerBase::Announce() {
 }
 
 RunOutcome PeerServerBase::Run() {
-  if (!Open()) return {.exit_code = 1};
+  if (Status s = Open(); !s.ok()) return {.status = s};
   spdlog::info("{} of run {} listening on {}; run folder {}{}", names_.server, socket_.run_id(),
                socket_.endpoint(), options_.run_dir, service_.ListeningNote());
   service_.Serve();
@@ -74,13 +74,13 @@ RunOutcome PeerServerBase::Run() {
     spdlog::error("{}", failure_.LastWords(names_.run + " " + socket_.run_id(), service_.Position(),
                                            options_.run_dir));
     socket_.LogAuthSummary();
-    return {.exit_code = run::kExitWriteFailed};
+    return {.status = failure_.failure()};
   }
   spdlog::info("{} {} {} after {}{}; rejected messages: {}", names_.run, socket_.run_id(),
                finished ? "finished" : "stopped", service_.Position(), service_.ClosingNote(),
                socket_.rejects().Summary());
   socket_.LogAuthSummary();
-  return {.exit_code = 0, .finished = finished};
+  return {.status = Status::Ok(), .finished = finished};
 }
 
 double PeerServerBase::Poll(int timeout_ms) {

@@ -102,7 +102,9 @@ class PeerServerBase {
   const ServerNames names_;
 
  private:
-  bool Open();
+  // Starts or resumes the run, binds, writes a new run's first checkpoint and
+  // opens the reporter: Ok, or why not (logged), with its kind.
+  Status Open();
   // Writes the endpoints to run_dir (for scripts and tests) and calls
   // on_listening.
   void Announce();

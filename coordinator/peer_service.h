@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "coordinator/server_socket.h"
 #include "proto/transport.h"
 #include "proto/wire.pb.h"

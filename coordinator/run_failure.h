@@ -9,18 +9,21 @@
 #include <string>
 #include <utility>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::coordinator {
 
 class RunFailure {
  public:
-  // A write failed (`s` names it): logged; the run stops. Only the first is kept.
+  // A write failed (`s` names it, and its kind: kIoError, or kNotFound for
+  // a folder that went away): logged; the run stops. Only the first is kept.
   void Fail(const Status& s);
   // The same, with `what` (the write) in front of `s`.
   void Fail(const std::string& what, const Status& s) { Fail(s.Context(what)); }
-  bool failed() const { return !failure_.empty(); }
-  const std::string& failure() const { return failure_; }
+  bool failed() const { return !failure_.ok(); }
+  // The first failed write, with its kind (what the run's exit code is made
+  // of: app/exit_codes.h); Ok while none has failed.
+  const Status& failure() const { return failure_; }
 
   // A checkpoint was written at `position` ("generation 5", "1000 env steps").
   void Saved(std::string position) { last_saved_ = std::move(position); }
@@ -42,7 +45,7 @@ class RunFailure {
                         const std::string& run_dir) const;
 
  private:
-  std::string failure_;                    // the write that failed; empty: none
+  Status failure_ = Status::Ok();          // the write that failed; Ok: none
   std::optional<std::string> last_saved_;  // where the last checkpoint was written
 };
 

@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "metrics/exporter.h"
 #include "run/tensorboard_writer.h"
 

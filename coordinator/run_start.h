@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "run/run_files.h"
 
 namespace strider::coordinator {

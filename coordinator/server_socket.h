@@ -28,7 +28,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "metrics/exporter.h"
 #include "metrics/wire_counters.h"
 #include "proto/codec.h"

@@ -14,4 +14,4 @@ add_library(strider_env
   walker.cc
 )
 target_include_directories(strider_env PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_env PUBLIC strider_box2d strider_status)
+target_link_libraries(strider_env PUBLIC strider_box2d strider_base)

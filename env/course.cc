@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::env {
 namespace {
@@ -24,13 +24,13 @@ CourseFeature FeatureOf(ObstacleKind kind) {
 }  // namespace
 
 const char* CourseFeatureName(CourseFeature feature) {
-  static constexpr common::EnumName<CourseFeature> kNames[] = {
+  static constexpr EnumName<CourseFeature> kNames[] = {
       {CourseFeature::kGrass, "grass"},
       {CourseFeature::kStump, "stump"},
       {CourseFeature::kStairs, "stairs"},
       {CourseFeature::kPit, "pit"},
   };
-  return common::NameOf(kNames, feature);
+  return NameOf(kNames, feature);
 }
 
 std::vector<CourseObstacle> CourseObstacles(const Terrain& terrain) {
@@ -79,12 +79,12 @@ bool FeatureNear(const std::vector<CourseObstacle>& obstacles, CourseFeature fea
 double CourseShare(double hull_x) { return std::clamp(hull_x / kCourseLength, 0.0, 1.0); }
 
 const char* EpisodeEndName(EpisodeEnd end) {
-  static constexpr common::EnumName<EpisodeEnd> kNames[] = {
+  static constexpr EnumName<EpisodeEnd> kNames[] = {
       {EpisodeEnd::kFinished, "finished"},
       {EpisodeEnd::kFallen, "fallen"},
       {EpisodeEnd::kTimedOut, "timed_out"},
   };
-  return common::NameOf(kNames, end);
+  return NameOf(kNames, end);
 }
 
 EpisodeEnd EndOf(bool terminated, bool game_over, double hull_x) {

@@ -1,12 +1,12 @@
 #include "env/scripted_policy.h"
 
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::env {
 
 namespace {
 
-constexpr common::EnumName<ScriptedPolicyKind> kPolicyNames[] = {
+constexpr EnumName<ScriptedPolicyKind> kPolicyNames[] = {
     {ScriptedPolicyKind::kZero, "zero"},
     {ScriptedPolicyKind::kRandom, "random"},
     {ScriptedPolicyKind::kHeuristic, "heuristic"},
@@ -15,12 +15,10 @@ constexpr common::EnumName<ScriptedPolicyKind> kPolicyNames[] = {
 }  // namespace
 
 std::optional<ScriptedPolicyKind> ParseScriptedPolicy(std::string_view name) {
-  return common::ValueOf(kPolicyNames, name);
+  return ValueOf(kPolicyNames, name);
 }
 
-const char* ScriptedPolicyName(ScriptedPolicyKind kind) {
-  return common::NameOf(kPolicyNames, kind);
-}
+const char* ScriptedPolicyName(ScriptedPolicyKind kind) { return NameOf(kPolicyNames, kind); }
 
 void ScriptedPolicy::Reset(uint64_t episode_seed) {
   action_rng_ = Generator(kRandomPolicySeedOffset + episode_seed);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::env {
 namespace {
@@ -180,13 +180,13 @@ void GenerateClouds(TracedRng& rng, Terrain& t) {
 }  // namespace
 
 const char* ObstacleKindName(ObstacleKind kind) {
-  static constexpr common::EnumName<ObstacleKind> kNames[] = {
+  static constexpr EnumName<ObstacleKind> kNames[] = {
       {ObstacleKind::kStump, "stump"},
       {ObstacleKind::kStair, "stair"},
       {ObstacleKind::kPitLeftWall, "pit_left_wall"},
       {ObstacleKind::kPitRightWall, "pit_right_wall"},
   };
-  return common::NameOf(kNames, kind);
+  return NameOf(kNames, kind);
 }
 
 Status ValidateTerrainOptions(const TerrainOptions& o) {
@@ -203,7 +203,7 @@ Status ValidateTerrainOptions(const TerrainOptions& o) {
 
 namespace {
 
-constexpr common::EnumName<uint32_t> kObstacleBitNames[] = {
+constexpr EnumName<uint32_t> kObstacleBitNames[] = {
     {kStumpBit, "stump"},
     {kStairsBit, "stairs"},
     {kPitBit, "pit"},
@@ -211,10 +211,10 @@ constexpr common::EnumName<uint32_t> kObstacleBitNames[] = {
 
 }  // namespace
 
-const char* ObstacleMaskName(uint32_t bit) { return common::NameOf(kObstacleBitNames, bit); }
+const char* ObstacleMaskName(uint32_t bit) { return NameOf(kObstacleBitNames, bit); }
 
 std::optional<uint32_t> ObstacleBitFromName(std::string_view name) {
-  return common::ValueOf(kObstacleBitNames, name);
+  return ValueOf(kObstacleBitNames, name);
 }
 
 std::string ObstacleMaskToString(uint32_t mask) {

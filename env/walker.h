@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "env/observation.h"
 #include "env/rng.h"
 #include "env/terrain.h"

@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "coordinator/param_server.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/a3c_messages.h"
@@ -29,8 +29,8 @@ namespace {
 
 // The run pushes and parameters belong to: a small network (217
 // parameters), one walker per learner, 4-step rollouts.
-common::A3cConfig SmallRun() {
-  common::A3cConfig c;
+config::A3cConfig SmallRun() {
+  config::A3cConfig c;
   c.hidden = {4};
   c.envs_per_learner = 1;
   c.n_steps = 4;
@@ -48,7 +48,7 @@ void Checkpoint(std::string_view bytes) {
     return;
   }
   const auto& m = ckpt->message;
-  const int n = common::ActorCritic(common::A3cShape(ckpt->config)).num_params();
+  const int n = common::ActorCritic(config::A3cShape(ckpt->config)).num_params();
   STRIDER_FUZZ_CHECK(m.params_size() == n);
   if (n > 200000) return;  // legitimate, only slow
   coordinator::ParamServer ps({m.params().begin(), m.params().end()},
@@ -72,20 +72,20 @@ void Checkpoint(std::string_view bytes) {
 }
 
 void Config(std::string_view text) {
-  auto c = run::ParseA3cConfig(text, "fuzz.toml", common::A3cConfig{});
+  auto c = run::ParseA3cConfig(text, "fuzz.toml", config::A3cConfig{});
   if (!c.ok()) {
     STRIDER_FUZZ_CHECK(!c.status().message().empty());
     return;
   }
-  STRIDER_FUZZ_CHECK(common::ValidateA3cConfig(*c).ok());
-  auto again = run::ParseA3cConfig(run::A3cConfigToToml(*c), "saved.toml", common::A3cConfig{});
+  STRIDER_FUZZ_CHECK(config::ValidateA3cConfig(*c).ok());
+  auto again = run::ParseA3cConfig(run::A3cConfigToToml(*c), "saved.toml", config::A3cConfig{});
   STRIDER_FUZZ_CHECK(again.ok());
   STRIDER_FUZZ_CHECK(proto::SameA3cConfig(*c, *again));
 }
 
 void Push(std::string_view body) {
-  static const common::A3cConfig run = SmallRun();
-  static const int n = common::ActorCritic(common::A3cShape(run)).num_params();
+  static const config::A3cConfig run = SmallRun();
+  static const int n = common::ActorCritic(config::A3cShape(run)).num_params();
   wire::A3cPush push;
   if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &push); !rej.ok()) {
     STRIDER_FUZZ_CHECK(!rej.message().empty());
@@ -106,7 +106,7 @@ void Push(std::string_view body) {
   CheckFinite(norm.std());
   // The rules: a non-finite gradient is refused; anything applied keeps the
   // parameters finite (pushes are clipped).
-  coordinator::ParamServer ps(common::ActorCritic(common::A3cShape(run)).InitParams(1),
+  coordinator::ParamServer ps(common::ActorCritic(config::A3cShape(run)).InitParams(1),
                               coordinator::RulesOf(run));
   const std::vector<double> g(push.gradient().begin(), push.gradient().end());
   bool finite = true;
@@ -117,7 +117,7 @@ void Push(std::string_view body) {
 }
 
 void Params(std::string_view body) {
-  static const common::A3cConfig run = SmallRun();
+  static const config::A3cConfig run = SmallRun();
   static worker::A3cLearner* learner = new worker::A3cLearner(run, 0);
   wire::A3cParams p;
   if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &p); !rej.ok()) {

@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "coordinator/es_state.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/convert.h"

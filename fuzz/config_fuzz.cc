@@ -18,45 +18,45 @@ namespace strider::fuzz {
 namespace {
 
 // Whether the field `key` of `c` holds the file's value `n`.
-bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& n) {
-  using I = std::function<int64_t(const common::EsConfig&)>;
-  using D = std::function<double(const common::EsConfig&)>;
-  using B = std::function<bool(const common::EsConfig&)>;
+bool Holds(const config::EsConfig& c, const std::string& key, const toml::node& n) {
+  using I = std::function<int64_t(const config::EsConfig&)>;
+  using D = std::function<double(const config::EsConfig&)>;
+  using B = std::function<bool(const config::EsConfig&)>;
   static const std::map<std::string, I> ints = {
-      {"history", [](const common::EsConfig& x) { return x.history; }},
-      {"max_episode_steps", [](const common::EsConfig& x) { return x.max_episode_steps; }},
-      {"seed", [](const common::EsConfig& x) { return static_cast<int64_t>(x.seed); }},
-      {"population", [](const common::EsConfig& x) { return x.population; }},
-      {"pairs_per_unit", [](const common::EsConfig& x) { return x.pairs_per_unit; }},
+      {"history", [](const config::EsConfig& x) { return x.history; }},
+      {"max_episode_steps", [](const config::EsConfig& x) { return x.max_episode_steps; }},
+      {"seed", [](const config::EsConfig& x) { return static_cast<int64_t>(x.seed); }},
+      {"population", [](const config::EsConfig& x) { return x.population; }},
+      {"pairs_per_unit", [](const config::EsConfig& x) { return x.pairs_per_unit; }},
       {"episodes_per_candidate",
-       [](const common::EsConfig& x) { return x.episodes_per_candidate; }},
-      {"generations", [](const common::EsConfig& x) { return x.generations; }},
-      {"eval_every", [](const common::EsConfig& x) { return x.eval_every; }},
-      {"eval_episodes", [](const common::EsConfig& x) { return x.eval_episodes; }},
-      {"checkpoint_every", [](const common::EsConfig& x) { return x.checkpoint_every; }},
-      {"lease_ms", [](const common::EsConfig& x) { return x.lease_ms; }},
-      {"heartbeat_ms", [](const common::EsConfig& x) { return x.heartbeat_ms; }},
-      {"lstm_size", [](const common::EsConfig& x) { return x.lstm_size; }},
+       [](const config::EsConfig& x) { return x.episodes_per_candidate; }},
+      {"generations", [](const config::EsConfig& x) { return x.generations; }},
+      {"eval_every", [](const config::EsConfig& x) { return x.eval_every; }},
+      {"eval_episodes", [](const config::EsConfig& x) { return x.eval_episodes; }},
+      {"checkpoint_every", [](const config::EsConfig& x) { return x.checkpoint_every; }},
+      {"lease_ms", [](const config::EsConfig& x) { return x.lease_ms; }},
+      {"heartbeat_ms", [](const config::EsConfig& x) { return x.heartbeat_ms; }},
+      {"lstm_size", [](const config::EsConfig& x) { return x.lstm_size; }},
       {"curriculum_generations",
-       [](const common::EsConfig& x) { return x.curriculum_generations; }},
-      {"stall_steps", [](const common::EsConfig& x) { return x.stall_steps; }},
+       [](const config::EsConfig& x) { return x.curriculum_generations; }},
+      {"stall_steps", [](const config::EsConfig& x) { return x.stall_steps; }},
   };
   static const std::map<std::string, D> reals = {
-      {"sigma", [](const common::EsConfig& x) { return x.sigma; }},
-      {"step_size", [](const common::EsConfig& x) { return x.step_size; }},
-      {"l2_coeff", [](const common::EsConfig& x) { return x.l2_coeff; }},
-      {"curriculum_start", [](const common::EsConfig& x) { return x.curriculum_start; }},
-      {"verify", [](const common::EsConfig& x) { return x.verify; }},
-      {"stall_penalty", [](const common::EsConfig& x) { return x.stall_penalty; }},
-      {"mix_share", [](const common::EsConfig& x) { return x.mix_share; }},
-      {"mix_curriculum_start", [](const common::EsConfig& x) { return x.mix_curriculum_start; }},
+      {"sigma", [](const config::EsConfig& x) { return x.sigma; }},
+      {"step_size", [](const config::EsConfig& x) { return x.step_size; }},
+      {"l2_coeff", [](const config::EsConfig& x) { return x.l2_coeff; }},
+      {"curriculum_start", [](const config::EsConfig& x) { return x.curriculum_start; }},
+      {"verify", [](const config::EsConfig& x) { return x.verify; }},
+      {"stall_penalty", [](const config::EsConfig& x) { return x.stall_penalty; }},
+      {"mix_share", [](const config::EsConfig& x) { return x.mix_share; }},
+      {"mix_curriculum_start", [](const config::EsConfig& x) { return x.mix_curriculum_start; }},
   };
   static const std::map<std::string, B> bools = {
-      {"hardcore", [](const common::EsConfig& x) { return x.hardcore; }},
-      {"fall_penalty", [](const common::EsConfig& x) { return x.fall_penalty; }},
-      {"adaptive_episode_cap", [](const common::EsConfig& x) { return x.adaptive_episode_cap; }},
+      {"hardcore", [](const config::EsConfig& x) { return x.hardcore; }},
+      {"fall_penalty", [](const config::EsConfig& x) { return x.fall_penalty; }},
+      {"adaptive_episode_cap", [](const config::EsConfig& x) { return x.adaptive_episode_cap; }},
       {"mix_fall_penalty",
-       [](const common::EsConfig& x) { return x.mix_fall_penalty.value_or(false); }},
+       [](const config::EsConfig& x) { return x.mix_fall_penalty.value_or(false); }},
   };
   if (auto it = ints.find(key); it != ints.end()) {
     const auto v = n.value<int64_t>();
@@ -112,12 +112,12 @@ bool Holds(const common::EsConfig& c, const std::string& key, const toml::node& 
 
 void OneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto config = run::ParseEsConfig(text, "fuzz.toml", common::EsConfig{});
+  const auto config = run::ParseEsConfig(text, "fuzz.toml", config::EsConfig{});
   if (!config.ok()) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
     return;
   }
-  STRIDER_FUZZ_CHECK(common::ValidateEsConfig(*config).ok());
+  STRIDER_FUZZ_CHECK(config::ValidateEsConfig(*config).ok());
   const toml::table table =
       toml::parse(text, std::string("fuzz.toml"));  // it parsed once: no throw
   for (const auto& [key, node] : table) {
@@ -126,7 +126,7 @@ void OneInput(const uint8_t* data, size_t size) {
       std::fprintf(stderr, "key '%s' not held as written\n", std::string(key.str()).c_str());
     STRIDER_FUZZ_CHECK(holds);
   }
-  common::EsConfig other;
+  config::EsConfig other;
   other.population = 2;
   other.hidden = {1};
   const auto back = run::ParseEsConfig(run::EsConfigToToml(*config), "saved.toml", other);

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/es_config.h"
+#include "config/es_config.h"
 #include "proto/codec.h"
 
 // Aborts when an invariant of an accepted or refused input does not hold.
@@ -44,8 +44,8 @@ inline constexpr char kRunId[] = "fuzz-run";
 // The run the coordinator target takes results for: a network of 120
 // parameters and 4 pairs, so that every input can be carried through a whole
 // update. Generation 0 evaluates, so both unit kinds are there.
-inline common::EsConfig CoordinatorConfig() {
-  common::EsConfig c;
+inline config::EsConfig CoordinatorConfig() {
+  config::EsConfig c;
   c.hidden = {4};
   c.population = 8;
   c.pairs_per_unit = 2;
@@ -57,7 +57,7 @@ inline common::EsConfig CoordinatorConfig() {
 }
 
 // The run whose generation data the worker target checks: the defaults.
-inline common::EsConfig WorkerConfig() { return common::EsConfig{}; }
+inline config::EsConfig WorkerConfig() { return config::EsConfig{}; }
 
 // A message of two frames as one input: the header's length (2 bytes,
 // little-endian), the header, then the body (the rest). A short input gives

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "common/a3c_shape.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
+#include "config/a3c_shape.h"
 #include "coordinator/es_state.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/codec.h"
@@ -91,12 +91,12 @@ void CoordinatorSeeds(Writer& w) {
 
 void WorkerSeeds(Writer& w) {
   const std::string t = "wire_worker";
-  const common::EsConfig config = WorkerConfig();
+  const config::EsConfig config = WorkerConfig();
   wire::Welcome welcome;
   welcome.set_run_id(kRunId);
   proto::ToWire(config, welcome.mutable_config());
   w.Put(t, "welcome", Message(wire::WELCOME, welcome));
-  common::EsConfig lstm = config;
+  config::EsConfig lstm = config;
   lstm.policy = common::PolicyKind::kLstm;
   proto::ToWire(lstm, welcome.mutable_config());
   w.Put(t, "welcome-lstm", Message(wire::WELCOME, welcome));
@@ -119,7 +119,7 @@ void WorkerSeeds(Writer& w) {
 }
 
 void CheckpointSeeds(Writer& w) {
-  common::EsConfig config = CoordinatorConfig();
+  config::EsConfig config = CoordinatorConfig();
   for (int g : {0, 3}) {
     coordinator::EsState state(config);
     wire::EsCheckpoint c;
@@ -149,14 +149,14 @@ void CheckpointSeeds(Writer& w) {
 }
 
 void ConfigSeeds(Writer& w) {
-  common::EsConfig c = CoordinatorConfig();
+  config::EsConfig c = CoordinatorConfig();
   c.l2_coeff = 0.0001;
   w.Put("config", "saved-small.toml", run::EsConfigToToml(c));
-  w.Put("config", "saved-defaults.toml", run::EsConfigToToml(common::EsConfig{}));
+  w.Put("config", "saved-defaults.toml", run::EsConfigToToml(config::EsConfig{}));
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 3;
   w.Put("config", "saved-lstm.toml", run::EsConfigToToml(c));
-  c = common::EsConfig{};
+  c = config::EsConfig{};
   c.hardcore = true;
   c.curriculum_start = 0.25;
   c.curriculum_generations = 30;
@@ -189,8 +189,8 @@ void TfRecordSeeds(Writer& w) {
 
 // An A3C checkpoint of config c at its initial parameters, with a little
 // of everything else.
-std::string A3cCheckpointBytes(const common::A3cConfig& c, const common::ObsStats& stats) {
-  const std::vector<float> params = common::ActorCritic(common::A3cShape(c)).InitParams(1);
+std::string A3cCheckpointBytes(const config::A3cConfig& c, const common::ObsStats& stats) {
+  const std::vector<float> params = common::ActorCritic(config::A3cShape(c)).InitParams(1);
   wire::A3cCheckpoint ckpt;
   ckpt.set_format_version(run::kA3cCheckpointFormat);
   ckpt.set_run_id(kRunId);
@@ -208,30 +208,30 @@ std::string A3cCheckpointBytes(const common::A3cConfig& c, const common::ObsStat
 // config with a history, and of a mixture), a config, a push or parameters of its small run
 // (hidden {4}, 1 walker, 4 steps).
 void A3cSeeds(Writer& w) {
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.hidden = {4};
   c.envs_per_learner = 1;
   c.n_steps = 4;
-  const common::ActorCritic model(common::A3cShape(c));
+  const common::ActorCritic model(config::A3cShape(c));
   const std::vector<float> params = model.InitParams(1);
   common::ObsStats stats(common::kPolicyObsSize);
   std::vector<float> obs(common::kPolicyObsSize, 0.25f);
   for (int k = 0; k < 4; ++k) stats.Add(obs.data());
-  common::A3cConfig lstm = c;
+  config::A3cConfig lstm = c;
   lstm.policy = common::PolicyKind::kLstm;
   lstm.lstm_size = 3;
   lstm.history = 2;
   w.Put("a3c", "checkpoint", std::string(1, '\0') + A3cCheckpointBytes(c, stats));
   w.Put("a3c", "checkpoint-lstm", std::string(1, '\0') + A3cCheckpointBytes(lstm, stats));
   w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + run::A3cConfigToToml(lstm));
-  common::A3cConfig mixture = lstm;
+  config::A3cConfig mixture = lstm;
   mixture.policy = common::PolicyKind::kMixture;
   mixture.gate_hidden = 2;
   w.Put("a3c", "checkpoint-mixture", std::string(1, '\0') + A3cCheckpointBytes(mixture, stats));
   w.Put("a3c", "config-mixture.toml", std::string(1, '\1') + run::A3cConfigToToml(mixture));
   w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + run::A3cConfigToToml({}));
   w.Put("a3c", "config-small.toml", std::string(1, '\1') + run::A3cConfigToToml(c));
-  common::A3cConfig curriculum = c;
+  config::A3cConfig curriculum = c;
   curriculum.hardcore = true;
   curriculum.curriculum_start = 0.5;
   curriculum.curriculum_steps = 100000;

@@ -28,7 +28,7 @@ using coordinator::UnitSpec;
 // A generation with every unit's result already in (plausible synthetic
 // ones): the fuzzed result replaces its unit's before the update.
 struct Fixture {
-  common::EsConfig config = CoordinatorConfig();
+  config::EsConfig config = CoordinatorConfig();
   EsState filled{config};
   std::vector<UnitSpec> units = filled.MakeUnits();
 
@@ -67,7 +67,7 @@ const Fixture& F() {
 }
 
 void CheckAcceptedResult(const UnitSpec& unit, const wire::UnitResult& r,
-                         const common::EsConfig& config) {
+                         const config::EsConfig& config) {
   const int per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
   STRIDER_FUZZ_CHECK(r.outcomes_size() == per_item * static_cast<int>(unit.items.size()));
   uint64_t steps = 0;

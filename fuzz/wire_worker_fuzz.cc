@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "common/policy_runner.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "fuzz/fuzz_support.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -30,14 +30,14 @@ void HandleWelcome(std::string_view body) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
     return;
   }
-  STRIDER_FUZZ_CHECK(common::ValidateEsConfig(*config).ok());
+  STRIDER_FUZZ_CHECK(config::ValidateEsConfig(*config).ok());
   wire::EsConfigMsg again;
   proto::ToWire(*config, &again);
   const auto back = proto::FromWire(again);
   STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
 }
 
-void CheckPolicy(const worker::PolicySnapshot& snap, const common::EsConfig& config) {
+void CheckPolicy(const worker::PolicySnapshot& snap, const config::EsConfig& config) {
   common::PolicyRunner runner(config);
   STRIDER_FUZZ_CHECK(static_cast<int>(snap.params.size()) == runner.num_params());
   // Observations as extreme as the walker's and beyond, normalised, clipped
@@ -59,7 +59,7 @@ void HandleUnit(std::string_view body) {
   if (Status rej = proto::DecodeBody(body, proto::WireLimits{}, &u); !rej.ok())
     return CheckRejection(rej);
   if (!u.has_data()) return;
-  const common::EsConfig config = WorkerConfig();
+  const config::EsConfig config = WorkerConfig();
   if (Status err = worker::ValidateGenerationData(u.data(), config); !err.ok()) {
     STRIDER_FUZZ_CHECK(!err.message().empty());
     return;

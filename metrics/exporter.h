@@ -16,7 +16,7 @@
 #include <prometheus/registry.h>
 #include <nlohmann/json.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "metrics/listen_address.h"
 
 namespace prometheus {

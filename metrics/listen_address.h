@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::metrics {
 

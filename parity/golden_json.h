@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::parity {
 

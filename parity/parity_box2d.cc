@@ -2,19 +2,19 @@
 
 #include <algorithm>
 #include <string>
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::parity {
 namespace {
 
 const char* ShapeName(b2Shape::Type type) {
-  static constexpr common::EnumName<b2Shape::Type> kNames[] = {
+  static constexpr EnumName<b2Shape::Type> kNames[] = {
       {b2Shape::e_circle, "circle"},
       {b2Shape::e_edge, "edge"},
       {b2Shape::e_polygon, "polygon"},
       {b2Shape::e_chain, "chain"},
   };
-  return common::NameOf(kNames, type);
+  return NameOf(kNames, type);
 }
 
 }  // namespace

@@ -20,4 +20,4 @@ set_source_files_properties(${STRIDER_PROTO_SRCS} PROPERTIES COMPILE_OPTIONS "-w
 add_library(strider_proto ${STRIDER_PROTO_SRCS} a3c_messages.cc codec.cc convert.cc transport.cc
             curve_keys.cc descriptor_limit.cc security.cc)
 target_include_directories(strider_proto PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-target_link_libraries(strider_proto PUBLIC protobuf::libprotobuf cppzmq strider_common)
+target_link_libraries(strider_proto PUBLIC protobuf::libprotobuf cppzmq strider_config)

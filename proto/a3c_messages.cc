@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 
 namespace strider::proto {
 
-StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& c, int num_params,
+StatusOr<common::ObsStats> ValidateA3cPush(const config::A3cConfig& c, int num_params,
                                            const wire::A3cPush& push) {
   const uint64_t max_steps =
       static_cast<uint64_t>(c.envs_per_learner) * static_cast<uint64_t>(c.n_steps);

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "common/a3c_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
-#include "common/status.h"
+#include "config/a3c_config.h"
 #include "proto/wire.pb.h"
 
 namespace strider::proto {
@@ -24,7 +24,7 @@ inline constexpr double kMaxAbsGradient = 1e6;
 // count equals the steps, episode outcomes finite and of 1 to 100,000 steps,
 // no more episodes than steps. Returns the rollout's observation statistics.
 // (Versions and sequence numbers are the parameter server's rules.)
-StatusOr<common::ObsStats> ValidateA3cPush(const common::A3cConfig& config, int num_params,
+StatusOr<common::ObsStats> ValidateA3cPush(const config::A3cConfig& config, int num_params,
                                            const wire::A3cPush& push);
 
 // Parameters for a model of `num_params`: that many finite parameters within

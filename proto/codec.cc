@@ -1,11 +1,11 @@
 #include "proto/codec.h"
 
-#include "common/enum_names.h"
+#include "base/enum_names.h"
 
 namespace strider::proto {
 
 const char* RejectName(Reject r) {
-  static constexpr common::EnumName<Reject> kNames[] = {
+  static constexpr EnumName<Reject> kNames[] = {
       {Reject::kGarbage, "garbage"},     {Reject::kTruncated, "truncated"},
       {Reject::kOversized, "oversized"}, {Reject::kWrongVersion, "wrong_version"},
       {Reject::kWrongRun, "wrong_run"},  {Reject::kUnexpected, "unexpected"},
@@ -14,7 +14,7 @@ const char* RejectName(Reject r) {
       {Reject::kInFlight, "in_flight"},  {Reject::kRateLimited, "rate_limited"},
       {Reject::kFull, "full"},
   };
-  return common::NameOf(kNames, r);
+  return NameOf(kNames, r);
 }
 
 uint64_t RejectCounters::total() const {

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <utility>
 
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/size_limits.h"
 #include "proto/wire.pb.h"
 
 namespace strider::proto {
@@ -24,15 +24,15 @@ namespace strider::proto {
 // the main course), and a body may arrive in two frames (transport.h).
 inline constexpr uint32_t kProtocolVersion = 3;
 
-// Size limits, per frame (common/size_limits.h). The socket-level cap
+// Size limits, per frame (config/size_limits.h). The socket-level cap
 // (ZMQ_MAXMSGSIZE) is the sum.
 struct WireLimits {
-  size_t max_header_bytes = common::kMaxHeaderBytes;
-  size_t max_body_bytes = common::kMaxBodyBytes;  // a generation's parameters dominate
+  size_t max_header_bytes = config::kMaxHeaderBytes;
+  size_t max_body_bytes = config::kMaxBodyBytes;  // a generation's parameters dominate
 };
 
 // Why a message was dropped, counted per kind in the metrics: the wire's
-// codes of Status, StatusCode::kGarbage ... kFull (common/status.h).
+// codes of Status, StatusCode::kGarbage ... kFull (base/status.h).
 using Reject = StatusCode;
 inline constexpr int kRejectKinds =
     static_cast<int>(StatusCode::kFull) - static_cast<int>(StatusCode::kGarbage) + 1;

@@ -114,7 +114,7 @@ Status GetNetworkKeys(const Msg& m, Config* c) {
 
 }  // namespace
 
-void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
+void ToWire(const config::EsConfig& c, wire::EsConfigMsg* out) {
   out->set_hardcore(c.hardcore);
   out->set_history(static_cast<uint32_t>(c.history));
   out->set_max_episode_steps(static_cast<uint32_t>(c.max_episode_steps));
@@ -161,10 +161,10 @@ void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out) {
   SetNetworkKeys(c, out);
 }
 
-StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
+StatusOr<config::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   // Values beyond int range are mapped to -1 so that validation refuses them.
   auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
-  common::EsConfig c;
+  config::EsConfig c;
   c.hardcore = m.hardcore();
   c.history = i(m.history());
   c.max_episode_steps = i(m.max_episode_steps());
@@ -208,18 +208,18 @@ StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m) {
   c.mix_curriculum_start = m.has_mix_curriculum_start() ? m.mix_curriculum_start() : 1.0;
   if (m.has_mix_fall_penalty()) c.mix_fall_penalty = m.mix_fall_penalty();
   if (Status s = GetNetworkKeys(m, &c); !s.ok()) return s;
-  if (Status s = common::ValidateEsConfig(c); !s.ok()) return s;
+  if (Status s = config::ValidateEsConfig(c); !s.ok()) return s;
   return c;
 }
 
-bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b) {
+bool SameEsConfig(const config::EsConfig& a, const config::EsConfig& b) {
   wire::EsConfigMsg ma, mb;
   ToWire(a, &ma);
   ToWire(b, &mb);
   return ma.SerializeAsString() == mb.SerializeAsString();
 }
 
-void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
+void ToWire(const config::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_hardcore(c.hardcore);
   out->clear_hidden();
   for (int h : c.hidden) out->add_hidden(static_cast<uint32_t>(h));
@@ -248,7 +248,7 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   out->set_heartbeat_ms(static_cast<uint32_t>(c.heartbeat_ms));
   // Defaults stay unset, so that a config without memory has the bytes it had
   // before these fields existed.
-  const common::A3cConfig defaults;
+  const config::A3cConfig defaults;
   out->set_history(c.history == defaults.history ? 0 : static_cast<uint32_t>(c.history));
   out->set_policy(PolicyToWire(c.policy));
   out->set_lstm_size(c.lstm_size == defaults.lstm_size ? 0 : static_cast<uint32_t>(c.lstm_size));
@@ -261,9 +261,9 @@ void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out) {
   SetNetworkKeys(c, out);
 }
 
-StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
+StatusOr<config::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   auto i = [](uint32_t v) { return v > 0x7fffffffu ? -1 : static_cast<int>(v); };
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.hardcore = m.hardcore();
   if (m.hidden_size() > 8)
     return Status::CorruptData("config: hidden must list 1 to 8 layer sizes");
@@ -305,11 +305,11 @@ StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
   c.value_warmup_steps = m.value_warmup_steps();
   c.obstacles = m.obstacles() == 0 ? env::kAllObstacles : m.obstacles();
   if (Status s = GetNetworkKeys(m, &c); !s.ok()) return s;
-  if (Status s = common::ValidateA3cConfig(c); !s.ok()) return s;
+  if (Status s = config::ValidateA3cConfig(c); !s.ok()) return s;
   return c;
 }
 
-bool SameA3cConfig(const common::A3cConfig& a, const common::A3cConfig& b) {
+bool SameA3cConfig(const config::A3cConfig& a, const config::A3cConfig& b) {
   wire::A3cConfigMsg ma, mb;
   ToWire(a, &ma);
   ToWire(b, &mb);

@@ -2,25 +2,25 @@
 // From-wire conversions validate what they read.
 #pragma once
 
-#include "common/a3c_config.h"
-#include "common/es_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
-#include "common/status.h"
+#include "config/a3c_config.h"
+#include "config/es_config.h"
 #include "proto/wire.pb.h"
 
 namespace strider::proto {
 
-void ToWire(const common::EsConfig& c, wire::EsConfigMsg* out);
+void ToWire(const config::EsConfig& c, wire::EsConfigMsg* out);
 // Fails if the message holds an invalid configuration.
-StatusOr<common::EsConfig> FromWire(const wire::EsConfigMsg& m);
+StatusOr<config::EsConfig> FromWire(const wire::EsConfigMsg& m);
 
 // Equal configurations (compared through their wire form).
-bool SameEsConfig(const common::EsConfig& a, const common::EsConfig& b);
+bool SameEsConfig(const config::EsConfig& a, const config::EsConfig& b);
 
-void ToWire(const common::A3cConfig& c, wire::A3cConfigMsg* out);
+void ToWire(const config::A3cConfig& c, wire::A3cConfigMsg* out);
 // Fails if the message holds an invalid configuration.
-StatusOr<common::A3cConfig> FromWire(const wire::A3cConfigMsg& m);
-bool SameA3cConfig(const common::A3cConfig& a, const common::A3cConfig& b);
+StatusOr<config::A3cConfig> FromWire(const wire::A3cConfigMsg& m);
+bool SameA3cConfig(const config::A3cConfig& a, const config::A3cConfig& b);
 
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out);
 // Fails unless the sums have `dim` entries, are finite, the count is a whole

@@ -25,16 +25,16 @@
 #include <string_view>
 #include <vector>
 
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/size_limits.h"
 
 namespace strider::proto {
 
 inline constexpr size_t kCurveKeyZ85Chars = 40;
-// common/size_limits.h
-inline constexpr size_t kMaxKeyFileBytes = common::kMaxKeyFileBytes;
-inline constexpr size_t kMaxAllowlistBytes = common::kMaxAllowlistBytes;
-inline constexpr size_t kMaxAllowlistKeys = common::kMaxAllowlistKeys;
+// config/size_limits.h
+inline constexpr size_t kMaxKeyFileBytes = config::kMaxKeyFileBytes;
+inline constexpr size_t kMaxAllowlistBytes = config::kMaxAllowlistBytes;
+inline constexpr size_t kMaxAllowlistKeys = config::kMaxAllowlistKeys;
 
 struct CurveKeyPair {
   std::string public_key;  // 40 Z85 characters

@@ -36,7 +36,7 @@
 
 #include <zmq.hpp>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "proto/curve_keys.h"
 
 namespace strider::proto {

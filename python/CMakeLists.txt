@@ -41,7 +41,7 @@ set_target_properties(strider_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${STRIDER_PY_DIR})
 target_include_directories(strider_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_python PRIVATE strider_checkpoint_policy strider_render
-                      strider_common strider_env Threads::Threads)
+                      strider_config strider_env Threads::Threads)
 
 file(GLOB STRIDER_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/strider/*.py)
 foreach(f ${STRIDER_PY_FILES})

@@ -15,4 +15,4 @@ add_library(strider_render
   video_sink.cc
 )
 target_include_directories(strider_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_render PUBLIC strider_env strider_common PkgConfig::CAIRO GIF::GIF)
+target_link_libraries(strider_render PUBLIC strider_env strider_config PkgConfig::CAIRO GIF::GIF)

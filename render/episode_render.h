@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "env/walker.h"
 #include "render/policy.h"
 

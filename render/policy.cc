@@ -1,11 +1,11 @@
 #include "render/policy.h"
 
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 
 namespace strider::render {
 
 StatusOr<std::unique_ptr<TrainedEpisodePolicy>> TrainedEpisodePolicy::Create(
-    std::string name, const common::EsConfig& config, std::vector<float> params,
+    std::string name, const config::EsConfig& config, std::vector<float> params,
     common::ObsNormalizer normalizer) {
   const int want = common::PolicyNumParams(config);
   if (static_cast<int>(params.size()) != want) {
@@ -22,7 +22,7 @@ StatusOr<std::unique_ptr<TrainedEpisodePolicy>> TrainedEpisodePolicy::Create(
       new TrainedEpisodePolicy(std::move(name), config, std::move(params), std::move(normalizer)));
 }
 
-TrainedEpisodePolicy::TrainedEpisodePolicy(std::string name, const common::EsConfig& config,
+TrainedEpisodePolicy::TrainedEpisodePolicy(std::string name, const config::EsConfig& config,
                                            std::vector<float> params,
                                            common::ObsNormalizer normalizer)
     : name_(std::move(name)),

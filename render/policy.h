@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
 #include "common/policy_runner.h"
-#include "common/status.h"
+#include "config/es_config.h"
 #include "env/scripted_policy.h"
 
 namespace strider::render {
@@ -45,7 +45,7 @@ class TrainedEpisodePolicy : public EpisodePolicy {
  public:
   // Fails if `params` does not fit the network `config` implies.
   static StatusOr<std::unique_ptr<TrainedEpisodePolicy>> Create(std::string name,
-                                                                const common::EsConfig& config,
+                                                                const config::EsConfig& config,
                                                                 std::vector<float> params,
                                                                 common::ObsNormalizer normalizer);
   const std::string& name() const override { return name_; }
@@ -53,7 +53,7 @@ class TrainedEpisodePolicy : public EpisodePolicy {
   env::Action Act(const env::Observation& obs) override;
 
  private:
-  TrainedEpisodePolicy(std::string name, const common::EsConfig& config, std::vector<float> params,
+  TrainedEpisodePolicy(std::string name, const config::EsConfig& config, std::vector<float> params,
                        common::ObsNormalizer normalizer);
 
   std::string name_;

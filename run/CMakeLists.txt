@@ -18,5 +18,5 @@ add_library(strider_run
   tfrecord.cc
 )
 target_include_directories(strider_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_run PUBLIC strider_common strider_proto nlohmann_json::nlohmann_json
+target_link_libraries(strider_run PUBLIC strider_config strider_proto nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::ISAL tomlplusplus::tomlplusplus spdlog::spdlog)

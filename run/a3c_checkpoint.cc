@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/checkpoint_file.h"
 #include "run/run_files.h"
@@ -61,7 +61,7 @@ StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std
   auto config = proto::FromWire(m.config());
   if (!config.ok()) return bad(config.status().message());
   d.config = *config;
-  const int n = common::ActorCritic(common::A3cShape(d.config)).num_params();
+  const int n = common::ActorCritic(config::A3cShape(d.config)).num_params();
   if (m.params_size() != n) {
     return bad("holds " + std::to_string(m.params_size()) +
                " parameters, its configuration's network has " + std::to_string(n));

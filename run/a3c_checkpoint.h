@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
-#include "common/a3c_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
-#include "common/status.h"
+#include "config/a3c_config.h"
 #include "proto/checkpoint.pb.h"
 #include "run/run_files.h"
 
@@ -30,7 +30,7 @@ StatusOr<CheckpointKind> CheckpointAlgorithm(std::string_view bytes, const std::
 // dimensions, an optimizer state of the parameters' size.
 struct A3cCheckpointData {
   wire::A3cCheckpoint message;
-  common::A3cConfig config;
+  config::A3cConfig config;
   common::ObsStats obs_totals{24};
 };
 StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name);

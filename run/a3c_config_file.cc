@@ -8,7 +8,7 @@
 namespace strider::run {
 namespace {
 
-using C = common::A3cConfig;
+using C = config::A3cConfig;
 namespace tk = toml_keys;
 
 const tk::Keys<C>& Keys() {
@@ -54,7 +54,7 @@ const tk::Keys<C>& Keys() {
 
 StatusOr<C> ParseA3cConfig(std::string_view text, const std::string& name, C base) {
   return tk::ApplyValidated(text, name, Keys(), std::move(base), kMaxConfigBytes,
-                            common::ValidateA3cConfig);
+                            config::ValidateA3cConfig);
 }
 
 StatusOr<C> LoadA3cConfigFile(const std::string& path, C base) {
@@ -67,7 +67,7 @@ std::string A3cConfigToToml(const C& c) {
   std::ostringstream o;
   o.precision(17);
   auto b = [](bool v) { return v ? "true" : "false"; };
-  o << "# strider A3C run configuration (keys: see common/a3c_config.h)\n";
+  o << "# strider A3C run configuration (keys: see config/a3c_config.h)\n";
   o << "hardcore = " << b(c.hardcore) << "\nhistory = " << c.history << "\npolicy = \""
     << common::PolicyKindName(c.policy) << "\"\nlstm_size = " << c.lstm_size << "\nhidden = [";
   for (size_t k = 0; k < c.hidden.size(); ++k) o << (k ? ", " : "") << c.hidden[k];

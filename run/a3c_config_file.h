@@ -1,23 +1,23 @@
 // Reads an A3C run configuration from a TOML file (flat keys named like the
-// fields of common::A3cConfig), validated; unknown keys are errors.
+// fields of config::A3cConfig), validated; unknown keys are errors.
 #pragma once
 
 #include <string>
 #include <string_view>
 
-#include "common/a3c_config.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/a3c_config.h"
 
 namespace strider::run {
 
 // Applies the keys of `path` on top of `base`.
-StatusOr<common::A3cConfig> LoadA3cConfigFile(const std::string& path, common::A3cConfig base);
+StatusOr<config::A3cConfig> LoadA3cConfigFile(const std::string& path, config::A3cConfig base);
 // The same on a file's text; `name` labels the errors.
-StatusOr<common::A3cConfig> ParseA3cConfig(std::string_view text, const std::string& name,
-                                           common::A3cConfig base);
+StatusOr<config::A3cConfig> ParseA3cConfig(std::string_view text, const std::string& name,
+                                           config::A3cConfig base);
 
 // The TOML text of a config (what `strider train --algo a3c` saves as
 // RUN_DIR/config.toml); ParseA3cConfig reads it back to the same config.
-std::string A3cConfigToToml(const common::A3cConfig& c);
+std::string A3cConfigToToml(const config::A3cConfig& c);
 
 }  // namespace strider::run

@@ -7,7 +7,7 @@
 namespace strider::run {
 namespace {
 
-using C = common::EsConfig;
+using C = config::EsConfig;
 namespace tk = toml_keys;
 
 const tk::Keys<C>& Keys() {
@@ -50,22 +50,22 @@ const tk::Keys<C>& Keys() {
 
 }  // namespace
 
-StatusOr<common::EsConfig> LoadEsConfigFile(const std::string& path, common::EsConfig c) {
+StatusOr<config::EsConfig> LoadEsConfigFile(const std::string& path, config::EsConfig c) {
   auto text = tk::ReadConfigText(path, kMaxConfigBytes);
   if (!text.ok()) return text.status();
   return ParseEsConfig(*text, path, std::move(c));
 }
 
-StatusOr<common::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
-                                         common::EsConfig c) {
+StatusOr<config::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
+                                         config::EsConfig c) {
   return tk::ApplyValidated(text, path, Keys(), std::move(c), kMaxConfigBytes,
-                            common::ValidateEsConfig);
+                            config::ValidateEsConfig);
 }
 
-std::string EsConfigToToml(const common::EsConfig& c) {
+std::string EsConfigToToml(const config::EsConfig& c) {
   std::ostringstream o;
   o.precision(17);
-  o << "# strider ES run configuration (keys: see common/es_config.h)\n";
+  o << "# strider ES run configuration (keys: see config/es_config.h)\n";
   o << "hardcore = " << (c.hardcore ? "true" : "false") << "\n";
   o << "history = " << c.history << "\nmax_episode_steps = " << c.max_episode_steps << "\n";
   o << "policy = \"" << common::PolicyKindName(c.policy) << "\"\n";

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "common/status.h"
+#include "base/status.h"
 #include "proto/curve_keys.h"
 
 namespace strider::run {

@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/size_limits.h"
 #include "proto/checkpoint.pb.h"
 #include "run/atomic_file.h"
 
@@ -17,11 +17,7 @@ namespace strider::run {
 
 inline constexpr uint32_t kCheckpointFormat = 1;
 
-// The exit code of a run stopped because a checkpoint, metrics or event file
-// could not be written (disk full, read-only folder); what it had written
-// before, its last good checkpoint among it, is unchanged.
-inline constexpr int kExitWriteFailed = 3;
-inline constexpr size_t kMaxCheckpointBytes = common::kMaxCheckpointBytes;
+inline constexpr size_t kMaxCheckpointBytes = config::kMaxCheckpointBytes;
 
 // A new run's id: 16 random hex digits. Workers send it with every message,
 // so that messages of another run (or an earlier one) are told apart.

@@ -15,15 +15,15 @@
 #include <string_view>
 #include <vector>
 
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/size_limits.h"
 #include "proto/tensorboard.pb.h"
 
 namespace strider::run {
 
-// common/size_limits.h
-inline constexpr size_t kMaxEventRecordBytes = common::kMaxEventRecordBytes;
-inline constexpr size_t kMaxEventFileBytes = common::kMaxEventFileBytes;
+// config/size_limits.h
+inline constexpr size_t kMaxEventRecordBytes = config::kMaxEventRecordBytes;
+inline constexpr size_t kMaxEventFileBytes = config::kMaxEventFileBytes;
 
 StatusOr<std::vector<tb::Event>> ReadEventFile(const std::string& path);
 // The same on a file's bytes; `name` labels the errors.

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::run {
 

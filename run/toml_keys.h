@@ -18,8 +18,8 @@
 
 #include <toml++/toml.h>
 
+#include "base/status.h"
 #include "common/obs_transform.h"
-#include "common/status.h"
 #include "common/units.h"
 #include "env/terrain.h"
 
@@ -157,7 +157,7 @@ inline std::string ObstaclesToToml(uint32_t mask) {
 }
 
 // `keys` with the network keys both configs have, by the same names
-// (common/es_config.h, common/a3c_config.h): the convolutions, the units and
+// (config/es_config.h, config/a3c_config.h): the convolutions, the units and
 // the input stage.
 template <typename C>
 Keys<C> WithNetworkKeys(Keys<C> keys) {

@@ -277,6 +277,8 @@ add_test(NAME Box2D.FlagsKeepTheReferencesBits
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/box2d_flags_test.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(Box2D.FlagsKeepTheReferencesBits PROPERTIES TIMEOUT 300)
+add_test(NAME IncludeLayers.EveryIncludePointsDown
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/include_layers_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Docs.RelativeLinksResolve
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/doc_links_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Docs.UsageListsEveryFlag

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/a3c_shape.h"
 #include "common/es_seeds.h"
 #include "common/normalizer.h"
+#include "config/a3c_shape.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "proto/transport.h"
@@ -120,7 +120,7 @@ TEST(A3cCluster, OneLearnerLstmRunIsAPureFunctionOfConfigAndSeed) {
   EXPECT_EQ(ca.config.policy, common::PolicyKind::kLstm);
   EXPECT_EQ(ca.config.history, 2);
   EXPECT_EQ(ca.message.params_size(),
-            common::ActorCritic(common::A3cShape(ca.config)).num_params());
+            common::ActorCritic(config::A3cShape(ca.config)).num_params());
   EXPECT_GE(ca.message.env_steps(), 20000u);
   EXPECT_EQ(ca.message.env_steps(), cb.message.env_steps());
   EXPECT_EQ(ca.message.version(), cb.message.version());
@@ -335,9 +335,9 @@ TEST(A3cCluster, AFloodOfHostileMessagesChangesNothingAndIsCountedByKind) {
   Rogue rogue(c.endpoint);
   const std::string run_id = rogue.Register();  // after the learner: it is learner 1
   ASSERT_FALSE(run_id.empty()) << c.Log();
-  common::A3cConfig config;
+  config::A3cConfig config;
   config.hidden = {64, 64};
-  const int n = common::ActorCritic(common::A3cShape(config)).num_params();
+  const int n = common::ActorCritic(config::A3cShape(config)).num_params();
   auto push = [&](uint64_t seq, uint64_t version, float g0, int size) {
     wire::A3cPush p;
     p.set_push_seq(seq);

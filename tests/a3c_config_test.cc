@@ -8,16 +8,16 @@
 
 #include <gtest/gtest.h>
 
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
+#include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/a3c_config_file.h"
 
 namespace strider::run {
 namespace {
 
-using common::A3cConfig;
 using common::PolicyKind;
+using config::A3cConfig;
 
 TEST(A3cConfigFile, ReadsTheMemoryKeys) {
   const auto c = ParseA3cConfig("history = 3\npolicy = \"lstm\"\nlstm_size = 16\n", "m.toml", {});
@@ -149,10 +149,10 @@ TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
   proto::ToWire(lstm, &m);
   EXPECT_EQ(m.gate_hidden(), 0u);
 
-  EXPECT_EQ(common::A3cShape(*c).gate_hidden, 5);
-  EXPECT_EQ(common::A3cShape(*c).lstm_size, 6);
-  EXPECT_EQ(common::A3cShape(lstm).gate_hidden, 0);
-  EXPECT_EQ(common::DescribePolicy(common::PolicyConfigOf(*c)),
+  EXPECT_EQ(config::A3cShape(*c).gate_hidden, 5);
+  EXPECT_EQ(config::A3cShape(*c).lstm_size, 6);
+  EXPECT_EQ(config::A3cShape(lstm).gate_hidden, 0);
+  EXPECT_EQ(common::DescribePolicy(config::PolicyConfigOf(*c)),
             "mixture of lstm 6, gate 5, history 2, hidden [7]");
 
   for (const auto& [extra, says] : std::vector<std::pair<std::string, std::string>>{
@@ -170,12 +170,12 @@ TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
 TEST(A3cConfigShape, HistoryAndPolicyShapeTheNetwork) {
   A3cConfig c;
   c.history = 3;
-  EXPECT_EQ(common::A3cShape(c).obs_dim, 72);
-  EXPECT_EQ(common::A3cShape(c).lstm_size, 0);
+  EXPECT_EQ(config::A3cShape(c).obs_dim, 72);
+  EXPECT_EQ(config::A3cShape(c).lstm_size, 0);
   c.policy = PolicyKind::kLstm;
   c.lstm_size = 5;
-  EXPECT_EQ(common::A3cShape(c).lstm_size, 5);
-  EXPECT_EQ(common::PolicyConfigOf(c).history, 3);
+  EXPECT_EQ(config::A3cShape(c).lstm_size, 5);
+  EXPECT_EQ(config::PolicyConfigOf(c).history, 3);
 }
 
 }  // namespace

@@ -9,16 +9,16 @@
 #include <gtest/gtest.h>
 
 #include "bench/local_a3c.h"
-#include "common/a3c_shape.h"
 #include "common/es_seeds.h"
 #include "common/normalizer.h"
 #include "common/policy_runner.h"
+#include "config/a3c_shape.h"
 
 namespace strider::worker {
 namespace {
 
-common::A3cConfig SmallConfig() {
-  common::A3cConfig c;
+config::A3cConfig SmallConfig() {
+  config::A3cConfig c;
   c.envs_per_learner = 4;
   c.n_steps = 8;
   return c;
@@ -36,8 +36,8 @@ TEST(A3cLearner, RolloutGradientHasTheModelsSizeAndCountsSteps) {
   EXPECT_EQ(learner.TakeObsStats().count, 0);  // taken
 }
 
-common::A3cConfig LstmConfig() {
-  common::A3cConfig c = SmallConfig();
+config::A3cConfig LstmConfig() {
+  config::A3cConfig c = SmallConfig();
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 8;
   c.history = 2;
@@ -47,8 +47,8 @@ common::A3cConfig LstmConfig() {
 
 // The source's architecture in small: convolutions before the cell, leaky
 // ReLU hidden layers, a softsign mean, clip_scale inputs.
-common::A3cConfig ConvLstmConfig() {
-  common::A3cConfig c = LstmConfig();
+config::A3cConfig ConvLstmConfig() {
+  config::A3cConfig c = LstmConfig();
   c.conv = {4, 3};
   c.conv_kernels = {3, 2};
   c.activation = common::Activation::kLeakyRelu;
@@ -58,8 +58,8 @@ common::A3cConfig ConvLstmConfig() {
 }
 
 // ES's mixture of two LSTM experts and a gate, in small.
-common::A3cConfig MixtureConfig() {
-  common::A3cConfig c = LstmConfig();
+config::A3cConfig MixtureConfig() {
+  config::A3cConfig c = LstmConfig();
   c.policy = common::PolicyKind::kMixture;
   c.gate_hidden = 4;
   return c;
@@ -69,7 +69,7 @@ enum class Kind { kMlp, kLstm, kConvLstm, kMixture };
 
 class A3cLearnerKinds : public ::testing::TestWithParam<Kind> {
  protected:
-  common::A3cConfig Config() const {
+  config::A3cConfig Config() const {
     switch (GetParam()) {
       case Kind::kMlp:
         return SmallConfig();
@@ -85,7 +85,7 @@ class A3cLearnerKinds : public ::testing::TestWithParam<Kind> {
 };
 
 TEST_P(A3cLearnerKinds, SameParametersGiveTheSameRolloutsAndOtherLearnersDiffer) {
-  const common::A3cConfig c = Config();
+  const config::A3cConfig c = Config();
   A3cLearner a(c, 0), b(c, 0), other(c, 1);
   const auto init = a.model().InitParams(1);
   const std::vector<double> p(init.begin(), init.end());
@@ -129,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, A3cLearnerKinds,
 // take the same actions to 1e-5, for each kind (with the convolutions, leaky
 // ReLU, softsign and clip_scale too; and the mixture, both experts' states).
 TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
-  common::A3cConfig c = Config();
+  config::A3cConfig c = Config();
   c.history = 3;
   A3cLearner learner(c, 0);
   std::vector<float> init = learner.model().InitParams(2);
@@ -148,7 +148,7 @@ TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
   learner.EvaluateDeterministic(p, 7, &actions);
   ASSERT_GT(actions.size(), 20u);
 
-  common::PolicyRunner runner(common::PolicyConfigOf(c));
+  common::PolicyRunner runner(config::PolicyConfigOf(c));
   ASSERT_EQ(runner.num_params(), learner.model().policy_params());
   ASSERT_EQ(runner.network().kind(), c.policy);
   const std::vector<float> policy(init.begin(), init.begin() + runner.num_params());
@@ -181,7 +181,7 @@ TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
 // one last, and an episode's first step is its reset observation after
 // zeros (common::ObservationHistory, as ES's runner stacks).
 TEST(A3cLearner, StacksTheLastHistoryNormalisedObservations) {
-  common::A3cConfig c = SmallConfig();
+  config::A3cConfig c = SmallConfig();
   c.history = 3;
   c.envs_per_learner = 2;
   A3cLearner learner(c, 0);
@@ -228,7 +228,7 @@ TEST(A3cLearner, StacksTheLastHistoryNormalisedObservations) {
 // steps ended in (stepping the model over its inputs, reset to 0 after each
 // episode end), and 0 before the first; for an LSTM and for a mixture, whose
 // state is both experts' (E x 2H).
-void ExpectTheStateCarriedAcrossRollouts(const common::A3cConfig& c) {
+void ExpectTheStateCarriedAcrossRollouts(const config::A3cConfig& c) {
   A3cLearner learner(c, 0);
   const common::ActorCritic& model = learner.model();
   const auto init = model.InitParams(1);
@@ -280,7 +280,7 @@ TEST(A3cLearner, CarriesBothExpertsStatesAcrossRolloutsAndResetsThemAtEpisodeSta
 
 // Episode lengths of a one-learner run of `pushes` pushes: the mean of the
 // first 20 and of the last 10 that ended.
-std::pair<double, double> FirstAndLastLengths(const common::A3cConfig& c, int pushes) {
+std::pair<double, double> FirstAndLastLengths(const config::A3cConfig& c, int pushes) {
   bench::LocalA3c local(c);
   std::vector<int> lengths;
   for (int u = 1; u <= pushes; ++u) {
@@ -306,7 +306,7 @@ std::pair<double, double> FirstAndLastLengths(const common::A3cConfig& c, int pu
 // (LocalA3c), which publishes the merged statistics' normaliser after every
 // push, as the parameter server does.
 TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
-  common::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
+  config::A3cConfig c;  // the defaults, but 8 environments x 8 steps per push
   c.envs_per_learner = 8;
   // Seed 1's initial policy happens to stand still (first episodes of 337
   // steps, then it learns to fall less slowly); seeds 2-5 all go from
@@ -320,7 +320,7 @@ TEST(A3cLearner, ShortSeededRunLearnsToStayUp) {
 // The same for the LSTM policy (H = 16, no history) in half the steps (it
 // gets there by about 80,000; 40,000 are not enough).
 TEST(A3cLearner, ShortSeededLstmRunLearnsToStayUp) {
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.envs_per_learner = 8;
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 16;

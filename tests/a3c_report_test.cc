@@ -12,8 +12,8 @@ namespace strider::coordinator {
 namespace {
 
 // A run of 1000 env steps.
-common::A3cConfig Small() {
-  common::A3cConfig c;
+config::A3cConfig Small() {
+  config::A3cConfig c;
   c.total_steps = 1000;
   return c;
 }

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "tests/process.h"
@@ -112,7 +112,7 @@ TEST(A3cRogue, InFlightRateLimitedAndInvalidPushesAreRefusedCountedAndChangeNoth
   ASSERT_NO_FATAL_FAILURE(testing::Register(rogue, &welcome, 10s, wire::ALGO_A3C));
   const auto config = proto::FromWire(welcome.a3c_config());
   ASSERT_TRUE(config.ok());
-  const int n = common::ActorCritic(common::A3cShape(*config)).num_params();
+  const int n = common::ActorCritic(config::A3cShape(*config)).num_params();
   testing::Rogue stranger(endpoint);  // never registered
   stranger.Send(wire::A3C_PUSH, Push(n, 1, 0, false), proto::kProtocolVersion, &rogue.run_id());
 

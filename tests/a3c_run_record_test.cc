@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/policy_network.h"
 #include "run/a3c_checkpoint.h"
 #include "run/a3c_config_file.h"
 #include "run/run_files.h"
@@ -19,8 +20,8 @@
 namespace strider::coordinator {
 namespace {
 
-common::A3cConfig Small(uint64_t seed = 1) {
-  common::A3cConfig c;
+config::A3cConfig Small(uint64_t seed = 1) {
+  config::A3cConfig c;
   c.hidden = {8};
   c.total_steps = 1000;
   c.seed = seed;
@@ -96,7 +97,7 @@ TEST(A3cRunRecord, ACheckpointResumesToTheSameRun) {
   const wire::A3cCheckpoint made = MakeA3cCheckpoint(run, evals, socket);
   ASSERT_TRUE(run::SaveA3cCheckpoint(dir, made).ok());
 
-  A3cRunRecord back(common::A3cConfig{});  // the checkpoint's config is the one taken
+  A3cRunRecord back(config::A3cConfig{});  // the checkpoint's config is the one taken
   A3cEvaluations evals_back{A3cEvaluator{}};
   ServerSocket socket_back;
   ASSERT_TRUE(ResumeA3cRun(dir, /*fall_back=*/false, &back, &evals_back, &socket_back).ok());
@@ -131,7 +132,7 @@ TEST(A3cRunRecord, AWarmStartTakesTheParametersOfTheSameNetworkOnly) {
   EXPECT_EQ(run.ps.params(), from.ps.params());
   EXPECT_FALSE(socket.run_id().empty());
 
-  common::A3cConfig wider = Small();
+  config::A3cConfig wider = Small();
   wider.hidden = {16};
   A3cRunRecord other(wider);
   const Status s = StartA3cRun(path, &other, &socket);
@@ -149,7 +150,7 @@ TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
   const std::string path = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
   auto es = run::LoadCheckpoint(path);
   ASSERT_TRUE(es.ok()) << es.status().message();
-  common::A3cConfig c = Small();
+  config::A3cConfig c = Small();
   c.hardcore = true;
   c.policy = common::PolicyKind::kMixture;
   c.lstm_size = 32;
@@ -176,18 +177,27 @@ TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
       << s.message();
 }
 
-// configs/a3c_hardcore_mixture.toml is the committed walker's network: the
-// run it describes warm-starts from it.
-TEST(A3cRunRecord, TheMixtureConfigWarmStartsFromTheCommittedWalker) {
+// configs/a3c_hardcore_mixture_critic.toml (stage 1) and
+// a3c_hardcore_mixture.toml (stage 2) are the committed walker's network:
+// stage 1 warm-starts from it and trains the critic only, and stage 2, which
+// starts from stage 1's checkpoint, has the same network (so that checkpoint
+// fits it), and would take the ES walker as well.
+TEST(A3cRunRecord, TheMixtureConfigsWarmStartFromTheCommittedWalker) {
   const std::string source(STRIDER_SOURCE_DIR);
-  auto c = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture.toml", {});
-  ASSERT_TRUE(c.ok()) << c.status().message();
-  EXPECT_TRUE(c->hardcore);
-  EXPECT_GT(c->value_warmup_steps, 0u);
-  A3cRunRecord run(*c);
-  ServerSocket socket;
-  const Status s = StartA3cRun(source + "/policies/es_hardcore_walker.pb", &run, &socket);
-  EXPECT_TRUE(s.ok()) << s.message();
+  auto critic = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture_critic.toml", {});
+  auto policy = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture.toml", {});
+  ASSERT_TRUE(critic.ok()) << critic.status().message();
+  ASSERT_TRUE(policy.ok()) << policy.status().message();
+  EXPECT_TRUE(critic->hardcore && policy->hardcore);
+  EXPECT_EQ(critic->value_warmup_steps, critic->total_steps);  // the policy held throughout
+  EXPECT_EQ(policy->value_warmup_steps, 0u);
+  EXPECT_EQ(common::DescribePolicy(*critic), common::DescribePolicy(*policy));
+  for (const config::A3cConfig* c : {&*critic, &*policy}) {
+    A3cRunRecord run(*c);
+    ServerSocket socket;
+    const Status s = StartA3cRun(source + "/policies/es_hardcore_walker.pb", &run, &socket);
+    EXPECT_TRUE(s.ok()) << s.message();
+  }
 }
 
 }  // namespace

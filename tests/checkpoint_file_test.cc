@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "coordinator/es_state.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
@@ -20,7 +20,7 @@ namespace {
 
 // A real ES checkpoint of a small network, as the coordinator saves it.
 std::string EsMessage() {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hidden = {3};
   coordinator::EsState state(c);
   wire::EsCheckpoint ckpt;
@@ -31,9 +31,9 @@ std::string EsMessage() {
 }
 
 std::string A3cMessage() {
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.hidden = {3};
-  const common::ActorCritic model(common::A3cShape(c));
+  const common::ActorCritic model(config::A3cShape(c));
   wire::A3cCheckpoint ckpt;
   ckpt.set_format_version(kA3cCheckpointFormat);
   proto::ToWire(c, ckpt.mutable_config());

@@ -24,7 +24,7 @@ TEST(ConfigFile, ReadsKeysOverDefaults) {
   EXPECT_EQ(c->sigma, 0.1);
   EXPECT_EQ(c->hidden, (std::vector<int>{16, 8}));
   EXPECT_TRUE(c->hardcore);
-  EXPECT_EQ(c->eval_every, common::EsConfig{}.eval_every);
+  EXPECT_EQ(c->eval_every, config::EsConfig{}.eval_every);
 }
 
 TEST(ConfigFile, UnknownKeyIsAnErrorThatNamesIt) {
@@ -59,7 +59,7 @@ TEST(ConfigFile, SyntaxErrorNamesTheLine) {
 }
 
 TEST(ConfigFile, WrittenConfigReadsBackEqual) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.population = 32;
   c.sigma = 0.123456789;
   c.hidden = {7, 9, 11};
@@ -75,7 +75,7 @@ TEST(ConfigFile, WrittenConfigReadsBackEqual) {
 }
 
 TEST(ConfigFile, PolicyIsMlpLstmOrMixtureAndAnythingElseListsTheChoices) {
-  EXPECT_EQ(common::EsConfig{}.policy, common::PolicyKind::kMlp);
+  EXPECT_EQ(config::EsConfig{}.policy, common::PolicyKind::kMlp);
   const auto lstm = LoadEsConfigFile(Write("lstm.toml", "policy = \"lstm\"\nlstm_size = 16\n"), {});
   ASSERT_TRUE(lstm.ok()) << lstm.status().message();
   EXPECT_EQ(lstm->policy, common::PolicyKind::kLstm);
@@ -133,7 +133,7 @@ TEST(ConfigFile, BadCurriculumIsAnErrorThatNamesTheKey) {
 }
 
 TEST(ConfigFile, WrittenCurriculumReadsBackEqual) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hardcore = true;
   c.curriculum_start = 0.123456789;
   c.curriculum_generations = 77;

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "run/a3c_checkpoint.h"
 #include "tests/es_params.h"
 #include "tests/process.h"
@@ -86,7 +86,7 @@ TEST(ConvPolicy, A3cRunIsReproducibleAndItsCheckpointIsAPolicyTheToolsRun) {
   EXPECT_EQ(ca.config.conv, (std::vector<int>{6, 4}));
   EXPECT_EQ(ca.config.obs_transform, common::ObsTransform::kClipScale);
   EXPECT_EQ(ca.message.params_size(),
-            common::ActorCritic(common::A3cShape(ca.config)).num_params());
+            common::ActorCritic(config::A3cShape(ca.config)).num_params());
   EXPECT_NE(ReadFile(a + "/config.toml").find("conv_kernels = [3, 2]"), std::string::npos);
 
   std::string out;

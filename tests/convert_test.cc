@@ -9,7 +9,7 @@ namespace strider::proto {
 namespace {
 
 TEST(EsConfigWire, LstmConfigRoundTrips) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 17;
   wire::EsConfigMsg m;
@@ -20,14 +20,14 @@ TEST(EsConfigWire, LstmConfigRoundTrips) {
   EXPECT_EQ(back->policy, common::PolicyKind::kLstm);
   EXPECT_EQ(back->lstm_size, 17);
   EXPECT_TRUE(SameEsConfig(*back, c));
-  common::EsConfig mlp = c;
+  config::EsConfig mlp = c;
   mlp.policy = common::PolicyKind::kMlp;
   EXPECT_FALSE(SameEsConfig(mlp, c));
 }
 
 TEST(EsConfigWire, OlderWritersReadAsMlp) {
   wire::EsConfigMsg m;
-  ToWire(common::EsConfig{}, &m);
+  ToWire(config::EsConfig{}, &m);
   m.clear_policy();
   m.clear_lstm_size();
   wire::EsConfigMsg old;  // what a writer without fields 19 and 20 sent
@@ -35,12 +35,12 @@ TEST(EsConfigWire, OlderWritersReadAsMlp) {
   const auto c = FromWire(old);
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_EQ(c->policy, common::PolicyKind::kMlp);
-  EXPECT_EQ(c->lstm_size, common::EsConfig{}.lstm_size);
+  EXPECT_EQ(c->lstm_size, config::EsConfig{}.lstm_size);
 }
 
 TEST(EsConfigWire, UnknownPolicyAndMissingOrHugeLstmSizeAreErrors) {
   wire::EsConfigMsg m;
-  ToWire(common::EsConfig{}, &m);
+  ToWire(config::EsConfig{}, &m);
   m.set_policy(static_cast<wire::PolicyKind>(7));
   auto c = FromWire(m);
   ASSERT_FALSE(c.ok());

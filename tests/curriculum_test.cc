@@ -1,9 +1,9 @@
-// The terrain curriculum (common/curriculum.h): the ramp, the config on the
+// The terrain curriculum (config/curriculum.h): the ramp, the config on the
 // wire (unset = no curriculum, the bytes of runs made before it), the ES
 // worker's training units on the curriculum's terrain and its validation
 // units on the true task, the A3C learner's episodes on its own steps'
 // terrain and the A3C server's evaluation on the true task.
-#include "common/curriculum.h"
+#include "config/curriculum.h"
 
 #include <cmath>
 
@@ -11,7 +11,7 @@
 
 #include "app/a3c_evaluator.h"
 #include "common/mlp.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
 #include "proto/convert.h"
 #include "run/config_file.h"
 #include "worker/a3c_learner.h"
@@ -21,35 +21,35 @@ namespace strider::common {
 namespace {
 
 TEST(Curriculum, RampsLinearlyFromTheStartToOne) {
-  EXPECT_EQ(CurriculumDifficulty(0.2, 10, 0), 0.2);
-  EXPECT_DOUBLE_EQ(CurriculumDifficulty(0.2, 10, 5), 0.6);
-  EXPECT_EQ(CurriculumDifficulty(0.2, 10, 10), 1.0);
-  EXPECT_EQ(CurriculumDifficulty(0.2, 10, 1000), 1.0);
-  EXPECT_EQ(CurriculumDifficulty(0.2, 0, 0), 1.0);  // no ramp: the true task
-  EXPECT_EQ(CurriculumDifficulty(1.0, 10, 3), 1.0);
+  EXPECT_EQ(config::CurriculumDifficulty(0.2, 10, 0), 0.2);
+  EXPECT_DOUBLE_EQ(config::CurriculumDifficulty(0.2, 10, 5), 0.6);
+  EXPECT_EQ(config::CurriculumDifficulty(0.2, 10, 10), 1.0);
+  EXPECT_EQ(config::CurriculumDifficulty(0.2, 10, 1000), 1.0);
+  EXPECT_EQ(config::CurriculumDifficulty(0.2, 0, 0), 1.0);  // no ramp: the true task
+  EXPECT_EQ(config::CurriculumDifficulty(1.0, 10, 3), 1.0);
 }
 
 TEST(Curriculum, DefaultConfigsTrainOnTheTrueTask) {
-  EXPECT_TRUE(EsTrainingTerrain(EsConfig{}, 0).reference());
-  EXPECT_TRUE(A3cTrainingTerrain(A3cConfig{}, 0).reference());
-  EsConfig c;
+  EXPECT_TRUE(config::EsTrainingTerrain(config::EsConfig{}, 0).reference());
+  EXPECT_TRUE(config::A3cTrainingTerrain(config::A3cConfig{}, 0).reference());
+  config::EsConfig c;
   c.hardcore = true;
   c.curriculum_start = 0.0;
   c.curriculum_generations = 4;
   c.obstacles = env::kPitBit;
-  EXPECT_EQ(EsTrainingTerrain(c, 1),
+  EXPECT_EQ(config::EsTrainingTerrain(c, 1),
             (env::TerrainOptions{.difficulty = 0.25, .obstacles = env::kPitBit}));
-  EXPECT_EQ(EsTrainingTerrain(c, 4).difficulty, 1.0);
+  EXPECT_EQ(config::EsTrainingTerrain(c, 4).difficulty, 1.0);
 }
 
 TEST(CurriculumWire, NoCurriculumLeavesTheNewFieldsUnset) {
   wire::EsConfigMsg es;
-  proto::ToWire(EsConfig{}, &es);
+  proto::ToWire(config::EsConfig{}, &es);
   EXPECT_FALSE(es.has_curriculum_start());
   EXPECT_EQ(es.curriculum_generations(), 0u);
   EXPECT_EQ(es.obstacles(), 0u);
   wire::A3cConfigMsg a3c;
-  proto::ToWire(A3cConfig{}, &a3c);
+  proto::ToWire(config::A3cConfig{}, &a3c);
   EXPECT_FALSE(a3c.has_curriculum_start());
   EXPECT_EQ(a3c.curriculum_steps(), 0u);
   EXPECT_EQ(a3c.obstacles(), 0u);
@@ -63,7 +63,7 @@ TEST(CurriculumWire, NoCurriculumLeavesTheNewFieldsUnset) {
 }
 
 TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
-  EsConfig c;
+  config::EsConfig c;
   c.hardcore = true;
   c.curriculum_start = 0.0;  // set on the wire although it is proto3's default
   c.curriculum_generations = 9;
@@ -82,7 +82,7 @@ TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
   bad.set_curriculum_start(std::nan(""));
   EXPECT_FALSE(proto::FromWire(bad).ok());
 
-  A3cConfig a;
+  config::A3cConfig a;
   a.hardcore = true;
   a.curriculum_start = 0.5;
   a.curriculum_steps = 123456789;
@@ -96,8 +96,8 @@ TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
   EXPECT_FALSE(proto::FromWire(am).ok());
 }
 
-EsConfig SmallHardcore() {
-  EsConfig c;
+config::EsConfig SmallHardcore() {
+  config::EsConfig c;
   c.hardcore = true;
   c.hidden = {8};
   c.max_episode_steps = 300;
@@ -106,7 +106,8 @@ EsConfig SmallHardcore() {
 
 // One unit of `kind` (items 0 and 1) of generation `generation`, evaluated
 // with `config` on initial parameters.
-wire::UnitResult EvaluateUnit(const EsConfig& config, wire::UnitKind kind, uint64_t generation) {
+wire::UnitResult EvaluateUnit(const config::EsConfig& config, wire::UnitKind kind,
+                              uint64_t generation) {
   worker::PolicySnapshot snap;
   snap.generation = generation;
   snap.params = Mlp(PolicyShape(config)).InitParams(3);
@@ -120,10 +121,10 @@ wire::UnitResult EvaluateUnit(const EsConfig& config, wire::UnitKind kind, uint6
 }
 
 TEST(CurriculumEs, TrainingUnitsRunTheCurriculumAndValidationTheTrueTask) {
-  EsConfig curriculum = SmallHardcore();
+  config::EsConfig curriculum = SmallHardcore();
   curriculum.curriculum_start = 0.0;  // generation 0: no obstacles at all
   curriculum.curriculum_generations = 10;
-  const EsConfig plain = SmallHardcore();
+  const config::EsConfig plain = SmallHardcore();
   const auto train_c = EvaluateUnit(curriculum, wire::TRAIN, 0);
   const auto train_p = EvaluateUnit(plain, wire::TRAIN, 0);
   EXPECT_NE(train_c.SerializeAsString(), train_p.SerializeAsString());
@@ -147,8 +148,8 @@ TEST(CurriculumEs, TrainingUnitsRunTheCurriculumAndValidationTheTrueTask) {
             EvaluateUnit(plain, wire::EVAL, 0).SerializeAsString());
 }
 
-EsConfig StumpMix(double share) {
-  EsConfig c = SmallHardcore();
+config::EsConfig StumpMix(double share) {
+  config::EsConfig c = SmallHardcore();
   c.curriculum_generations = 10;
   c.mix_share = share;
   c.mix_obstacles = env::kStumpBit;
@@ -158,7 +159,7 @@ EsConfig StumpMix(double share) {
 
 // A train unit of generation 2 with pairs 0 .. pairs - 1, evaluated with
 // `config` on the initial parameters of `init_seed`.
-wire::UnitResult EvaluatePairs(const EsConfig& config, uint32_t pairs, uint64_t init_seed) {
+wire::UnitResult EvaluatePairs(const config::EsConfig& config, uint32_t pairs, uint64_t init_seed) {
   worker::PolicySnapshot snap;
   snap.generation = 2;
   snap.params = Mlp(PolicyShape(config)).InitParams(init_seed);
@@ -172,32 +173,33 @@ wire::UnitResult EvaluatePairs(const EsConfig& config, uint32_t pairs, uint64_t 
 
 TEST(CurriculumMix, PicksItsShareOfPairsByAHashOfTheirSeed) {
   for (double share : {0.0, 0.3, 1.0}) {
-    const EsConfig c = StumpMix(share);
+    const config::EsConfig c = StumpMix(share);
     int mixed = 0;
     for (uint64_t g = 0; g < 20; ++g)
-      for (uint64_t p = 0; p < 1000; ++p) mixed += EsMixPair(c, g, p) ? 1 : 0;
+      for (uint64_t p = 0; p < 1000; ++p) mixed += config::EsMixPair(c, g, p) ? 1 : 0;
     EXPECT_NEAR(mixed / 20000.0, share, 0.01) << share;
   }
-  const EsConfig c = StumpMix(0.5);
+  const config::EsConfig c = StumpMix(0.5);
   int differs = 0;
   for (uint64_t p = 0; p < 64; ++p) {
-    const bool mixed = EsMixPair(c, 3, p);
-    EXPECT_EQ(mixed, EsMixPair(c, 3, p));  // a pure function
-    differs += mixed != EsMixPair(c, 4, p) ? 1 : 0;
-    const env::TerrainOptions t = EsTrainingTerrain(c, 5, p);
+    const bool mixed = config::EsMixPair(c, 3, p);
+    EXPECT_EQ(mixed, config::EsMixPair(c, 3, p));  // a pure function
+    differs += mixed != config::EsMixPair(c, 4, p) ? 1 : 0;
+    const env::TerrainOptions t = config::EsTrainingTerrain(c, 5, p);
     if (mixed) {
-      EXPECT_EQ(EsTrainingTerrain(c, 3, p).obstacles, env::kStumpBit);
-      EXPECT_DOUBLE_EQ(EsTrainingTerrain(c, 3, p).difficulty, 0.65);  // 0.5 + 0.5 * 3 / 10
+      EXPECT_EQ(config::EsTrainingTerrain(c, 3, p).obstacles, env::kStumpBit);
+      EXPECT_DOUBLE_EQ(config::EsTrainingTerrain(c, 3, p).difficulty, 0.65);  // 0.5 + 0.5 * 3 / 10
     } else {
-      EXPECT_EQ(EsTrainingTerrain(c, 3, p), EsTrainingTerrain(c, 3));
+      EXPECT_EQ(config::EsTrainingTerrain(c, 3, p), config::EsTrainingTerrain(c, 3));
     }
     EXPECT_TRUE(t.obstacles == env::kStumpBit || t.reference());
   }
   EXPECT_GT(differs, 10);  // another generation, other pairs
-  EsConfig other = c;
+  config::EsConfig other = c;
   other.seed = 2;
   int same = 0;
-  for (uint64_t p = 0; p < 64; ++p) same += EsMixPair(c, 3, p) == EsMixPair(other, 3, p) ? 1 : 0;
+  for (uint64_t p = 0; p < 64; ++p)
+    same += config::EsMixPair(c, 3, p) == config::EsMixPair(other, 3, p) ? 1 : 0;
   EXPECT_LT(same, 56);  // another run seed, other pairs
 }
 
@@ -205,19 +207,19 @@ TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
   // Every pair on the mix course equals the main course restricted to stumps
   // with the mix course's ramp; the half-mixed unit's pairs each equal one of
   // the two, as EsMixPair says.
-  EsConfig stumps = SmallHardcore();
+  config::EsConfig stumps = SmallHardcore();
   stumps.curriculum_generations = 10;
   stumps.curriculum_start = 0.5;
   stumps.obstacles = env::kStumpBit;
-  const EsConfig all_mixed = StumpMix(1.0), half = StumpMix(0.5), none = SmallHardcore();
-  auto evaluate = [](const EsConfig& config) { return EvaluatePairs(config, 12, 3); };
+  const config::EsConfig all_mixed = StumpMix(1.0), half = StumpMix(0.5), none = SmallHardcore();
+  auto evaluate = [](const config::EsConfig& config) { return EvaluatePairs(config, 12, 3); };
   const auto rs = evaluate(stumps), rm = evaluate(all_mixed), rh = evaluate(half),
              rn = evaluate(none);
   ASSERT_EQ(rh.outcomes_size(), 24);
   int mixed = 0;
   for (int k = 0; k < 24; ++k) {
     EXPECT_EQ(rm.outcomes(k).SerializeAsString(), rs.outcomes(k).SerializeAsString()) << k;
-    const bool m = EsMixPair(half, 2, static_cast<uint64_t>(k / 2));
+    const bool m = config::EsMixPair(half, 2, static_cast<uint64_t>(k / 2));
     mixed += m && k % 2 == 0 ? 1 : 0;
     EXPECT_EQ(rh.outcomes(k).SerializeAsString(), (m ? rs : rn).outcomes(k).SerializeAsString())
         << k;
@@ -232,18 +234,18 @@ TEST(CurriculumMix, EachPairRunsItsOwnCourse) {
 // mix-course episode's return is the true one plus 100 if it fell; every
 // main-course episode is unchanged.
 TEST(CurriculumMix, ItsFallPenaltyAppliesToItsPairsOnly) {
-  EsConfig truth = StumpMix(0.5);
+  config::EsConfig truth = StumpMix(0.5);
   truth.fall_penalty = true;
-  EsConfig shaped = truth;
+  config::EsConfig shaped = truth;
   shaped.mix_fall_penalty = false;
-  auto evaluate = [](const EsConfig& config) { return EvaluatePairs(config, 16, 5); };
+  auto evaluate = [](const config::EsConfig& config) { return EvaluatePairs(config, 16, 5); };
   const auto rt = evaluate(truth), rs = evaluate(shaped);
   ASSERT_EQ(rt.outcomes_size(), 32);
   int mix_falls = 0, main_episodes = 0;
   for (int k = 0; k < 32; ++k) {
     const double diff = rs.outcomes(k).ret() - rt.outcomes(k).ret();
     EXPECT_EQ(rs.outcomes(k).steps(), rt.outcomes(k).steps()) << k;
-    if (EsMixPair(truth, 2, static_cast<uint64_t>(k / 2))) {
+    if (config::EsMixPair(truth, 2, static_cast<uint64_t>(k / 2))) {
       EXPECT_TRUE(diff == 0 || std::abs(diff - 100) < 1e-9) << k << ": " << diff;
       mix_falls += diff > 50 ? 1 : 0;
     } else {
@@ -256,7 +258,7 @@ TEST(CurriculumMix, ItsFallPenaltyAppliesToItsPairsOnly) {
 }
 
 TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
-  const EsConfig c = StumpMix(0.25);
+  const config::EsConfig c = StumpMix(0.25);
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
   const auto back = proto::FromWire(m);
@@ -274,13 +276,13 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   EXPECT_FALSE(plain.has_mix_curriculum_start());
   EXPECT_EQ(run::EsConfigToToml(SmallHardcore()).find("mix_"), std::string::npos);
 
-  const auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mix.toml", EsConfig{});
+  const auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mix.toml", config::EsConfig{});
   ASSERT_TRUE(toml.ok()) << toml.status().message();
   EXPECT_TRUE(proto::SameEsConfig(*toml, c));
   EXPECT_FALSE(back->mix_fall_penalty.has_value());  // unset: the main course's
   EXPECT_FALSE(m.has_mix_fall_penalty());
   EXPECT_EQ(run::EsConfigToToml(c).find("mix_fall_penalty"), std::string::npos);
-  EsConfig shaped = c;
+  config::EsConfig shaped = c;
   shaped.mix_fall_penalty = false;
   wire::EsConfigMsg ms;
   proto::ToWire(shaped, &ms);
@@ -288,7 +290,8 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   ASSERT_TRUE(shaped_back.ok()) << shaped_back.status().message();
   EXPECT_EQ(shaped_back->mix_fall_penalty, std::optional<bool>(false));
   EXPECT_FALSE(proto::SameEsConfig(shaped, c));
-  const auto shaped_toml = run::ParseEsConfig(run::EsConfigToToml(shaped), "m.toml", EsConfig{});
+  const auto shaped_toml =
+      run::ParseEsConfig(run::EsConfigToToml(shaped), "m.toml", config::EsConfig{});
   ASSERT_TRUE(shaped_toml.ok()) << shaped_toml.status().message();
   EXPECT_EQ(shaped_toml->mix_fall_penalty, std::optional<bool>(false));
 
@@ -299,7 +302,7 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
         "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n",  // no ramp
         "hardcore = true\nmix_fall_penalty = false\n",                     // no share
         "hardcore = true\nmix_share = 0.5\nmix_fall_penalty = 0\n"}) {     // not a bool
-    const auto bad = run::ParseEsConfig(text, "bad.toml", EsConfig{});
+    const auto bad = run::ParseEsConfig(text, "bad.toml", config::EsConfig{});
     EXPECT_FALSE(bad.ok()) << text;
     if (!bad.ok()) {
       EXPECT_NE(bad.status().message().find("mix"), std::string::npos) << text;
@@ -310,8 +313,8 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   EXPECT_FALSE(proto::FromWire(bad).ok());
 }
 
-A3cConfig SmallA3c() {
-  A3cConfig c;
+config::A3cConfig SmallA3c() {
+  config::A3cConfig c;
   c.hardcore = true;
   c.envs_per_learner = 8;
   c.n_steps = 8;
@@ -320,7 +323,7 @@ A3cConfig SmallA3c() {
 }
 
 TEST(CurriculumA3c, LearnerEpisodesRunItsCurriculum) {
-  A3cConfig curriculum = SmallA3c();
+  config::A3cConfig curriculum = SmallA3c();
   curriculum.curriculum_start = 0.0;
   curriculum.curriculum_steps = 1'000'000;
   worker::A3cLearner a(curriculum, 0), b(curriculum, 0), plain(SmallA3c(), 0);
@@ -333,7 +336,7 @@ TEST(CurriculumA3c, LearnerEpisodesRunItsCurriculum) {
 }
 
 TEST(CurriculumA3c, ServerEvaluationRunsTheTrueTask) {
-  A3cConfig curriculum = SmallA3c();
+  config::A3cConfig curriculum = SmallA3c();
   curriculum.curriculum_start = 0.0;
   curriculum.curriculum_steps = 1'000'000;
   curriculum.obstacles = env::kStumpBit;

@@ -137,14 +137,16 @@ TEST(CurveKeys, MalformedKeyFilesGiveClearErrors) {
   e = AllowlistError(dir + "/badpubs");
   EXPECT_TRUE(has(e, "w.pub line 1")) << e;
 
-  // The programs stop at once with the same messages (exit code 2).
+  // The programs stop at once with the same messages: exit code 2 for flags
+  // that do not go together, 1 for a key file that does not parse (a damaged
+  // file, docs/usage.md "Exit codes").
   std::string out;
   EXPECT_EQ(Strider({"worker", "--curve-secret", dir + "/bad.key"}, dir, &out), 2);
   EXPECT_TRUE(has(out, "needs both --curve-secret")) << out;
   EXPECT_EQ(Strider({"worker", "--curve-secret", dir + "/pair.txt", "--curve-server-key",
                      dir + "/two.txt"},
                     dir, &out),
-            2);
+            1);
   EXPECT_TRUE(has(out, "--curve-server-key") && has(out, "one key per line")) << out;
   WriteFile(dir + "/open.key", proto::KeyPairFileText(good), 0644);
   EXPECT_EQ(Strider({"coordinator", "--curve-secret", dir + "/open.key", "--curve-allow",

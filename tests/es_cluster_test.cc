@@ -225,7 +225,7 @@ TEST(EsClusterCurriculum, SameParametersWithOneAndTwoWorkers) {
   EXPECT_EQ(difficulty, (std::vector<double>{0.0, 1.0 / 3, 2.0 / 3}));
 }
 
-// Half the pairs on a stump-only course ramped from 0 (common/curriculum.h's
+// Half the pairs on a stump-only course ramped from 0 (config/curriculum.h's
 // EsMixPair picks them from their seeds): the same bits with one and two
 // workers, other bits than without it, and its difficulty in the metrics.
 TEST(EsClusterCurriculum, MixCourseSameParametersWithOneAndTwoWorkers) {

@@ -17,7 +17,12 @@ namespace strider::coordinator {
 namespace {
 
 // 5 pairs a generation, 10 generations, evaluated every 10th and in the last.
-common::EsConfig Small() { return {.population = 10, .generations = 10}; }
+config::EsConfig Small() {
+  config::EsConfig c;
+  c.population = 10;
+  c.generations = 10;
+  return c;
+}
 
 // `state` moved to `generation` (as a checkpoint of it would restore it).
 void MoveTo(EsState* state, uint64_t generation) {
@@ -45,7 +50,7 @@ TEST(EsRunRecord, ACheckpointResumesToTheSameStateCountersAndTraffic) {
     for (int g = 0; g < 5; ++g) metrics << "{\"generation\":" << g << "}\n";
   }
 
-  common::EsConfig other;  // the checkpoint's config is the one taken
+  config::EsConfig other;  // the checkpoint's config is the one taken
   other.population = 20;
   EsState resumed(other);
   EsRunRecord back;
@@ -82,14 +87,14 @@ TEST(EsRunRecord, ResumingAFolderWithoutACheckpointSaysSo) {
 }
 
 TEST(EsRunRecord, ANewRunChecksItsConfigAndWarmStarts) {
-  common::EsConfig bad = Small();
+  config::EsConfig bad = Small();
   bad.population = 9;  // odd: no pairs
   EsState invalid(bad);
   ServerSocket socket;
   EXPECT_FALSE(StartEsRun("", &invalid, &socket).ok());
 
   const std::string dir = testing::FreshDir("es_run_record_warm");
-  common::EsConfig seeded = Small();
+  config::EsConfig seeded = Small();
   seeded.seed = 99;
   EsState from(seeded);
   const EsRunRecord fresh;

@@ -9,8 +9,8 @@
 namespace strider::coordinator {
 namespace {
 
-common::EsConfig Small() {
-  common::EsConfig c;
+config::EsConfig Small() {
+  config::EsConfig c;
   c.population = 10;
   c.pairs_per_unit = 2;
   c.eval_every = 5;
@@ -79,7 +79,7 @@ wire::UnitResult SkewedResult(const UnitSpec& u) {
 }
 
 TEST(EsState, ResultsInAnyOrderGiveTheSameBits) {
-  common::EsConfig c = Small();
+  config::EsConfig c = Small();
   c.population = 40;  // 10 train units
   c.eval_every = 0;
   std::string want;
@@ -152,13 +152,13 @@ TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
   a.Update();
   wire::EsCheckpoint c;
   a.SaveTo(&c);
-  common::EsConfig other = Small();
+  config::EsConfig other = Small();
   other.seed = 99;
   EsState b(other);
   ASSERT_TRUE(b.WarmStartFrom(c).ok());
   EXPECT_EQ(b.params(), a.params());
   EXPECT_EQ(b.generation(), 0u);
-  common::EsConfig wider = Small();
+  config::EsConfig wider = Small();
   wider.hidden = {8};
   EsState w(wider);
   EXPECT_FALSE(w.WarmStartFrom(c).ok());

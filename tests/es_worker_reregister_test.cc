@@ -52,7 +52,7 @@ class ScriptedCoordinator {
   void Send(wire::Kind kind, const google::protobuf::MessageLite& body) {
     proto::Send(router_, &identity_, proto::MakeHeader(kind, kRunId, ++seq_), body);
   }
-  void Welcome(const common::EsConfig& config) {
+  void Welcome(const config::EsConfig& config) {
     wire::Welcome w;
     w.set_run_id(kRunId);
     proto::ToWire(config, w.mutable_config());
@@ -70,7 +70,7 @@ class ScriptedCoordinator {
 };
 
 TEST(EsWorkerRegistersAgain, AUnitSentBeforeTheSecondHelloIsStillAnswered) {
-  common::EsConfig config;
+  config::EsConfig config;
   config.population = 4;
   config.pairs_per_unit = 1;
   config.eval_every = 0;

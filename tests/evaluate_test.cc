@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/checkpoint_policy.h"
 #include "app/fall_table.h"
 #include "common/es_seeds.h"
 #include "tests/process.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider {
 namespace {
@@ -166,11 +166,11 @@ TEST(Evaluate, BadTerrainOptionsAreClearErrors) {
 }
 
 TEST(EvaluateOutcomes, ShortTimeLimitTimesOutAndTheTallySaysSo) {
-  auto policy = app::LoadCheckpointPolicy(kWalker);
+  auto policy = worker::LoadCheckpointPolicy(kWalker);
   ASSERT_TRUE(policy.ok()) << policy.status().message();
   policy->config.max_episode_steps = 40;
   const std::vector<uint64_t> seeds = {common::TestEnvSeed(0), common::TestEnvSeed(1)};
-  const auto outcomes = app::RunPolicyOutcomes(*policy, seeds, 2, {});
+  const auto outcomes = worker::RunPolicyOutcomes(*policy, seeds, 2, {});
   ASSERT_EQ(outcomes.size(), 2u);
   for (const auto& o : outcomes) {
     EXPECT_EQ(o.end, env::EpisodeEnd::kTimedOut);

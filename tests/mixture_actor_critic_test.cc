@@ -14,7 +14,6 @@
 
 #include <gtest/gtest.h>
 
-#include "app/checkpoint_policy.h"
 #include "common/actor_critic.h"
 #include "common/mixture_policy.h"
 #include "common/noise.h"
@@ -22,6 +21,7 @@
 #include "common/policy_network.h"
 #include "env/walker.h"
 #include "tests/finite_difference.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::common {
 namespace {
@@ -283,10 +283,10 @@ TEST(MixtureActorCritic, AnEpisodeEndIsAsTwoSequences) {
 // a real hardcore episode (the float policy acting, its normaliser), the
 // double mean is the float action to 1e-5 at every step.
 TEST(MixtureActorCritic, MeanIsTheCommittedEsMixtureOverARealEpisode) {
-  auto walker_policy = app::LoadCheckpointPolicy(std::string(STRIDER_SOURCE_DIR) +
-                                                 "/policies/es_hardcore_walker.pb");
+  auto walker_policy = worker::LoadCheckpointPolicy(std::string(STRIDER_SOURCE_DIR) +
+                                                    "/policies/es_hardcore_walker.pb");
   ASSERT_TRUE(walker_policy.ok()) << walker_policy.status().message();
-  const EsConfig& es_config = walker_policy->config;
+  const config::EsConfig& es_config = walker_policy->config;
   ASSERT_EQ(es_config.policy, PolicyKind::kMixture);
   ActorCriticShape shape;
   shape.obs_dim = 24 * es_config.history;

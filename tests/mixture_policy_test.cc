@@ -16,7 +16,6 @@
 
 #include <gtest/gtest.h>
 
-#include "app/checkpoint_policy.h"
 #include "app/mixture_builder.h"
 #include "common/es_seeds.h"
 #include "common/gate_fit.h"
@@ -27,6 +26,7 @@
 #include "proto/convert.h"
 #include "run/config_file.h"
 #include "tests/process.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider {
 namespace {
@@ -36,8 +36,8 @@ const std::string kRuns = std::string(STRIDER_SOURCE_DIR) + "/docs/results/runs/
 const std::string kLstmExpert = kRuns + "es_hardcore_lstm_fine/checkpoints/best.pb";
 const std::string kMlpExpert = kRuns + "es_hardcore_stumps/checkpoints/gen-000400.pb";
 
-common::EsConfig MixtureConfig() {
-  common::EsConfig c;
+config::EsConfig MixtureConfig() {
+  config::EsConfig c;
   c.policy = common::PolicyKind::kMixture;
   c.lstm_size = 6;
   c.gate_hidden = 5;
@@ -131,7 +131,7 @@ TEST(MixturePolicy, ShiftedCopiesAndSeparateObjectsGiveTheSameBits) {
 }
 
 TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
-  common::EsConfig c = MixtureConfig();
+  config::EsConfig c = MixtureConfig();
   c.hardcore = true;
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
@@ -143,7 +143,7 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   // A mixture without its gate's size is refused; another kind's bytes have none.
   m.set_gate_hidden(0);
   EXPECT_FALSE(proto::FromWire(m).ok());
-  common::EsConfig mlp;
+  config::EsConfig mlp;
   mlp.gate_hidden = 9;
   proto::ToWire(mlp, &m);
   EXPECT_EQ(m.gate_hidden(), 0u);
@@ -154,9 +154,9 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("gate_hidden must be in [1, 1024]"), std::string::npos);
   // A3C trains a mixture too (tests/mixture_actor_critic_test.cc).
-  common::A3cConfig a3c;
+  config::A3cConfig a3c;
   a3c.policy = common::PolicyKind::kMixture;
-  EXPECT_TRUE(common::ValidateA3cConfig(a3c).ok());
+  EXPECT_TRUE(config::ValidateA3cConfig(a3c).ok());
 }
 
 TEST(GateFit, LearnsARuleItCanRepresentAndRepeatsItself) {
@@ -176,8 +176,8 @@ TEST(GateFit, LearnsARuleItCanRepresentAndRepeatsItself) {
 }
 
 TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
-  auto a = app::LoadCheckpointPolicy(kLstmExpert);
-  auto b = app::LoadCheckpointPolicy(kMlpExpert);
+  auto a = worker::LoadCheckpointPolicy(kLstmExpert);
+  auto b = worker::LoadCheckpointPolicy(kMlpExpert);
   ASSERT_TRUE(a.ok() && b.ok());
   auto mix = app::MixExperts(*a, *b, 16, 1);
   ASSERT_TRUE(mix.ok()) << mix.status().message();
@@ -186,15 +186,15 @@ TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
   const common::PolicyNetwork net(mix->config);
   ForceGate(*net.mixture(), false, mix->params);
   const std::vector<uint64_t> seeds = {common::ValidationEnvSeed(1), common::ValidationEnvSeed(2)};
-  const auto mixed = app::RunPolicyOutcomes(*mix, seeds, 2, {});
-  const auto alone = app::RunPolicyOutcomes(*a, seeds, 2, {});
+  const auto mixed = worker::RunPolicyOutcomes(*mix, seeds, 2, {});
+  const auto alone = worker::RunPolicyOutcomes(*a, seeds, 2, {});
   for (size_t k = 0; k < seeds.size(); ++k) {
     EXPECT_EQ(mixed[k].ret, alone[k].ret);
     EXPECT_EQ(mixed[k].steps, alone[k].steps);
   }
   const std::string dir = testing::FreshDir("mixture-checkpoint");
   ASSERT_TRUE(app::WriteMixtureCheckpoint(*mix, dir + "/mix.pb").ok());
-  auto back = app::LoadCheckpointPolicy(dir + "/mix.pb");
+  auto back = worker::LoadCheckpointPolicy(dir + "/mix.pb");
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->params, mix->params);
   EXPECT_EQ(back->normalizer.std(), mix->normalizer.std());
@@ -218,8 +218,8 @@ TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
 class CommittedExperts : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto la = app::LoadCheckpointPolicy(kLstmExpert);
-    auto lb = app::LoadCheckpointPolicy(kMlpExpert);
+    auto la = worker::LoadCheckpointPolicy(kLstmExpert);
+    auto lb = worker::LoadCheckpointPolicy(kMlpExpert);
     ASSERT_TRUE(la.ok() && lb.ok());
     a = std::move(*la);
     b = std::move(*lb);
@@ -227,7 +227,7 @@ class CommittedExperts : public ::testing::Test {
     ASSERT_TRUE(m.ok()) << m.status().message();
     mix = std::move(*m);
   }
-  app::CheckpointPolicy a, b, mix;
+  worker::CheckpointPolicy a, b, mix;
 };
 
 TEST_F(CommittedExperts, AnOpenGateActsAsExpertBWithItsOwnNormalisation) {

@@ -6,9 +6,9 @@
 // architecture within the size limits.
 #include <gtest/gtest.h>
 
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
-#include "common/size_limits.h"
+#include "config/a3c_shape.h"
+#include "config/size_limits.h"
 #include "proto/convert.h"
 #include "run/a3c_config_file.h"
 #include "run/config_file.h"
@@ -42,9 +42,9 @@ TEST(NetworkKeys, BothAlgorithmsReadThemByTheSameNames) {
   ASSERT_TRUE(a3c.ok()) << a3c.status().message();
   ExpectTheKeys(*a3c);
   // A3C's noise-free policy is the ES network of the same keys.
-  common::EsConfig same = *es;
+  config::EsConfig same = *es;
   same.hidden = a3c->hidden;
-  EXPECT_TRUE(proto::SameEsConfig(common::PolicyConfigOf(*a3c), same));
+  EXPECT_TRUE(proto::SameEsConfig(config::PolicyConfigOf(*a3c), same));
 }
 
 TEST(NetworkKeys, SavedFilesAndWireMessagesReadBackTheSame) {
@@ -82,7 +82,7 @@ TEST(NetworkKeys, DefaultsLeaveTheSavedFileAndTheWireBytesAsBefore) {
       EXPECT_EQ(text.find(key), std::string::npos) << key;
   }
   wire::EsConfigMsg em;
-  proto::ToWire(common::EsConfig{}, &em);
+  proto::ToWire(config::EsConfig{}, &em);
   wire::EsConfigMsg em_old = em;  // what a build without the fields wrote
   em_old.clear_conv();
   em_old.clear_conv_kernels();
@@ -91,7 +91,7 @@ TEST(NetworkKeys, DefaultsLeaveTheSavedFileAndTheWireBytesAsBefore) {
   em_old.clear_obs_transform();
   EXPECT_EQ(em.SerializeAsString(), em_old.SerializeAsString());
   wire::A3cConfigMsg am;
-  proto::ToWire(common::A3cConfig{}, &am);
+  proto::ToWire(config::A3cConfig{}, &am);
   wire::A3cConfigMsg am_old = am;
   am_old.clear_conv();
   am_old.clear_conv_kernels();
@@ -142,7 +142,7 @@ TEST(NetworkKeys, BadValuesAreErrorsThatSayWhatIsAllowed) {
 
 TEST(NetworkKeys, AnUnknownWireValueIsRefusedAsFromANewerStrider) {
   wire::A3cConfigMsg m;
-  proto::ToWire(common::A3cConfig{}, &m);
+  proto::ToWire(config::A3cConfig{}, &m);
   m.set_activation(static_cast<wire::Activation>(7));
   auto c = proto::FromWire(m);
   ASSERT_FALSE(c.ok());
@@ -150,10 +150,10 @@ TEST(NetworkKeys, AnUnknownWireValueIsRefusedAsFromANewerStrider) {
       << c.status().message();
   EXPECT_NE(c.status().message().find("newer strider"), std::string::npos);
   wire::EsConfigMsg e;
-  proto::ToWire(common::EsConfig{}, &e);
+  proto::ToWire(config::EsConfig{}, &e);
   e.set_obs_transform(static_cast<wire::ObsTransform>(3));
   EXPECT_FALSE(proto::FromWire(e).ok());
-  proto::ToWire(common::EsConfig{}, &e);
+  proto::ToWire(config::EsConfig{}, &e);
   e.set_policy(wire::POLICY_LSTM);
   for (int k = 0; k < 9; ++k) {
     e.add_conv(4);
@@ -168,7 +168,7 @@ TEST(NetworkKeys, DescribePolicyNamesEveryKeyThatIsNotTheDefault) {
   EXPECT_EQ(common::DescribePolicy(*es),
             "lstm 32, conv [8, 4] kernels [3, 2], history 2, hidden [40, 40], activation "
             "leaky_relu, mean_output softsign, obs_transform clip_scale");
-  EXPECT_EQ(common::DescribePolicy(common::EsConfig{}), "mlp, history 1, hidden [40, 40]");
+  EXPECT_EQ(common::DescribePolicy(config::EsConfig{}), "mlp, history 1, hidden [40, 40]");
 }
 
 // The shipped config is dgriff777/a3c_continuous's A3C_CONV: 4 frames, the
@@ -176,7 +176,7 @@ TEST(NetworkKeys, DescribePolicyNamesEveryKeyThatIsNotTheDefault) {
 // softsign mean; it fits the message and checkpoint limits with room.
 TEST(NetworkKeys, TheHardcoreConvConfigIsTheSourcesArchitecture) {
   const auto c = LoadA3cConfigFile(
-      std::string(STRIDER_SOURCE_DIR) + "/configs/a3c_hardcore_conv.toml", common::A3cConfig{});
+      std::string(STRIDER_SOURCE_DIR) + "/configs/a3c_hardcore_conv.toml", config::A3cConfig{});
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_TRUE(c->hardcore);
   EXPECT_EQ(c->history, 4);
@@ -187,19 +187,19 @@ TEST(NetworkKeys, TheHardcoreConvConfigIsTheSourcesArchitecture) {
   EXPECT_EQ(c->activation, Activation::kLeakyRelu);
   EXPECT_EQ(c->mean_output, MeanOutput::kSoftsign);
   EXPECT_EQ(c->obs_transform, ObsTransform::kClipScale);
-  const common::ActorCriticShape shape = common::A3cShape(*c);
+  const common::ActorCriticShape shape = config::A3cShape(*c);
   EXPECT_EQ(shape.conv.output_size(), 1600);
   const common::ActorCritic ac(shape);
   const int cell = 4 * 128 * (1600 + 128 + 1);
   EXPECT_EQ(cell, 885248);
   EXPECT_GT(ac.num_params(), 11840 + cell);
-  const common::RunSizes sizes = common::A3cRunSizes(*c);
+  const config::RunSizes sizes = config::A3cRunSizes(*c);
   EXPECT_EQ(sizes.params, ac.num_params());
-  EXPECT_LT(sizes.message_bytes, common::kMaxBodyBytes / 8);
-  EXPECT_LT(sizes.checkpoint_bytes, common::kMaxCheckpointBytes / 8);
+  EXPECT_LT(sizes.message_bytes, config::kMaxBodyBytes / 8);
+  EXPECT_LT(sizes.checkpoint_bytes, config::kMaxCheckpointBytes / 8);
   // Its noise-free policy is an ES policy, as valid for ES as for A3C.
-  const common::EsConfig policy = common::PolicyConfigOf(*c);
-  EXPECT_TRUE(common::ValidateEsConfig(policy).ok()) << common::ValidateEsConfig(policy).message();
+  const config::EsConfig policy = config::PolicyConfigOf(*c);
+  EXPECT_TRUE(config::ValidateEsConfig(policy).ok()) << config::ValidateEsConfig(policy).message();
   EXPECT_EQ(common::PolicyNumParams(policy), ac.policy_params());
 }
 

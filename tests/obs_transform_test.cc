@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "common/policy_runner.h"
+#include "config/es_config.h"
 
 namespace strider::common {
 namespace {
@@ -62,7 +63,7 @@ TEST(ObsTransform, ClipScaleClipsToThreePointOneFiveAndMapsOntoTen) {
 }
 
 TEST(ObsTransform, TheRunnerAppliesTheConfigsTransformAndAClipScalePolicyIgnoresTheNormaliser) {
-  EsConfig c;
+  config::EsConfig c;
   c.history = 2;
   c.obs_transform = ObsTransform::kClipScale;
   PolicyRunner a(c), b(c);

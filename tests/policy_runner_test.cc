@@ -45,7 +45,7 @@ ObsNormalizer SomeNormalizer() {
   return n;
 }
 
-std::vector<float> RandomParams(const EsConfig& c, uint64_t seed, float scale) {
+std::vector<float> RandomParams(const config::EsConfig& c, uint64_t seed, float scale) {
   std::vector<float> p(static_cast<size_t>(PolicyNumParams(c)));
   NoiseSource(seed).Fill(0, 0, p.data(), p.size());
   for (float& v : p) v *= scale;
@@ -69,7 +69,7 @@ std::vector<PolicyAction> Episode(PolicyRunner& runner, const float* params,
 // The MLP pipeline as worker::EpisodeRunner wrote it before the runner:
 // normalise, stack (zero-padded at the reset), Mlp::Forward.
 TEST(PolicyRunner, MlpIsTheOldPipelineBitForBit) {
-  EsConfig c;
+  config::EsConfig c;
   c.history = 3;
   const auto params = RandomParams(c, 4, 0.2f);
   const ObsNormalizer norm = SomeNormalizer();
@@ -94,7 +94,7 @@ TEST(PolicyRunner, MlpIsTheOldPipelineBitForBit) {
 }
 
 TEST(PolicyRunner, LstmStateStartsAtZeroEveryEpisode) {
-  EsConfig c;
+  config::EsConfig c;
   c.policy = PolicyKind::kLstm;
   c.lstm_size = 8;
   const auto params = RandomParams(c, 6, 0.5f);
@@ -114,7 +114,7 @@ TEST(PolicyRunner, LstmStateStartsAtZeroEveryEpisode) {
 
 TEST(PolicyRunner, ResetAndActAllocateNothing) {
   for (PolicyKind kind : {PolicyKind::kMlp, PolicyKind::kLstm}) {
-    EsConfig c;
+    config::EsConfig c;
     c.policy = kind;
     c.history = 2;
     const auto params = RandomParams(c, 8, 0.3f);
@@ -143,7 +143,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   const auto mlp_config = proto::FromWire(ckpt.config());
   ASSERT_TRUE(mlp_config.ok());
   ASSERT_EQ(mlp_config->policy, PolicyKind::kMlp);
-  EsConfig lstm_config = *mlp_config;
+  config::EsConfig lstm_config = *mlp_config;
   lstm_config.policy = PolicyKind::kLstm;
   lstm_config.lstm_size = 16;
   coordinator::EsState state(lstm_config);
@@ -187,12 +187,12 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   const wire::EsCheckpoint ckpt = Committed();
   const auto mlp_config = proto::FromWire(ckpt.config());
   ASSERT_TRUE(mlp_config.ok());
-  EsConfig conv = *mlp_config;
+  config::EsConfig conv = *mlp_config;
   conv.policy = PolicyKind::kLstm;
   conv.lstm_size = 8;
   conv.conv = {6, 4};
   conv.conv_kernels = {3, 2};
-  ASSERT_TRUE(ValidateEsConfig(conv).ok()) << ValidateEsConfig(conv).message();
+  ASSERT_TRUE(config::ValidateEsConfig(conv).ok()) << config::ValidateEsConfig(conv).message();
   coordinator::EsState state(conv);
   ASSERT_TRUE(state.WarmStartFrom(ckpt).ok());
   const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
@@ -205,10 +205,10 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   for (size_t t = 0; t < want.size(); ++t) ASSERT_TRUE(SameBits(got[t], want[t])) << "step " << t;
 
   // Another activation, mean output or input transform is another function.
-  for (auto change : {+[](EsConfig* c) { c->activation = Activation::kLeakyRelu; },
-                      +[](EsConfig* c) { c->mean_output = MeanOutput::kSoftsign; },
-                      +[](EsConfig* c) { c->obs_transform = ObsTransform::kClipScale; }}) {
-    EsConfig other = conv;
+  for (auto change : {+[](config::EsConfig* c) { c->activation = Activation::kLeakyRelu; },
+                      +[](config::EsConfig* c) { c->mean_output = MeanOutput::kSoftsign; },
+                      +[](config::EsConfig* c) { c->obs_transform = ObsTransform::kClipScale; }}) {
+    config::EsConfig other = conv;
     change(&other);
     const Status err = coordinator::EsState(other).WarmStartFrom(ckpt);
     ASSERT_FALSE(err.ok());
@@ -219,10 +219,10 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   // A convolutional LSTM goes into the same one only.
   wire::EsCheckpoint conv_ckpt;
   state.SaveTo(&conv_ckpt);
-  EsConfig wider = conv;
+  config::EsConfig wider = conv;
   wider.conv = {6, 5};
   EXPECT_FALSE(coordinator::EsState(wider).WarmStartFrom(conv_ckpt).ok());
-  EsConfig same = conv;
+  config::EsConfig same = conv;
   same.seed = 99;
   coordinator::EsState again(same);
   ASSERT_TRUE(again.WarmStartFrom(conv_ckpt).ok());
@@ -233,7 +233,7 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
   const wire::EsCheckpoint ckpt = Committed();
   const auto mlp_config = proto::FromWire(ckpt.config());
   ASSERT_TRUE(mlp_config.ok());
-  EsConfig lstm2 = *mlp_config;
+  config::EsConfig lstm2 = *mlp_config;
   lstm2.policy = PolicyKind::kLstm;
   lstm2.history = mlp_config->history + 1;
   coordinator::EsState s(lstm2);
@@ -246,16 +246,16 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
 
   // An LSTM checkpoint goes into the same LSTM only: not into an MLP, nor
   // into another cell size.
-  EsConfig lstm = *mlp_config;
+  config::EsConfig lstm = *mlp_config;
   lstm.policy = PolicyKind::kLstm;
   lstm.lstm_size = 4;
   wire::EsCheckpoint lstm_ckpt;
   coordinator::EsState(lstm).SaveTo(&lstm_ckpt);
   EXPECT_FALSE(coordinator::EsState(*mlp_config).WarmStartFrom(lstm_ckpt).ok());
-  EsConfig lstm5 = lstm;
+  config::EsConfig lstm5 = lstm;
   lstm5.lstm_size = 5;
   EXPECT_FALSE(coordinator::EsState(lstm5).WarmStartFrom(lstm_ckpt).ok());
-  EsConfig lstm_seed = lstm;
+  config::EsConfig lstm_seed = lstm;
   lstm_seed.seed = 99;
   coordinator::EsState same(lstm_seed);
   ASSERT_TRUE(same.WarmStartFrom(lstm_ckpt).ok());

@@ -36,8 +36,8 @@ TEST(RobustFitness, TerrainZeroIsTheOneTerrainSeedAndTheOthersDiffer) {
   EXPECT_EQ(seen.size(), 50u * 16);  // no terrain twice
 }
 
-common::EsConfig Small(int k) {
-  common::EsConfig c;
+config::EsConfig Small(int k) {
+  config::EsConfig c;
   c.population = 10;
   c.pairs_per_unit = 2;
   c.episodes_per_candidate = k;
@@ -116,7 +116,7 @@ TEST(RobustFitness, RanksAreOverEachCandidatesMeanReturn) {
 // episode pair 1 is pair 0's noise on another terrain.
 TEST(RobustFitness, TheWorkerRunsEachPairsNoiseOnEachOfItsTerrains) {
   auto evaluate = [](int k, std::vector<uint32_t> items) {
-    common::EsConfig c = Small(k);
+    config::EsConfig c = Small(k);
     c.max_episode_steps = 150;
     c.adaptive_episode_cap = false;
     const coordinator::EsState state(c);
@@ -145,29 +145,29 @@ TEST(RobustFitness, TheWorkerRunsEachPairsNoiseOnEachOfItsTerrains) {
 }
 
 TEST(RobustFitness, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
-  common::EsConfig c;
+  config::EsConfig c;
   for (int bad : {0, -1, 1025}) {
     c.episodes_per_candidate = bad;
-    const Status s = common::ValidateEsConfig(c);
+    const Status s = config::ValidateEsConfig(c);
     ASSERT_FALSE(s.ok()) << bad;
     EXPECT_NE(s.message().find("episodes_per_candidate must be in [1, 1024]"), std::string::npos);
   }
   c.episodes_per_candidate = 16;
-  ASSERT_TRUE(common::ValidateEsConfig(c).ok());
+  ASSERT_TRUE(config::ValidateEsConfig(c).ok());
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
   auto back = proto::FromWire(m);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->episodes_per_candidate, 16);
-  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "k.toml", common::EsConfig{});
+  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "k.toml", config::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
   EXPECT_EQ(parsed->episodes_per_candidate, 16);
   // A config of before the key, on the wire and in a file, is one terrain.
   wire::EsConfigMsg old;
-  proto::ToWire(common::EsConfig{}, &old);
+  proto::ToWire(config::EsConfig{}, &old);
   EXPECT_EQ(old.episodes_per_candidate(), 0u);  // not written
   EXPECT_EQ(proto::FromWire(old)->episodes_per_candidate, 1);
-  EXPECT_EQ(run::EsConfigToToml(common::EsConfig{}).find("episodes_per_candidate"),
+  EXPECT_EQ(run::EsConfigToToml(config::EsConfig{}).find("episodes_per_candidate"),
             std::string::npos);
 }
 

@@ -12,9 +12,17 @@ TEST(RunFailure, TheFirstFailedWriteIsKept) {
   RunFailure f;
   EXPECT_FALSE(f.failed());
   f.Fail("checkpoint of generation 4", Status::IoError("No space left on device"));
-  f.Fail(Status::IoError("metrics row of generation 4: Read-only file system"));
+  f.Fail(Status::NotFound("metrics row of generation 4: the folder is gone"));
   EXPECT_TRUE(f.failed());
-  EXPECT_EQ(f.failure(), "checkpoint of generation 4: No space left on device");
+  EXPECT_EQ(f.failure().message(), "checkpoint of generation 4: No space left on device");
+  EXPECT_EQ(f.failure().code(), StatusCode::kIoError);  // its kind kept: the exit code's
+}
+
+TEST(RunFailure, AFailureIsNeverOk) {
+  RunFailure f;
+  f.Fail(Status::Ok());
+  EXPECT_TRUE(f.failed());
+  EXPECT_EQ(f.failure().code(), StatusCode::kIoError);
 }
 
 TEST(RunFailure, LastWordsNameTheLastCheckpointWritten) {
@@ -33,7 +41,7 @@ TEST(RunFailure, CheckpointedNotesAWrittenOneAndKeepsAFailedOne) {
   EXPECT_TRUE(f.Checkpointed("generation 3", Status::Ok()));
   EXPECT_FALSE(f.failed());
   EXPECT_FALSE(f.Checkpointed("generation 4", Status::IoError("No space left on device")));
-  EXPECT_EQ(f.failure(), "checkpoint at generation 4: No space left on device");
+  EXPECT_EQ(f.failure().message(), "checkpoint at generation 4: No space left on device");
   EXPECT_NE(f.LastWords("run abc", "generation 4", "runs/es").find("latest.pb (generation 3)"),
             std::string::npos);
 }

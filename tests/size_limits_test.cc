@@ -1,18 +1,18 @@
 // Limits checked up front: config validation computes a run's parameter
 // count and its largest message and checkpoint file, and refuses what the
-// limits (common/size_limits.h) cannot carry, naming the limit, before
+// limits (config/size_limits.h) cannot carry, naming the limit, before
 // anything starts. The computed sizes bound the real ones from above, closely.
-#include "common/size_limits.h"
+#include "config/size_limits.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "common/a3c_config.h"
-#include "common/a3c_shape.h"
-#include "common/es_config.h"
 #include "common/policy_network.h"
+#include "config/a3c_config.h"
+#include "config/a3c_shape.h"
+#include "config/es_config.h"
 #include "coordinator/es_state.h"
 #include "proto/convert.h"
 #include "run/checkpoint_file.h"
@@ -25,18 +25,18 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(SizeLimits, TheDefaultConfigsFitWithRoomToSpare) {
-  EXPECT_TRUE(common::ValidateEsConfig(common::EsConfig{}).ok());
-  EXPECT_TRUE(common::ValidateA3cConfig(common::A3cConfig{}).ok());
-  const auto es = common::EsRunSizes(common::EsConfig{});
+  EXPECT_TRUE(config::ValidateEsConfig(config::EsConfig{}).ok());
+  EXPECT_TRUE(config::ValidateA3cConfig(config::A3cConfig{}).ok());
+  const auto es = config::EsRunSizes(config::EsConfig{});
   EXPECT_EQ(es.params, 2804);
   EXPECT_LT(es.message_bytes, 16u << 10);
-  EXPECT_EQ(common::A3cRunSizes(common::A3cConfig{}).params, 11849);
+  EXPECT_EQ(config::A3cRunSizes(config::A3cConfig{}).params, 11849);
 }
 
 TEST(SizeLimits, AnEsNetworkTooLargeForAMessageIsRefusedNamingTheLimit) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hidden = {4096, 4096};  // 16.9 M parameters: 64.5 MB of them per generation
-  const Status s = common::ValidateEsConfig(c);
+  const Status s = config::ValidateEsConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("16900100 parameters"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("64.0 MB limit on a message"), std::string::npos) << s.message();
@@ -45,37 +45,37 @@ TEST(SizeLimits, AnEsNetworkTooLargeForAMessageIsRefusedNamingTheLimit) {
 }
 
 TEST(SizeLimits, AnEsCheckpointBeyondProtobufsTwoGigabytesIsRefused) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hidden = std::vector<int>(8, 4096);  // 117 M parameters, a 2.3 GB checkpoint
-  const Status s = common::ValidateEsConfig(c);
+  const Status s = config::ValidateEsConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("limit on a checkpoint"), std::string::npos) << s.message();
 }
 
 TEST(SizeLimits, AnLstmPolicyIsSizedWithItsCell) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.history = 64;
   c.hidden = {2048, 2048};
-  ASSERT_TRUE(common::ValidateEsConfig(c).ok()) << common::ValidateEsConfig(c).message();
+  ASSERT_TRUE(config::ValidateEsConfig(c).ok()) << config::ValidateEsConfig(c).message();
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 1024;  // the cell's 10 M parameters take it over the message limit
-  EXPECT_EQ(common::EsRunSizes(c).params, common::PolicyNumParams(c));
-  const Status s = common::ValidateEsConfig(c);
+  EXPECT_EQ(config::EsRunSizes(c).params, common::PolicyNumParams(c));
+  const Status s = config::ValidateEsConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("lstm 1024"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("limit on a message"), std::string::npos) << s.message();
 }
 
 TEST(SizeLimits, AnEsNetworkJustWithinTheLimitsPasses) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hidden = {3000, 3000};  // 9.1 M parameters, a 182 MB checkpoint
-  EXPECT_TRUE(common::ValidateEsConfig(c).ok()) << common::ValidateEsConfig(c).message();
+  EXPECT_TRUE(config::ValidateEsConfig(c).ok()) << config::ValidateEsConfig(c).message();
 }
 
 TEST(SizeLimits, AnA3cNetworkTooLargeForAMessageIsRefused) {
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.hidden = {4096, 4096};
-  const Status s = common::ValidateA3cConfig(c);
+  const Status s = config::ValidateA3cConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("limit on a message"), std::string::npos) << s.message();
 }
@@ -83,23 +83,23 @@ TEST(SizeLimits, AnA3cNetworkTooLargeForAMessageIsRefused) {
 // The convolutions are counted, and the refusal names them and says how
 // many parameters would fit.
 TEST(SizeLimits, AConvolutionalNetworkIsSizedWithItsConvolutionsAndTheRefusalSaysWhatFits) {
-  common::A3cConfig c;
+  config::A3cConfig c;
   c.policy = common::PolicyKind::kLstm;
   c.history = 4;
   c.lstm_size = 128;
   c.conv = {32, 32, 64, 64};
   c.conv_kernels = {3, 3, 2, 1};
-  ASSERT_TRUE(common::ValidateA3cConfig(c).ok()) << common::ValidateA3cConfig(c).message();
-  const int64_t source = common::A3cRunSizes(c).params;
+  ASSERT_TRUE(config::ValidateA3cConfig(c).ok()) << config::ValidateA3cConfig(c).message();
+  const int64_t source = config::A3cRunSizes(c).params;
   EXPECT_GT(source, 11840 + 885248);  // the convolutions and the cell, then the heads
   EXPECT_LT(source, 1000000);
-  common::EsConfig es = common::PolicyConfigOf(c);
-  ASSERT_TRUE(common::ValidateEsConfig(es).ok());
-  EXPECT_EQ(common::EsRunSizes(es).params, common::PolicyNumParams(es));
+  config::EsConfig es = config::PolicyConfigOf(c);
+  ASSERT_TRUE(config::ValidateEsConfig(es).ok());
+  EXPECT_EQ(config::EsRunSizes(es).params, common::PolicyNumParams(es));
   c.conv = {1024, 1024};  // 25 M convolution weights, a 13.6 M cell
   c.conv_kernels = {24, 24};
   for (const Status& s :
-       {common::ValidateA3cConfig(c), common::ValidateEsConfig(common::PolicyConfigOf(c))}) {
+       {config::ValidateA3cConfig(c), config::ValidateEsConfig(config::PolicyConfigOf(c))}) {
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.message().find("conv [1024, 1024] kernels [24, 24]"), std::string::npos)
         << s.message();
@@ -109,11 +109,11 @@ TEST(SizeLimits, AConvolutionalNetworkIsSizedWithItsConvolutionsAndTheRefusalSay
 }
 
 TEST(SizeLimits, TheComputedSizesBoundTheRealMessageAndCheckpointClosely) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.hidden = {64, 32};
   c.history = 3;
   c.pairs_per_unit = 7;
-  const auto sizes = common::EsRunSizes(c);
+  const auto sizes = config::EsRunSizes(c);
   coordinator::EsState state(c);
   wire::WorkUnit unit;
   unit.set_generation(1u << 30);

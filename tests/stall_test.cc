@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/es_config.h"
 #include "common/es_seeds.h"
+#include "config/es_config.h"
 #include "proto/convert.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
@@ -26,7 +26,7 @@ const std::string kStander =
     std::string(STRIDER_SOURCE_DIR) + "/docs/results/runs/es_hardcore/checkpoints/best.pb";
 
 struct Loaded {
-  common::EsConfig config;
+  config::EsConfig config;
   std::vector<float> params;
   PolicySnapshot snap;
 };
@@ -97,22 +97,22 @@ TEST(Stall, AWalkingWalkerIsNeverCut) {
 }
 
 TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
-  common::EsConfig c;
+  config::EsConfig c;
   c.stall_steps = 5;
-  const Status s = common::ValidateEsConfig(c);
+  const Status s = config::ValidateEsConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("stall_steps must be 0 (never) or in [10, 100000]"),
             std::string::npos);
   c.stall_steps = 0;
   c.stall_penalty = 100;
-  const Status orphan = common::ValidateEsConfig(c);
+  const Status orphan = config::ValidateEsConfig(c);
   ASSERT_FALSE(orphan.ok());
   EXPECT_NE(orphan.message().find("stall_penalty needs stall_steps > 0"), std::string::npos);
   c.stall_steps = 250;
   c.stall_penalty = -1;
-  EXPECT_FALSE(common::ValidateEsConfig(c).ok());
+  EXPECT_FALSE(config::ValidateEsConfig(c).ok());
   c.stall_penalty = 100;
-  ASSERT_TRUE(common::ValidateEsConfig(c).ok());
+  ASSERT_TRUE(config::ValidateEsConfig(c).ok());
 
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
@@ -121,15 +121,15 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   EXPECT_EQ(back->stall_steps, 250);
   EXPECT_EQ(back->stall_penalty, 100);
 
-  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "stall.toml", common::EsConfig{});
+  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "stall.toml", config::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
   EXPECT_EQ(parsed->stall_steps, 250);
   EXPECT_EQ(parsed->stall_penalty, 100);
   auto none =
-      run::ParseEsConfig(run::EsConfigToToml(common::EsConfig{}), "none.toml", common::EsConfig{});
+      run::ParseEsConfig(run::EsConfigToToml(config::EsConfig{}), "none.toml", config::EsConfig{});
   ASSERT_TRUE(none.ok());
   EXPECT_EQ(none->stall_steps, 0);
-  EXPECT_EQ(run::EsConfigToToml(common::EsConfig{}).find("stall_steps"), std::string::npos);
+  EXPECT_EQ(run::EsConfigToToml(config::EsConfig{}).find("stall_steps"), std::string::npos);
 }
 
 }  // namespace

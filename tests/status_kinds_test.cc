@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "app/exit_codes.h"
-#include "common/status.h"
+#include "base/status.h"
 #include "run/atomic_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"

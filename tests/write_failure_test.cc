@@ -19,6 +19,7 @@
 #include <fstream>
 #include <thread>
 
+#include "app/exit_codes.h"
 #include "run/run_files.h"
 #include "tests/es_params.h"
 #include "tests/process.h"
@@ -70,7 +71,7 @@ void ExpectStoppedThenResumes(Process& train, const std::string& run, const std:
                               const std::string& error, const std::string& clean,
                               const std::vector<std::string>& flags,
                               const std::function<void()>& repair) {
-  ASSERT_EQ(train.Wait(120s), run::kExitWriteFailed) << testing::ReadFile(log);
+  ASSERT_EQ(train.Wait(120s), app::kExitIoFailed) << testing::ReadFile(log);
   const std::string out = testing::ReadFile(log);
   EXPECT_NE(out.find(error), std::string::npos) << out;
   EXPECT_NE(out.find("latest.pb"), std::string::npos) << out;
@@ -163,7 +164,7 @@ TEST(WriteFailure, AnA3cCheckpointsFolderMadeReadOnlyMidRunStopsIt) {
                 dir + "/train.log");
   ASSERT_GT(testing::WaitFor(run + "/metrics.jsonl", "progress", 1, 60s), 0);
   ASSERT_EQ(RemountReadOnly(ckpts), 0) << strerror(errno);
-  ASSERT_EQ(train.Wait(60s), run::kExitWriteFailed) << testing::ReadFile(dir + "/train.log");
+  ASSERT_EQ(train.Wait(60s), app::kExitIoFailed) << testing::ReadFile(dir + "/train.log");
   const std::string out = testing::ReadFile(dir + "/train.log");
   EXPECT_NE(out.find("Read-only file system"), std::string::npos) << out;
   EXPECT_NE(out.find("is unchanged"), std::string::npos) << out;
@@ -178,7 +179,7 @@ TEST(WriteFailure, AMetricsFileThatCannotBeWrittenStopsTheRun) {
   fs::create_directories(run);
   fs::create_symlink("/dev/full", run + "/metrics.jsonl");
   Process train(With({"train", "--out", run}, kRun), dir + "/train.log");
-  ASSERT_EQ(train.Wait(120s), run::kExitWriteFailed) << testing::ReadFile(dir + "/train.log");
+  ASSERT_EQ(train.Wait(120s), app::kExitIoFailed) << testing::ReadFile(dir + "/train.log");
   const std::string out = testing::ReadFile(dir + "/train.log");
   EXPECT_NE(out.find("metrics row of generation 0"), std::string::npos) << out;
   EXPECT_NE(out.find("No space left on device"), std::string::npos) << out;

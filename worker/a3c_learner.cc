@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/a3c_shape.h"
 #include "common/advantages.h"
-#include "common/curriculum.h"
 #include "common/es_seeds.h"
 #include "common/obs_transform.h"
+#include "config/a3c_shape.h"
+#include "config/curriculum.h"
 
 namespace strider::worker {
 namespace {
@@ -39,10 +39,10 @@ struct A3cLearner::Env {
   double discounted = 0;  // of the true reward, for the reward scaling
 };
 
-A3cLearner::A3cLearner(const common::A3cConfig& c, uint64_t learner_index)
+A3cLearner::A3cLearner(const config::A3cConfig& c, uint64_t learner_index)
     : config_(c),
       index_(learner_index),
-      model_(common::A3cShape(c)),
+      model_(config::A3cShape(c)),
       noise_(common::SplitMix64(c.seed ^ 0xa3c)),
       stats_(env::kObsSize),
       normalizer_(env::kObsSize),
@@ -57,7 +57,7 @@ A3cLearner::~A3cLearner() = default;
 
 void A3cLearner::StartEpisode(Env& e) {
   // steps_ counts steps of all the walkers together: env steps / walkers.
-  e.walker.set_terrain_options(common::A3cTrainingTerrain(
+  e.walker.set_terrain_options(config::A3cTrainingTerrain(
       config_, steps_ * static_cast<uint64_t>(config_.envs_per_learner)));
   e.obs = e.walker.Reset(common::TrainEnvSeed(config_.seed, index_, episodes_++));
   e.fresh = true;

@@ -28,11 +28,11 @@
 #include <memory>
 #include <vector>
 
-#include "common/a3c_config.h"
 #include "common/actor_critic.h"
 #include "common/noise.h"
 #include "common/normalizer.h"
 #include "common/obs_history.h"
+#include "config/a3c_config.h"
 #include "env/walker.h"
 
 namespace strider::worker {
@@ -50,7 +50,7 @@ struct RolloutResult {
 
 class A3cLearner {
  public:
-  A3cLearner(const common::A3cConfig& config, uint64_t learner_index);
+  A3cLearner(const config::A3cConfig& config, uint64_t learner_index);
   ~A3cLearner();
   const common::ActorCritic& model() const { return model_; }
   uint64_t index() const { return index_; }
@@ -75,7 +75,7 @@ class A3cLearner {
   void Transform(const float* obs, float* out) const;
   double ScaleReward(Env& e, double reward);
 
-  common::A3cConfig config_;
+  config::A3cConfig config_;
   uint64_t index_;
   common::ActorCritic model_;
   std::vector<std::unique_ptr<Env>> envs_;

@@ -9,7 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/a3c_shape.h"
+#include "config/a3c_shape.h"
 #include "proto/a3c_messages.h"
 #include "proto/codec.h"
 #include "proto/convert.h"
@@ -29,7 +29,7 @@ class LearnerLoop {
         stop_(stop),
         link_(o.connection, "parameter server", [this] { Hello(); }),
         connect_(o.connection.connect) {}
-  int Run();
+  Status Run();
 
  private:
   void Hello();
@@ -42,7 +42,7 @@ class LearnerLoop {
   const std::atomic<bool>& stop_;  // set by the caller: say BYE and exit
   ServerLink link_;
   std::string connect_;
-  std::optional<common::A3cConfig> config_;
+  std::optional<config::A3cConfig> config_;
   std::unique_ptr<A3cLearner> learner_;
   std::vector<double> params_;
   uint64_t version_ = 0;
@@ -155,7 +155,7 @@ Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
   return Exit::kNone;
 }
 
-int LearnerLoop::Run() {
+Status LearnerLoop::Run() {
   link_.Connect();
   spdlog::info("A3C learner {} connecting to {}", name_, connect_);
   Exit exit = Exit::kNone;
@@ -165,32 +165,39 @@ int LearnerLoop::Run() {
       exit = HandleMessage(m);
       return exit == Exit::kNone;
     });
-    if (exit == Exit::kDone) return 0;
-    if (exit == Exit::kFatal) return 2;
+    if (exit == Exit::kDone) return Status::Ok();
+    if (exit == Exit::kFatal) return link_.refusal();
     if (have_params_ && registered_) PushRollout();
-    if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return 1;
+    if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return link_.GaveUp();
   }
   link_.SayBye();
-  return 0;
+  return Status::Ok();
 }
 
 }  // namespace
 
-int RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop) {
+Status RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop) {
   const std::string base =
       options.connection.name.empty() ? DefaultWorkerName() : options.connection.name;
   const int n = std::max(1, options.learners);
   if (n == 1) return LearnerLoop(options, base, stop).Run();
-  std::vector<int> codes(static_cast<size_t>(n), 0);
+  std::vector<Status> ends(static_cast<size_t>(n), Status::Ok());
   std::vector<std::thread> threads;
   for (int t = 0; t < n; ++t) {
     threads.emplace_back([&, t] {
-      codes[static_cast<size_t>(t)] =
+      ends[static_cast<size_t>(t)] =
           LearnerLoop(options, base + "/" + std::to_string(t), stop).Run();
     });
   }
   for (auto& t : threads) t.join();
-  return *std::max_element(codes.begin(), codes.end());
+  // A refusal says the most (the worker was started wrong), then giving up.
+  for (StatusCode code : {StatusCode::kInvalidArgument, StatusCode::kUnavailable}) {
+    for (const Status& s : ends)
+      if (s.code() == code) return s;
+  }
+  for (const Status& s : ends)
+    if (!s.ok()) return s;
+  return Status::Ok();
 }
 
 }  // namespace strider::worker

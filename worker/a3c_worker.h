@@ -10,6 +10,7 @@
 
 #include <atomic>
 
+#include "base/status.h"
 #include "worker/connection_options.h"
 
 namespace strider::worker {
@@ -21,7 +22,9 @@ struct A3cWorkerOptions {
 
 // Runs until the server says BYE (the run is over), `stop` is set (app/ sets
 // it on SIGINT and SIGTERM), the server refuses it for good, or
-// give_up_after_ms passes without a server. Returns the exit code.
-int RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop);
+// give_up_after_ms passes without a server. Returns Ok, or why it
+// stopped (kInvalidArgument: refused; kUnavailable: gave up), which app/
+// makes the exit code of.
+Status RunA3cWorker(const A3cWorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker

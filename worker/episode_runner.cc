@@ -2,7 +2,7 @@
 
 namespace strider::worker {
 
-EpisodeRunner::EpisodeRunner(const common::EsConfig& config)
+EpisodeRunner::EpisodeRunner(const config::EsConfig& config)
     : policy_(config),
       walker_(env::WalkerOptions{.hardcore = config.hardcore,
                                  .max_episode_steps = config.max_episode_steps}) {}

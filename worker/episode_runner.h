@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/es_config.h"
 #include "common/normalizer.h"
 #include "common/policy_runner.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
+#include "config/es_config.h"
 #include "env/course.h"
 #include "env/walker.h"
 
@@ -39,7 +39,7 @@ struct EpisodeOutcome {
 
 class EpisodeRunner {
  public:
-  explicit EpisodeRunner(const common::EsConfig& config);
+  explicit EpisodeRunner(const config::EsConfig& config);
 
   int num_params() const { return policy_.num_params(); }
   // The terrain of the episodes from the next Run on (validated; the default

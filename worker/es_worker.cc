@@ -31,7 +31,7 @@ struct Job {
 // The evaluation threads and the queues between them and the I/O thread.
 class EvalPool {
  public:
-  EvalPool(const common::EsConfig& config, int threads) {
+  EvalPool(const config::EsConfig& config, int threads) {
     for (int t = 0; t < threads; ++t) {
       threads_.emplace_back([this, config] { Loop(config); });
     }
@@ -67,7 +67,7 @@ class EvalPool {
   }
 
  private:
-  void Loop(const common::EsConfig& config) {
+  void Loop(const config::EsConfig& config) {
     UnitEvaluator evaluator(config);
     for (;;) {
       Job job;
@@ -98,7 +98,7 @@ class Worker {
       : o_(o), stop_(stop), link_(o.connection, "coordinator", [this] { Hello(); }) {
     if (o_.connection.name.empty()) o_.connection.name = DefaultWorkerName();
   }
-  int Run();
+  Status Run();
 
  private:
   void Hello();
@@ -111,12 +111,11 @@ class Worker {
   WorkerOptions o_;
   const std::atomic<bool>& stop_;  // set by the caller: say BYE and exit
   ServerLink link_;
-  std::optional<common::EsConfig> config_;
+  std::optional<config::EsConfig> config_;
   std::unique_ptr<EvalPool> pool_;
   std::shared_ptr<const PolicySnapshot> snapshot_;
   int in_flight_ = 0;
   bool registered_ = false;
-  bool refused_ = false;  // for good (REJECT marked fatal): exit 2
   uint64_t units_done_ = 0;
 };
 
@@ -197,10 +196,7 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
     case wire::HEARTBEAT:
       break;
     case wire::REJECT:
-      if (link_.OnReject(m.body)) {
-        refused_ = true;
-        return false;
-      }
+      if (link_.OnReject(m.body)) return false;
       break;
     case wire::BYE:
       spdlog::info("coordinator says the run is over; {} unit(s) done", units_done_);
@@ -213,12 +209,12 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
   return true;
 }
 
-int Worker::Run() {
+Status Worker::Run() {
   link_.Connect();
   spdlog::info("worker {} connecting to {}", o_.connection.name, o_.connection.connect);
   while (!stop_.load()) {
     if (!link_.Drain(5, [this](proto::RawMessage& m) { return HandleMessage(m); })) {
-      return refused_ ? 2 : 0;
+      return link_.refusal();  // Ok after BYE
     }
     if (pool_) {
       int dropped = 0;
@@ -238,15 +234,15 @@ int Worker::Run() {
         if (registered_) RequestWork(1);
       }
     }
-    if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return 1;
+    if (!link_.Tick(config_ ? config_->heartbeat_ms : 1000)) return link_.GaveUp();
   }
   link_.SayBye();
-  return 0;
+  return Status::Ok();
 }
 
 }  // namespace
 
-int RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop) {
+Status RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop) {
   Worker w(options, stop);
   return w.Run();
 }

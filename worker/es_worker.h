@@ -10,6 +10,7 @@
 
 #include <atomic>
 
+#include "base/status.h"
 #include "worker/connection_options.h"
 
 namespace strider::worker {
@@ -21,7 +22,9 @@ struct WorkerOptions {
 
 // Runs until the coordinator says BYE (the run is over), `stop` is set (app/
 // sets it on SIGINT and SIGTERM; the worker says BYE), or give_up_after_ms
-// passes without a coordinator. Returns the exit code.
-int RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop);
+// passes without a coordinator. Returns Ok, or why it
+// stopped (kInvalidArgument: refused; kUnavailable: gave up), which app/
+// makes the exit code of.
+Status RunEsWorker(const WorkerOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace strider::worker

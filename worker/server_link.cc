@@ -85,6 +85,9 @@ ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Head
     rejects_.Add(proto::RejectOf(rej));
     if (proto::RejectOf(rej) == proto::Reject::kWrongVersion) {
       spdlog::error("the {} speaks another protocol: {}", server_, rej.message());
+      refusal_ =
+          Status::InvalidArgument("the " + server_ + " speaks another protocol (" + rej.message() +
+                                  "): run the same strider version on both sides");
       return Header::kFatal;
     }
     spdlog::warn("dropped a message from the {}: {}", server_, rej.message());
@@ -100,11 +103,18 @@ bool ServerLink::OnReject(const std::string& body) {
   (void)proto::DecodeBody(body, limits_, &r);
   if (r.fatal()) {
     spdlog::error("the {} refuses this worker: {}", server_, r.reason());
+    refusal_ = Status::InvalidArgument("the " + server_ + " refuses this worker: " + r.reason());
     return true;
   }
   spdlog::warn("{} refused a message ({}); registering again", server_, r.reason());
   hello_();
   return false;
+}
+
+Status ServerLink::GaveUp() const {
+  return Status::Error(StatusCode::kUnavailable, "no " + server_ + " at " + o_.connect + " for " +
+                                                     std::to_string(o_.give_up_after_ms) +
+                                                     " ms (--give-up-after-ms): gave up");
 }
 
 std::string ServerLink::CurveHint() const {

@@ -9,7 +9,7 @@
 //   link.Connect();
 //   while (...) {
 //     if (!link.Drain(5, [&](proto::RawMessage& m) { ...; return true; })) break;
-//     if (!link.Tick(heartbeat_ms)) return 1;  // no server for give_up_after_ms
+//     if (!link.Tick(heartbeat_ms)) return link.GaveUp();  // no server for give_up_after_ms
 //   }
 #pragma once
 
@@ -61,9 +61,15 @@ class ServerLink {
   // kDropped: counted and logged; kFatal: a protocol version this worker does
   // not speak (it should exit).
   Header ReadHeader(const proto::RawMessage& m, wire::Header* header);
-  // A REJECT: logged; true if it is for good (the worker must exit 2),
-  // otherwise the worker registers again (hello()).
+  // A REJECT: logged; true if it is for good (the worker must exit with
+  // refusal()), otherwise the worker registers again (hello()).
   bool OnReject(const std::string& body);
+  // Why the server will not have this worker, once ReadHeader said kFatal or
+  // OnReject true (kInvalidArgument: the worker was started wrong, for
+  // another algorithm or another protocol version); Ok before.
+  const Status& refusal() const { return refusal_; }
+  // What a worker whose Tick returned false exits with (kUnavailable).
+  Status GaveUp() const;
   // Decodes a message's body as a T within the link's limits and hands it to
   // `handle`; a body that does not decode is dropped.
   template <typename T, typename Handle>
@@ -98,6 +104,7 @@ class ServerLink {
   std::optional<metrics::WireCounters> wire_metrics_;
   std::optional<metrics::WorkerCounters> worker_metrics_;
   std::string run_id_;
+  Status refusal_ = Status::Ok();
   uint64_t seq_ = 0;
   int64_t last_heard_ms_ = 0, last_sent_ms_ = 0, last_contact_ms_ = 0;
   int64_t last_tick_ms_ = 0;  // the previous Tick; 0 = none yet

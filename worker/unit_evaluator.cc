@@ -3,15 +3,15 @@
 #include <cmath>
 #include <cstdint>
 
-#include "common/curriculum.h"
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
+#include "config/curriculum.h"
 #include "proto/convert.h"
 
 namespace strider::worker {
 
-UnitEvaluator::UnitEvaluator(const common::EsConfig& config)
+UnitEvaluator::UnitEvaluator(const config::EsConfig& config)
     : config_(config), noise_(config.seed), runner_(config) {
   eps_.resize(static_cast<size_t>(runner_.num_params()));
   perturbed_.resize(eps_.size());
@@ -40,8 +40,8 @@ wire::UnitResult UnitEvaluator::Evaluate(const wire::WorkUnit& unit,
   uint32_t filled_pair = UINT32_MAX;
   for (uint32_t episode_pair : unit.items()) {
     const uint32_t pair = episode_pair / terrains, terrain = episode_pair % terrains;
-    runner_.set_terrain(common::EsTrainingTerrain(config_, unit.generation(), pair));
-    const bool fall_penalty = common::EsMixPair(config_, unit.generation(), pair)
+    runner_.set_terrain(config::EsTrainingTerrain(config_, unit.generation(), pair));
+    const bool fall_penalty = config::EsMixPair(config_, unit.generation(), pair)
                                   ? config_.mix_fall_penalty.value_or(config_.fall_penalty)
                                   : config_.fall_penalty;
     if (pair != filled_pair) {  // a unit's episode pairs of one pair share its noise
@@ -75,7 +75,7 @@ PolicySnapshot SnapshotFromWire(const wire::GenerationData& d) {
   return snap;
 }
 
-Status ValidateGenerationData(const wire::GenerationData& d, const common::EsConfig& config) {
+Status ValidateGenerationData(const wire::GenerationData& d, const config::EsConfig& config) {
   const int n = common::PolicyNumParams(config);
   if (d.params_size() != n) {
     return Status::Error(StatusCode::kInvalid,

@@ -1,5 +1,5 @@
 // strider._strider.Policy and evaluate(): a trained checkpoint (ES MLP, ES
-// LSTM or A3C's noise-free mean network, app/checkpoint_policy.h) run by the
+// LSTM or A3C's noise-free mean network, worker/checkpoint_policy.h) run by the
 // project's one policy runner (common/policy_runner.h), never a second
 // forward pass. A Policy keeps one runner per batch row: a row's episode
 // starts (the runner's Reset: history and recurrent state restart) at its
@@ -16,11 +16,11 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "app/checkpoint_policy.h"
 #include "common/policy_network.h"
 #include "common/policy_runner.h"
 #include "python/src/bindings.h"
 #include "python/src/status_error.h"
+#include "worker/checkpoint_policy.h"
 
 namespace strider::python {
 namespace {
@@ -30,7 +30,7 @@ namespace py = pybind11;
 class Policy {
  public:
   explicit Policy(const std::string& path) {
-    auto loaded = app::LoadCheckpointPolicy(path);
+    auto loaded = worker::LoadCheckpointPolicy(path);
     if (!loaded.ok()) ThrowStatus(loaded.status());
     policy_ = std::move(*loaded);
   }
@@ -96,19 +96,19 @@ class Policy {
 
   void Reset() { started_.assign(started_.size(), false); }
 
-  const app::CheckpointPolicy& checkpoint() const { return policy_; }
+  const worker::CheckpointPolicy& checkpoint() const { return policy_; }
 
  private:
-  app::CheckpointPolicy policy_;
+  worker::CheckpointPolicy policy_;
   std::vector<common::PolicyRunner> runners_;
   std::vector<bool> started_;
 };
 
 // The true return of one noise-free episode per seed, as `strider evaluate`
-// runs them (app::RunPolicyOutcomes).
+// runs them (worker::RunPolicyOutcomes).
 py::array_t<double> Evaluate(const std::string& path, const std::vector<uint64_t>& seeds,
                              int threads, std::optional<bool> hardcore) {
-  auto policy = app::LoadCheckpointPolicy(path);
+  auto policy = worker::LoadCheckpointPolicy(path);
   if (!policy.ok()) ThrowStatus(policy.status());
   if (hardcore) policy->config.hardcore = *hardcore;
   if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core)");
@@ -116,7 +116,7 @@ py::array_t<double> Evaluate(const std::string& path, const std::vector<uint64_t
   std::vector<double> returns;
   {
     py::gil_scoped_release nogil;
-    returns = app::RunPolicyEpisodes(*policy, seeds, threads, {});
+    returns = worker::RunPolicyEpisodes(*policy, seeds, threads, {});
   }
   return py::array_t<double>(returns.size(), returns.data());
 }

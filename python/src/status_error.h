@@ -6,7 +6,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "common/status.h"
+#include "base/status.h"
 
 namespace strider::python {
 

@@ -12,43 +12,28 @@
 #include <string_view>
 #include <vector>
 
+#include "base/status.h"
 #include "common/obs_transform.h"
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "common/policy_spec.h"
 #include "common/units.h"
+#include "config/size_limits.h"
 #include "env/terrain.h"
 
-namespace strider::common {
+namespace strider::config {
 
-// The policy network's kind (common/policy_network.h).
-enum class PolicyKind {
-  kMlp,   // common/mlp.h: feed-forward; memory only through `history`
-  kLstm,  // common/lstm_policy.h: an LSTM cell, its state reset at episode start, then an MLP head
-  kMixture,  // common/mixture_policy.h: two LSTM experts and a gate (ES only; `strider mix`)
-};
-
-// "mlp" / "lstm" / "mixture": the names of config files and flags.
-inline const char* PolicyKindName(PolicyKind k) {
-  return k == PolicyKind::kLstm ? "lstm" : k == PolicyKind::kMixture ? "mixture" : "mlp";
-}
-inline std::optional<PolicyKind> ParsePolicyKind(std::string_view name) {
-  if (name == "mlp") return PolicyKind::kMlp;
-  if (name == "lstm") return PolicyKind::kLstm;
-  if (name == "mixture") return PolicyKind::kMixture;
-  return std::nullopt;
-}
-inline constexpr const char* kPolicyKindChoices = "\"mlp\", \"lstm\" or \"mixture\"";
-
-struct EsConfig {
+// The policy network's keys (history, policy, hidden, lstm_size, gate_hidden,
+// conv, conv_kernels, activation, mean_output, obs_transform) are its
+// common::PolicySpec, with their defaults and meanings there: an ES run's
+// config is its policy's spec plus the settings below.
+struct EsConfig : common::PolicySpec {
   // --- Environment ---
   bool hardcore = false;      // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
-  int history = 1;            // observations stacked as the policy's input (1 = none)
   int max_episode_steps = 0;  // TimeLimit; 0 = the registered 1600 / 2000
   // Curriculum over the hardcore terrain's difficulty, for training episodes
   // only (validation always runs the true task): generation g's episodes run
   // at difficulty curriculum_start + (1 - curriculum_start) * g /
   // curriculum_generations, 1 from g = curriculum_generations on
-  // (common/curriculum.h; what a difficulty does: env/terrain.h).
+  // (config/curriculum.h; what a difficulty does: env/terrain.h).
   double curriculum_start = 1.0;   // difficulty at generation 0, in [0, 1]; 1 = no curriculum
   int curriculum_generations = 0;  // length of the ramp to 1; 0 = no curriculum
   // Obstacle kinds of the training episodes (env::kStumpBit | kStairsBit | kPitBit;
@@ -58,7 +43,7 @@ struct EsConfig {
   // members of a pair always share one course): mix_share of them, picked by a
   // hash of the pair's environment seed, run on mix_obstacles only, at a
   // difficulty ramped from mix_curriculum_start to 1 over
-  // curriculum_generations (common/curriculum.h). So a run can train on the
+  // curriculum_generations (config/curriculum.h). So a run can train on the
   // true terrain and on, say, stump-only courses at once, learning one
   // obstacle without forgetting the others. 0 = none.
   double mix_share = 0;
@@ -69,26 +54,6 @@ struct EsConfig {
   // the mix course costs no more than standing before it, while the main
   // course keeps the true reward. Training only, as fall_penalty.
   std::optional<bool> mix_fall_penalty = std::nullopt;
-
-  // --- Policy: input 24*history, output 4, tanh units by default ---
-  PolicyKind policy = PolicyKind::kMlp;  // an MLP, or an LSTM cell followed by an MLP head
-  std::vector<int> hidden = {40, 40};    // the MLP's hidden layers (for kLstm: the head's)
-  int lstm_size = 32;                    // kLstm, kMixture: H, floats in the cell's h and c
-  int gate_hidden = 16;                  // kMixture: the gate's hidden units; else unused
-  // kLstm only: 1-D convolutions before the cell, over the input seen as
-  // `history` channels of 24 features (stride 1, padding kernel / 2, each
-  // with a leaky ReLU; common/conv_stack.h): each layer's output channels,
-  // and its kernel width (as many as conv). Empty = none: the cell reads the
-  // input itself. The head still reads [input ; h'] (common/lstm_policy.h).
-  std::vector<int> conv = {};
-  std::vector<int> conv_kernels = {};
-  // kMlp, kLstm: the hidden layers' unit (the MLP's, the head's) and the
-  // output layer's squashing (common/units.h).
-  Activation activation = Activation::kTanh;
-  MeanOutput mean_output = MeanOutput::kTanh;
-  // kMlp, kLstm: what each raw observation becomes before the history stack
-  // (common/obs_transform.h): the running normaliser, or a fixed clip and scale.
-  ObsTransform obs_transform = ObsTransform::kNormalize;
 
   // --- Evolution Strategies ---
   uint64_t seed = 1;     // run seed: noise, environment seeds, initial parameters
@@ -138,47 +103,44 @@ struct EsConfig {
   double verify = 0;
 };
 
-// The memory keys both algorithms' configs share.
-inline Status ValidateMemoryKeys(int history, PolicyKind policy, int lstm_size) {
+// The policy's keys (common::PolicySpec), as both algorithms' configs hold them.
+inline Status ValidatePolicySpec(const common::PolicySpec& p) {
+  using common::Activation, common::MeanOutput, common::ObsTransform, common::PolicyKind;
   auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (history < 1 || history > 64) return bad("history must be in [1, 64]");
-  if (policy != PolicyKind::kMlp && policy != PolicyKind::kLstm && policy != PolicyKind::kMixture)
-    return bad(std::string("policy must be ") + kPolicyKindChoices);
-  if (lstm_size < 1 || lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
-  return Status::Ok();
-}
-
-// The network keys both algorithms' configs share beyond the memory keys:
-// the convolutions, the units and the input stage.
-inline Status ValidateNetworkKeys(PolicyKind policy, const std::vector<int>& conv,
-                                  const std::vector<int>& conv_kernels, Activation activation,
-                                  MeanOutput mean_output, ObsTransform obs_transform) {
-  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (conv.size() > 8) return bad("conv must list at most 8 layers' channels (empty = none)");
-  if (conv.size() != conv_kernels.size())
+  if (p.history < 1 || p.history > 64) return bad("history must be in [1, 64]");
+  if (p.policy != PolicyKind::kMlp && p.policy != PolicyKind::kLstm &&
+      p.policy != PolicyKind::kMixture)
+    return bad(std::string("policy must be ") + common::kPolicyKindChoices);
+  if (p.lstm_size < 1 || p.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
+  if (p.gate_hidden < 1 || p.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
+  if (p.conv.size() > 8) return bad("conv must list at most 8 layers' channels (empty = none)");
+  if (p.conv.size() != p.conv_kernels.size())
     return bad("conv_kernels must give one kernel width per conv layer (conv has " +
-               std::to_string(conv.size()) + ", conv_kernels " +
-               std::to_string(conv_kernels.size()) + ")");
-  for (int c : conv)
+               std::to_string(p.conv.size()) + ", conv_kernels " +
+               std::to_string(p.conv_kernels.size()) + ")");
+  for (int c : p.conv)
     if (c < 1 || c > 1024) return bad("each conv layer's channels must be in [1, 1024]");
-  for (int k : conv_kernels)
+  for (int k : p.conv_kernels)
     if (k < 1 || k > 24)
       return bad("each conv kernel width must be in [1, 24] (a frame's features)");
-  if (!conv.empty() && policy != PolicyKind::kLstm)
+  if (!p.conv.empty() && p.policy != PolicyKind::kLstm)
     return bad("conv needs policy = \"lstm\" (the convolutions feed the LSTM cell)");
-  if (activation != Activation::kTanh && activation != Activation::kLeakyRelu)
-    return bad(std::string("activation must be ") + kActivationChoices);
-  if (mean_output != MeanOutput::kTanh && mean_output != MeanOutput::kSoftsign)
-    return bad(std::string("mean_output must be ") + kMeanOutputChoices);
-  if (obs_transform != ObsTransform::kNormalize && obs_transform != ObsTransform::kClipScale)
-    return bad(std::string("obs_transform must be ") + kObsTransformChoices);
-  if (policy == PolicyKind::kMixture &&
-      (activation != Activation::kTanh || mean_output != MeanOutput::kTanh ||
-       obs_transform != ObsTransform::kNormalize))
+  if (p.activation != Activation::kTanh && p.activation != Activation::kLeakyRelu)
+    return bad(std::string("activation must be ") + common::kActivationChoices);
+  if (p.mean_output != MeanOutput::kTanh && p.mean_output != MeanOutput::kSoftsign)
+    return bad(std::string("mean_output must be ") + common::kMeanOutputChoices);
+  if (p.obs_transform != ObsTransform::kNormalize && p.obs_transform != ObsTransform::kClipScale)
+    return bad(std::string("obs_transform must be ") + common::kObsTransformChoices);
+  if (p.policy == PolicyKind::kMixture &&
+      (p.activation != Activation::kTanh || p.mean_output != MeanOutput::kTanh ||
+       p.obs_transform != ObsTransform::kNormalize))
     return bad(
         "activation, mean_output and obs_transform are for policy = \"mlp\" or \"lstm\": a "
         "mixture's experts and gate are tanh networks on the normalised input; leave them at "
         "their defaults");
+  if (p.hidden.empty() || p.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
+  for (int h : p.hidden)
+    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
   return Status::Ok();
 }
 
@@ -205,12 +167,7 @@ inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateEsConfig(const EsConfig& c) {
   auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
-  if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
-                                     c.obs_transform);
-      !s.ok())
-    return s;
-  if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
+  if (Status s = ValidatePolicySpec(c); !s.ok()) return s;
   if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
     return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
   if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
@@ -237,9 +194,6 @@ inline Status ValidateEsConfig(const EsConfig& c) {
              c.mix_fall_penalty.has_value()) {
     return bad("mix_obstacles, mix_curriculum_start and mix_fall_penalty need mix_share > 0");
   }
-  if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
-  for (int h : c.hidden)
-    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
   if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
     return bad("population must be even and in [2, 1000000] (antithetic pairs)");
   if (c.episodes_per_candidate < 1 || c.episodes_per_candidate > 1024)
@@ -264,4 +218,4 @@ inline Status ValidateEsConfig(const EsConfig& c) {
   return CheckEsSizes(c);  // the network against the message and checkpoint limits
 }
 
-}  // namespace strider::common
+}  // namespace strider::config

@@ -1,13 +1,13 @@
-#include "common/size_limits.h"
+#include "config/size_limits.h"
 
 #include <cstdio>
 #include <string>
 
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
-#include "common/policy_shape.h"
+#include "common/policy_spec.h"
+#include "config/a3c_shape.h"
 
-namespace strider::common {
+namespace strider::config {
 namespace {
 
 // A packed repeated field of `n` values of `width` bytes: tag, length, data.
@@ -40,7 +40,7 @@ Status Check(const RunSizes& sizes, const std::string& network, const char* mess
       std::min((kMaxBodyBytes - kScalars) / 4,
                (kMaxCheckpointBytes - kScalars) / params_per_checkpoint_byte_divisor);
   return Status::InvalidArgument("config: " + network + " has " + std::to_string(sizes.params) +
-                                 " parameters: " + over + " (common/size_limits.h); " + fix +
+                                 " parameters: " + over + " (config/size_limits.h); " + fix +
                                  " (at most about " + std::to_string(fits) + " parameters fit)");
 }
 
@@ -53,23 +53,23 @@ RunSizes EsRunSizes(const EsConfig& c) {
   // parameters, the normaliser's mean and std.
   const int items = std::max(c.pairs_per_unit, 2);
   s.message_bytes =
-      Packed(s.params, 4) + 2 * Packed(kPolicyObsSize, 4) + Packed(items, 5) + kScalars;
+      Packed(s.params, 4) + 2 * Packed(common::kPolicyObsSize, 4) + Packed(items, 5) + kScalars;
   // EsCheckpoint: parameters, Adam's two moments, the observation sums.
   s.checkpoint_bytes = kEnvelope + Packed(s.params, 4) + 2 * Packed(s.params, 8) +
-                       2 * Packed(kPolicyObsSize, 8) + Packed(8, 5) + kScalars;
+                       2 * Packed(common::kPolicyObsSize, 8) + Packed(8, 5) + kScalars;
   return s;
 }
 
 RunSizes A3cRunSizes(const A3cConfig& c) {
   RunSizes s;
-  s.params = ActorCritic(A3cShape(c)).num_params();
+  s.params = common::ActorCritic(A3cShape(c)).num_params();
   // A3cParams (the parameters, the normaliser) and A3cPush (a gradient of
   // the same size, the rollout's observation sums): the larger.
-  s.message_bytes = Packed(s.params, 4) + 2 * Packed(kPolicyObsSize, 8) + kScalars;
+  s.message_bytes = Packed(s.params, 4) + 2 * Packed(common::kPolicyObsSize, 8) + kScalars;
   // A3cCheckpoint: parameters, RMSProp's mean square, observation sums, the
   // staleness histogram.
   s.checkpoint_bytes = kEnvelope + Packed(s.params, 4) + Packed(s.params, 8) +
-                       2 * Packed(kPolicyObsSize, 8) + Packed(c.max_staleness + 2, 10) +
+                       2 * Packed(common::kPolicyObsSize, 8) + Packed(c.max_staleness + 2, 10) +
                        Packed(8, 5) + kScalars;
   return s;
 }
@@ -89,4 +89,4 @@ Status CheckA3cSizes(const A3cConfig& c) {
                "fewer conv channels");
 }
 
-}  // namespace strider::common
+}  // namespace strider::config

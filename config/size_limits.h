@@ -10,9 +10,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/status.h"
+#include "base/status.h"
 
-namespace strider::common {
+namespace strider::config {
 
 // --- Messages (each ZeroMQ frame, as received) ---
 inline constexpr size_t kMaxHeaderBytes = 512;      // a message's header frame
@@ -45,4 +45,4 @@ RunSizes A3cRunSizes(const A3cConfig& c);
 Status CheckEsSizes(const EsConfig& c);
 Status CheckA3cSizes(const A3cConfig& c);
 
-}  // namespace strider::common
+}  // namespace strider::config

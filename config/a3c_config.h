@@ -12,43 +12,24 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
-#include "common/size_limits.h"
-#include "common/status.h"
+#include "base/status.h"
+#include "config/es_config.h"
+#include "config/size_limits.h"
 #include "env/terrain.h"
 
-namespace strider::common {
+namespace strider::config {
 
-struct A3cConfig {
+// The policy network's keys (history, policy, lstm_size, hidden, gate_hidden,
+// conv, conv_kernels, activation, mean_output, obs_transform) are its
+// common::PolicySpec, with their meanings there; here they shape the policy
+// mean (or the LSTM's head, or each mixture expert's), and `hidden` and
+// `activation` the value network too (common/actor_critic.h). A mixture is
+// ES's (common/mixture_mean.h), e.g. to go on training a `strider mix` or ES
+// mixture walker. The defaults are ES's but for hidden, [64, 64] (RL Zoo's).
+struct A3cConfig : common::PolicySpec {
+  A3cConfig() { hidden = {64, 64}; }
   // --- Environment ---
-  bool hardcore = false;  // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
-  int history = 1;        // observations stacked as the input (1 = none), as ES's
-  // --- Model: policy mean and value networks, separate (common/actor_critic.h) ---
-  // mlp: the mean is an MLP of the input; lstm: an LSTM cell, then an MLP
-  // head over [input ; cell output]; mixture: ES's mixture of two such LSTM
-  // experts and a gate (common/mixture_mean.h), e.g. to go on training a
-  // `strider mix` or ES mixture walker (common/actor_critic.h). Tanh units
-  // unless the keys below say otherwise.
-  PolicyKind policy = PolicyKind::kMlp;
-  int lstm_size = 32;  // the LSTM's state size H (policy = lstm; mixture: each expert's)
-  std::vector<int> hidden = {64, 64};  // the mean MLP's (or each LSTM head's) and the value net's
-  int gate_hidden = 16;                // policy = mixture only: the gate's hidden units, as ES's
-  // policy = lstm only (a mixture's experts read the input itself, as ES's):
-  // 1-D convolutions before the cell, over the input seen as `history`
-  // channels of 24 features (stride 1, padding kernel / 2, a leaky ReLU after
-  // each; common/conv_stack.h): each layer's output channels, and its kernel
-  // width. Empty = none. As ES's keys of the same names; the head and the
-  // value net still read [input ; cell output].
-  std::vector<int> conv = {};
-  std::vector<int> conv_kernels = {};
-  // The hidden layers' unit, of the mean MLP (or head) and of the value net
-  // ("tanh" or "leaky_relu"), and the mean's output squashing ("tanh" or
-  // "softsign"; common/units.h), as ES's keys.
-  Activation activation = Activation::kTanh;
-  MeanOutput mean_output = MeanOutput::kTanh;
-  // The input stage (common/obs_transform.h): "normalize" with the statistics
-  // the server merges, or "clip_scale" (clamp to +-3.15, scaled onto +-10).
-  ObsTransform obs_transform = ObsTransform::kNormalize;
+  bool hardcore = false;          // BipedalWalkerHardcore-v3 instead of BipedalWalker-v3
   double initial_log_std = -0.5;  // the policy's standard deviation starts at exp(this)
   // Curriculum over the hardcore terrain's difficulty, for training episodes
   // only (the server's evaluations always run the true task): an episode a
@@ -56,7 +37,7 @@ struct A3cConfig {
   // runs at difficulty curriculum_start + (1 - curriculum_start) * s /
   // curriculum_steps, 1 from s = curriculum_steps on. Per learner, so that a
   // learner's episodes do not depend on the others' timing: with L learners
-  // the run has taken about L * s steps (common/curriculum.h, env/terrain.h).
+  // the run has taken about L * s steps (config/curriculum.h, env/terrain.h).
   double curriculum_start = 1.0;  // difficulty at step 0, in [0, 1]; 1 = no curriculum
   uint64_t curriculum_steps = 0;  // each learner's env steps of the ramp to 1; 0 = none
   // Obstacle kinds of the training episodes (env::kStumpBit | kStairsBit | kPitBit;
@@ -100,19 +81,11 @@ struct A3cConfig {
 // Checks ranges and consistency; the error names the field and the fix.
 inline Status ValidateA3cConfig(const A3cConfig& c) {
   auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (Status s = ValidateMemoryKeys(c.history, c.policy, c.lstm_size); !s.ok()) return s;
-  if (c.gate_hidden < 1 || c.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
-  if (Status s = ValidateNetworkKeys(c.policy, c.conv, c.conv_kernels, c.activation, c.mean_output,
-                                     c.obs_transform);
-      !s.ok())
-    return s;
+  if (Status s = ValidatePolicySpec(c); !s.ok()) return s;
   if (Status s = ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_steps > 0,
                                         "curriculum_steps", c.obstacles);
       !s.ok())
     return s;
-  if (c.hidden.empty() || c.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
-  for (int h : c.hidden)
-    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
   if (!(c.initial_log_std > -10 && c.initial_log_std < 2))
     return bad("initial_log_std must be in (-10, 2)");
   if (c.envs_per_learner < 1 || c.envs_per_learner > 1024)
@@ -144,4 +117,4 @@ inline Status ValidateA3cConfig(const A3cConfig& c) {
   return CheckA3cSizes(c);  // the network against the message and checkpoint limits
 }
 
-}  // namespace strider::common
+}  // namespace strider::config

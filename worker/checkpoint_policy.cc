@@ -1,4 +1,4 @@
-#include "app/checkpoint_policy.h"
+#include "worker/checkpoint_policy.h"
 
 #include <algorithm>
 #include <atomic>
@@ -7,14 +7,14 @@
 #include <mutex>
 #include <thread>
 
-#include "common/a3c_shape.h"
 #include "common/policy_network.h"
+#include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
 #include "worker/episode_runner.h"
 
-namespace strider::app {
+namespace strider::worker {
 
 namespace {
 
@@ -26,8 +26,8 @@ StatusOr<CheckpointPolicy> FromA3c(const run::CheckpointBytes& file) {
   if (!ckpt.ok()) return ckpt.status();
   CheckpointPolicy p;
   p.algorithm = "a3c";
-  p.config = common::PolicyConfigOf(ckpt->config);
-  const int n = common::ActorCritic(common::A3cShape(ckpt->config)).policy_params();
+  p.config = config::PolicyConfigOf(ckpt->config);
+  const int n = common::ActorCritic(config::A3cShape(ckpt->config)).policy_params();
   assert(n == common::PolicyNumParams(p.config));
   p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
   p.normalizer.Update(ckpt->obs_totals);
@@ -100,17 +100,18 @@ std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
   return returns;
 }
 
-std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
-    const CheckpointPolicy& policy, const std::vector<uint64_t>& seeds, int threads,
-    const std::function<void(size_t done)>& progress, const env::TerrainOptions& terrain) {
-  worker::PolicySnapshot snap;
+std::vector<EpisodeOutcome> RunPolicyOutcomes(const CheckpointPolicy& policy,
+                                              const std::vector<uint64_t>& seeds, int threads,
+                                              const std::function<void(size_t done)>& progress,
+                                              const env::TerrainOptions& terrain) {
+  PolicySnapshot snap;
   snap.params = policy.params;
   snap.normalizer = policy.normalizer;
-  std::vector<worker::EpisodeOutcome> outcomes(seeds.size());
+  std::vector<EpisodeOutcome> outcomes(seeds.size());
   ForEachEpisode(
       seeds.size(), threads,
       [&]() -> std::function<void(size_t)> {
-        auto runner = std::make_shared<worker::EpisodeRunner>(policy.config);
+        auto runner = std::make_shared<EpisodeRunner>(policy.config);
         runner->set_terrain(terrain);
         return [&, runner](size_t k) {
           outcomes[k] = runner->Run(snap.params.data(), snap, seeds[k], 0, true, nullptr);
@@ -120,4 +121,4 @@ std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
   return outcomes;
 }
 
-}  // namespace strider::app
+}  // namespace strider::worker

@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "common/es_config.h"
+#include "base/status.h"
 #include "common/normalizer.h"
-#include "common/policy_shape.h"
-#include "common/status.h"
+#include "common/policy_spec.h"
+#include "config/es_config.h"
 #include "env/terrain.h"
 #include "worker/episode_runner.h"
 
-namespace strider::app {
+namespace strider::worker {
 
 struct CheckpointPolicy {
-  common::EsConfig config;
+  config::EsConfig config;
   std::vector<float> params;
   common::ObsNormalizer normalizer{common::kPolicyObsSize};
   common::ObsStats obs_totals{common::kPolicyObsSize};  // what the normaliser was built from
@@ -50,8 +50,9 @@ std::vector<double> RunPolicyEpisodes(const CheckpointPolicy& policy,
 
 // The same with each episode's whole outcome (return, steps, how it ended,
 // where the hull stopped), on `terrain` (validated; default the true task).
-std::vector<worker::EpisodeOutcome> RunPolicyOutcomes(
-    const CheckpointPolicy& policy, const std::vector<uint64_t>& seeds, int threads,
-    const std::function<void(size_t done)>& progress, const env::TerrainOptions& terrain = {});
+std::vector<EpisodeOutcome> RunPolicyOutcomes(const CheckpointPolicy& policy,
+                                              const std::vector<uint64_t>& seeds, int threads,
+                                              const std::function<void(size_t done)>& progress,
+                                              const env::TerrainOptions& terrain = {});
 
-}  // namespace strider::app
+}  // namespace strider::worker

@@ -9,12 +9,12 @@
 
 #include <cstdint>
 
-#include "common/a3c_config.h"
-#include "common/es_config.h"
 #include "common/es_seeds.h"
+#include "config/a3c_config.h"
+#include "config/es_config.h"
 #include "env/terrain.h"
 
-namespace strider::common {
+namespace strider::config {
 
 // The linear ramp from `start` at progress 0 to 1 at progress `length` and
 // after; 1 throughout when length is 0.
@@ -36,7 +36,8 @@ inline env::TerrainOptions EsTrainingTerrain(const EsConfig& c, uint64_t generat
 // mix course (EsConfig::mix_share), from a hash of its environment seed.
 inline bool EsMixPair(const EsConfig& c, uint64_t generation, uint64_t pair) {
   if (c.mix_share <= 0) return false;
-  const uint64_t h = SplitMix64(TrainEnvSeed(c.seed, generation, pair) ^ 0x6d69782d636f7572ull);
+  const uint64_t h =
+      common::SplitMix64(common::TrainEnvSeed(c.seed, generation, pair) ^ 0x6d69782d636f7572ull);
   return static_cast<double>(h >> 11) * 0x1.0p-53 < c.mix_share;
 }
 
@@ -64,4 +65,4 @@ inline env::TerrainOptions A3cTrainingTerrain(const A3cConfig& c, uint64_t learn
       .obstacles = c.obstacles};
 }
 
-}  // namespace strider::common
+}  // namespace strider::config

@@ -2,13 +2,13 @@
 // One table of an enum's names, read both ways: the name of a value (for logs,
 // tables and --jsonl) and the value of a name (for flags and config files), so
 // that a name is written once. Header-only and dependency-free, like
-// common/status.h, so that env/ and proto/ may use it.
+// base/status.h: the bottom layer, which every other folder may include.
 
 #include <cstddef>
 #include <optional>
 #include <string_view>
 
-namespace strider::common {
+namespace strider {
 
 template <typename E>
 struct EnumName {
@@ -35,4 +35,4 @@ constexpr std::optional<E> ValueOf(const EnumName<E> (&table)[N], std::string_vi
   return std::nullopt;
 }
 
-}  // namespace strider::common
+}  // namespace strider
