@@ -2,6 +2,7 @@
 // one push in flight, answering the parameters sent; pulls and pushes beyond
 // the rate answered later, once. Time is passed in.
 #include "coordinator/a3c_admission.h"
+#include "tests/status_matchers.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +28,7 @@ TEST(PushAdmission, APushIsTakenOnlyAsTheAnswerToTheParametersSent) {
   EXPECT_EQ(a.Push(1, 0, 0, &answer).code(), StatusCode::kInFlight);  // nothing sent
   EXPECT_FALSE(answer);
   a.Sent(3, 0);
-  EXPECT_TRUE(a.Push(1, 3, 5, &answer).ok());
+  EXPECT_OK(a.Push(1, 3, 5, &answer));
   EXPECT_EQ(a.Push(2, 3, 6, &answer).code(), StatusCode::kInFlight);  // one in flight
   EXPECT_FALSE(a.AnswerRefused(6));  // it holds no parameters to go on with
   a.Sent(4, 7);

@@ -12,6 +12,7 @@
 #include "config/a3c_shape.h"
 #include "proto/convert.h"
 #include "run/a3c_config_file.h"
+#include "tests/status_matchers.h"
 
 namespace strider::run {
 namespace {
@@ -26,7 +27,7 @@ TEST(A3cConfigFile, ReadsTheMemoryKeys) {
   EXPECT_EQ(c->policy, PolicyKind::kLstm);
   EXPECT_EQ(c->lstm_size, 16);
   const auto d = ParseA3cConfig("", "empty.toml", {});
-  ASSERT_TRUE(d.ok());
+  ASSERT_OK(d);
   EXPECT_EQ(d->history, 1);
   EXPECT_EQ(d->policy, PolicyKind::kMlp);
   EXPECT_EQ(d->lstm_size, 32);
@@ -83,7 +84,7 @@ TEST(A3cConfigWire, DefaultsStayUnsetAndRoundTrip) {
   old.clear_lstm_size();
   EXPECT_EQ(m.SerializeAsString(), old.SerializeAsString());
   auto back = proto::FromWire(old);
-  ASSERT_TRUE(back.ok());
+  ASSERT_OK(back);
   EXPECT_TRUE(proto::SameA3cConfig(*back, A3cConfig{}));
 
   A3cConfig lstm;

@@ -13,6 +13,7 @@
 #include "common/normalizer.h"
 #include "common/policy_runner.h"
 #include "config/a3c_shape.h"
+#include "tests/status_matchers.h"
 
 namespace strider::worker {
 namespace {
@@ -167,7 +168,7 @@ TEST_P(A3cLearnerKinds, DeterministicPolicyIsTheEsRunnersPolicy) {
       largest = std::max(largest, std::abs(actions[t][static_cast<size_t>(k)]));
     }
     const auto r = walker.Step(actions[t]);
-    ASSERT_TRUE(r.ok());
+    ASSERT_OK(r);
     obs = r->obs;
   }
   std::printf("%zu steps: largest difference %.2g, largest action %.2f\n", actions.size(), worst,

@@ -17,6 +17,7 @@
 #include "run/a3c_checkpoint.h"
 #include "tests/process.h"
 #include "tests/rogue_client.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -111,7 +112,7 @@ TEST(A3cRogue, InFlightRateLimitedAndInvalidPushesAreRefusedCountedAndChangeNoth
   wire::Welcome welcome;
   ASSERT_NO_FATAL_FAILURE(testing::Register(rogue, &welcome, 10s, wire::ALGO_A3C));
   const auto config = proto::FromWire(welcome.a3c_config());
-  ASSERT_TRUE(config.ok());
+  ASSERT_OK(config);
   const int n = common::ActorCritic(config::A3cShape(*config)).num_params();
   testing::Rogue stranger(endpoint);  // never registered
   stranger.Send(wire::A3C_PUSH, Push(n, 1, 0, false), proto::kProtocolVersion, &rogue.run_id());

@@ -16,6 +16,7 @@
 #include "run/run_files.h"
 #include "tests/process.h"
 #include "tests/resumed_run.h"
+#include "tests/status_matchers.h"
 
 namespace strider::coordinator {
 namespace {
@@ -54,7 +55,7 @@ common::ObsStats Observations() {
 TEST(A3cRunRecord, APushTakenIsAppliedMergedAndCounted) {
   A3cRunRecord run(Small());
   const Push p = GradientOf(run, 1, 0);
-  ASSERT_TRUE(run.Check(p).ok());
+  ASSERT_OK(run.Check(p));
   EXPECT_EQ(run.ps.version(), 0u);  // checked, not applied
   EXPECT_EQ(run.Take(p, Rollout(), Observations()), PushOutcome::kApplied);
   EXPECT_EQ(run.ps.version(), 1u);
@@ -95,12 +96,12 @@ TEST(A3cRunRecord, ACheckpointResumesToTheSameRun) {
   socket.set_run_id("run-a3c-1");
   socket.RestoreTraffic(300, 400);
   const wire::A3cCheckpoint made = MakeA3cCheckpoint(run, evals, socket);
-  ASSERT_TRUE(run::SaveA3cCheckpoint(dir, made).ok());
+  ASSERT_OK(run::SaveA3cCheckpoint(dir, made));
 
   A3cRunRecord back(config::A3cConfig{});  // the checkpoint's config is the one taken
   A3cEvaluations evals_back{A3cEvaluator{}};
   ServerSocket socket_back;
-  ASSERT_TRUE(ResumeA3cRun(dir, /*fall_back=*/false, &back, &evals_back, &socket_back).ok());
+  ASSERT_OK(ResumeA3cRun(dir, /*fall_back=*/false, &back, &evals_back, &socket_back));
   EXPECT_EQ(back.config.hidden, std::vector<int>{8});
   EXPECT_EQ(back.ps.params(), run.ps.params());
   EXPECT_EQ(back.ps.version(), 1u);
@@ -124,11 +125,11 @@ TEST(A3cRunRecord, AWarmStartTakesTheParametersOfTheSameNetworkOnly) {
   A3cEvaluations evals{A3cEvaluator{}};
   ServerSocket socket;
   const std::string path = dir + "/from.pb";
-  ASSERT_TRUE(run::WriteCheckpointFile(path, MakeA3cCheckpoint(from, evals, socket)).ok());
+  ASSERT_OK(run::WriteCheckpointFile(path, MakeA3cCheckpoint(from, evals, socket)));
 
   A3cRunRecord run(Small(/*seed=*/6));
   ASSERT_NE(run.ps.params(), from.ps.params());
-  ASSERT_TRUE(StartA3cRun(path, &run, &socket).ok());
+  ASSERT_OK(StartA3cRun(path, &run, &socket));
   EXPECT_EQ(run.ps.params(), from.ps.params());
   EXPECT_FALSE(socket.run_id().empty());
 
@@ -159,7 +160,7 @@ TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
   A3cRunRecord run(c);
   const std::vector<float> init = run.ps.params();
   ServerSocket socket;
-  ASSERT_TRUE(StartA3cRun(path, &run, &socket).ok());
+  ASSERT_OK(StartA3cRun(path, &run, &socket));
   const std::vector<float>& p = run.ps.params();
   ASSERT_EQ(run.model.policy_params(), es->params_size());
   EXPECT_TRUE(std::equal(es->params().begin(), es->params().end(), p.begin()));

@@ -1,4 +1,5 @@
 #include "common/adam.h"
+#include "tests/status_matchers.h"
 
 #include <cmath>
 #include <cstring>
@@ -43,7 +44,7 @@ TEST(Adam, RestoreContinuesBitForBit) {
   for (int k = 0; k < 300; ++k) a.Step(QuadraticGradient(xa), xa);
 
   Adam b(5, AdamOptions{});
-  ASSERT_TRUE(b.Restore(a.t(), a.m(), a.v()).ok());
+  ASSERT_OK(b.Restore(a.t(), a.m(), a.v()));
   EXPECT_EQ(b.t(), a.t());
   EXPECT_EQ(b.m(), a.m());
   EXPECT_EQ(b.v(), a.v());
@@ -59,7 +60,7 @@ TEST(Adam, RestoreContinuesBitForBit) {
 
 TEST(Adam, RestoreAfterTheProductsUnderflowIsQuick) {
   Adam a(1, AdamOptions{});
-  ASSERT_TRUE(a.Restore(Adam::kMaxSteps, {0.1}, {0.01}).ok());
+  ASSERT_OK(a.Restore(Adam::kMaxSteps, {0.1}, {0.01}));
   std::vector<float> x = {0.0f};
   a.Step({1.0}, x);
   EXPECT_TRUE(std::isfinite(x[0]));

@@ -14,6 +14,7 @@
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
+#include "tests/status_matchers.h"
 
 namespace strider::run {
 namespace {
@@ -53,7 +54,7 @@ TEST(CheckpointFile, ASealedCheckpointReadsBackAsWritten) {
   ASSERT_TRUE(u.ok()) << u.status().message();
   EXPECT_TRUE(u->checksummed);
   EXPECT_EQ(u->message, message);
-  EXPECT_TRUE(ParseCheckpoint(u->message, "x.pb").ok());
+  EXPECT_OK(ParseCheckpoint(u->message, "x.pb"));
 }
 
 // Every bit of the file flipped in turn: the envelope refuses each one.
@@ -92,7 +93,7 @@ TEST(CheckpointFile, EveryTruncationIsRefused) {
 TEST(CheckpointFile, AnOldCheckpointWithoutChecksumStillReadsMarkedUnchecked) {
   const std::string message = EsMessage();
   auto u = UnsealCheckpoint(message, "old.pb");
-  ASSERT_TRUE(u.ok());
+  ASSERT_OK(u);
   EXPECT_FALSE(u->checksummed);
   EXPECT_EQ(u->message, message);
 }
@@ -111,8 +112,8 @@ TEST(CheckpointFile, TheRunFolderReaderRefusesADamagedFile) {
   wire::EsCheckpoint ckpt;
   ASSERT_TRUE(ckpt.ParseFromString(EsMessage()));
   const std::string path = (dir / "c.pb").string();
-  ASSERT_TRUE(WriteCheckpointFile(path, ckpt).ok());
-  ASSERT_TRUE(LoadCheckpoint(path).ok());
+  ASSERT_OK(WriteCheckpointFile(path, ckpt));
+  ASSERT_OK(LoadCheckpoint(path));
   std::string bytes;
   {
     std::ifstream in(path, std::ios::binary);

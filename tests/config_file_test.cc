@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "run/a3c_config_file.h"
+#include "tests/status_matchers.h"
 
 namespace strider::run {
 namespace {
@@ -107,7 +108,7 @@ TEST(ConfigFile, CurriculumKeysRead) {
   EXPECT_EQ(c->obstacles, env::kPitBit | env::kStumpBit);
   // The defaults: no curriculum, every obstacle kind.
   const auto d = LoadEsConfigFile(Write("plain.toml", "hardcore = true\n"), {});
-  ASSERT_TRUE(d.ok());
+  ASSERT_OK(d);
   EXPECT_EQ(d->curriculum_start, 1.0);
   EXPECT_EQ(d->curriculum_generations, 0);
   EXPECT_EQ(d->obstacles, env::kAllObstacles);

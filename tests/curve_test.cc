@@ -20,6 +20,7 @@
 #include "proto/transport.h"
 #include "tests/es_params.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -172,8 +173,8 @@ TEST(CurveBind, LoopbackEndpoints) {
   }
   EXPECT_FALSE(proto::IsLoopbackEndpoint("127.0.0.1:5555").ok());
   EXPECT_FALSE(proto::IsLoopbackEndpoint("tcp://127.0.0.1").ok());
-  EXPECT_TRUE(proto::CheckBindSecurity("tcp://0.0.0.0:1", true, false).ok());
-  EXPECT_TRUE(proto::CheckBindSecurity("tcp://0.0.0.0:1", false, true).ok());
+  EXPECT_OK(proto::CheckBindSecurity("tcp://0.0.0.0:1", true, false));
+  EXPECT_OK(proto::CheckBindSecurity("tcp://0.0.0.0:1", false, true));
 }
 
 TEST(CurveBind, CoordinatorRefusesANonLoopbackBindWithoutCurve) {

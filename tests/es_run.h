@@ -17,6 +17,7 @@
 #include "proto/convert.h"
 #include "tests/process.h"
 #include "tests/rogue_client.h"
+#include "tests/status_matchers.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider::testing {
@@ -57,7 +58,7 @@ inline void TakeUnitAndComputeTruth(Rogue& rogue, const wire::Welcome& welcome,
   ASSERT_TRUE(unit.ParseFromString(body));
   ASSERT_TRUE(unit.has_data());
   const auto config = proto::FromWire(welcome.config());
-  ASSERT_TRUE(config.ok());
+  ASSERT_OK(config);
   worker::UnitEvaluator evaluator(*config);
   *truth = evaluator.Evaluate(unit, worker::SnapshotFromWire(unit.data()));
 }

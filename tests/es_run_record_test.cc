@@ -12,6 +12,7 @@
 #include "run/run_files.h"
 #include "tests/process.h"
 #include "tests/resumed_run.h"
+#include "tests/status_matchers.h"
 
 namespace strider::coordinator {
 namespace {
@@ -29,7 +30,7 @@ void MoveTo(EsState* state, uint64_t generation) {
   wire::EsCheckpoint c;
   state->SaveTo(&c);
   c.set_generation(generation);
-  ASSERT_TRUE(state->RestoreFrom(c).ok());
+  ASSERT_OK(state->RestoreFrom(c));
 }
 
 TEST(EsRunRecord, ACheckpointResumesToTheSameStateCountersAndTraffic) {
@@ -44,7 +45,7 @@ TEST(EsRunRecord, ACheckpointResumesToTheSameStateCountersAndTraffic) {
   socket.set_run_id("run-es-1");
   socket.RestoreTraffic(1000, 2000);
   const wire::EsCheckpoint made = MakeEsCheckpoint(state, record, socket);
-  ASSERT_TRUE(run::SaveCheckpoint(dir, made).ok());
+  ASSERT_OK(run::SaveCheckpoint(dir, made));
   {
     std::ofstream metrics(dir + "/metrics.jsonl");
     for (int g = 0; g < 5; ++g) metrics << "{\"generation\":" << g << "}\n";
@@ -55,7 +56,7 @@ TEST(EsRunRecord, ACheckpointResumesToTheSameStateCountersAndTraffic) {
   EsState resumed(other);
   EsRunRecord back;
   ServerSocket socket_back;
-  ASSERT_TRUE(ResumeEsRun(dir, /*fall_back=*/false, &resumed, &back, &socket_back).ok());
+  ASSERT_OK(ResumeEsRun(dir, /*fall_back=*/false, &resumed, &back, &socket_back));
   EXPECT_EQ(resumed.config().population, 10);
   EXPECT_EQ(resumed.generation(), 3u);
   EXPECT_EQ(resumed.params(), state.params());
@@ -98,11 +99,10 @@ TEST(EsRunRecord, ANewRunChecksItsConfigAndWarmStarts) {
   seeded.seed = 99;
   EsState from(seeded);
   const EsRunRecord fresh;
-  ASSERT_TRUE(
-      run::WriteCheckpointFile(dir + "/from.pb", MakeEsCheckpoint(from, fresh, socket)).ok());
+  ASSERT_OK(run::WriteCheckpointFile(dir + "/from.pb", MakeEsCheckpoint(from, fresh, socket)));
   EsState state(Small());
   ASSERT_NE(state.params(), from.params());
-  ASSERT_TRUE(StartEsRun(dir + "/from.pb", &state, &socket).ok());
+  ASSERT_OK(StartEsRun(dir + "/from.pb", &state, &socket));
   EXPECT_EQ(state.params(), from.params());
   EXPECT_EQ(state.generation(), 0u);
   EXPECT_FALSE(socket.run_id().empty());
@@ -120,7 +120,7 @@ TEST(EsRunRecord, TheBestCheckpointHoldsTheParametersEvaluated) {
   wire::EsCheckpoint changed;
   state.SaveTo(&changed);
   changed.set_params(0, changed.params(0) + 1.0f);
-  ASSERT_TRUE(state.RestoreFrom(changed).ok());
+  ASSERT_OK(state.RestoreFrom(changed));
   record.KeepEvaluated(state);  // keeps generation 0's
   ServerSocket socket;
   const wire::EsCheckpoint best = MakeEsBestCheckpoint(state, record, socket, 0);

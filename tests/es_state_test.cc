@@ -1,6 +1,7 @@
 // The coordinator's ES state without sockets: units fixed by the config,
 // result validation, checkpoint round trip, warm start.
 #include "coordinator/es_state.h"
+#include "tests/status_matchers.h"
 
 #include <cmath>
 
@@ -48,7 +49,7 @@ wire::UnitResult GoodResult(const UnitSpec& u) {
 TEST(EsState, ValidationRefusesWrongCountsNaNAndImpossibleStatistics) {
   EsState s(Small());
   const UnitSpec u = s.MakeUnits()[0];
-  EXPECT_TRUE(s.CheckResult(u, GoodResult(u)).ok());
+  EXPECT_OK(s.CheckResult(u, GoodResult(u)));
   auto r = GoodResult(u);
   r.mutable_outcomes()->RemoveLast();
   EXPECT_FALSE(s.CheckResult(u, r).ok());
@@ -119,7 +120,7 @@ TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
   wire::EsCheckpoint c;
   a.SaveTo(&c);
   EsState b(Small());
-  ASSERT_TRUE(b.RestoreFrom(c).ok());
+  ASSERT_OK(b.RestoreFrom(c));
   EXPECT_EQ(b.generation(), 1u);
   EXPECT_EQ(b.params(), a.params());
   wire::EsCheckpoint c2;
@@ -155,7 +156,7 @@ TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
   config::EsConfig other = Small();
   other.seed = 99;
   EsState b(other);
-  ASSERT_TRUE(b.WarmStartFrom(c).ok());
+  ASSERT_OK(b.WarmStartFrom(c));
   EXPECT_EQ(b.params(), a.params());
   EXPECT_EQ(b.generation(), 0u);
   config::EsConfig wider = Small();

@@ -15,6 +15,7 @@
 
 #include "run/health_file.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -43,12 +44,12 @@ TEST(HealthFile, BeatWritesTheFileAndRefreshesItAtMostOnceASecond) {
   Age(path, 100);
   health.Beat();  // within a second of the last beat: nothing written
   age = run::HealthAgeSeconds(path);
-  ASSERT_TRUE(age.ok());
+  ASSERT_OK(age);
   EXPECT_GT(*age, 99);
   std::this_thread::sleep_for(1100ms);
   health.Beat();
   age = run::HealthAgeSeconds(path);
-  ASSERT_TRUE(age.ok());
+  ASSERT_OK(age);
   EXPECT_LT(*age, 2);
 
   std::filesystem::remove(path);  // removed under a running process: written again

@@ -20,7 +20,9 @@
 #include "common/obs_transform.h"
 #include "common/policy_network.h"
 #include "env/walker.h"
+#include "tests/actor_critic_checks.h"
 #include "tests/finite_difference.h"
+#include "tests/status_matchers.h"
 #include "worker/checkpoint_policy.h"
 
 namespace strider::common {
@@ -46,29 +48,13 @@ MixtureShape EsShape() {
 }
 
 Eigen::MatrixXd Random(int rows, int cols, uint64_t index, double scale) {
-  std::vector<float> v(static_cast<size_t>(rows * cols));
-  NoiseSource(23).Fill(1, index, v.data(), v.size());
-  Eigen::MatrixXd m(rows, cols);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) m(r, c) = scale * v[static_cast<size_t>(r * cols + c)];
-  return m;
+  return testing::RandomMatrix(rows, cols, 23, index, scale);
 }
 
 // E sequences of T steps; environment 0's episode ends at step 2, 1's at 4.
 // The inputs are large enough that B's input clamps in places.
 ActorCriticBatch Sequences(int envs, int steps) {
-  ActorCriticBatch b;
-  const int rows = envs * steps;
-  b.obs = Random(rows, kN, 0, 2.0);
-  b.actions = Random(rows, kA, 1, 0.8);
-  b.advantages = Random(rows, 1, 2, 2.0).col(0);
-  b.returns = Random(rows, 1, 3, 3.0).col(0);
-  b.steps = steps;
-  b.ends.assign(static_cast<size_t>(rows), false);
-  b.ends[2] = true;
-  if (envs > 1) b.ends[static_cast<size_t>(steps + 4)] = true;
-  b.initial = {Random(envs, 2 * kH, 4, 0.5), Random(envs, 2 * kH, 5, 0.5)};
-  return b;
+  return testing::RandomSequences(23, envs, steps, kN, kA, 2 * kH, 2.0);
 }
 
 // Initial parameters moved off their special start (forget biases, small
@@ -145,27 +131,7 @@ TEST(MixtureActorCritic, MeanIsTheEsMixturePolicy) {
 // the values the loss computes on the same sequences.
 TEST(MixtureActorCritic, StepwiseForwardIsTheLossForward) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const int envs = 2, steps = 7;
-  const ActorCriticBatch b = Sequences(envs, steps);
-  LstmState s = b.initial;
-  Eigen::MatrixXd mean, x(envs, kN);
-  Eigen::VectorXd value;
-  double sq = 0;
-  for (int t = 0; t < steps; ++t) {
-    for (int e = 0; e < envs; ++e) x.row(e) = b.obs.row(e * steps + t);
-    ac.Step(p, x, &s, &mean, &value);
-    for (int e = 0; e < envs; ++e) {
-      const double err = value(e) - b.returns(e * steps + t);
-      sq += err * err;
-      if (b.ends[static_cast<size_t>(e * steps + t)]) {
-        s.h.row(e).setZero();
-        s.c.row(e).setZero();
-      }
-    }
-  }
-  std::vector<double> grad;
-  EXPECT_NEAR(ac.LossAndGradient(p, b, {}, &grad).value, sq / (envs * steps), 1e-12);
+  testing::ExpectStepwiseValueLossIsTheLoss(ac, Params(ac), Sequences(2, 7));
 }
 
 TEST(MixtureActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
@@ -246,36 +212,13 @@ TEST(MixtureActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBloc
 // constants to it): their gradient is the same bits with and without it.
 TEST(MixtureActorCritic, ValueLossLeavesThePolicyGradientAlone) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const ActorCriticBatch batch = Sequences(2, 5);
-  std::vector<double> with, without;
-  ac.LossAndGradient(p, batch, {.value_coeff = 0.4}, &with);
-  ac.LossAndGradient(p, batch, {.value_coeff = 0.0}, &without);
-  const int n = ac.policy_params();
-  EXPECT_EQ(std::vector<double>(with.begin(), with.begin() + n),
-            std::vector<double>(without.begin(), without.begin() + n));
-  EXPECT_NE(with, without);
+  testing::ExpectValueLossLeavesThePolicyGradientAlone(ac, Params(ac), Sequences(2, 5));
 }
 
 // No gradient crosses an episode end, in either expert.
 TEST(MixtureActorCritic, AnEpisodeEndIsAsTwoSequences) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const int steps = 6, cut = 3;
-  ActorCriticBatch one = Sequences(1, steps);
-  one.ends.assign(steps, false);
-  one.ends[cut - 1] = true;
-  ActorCriticBatch two = one;
-  two.steps = cut;
-  two.initial = LstmState::Zero(2, 2 * kH);
-  two.initial.h.row(0) = one.initial.h.row(0);
-  two.initial.c.row(0) = one.initial.c.row(0);
-  std::vector<double> g1, g2;
-  const ActorCriticLoss l1 = ac.LossAndGradient(p, one, {.value_coeff = 0.4}, &g1);
-  const ActorCriticLoss l2 = ac.LossAndGradient(p, two, {.value_coeff = 0.4}, &g2);
-  EXPECT_NEAR(l1.total, l2.total, 1e-12);
-  ASSERT_EQ(g1.size(), g2.size());
-  for (size_t k = 0; k < g1.size(); ++k) EXPECT_NEAR(g1[k], g2[k], 1e-12) << k;
+  testing::ExpectAnEpisodeEndIsAsTwoSequences(ac, Params(ac), Sequences(1, 6), 3);
 }
 
 // The committed hardcore walker (an ES mixture, hidden [40, 40], lstm 32,
@@ -319,7 +262,7 @@ TEST(MixtureActorCritic, MeanIsTheCommittedEsMixtureOverARealEpisode) {
       largest = std::max(largest, std::abs(static_cast<double>(a[k])));
     }
     const auto r = walker.Step(env::Action{a[0], a[1], a[2], a[3]});
-    ASSERT_TRUE(r.ok());
+    ASSERT_OK(r);
     obs = r->obs;
     if (r->terminated || r->truncated) break;
   }

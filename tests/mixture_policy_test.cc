@@ -26,6 +26,7 @@
 #include "proto/convert.h"
 #include "run/config_file.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 #include "worker/checkpoint_policy.h"
 
 namespace strider {
@@ -156,7 +157,7 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   // A3C trains a mixture too (tests/mixture_actor_critic_test.cc).
   config::A3cConfig a3c;
   a3c.policy = common::PolicyKind::kMixture;
-  EXPECT_TRUE(config::ValidateA3cConfig(a3c).ok());
+  EXPECT_OK(config::ValidateA3cConfig(a3c));
 }
 
 TEST(GateFit, LearnsARuleItCanRepresentAndRepeatsItself) {
@@ -193,7 +194,7 @@ TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
     EXPECT_EQ(mixed[k].steps, alone[k].steps);
   }
   const std::string dir = testing::FreshDir("mixture-checkpoint");
-  ASSERT_TRUE(app::WriteMixtureCheckpoint(*mix, dir + "/mix.pb").ok());
+  ASSERT_OK(app::WriteMixtureCheckpoint(*mix, dir + "/mix.pb"));
   auto back = worker::LoadCheckpointPolicy(dir + "/mix.pb");
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->params, mix->params);

@@ -12,6 +12,7 @@
 #include "proto/convert.h"
 #include "run/a3c_config_file.h"
 #include "run/config_file.h"
+#include "tests/status_matchers.h"
 
 namespace strider::run {
 namespace {
@@ -100,7 +101,7 @@ TEST(NetworkKeys, DefaultsLeaveTheSavedFileAndTheWireBytesAsBefore) {
   am_old.clear_obs_transform();
   EXPECT_EQ(am.SerializeAsString(), am_old.SerializeAsString());
   const auto back = proto::FromWire(am_old);
-  ASSERT_TRUE(back.ok());
+  ASSERT_OK(back);
   EXPECT_TRUE(back->conv.empty());
   EXPECT_EQ(back->activation, Activation::kTanh);
   EXPECT_EQ(back->mean_output, MeanOutput::kTanh);
@@ -164,7 +165,7 @@ TEST(NetworkKeys, AnUnknownWireValueIsRefusedAsFromANewerStrider) {
 
 TEST(NetworkKeys, DescribePolicyNamesEveryKeyThatIsNotTheDefault) {
   const auto es = ParseEsConfig(kKeys, "es.toml", {});
-  ASSERT_TRUE(es.ok());
+  ASSERT_OK(es);
   EXPECT_EQ(common::DescribePolicy(*es),
             "lstm 32, conv [8, 4] kernels [3, 2], history 2, hidden [40, 40], activation "
             "leaky_relu, mean_output softsign, obs_transform clip_scale");

@@ -80,7 +80,7 @@ TEST_P(ParityEpisodes, EveryStepOfEveryEpisodeFromResetIsBitIdentical) {
   for (size_t k = 0; k < reports.size(); ++k) {
     const CaseReport& r = reports[k];
     SCOPED_TRACE(Describe(r));
-    ASSERT_TRUE(r.ok());
+    ASSERT_TRUE(r.ok());  // SCOPED_TRACE above says why not
     ASSERT_TRUE(r.episode.has_value());
     const EpisodeMeasures& e = *r.episode;
     const TrajectoryMeasures& m = e.trajectory;

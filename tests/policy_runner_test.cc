@@ -20,6 +20,7 @@
 #include "proto/convert.h"
 #include "run/run_files.h"
 #include "tests/malloc_counter.h"
+#include "tests/status_matchers.h"
 #include "worker/episode_runner.h"
 
 namespace strider::common {
@@ -141,13 +142,13 @@ wire::EsCheckpoint Committed() {
 TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   const wire::EsCheckpoint ckpt = Committed();
   const auto mlp_config = proto::FromWire(ckpt.config());
-  ASSERT_TRUE(mlp_config.ok());
+  ASSERT_OK(mlp_config);
   ASSERT_EQ(mlp_config->policy, PolicyKind::kMlp);
   config::EsConfig lstm_config = *mlp_config;
   lstm_config.policy = PolicyKind::kLstm;
   lstm_config.lstm_size = 16;
   coordinator::EsState state(lstm_config);
-  ASSERT_TRUE(state.WarmStartFrom(ckpt).ok());
+  ASSERT_OK(state.WarmStartFrom(ckpt));
   ASSERT_EQ(static_cast<int>(state.params().size()), PolicyNumParams(lstm_config));
 
   ObsNormalizer norm(kPolicyObsSize);
@@ -186,7 +187,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
 TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   const wire::EsCheckpoint ckpt = Committed();
   const auto mlp_config = proto::FromWire(ckpt.config());
-  ASSERT_TRUE(mlp_config.ok());
+  ASSERT_OK(mlp_config);
   config::EsConfig conv = *mlp_config;
   conv.policy = PolicyKind::kLstm;
   conv.lstm_size = 8;
@@ -194,7 +195,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   conv.conv_kernels = {3, 2};
   ASSERT_TRUE(config::ValidateEsConfig(conv).ok()) << config::ValidateEsConfig(conv).message();
   coordinator::EsState state(conv);
-  ASSERT_TRUE(state.WarmStartFrom(ckpt).ok());
+  ASSERT_OK(state.WarmStartFrom(ckpt));
   const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
   ObsNormalizer norm(kPolicyObsSize);
   norm.Update(*proto::FromWire(ckpt.obs_totals(), kPolicyObsSize));
@@ -225,14 +226,14 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   config::EsConfig same = conv;
   same.seed = 99;
   coordinator::EsState again(same);
-  ASSERT_TRUE(again.WarmStartFrom(conv_ckpt).ok());
+  ASSERT_OK(again.WarmStartFrom(conv_ckpt));
   EXPECT_EQ(again.params(), state.params());
 }
 
 TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
   const wire::EsCheckpoint ckpt = Committed();
   const auto mlp_config = proto::FromWire(ckpt.config());
-  ASSERT_TRUE(mlp_config.ok());
+  ASSERT_OK(mlp_config);
   config::EsConfig lstm2 = *mlp_config;
   lstm2.policy = PolicyKind::kLstm;
   lstm2.history = mlp_config->history + 1;
@@ -258,7 +259,7 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
   config::EsConfig lstm_seed = lstm;
   lstm_seed.seed = 99;
   coordinator::EsState same(lstm_seed);
-  ASSERT_TRUE(same.WarmStartFrom(lstm_ckpt).ok());
+  ASSERT_OK(same.WarmStartFrom(lstm_ckpt));
   EXPECT_EQ(same.params(), coordinator::EsState(lstm).params());
 }
 

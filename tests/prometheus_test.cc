@@ -25,6 +25,7 @@
 #include "metrics/exporter.h"
 #include "metrics/listen_address.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -209,10 +210,10 @@ TEST(Metrics, CurveAuthenticationsAreCountedByKind) {
 }
 
 TEST(Metrics, ListenAddressIsLoopbackUnlessAllowed) {
-  EXPECT_TRUE(metrics::ParseListenAddress("127.0.0.1:9464", false).ok());
-  EXPECT_TRUE(metrics::ParseListenAddress("127.3.0.1:0", false).ok());
-  EXPECT_TRUE(metrics::ParseListenAddress("localhost:9464", false).ok());
-  EXPECT_TRUE(metrics::ParseListenAddress("[::1]:9464", false).ok());
+  EXPECT_OK(metrics::ParseListenAddress("127.0.0.1:9464", false));
+  EXPECT_OK(metrics::ParseListenAddress("127.3.0.1:0", false));
+  EXPECT_OK(metrics::ParseListenAddress("localhost:9464", false));
+  EXPECT_OK(metrics::ParseListenAddress("[::1]:9464", false));
   for (const char* remote : {"0.0.0.0:9464", "10.1.2.3:9464", "[::]:9464"}) {
     auto a = metrics::ParseListenAddress(remote, false);
     ASSERT_FALSE(a.ok()) << remote;
@@ -240,7 +241,7 @@ TEST(Metrics, ProgramsRefuseARemoteAddressWithoutTheFlag) {
       << ReadFile(dir + "/wlog");
   // Allowed: an endpoint on every interface, scraped here over loopback.
   auto a = metrics::ParseListenAddress("0.0.0.0:0", true);
-  ASSERT_TRUE(a.ok());
+  ASSERT_OK(a);
   auto e = metrics::Exporter::Start(*a, "test");
   ASSERT_TRUE(e.ok()) << e.status().message();
   EXPECT_NE(HttpGet((*e)->port()).find("strider_info{role=\"test\"} 1"), std::string::npos);
@@ -248,7 +249,7 @@ TEST(Metrics, ProgramsRefuseARemoteAddressWithoutTheFlag) {
 
 TEST(Metrics, ReportRowsBecomeSamples) {
   auto a = metrics::ParseListenAddress("127.0.0.1:0", false);
-  ASSERT_TRUE(a.ok());
+  ASSERT_OK(a);
   auto e = metrics::Exporter::Start(*a, "parameter_server");
   ASSERT_TRUE(e.ok()) << e.status().message();
   EXPECT_EQ(HttpGet((*e)->port(), "/elsewhere"), "");  // only /metrics is served

@@ -14,6 +14,7 @@
 #include "common/lstm_policy.h"
 #include "common/mlp.h"
 #include "common/noise.h"
+#include "tests/actor_critic_checks.h"
 #include "tests/finite_difference.h"
 
 namespace strider::common {
@@ -32,29 +33,13 @@ ActorCriticShape Shape() {
 }
 
 Eigen::MatrixXd Random(int rows, int cols, uint64_t index, double scale) {
-  std::vector<float> v(static_cast<size_t>(rows * cols));
-  NoiseSource(17).Fill(1, index, v.data(), v.size());
-  Eigen::MatrixXd m(rows, cols);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) m(r, c) = scale * v[static_cast<size_t>(r * cols + c)];
-  return m;
+  return testing::RandomMatrix(rows, cols, 17, index, scale);
 }
 
 // E sequences of T steps of n inputs; environment 0's episode ends at step
 // 2, 1's at 4.
 ActorCriticBatch Sequences(int envs, int steps, int n = kN) {
-  ActorCriticBatch b;
-  const int rows = envs * steps;
-  b.obs = Random(rows, n, 0, 1.0);
-  b.actions = Random(rows, kA, 1, 0.8);
-  b.advantages = Random(rows, 1, 2, 2.0).col(0);
-  b.returns = Random(rows, 1, 3, 3.0).col(0);
-  b.steps = steps;
-  b.ends.assign(static_cast<size_t>(rows), false);
-  b.ends[2] = true;
-  if (envs > 1) b.ends[static_cast<size_t>(steps + 4)] = true;
-  b.initial = {Random(envs, kH, 4, 0.5), Random(envs, kH, 5, 0.5)};
-  return b;
+  return testing::RandomSequences(17, envs, steps, n, kA, kH, 1.0);
 }
 
 // Initial parameters moved off their special start (the forget bias, the
@@ -151,28 +136,7 @@ TEST(RecurrentActorCritic, MeanIsANaiveCellThenTheMlpHead) {
 // the values the loss computes on the same sequences.
 TEST(RecurrentActorCritic, StepwiseForwardIsTheLossForward) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const int envs = 2, steps = 7;
-  const ActorCriticBatch b = Sequences(envs, steps);
-  LstmState s = b.initial;
-  Eigen::MatrixXd mean, x(envs, kN);
-  Eigen::VectorXd value;
-  double sq = 0;
-  for (int t = 0; t < steps; ++t) {
-    for (int e = 0; e < envs; ++e) x.row(e) = b.obs.row(e * steps + t);
-    ac.Step(p, x, &s, &mean, &value);
-    for (int e = 0; e < envs; ++e) {
-      const double err = value(e) - b.returns(e * steps + t);
-      sq += err * err;
-      if (b.ends[static_cast<size_t>(e * steps + t)]) {
-        s.h.row(e).setZero();
-        s.c.row(e).setZero();
-      }
-    }
-  }
-  std::vector<double> grad;
-  const ActorCriticLoss loss = ac.LossAndGradient(p, b, {}, &grad);
-  EXPECT_NEAR(loss.value, sq / (envs * steps), 1e-12);
+  testing::ExpectStepwiseValueLossIsTheLoss(ac, Params(ac), Sequences(2, 7));
 }
 
 TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
@@ -219,15 +183,7 @@ TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBl
 // the same bits with and without it.
 TEST(RecurrentActorCritic, ValueLossLeavesThePolicyGradientAlone) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const ActorCriticBatch batch = Sequences(2, 5);
-  std::vector<double> with, without;
-  ac.LossAndGradient(p, batch, {.value_coeff = 0.4}, &with);
-  ac.LossAndGradient(p, batch, {.value_coeff = 0.0}, &without);
-  const int n = ac.policy_params();
-  EXPECT_EQ(std::vector<double>(with.begin(), with.begin() + n),
-            std::vector<double>(without.begin(), without.begin() + n));
-  EXPECT_NE(with, without);  // the value net's own gradient
+  testing::ExpectValueLossLeavesThePolicyGradientAlone(ac, Params(ac), Sequences(2, 5));
 }
 
 // No gradient crosses an episode end: a sequence with an episode end in it
@@ -235,28 +191,7 @@ TEST(RecurrentActorCritic, ValueLossLeavesThePolicyGradientAlone) {
 // second from state 0).
 TEST(RecurrentActorCritic, AnEpisodeEndIsAsTwoSequences) {
   const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const int steps = 6, cut = 3;  // the episode ends at step cut - 1
-  ActorCriticBatch one = Sequences(1, steps);
-  one.ends.assign(steps, false);
-  one.ends[cut - 1] = true;
-  // Two sequences of `cut` steps each: steps 0..cut-1, then cut..steps-1 from 0.
-  ActorCriticBatch two;
-  two.steps = cut;
-  two.obs = one.obs;
-  two.actions = one.actions;
-  two.advantages = one.advantages;
-  two.returns = one.returns;
-  two.ends = one.ends;
-  two.initial = LstmState::Zero(2, kH);
-  two.initial.h.row(0) = one.initial.h.row(0);
-  two.initial.c.row(0) = one.initial.c.row(0);
-  std::vector<double> g1, g2;
-  const ActorCriticLoss l1 = ac.LossAndGradient(p, one, {.value_coeff = 0.4}, &g1);
-  const ActorCriticLoss l2 = ac.LossAndGradient(p, two, {.value_coeff = 0.4}, &g2);
-  EXPECT_NEAR(l1.total, l2.total, 1e-12);
-  ASSERT_EQ(g1.size(), g2.size());
-  for (size_t k = 0; k < g1.size(); ++k) EXPECT_NEAR(g1[k], g2[k], 1e-12) << k;
+  testing::ExpectAnEpisodeEndIsAsTwoSequences(ac, Params(ac), Sequences(1, 6), 3);
 }
 
 }  // namespace
@@ -358,27 +293,7 @@ TEST(ConvRecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEve
 // computes on the same sequences, with the convolutions run row by row.
 TEST(ConvRecurrentActorCritic, StepwiseForwardIsTheLossForward) {
   const ActorCritic ac(ConvLstmShape());
-  const std::vector<double> p = Params(ac);
-  const int envs = 2, steps = 6;
-  const ActorCriticBatch b = Sequences(envs, steps, kConvIn);
-  LstmState s = b.initial;
-  Eigen::MatrixXd mean, x(envs, kConvIn);
-  Eigen::VectorXd value;
-  double sq = 0;
-  for (int t = 0; t < steps; ++t) {
-    for (int e = 0; e < envs; ++e) x.row(e) = b.obs.row(e * steps + t);
-    ac.Step(p, x, &s, &mean, &value);
-    for (int e = 0; e < envs; ++e) {
-      const double err = value(e) - b.returns(e * steps + t);
-      sq += err * err;
-      if (b.ends[static_cast<size_t>(e * steps + t)]) {
-        s.h.row(e).setZero();
-        s.c.row(e).setZero();
-      }
-    }
-  }
-  std::vector<double> grad;
-  EXPECT_NEAR(ac.LossAndGradient(p, b, {}, &grad).value, sq / (envs * steps), 1e-12);
+  testing::ExpectStepwiseValueLossIsTheLoss(ac, Params(ac), Sequences(2, 6, kConvIn));
 }
 
 }  // namespace

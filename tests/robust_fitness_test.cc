@@ -15,6 +15,7 @@
 #include "run/config_file.h"
 #include "tests/es_params.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider {
@@ -153,11 +154,11 @@ TEST(RobustFitness, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
     EXPECT_NE(s.message().find("episodes_per_candidate must be in [1, 1024]"), std::string::npos);
   }
   c.episodes_per_candidate = 16;
-  ASSERT_TRUE(config::ValidateEsConfig(c).ok());
+  ASSERT_OK(config::ValidateEsConfig(c));
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
   auto back = proto::FromWire(m);
-  ASSERT_TRUE(back.ok());
+  ASSERT_OK(back);
   EXPECT_EQ(back->episodes_per_candidate, 16);
   auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "k.toml", config::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
@@ -210,7 +211,7 @@ TEST_F(RobustFitnessRun, SameParametersWithOneAndThreeWorkersAndOthersThanOneTer
   EXPECT_NE(EsParams(Train("robust-one-terrain", 1, 1)), ref);
   // 6 episodes per candidate's pair, 3 generations' worth of env steps in the metrics.
   auto c = run::LoadCheckpoint(Reference());
-  ASSERT_TRUE(c.ok());
+  ASSERT_OK(c);
   EXPECT_EQ(c->episodes(), 6u * (12 * 3) + 2 * 2);  // training, then two evaluations of 2
 }
 

@@ -14,6 +14,7 @@
 
 #include "run/tensorboard_reader.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider::coordinator {
 namespace {
@@ -36,7 +37,7 @@ TEST(RunReporter, WritesTheRowInOrderAndTheTaggedValuesAsScalars) {
       .Add("workers", 2, "run/workers")
       .Add("peers", {{"trusted", 1}, {"banned", 0}})
       .Board("perf/bytes_in_per_second", 1000.0);
-  ASSERT_TRUE(reporter->Write(3, r, "of generation 3", "a line").ok());
+  ASSERT_OK(reporter->Write(3, r, "of generation 3", "a line"));
   std::ifstream metrics(dir + "/metrics.jsonl");
   std::string line;
   ASSERT_TRUE(std::getline(metrics, line));
@@ -74,7 +75,7 @@ TEST(RunReporter, AFailedRowIsNamedWithWhereItWas) {
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.message().rfind("metrics row at 100 env steps: ", 0), 0u) << st.message();
   auto events = run::ReadEventFile(EventFile(dir));
-  ASSERT_TRUE(events.ok());
+  ASSERT_OK(events);
   EXPECT_EQ(events->size(), 1u);  // no scalars after a failed row
 }
 

@@ -18,6 +18,7 @@
 #include "run/checkpoint_file.h"
 #include "run/run_files.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -25,8 +26,8 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(SizeLimits, TheDefaultConfigsFitWithRoomToSpare) {
-  EXPECT_TRUE(config::ValidateEsConfig(config::EsConfig{}).ok());
-  EXPECT_TRUE(config::ValidateA3cConfig(config::A3cConfig{}).ok());
+  EXPECT_OK(config::ValidateEsConfig(config::EsConfig{}));
+  EXPECT_OK(config::ValidateA3cConfig(config::A3cConfig{}));
   const auto es = config::EsRunSizes(config::EsConfig{});
   EXPECT_EQ(es.params, 2804);
   EXPECT_LT(es.message_bytes, 16u << 10);
@@ -94,7 +95,7 @@ TEST(SizeLimits, AConvolutionalNetworkIsSizedWithItsConvolutionsAndTheRefusalSay
   EXPECT_GT(source, 11840 + 885248);  // the convolutions and the cell, then the heads
   EXPECT_LT(source, 1000000);
   config::EsConfig es = config::PolicyConfigOf(c);
-  ASSERT_TRUE(config::ValidateEsConfig(es).ok());
+  ASSERT_OK(config::ValidateEsConfig(es));
   EXPECT_EQ(config::EsRunSizes(es).params, common::PolicyNumParams(es));
   c.conv = {1024, 1024};  // 25 M convolution weights, a 13.6 M cell
   c.conv_kernels = {24, 24};

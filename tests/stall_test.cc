@@ -13,6 +13,7 @@
 #include "proto/convert.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
+#include "tests/status_matchers.h"
 #include "worker/episode_runner.h"
 
 namespace strider::worker {
@@ -37,7 +38,7 @@ Loaded Load(const std::string& path) {
   EXPECT_TRUE(ckpt.ok()) << ckpt.status().message();
   if (!ckpt.ok()) return l;
   auto config = proto::FromWire(ckpt->config());
-  EXPECT_TRUE(config.ok());
+  EXPECT_OK(config);
   if (config.ok()) l.config = *config;
   l.snap.normalizer.Update(*proto::FromWire(ckpt->obs_totals(), common::kPolicyObsSize));
   l.params.assign(ckpt->params().begin(), ckpt->params().end());
@@ -112,12 +113,12 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   c.stall_penalty = -1;
   EXPECT_FALSE(config::ValidateEsConfig(c).ok());
   c.stall_penalty = 100;
-  ASSERT_TRUE(config::ValidateEsConfig(c).ok());
+  ASSERT_OK(config::ValidateEsConfig(c));
 
   wire::EsConfigMsg m;
   proto::ToWire(c, &m);
   auto back = proto::FromWire(m);
-  ASSERT_TRUE(back.ok());
+  ASSERT_OK(back);
   EXPECT_EQ(back->stall_steps, 250);
   EXPECT_EQ(back->stall_penalty, 100);
 
@@ -127,7 +128,7 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   EXPECT_EQ(parsed->stall_penalty, 100);
   auto none =
       run::ParseEsConfig(run::EsConfigToToml(config::EsConfig{}), "none.toml", config::EsConfig{});
-  ASSERT_TRUE(none.ok());
+  ASSERT_OK(none);
   EXPECT_EQ(none->stall_steps, 0);
   EXPECT_EQ(run::EsConfigToToml(config::EsConfig{}).find("stall_steps"), std::string::npos);
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include "app/exit_codes.h"
@@ -20,6 +21,7 @@
 #include "run/run_files.h"
 #include "run/tensorboard_reader.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -137,6 +139,17 @@ TEST_F(StatusKinds, TheProgramExitsByTheKind) {
                 log, &out),
             app::kExitIoFailed)
       << out;
+}
+
+// The tests' matchers fail on an error and say what it was; pass on Ok.
+TEST(StatusMatchers, AFailureNamesTheExpressionTheKindAndTheMessage) {
+  EXPECT_OK(Status::Ok());
+  EXPECT_OK(StatusOr<int>(3));
+  EXPECT_NONFATAL_FAILURE(
+      EXPECT_OK(Status::NotFound("no such file: x.pb")),
+      "Status::NotFound(\"no such file: x.pb\") failed, kind 4: no such file: x.pb");
+  EXPECT_NONFATAL_FAILURE(EXPECT_OK(StatusOr<int>(Status::IoError("disk full"))), "disk full");
+  EXPECT_FATAL_FAILURE(ASSERT_OK(Status::CorruptData("bad checksum")), "bad checksum");
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "run/tensorboard_writer.h"
 #include "run/tfrecord.h"
 #include "tests/process.h"
+#include "tests/status_matchers.h"
 
 namespace strider::run {
 namespace {
@@ -78,9 +79,9 @@ std::string WriteSample(const std::string& dir) {
   for (int64_t step = 0; step < 3; ++step) {
     auto v = kScalars;
     for (auto& [tag, value] : v) value += static_cast<float>(step);
-    EXPECT_TRUE(w->AddScalars(step, 1000.0 + static_cast<double>(step), v).ok());
+    EXPECT_OK(w->AddScalars(step, 1000.0 + static_cast<double>(step), v));
   }
-  EXPECT_TRUE(w->Flush().ok());
+  EXPECT_OK(w->Flush());
   return w->path();
 }
 
@@ -269,7 +270,7 @@ TEST(TensorBoard, GarbageHugeLengthsAndMissingFiles) {
       << events.status().message();
   WriteFile(dir + "/empty", "");
   events = ReadEventFile(dir + "/empty");
-  ASSERT_TRUE(events.ok());
+  ASSERT_OK(events);
   EXPECT_TRUE(events->empty());
   EXPECT_FALSE(ReadEventFile(dir + "/missing").ok());
 }
@@ -279,8 +280,8 @@ TEST(TensorBoard, EachOpenMakesItsOwnFile) {
   const std::string a = WriteSample(dir), b = WriteSample(dir);
   EXPECT_NE(a, b);
   EXPECT_EQ(EventFiles(dir).size(), 2u);
-  EXPECT_TRUE(ReadEventFile(a).ok());
-  EXPECT_TRUE(ReadEventFile(b).ok());
+  EXPECT_OK(ReadEventFile(a));
+  EXPECT_OK(ReadEventFile(b));
 }
 
 TEST(TensorBoard, TrainRunWritesTheMetricsAsScalars) {

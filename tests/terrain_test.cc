@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/golden.h"
+#include "tests/status_matchers.h"
 
 namespace strider::env {
 namespace {
@@ -242,8 +243,8 @@ TEST(TerrainOptions, KindsMaskGivesOnlyThoseKinds) {
 }
 
 TEST(TerrainOptions, ValidationNamesTheBadField) {
-  EXPECT_TRUE(ValidateTerrainOptions({}).ok());
-  EXPECT_TRUE(ValidateTerrainOptions({.difficulty = 0.0, .obstacles = kPitBit}).ok());
+  EXPECT_OK(ValidateTerrainOptions({}));
+  EXPECT_OK(ValidateTerrainOptions({.difficulty = 0.0, .obstacles = kPitBit}));
   for (double d : {-0.1, 1.5, std::nan("")}) {
     const Status s = ValidateTerrainOptions({.difficulty = d});
     EXPECT_NE(s.message().find("difficulty"), std::string::npos) << d;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "env/episode.h"
+#include "tests/status_matchers.h"
 
 namespace strider::env {
 namespace {
@@ -57,7 +58,7 @@ TEST(Walker, RefusesInfiniteActionAndStaysUsable) {
   const auto bad = w.Step(Action{0, 0, -INFINITY, 0});
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("action[2] is infinite"), std::string::npos);
-  EXPECT_TRUE(w.Step(Action{0, 0, 0, 0}).ok());
+  EXPECT_OK(w.Step(Action{0, 0, 0, 0}));
   EXPECT_EQ(w.elapsed_steps(), 1);
 }
 
