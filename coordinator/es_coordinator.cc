@@ -1,6 +1,5 @@
 #include "coordinator/es_coordinator.h"
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <string>
