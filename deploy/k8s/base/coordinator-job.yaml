@@ -17,8 +17,9 @@ spec:
   podFailurePolicy:
     rules:
       # strider's own failures, which a retry would only repeat: 1 could not
-      # start (bind; a damaged checkpoint: add --fall-back to STRIDER_ARGS),
-      # 2 bad configuration or keys, 3 a write failed (free space on the
+      # start (bind; a damaged checkpoint, add --fall-back to STRIDER_ARGS;
+      # a damaged key file), 2 bad configuration, flags or a missing key
+      # file, 3 a write failed (free space on the
       # claim), 100-114 and 127 flags its parser refused (CLI11). The pod's
       # log says which. Anything else (143 stopped, 137 killed) tries again.
       - action: FailJob
