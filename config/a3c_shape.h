@@ -23,10 +23,7 @@ inline common::ActorCriticShape A3cShape(const A3cConfig& c) {
   s.hidden_unit = common::UnitOf(c.activation);
   s.lstm_size = c.policy == common::PolicyKind::kMlp ? 0 : c.lstm_size;
   s.gate_hidden = c.policy == common::PolicyKind::kMixture ? c.gate_hidden : 0;
-  s.conv = common::ConvShape{.channels = c.history,
-                             .length = common::kPolicyObsSize,
-                             .filters = c.conv,
-                             .kernels = c.conv_kernels};
+  s.conv = common::PolicyConvShape(c);
   return s;
 }
 
