@@ -5,8 +5,6 @@
 // with --algo a3c are errors, never silently ignored.
 #pragma once
 
-#include <optional>
-
 #include <CLI/CLI.hpp>
 
 #include "app/es_flags.h"
@@ -16,24 +14,19 @@
 
 namespace strider::app {
 
-struct A3cFlags {
-  std::optional<uint64_t> total_steps, eval_every_steps;
-  std::optional<int> envs_per_learner, n_steps, max_staleness;
-  std::optional<double> learning_rate;
-};
-
-void AddA3cFlags(CLI::App* cmd, A3cFlags* flags);
+// Adds the A3C table's flags that `cmd` does not have from AddEsFlags (its
+// own: --total-steps, --n-steps ...), into `flags`' settings.
+void AddA3cFlags(CLI::App* cmd, EsFlags* flags);
 
 // Defaults <- config file <- flags, validated.
-StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& shared, const A3cFlags& flags);
+StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& flags);
 
 // The server's options: `server` (the command's bind, CURVE, /metrics...)
 // with the run folder, --resume and --init-from of the flags; on a new run
 // the resolved config, also saved as OUT/config.toml; on --resume the
-// checkpoint's. `cmd` tells which flags were given (ES-only ones are
-// refused; --out defaults to runs/a3c).
+// checkpoint's. `cmd` tells whether --out was given (it defaults to
+// runs/a3c); ES-only flags are refused.
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
-    const CLI::App& cmd, const EsFlags& shared, const A3cFlags& flags,
-    coordinator::ServerOptions server = {});
+    const CLI::App& cmd, const EsFlags& flags, coordinator::ServerOptions server = {});
 
 }  // namespace strider::app

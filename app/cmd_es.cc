@@ -37,7 +37,6 @@ struct TrainOptions {
   // have no CURVE), --max-peers; the run folder and start are the EsFlags'.
   coordinator::ServerOptions server{.bind = "tcp://127.0.0.1:*"};
   std::string algo = "es";
-  A3cFlags a3c;
   MetricsFlags metrics;           // the coordinator's (parameter server's) /metrics only
   const CLI::App* cmd = nullptr;  // which flags were given
 };
@@ -110,7 +109,7 @@ int TrainWithLocalWorkers(const TrainOptions& o, const StatusOr<Options>& option
 
 int RunTrain(const TrainOptions& o) {
   if (o.algo == "a3c") {
-    return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.a3c, o.server),
+    return TrainWithLocalWorkers(o, A3cServerOptionsFromFlags(*o.cmd, o.es, o.server),
                                  {"--algo", "a3c"}, coordinator::RunA3cServer);
   }
   return TrainWithLocalWorkers(o, CoordinatorOptionsFromFlags(o.es, o.server), {},
@@ -156,7 +155,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
     AddMaxPeersFlag(cmd, &o->server.max_peers);
-    AddA3cFlags(cmd, &o->a3c);
+    AddA3cFlags(cmd, &o->es);
     AddMetricsFlags(cmd, &o->metrics);
     o->cmd = cmd;
     commands.Set(cmd, [o] { return RunTrain(*o); });
@@ -167,7 +166,6 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     auto server = std::make_shared<coordinator::ServerOptions>();
     auto curve = std::make_shared<CurveServerFlags>();
     auto algo = std::make_shared<std::string>("es");
-    auto a3c = std::make_shared<A3cFlags>();
     auto wait_workers = std::make_shared<int>(0);
     CLI::App* cmd = app.add_subcommand(
         "coordinator",
@@ -177,7 +175,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     cmd->add_option("--algo", *algo, "Algorithm: es or a3c")
         ->check(CLI::IsMember({"es", "a3c"}))
         ->capture_default_str();
-    AddA3cFlags(cmd, a3c.get());
+    AddA3cFlags(cmd, f.get());
     cmd->add_option("--bind", server->bind,
                     "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
         ->capture_default_str();
@@ -195,7 +193,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
     AddHealthFileFlag(cmd, &server->health_file);
-    commands.Set(cmd, [f, server, curve, algo, a3c, wait_workers, metrics, cmd] {
+    commands.Set(cmd, [f, server, curve, algo, wait_workers, metrics, cmd] {
       auto keys = LoadCurveServerKeys(*curve);
       if (!keys.ok()) return Fail("coordinator", keys.status());
       if (Status s = proto::CheckBindSecurity(server->bind, keys->has_value(), curve->insecure);
@@ -204,8 +202,8 @@ void RegisterEs(CLI::App& app, Commands& commands) {
       server->curve = *keys;
       server->insecure = curve->insecure;
       if (*algo == "a3c") {
-        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *a3c, *server), *metrics,
-                     "parameter_server", coordinator::RunA3cServer);
+        return Serve(A3cServerOptionsFromFlags(*cmd, *f, *server), *metrics, "parameter_server",
+                     coordinator::RunA3cServer);
       }
       auto es = CoordinatorOptionsFromFlags(*f, *server);
       if (es.ok()) es->wait_workers = *wait_workers;

@@ -4,6 +4,7 @@
 
 #include "app/run_config.h"
 #include "app/unit_referee.h"
+#include "config/es_settings.h"
 #include "run/config_file.h"
 
 namespace strider::app {
@@ -11,19 +12,7 @@ namespace strider::app {
 void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   cmd->add_option("--config", f->config_file, "TOML run configuration (keys: config/es_config.h)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--seed", f->seed, "Run seed (noise, environment seeds, initial parameters)");
-  cmd->add_option("--generations", f->generations, "Generations to run")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--population", f->population, "Episodes per generation (even)");
-  cmd->add_option("--history", f->history, "Observations stacked as the policy's input");
-  cmd->add_option("--policy", f->policy, "Policy network: mlp, or lstm (an LSTM cell, then an MLP)")
-      ->check(CLI::IsMember({"mlp", "lstm"}));
-  cmd->add_option("--lstm-size", f->lstm_size, "LSTM cell size (with --policy lstm)");
-  cmd->add_option("--eval-every", f->eval_every, "Evaluate every K generations (0 = never)");
-  cmd->add_option("--eval-episodes", f->eval_episodes, "Held-out episodes per evaluation");
-  cmd->add_option("--sigma", f->sigma, "Noise standard deviation");
-  cmd->add_option("--step-size", f->step_size, "Adam step size");
-  cmd->add_flag("--hardcore", f->hardcore, "Train on BipedalWalkerHardcore-v3");
+  AddSettingFlags(cmd, config::EsSettings(), &f->settings);
   cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl")
       ->capture_default_str();
   cmd->add_option("--init-from", f->init_from,
@@ -40,18 +29,8 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
 }
 
 StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& f) {
-  return ResolveRunConfig(f, run::LoadEsConfigFile, config::ValidateEsConfig,
-                          [&f](config::EsConfig& c) {
-                            if (f.generations) c.generations = *f.generations;
-                            if (f.population) c.population = *f.population;
-                            if (f.history) c.history = *f.history;
-                            if (f.policy)
-                              c.policy = *common::ParsePolicyKind(*f.policy);  // checked by CLI11
-                            if (f.lstm_size) c.lstm_size = *f.lstm_size;
-                            if (f.eval_every) c.eval_every = *f.eval_every;
-                            if (f.sigma) c.sigma = *f.sigma;
-                            if (f.step_size) c.step_size = *f.step_size;
-                          });
+  return ResolveRunConfig(f, run::LoadEsConfigFile, config::ValidateEsConfig, config::EsSettings(),
+                          "ES", "A3C", "config/es_config.h");
 }
 
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(

@@ -1,6 +1,6 @@
 // Command-line flags shared by `strider train` and `strider coordinator`: a
-// config file plus overrides of its most used keys, resolved once into an
-// EsConfig.
+// config file plus overrides of its most used keys (the ones the settings
+// tables mark as flags: app/setting_flags.h), resolved once into an EsConfig.
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/setting_flags.h"
 #include "base/status.h"
 #include "config/es_config.h"
 #include "coordinator/es_coordinator.h"
@@ -17,11 +18,7 @@ namespace strider::app {
 
 struct EsFlags {
   std::string config_file;  // TOML; empty = built-in defaults
-  std::optional<uint64_t> seed;
-  std::optional<int> generations, population, history, eval_every, eval_episodes, lstm_size;
-  std::optional<std::string> policy;  // "mlp" | "lstm"
-  std::optional<double> sigma, step_size;
-  bool hardcore = false;
+  SettingFlags settings;    // the tables' flags given (--seed, --sigma, --n-steps ...)
   std::string out = "runs/es";
   bool resume = false;
   bool fall_back = false;  // --resume from the newest good checkpoint if latest.pb is damaged

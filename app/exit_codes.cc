@@ -14,7 +14,7 @@ int ExitCodeOf(const Status& s) {
       return kExitBadInput;
     case StatusCode::kIoError:
       return kExitIoFailed;
-    default:  // kCorruptData, kUnavailable and the kinds of a refused wire message
+    default:  // kCorruptData, kUnavailable and a refused wire message (kRefused)
       return kExitFailed;
   }
 }

@@ -7,27 +7,29 @@
 #include <string>
 
 #include "app/es_flags.h"
+#include "app/setting_flags.h"
 #include "base/status.h"
+#include "config/settings.h"
 #include "run/run_files.h"
 
 namespace strider::app {
 
-// Defaults <- `load(shared.config_file, defaults)` <- the flags both
-// algorithms take (--seed, --hardcore, --eval-episodes) <- `apply_own_flags`,
-// then `validate`.
-template <typename Config, typename LoadFn, typename ApplyFn>
+// Defaults <- `load(shared.config_file, defaults)` <- the flags of `table`
+// (app/setting_flags.h: `run`, `other` and `keys_file` name the run's kind,
+// the other one and its keys' documentation for the errors), then `validate`.
+template <typename Config, typename LoadFn>
 StatusOr<Config> ResolveRunConfig(const EsFlags& shared, LoadFn load,
-                                  Status (*validate)(const Config&), ApplyFn apply_own_flags) {
+                                  Status (*validate)(const Config&),
+                                  const config::Settings<Config>& table, const char* run,
+                                  const char* other, const char* keys_file) {
   Config c;
   if (!shared.config_file.empty()) {
     auto loaded = load(shared.config_file, c);
     if (!loaded.ok()) return loaded.status();
     c = *loaded;
   }
-  if (shared.seed) c.seed = *shared.seed;
-  if (shared.hardcore) c.hardcore = true;
-  if (shared.eval_episodes) c.eval_episodes = *shared.eval_episodes;
-  apply_own_flags(c);
+  if (Status s = ApplySettingFlags(shared.settings, table, run, other, keys_file, &c); !s.ok())
+    return s;
   if (Status s = validate(c); !s.ok()) return s;
   return c;
 }

@@ -25,21 +25,10 @@ enum class StatusCode : int {
   kIoError,          // a file could not be created, written, flushed or renamed
   kNotFound,         // a file, folder or checkpoint that is not there
   kUnavailable,      // what the job needs is taken or absent: a port in use, no ffmpeg
-  // A message a peer sent that is refused, by kind: proto::Reject is this
-  // range of codes (proto/codec.h names and counts them).
-  kGarbage,       // does not parse as the declared message
-  kTruncated,     // wrong number of frames
-  kOversized,     // a frame over its limit
-  kWrongVersion,  // protocol version mismatch
-  kWrongRun,      // run id of another run
-  kUnexpected,    // a kind this receiver does not take, or from an unregistered peer
-  kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
-  kDuplicate,     // a result for a unit that is already complete
-  kStale,         // a result for an older generation
-  kNotLeased,     // a result for a unit that was never given to its sender
-  kInFlight,      // A3C: a push before the answer to the learner's previous one
-  kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
-  kFull,          // a HELLO beyond the peers the server can hold (--max-peers)
+  // A message a peer sent that the receiver refuses. Which kind of refusal
+  // is the Status's detail(): the wire layer owns those kinds (proto::Reject,
+  // proto/codec.h), so this layer knows only that there is one.
+  kRefused,
 };
 
 class Status {
@@ -67,6 +56,11 @@ class Status {
   static Status Unavailable(std::string message) {
     return Status(StatusCode::kUnavailable, std::move(message));
   }
+  // A refused message; `detail` is the refusal's kind in the refusing
+  // layer's own numbering (proto::Rejected makes these).
+  static Status Refused(int detail, std::string message) {
+    return Status(StatusCode::kRefused, std::move(message), detail);
+  }
   // The failure of a file operation by its system error: kNotFound when
   // the file or a folder on its path is not there (ENOENT), else kIoError.
   static Status FileError(std::error_code ec, std::string message) {
@@ -86,16 +80,20 @@ class Status {
 
   bool ok() const { return code_ == StatusCode::kOk; }
   StatusCode code() const { return code_; }
+  // A kRefused error's kind (see Refused); 0 for every other code.
+  int detail() const { return detail_; }
   // The error's message; empty for OK.
   const std::string& message() const { return message_; }
   // The same error with `what` in front ("what: message"); OK stays OK.
   Status Context(const std::string& what) const {
-    return ok() ? *this : Status(code_, what + ": " + message_);
+    return ok() ? *this : Status(code_, what + ": " + message_, detail_);
   }
 
  private:
-  Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
+  Status(StatusCode code, std::string message, int detail = 0)
+      : code_(code), detail_(detail), message_(std::move(message)) {}
   StatusCode code_ = StatusCode::kOk;
+  int detail_ = 0;
   std::string message_;
 };
 

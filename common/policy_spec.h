@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/enum_names.h"
 #include "common/lstm_policy.h"
 #include "common/mlp.h"
 #include "common/obs_transform.h"
@@ -37,14 +38,11 @@ enum class PolicyKind {
 };
 
 // "mlp" / "lstm" / "mixture": the names of config files and flags.
-inline const char* PolicyKindName(PolicyKind k) {
-  return k == PolicyKind::kLstm ? "lstm" : k == PolicyKind::kMixture ? "mixture" : "mlp";
-}
+inline constexpr EnumName<PolicyKind> kPolicyKindNames[] = {
+    {PolicyKind::kMlp, "mlp"}, {PolicyKind::kLstm, "lstm"}, {PolicyKind::kMixture, "mixture"}};
+inline const char* PolicyKindName(PolicyKind k) { return NameOf(kPolicyKindNames, k); }
 inline std::optional<PolicyKind> ParsePolicyKind(std::string_view name) {
-  if (name == "mlp") return PolicyKind::kMlp;
-  if (name == "lstm") return PolicyKind::kLstm;
-  if (name == "mixture") return PolicyKind::kMixture;
-  return std::nullopt;
+  return ValueOf(kPolicyKindNames, name);
 }
 inline constexpr const char* kPolicyKindChoices = "\"mlp\", \"lstm\" or \"mixture\"";
 

@@ -4,6 +4,6 @@
 # and meaning, their validation, the training terrain they imply, and every
 # size limit on what strider sends and stores. Parsed at the edge (run/, app/)
 # and passed down.
-add_library(strider_config size_limits.cc)
+add_library(strider_config size_limits.cc es_config.cc a3c_config.cc es_settings.cc a3c_settings.cc)
 target_include_directories(strider_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strider_config PUBLIC strider_common strider_env)

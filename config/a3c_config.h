@@ -78,43 +78,8 @@ struct A3cConfig : common::PolicySpec {
   int heartbeat_ms = 1000;              // heartbeat interval; a peer silent for 3 is dead
 };
 
-// Checks ranges and consistency; the error names the field and the fix.
-inline Status ValidateA3cConfig(const A3cConfig& c) {
-  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (Status s = ValidatePolicySpec(c); !s.ok()) return s;
-  if (Status s = ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_steps > 0,
-                                        "curriculum_steps", c.obstacles);
-      !s.ok())
-    return s;
-  if (!(c.initial_log_std > -10 && c.initial_log_std < 2))
-    return bad("initial_log_std must be in (-10, 2)");
-  if (c.envs_per_learner < 1 || c.envs_per_learner > 1024)
-    return bad("envs_per_learner must be in [1, 1024]");
-  if (c.n_steps < 1 || c.n_steps > 10000) return bad("n_steps must be in [1, 10000]");
-  if (!(c.gamma > 0 && c.gamma <= 1)) return bad("gamma must be in (0, 1]");
-  if (!(c.gae_lambda >= 0 && c.gae_lambda <= 1)) return bad("gae_lambda must be in [0, 1]");
-  if (!(c.value_coeff >= 0 && c.value_coeff < 100)) return bad("value_coeff must be in [0, 100)");
-  if (!(c.entropy_coeff >= 0 && c.entropy_coeff < 10))
-    return bad("entropy_coeff must be in [0, 10)");
-  if (!(c.reward_clip > 0 && c.reward_clip <= 1e6)) return bad("reward_clip must be in (0, 1e6]");
-  if (!(c.learning_rate > 0 && c.learning_rate < 1)) return bad("learning_rate must be in (0, 1)");
-  if (!(c.rmsprop_rho > 0 && c.rmsprop_rho < 1)) return bad("rmsprop_rho must be in (0, 1)");
-  if (!(c.rmsprop_epsilon > 0 && c.rmsprop_epsilon < 1))
-    return bad("rmsprop_epsilon must be in (0, 1)");
-  if (!(c.max_grad_norm >= 0 && c.max_grad_norm < 1e6))
-    return bad("max_grad_norm must be in [0, 1e6) (0 = no clipping)");
-  if (c.max_staleness < 0 || c.max_staleness > 1000)
-    return bad("max_staleness must be in [0, 1000]");
-  if (c.total_steps < 1 || c.total_steps > 100'000'000'000ull)
-    return bad("total_steps must be in [1, 1e11]");
-  if (c.value_warmup_steps > c.total_steps)
-    return bad("value_warmup_steps must be at most total_steps (0 = no warm-up)");
-  if (c.eval_episodes < 1 || c.eval_episodes > 100000)
-    return bad("eval_episodes must be in [1, 100000]");
-  if (c.checkpoint_every_s < 1) return bad("checkpoint_every_s must be >= 1");
-  if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
-    return bad("heartbeat_ms must be in [10, 60000]");
-  return CheckA3cSizes(c);  // the network against the message and checkpoint limits
-}
+// Each key in its range (config/a3c_settings.h), then their consistency;
+// the error names the field and the fix.
+Status ValidateA3cConfig(const A3cConfig& c);
 
 }  // namespace strider::config

@@ -103,119 +103,21 @@ struct EsConfig : common::PolicySpec {
   double verify = 0;
 };
 
-// The policy's keys (common::PolicySpec), as both algorithms' configs hold them.
-inline Status ValidatePolicySpec(const common::PolicySpec& p) {
-  using common::Activation, common::MeanOutput, common::ObsTransform, common::PolicyKind;
-  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (p.history < 1 || p.history > 64) return bad("history must be in [1, 64]");
-  if (p.policy != PolicyKind::kMlp && p.policy != PolicyKind::kLstm &&
-      p.policy != PolicyKind::kMixture)
-    return bad(std::string("policy must be ") + common::kPolicyKindChoices);
-  if (p.lstm_size < 1 || p.lstm_size > 1024) return bad("lstm_size must be in [1, 1024]");
-  if (p.gate_hidden < 1 || p.gate_hidden > 1024) return bad("gate_hidden must be in [1, 1024]");
-  if (p.conv.size() > 8) return bad("conv must list at most 8 layers' channels (empty = none)");
-  if (p.conv.size() != p.conv_kernels.size())
-    return bad("conv_kernels must give one kernel width per conv layer (conv has " +
-               std::to_string(p.conv.size()) + ", conv_kernels " +
-               std::to_string(p.conv_kernels.size()) + ")");
-  for (int c : p.conv)
-    if (c < 1 || c > 1024) return bad("each conv layer's channels must be in [1, 1024]");
-  for (int k : p.conv_kernels)
-    if (k < 1 || k > 24)
-      return bad("each conv kernel width must be in [1, 24] (a frame's features)");
-  if (!p.conv.empty() && p.policy != PolicyKind::kLstm)
-    return bad("conv needs policy = \"lstm\" (the convolutions feed the LSTM cell)");
-  if (p.activation != Activation::kTanh && p.activation != Activation::kLeakyRelu)
-    return bad(std::string("activation must be ") + common::kActivationChoices);
-  if (p.mean_output != MeanOutput::kTanh && p.mean_output != MeanOutput::kSoftsign)
-    return bad(std::string("mean_output must be ") + common::kMeanOutputChoices);
-  if (p.obs_transform != ObsTransform::kNormalize && p.obs_transform != ObsTransform::kClipScale)
-    return bad(std::string("obs_transform must be ") + common::kObsTransformChoices);
-  if (p.policy == PolicyKind::kMixture &&
-      (p.activation != Activation::kTanh || p.mean_output != MeanOutput::kTanh ||
-       p.obs_transform != ObsTransform::kNormalize))
-    return bad(
-        "activation, mean_output and obs_transform are for policy = \"mlp\" or \"lstm\": a "
-        "mixture's experts and gate are tanh networks on the normalised input; leave them at "
-        "their defaults");
-  if (p.hidden.empty() || p.hidden.size() > 8) return bad("hidden must list 1 to 8 layer sizes");
-  for (int h : p.hidden)
-    if (h < 1 || h > 4096) return bad("each hidden layer size must be in [1, 4096]");
-  return Status::Ok();
-}
+// The policy's keys (common::PolicySpec), as both algorithms' configs hold
+// them: each in its range (config/policy_settings.h), and consistent.
+Status ValidatePolicySpec(const common::PolicySpec& p);
+// Their consistency alone (the ranges are checked with the config's table).
+Status CheckPolicyConsistency(const common::PolicySpec& p);
 
-// The terrain-curriculum keys both algorithms' configs share; `ramp_key`
-// names the ramp's length (generations for ES, steps for A3C), `has_ramp`
-// whether it is set; `prefix` is put before the start's and the obstacles'
-// key names ("mix_": ES's mix course).
-inline Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp,
-                                     const char* ramp_key, uint32_t obstacles,
-                                     const std::string& prefix = "") {
-  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  const std::string start_key = prefix + "curriculum_start", obstacles_key = prefix + "obstacles";
-  if (!(start >= 0 && start <= 1)) return bad(start_key + " must be in [0, 1] (1 = no curriculum)");
-  if (start < 1 && !has_ramp)
-    return bad(start_key + " < 1 needs " + ramp_key + " > 0, the ramp's length");
-  if (obstacles == 0 || (obstacles & ~env::kAllObstacles) != 0)
-    return bad(obstacles_key + " must list one or more of \"stump\", \"stairs\", \"pit\"");
-  if (!hardcore && (start < 1 || obstacles != env::kAllObstacles))
-    return bad(start_key + " and " + obstacles_key +
-               " apply to hardcore terrain only; set hardcore = true");
-  return Status::Ok();
-}
+// The terrain-curriculum keys both algorithms' configs share (their ranges
+// are in the tables); `ramp_key` names the ramp's length (generations for
+// ES, steps for A3C), `has_ramp` whether it is set; `prefix` is put before
+// the start's and the obstacles' key names ("mix_": ES's mix course).
+Status ValidateCurriculumKeys(bool hardcore, double start, bool has_ramp, const char* ramp_key,
+                              uint32_t obstacles, const std::string& prefix = "");
 
-// Checks ranges and consistency; the error names the field and the fix.
-inline Status ValidateEsConfig(const EsConfig& c) {
-  auto bad = [](const std::string& what) { return Status::InvalidArgument("config: " + what); };
-  if (Status s = ValidatePolicySpec(c); !s.ok()) return s;
-  if (c.max_episode_steps < 0 || c.max_episode_steps > 100000)
-    return bad("max_episode_steps must be in [0, 100000] (0 = the registered limit)");
-  if (c.curriculum_generations < 0) return bad("curriculum_generations must be >= 0 (0 = none)");
-  if (c.stall_steps != 0 && (c.stall_steps < 10 || c.stall_steps > 100000))
-    return bad("stall_steps must be 0 (never) or in [10, 100000]");
-  if (!(c.stall_penalty >= 0 && c.stall_penalty <= 1000))
-    return bad("stall_penalty must be in [0, 1000]");
-  if (c.stall_penalty != 0 && c.stall_steps == 0)
-    return bad("stall_penalty needs stall_steps > 0 (the steps after which a walker has stalled)");
-  if (Status s =
-          ValidateCurriculumKeys(c.hardcore, c.curriculum_start, c.curriculum_generations > 0,
-                                 "curriculum_generations", c.obstacles);
-      !s.ok())
-    return s;
-  if (!(c.mix_share >= 0 && c.mix_share <= 1))
-    return bad("mix_share must be in [0, 1] (0 = no second course)");
-  if (c.mix_share > 0) {
-    if (Status s =
-            ValidateCurriculumKeys(c.hardcore, c.mix_curriculum_start, c.curriculum_generations > 0,
-                                   "curriculum_generations", c.mix_obstacles, "mix_");
-        !s.ok())
-      return s;
-  } else if (c.mix_curriculum_start != 1.0 || c.mix_obstacles != env::kAllObstacles ||
-             c.mix_fall_penalty.has_value()) {
-    return bad("mix_obstacles, mix_curriculum_start and mix_fall_penalty need mix_share > 0");
-  }
-  if (c.population < 2 || c.population % 2 != 0 || c.population > 1000000)
-    return bad("population must be even and in [2, 1000000] (antithetic pairs)");
-  if (c.episodes_per_candidate < 1 || c.episodes_per_candidate > 1024)
-    return bad("episodes_per_candidate must be in [1, 1024] (1 = one terrain per candidate)");
-  if (static_cast<int64_t>(c.population) / 2 * c.episodes_per_candidate > 1000000)
-    return bad("population / 2 * episodes_per_candidate must be at most 1000000 episode pairs");
-  if (c.pairs_per_unit < 1 || c.pairs_per_unit > 1024)
-    return bad("pairs_per_unit must be in [1, 1024]");
-  if (!(c.sigma > 0 && c.sigma < 10)) return bad("sigma must be in (0, 10)");
-  if (!(c.step_size > 0 && c.step_size < 10)) return bad("step_size must be in (0, 10)");
-  if (!(c.l2_coeff >= 0 && c.l2_coeff < 10)) return bad("l2_coeff must be in [0, 10)");
-  if (c.generations < 0) return bad("generations must be >= 0");
-  if (c.eval_every < 0) return bad("eval_every must be >= 0 (0 = never)");
-  if (c.eval_episodes < 1 || c.eval_episodes > 100000)
-    return bad("eval_episodes must be in [1, 100000]");
-  if (c.checkpoint_every < 1) return bad("checkpoint_every must be >= 1");
-  if (c.lease_ms < 100) return bad("lease_ms must be >= 100");
-  if (c.heartbeat_ms < 10 || c.heartbeat_ms > 60000)
-    return bad("heartbeat_ms must be in [10, 60000]");
-  if (!(c.verify >= 0 && c.verify <= 1))
-    return bad("verify must be in [0, 1] (the share of units computed twice)");
-  return CheckEsSizes(c);  // the network against the message and checkpoint limits
-}
+// Each key in its range (config/es_settings.h), then their consistency; the
+// error names the field and the fix.
+Status ValidateEsConfig(const EsConfig& c);
 
 }  // namespace strider::config

@@ -1,4 +1,5 @@
 #include "coordinator/a3c_admission.h"
+#include "proto/codec.h"
 
 #include <string>
 
@@ -19,22 +20,22 @@ bool PushAdmission::Pull(int64_t now_ms) {
 Status PushAdmission::Push(uint64_t seq, uint64_t version, int64_t now_ms, bool* answer) {
   *answer = false;
   if (!sent_version_) {  // the answer to its previous push (or pull) is on its way
-    return Status::Error(StatusCode::kInFlight, "before the answer to its previous push");
+    return proto::Rejected(proto::Reject::kInFlight, "before the answer to its previous push");
   }
   const uint64_t sent = *sent_version_;
   sent_version_.reset();
   if (!rate_.Take(now_ms)) {
     deferred_answer_ = seq;
     deferred_until_ms_ = now_ms;
-    return Status::Error(
-        StatusCode::kRateLimited,
+    return proto::Rejected(
+        proto::Reject::kRateLimited,
         "beyond " + std::to_string(per_second_) + " a second, the most an honest learner makes");
   }
   if (version != sent) {
     *answer = true;
-    return Status::Error(StatusCode::kInvalid, "computed on version " + std::to_string(version) +
-                                                   ", but it was sent version " +
-                                                   std::to_string(sent));
+    return proto::Rejected(proto::Reject::kInvalid,
+                           "computed on version " + std::to_string(version) +
+                               ", but it was sent version " + std::to_string(sent));
   }
   return Status::Ok();
 }

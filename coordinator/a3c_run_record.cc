@@ -5,11 +5,14 @@
 #include <spdlog/spdlog.h>
 
 #include "common/policy_network.h"
+#include "config/a3c_settings.h"
 #include "config/a3c_shape.h"
 #include "coordinator/run_start.h"
+#include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
+#include "run/settings_toml.h"
 
 namespace strider::coordinator {
 namespace {
@@ -92,13 +95,13 @@ Status A3cRunRecord::Check(const Push& p) {
   switch (ps.Check(p)) {
     case PushOutcome::kInvalid:
       ps.Apply(p);  // counted, not applied
-      return Status::Error(StatusCode::kInvalid, "gradient not finite, or computed on version " +
-                                                     std::to_string(p.version) +
-                                                     " (the server is at " +
-                                                     std::to_string(ps.version()) + ")");
+      return proto::Rejected(proto::Reject::kInvalid,
+                             "gradient not finite, or computed on version " +
+                                 std::to_string(p.version) + " (the server is at " +
+                                 std::to_string(ps.version()) + ")");
     case PushOutcome::kDuplicate:
       ps.Apply(p);  // counted, not applied
-      return Status::Error(StatusCode::kDuplicate, "seen already");
+      return proto::Rejected(proto::Reject::kDuplicate, "seen already");
     case PushOutcome::kApplied:
     case PushOutcome::kDroppedStale:
       break;
@@ -211,12 +214,14 @@ Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* ru
   }
   spdlog::info("resumed A3C run {} at {} env steps (version {}) from {}", socket->run_id(),
                run->counters.env_steps, run->ps.version(), from);
+  spdlog::info("config: {}", run::toml_keys::DescribeSettings(run->config, config::A3cSettings()));
   return Status::Ok();
 }
 
 Status StartA3cRun(const std::string& init_from, A3cRunRecord* run, ServerSocket* socket) {
   if (Status s = config::ValidateA3cConfig(run->config); !s.ok()) return s;
   socket->set_run_id(run::NewRunId());
+  spdlog::info("config: {}", run::toml_keys::DescribeSettings(run->config, config::A3cSettings()));
   if (init_from.empty()) return Status::Ok();
   if (Status s = WarmStart(init_from, run); !s.ok()) {
     return s.Context("cannot warm-start from " + init_from);

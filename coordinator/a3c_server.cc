@@ -118,8 +118,8 @@ class Server : public PeerService<Learner> {
 
 Status Server::Admit(const std::string& /*key*/, const wire::Hello& hello) {
   if (hello.algorithm() != wire::ALGO_A3C) {
-    return Status::Error(
-        StatusCode::kUnexpected,
+    return proto::Rejected(
+        proto::Reject::kUnexpected,
         "this coordinator runs A3C; start the worker with `strider worker --algo a3c`");
   }
   return Status::Ok();
@@ -187,10 +187,10 @@ void Server::HandlePush(const std::string& identity, Learner& l, const wire::A3c
   if (!stats.ok()) return refuse(proto::Reject::kInvalid, stats.status().message());
   for (int k = 0; k < n; ++k) gradient_[static_cast<size_t>(k)] = push.gradient(k);
   Push p{identity, push.push_seq(), push.version(), gradient_};
-  if (Status s = run_.Check(p); !s.ok()) return refuse(s.code(), s.message());
+  if (Status s = run_.Check(p); !s.ok()) return refuse(proto::RejectOf(s), s.message());
   bool answer = false;
   if (Status s = l.admission.Push(push.push_seq(), push.version(), now, &answer); !s.ok()) {
-    socket_.Reject(s.code(), identity, which + s.message());
+    socket_.Reject(proto::RejectOf(s), identity, which + s.message());
     if (answer) SendParams(identity, push.push_seq(), false);
     return;
   }

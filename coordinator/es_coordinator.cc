@@ -63,13 +63,13 @@ class Coordinator : public PeerService<EsWorker> {
 
   Status Admit(const std::string& key, const wire::Hello& hello) override {
     if (!key.empty() && verifier_.Banned(key)) {
-      return Status::Error(
-          StatusCode::kUnexpected,
+      return proto::Rejected(
+          proto::Reject::kUnexpected,
           "key " + key + " returned false results in this run and gets no more work");
     }
     if (hello.algorithm() != wire::ALGO_ES) {
-      return Status::Error(StatusCode::kUnexpected,
-                           "this coordinator runs ES; start the worker without --algo a3c");
+      return proto::Rejected(proto::Reject::kUnexpected,
+                             "this coordinator runs ES; start the worker without --algo a3c");
     }
     return Status::Ok();
   }

@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include "config/es_settings.h"
 #include "coordinator/run_start.h"
 #include "proto/convert.h"
 #include "run/run_files.h"
+#include "run/settings_toml.h"
 
 namespace strider::coordinator {
 
@@ -57,12 +59,16 @@ Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, E
   }
   spdlog::info("resumed run {} at generation {} from {}", socket->run_id(), state->generation(),
                from);
+  spdlog::info("config: {}",
+               run::toml_keys::DescribeSettings(state->config(), config::EsSettings()));
   return Status::Ok();
 }
 
 Status StartEsRun(const std::string& init_from, EsState* state, ServerSocket* socket) {
   if (Status s = ValidateEsConfig(state->config()); !s.ok()) return s;
   socket->set_run_id(run::NewRunId());
+  spdlog::info("config: {}",
+               run::toml_keys::DescribeSettings(state->config(), config::EsSettings()));
   if (init_from.empty()) return Status::Ok();
   bool checksummed = true;
   auto init = run::LoadCheckpoint(init_from, &checksummed);

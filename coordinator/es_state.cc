@@ -10,6 +10,7 @@
 #include "common/policy_spec.h"
 #include "env/observation.h"
 #include "env/walker.h"
+#include "proto/codec.h"
 #include "proto/convert.h"
 
 namespace strider::coordinator {
@@ -83,18 +84,18 @@ StatusOr<CheckedResult> EsState::CheckResult(const UnitSpec& unit,
                                              const wire::UnitResult& r) const {
   const size_t per_item = unit.kind == UnitKindTag::kTrain ? 2 : 1;
   if (static_cast<size_t>(r.outcomes_size()) != per_item * unit.items.size()) {
-    return Status::Error(StatusCode::kInvalid, "unit " + std::to_string(unit.id) + " needs " +
-                                                   std::to_string(per_item * unit.items.size()) +
-                                                   " outcomes, got " +
-                                                   std::to_string(r.outcomes_size()));
+    return proto::Rejected(proto::Reject::kInvalid,
+                           "unit " + std::to_string(unit.id) + " needs " +
+                               std::to_string(per_item * unit.items.size()) + " outcomes, got " +
+                               std::to_string(r.outcomes_size()));
   }
   const auto max_steps = static_cast<uint32_t>(MaxSteps(config_));
   CheckedResult checked;
   for (const auto& o : r.outcomes()) {
     if (!std::isfinite(o.ret()) || std::abs(o.ret()) > 1e6)
-      return Status::Error(StatusCode::kInvalid, "a return is not finite or absurd");
+      return proto::Rejected(proto::Reject::kInvalid, "a return is not finite or absurd");
     if (o.steps() < 1 || o.steps() > max_steps)
-      return Status::Error(StatusCode::kInvalid, "a step count is out of range");
+      return proto::Rejected(proto::Reject::kInvalid, "a step count is out of range");
     checked.returns.push_back(o.ret());
     checked.steps.push_back(o.steps());
     checked.total_steps += o.steps();
@@ -103,7 +104,7 @@ StatusOr<CheckedResult> EsState::CheckResult(const UnitSpec& unit,
     auto stats = proto::FromWire(r.obs_stats(), kObsDim);
     if (!stats.ok()) return stats.status();
     if (stats->count > static_cast<double>(checked.total_steps))
-      return Status::Error(StatusCode::kInvalid, "more observations than steps");
+      return proto::Rejected(proto::Reject::kInvalid, "more observations than steps");
     checked.obs_stats = std::move(*stats);
   }
   return checked;

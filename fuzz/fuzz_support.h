@@ -34,7 +34,7 @@ void OneInput(const uint8_t* data, size_t size);
 // A wire decoder's refusal: a known kind, and a message.
 inline void CheckRejection(const Status& rej) {
   STRIDER_FUZZ_CHECK(!rej.ok());
-  STRIDER_FUZZ_CHECK(proto::RejectOf(rej) == rej.code());  // a wire kind
+  STRIDER_FUZZ_CHECK(proto::IsRejection(rej));  // a wire kind
   STRIDER_FUZZ_CHECK(!rej.message().empty());
 }
 

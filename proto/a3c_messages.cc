@@ -13,32 +13,29 @@ StatusOr<common::ObsStats> ValidateA3cPush(const config::A3cConfig& c, int num_p
   const uint64_t max_steps =
       static_cast<uint64_t>(c.envs_per_learner) * static_cast<uint64_t>(c.n_steps);
   if (push.gradient_size() != num_params) {
-    return Status::Error(StatusCode::kInvalid,
-                         "gradient has " + std::to_string(push.gradient_size()) +
-                             " entries, expected " + std::to_string(num_params));
+    return Rejected(Reject::kInvalid, "gradient has " + std::to_string(push.gradient_size()) +
+                                          " entries, expected " + std::to_string(num_params));
   }
   for (float g : push.gradient()) {
     if (!(std::abs(g) <= kMaxAbsGradient)) {
-      return Status::Error(StatusCode::kInvalid, "a gradient entry is not finite or beyond +-1e6");
+      return Rejected(Reject::kInvalid, "a gradient entry is not finite or beyond +-1e6");
     }
   }
   if (push.steps() == 0 || push.steps() > max_steps) {
-    return Status::Error(StatusCode::kInvalid, "steps " + std::to_string(push.steps()) +
-                                                   " outside [1, " + std::to_string(max_steps) +
-                                                   "]");
+    return Rejected(Reject::kInvalid, "steps " + std::to_string(push.steps()) + " outside [1, " +
+                                          std::to_string(max_steps) + "]");
   }
   auto stats = FromWire(push.obs_stats(), common::kPolicyObsSize);
   if (!stats.ok()) return stats.status();
   if (stats->count != static_cast<double>(push.steps())) {
-    return Status::Error(StatusCode::kInvalid, "observation count differs from the steps");
+    return Rejected(Reject::kInvalid, "observation count differs from the steps");
   }
   if (push.episodes_size() > static_cast<int>(max_steps)) {
-    return Status::Error(StatusCode::kInvalid, "more episodes than steps");
+    return Rejected(Reject::kInvalid, "more episodes than steps");
   }
   for (const auto& e : push.episodes()) {
     if (!std::isfinite(e.ret()) || e.steps() == 0 || e.steps() > 100000) {
-      return Status::Error(StatusCode::kInvalid,
-                           "an episode outcome is not finite or has no steps");
+      return Rejected(Reject::kInvalid, "an episode outcome is not finite or has no steps");
     }
   }
   return stats;

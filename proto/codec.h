@@ -31,28 +31,41 @@ struct WireLimits {
   size_t max_body_bytes = config::kMaxBodyBytes;  // a generation's parameters dominate
 };
 
-// Why a message was dropped, counted per kind in the metrics: the wire's
-// codes of Status, StatusCode::kGarbage ... kFull (base/status.h).
-using Reject = StatusCode;
-inline constexpr int kRejectKinds =
-    static_cast<int>(StatusCode::kFull) - static_cast<int>(StatusCode::kGarbage) + 1;
+// Why a message was dropped, counted per kind in the metrics. A refusal is a
+// Status of code kRefused whose detail() is one of these (Rejected, RejectOf).
+enum class Reject : int {
+  kGarbage,       // does not parse as the declared message
+  kTruncated,     // wrong number of frames
+  kOversized,     // a frame over its limit
+  kWrongVersion,  // protocol version mismatch
+  kWrongRun,      // run id of another run
+  kUnexpected,    // a kind this receiver does not take, or from an unregistered peer
+  kInvalid,       // parses, but a field is out of range, NaN, or inconsistent
+  kDuplicate,     // a result for a unit that is already complete
+  kStale,         // a result for an older generation
+  kNotLeased,     // a result for a unit that was never given to its sender
+  kInFlight,      // A3C: a push before the answer to the learner's previous one
+  kRateLimited,   // A3C: a push or pull beyond the learner's rate limit
+  kFull,          // a HELLO beyond the peers the server can hold (--max-peers)
+};
+inline constexpr int kRejectKinds = static_cast<int>(Reject::kFull) + 1;
 // A kind's index in 0 .. kRejectKinds - 1, and back.
-inline int RejectIndex(Reject r) {
-  return static_cast<int>(r) - static_cast<int>(StatusCode::kGarbage);
-}
-inline Reject RejectAt(int k) {
-  return static_cast<Reject>(static_cast<int>(StatusCode::kGarbage) + k);
-}
+inline int RejectIndex(Reject r) { return static_cast<int>(r); }
+inline Reject RejectAt(int k) { return static_cast<Reject>(k); }
 // "garbage", "wrong_run", ...: how metrics and logs name a kind.
 const char* RejectName(Reject r);
 
-// The kind of a refusal (a Status of a wire code); kInvalid for any other error.
-inline Reject RejectOf(const Status& s) {
-  const int k = RejectIndex(s.code());
-  return k >= 0 && k < kRejectKinds ? s.code() : Reject::kInvalid;
-}
+// A refusal of kind `r`.
 inline Status Rejected(Reject r, std::string message) {
-  return Status::Error(r, std::move(message));
+  return Status::Refused(RejectIndex(r), std::move(message));
+}
+// Whether `s` is a refusal (made by Rejected).
+inline bool IsRejection(const Status& s) {
+  return s.code() == StatusCode::kRefused && s.detail() >= 0 && s.detail() < kRejectKinds;
+}
+// The kind of a refusal; kInvalid for any other error.
+inline Reject RejectOf(const Status& s) {
+  return IsRejection(s) ? RejectAt(s.detail()) : Reject::kInvalid;
 }
 
 class RejectCounters {

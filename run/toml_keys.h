@@ -19,8 +19,6 @@
 #include <toml++/toml.h>
 
 #include "base/status.h"
-#include "common/obs_transform.h"
-#include "common/units.h"
 #include "env/terrain.h"
 
 namespace strider::run::toml_keys {
@@ -154,39 +152,6 @@ inline std::string ObstaclesToToml(uint32_t mask) {
     out += '"';
   }
   return out + "]";
-}
-
-// `keys` with the network keys both configs have, by the same names
-// (config/es_config.h, config/a3c_config.h): the convolutions, the units and
-// the input stage.
-template <typename C>
-Keys<C> WithNetworkKeys(Keys<C> keys) {
-  keys.emplace("conv", IntList(&C::conv, false, 8, 1, 1024));
-  keys.emplace("conv_kernels", IntList(&C::conv_kernels, false, 8, 1, 24));
-  keys.emplace("activation",
-               Choice(&C::activation, common::ParseActivation, common::kActivationChoices));
-  keys.emplace("mean_output",
-               Choice(&C::mean_output, common::ParseMeanOutput, common::kMeanOutputChoices));
-  keys.emplace("obs_transform",
-               Choice(&C::obs_transform, common::ParseObsTransform, common::kObsTransformChoices));
-  return keys;
-}
-
-// Their TOML lines, each only where it is not the default (so that the saved
-// config of a run without them is what it was before they existed).
-template <typename C>
-std::string NetworkKeysToToml(const C& c) {
-  std::string o;
-  if (!c.conv.empty()) {
-    o += "conv = " + IntsToToml(c.conv) + "\nconv_kernels = " + IntsToToml(c.conv_kernels) + "\n";
-  }
-  if (c.activation != common::Activation::kTanh)
-    o += std::string("activation = \"") + common::ActivationName(c.activation) + "\"\n";
-  if (c.mean_output != common::MeanOutput::kTanh)
-    o += std::string("mean_output = \"") + common::MeanOutputName(c.mean_output) + "\"\n";
-  if (c.obs_transform != common::ObsTransform::kNormalize)
-    o += std::string("obs_transform = \"") + common::ObsTransformName(c.obs_transform) + "\"\n";
-  return o;
 }
 
 // Parses `text` (at most max_bytes) and applies its keys on top of `c`;

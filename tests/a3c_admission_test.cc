@@ -2,6 +2,7 @@
 // one push in flight, answering the parameters sent; pulls and pushes beyond
 // the rate answered later, once. Time is passed in.
 #include "coordinator/a3c_admission.h"
+#include "proto/codec.h"
 #include "tests/status_matchers.h"
 
 #include <gtest/gtest.h>
@@ -25,15 +26,15 @@ TEST(PushAdmission, APullIsAnsweredAtOnceUnlessTheParametersAreFresh) {
 TEST(PushAdmission, APushIsTakenOnlyAsTheAnswerToTheParametersSent) {
   PushAdmission a(100, kHeartbeat);
   bool answer = true;
-  EXPECT_EQ(a.Push(1, 0, 0, &answer).code(), StatusCode::kInFlight);  // nothing sent
+  EXPECT_EQ(proto::RejectOf(a.Push(1, 0, 0, &answer)), proto::Reject::kInFlight);  // nothing sent
   EXPECT_FALSE(answer);
   a.Sent(3, 0);
   EXPECT_OK(a.Push(1, 3, 5, &answer));
-  EXPECT_EQ(a.Push(2, 3, 6, &answer).code(), StatusCode::kInFlight);  // one in flight
+  EXPECT_EQ(proto::RejectOf(a.Push(2, 3, 6, &answer)), proto::Reject::kInFlight);  // one in flight
   EXPECT_FALSE(a.AnswerRefused(6));  // it holds no parameters to go on with
   a.Sent(4, 7);
   const Status other = a.Push(3, 3, 8, &answer);  // computed on 3, sent 4
-  EXPECT_EQ(other.code(), StatusCode::kInvalid);
+  EXPECT_EQ(proto::RejectOf(other), proto::Reject::kInvalid);
   EXPECT_TRUE(answer);
   EXPECT_EQ(other.message(), "computed on version 3, but it was sent version 4");
 }
@@ -47,7 +48,7 @@ TEST(PushAdmission, PushesBeyondTheRateAreAnsweredOnceItAllows) {
   }
   a.Sent(5, 0);
   const Status limited = a.Push(5, 5, 0, &answer);
-  EXPECT_EQ(limited.code(), StatusCode::kRateLimited);
+  EXPECT_EQ(proto::RejectOf(limited), proto::Reject::kRateLimited);
   EXPECT_FALSE(answer);
   EXPECT_FALSE(a.Due(500));    // half a token
   EXPECT_EQ(a.Due(1000), 5u);  // the push's answer, once the rate allows
@@ -61,7 +62,8 @@ TEST(PushAdmission, RegisteringAgainForgetsWhatWasSentAndHeldBack) {
   a.Registered();
   EXPECT_FALSE(a.Due(5000));  // nothing held back now
   bool answer = false;
-  EXPECT_EQ(a.Push(1, 1, 5000, &answer).code(), StatusCode::kInFlight);  // it pulls first
+  EXPECT_EQ(proto::RejectOf(a.Push(1, 1, 5000, &answer)),
+            proto::Reject::kInFlight);  // it pulls first
   EXPECT_TRUE(a.Pull(5000));
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/policy_network.h"
+#include "proto/codec.h"
 #include "run/a3c_checkpoint.h"
 #include "run/a3c_config_file.h"
 #include "run/run_files.h"
@@ -72,10 +73,10 @@ TEST(A3cRunRecord, PushesAgainstTheRulesAreCountedNotApplied) {
   A3cRunRecord run(Small());
   ASSERT_EQ(run.Take(GradientOf(run, 1, 0), Rollout(), Observations()), PushOutcome::kApplied);
   const Status again = run.Check(GradientOf(run, 1, 1));
-  EXPECT_EQ(again.code(), StatusCode::kDuplicate);
+  EXPECT_EQ(proto::RejectOf(again), proto::Reject::kDuplicate);
   EXPECT_EQ(again.message(), "seen already");
   const Status future = run.Check(GradientOf(run, 2, 7));
-  EXPECT_EQ(future.code(), StatusCode::kInvalid);
+  EXPECT_EQ(proto::RejectOf(future), proto::Reject::kInvalid);
   EXPECT_EQ(future.message(), "gradient not finite, or computed on version 7 (the server is at 1)");
   EXPECT_EQ(run.ps.version(), 1u);
   EXPECT_EQ(run.ps.count(PushOutcome::kDuplicate), 1u);

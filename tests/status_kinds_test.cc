@@ -16,6 +16,7 @@
 
 #include "app/exit_codes.h"
 #include "base/status.h"
+#include "proto/codec.h"
 #include "run/atomic_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
@@ -114,7 +115,7 @@ TEST_F(StatusKinds, OneExitCodeAKind) {
   EXPECT_EQ(app::ExitCodeOf(Status::CorruptData("x")), app::kExitFailed);
   EXPECT_EQ(app::ExitCodeOf(Status::IoError("x")), app::kExitIoFailed);
   EXPECT_EQ(app::ExitCodeOf(Status::Unavailable("x")), app::kExitFailed);
-  EXPECT_EQ(app::ExitCodeOf(Status::Error(StatusCode::kGarbage, "x")), app::kExitFailed);
+  EXPECT_EQ(app::ExitCodeOf(proto::Rejected(proto::Reject::kGarbage, "x")), app::kExitFailed);
 }
 
 // The same kind gives the same code whichever subcommand meets it.

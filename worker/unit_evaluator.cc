@@ -7,6 +7,7 @@
 #include "common/policy_network.h"
 #include "common/policy_spec.h"
 #include "config/curriculum.h"
+#include "proto/codec.h"
 #include "proto/convert.h"
 
 namespace strider::worker {
@@ -78,23 +79,23 @@ PolicySnapshot SnapshotFromWire(const wire::GenerationData& d) {
 Status ValidateGenerationData(const wire::GenerationData& d, const config::EsConfig& config) {
   const int n = common::PolicyNumParams(config);
   if (d.params_size() != n) {
-    return Status::Error(StatusCode::kInvalid,
-                         "generation data holds " + std::to_string(d.params_size()) +
-                             " parameters, the config's network has " + std::to_string(n));
+    return proto::Rejected(proto::Reject::kInvalid,
+                           "generation data holds " + std::to_string(d.params_size()) +
+                               " parameters, the config's network has " + std::to_string(n));
   }
   if (d.obs_mean_size() != common::kPolicyObsSize || d.obs_std_size() != common::kPolicyObsSize) {
-    return Status::Error(StatusCode::kInvalid,
-                         "generation data's normaliser does not have 24 entries");
+    return proto::Rejected(proto::Reject::kInvalid,
+                           "generation data's normaliser does not have 24 entries");
   }
   for (float p : d.params()) {
     if (!(std::abs(p) <= common::kMaxAbsParam))
-      return Status::Error(StatusCode::kInvalid,
-                           "generation data's parameters are not finite or beyond +-1e6");
+      return proto::Rejected(proto::Reject::kInvalid,
+                             "generation data's parameters are not finite or beyond +-1e6");
   }
   for (int k = 0; k < common::kPolicyObsSize; ++k) {
     if (!std::isfinite(d.obs_mean(k)) || !std::isfinite(d.obs_std(k)) || !(d.obs_std(k) > 0))
-      return Status::Error(StatusCode::kInvalid,
-                           "generation data's normaliser is not finite or has a zero std");
+      return proto::Rejected(proto::Reject::kInvalid,
+                             "generation data's normaliser is not finite or has a zero std");
   }
   return Status::Ok();
 }

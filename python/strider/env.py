@@ -4,10 +4,12 @@ when gymnasium is importable)."""
 from . import _strider
 from . import spaces
 from .gym_base import Env, pcg64_state, set_pcg64_state
-from .registration import IDS, env_spec
+from .registration import env_spec
 from .seeds import check_seed
 
-ENV_IDS = {env_id: hardcore for env_id, (hardcore, _) in IDS.items()}
+# id -> hardcore, from C++ (env/spaces.h); strider_gymnasium.IDS, which
+# registers them without importing strider, must match (python/tests).
+ENV_IDS = {env_id: hardcore for env_id, (hardcore, _) in _strider.ENV_IDS.items()}
 
 
 def full_id(env_id):
@@ -26,7 +28,7 @@ def hardcore_of(env_id):
 
 
 def id_of(hardcore):
-    return "strider/BipedalWalkerHardcore-v3" if hardcore else "strider/BipedalWalker-v3"
+    return next(env_id for env_id, h in ENV_IDS.items() if h == hardcore)
 
 
 class BipedalWalker(Env):

@@ -2,8 +2,6 @@
 importable, otherwise a small Box of strider's own with the same attributes
 (low, high, shape, dtype, sample, contains, seed)."""
 
-import math
-
 import numpy as np
 
 try:  # Gymnasium is optional (Debian 12 has no package of it).
@@ -11,14 +9,14 @@ try:  # Gymnasium is optional (Debian 12 has no package of it).
 except ImportError:  # pragma: no cover - depends on the machine
     _GymBox = None
 
-# The reference's bounds (Gymnasium bipedal_walker.py; SEMANTICS.md section 4):
+from . import _strider
+
+# The reference's bounds (SEMANTICS.md section 4), from C++ (env/spaces.h);
 # the observation is not clipped to them.
-OBS_LOW = np.array([-math.pi, -5.0, -5.0, -5.0, -math.pi, -5.0, -math.pi, -5.0, -0.0,
-                    -math.pi, -5.0, -math.pi, -5.0, -0.0] + [-1.0] * 10, dtype=np.float32)
-OBS_HIGH = np.array([math.pi, 5.0, 5.0, 5.0, math.pi, 5.0, math.pi, 5.0, 5.0,
-                     math.pi, 5.0, math.pi, 5.0, 5.0] + [1.0] * 10, dtype=np.float32)
-ACT_LOW = np.full(4, -1.0, dtype=np.float32)
-ACT_HIGH = np.full(4, 1.0, dtype=np.float32)
+OBS_LOW = _strider.OBS_LOW
+OBS_HIGH = _strider.OBS_HIGH
+ACT_LOW = _strider.ACT_LOW
+ACT_HIGH = _strider.ACT_HIGH
 
 
 class Box:

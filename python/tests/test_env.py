@@ -14,6 +14,20 @@ import strider
 from conftest import BUILD_DIR, STRIDER, golden_lines, require_gymnasium
 
 
+def test_ids_and_bounds_come_from_cpp():
+    """One copy of the ids and the spaces' bounds (env/spaces.h): the package
+    reads them from the extension, and the registration module, which must not
+    import strider, holds the same ids."""
+    import strider_gymnasium
+    from strider import _strider
+    assert strider_gymnasium.IDS == _strider.ENV_IDS
+    assert strider_gymnasium.REWARD_THRESHOLD == _strider.REWARD_THRESHOLD
+    assert set(strider.ENV_IDS) == set(_strider.ENV_IDS)
+    env = strider.make("strider/BipedalWalker-v3", history=2)
+    assert np.array_equal(env.observation_space.low, np.tile(_strider.OBS_LOW, 2))
+    assert np.array_equal(env.action_space.high, _strider.ACT_HIGH)
+
+
 def test_spaces_are_the_references():
     env = strider.make("strider/BipedalWalker-v3")
     obs_space, act_space = env.observation_space, env.action_space
