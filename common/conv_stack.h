@@ -23,7 +23,7 @@
 // k, ascending, from 0; then the bias added), -ffp-contract=off: the loops
 // only vectorise across independent outputs, never within a sum, so Forward
 // is the same bits on every x86-64 machine running the same build
-// (tests/conv_stack_test.cc pins them).
+// (tests/common/conv_stack_test.cc pins them).
 //
 // Thread-safety: Forward writes a per-object scratch buffer (one ConvStack
 // per thread); everything else is const-safe.

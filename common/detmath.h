@@ -6,7 +6,7 @@
 // (frexp / ldexp / bit casts), each operation rounded once because the project
 // compiles with -ffp-contract=off; hence the bits depend only on the inputs.
 //
-// Accuracy (checked against libm in tests/detmath_test.cc): relative error at
+// Accuracy (checked against libm in tests/common/detmath_test.cc): relative error at
 // most 1e-12 for DetLog, DetExp, DetCos and DetSin (in practice a few ulp),
 // at most 2 float ulp for DetTanh. They are not correctly rounded, so they
 // differ from libm in the last bits; that is fine, they only need to agree

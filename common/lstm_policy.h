@@ -34,7 +34,7 @@
 // alignment-peeled one-row case), -ffp-contract=off, DetTanh; the
 // convolutions as conv_stack.h says. z is summed as (Wx u) + (Wh h) + b in
 // that order. The same inputs give the same bits on any thread, copy or
-// alignment of the data; tests/lstm_policy_test.cc pins them.
+// alignment of the data; tests/common/lstm_policy_test.cc pins them.
 //
 // Thread-safety: Step writes a per-object scratch buffer, so an LstmPolicy
 // must not be used by two threads at once (give each thread its own; the
@@ -115,7 +115,7 @@ MlpShape LstmHeadShape(const LstmShape& shape);
 // MLP's first layer in its x-columns and 0 in its h-columns, the other head
 // layers are the MLP's, and the convolutions' and the cell's parameters are
 // `lstm_init`'s (num_params() floats, e.g. InitParams). The head then ignores h', so
-// every action is the MLP's, bit for bit (tests/lstm_policy_test.cc).
+// every action is the MLP's, bit for bit (tests/common/lstm_policy_test.cc).
 // Returns an empty vector if the shapes do not fit.
 std::vector<float> LstmFromMlp(const LstmPolicy& lstm, const std::vector<float>& lstm_init,
                                const Mlp& mlp, const float* mlp_params);

@@ -25,7 +25,7 @@
 //
 // Determinism: as LstmPolicy and Mlp (their Eigen GEMVs, DetTanh,
 // -ffp-contract=off); the mixing is elementwise in float. Same inputs, same
-// bits on any thread; tests/mixture_policy_test.cc pins them.
+// bits on any thread; tests/common/mixture_policy_test.cc pins them.
 //
 // Thread-safety: Step writes per-object scratch; one MixturePolicy per thread.
 #pragma once

@@ -12,12 +12,12 @@
 // Determinism: the products are Eigen 3.4 row-major GEMV over Maps, whose
 // summation order depends only on the sizes and the compile-time SIMD width
 // (SSE2 on baseline x86-64), not on the data's alignment (unaligned loads, no
-// peeling; tests/mlp_test.cc checks shifted copies agree bit for bit; a
+// peeling; tests/common/mlp_test.cc checks shifted copies agree bit for bit; a
 // one-row layer, which Eigen would reduce as an alignment-peeled dot product,
 // is summed in index order instead). With -ffp-contract=off and DetTanh,
 // Forward is the same bits on every x86-64 machine running the same build
 // (building with -march=native or another Eigen version may change them;
-// tests/mlp_test.cc pins them; leaky ReLU and softsign are exact IEEE
+// tests/common/mlp_test.cc pins them; leaky ReLU and softsign are exact IEEE
 // operations, so they keep this). It is not the naive loop's order, so it
 // agrees with a hand-written loop only to rounding.
 //

@@ -23,7 +23,7 @@
 // function of (run_seed, generation, index, k), so any range of a vector can
 // be generated alone (FillRange), and Fill(n) is a prefix of Fill(m > n).
 //
-// The bits are fixed forever: tests/noise_test.cc pins a hash of them.
+// The bits are fixed forever: tests/common/noise_test.cc pins a hash of them.
 //
 // Thread-safety: immutable after construction; Fill is const and may be
 // called from any number of threads at once.

@@ -1,7 +1,7 @@
 // Philox4x32-10 (Random123, common/noise.h's generator) of eight consecutive
 // counters at once: counter lane l = {first + l, c1, c2, c3}, one key. The
 // words are exactly Random123's philox4x32 of each counter (the integer
-// rounds have one result; tests/philox_lanes_test.cc compares every lane),
+// rounds have one result; tests/common/philox_lanes_test.cc compares every lane),
 // computed with AVX2 where the CPU has it (checked once at run time) and
 // lane by lane with Random123 elsewhere. The ES noise spends most of its time
 // here: the coordinator regenerates every pair's noise for its update.

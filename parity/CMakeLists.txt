@@ -1,5 +1,5 @@
 # strider_parity: reads the reference's golden files and checks the
-# environment against them (`strider parity`, tests/parity_test.cc).
+# environment against them (`strider parity`; tests/parity/parity_test.cc).
 add_library(strider_parity
   golden_json.cc
   parity.cc

@@ -12,7 +12,7 @@
 #            command 2, scripts/test.sh, CI)
 #
 # STRIDER_DEPS=SET does the same as the argument. --list prints the set's
-# packages, one a line, and installs nothing (tests/strider_packages_test.sh
+# packages, one a line, and installs nothing (tests/process/strider_packages_test.sh
 # checks that `strider` covers everything the `strider` target is built from).
 # Idempotent: prints nothing and changes nothing when all are present. Run as
 # root (or with sudo).

@@ -6,7 +6,7 @@
 # status line per generation), then evaluates the trained policy on 100
 # held-out episodes; prints each phase's wall-clock time and the total.
 #
-# The environment may change where and how much (tests/quickstart_test.sh):
+# The environment may change where and how much (tests/process/quickstart_test.sh):
 #   BUILD_DIR           build folder (default build). A new one is configured
 #                       with -DSTRIDER_TESTS=OFF; an existing one keeps its
 #                       options (so a folder of scripts/test.sh keeps its tests).

@@ -1,0 +1,192 @@
+// Failed writes stop a run, for real: a disk that fills up mid-run (a small
+// tmpfs), a checkpoints/ folder made read-only mid-run (a read-only bind
+// mount), and a metrics file on /dev/full. The run stops with exit code 3 and
+// a message naming the write and the error; its last good checkpoint is
+// unchanged and passes its checksum; once the disk has room again, --resume
+// ends bit-identical to a run that never failed. The mounts are made in a
+// mount namespace of the test's own (unshare), so nothing touches the host's;
+// they need root, and those tests are SKIPPED without it.
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "app/exit_codes.h"
+#include "run/run_files.h"
+#include "tests/support/es_params.h"
+#include "tests/support/process.h"
+
+namespace strider {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+using namespace testing;  // tests/support/process.h and the other helpers
+
+// A mount namespace of this test process's own (its children share it), in
+// which mounts stay private. Empty on success, else why not.
+std::string PrivateMounts() {
+  if (::geteuid() != 0) return "needs root to make mounts";
+  if (::unshare(CLONE_NEWNS) != 0) return std::string("unshare(CLONE_NEWNS): ") + strerror(errno);
+  if (::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) {
+    return std::string("making mounts private: ") + strerror(errno);
+  }
+  return "";
+}
+
+const std::vector<std::string> kRun = {"--seed",       "4",  "--generations", "20",
+                                       "--population", "16", "--eval-every",  "0",
+                                       "--workers",    "1",  "--quiet"};
+
+// A config with a checkpoint every generation.
+std::string EveryGeneration(const std::string& dir) {
+  std::ofstream(dir + "/every1.toml") << "checkpoint_every = 1\n";
+  return dir + "/every1.toml";
+}
+
+int Rows(const std::string& run) {
+  return static_cast<int>(testing::Count(testing::ReadFile(run + "/metrics.jsonl"), "\n"));
+}
+
+void WaitForRows(const std::string& run, int n) {
+  const auto end = std::chrono::steady_clock::now() + 60s;
+  while (Rows(run) < n && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_GE(Rows(run), n) << "the run did not get to generation " << n;
+}
+
+// After the failure: exit code 3, the error named, the last checkpoint good
+// (its checksum passes) and no temporary file left; then, given room again
+// (`repair`), --resume finishes bit-identical to `clean`.
+void ExpectStoppedThenResumes(Process& train, const std::string& run, const std::string& log,
+                              const std::string& error, const std::string& clean,
+                              const std::vector<std::string>& flags,
+                              const std::function<void()>& repair) {
+  ASSERT_EQ(train.Wait(120s), app::kExitIoFailed) << testing::ReadFile(log);
+  const std::string out = testing::ReadFile(log);
+  EXPECT_NE(out.find(error), std::string::npos) << out;
+  EXPECT_NE(out.find("latest.pb"), std::string::npos) << out;
+  EXPECT_NE(out.find("--resume"), std::string::npos) << out;
+  uint64_t generation = 0;
+  const std::string kept = testing::EsParams(run, &generation);
+  EXPECT_EQ(kept.rfind("missing", 0), std::string::npos) << kept;
+  EXPECT_LT(generation, 20u);
+  for (const auto& e : fs::directory_iterator(run + "/checkpoints")) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
+  repair();
+  Process resumed(With({"train", "--out", run, "--resume"}, flags), log + ".resumed");
+  ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(log + ".resumed");
+  EXPECT_TRUE(testing::EsParams(run, &generation) == testing::EsParams(clean));
+  EXPECT_EQ(generation, 20u);
+}
+
+// Remounts the bind mount `path` read-only; 0 or -1 (errno set). A remount
+// fails with EBUSY while a file in it is open for writing (a checkpoint being
+// written): it is tried again, for up to 5 s, until that write is done.
+int RemountReadOnly(const std::string& path) {
+  for (int attempt = 0;; ++attempt) {
+    const int rc =
+        ::mount(nullptr, path.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr);
+    if (rc == 0 || errno != EBUSY || attempt == 500) return rc;
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+TEST(WriteFailure, ADiskThatFillsUpMidRunStopsItAndResumeFinishesIt) {
+  const std::string dir = FreshDir("disk-full");
+  const auto flags = With(kRun, {"--config", EveryGeneration(dir)});
+  Process clean(With({"train", "--out", dir + "/clean"}, flags), dir + "/clean.log");
+  ASSERT_EQ(clean.Wait(120s), 0);
+  if (const std::string why = PrivateMounts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string disk = dir + "/disk";
+  fs::create_directories(disk);
+  ASSERT_EQ(::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=4m"), 0) << strerror(errno);
+  const std::string run = disk + "/run";
+  Process train(With({"train", "--out", run}, flags), dir + "/train.log");
+  ASSERT_NO_FATAL_FAILURE(WaitForRows(run, 3));
+  // Fill the disk to the last byte.
+  const std::string filler = disk + "/filler";
+  {
+    const int fd = ::open(filler.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_GE(fd, 0);
+    const std::string block(4096, 'x');
+    while (::write(fd, block.data(), block.size()) > 0) {
+    }
+    for (char c = 'x'; ::write(fd, &c, 1) == 1;) {
+    }
+    ::close(fd);
+  }
+  ExpectStoppedThenResumes(train, run, dir + "/train.log", "No space left on device",
+                           dir + "/clean", flags, [&] { fs::remove(filler); });
+  ::umount(disk.c_str());
+}
+
+TEST(WriteFailure, ACheckpointsFolderMadeReadOnlyMidRunStopsItAndResumeFinishesIt) {
+  const std::string dir = FreshDir("read-only");
+  const auto flags = With(kRun, {"--config", EveryGeneration(dir)});
+  Process clean(With({"train", "--out", dir + "/clean"}, flags), dir + "/clean.log");
+  ASSERT_EQ(clean.Wait(120s), 0);
+  if (const std::string why = PrivateMounts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string run = dir + "/run", ckpts = run + "/checkpoints";
+  fs::create_directories(ckpts);
+  ASSERT_EQ(::mount(ckpts.c_str(), ckpts.c_str(), nullptr, MS_BIND, nullptr), 0) << strerror(errno);
+  Process train(With({"train", "--out", run}, flags), dir + "/train.log");
+  ASSERT_NO_FATAL_FAILURE(WaitForRows(run, 3));
+  ASSERT_EQ(RemountReadOnly(ckpts), 0) << strerror(errno);
+  ExpectStoppedThenResumes(
+      train, run, dir + "/train.log", "Read-only file system", dir + "/clean", flags, [&] {
+        ASSERT_EQ(::mount(nullptr, ckpts.c_str(), nullptr, MS_BIND | MS_REMOUNT, nullptr), 0)
+            << strerror(errno);
+      });
+  ::umount(ckpts.c_str());
+}
+
+TEST(WriteFailure, AnA3cCheckpointsFolderMadeReadOnlyMidRunStopsIt) {
+  const std::string dir = FreshDir("read-only-a3c");
+  if (const std::string why = PrivateMounts(); !why.empty()) GTEST_SKIP() << why;
+  std::ofstream(dir + "/fast.toml") << "checkpoint_every_s = 1\n";
+  const std::string run = dir + "/run", ckpts = run + "/checkpoints";
+  fs::create_directories(ckpts);
+  ASSERT_EQ(::mount(ckpts.c_str(), ckpts.c_str(), nullptr, MS_BIND, nullptr), 0) << strerror(errno);
+  Process train({"train", "--algo", "a3c", "--config", dir + "/fast.toml", "--seed", "2",
+                 "--total-steps", "10000000", "--envs-per-learner", "2", "--eval-every-steps", "0",
+                 "--workers", "1", "--quiet", "--out", run},
+                dir + "/train.log");
+  ASSERT_GT(testing::WaitFor(run + "/metrics.jsonl", "progress", 1, 60s), 0);
+  ASSERT_EQ(RemountReadOnly(ckpts), 0) << strerror(errno);
+  ASSERT_EQ(train.Wait(60s), app::kExitIoFailed) << testing::ReadFile(dir + "/train.log");
+  const std::string out = testing::ReadFile(dir + "/train.log");
+  EXPECT_NE(out.find("Read-only file system"), std::string::npos) << out;
+  EXPECT_NE(out.find("is unchanged"), std::string::npos) << out;
+  ::umount(ckpts.c_str());
+}
+
+// Without root: metrics.jsonl is /dev/full, whose every write fails with
+// ENOSPC. The first metrics row stops the run; generation 0's checkpoint stays.
+TEST(WriteFailure, AMetricsFileThatCannotBeWrittenStopsTheRun) {
+  const std::string dir = FreshDir("dev-full");
+  const std::string run = dir + "/run";
+  fs::create_directories(run);
+  fs::create_symlink("/dev/full", run + "/metrics.jsonl");
+  Process train(With({"train", "--out", run}, kRun), dir + "/train.log");
+  ASSERT_EQ(train.Wait(120s), app::kExitIoFailed) << testing::ReadFile(dir + "/train.log");
+  const std::string out = testing::ReadFile(dir + "/train.log");
+  EXPECT_NE(out.find("metrics row of generation 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("No space left on device"), std::string::npos) << out;
+  uint64_t generation = 99;
+  EXPECT_EQ(testing::EsParams(run, &generation).rfind("missing", 0), std::string::npos);
+  EXPECT_EQ(generation, 0u);
+}
+
+}  // namespace
+}  // namespace strider
