@@ -41,3 +41,10 @@ target_link_libraries(strider_app PUBLIC strider_checkpoint_policy strider_env s
 # The one command-line program, with a subcommand per job.
 add_executable(strider main.cc)
 target_link_libraries(strider PRIVATE strider_app)
+# In a build with the tests (STRIDER_TESTS=ON) the program reads the test
+# hook STRIDER_TEST_WRITE_FAULT (main.cc, run/write_faults.h), so that the
+# process-level tests fail its writes without root. The image and the
+# quickstart build with STRIDER_TESTS=OFF: their program has no hook.
+if(STRIDER_TESTS)
+  target_compile_definitions(strider PRIVATE STRIDER_TEST_HOOKS)
+endif()

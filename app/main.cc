@@ -1,7 +1,12 @@
 // strider: train and evaluate BipedalWalker policies with ES and A3C.
+#include <cstdio>
+#include <cstdlib>
+
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
+#include "run/write_faults.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -24,5 +29,16 @@ int main(int argc, char** argv) {
   strider::app::RegisterHealth(app, commands);
   strider::app::RegisterRelay(app, commands);
   CLI11_PARSE(app, argc, argv);
+#ifdef STRIDER_TEST_HOOKS
+  // A test build's hook, never in the image's or the quickstart's program
+  // (app/CMakeLists.txt): fail the file writes it names, as a full disk or a
+  // read-only folder would (run/write_faults.h, tests/process/write_failure_test.cc).
+  if (const char* text = std::getenv("STRIDER_TEST_WRITE_FAULT")) {
+    auto fault = strider::run::ParseWriteFault(text);
+    if (!fault.ok()) return strider::app::Fail("STRIDER_TEST_WRITE_FAULT", fault.status());
+    std::fprintf(stderr, "strider: test hook: STRIDER_TEST_WRITE_FAULT=%s armed\n", text);
+    strider::run::ArmWriteFault(*fault);
+  }
+#endif
   return commands.RunChosen(app);
 }

@@ -3,6 +3,7 @@
 // temporary file beside it (PATH.tmp), written in full, fsync'd, renamed over
 // PATH, then the folder fsync'd so that the rename itself survives a crash.
 // On any failure PATH keeps what it held and the temporary file is removed.
+// Its system calls are run/write_faults.h's, which a test can make fail.
 #pragma once
 
 #include <sys/types.h>

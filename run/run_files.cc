@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run/checkpoint_file.h"
+#include "run/write_faults.h"
 
 namespace strider::run {
 
@@ -142,11 +143,11 @@ StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::
 
 Status AppendMetricsLine(const std::string& run_dir, const std::string& json_line) {
   const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = sys::Open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) return Status::FromErrno("cannot open", path);
   const off_t before = ::lseek(fd, 0, SEEK_END);
   const std::string line = json_line + "\n";
-  const ssize_t n = ::write(fd, line.data(), line.size());  // one write: no torn lines
+  const ssize_t n = sys::Write(fd, line.data(), line.size(), path);  // one write: no torn lines
   if (n != static_cast<ssize_t>(line.size())) {
     const Status s = n < 0 ? Status::FromErrno("cannot append to", path)
                            : Status::IoError("cannot append to " + path + ": the disk took " +

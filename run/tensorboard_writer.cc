@@ -10,6 +10,7 @@
 
 #include "proto/tensorboard.pb.h"
 #include "run/tfrecord.h"
+#include "run/write_faults.h"
 
 namespace strider::run {
 namespace {
@@ -62,6 +63,9 @@ Status TensorBoardWriter::AddScalars(int64_t step, double wall_time,
 
 Status TensorBoardWriter::Append(const std::string& event_bytes) {
   const std::string record = FrameTfRecord(event_bytes);
+  if (const int err = sys::Injected(WriteStep::kWrite, path_)) {
+    return Status::FileError(err, "cannot write " + path_ + ": " + std::strerror(err));
+  }
   if (std::fwrite(record.data(), 1, record.size(), file_.get()) != record.size()) {
     return Status::IoError("cannot write " + path_ + ": " + std::strerror(errno));
   }

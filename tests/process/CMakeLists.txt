@@ -33,8 +33,9 @@ strider_add_test(curve_test LIBS strider_coordinator nlohmann_json::nlohmann_jso
 strider_add_test(prometheus_test LIBS strider_metrics nlohmann_json::nlohmann_json)
 # Network namespaces (needs root and iproute2; reported SKIPPED where it cannot run).
 strider_add_test(netns_test LIBS strider_coordinator nlohmann_json::nlohmann_json)
-# Disk full and read-only folders in a mount namespace of its own: needs root
-# for those, reported SKIPPED (not passed) without it.
+# Failed writes: a full disk, a read-only checkpoints folder, a metrics file
+# that cannot be written, through the test hook STRIDER_TEST_WRITE_FAULT
+# (run/write_faults.h) and through real mounts (root; SKIPPED without).
 strider_add_test(write_failure_test LIBS strider_run)
 # Damaged checkpoints against every reader, and `strider seal`.
 strider_add_test(checkpoint_damage_test LIBS strider_run)

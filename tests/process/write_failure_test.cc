@@ -1,11 +1,17 @@
-// Failed writes stop a run, for real: a disk that fills up mid-run (a small
-// tmpfs), a checkpoints/ folder made read-only mid-run (a read-only bind
-// mount), and a metrics file on /dev/full. The run stops with exit code 3 and
-// a message naming the write and the error; its last good checkpoint is
+// Failed writes stop a run: a disk that fills up mid-run, a checkpoints/
+// folder that turns read-only mid-run, a device that fails a flush, and a
+// metrics file that cannot be written. The run stops with exit code 3 and a
+// message naming the write and the error; its last good checkpoint is
 // unchanged and passes its checksum; once the disk has room again, --resume
-// ends bit-identical to a run that never failed. The mounts are made in a
-// mount namespace of the test's own (unshare), so nothing touches the host's;
-// they need root, and those tests are SKIPPED without it.
+// ends bit-identical to a run that never failed.
+//
+// Without root, through the test build's hook: STRIDER_TEST_WRITE_FAULT
+// (run/write_faults.h) makes the child's writes fail with the errno a full
+// disk or a read-only folder gives. And for real, the kernel's own paths: a
+// small tmpfs filled up, a read-only bind mount, a metrics file on /dev/full.
+// The mounts are made in a mount namespace of the test's own (unshare), so
+// nothing touches the host's; they need root, and those tests are SKIPPED
+// without it.
 #include <fcntl.h>
 #include <sched.h>
 #include <sys/mount.h>
@@ -14,9 +20,11 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <thread>
 
 #include "app/exit_codes.h"
@@ -88,6 +96,124 @@ void ExpectStoppedThenResumes(Process& train, const std::string& run, const std:
   ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(log + ".resumed");
   EXPECT_TRUE(testing::EsParams(run, &generation) == testing::EsParams(clean));
   EXPECT_EQ(generation, 20u);
+}
+
+// The child `strider` with the test hook armed: its writes that `fault`
+// names fail (run/write_faults.h's text, e.g. "checkpoints/:write:ENOSPC").
+std::unique_ptr<Process> WithFault(const std::string& fault, const std::vector<std::string>& args,
+                                   const std::string& log) {
+  return std::make_unique<Process>(
+      args, log, std::vector<std::string>{"/usr/bin/env", "STRIDER_TEST_WRITE_FAULT=" + fault});
+}
+
+// checkpoints/latest.pb after the failure: whole, its checksum good, the very
+// bytes of the numbered checkpoint of its generation.
+void ExpectLatestIsALastGoodCheckpoint(const std::string& run) {
+  bool checksummed = false;
+  auto latest = run::LoadCheckpoint(run, &checksummed);
+  ASSERT_TRUE(latest.ok()) << latest.status().message();
+  EXPECT_TRUE(checksummed);
+  char name[32];
+  std::snprintf(name, sizeof name, "gen-%06llu.pb",
+                static_cast<unsigned long long>(latest->generation()));
+  EXPECT_EQ(testing::ReadFile(run + "/checkpoints/latest.pb"),
+            testing::ReadFile(run + "/checkpoints/" + name));
+}
+
+// One clean run for the hook's tests to end bit-identical to.
+class InjectedWriteFailure : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(FreshDir("injected"));
+    flags_ = new std::vector<std::string>(With(kRun, {"--config", EveryGeneration(*dir_)}));
+    Process clean(With({"train", "--out", *dir_ + "/clean"}, *flags_), *dir_ + "/clean.log");
+    ASSERT_EQ(clean.Wait(120s), 0) << testing::ReadFile(*dir_ + "/clean.log");
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete flags_;
+  }
+  // A run under `fault`: it stops with exit code 3 naming `error`, its
+  // latest.pb a last good checkpoint; --resume without the fault finishes it
+  // bit-identical to the clean run. The stopped run's output in *out.
+  static void StopsThenResumes(const std::string& name, const std::string& fault,
+                               const std::string& error, std::string* out = nullptr) {
+    const std::string run = *dir_ + "/" + name, log = *dir_ + "/" + name + ".log";
+    auto train = WithFault(fault, With({"train", "--out", run}, *flags_), log);
+    ASSERT_NO_FATAL_FAILURE(
+        ExpectStoppedThenResumes(*train, run, log, error, *dir_ + "/clean", *flags_, [&] {
+          ExpectLatestIsALastGoodCheckpoint(run);
+          if (out != nullptr) *out = testing::ReadFile(log);
+        }));
+  }
+  static std::string* dir_;
+  static std::vector<std::string>* flags_;
+};
+std::string* InjectedWriteFailure::dir_ = nullptr;
+std::vector<std::string>* InjectedWriteFailure::flags_ = nullptr;
+
+// Two checkpoint files a generation (gen-N.pb, latest.pb), one write each:
+// the disk is full from the fourth generation's on.
+TEST_F(InjectedWriteFailure, ADiskThatFillsUpMidRunStopsItAndResumeFinishesIt) {
+  std::string out;
+  StopsThenResumes("disk-full", "checkpoints/:write:ENOSPC:after=6", "No space left on device",
+                   &out);
+  EXPECT_NE(out.find("cannot write"), std::string::npos) << out;
+  EXPECT_NE(out.find("checkpoint"), std::string::npos) << out;
+}
+
+// A file made in checkpoints/ is refused as on a read-only file system: here
+// the seventh, a latest.pb after its gen-N.pb was written.
+TEST_F(InjectedWriteFailure, ACheckpointsFolderMadeReadOnlyMidRunStopsItAndResumeFinishesIt) {
+  std::string out;
+  StopsThenResumes("read-only", "checkpoints/:open:EROFS:after=7", "Read-only file system", &out);
+  EXPECT_NE(out.find("cannot create"), std::string::npos) << out;
+  EXPECT_NE(out.find("latest.pb.tmp"), std::string::npos) << out;
+}
+
+TEST_F(InjectedWriteFailure, ADeviceThatFailsAFlushStopsItAndResumeFinishesIt) {
+  std::string out;
+  StopsThenResumes("flush", "checkpoints/:fsync:EIO:after=5", "Input/output error", &out);
+  EXPECT_NE(out.find("cannot flush"), std::string::npos) << out;
+}
+
+// The third metrics row cannot be written: the message names the row.
+TEST_F(InjectedWriteFailure, AMetricsRowThatCannotBeWrittenStopsItAndResumeFinishesIt) {
+  std::string out;
+  StopsThenResumes("metrics", "metrics.jsonl:write:ENOSPC:after=2", "No space left on device",
+                   &out);
+  EXPECT_NE(out.find("metrics row of generation 2"), std::string::npos) << out;
+}
+
+// A3C's periodic checkpoint, after the first one at the start (two files).
+TEST(WriteFailure, AnInjectedReadOnlyA3cCheckpointsFolderStopsIt) {
+  const std::string dir = FreshDir("injected-a3c");
+  std::ofstream(dir + "/fast.toml") << "checkpoint_every_s = 1\n";
+  auto train =
+      WithFault("checkpoints/:open:EROFS:after=2",
+                {"train", "--algo", "a3c", "--config", dir + "/fast.toml", "--seed", "2",
+                 "--total-steps", "10000000", "--envs-per-learner", "2", "--eval-every-steps", "0",
+                 "--workers", "1", "--quiet", "--out", dir + "/run"},
+                dir + "/train.log");
+  ASSERT_EQ(train->Wait(60s), app::kExitIoFailed) << testing::ReadFile(dir + "/train.log");
+  const std::string out = testing::ReadFile(dir + "/train.log");
+  EXPECT_NE(out.find("Read-only file system"), std::string::npos) << out;
+  EXPECT_NE(out.find("is unchanged"), std::string::npos) << out;
+  const auto latest = run::ReadCheckpointBytes(dir + "/run");
+  ASSERT_TRUE(latest.ok()) << latest.status().message();
+  EXPECT_TRUE(latest->checksummed);
+}
+
+// A hook whose text does not parse stops the program before it does anything.
+TEST(WriteFailure, AWriteFaultHookThatDoesNotParseIsRefused) {
+  const std::string dir = FreshDir("bad-hook");
+  auto train = WithFault("checkpoints/:write", With({"train", "--out", dir + "/run"}, kRun),
+                         dir + "/train.log");
+  ASSERT_EQ(train->Wait(30s), app::kExitBadInput) << testing::ReadFile(dir + "/train.log");
+  const std::string out = testing::ReadFile(dir + "/train.log");
+  EXPECT_NE(out.find("STRIDER_TEST_WRITE_FAULT"), std::string::npos) << out;
+  EXPECT_NE(out.find("3 or 4 parts"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir + "/run/checkpoints"));
 }
 
 // Remounts the bind mount `path` read-only; 0 or -1 (errno set). A remount
