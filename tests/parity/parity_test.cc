@@ -108,20 +108,10 @@ INSTANTIATE_TEST_SUITE_P(Golden, ParityEpisodes,
 // ---------------------------------------------------------------------------
 // Bad input.
 
-std::vector<std::string> GoldenLines(const std::string& name, size_t n) {
-  std::ifstream in(testing::GoldenPath(name));
-  std::vector<std::string> out;
-  std::string line;
-  while (out.size() < n && std::getline(in, line)) out.push_back(line);
-  return out;
-}
-
 std::string WriteTemp(const std::string& name, const std::vector<std::string>& lines) {
-  const std::string path = ::testing::TempDir() + "/parity_test_" + name;
-  std::ofstream out(path, std::ios::trunc);
-  for (const std::string& l : lines) out << l << "\n";
-  return path;
+  return testing::WriteTempLines("parity_test_" + name, lines);
 }
+using testing::GoldenLines;
 
 bool AnyErrorContains(const std::vector<CaseReport>& reports, const std::string& text) {
   for (const CaseReport& r : reports) {

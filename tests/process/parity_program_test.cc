@@ -17,20 +17,10 @@
 namespace strider::parity {
 namespace {
 
-std::vector<std::string> GoldenLines(const std::string& name, size_t n) {
-  std::ifstream in(testing::GoldenPath(name));
-  std::vector<std::string> out;
-  std::string line;
-  while (out.size() < n && std::getline(in, line)) out.push_back(line);
-  return out;
-}
-
 std::string WriteTemp(const std::string& name, const std::vector<std::string>& lines) {
-  const std::string path = ::testing::TempDir() + "/parity_program_test_" + name;
-  std::ofstream out(path, std::ios::trunc);
-  for (const std::string& l : lines) out << l << "\n";
-  return path;
+  return testing::WriteTempLines("parity_program_test_" + name, lines);
 }
+using testing::GoldenLines;
 
 int RunStrider(const std::string& args) {
   const std::string cmd = std::string(STRIDER_BINARY) + " parity " + args + " > /dev/null 2>&1";

@@ -11,29 +11,14 @@
 
 #include "app/exit_codes.h"
 #include "tests/support/process.h"
+#include "tests/support/test_folder.h"
 
 namespace strider {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StatusKinds : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("strider-status-kinds-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& bytes) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  fs::path dir_;
-};
+using StatusKinds = testing::FolderTest;
 
 // The same kind gives the same code whichever subcommand meets it.
 TEST_F(StatusKinds, TheProgramExitsByTheKind) {

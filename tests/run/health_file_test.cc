@@ -20,15 +20,6 @@ namespace {
 using namespace std::chrono_literals;
 using namespace testing;
 
-// Sets `path`'s modification time `seconds` into the past.
-void Age(const std::string& path, int seconds) {
-  timespec times[2];
-  clock_gettime(CLOCK_REALTIME, &times[0]);
-  times[0].tv_sec -= seconds;
-  times[1] = times[0];
-  ASSERT_EQ(utimensat(AT_FDCWD, path.c_str(), times, 0), 0);
-}
-
 TEST(HealthFile, BeatWritesTheFileAndRefreshesItAtMostOnceASecond) {
   const std::string path = FreshDir("health-unit") + "/sub/health";
   run::HealthFile health(path);

@@ -1,10 +1,11 @@
-// Paths of the reference's golden files, for tests.
+// Paths of the reference's golden files and their lines, for tests.
 #pragma once
 
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace strider::testing {
@@ -25,6 +26,23 @@ inline std::vector<nlohmann::json> ReadJsonLines(const std::string& path) {
     if (!line.empty()) out.push_back(nlohmann::json::parse(line));
   }
   return out;
+}
+
+// The first `n` lines of golden file `name`.
+inline std::vector<std::string> GoldenLines(const std::string& name, size_t n) {
+  std::ifstream in(GoldenPath(name));
+  std::vector<std::string> out;
+  std::string line;
+  while (out.size() < n && std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+// `lines` written to a file `name` in the test's temporary folder; its path.
+inline std::string WriteTempLines(const std::string& name, const std::vector<std::string>& lines) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream out(path, std::ios::trunc);
+  for (const std::string& l : lines) out << l << "\n";
+  return path;
 }
 
 }  // namespace strider::testing
