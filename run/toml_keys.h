@@ -107,12 +107,6 @@ Setter<C> IntList(std::vector<int> C::*field, bool nonempty, size_t most, int lo
   };
 }
 
-// A list of 1 to 8 layer sizes in [1, 4096].
-template <typename C>
-Setter<C> Layers(std::vector<int> C::*field) {
-  return IntList(field, true, 8, 1, 4096);
-}
-
 // The TOML form of a list of integers: [1, 2, 3].
 inline std::string IntsToToml(const std::vector<int>& v) {
   std::string out = "[";
