@@ -310,54 +310,45 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   bench->require_subcommand(1);
   RegisterBenchA3c(bench, commands);
   RegisterBenchVerify(bench, commands);
-  auto opts = std::make_shared<BenchEnvOptions>();
-  CLI::App* env = bench->add_subcommand(
-      "env", "Single-thread environment steps/s (normal, hardcore), resets apart, medians");
+  auto [env, opts] = commands.Add<BenchEnvOptions>(
+      *bench, "env", "Single-thread environment steps/s (normal, hardcore), resets apart, medians",
+      RunEnv);
   env->add_option("--seconds", opts->seconds, "Stepping time per repetition")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      ->check(CLI::PositiveNumber);
   AddRepetitionsFlag(env, &opts->repetitions);
-  commands.Set(env, [opts] { return RunEnv(*opts); });
 
-  auto copts = std::make_shared<BenchClusterOptions>();
-  CLI::App* cluster = bench->add_subcommand(
-      "cluster", "ES env steps/s with 1 and 2 local workers vs the bare environment; wire bytes");
+  auto [cluster, copts] = commands.Add<BenchClusterOptions>(
+      *bench, "cluster",
+      "ES env steps/s with 1 and 2 local workers vs the bare environment; wire bytes", RunCluster);
   AddGenerationsFlag(cluster, &copts->generations, "Generations per worker count");
   AddPopulationFlag(cluster, &copts->population);
   cluster->add_option("--init-from", copts->init_from,
                       "Start from this checkpoint's policy (generations of a walking policy)");
   AddRepetitionsFlag(cluster, &copts->repetitions);
-  cluster->add_option("--pairs-per-unit", copts->pairs_per_unit, "Antithetic pairs per work unit")
-      ->capture_default_str();
+  cluster->add_option("--pairs-per-unit", copts->pairs_per_unit, "Antithetic pairs per work unit");
   AddBenchOutFlag(cluster, &copts->out, "Folder for the runs' metrics");
-  commands.Set(cluster, [copts] { return RunCluster(*copts); });
 
   auto bopts = std::make_shared<bench::CoordinatorBenchOptions>();
   CLI::App* coord = bench->add_subcommand(
       "coordinator", "Coordinator time per generation with instant fake workers");
   AddPopulationFlag(coord, &bopts->population);
   AddGenerationsFlag(coord, &bopts->generations, "Generations (first 2 are warm-up)");
-  coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections")
-      ->capture_default_str();
+  coord->add_option("--fake-workers", bopts->fake_workers, "Fake worker connections");
   AddBenchOutFlag(coord, &bopts->run_dir, "Run folder");
   auto metrics_pairs = std::make_shared<int>(0);
   coord
       ->add_option("--metrics-compare", *metrics_pairs,
                    "Runs this many times without /metrics and with it, alternating, and prints "
                    "both medians (0 = one run without)")
-      ->check(CLI::Range(0, 100))
-      ->capture_default_str();
+      ->check(CLI::Range(0, 100));
   commands.Set(coord, [bopts, metrics_pairs] { return RunCoordinator(*bopts, *metrics_pairs); });
 
   auto lopts = std::make_shared<bench::LoadBenchOptions>();
   CLI::App* load = bench->add_subcommand(
       "load", "A coordinator process against many simulated workers: time, memory, messages");
   load->add_option("--workers", lopts->workers, "Simulated worker connections")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  load->add_option("--threads", lopts->threads, "Threads serving them")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 10000));
+  load->add_option("--threads", lopts->threads, "Threads serving them")->check(CLI::Range(1, 64));
   AddPopulationFlag(load, &lopts->population);
   AddGenerationsFlag(load, &lopts->generations, "Generations (all measured)", 1);
   AddBenchOutFlag(load, &lopts->run_dir, "Run folder");
@@ -365,8 +356,7 @@ void RegisterBench(CLI::App& app, Commands& commands) {
                    "Hidden layer sizes of the policy, comma-separated (40,40: 2,804 parameters; "
                    "128,128: 20,228)")
       ->delimiter(',')
-      ->check(CLI::Range(1, 4096))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 4096));
   auto load_jsonl = std::make_shared<std::string>();
   load->add_option("--jsonl", *load_jsonl,
                    "Also append the figures as one JSON line to this file (for "
@@ -374,18 +364,15 @@ void RegisterBench(CLI::App& app, Commands& commands) {
   load->add_option("--relays", lopts->relays,
                    "`strider relay` processes between the simulated workers and the "
                    "coordinator (0 = none: every worker connects to it)")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
+      ->check(CLI::Range(0, 1000));
   load->add_option("--coordinator-nice", lopts->coordinator_nice,
                    "The coordinator's nice value: -10 gives it the cores before the simulators "
                    "and relays beside it, as on a host of its own (below 0 needs root)")
-      ->check(CLI::Range(-20, 19))
-      ->capture_default_str();
+      ->check(CLI::Range(-20, 19));
   load->add_option("--sims-per-process", lopts->sims_per_process,
                    "Simulated workers per process; more run in child processes (0 = as many as "
                    "the open-file limit allows)")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
+      ->check(CLI::Range(0, 1000000));
   // --hoarders N: the hoarding benchmark instead (bench/hoard_bench.h), with
   // its own defaults for --population (128) and --generations (20).
   auto hopts = std::make_shared<bench::HoardBenchOptions>();
@@ -394,11 +381,9 @@ void RegisterBench(CLI::App& app, Commands& commands) {
                    "--honest-workers real workers, against a clean run")
       ->check(CLI::Range(1, 100000));
   load->add_option("--units-each", hopts->units_each, "Hoarders: units each one asks for")
-      ->check(CLI::Range(1, 1024))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1024));
   load->add_option("--honest-workers", hopts->honest_workers, "Hoarders: real worker processes")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 64));
   AddRepetitionsFlag(load, &hopts->repetitions,
                      "Hoarders: clean and hoarded runs each; medians are reported");
   commands.Set(load, [lopts, hopts, load, load_jsonl] {

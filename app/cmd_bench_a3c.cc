@@ -116,37 +116,33 @@ int RunThroughput(const ThroughputOptions& o) {
 }  // namespace
 
 void RegisterBenchA3c(CLI::App* bench, Commands& commands) {
-  auto so = std::make_shared<ServerBenchOptions>();
-  CLI::App* server = bench->add_subcommand(
-      "a3c-server",
+  auto [server, so] = commands.Add<ServerBenchOptions>(
+      *bench, "a3c-server",
       "A3C parameter server: round trips/s (push + fresh parameters) and their latency with "
-      "synthetic pushers at the default model size");
+      "synthetic pushers at the default model size",
+      RunServerBench);
   server->add_option("--pushers", so->bench.pushers, "Synthetic pushers (one connection each)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 256));
   server->add_option("--seconds", so->bench.seconds, "Measured seconds per repetition")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      ->check(CLI::PositiveNumber);
   server
       ->add_option("--learners", so->learners,
                    "Real A3C learner processes running alongside the pushers")
-      ->check(CLI::Range(0, 64))
-      ->capture_default_str();
+      ->check(CLI::Range(0, 64));
   AddRepetitionsFlag(server, &so->repetitions);
   AddBenchOutFlag(server, &so->bench.run_dir, "Run folder");
-  commands.Set(server, [so] { return RunServerBench(*so); });
 
-  auto to = std::make_shared<ThroughputOptions>();
-  CLI::App* a3c = bench->add_subcommand(
-      "a3c", "A3C env steps/s with 1 and 2 learner processes against one learner in-process");
-  a3c->add_option("--steps", to->steps, "Env steps per run")->capture_default_str();
+  auto [a3c, to] = commands.Add<ThroughputOptions>(
+      *bench, "a3c",
+      "A3C env steps/s with 1 and 2 learner processes against one learner in-process",
+      RunThroughput);
+  a3c->add_option("--steps", to->steps, "Env steps per run");
   AddRepetitionsFlag(a3c, &to->repetitions);
   AddBenchOutFlag(a3c, &to->out, "Folder of the runs");
   a3c->add_option("--config", to->config_file,
                   "A3C config file to measure (keys of config/a3c_config.h); default: defaults");
   a3c->add_flag("--baseline-only", to->baseline_only,
                 "Only the one learner without transport (no cluster runs)");
-  commands.Set(a3c, [to] { return RunThroughput(*to); });
 }
 
 }  // namespace strider::app

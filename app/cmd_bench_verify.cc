@@ -91,17 +91,14 @@ int RunVerify(const BenchVerifyOptions& o) {
 }  // namespace
 
 void RegisterBenchVerify(CLI::App* bench, Commands& commands) {
-  auto o = std::make_shared<BenchVerifyOptions>();
-  CLI::App* cmd = bench->add_subcommand(
-      "verify", "The cost of verified results: ES at verify 0, 0.25 and 1 with local workers");
+  auto [cmd, o] = commands.Add<BenchVerifyOptions>(
+      *bench, "verify",
+      "The cost of verified results: ES at verify 0, 0.25 and 1 with local workers", RunVerify);
   AddGenerationsFlag(cmd, &o->generations, "Generations per run (first 2 are warm-up)");
   AddPopulationFlag(cmd, &o->population);
-  cmd->add_option("--workers", o->workers, "Local worker processes")
-      ->check(CLI::Range(2, 64))
-      ->capture_default_str();
+  cmd->add_option("--workers", o->workers, "Local worker processes")->check(CLI::Range(2, 64));
   AddRepetitionsFlag(cmd, &o->repetitions);
   AddBenchOutFlag(cmd, &o->out, "Folder for the runs");
-  commands.Set(cmd, [o] { return RunVerify(*o); });
 }
 
 }  // namespace strider::app

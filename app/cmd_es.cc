@@ -46,8 +46,7 @@ void AddMaxPeersFlag(CLI::App* cmd, int* max_peers) {
   cmd->add_option("--max-peers", *max_peers,
                   "The most workers held at once; more are refused, counted as rejected "
                   "\"full\" (0 = what the open-file limit allows, logged at start)")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
+      ->check(CLI::Range(0, 1000000));
 }
 
 // The local workers connect without CURVE: a non-loopback bind needs --insecure.
@@ -134,31 +133,25 @@ int Serve(const StatusOr<Options>& options, const MetricsFlags& metrics_flags,
 
 void RegisterEs(CLI::App& app, Commands& commands) {
   {
-    auto o = std::make_shared<TrainOptions>();
-    CLI::App* cmd = app.add_subcommand(
-        "train",
+    auto [cmd, o] = commands.Add<TrainOptions>(
+        app, "train",
         "Train with ES (or A3C with --algo a3c): a coordinator plus N local worker processes, "
-        "live progress");
+        "live progress",
+        RunTrain);
     AddEsFlags(cmd, &o->es);
     cmd->add_option("--workers", o->workers, "Local worker processes (0 = one per core)")
-        ->check(CLI::Range(0, 1024))
-        ->capture_default_str();
+        ->check(CLI::Range(0, 1024));
     cmd->add_option("--threads", o->threads, "Evaluation threads per worker")
-        ->check(CLI::Range(1, 256))
-        ->capture_default_str();
-    cmd->add_option("--bind", o->server.bind, "Coordinator endpoint (port * = any free port)")
-        ->capture_default_str();
+        ->check(CLI::Range(1, 256));
+    cmd->add_option("--bind", o->server.bind, "Coordinator endpoint (port * = any free port)");
     cmd->add_flag("--quiet", o->server.quiet, "No status line per generation");
     cmd->add_flag("--insecure", o->server.insecure,
                   "Allow a non-loopback --bind without CURVE (only on a trusted network)");
-    cmd->add_option("--algo", o->algo, "Algorithm: es or a3c")
-        ->check(CLI::IsMember({"es", "a3c"}))
-        ->capture_default_str();
+    cmd->add_option("--algo", o->algo, "Algorithm: es or a3c")->check(CLI::IsMember({"es", "a3c"}));
     AddMaxPeersFlag(cmd, &o->server.max_peers);
     AddA3cFlags(cmd, &o->es);
     AddMetricsFlags(cmd, &o->metrics);
     o->cmd = cmd;
-    commands.Set(cmd, [o] { return RunTrain(*o); });
   }
   {
     auto f = std::make_shared<EsFlags>();
@@ -172,13 +165,10 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         "Run the ES coordinator (or, with --algo a3c, the A3C parameter server) alone; workers "
         "on any machine connect to it");
     AddEsFlags(cmd, f.get());
-    cmd->add_option("--algo", *algo, "Algorithm: es or a3c")
-        ->check(CLI::IsMember({"es", "a3c"}))
-        ->capture_default_str();
+    cmd->add_option("--algo", *algo, "Algorithm: es or a3c")->check(CLI::IsMember({"es", "a3c"}));
     AddA3cFlags(cmd, f.get());
     cmd->add_option("--bind", server->bind,
-                    "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)")
-        ->capture_default_str();
+                    "ZeroMQ endpoint to bind (a non-loopback one needs CURVE or --insecure)");
     cmd->add_option("--relay-bind", server->relay_bind,
                     "Also bind this endpoint for relays (`strider relay`), each carrying many "
                     "workers over one connection; the same security rule and CURVE keys");
@@ -187,8 +177,7 @@ void RegisterEs(CLI::App& app, Commands& commands) {
     cmd->add_option("--wait-workers", *wait_workers,
                     "ES: start the first generation only once this many workers have joined "
                     "(0 = at once)")
-        ->check(CLI::Range(0, 1000000))
-        ->capture_default_str();
+        ->check(CLI::Range(0, 1000000));
     AddCurveServerFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());
@@ -219,20 +208,16 @@ void RegisterEs(CLI::App& app, Commands& commands) {
         "Run a worker: connects to a coordinator; ES: evaluates episodes, A3C (--algo a3c): "
         "learns and pushes gradients");
     cmd->add_option("--algo", *algo, "Algorithm of the run: es or a3c")
-        ->check(CLI::IsMember({"es", "a3c"}))
-        ->capture_default_str();
-    cmd->add_option("--connect", o->connection.connect, "The coordinator's endpoint")
-        ->capture_default_str();
+        ->check(CLI::IsMember({"es", "a3c"}));
+    cmd->add_option("--connect", o->connection.connect, "The coordinator's endpoint");
     cmd->add_option("--threads", o->threads,
                     "Evaluation threads (ES, one environment each) or learner threads (A3C, one "
                     "connection each)")
-        ->check(CLI::Range(1, 256))
-        ->capture_default_str();
+        ->check(CLI::Range(1, 256));
     cmd->add_option("--name", o->connection.name,
                     "Name in the coordinator's logs (default host:pid)");
     cmd->add_option("--give-up-after-ms", o->connection.give_up_after_ms,
-                    "Exit after this long without a coordinator (0 = keep trying)")
-        ->capture_default_str();
+                    "Exit after this long without a coordinator (0 = keep trying)");
     AddCurveClientFlags(cmd, curve.get());
     auto metrics = std::make_shared<MetricsFlags>();
     AddMetricsFlags(cmd, metrics.get());

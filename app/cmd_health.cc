@@ -24,8 +24,7 @@ void RegisterHealth(CLI::App& app, Commands& commands) {
   cmd->add_option("--max-age", *max_age,
                   "Seconds since the last refresh beyond which the process counts as stuck "
                   "(its main loop refreshes the file every second)")
-      ->check(CLI::Range(1.0, 86400.0))
-      ->capture_default_str();
+      ->check(CLI::Range(1.0, 86400.0));
   cmd->add_flag("--quiet", *quiet, "Print nothing when healthy");
   commands.Set(cmd, [file, max_age, quiet] {
     const auto age = run::HealthAgeSeconds(*file);

@@ -35,12 +35,11 @@ int RunKeygen(const KeygenOptions& o) {
 }  // namespace
 
 void RegisterKeygen(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<KeygenOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "keygen", "Make a CURVE key pair: PREFIX.key (secret, 0600) and PREFIX.pub (public)");
+  auto [cmd, o] = commands.Add<KeygenOptions>(
+      app, "keygen", "Make a CURVE key pair: PREFIX.key (secret, 0600) and PREFIX.pub (public)",
+      RunKeygen);
   cmd->add_option("--out", o->out, "PREFIX of the two files")->required();
   cmd->add_flag("--force", o->overwrite, "Replace existing PREFIX.key / PREFIX.pub");
-  commands.Set(cmd, [o] { return RunKeygen(*o); });
 }
 
 }  // namespace strider::app

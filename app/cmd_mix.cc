@@ -153,44 +153,34 @@ int RunMix(const MixOptions& o) {
 }  // namespace
 
 void RegisterMix(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<MixOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "mix",
+  auto [cmd, o] = commands.Add<MixOptions>(
+      app, "mix",
       "Two trained hardcore policies into one gated mixture: expert B near one obstacle kind, "
-      "A elsewhere, the gate fitted on training seeds and picked on validation seeds");
+      "A elsewhere, the gate fitted on training seeds and picked on validation seeds",
+      RunMix);
   cmd->add_option("--a", o->a, "Expert A's checkpoint (acts away from the obstacle)")->required();
   cmd->add_option("--b", o->b, "Expert B's checkpoint (acts near the obstacle)")->required();
   cmd->add_option("--out", o->out, "The mixture's checkpoint file to write")->required();
-  cmd->add_option("--feature", o->feature, "The obstacle expert B is for: stump, stairs or pit")
-      ->capture_default_str();
+  cmd->add_option("--feature", o->feature, "The obstacle expert B is for: stump, stairs or pit");
   cmd->add_option("--except", o->except,
                   "Not where this obstacle kind is near as well (stump, stairs or pit)");
   cmd->add_option("--behind", o->behind, "B acts from this far (m) behind the hull's origin...")
-      ->check(CLI::Range(0.0, 50.0))
-      ->capture_default_str();
+      ->check(CLI::Range(0.0, 50.0));
   cmd->add_option("--ahead", o->ahead, "...to this far ahead of it, where the obstacle is")
-      ->check(CLI::Range(0.0, 50.0))
-      ->capture_default_str();
+      ->check(CLI::Range(0.0, 50.0));
   cmd->add_option("--gate-hidden", o->gate_hidden, "The gate's hidden units")
-      ->check(CLI::Range(1, 1024))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1024));
   cmd->add_option("--episodes", o->episodes, "Training episodes per round")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--rounds", o->rounds, "Rounds: the first with the oracle acting, then the gate")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--epochs", o->epochs, "Passes over the data per fit")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--validation-episodes", o->validation_episodes,
                   "Validation episodes (seeds 2^30 + j) that pick the round")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the training seeds, the gate's start and shuffles")
-      ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)")->capture_default_str();
-  commands.Set(cmd, [o] { return RunMix(*o); });
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", o->seed, "Seed of the training seeds, the gate's start and shuffles");
+  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)");
 }
 
 }  // namespace strider::app

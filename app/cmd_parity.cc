@@ -43,18 +43,16 @@ int Run(const ParityOptions& o) {
 }  // namespace
 
 void RegisterParity(CLI::App& app, Commands& commands) {
-  auto opts = std::make_shared<ParityOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "parity",
+  auto [cmd, opts] = commands.Add<ParityOptions>(
+      app, "parity",
       "Check the environment against golden files (rng, terrain and trajectory lines): every "
       "trajectory replayed from reset(seed) and every other value compared bit for bit; exit 1 "
-      "if any differs");
+      "if any differs",
+      Run);
   cmd->add_option("files", opts->files, "Golden JSON Lines files")->required();
   cmd->add_flag("--quiet", opts->quiet, "Print only failed cases and the summary");
   cmd->add_option("--max-cases", opts->max_cases, "Stop after N cases (0 = all)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  commands.Set(cmd, [opts] { return Run(*opts); });
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace strider::app

@@ -246,17 +246,15 @@ int PlotRuns(const std::vector<std::string>& runs, const std::string& out, const
 }
 
 void RegisterPlot(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<PlotOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plot", "Learning curves (evaluation and population mean return) of runs, with gnuplot");
+  auto [cmd, o] = commands.Add<PlotOptions>(
+      app, "plot", "Learning curves (evaluation and population mean return) of runs, with gnuplot",
+      RunPlot);
   cmd->add_option("runs", o->runs, "Run folders (each with a metrics.jsonl)")->required();
   cmd->add_option("--out", o->out, "The picture, FILE.png")->required();
   cmd->add_option("--x", o->x,
                   "x axis: steps (environment steps), time (wall-clock seconds) or both "
                   "(two panels)")
-      ->check(CLI::IsMember({"steps", "time", "both"}))
-      ->capture_default_str();
-  commands.Set(cmd, [o] { return RunPlot(*o); });
+      ->check(CLI::IsMember({"steps", "time", "both"}));
 }
 
 }  // namespace strider::app

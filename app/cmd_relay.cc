@@ -55,14 +55,12 @@ void RegisterRelay(CLI::App& app, Commands& commands) {
                   "relay-endpoint)")
       ->required();
   cmd->add_option("--bind", f->options.front.bind,
-                  "The endpoint workers connect to (a non-loopback one needs CURVE or --insecure)")
-      ->capture_default_str();
+                  "The endpoint workers connect to (a non-loopback one needs CURVE or --insecure)");
   cmd->add_option("--endpoint-file", f->options.endpoint_file,
                   "Write the bound endpoint here (with --bind port *: the port picked)");
   cmd->add_option("--heartbeat-ms", f->options.front.heartbeat_ms,
                   "The run's heartbeat, for the workers' TCP keepalive")
-      ->check(CLI::Range(10, 600000))
-      ->capture_default_str();
+      ->check(CLI::Range(10, 600000));
   AddCurveServerFlags(cmd, &f->front);
   cmd->add_option("--curve-server-key", f->server_key_file,
                   "CURVE with the coordinator: its public key (PREFIX.pub); this relay's "

@@ -93,27 +93,22 @@ int RunRender(const RenderCmdOptions& o) {
 }  // namespace
 
 void RegisterRender(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<RenderCmdOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Draw one episode (as the reference's render) into a GIF or MP4 and PNG frames");
+  auto [cmd, o] = commands.Add<RenderCmdOptions>(
+      app, "render",
+      "Draw one episode (as the reference's render) into a GIF or MP4 and PNG frames", RunRender);
   cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder (or use --policy)");
   AddScriptedPolicyFlag(cmd, &o->policy, "A scripted policy instead: heuristic | zero | random");
   AddHardcoreFlag(cmd, &o->hardcore);
-  cmd->add_option("--seed", o->seed, "Environment seed (default the first test seed, 2^31)")
-      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Environment seed (default the first test seed, 2^31)");
   cmd->add_option("--max-steps", o->max_steps, "Stop after N steps (0 = until the episode ends)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "Animation file: NAME.gif, or NAME.mp4 (needs ffmpeg on PATH)")
       ->required();
   cmd->add_option("--frames", o->frames, "Also write frame-NNNNN.png files into this folder");
   cmd->add_option("--every", o->every, "Draw every K-th step (the animation plays in real time)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--scale", o->scale, "Frame size: 600x400 times this (smaller files)")
-      ->check(CLI::Range(0.1, 4.0))
-      ->capture_default_str();
-  commands.Set(cmd, [o] { return RunRender(*o); });
+      ->check(CLI::Range(0.1, 4.0));
 }
 
 }  // namespace strider::app

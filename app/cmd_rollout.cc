@@ -89,12 +89,11 @@ int Run(const RolloutOptions& o) {
 }  // namespace
 
 void RegisterRollout(CLI::App& app, Commands& commands) {
-  auto opts = std::make_shared<RolloutOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "rollout", "Run one episode per seed with a scripted policy and print the outcomes");
-  AddScriptedPolicyFlag(cmd, &opts->policy, "zero | random | heuristic")->capture_default_str();
-  cmd->add_option("--seeds", opts->seeds, "Environment seeds A:B (B exclusive)")
-      ->capture_default_str();
+  auto [cmd, opts] = commands.Add<RolloutOptions>(
+      app, "rollout", "Run one episode per seed with a scripted policy and print the outcomes",
+      Run);
+  AddScriptedPolicyFlag(cmd, &opts->policy, "zero | random | heuristic");
+  cmd->add_option("--seeds", opts->seeds, "Environment seeds A:B (B exclusive)");
   AddHardcoreFlag(cmd, &opts->hardcore);
   cmd->add_flag("--jsonl", opts->jsonl,
                 "One JSON object per episode on stdout (keys seed, steps, ret, terminated, "
@@ -102,7 +101,6 @@ void RegisterRollout(CLI::App& app, Commands& commands) {
   cmd->add_flag("--hash", opts->hash,
                 "Also print each episode's trajectory hash (FNV-1a of every observation, "
                 "reward and flag): equal hashes mean bit-identical episodes");
-  commands.Set(cmd, [opts] { return Run(*opts); });
 }
 
 }  // namespace strider::app

@@ -20,4 +20,11 @@ int Commands::RunChosen(const CLI::App& app) const {
   return it->second();
 }
 
+void HideRequiredDefaults(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_required()) opt->default_str("");
+  }
+  for (CLI::App* sub : app.get_subcommands({})) HideRequiredDefaults(*sub);
+}
+
 }  // namespace strider::app

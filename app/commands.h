@@ -7,6 +7,9 @@
 
 #include <functional>
 #include <map>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +23,17 @@ using CommandRun = std::function<int()>;
 class Commands {
  public:
   void Set(const CLI::App* cmd, CommandRun run) { runs_[cmd] = std::move(run); }
+  // Adds subcommand `name` under `parent`, whose flags fill an Options that
+  // run(options) is given once the command line is parsed. Returns the
+  // subcommand (to add its flags to) and the options they fill.
+  template <class Options, class Run>
+  std::pair<CLI::App*, std::shared_ptr<Options>> Add(CLI::App& parent, std::string name,
+                                                     std::string description, Run run) {
+    auto options = std::make_shared<Options>();
+    CLI::App* cmd = parent.add_subcommand(std::move(name), std::move(description));
+    Set(cmd, [options, run] { return run(*options); });
+    return {cmd, options};
+  }
   // Runs the subcommand the parsed command line chose (the innermost one:
   // `bench load`, not `bench`) and returns its exit code; 2, with the
   // subcommand's help on stderr, when that one has nothing to run.
@@ -28,6 +42,11 @@ class Commands {
  private:
   std::map<const CLI::App*, CommandRun> runs_;
 };
+
+// Clears the shown default of every required option in `app` and its
+// subcommands (main() has every flag capture its default, and a required one
+// has none worth showing: `files TEXT ...`, not `files TEXT=[] ...`).
+void HideRequiredDefaults(CLI::App& app);
 
 void RegisterRollout(CLI::App& app, Commands& commands);
 void RegisterParity(CLI::App& app, Commands& commands);

@@ -13,8 +13,7 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   cmd->add_option("--config", f->config_file, "TOML run configuration (keys: config/es_config.h)")
       ->check(CLI::ExistingFile);
   AddSettingFlags(cmd, config::EsSettings(), &f->settings);
-  cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl")
-      ->capture_default_str();
+  cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl");
   cmd->add_option("--init-from", f->init_from,
                   "Warm start: begin from this checkpoint's policy and observation statistics "
                   "(the same network, or an MLP into an LSTM with the same history and hidden "

@@ -10,9 +10,13 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "strider: BipedalWalker-v3 / BipedalWalkerHardcore-v3 on Box2D 2.4, trained with "
+      "strider: BipedalWalker-v3 / BipedalWalkerHardcore-v3 on Box2D 2.3 (the reference's "
+      "physics), trained with "
       "Evolution Strategies and A3C over ZeroMQ"};
   app.require_subcommand(1);
+  // Every flag's help shows its default; subcommands inherit this as they are
+  // added, so it comes before the Register* calls.
+  app.option_defaults()->always_capture_default();
   strider::app::Commands commands;
   strider::app::RegisterRollout(app, commands);
   strider::app::RegisterParity(app, commands);
@@ -28,6 +32,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterSeal(app, commands);
   strider::app::RegisterHealth(app, commands);
   strider::app::RegisterRelay(app, commands);
+  strider::app::HideRequiredDefaults(app);
   CLI11_PARSE(app, argc, argv);
 #ifdef STRIDER_TEST_HOOKS
   // A test build's hook, never in the image's or the quickstart's program
