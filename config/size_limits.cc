@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "base/str_format.h"
 #include "common/policy_network.h"
 #include "common/policy_spec.h"
 #include "config/a3c_shape.h"
@@ -17,9 +18,7 @@ constexpr uint64_t kScalars = 1024;
 constexpr uint64_t kEnvelope = 24;  // a checkpoint file's header (checkpoint_file.h)
 
 std::string Mb(uint64_t bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / (1u << 20));
-  return buf;
+  return StrFormat("%.1f MB", static_cast<double>(bytes) / (1u << 20));
 }
 
 // The refusal for `sizes` over a limit; OK if within both.

@@ -1,5 +1,7 @@
 #include "parity/parity_format.h"
 
+#include "base/str_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -7,16 +9,6 @@
 
 namespace strider::parity {
 namespace {
-
-std::string Printf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string Printf(const char* fmt, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
 
 std::string BaseName(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -26,16 +18,16 @@ std::string BaseName(const std::string& path) {
 std::string FormatTrajectory(const TrajectoryMeasures& m) {
   std::string s;
   if (m.first_mismatch < 0) {
-    s = Printf("trajectory: %d steps from reset bit-identical", m.our_steps);
+    s = StrFormat("trajectory: %d steps from reset bit-identical", m.our_steps);
   } else if (m.first_mismatch == 0) {
-    s = Printf("trajectory: differs right after reset (obs drift %.1e)",
-               m.first_mismatch_obs_drift);
+    s = StrFormat("trajectory: differs right after reset (obs drift %.1e)",
+                  m.first_mismatch_obs_drift);
   } else {
-    s = Printf("trajectory: first differs at step %d (obs drift %.1e)", m.first_mismatch,
-               m.first_mismatch_obs_drift);
+    s = StrFormat("trajectory: first differs at step %d (obs drift %.1e)", m.first_mismatch,
+                  m.first_mismatch_obs_drift);
   }
-  return s + Printf(", len %d vs %d, ret %.17g vs %.17g", m.our_steps, m.ref_steps, m.our_return,
-                    m.ref_return);
+  return s + StrFormat(", len %d vs %d, ret %.17g vs %.17g", m.our_steps, m.ref_steps, m.our_return,
+                       m.ref_return);
 }
 
 template <typename T>
@@ -62,22 +54,23 @@ std::string FormatCase(const CaseReport& r) {
       if (!first) s += ", ";
       first = false;
       if (g.name() == "formulas" && r.episode) {
-        s += Printf("%d steps formulas", r.episode->formula_steps);
+        s += StrFormat("%d steps formulas", r.episode->formula_steps);
       } else {
         s += g.name();
       }
     }
-    s += Printf("; %lld values)", static_cast<long long>(r.exact_compared()));
+    s += StrFormat("; %lld values)", static_cast<long long>(r.exact_compared()));
   } else {
-    s += Printf("exact: %lld of %lld values differ (", static_cast<long long>(r.exact_mismatches()),
-                static_cast<long long>(r.exact_compared()));
+    s += StrFormat("exact: %lld of %lld values differ (",
+                   static_cast<long long>(r.exact_mismatches()),
+                   static_cast<long long>(r.exact_compared()));
     bool first = true;
     for (const CheckGroup& g : r.groups) {
       if (g.ok()) continue;
       if (!first) s += ", ";
       first = false;
-      s += Printf("%s %lld/%lld", g.name().c_str(), static_cast<long long>(g.mismatches()),
-                  static_cast<long long>(g.compared()));
+      s += StrFormat("%s %lld/%lld", g.name().c_str(), static_cast<long long>(g.mismatches()),
+                     static_cast<long long>(g.compared()));
     }
     s += ")";
     for (const CheckGroup& g : r.groups) {
@@ -90,7 +83,7 @@ std::string FormatCase(const CaseReport& r) {
   if (!r.input_errors.empty()) {
     const auto& m = r.input_errors.messages();
     s += (r.kind == "input" ? " " : "; INPUT ERROR ") + m.front();
-    if (m.size() > 1) s += Printf(" (+%zu more)", m.size() - 1);
+    if (m.size() > 1) s += StrFormat(" (+%zu more)", m.size() - 1);
   }
   if (r.episode) s += "; " + FormatTrajectory(r.episode->trajectory);
   return s;
@@ -123,22 +116,23 @@ ParitySummary Summarize(const std::vector<CaseReport>& reports) {
 }
 
 std::string FormatSummary(const ParitySummary& s) {
-  std::string out = Printf(
+  std::string out = StrFormat(
       "summary: %d cases (%d rng, %d terrain, %d episodes, %d unreadable lines), %d failed: "
       "%lld exact mismatches in %lld values, %lld input errors",
       s.cases, s.rng_cases, s.terrain_cases, s.episode_cases, s.input_cases, s.failed_cases,
       static_cast<long long>(s.exact_mismatches), static_cast<long long>(s.exact_compared),
       static_cast<long long>(s.input_errors));
   if (s.episode_cases == 0) return out;
-  out +=
-      Printf("; trajectories from reset: %d of %d bit-identical (%lld steps)",
-             s.identical_trajectories, s.episode_cases, static_cast<long long>(s.trajectory_steps));
+  out += StrFormat("; trajectories from reset: %d of %d bit-identical (%lld steps)",
+                   s.identical_trajectories, s.episode_cases,
+                   static_cast<long long>(s.trajectory_steps));
   if (!s.first_mismatch.empty()) {
-    out += Printf(", the others first differ at step median %.0f, min %d", Median(s.first_mismatch),
+    out +=
+        StrFormat(", the others first differ at step median %.0f, min %d", Median(s.first_mismatch),
                   *std::min_element(s.first_mismatch.begin(), s.first_mismatch.end()));
   }
-  out += Printf("; formulas from the recorded state on %lld steps",
-                static_cast<long long>(s.formula_steps));
+  out += StrFormat("; formulas from the recorded state on %lld steps",
+                   static_cast<long long>(s.formula_steps));
   return out;
 }
 

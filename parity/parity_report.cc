@@ -1,5 +1,7 @@
 #include "parity/parity_report.h"
 
+#include "base/str_format.h"
+
 #include <bit>
 #include <cstdio>
 
@@ -7,17 +9,10 @@ namespace strider::parity {
 namespace {
 
 std::string FloatText(float v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", static_cast<double>(v),
-                std::bit_cast<uint32_t>(v));
-  return buf;
+  return StrFormat("%.9g (0x%08x)", static_cast<double>(v), std::bit_cast<uint32_t>(v));
 }
 
-std::string DoubleText(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string DoubleText(double v) { return StrFormat("%.17g", v); }
 
 }  // namespace
 

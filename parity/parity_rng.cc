@@ -1,15 +1,13 @@
 #include "parity/parity_rng.h"
 
+#include "base/str_format.h"
+
 #include <cstdio>
 
 namespace strider::parity {
 namespace {
 
-std::string Hex64(uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+std::string Hex64(uint64_t v) { return StrFormat("%016llx", static_cast<unsigned long long>(v)); }
 
 std::string Hex128(env::uint128 v) {
   return Hex64(static_cast<uint64_t>(v >> 64)) + Hex64(static_cast<uint64_t>(v));

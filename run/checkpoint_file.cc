@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "base/str_format.h"
 #include "run/tfrecord.h"
 
 namespace strider::run {
@@ -26,11 +27,7 @@ int MagicDistance(std::string_view file) {
   return bits;
 }
 
-std::string Hex(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%08x", v);
-  return buf;
-}
+std::string Hex(uint32_t v) { return StrFormat("%08x", v); }
 
 }  // namespace
 

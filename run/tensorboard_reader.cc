@@ -7,6 +7,7 @@
 #include <system_error>
 #include <utility>
 
+#include "base/str_format.h"
 #include "run/tfrecord.h"
 
 namespace strider::run {
@@ -17,11 +18,7 @@ Status RecordError(const std::string& path, size_t index, size_t offset, const s
                              std::to_string(offset) + "): " + what);
 }
 
-std::string Hex(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08" PRIx32, v);
-  return buf;
-}
+std::string Hex(uint32_t v) { return StrFormat("0x%08" PRIx32, v); }
 
 }  // namespace
 
