@@ -29,9 +29,11 @@
 #include "app/local_workers.h"
 #include "app/plot.h"
 #include "app/stop_signals.h"
+#include "base/str_format.h"
 #include "common/es_seeds.h"
 #include "coordinator/a3c_server.h"
 #include "coordinator/es_coordinator.h"
+#include "env/spaces.h"
 #include "run/a3c_checkpoint.h"
 #include "run/a3c_config_file.h"
 #include "run/config_file.h"
@@ -73,10 +75,8 @@ std::string Progress(const std::string& dir) {
     steps = std::max(steps, j.value("env_steps_total", 0.0));
     if (j.contains("eval_return") && j["eval_return"].is_number()) eval = j["eval_return"];
   }
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.2fM env steps, last evaluation %s", steps / 1e6,
-                eval ? std::to_string(*eval).c_str() : "-");
-  return buf;
+  return StrFormat("%.2fM env steps, last evaluation %s", steps / 1e6,
+                   eval ? std::to_string(*eval).c_str() : "-");
 }
 
 // Runs `run` (a coordinator or server in this process) and stops it after
@@ -207,40 +207,35 @@ RunSummary RunA3c(const CompareOptions& o, const config::A3cConfig& config) {
 std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o,
                   const config::EsConfig& es, const config::A3cConfig& a3c) {
   std::ostringstream t;
-  char buf[256];
   auto to = [&](const RunSummary& r, int k) {
     if (!r.time_to[k]) return std::string("not reached");
-    std::snprintf(buf, sizeof buf, "%.0f s (%.2fM steps)", *r.time_to[k],
-                  static_cast<double>(*r.steps_to[k]) / 1e6);
-    return std::string(buf);
+    return StrFormat("%.0f s (%.2fM steps)", *r.time_to[k],
+                     static_cast<double>(*r.steps_to[k]) / 1e6);
   };
   t << "| | " << runs[0].name << " | " << runs[1].name << " |\n|---|---|---|\n";
   auto row = [&](const char* what, auto cell) {
     t << "| " << what << " | " << cell(runs[0]) << " | " << cell(runs[1]) << " |\n";
   };
-  auto num = [&](double v, const char* fmt) {
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return std::string(buf);
-  };
-  row("wall-clock time", [&](const RunSummary& r) { return num(r.seconds, "%.0f s"); });
-  row("env steps",
-      [&](const RunSummary& r) { return num(static_cast<double>(r.env_steps) / 1e6, "%.2fM"); });
+  row("wall-clock time", [&](const RunSummary& r) { return StrFormat("%.0f s", r.seconds); });
+  row("env steps", [&](const RunSummary& r) {
+    return StrFormat("%.2fM", static_cast<double>(r.env_steps) / 1e6);
+  });
   row("env steps/s", [&](const RunSummary& r) {
-    return num(static_cast<double>(r.env_steps) / r.seconds, "%.0f");
+    return StrFormat("%.0f", static_cast<double>(r.env_steps) / r.seconds);
   });
-  row("updates/s (ES: generations, A3C: applied pushes)",
-      [&](const RunSummary& r) { return num(static_cast<double>(r.updates) / r.seconds, "%.2f"); });
+  row("updates/s (ES: generations, A3C: applied pushes)", [&](const RunSummary& r) {
+    return StrFormat("%.2f", static_cast<double>(r.updates) / r.seconds);
+  });
   row("wire bytes/s (in + out)", [&](const RunSummary& r) {
-    return num(static_cast<double>(r.bytes) / r.seconds / 1e6, "%.2f MB/s");
+    return StrFormat("%.2f MB/s", static_cast<double>(r.bytes) / r.seconds / 1e6);
   });
-  std::snprintf(buf, sizeof buf,
-                "best in-run evaluation return (validation seeds, %d / %d episodes)",
+  const std::string best_label =
+      StrFormat("best in-run evaluation return (validation seeds, %d / %d episodes)",
                 es.eval_episodes, a3c.eval_episodes);
-  const std::string best_label = buf;
-  row(best_label.c_str(), [&](const RunSummary& r) { return num(r.best_eval, "%.2f"); });
-  std::snprintf(buf, sizeof buf, "final evaluation return (%d episodes)", o.final_episodes);
-  const std::string final_label = buf;
-  row(final_label.c_str(), [&](const RunSummary& r) { return num(r.final_eval, "%.2f"); });
+  row(best_label.c_str(), [&](const RunSummary& r) { return StrFormat("%.2f", r.best_eval); });
+  const std::string final_label =
+      StrFormat("final evaluation return (%d episodes)", o.final_episodes);
+  row(final_label.c_str(), [&](const RunSummary& r) { return StrFormat("%.2f", r.final_eval); });
   row("time to evaluation return 100", [&](const RunSummary& r) { return to(r, 0); });
   row("time to evaluation return 200", [&](const RunSummary& r) { return to(r, 1); });
   row("time to evaluation return 300", [&](const RunSummary& r) { return to(r, 2); });
@@ -280,7 +275,7 @@ int RunCompare(const CompareOptions& o) {
             " terrain and the A3C config on " + (a3c_config.hardcore ? "hardcore" : "normal") +
             ": set `hardcore` the same in both, so that they are compared on one task"));
   }
-  const char* task = es_config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3";
+  const char* task = env::EnvId(es_config.hardcore);
   std::printf(
       "comparing ES and A3C on %s: %.0f s each, %d local worker process(es), results in %s\n", task,
       o.seconds, o.workers, o.out.c_str());
@@ -313,16 +308,14 @@ int RunCompare(const CompareOptions& o) {
 }  // namespace
 
 void RegisterCompare(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "compare",
-      "ES versus A3C: the same wall-clock budget and local workers each; a table and a plot");
+  auto [cmd, o] = commands.Add<CompareOptions>(
+      app, "compare",
+      "ES versus A3C: the same wall-clock budget and local workers each; a table and a plot",
+      RunCompare);
   cmd->add_option("--seconds", o->seconds, "Wall-clock budget of each run")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--workers", o->workers, "Local worker processes of each run")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--seed", o->seed, "Run seed of both (default: each config's own)");
   cmd->add_option("--es-config", o->es_config, "ES run configuration (TOML, config/es_config.h)")
       ->check(CLI::ExistingFile);
@@ -335,11 +328,8 @@ void RegisterCompare(CLI::App& app, Commands& commands) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--final-episodes", o->final_episodes,
                   "Held-out episodes of the final evaluation")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--out", o->out, "Folder: es/, a3c/, comparison.md, comparison.png")
-      ->capture_default_str();
-  commands.Set(cmd, [o] { return RunCompare(*o); });
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--out", o->out, "Folder: es/, a3c/, comparison.md, comparison.png");
 }
 
 }  // namespace strider::app

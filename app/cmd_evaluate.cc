@@ -20,6 +20,7 @@
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
 #include "env/course.h"
+#include "env/spaces.h"
 #include "env/terrain.h"
 #include "worker/checkpoint_policy.h"
 #include "worker/episode_runner.h"
@@ -121,8 +122,7 @@ int RunEvaluate(const EvaluateOptions& o) {
   std::fprintf(info, "evaluating %s (%s %s %llu, %s, policy %s) on %zu episodes, %d thread(s)\n%s",
                o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
                ckpt->algorithm == "a3c" ? "after env steps" : "generation",
-               static_cast<unsigned long long>(ckpt->generation),
-               config.hardcore ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3",
+               static_cast<unsigned long long>(ckpt->generation), env::EnvId(config.hardcore),
                common::DescribePolicy(config).c_str(), seeds->size(), threads, where.c_str());
   if (!terrain.reference()) {
     std::fprintf(info,
@@ -167,19 +167,18 @@ int RunEvaluate(const EvaluateOptions& o) {
 }  // namespace
 
 void RegisterEvaluate(CLI::App& app, Commands& commands) {
-  auto o = std::make_shared<EvaluateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "evaluate",
+  auto [cmd, o] = commands.Add<EvaluateOptions>(
+      app, "evaluate",
       "Run a checkpoint's policy on test seeds (2^31 + j, never seen by a run): return "
-      "statistics, solved = mean >= 300 over 100, and how the episodes ended");
+      "statistics, solved = mean >= 300 over 100, and how the episodes ended",
+      RunEvaluate);
   cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder")->required();
   cmd->add_option("--episodes", o->episodes, "Episodes, on the test seeds 2^31 + 0, 1, ...")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seeds", o->seeds,
                   "Environment seeds A:B instead of the test ones (the output says which ranges "
                   "they are in: training [0, 2^30), validation [2^30, 2^31), test [2^31, 2^32))");
-  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)");
   cmd->add_flag("--jsonl", o->jsonl,
                 "One JSON object per episode on stdout (keys seed, ret, steps, end, obstacle, "
                 "final_hull_x, course_share); the rest goes to stderr");
@@ -190,9 +189,7 @@ void RegisterEvaluate(CLI::App& app, Commands& commands) {
                   "course for diagnosis, not the true task");
   cmd->add_option("--difficulty", o->difficulty,
                   "With --hardcore: obstacles this often and this big, in [0, 1] (env/terrain.h); "
-                  "a modified course for diagnosis, not the true task")
-      ->capture_default_str();
-  commands.Set(cmd, [o] { return RunEvaluate(*o); });
+                  "a modified course for diagnosis, not the true task");
 }
 
 }  // namespace strider::app

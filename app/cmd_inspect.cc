@@ -13,6 +13,7 @@
 #include "app/exit_codes.h"
 #include "common/policy_network.h"
 #include "config/a3c_shape.h"
+#include "env/spaces.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
@@ -55,15 +56,21 @@ void PrintObsTotals(const Stats& t) {
   std::printf("obs_totals count %.17g fnv1a64 %016llx\n", t.count(), U(obs.value()));
 }
 
+// The lines both kinds of checkpoint start with.
+template <class Checkpoint>
+void PrintRunLines(const Checkpoint& c, const char* algorithm) {
+  std::printf("run_id %s\n", c.run_id().c_str());
+  std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
+  std::printf("algorithm %s\n", algorithm);
+  std::printf("env %s\n", env::EnvId(c.config().hardcore()));
+}
+
 int InspectEs(const wire::EsCheckpoint& c) {
   Fnv1a params, adam;
   params.AddAll(c.params());
   adam.AddAll(c.adam_m());
   adam.AddAll(c.adam_v());
-  std::printf("run_id %s\n", c.run_id().c_str());
-  std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
-  std::printf("algorithm es\n");
-  std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
+  PrintRunLines(c, "es");
   const auto config = proto::FromWire(c.config());
   std::printf("policy %s\n", config.ok() ? common::DescribePolicy(*config).c_str()
                                          : ("unreadable: " + config.status().message()).c_str());
@@ -83,10 +90,7 @@ int InspectA3c(const wire::A3cCheckpoint& c, const config::A3cConfig& config) {
   Fnv1a params, rmsprop;
   params.AddAll(c.params());
   rmsprop.AddAll(c.rmsprop_v());
-  std::printf("run_id %s\n", c.run_id().c_str());
-  std::printf("elapsed_seconds %.3f\n", c.elapsed_seconds());
-  std::printf("algorithm a3c\n");
-  std::printf("env %s\n", c.config().hardcore() ? "BipedalWalkerHardcore-v3" : "BipedalWalker-v3");
+  PrintRunLines(c, "a3c");
   std::printf("policy %s\n", common::DescribePolicy(config::PolicyConfigOf(config)).c_str());
   std::printf("version %llu\n", U(c.version()));
   std::printf("params %d fnv1a64 %016llx\n", c.params_size(), U(params.value()));

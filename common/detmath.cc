@@ -67,20 +67,23 @@ int ReducePio2(double t, double& y0, double& y1) {
   return n;
 }
 
+// sum over j of (-1)^(k/2) z^j / k!, k = low + 2j up to high, by Horner's rule
+// from the highest term: the sign of 1/k! is + where k/2 is even (4!, 8!, ...;
+// 5!, 9!, ...), - where it is odd.
+double AlternatingTaylor(double z, int low, int high) {
+  auto term = [](int k) { return (k / 2) % 2 == 0 ? InvFactorial(k) : -InvFactorial(k); };
+  double p = term(high);
+  for (int k = high - 2; k >= low; k -= 2) p = term(k) + z * p;
+  return p;
+}
+
 // Taylor polynomials on |y| <= pi/4 + tiny; the first omitted term is below
 // 2e-18 (cos) and 5e-17 * |y| (sin). y1 is the reduction's tail, applied as a
 // first-order correction (it is below half an ulp of y).
 double KernelCos(double y, double y1) {
   const double z = y * y;
   // cos y = 1 - z/2 + z^2 * p(z).
-  double p = -InvFactorial(18);
-  p = InvFactorial(16) + z * p;
-  p = -InvFactorial(14) + z * p;
-  p = InvFactorial(12) + z * p;
-  p = -InvFactorial(10) + z * p;
-  p = InvFactorial(8) + z * p;
-  p = -InvFactorial(6) + z * p;
-  p = InvFactorial(4) + z * p;
+  const double p = AlternatingTaylor(z, 4, 18);  // 1/4! - z/6! + ... - z^7/18!
   // Small terms first, then the one rounding against 1.
   return 1.0 - (0.5 * z - (z * z * p - y * y1));
 }
@@ -88,14 +91,7 @@ double KernelCos(double y, double y1) {
 double KernelSin(double y, double y1) {
   const double z = y * y;
   // sin y = y + y * z * q(z).
-  double q = InvFactorial(17);
-  q = -InvFactorial(15) + z * q;
-  q = InvFactorial(13) + z * q;
-  q = -InvFactorial(11) + z * q;
-  q = InvFactorial(9) + z * q;
-  q = -InvFactorial(7) + z * q;
-  q = InvFactorial(5) + z * q;
-  q = -InvFactorial(3) + z * q;
+  const double q = AlternatingTaylor(z, 3, 17);  // -1/3! + z/5! - ... + z^7/17!
   return y + (y * z * q + y1);
 }
 

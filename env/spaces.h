@@ -22,6 +22,8 @@ inline constexpr RegisteredEnv kRegisteredEnvs[] = {
     {"BipedalWalkerHardcore-v3", true, kMaxStepsHardcore},
 };
 inline constexpr double kRewardThreshold = kSolvedReturn;
+// Gymnasium's id of the normal or the hardcore environment.
+constexpr const char* EnvId(bool hardcore) { return kRegisteredEnvs[hardcore ? 1 : 0].id; }
 
 namespace spaces_internal {
 inline constexpr float kPi = std::numbers::pi_v<float>;

@@ -98,19 +98,11 @@ Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& 
 }
 
 Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps) {
-  const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
-  std::ifstream in(path);
-  if (!in) return Status::Ok();
-  std::string kept, line;
-  while (std::getline(in, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (j.is_object() && j.contains("env_steps_total") && j["env_steps_total"].is_number() &&
-        j["env_steps_total"].get<double>() > static_cast<double>(env_steps)) {
-      continue;
-    }
-    kept += line + "\n";
-  }
-  return WriteFileAtomically(path, kept);
+  return FilterMetrics(run_dir, [env_steps](const nlohmann::json& j) {
+    const auto steps = j.find("env_steps_total");
+    return steps == j.end() || !steps->is_number() ||
+           steps->get<double>() <= static_cast<double>(env_steps);
+  });
 }
 
 }  // namespace strider::run

@@ -40,8 +40,8 @@ StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir
 Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt);
 
 // Drops the metrics rows past `env_steps` (on resume, so that redone progress
-// is not listed twice). Rewrites run_dir/metrics.jsonl atomically; keeps
-// lines it cannot read as they are.
+// is not listed twice). Rewrites run_dir/metrics.jsonl atomically
+// (FilterMetrics): keeps rows without env steps, drops torn lines.
 Status TruncateA3cMetrics(const std::string& run_dir, uint64_t env_steps);
 
 }  // namespace strider::run

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/str_format.h"
 #include "run/checkpoint_file.h"
 #include "run/write_faults.h"
 
@@ -22,9 +23,8 @@ namespace strider::run {
 
 std::string NewRunId() {
   std::random_device rd;
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
-  return buf;
+  const uint32_t high = rd();
+  return StrFormat("%08x%08x", high, static_cast<uint32_t>(rd()));
 }
 
 namespace fs = std::filesystem;
@@ -161,18 +161,24 @@ Status AppendMetricsLine(const std::string& run_dir, const std::string& json_lin
   return Status::Ok();
 }
 
-Status TruncateMetrics(const std::string& run_dir, uint64_t generation) {
+Status FilterMetrics(const std::string& run_dir,
+                     const std::function<bool(const nlohmann::json&)>& keep) {
   const std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
   std::ifstream in(path);
   if (!in) return Status::Ok();
   std::string kept, line;
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded() || !j.contains("generation") || !j["generation"].is_number_unsigned())
-      continue;  // a torn or foreign line
-    if (j["generation"].get<uint64_t>() < generation) kept += line + "\n";
+    if (j.is_object() && keep(j)) kept += line + "\n";
   }
   return WriteFileAtomically(path, kept);
+}
+
+Status TruncateMetrics(const std::string& run_dir, uint64_t generation) {
+  return FilterMetrics(run_dir, [generation](const nlohmann::json& j) {
+    const auto g = j.find("generation");  // a row without one is foreign
+    return g != j.end() && g->is_number_unsigned() && g->get<uint64_t>() < generation;
+  });
 }
 
 }  // namespace strider::run

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "base/status.h"
 #include "config/size_limits.h"
 #include "proto/checkpoint.pb.h"
@@ -72,8 +74,12 @@ StatusOr<wire::EsCheckpoint> ParseCheckpoint(std::string_view bytes, const std::
 
 // Appends one JSON line to run_dir/metrics.jsonl with a single write().
 Status AppendMetricsLine(const std::string& run_dir, const std::string& json_line);
-// Drops metrics lines of generations >= `generation` (on resume, so that a
-// redone generation is not listed twice). Rewrites the file atomically.
+// Drops metrics lines of generations >= `generation`, and rows without one
+// (on resume, so that a redone generation is not listed twice): FilterMetrics.
 Status TruncateMetrics(const std::string& run_dir, uint64_t generation);
+// Rewrites run_dir/metrics.jsonl (atomically) with the rows `keep` accepts; a
+// line that is not a JSON object (torn by a crash) is dropped. No file: OK.
+Status FilterMetrics(const std::string& run_dir,
+                     const std::function<bool(const nlohmann::json&)>& keep);
 
 }  // namespace strider::run
