@@ -18,6 +18,7 @@
 #include "proto/transport.h"
 #include "run/a3c_checkpoint.h"
 #include "run/run_files.h"
+#include "tests/support/es_params.h"
 #include "tests/support/process.h"
 #include "tests/support/raw_dealer.h"
 
@@ -435,8 +436,7 @@ TEST(A3cCluster, WarmStartFromAnEsPolicyAndAValueWarmUp) {
   const std::string es_walker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb";
   auto es = run::LoadCheckpoint(es_walker);
   ASSERT_TRUE(es.ok()) << es.status().message();
-  const std::string es_params(reinterpret_cast<const char*>(es->params().data()),
-                              sizeof(float) * static_cast<size_t>(es->params_size()));
+  const std::string es_params = testing::EsParams(es_walker);
   auto train = [&](const std::string& name, const std::string& toml) {
     const std::string dir = FreshDir(name);
     std::ofstream(dir + "/es.toml") << "hidden = [40, 40]\n" << toml;
@@ -503,8 +503,7 @@ TEST(A3cCluster, WarmStartAMixtureFromTheCommittedEsMixture) {
   const std::string es_walker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
   auto es = run::LoadCheckpoint(es_walker);
   ASSERT_TRUE(es.ok()) << es.status().message();
-  const std::string es_params(reinterpret_cast<const char*>(es->params().data()),
-                              sizeof(float) * static_cast<size_t>(es->params_size()));
+  const std::string es_params = testing::EsParams(es_walker);
   const std::string dir = FreshDir("a3c-es-mixture");
   std::ofstream(dir + "/mixture.toml")
       << "hardcore = true\npolicy = \"mixture\"\nlstm_size = 32\nhidden = [40, 40]\n"

@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
+#include "tests/support/reference_run.h"
 
 namespace strider {
 namespace {
@@ -20,9 +22,8 @@ using namespace std::chrono_literals;
 using namespace testing;  // tests/support/process.h and the other helpers
 
 // A short run: 4 generations of 24 episodes, evaluation on generation 0 and 3.
-const std::vector<std::string> kRun = {"--seed",          "7",  "--generations", "4",
-                                       "--population",    "24", "--eval-every",  "3",
-                                       "--eval-episodes", "2"};
+const std::vector<std::string> kRun =
+    EsFlags({.seed = 7, .generations = 4, .population = 24, .eval_every = 3, .eval_episodes = 2});
 
 std::string Train(const std::string& name, int workers) {
   const std::string dir = FreshDir(name);
@@ -32,14 +33,8 @@ std::string Train(const std::string& name, int workers) {
   return dir;
 }
 
-class EsCluster : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { reference_ = new std::string(EsParams(Train("reference", 1))); }
-  static void TearDownTestSuite() { delete reference_; }
-  static const std::string& Reference() { return *reference_; }
-  static std::string* reference_;
-};
-std::string* EsCluster::reference_ = nullptr;
+// Reference(): the parameters of the run with one worker.
+using EsCluster = ReferenceRunTest<[] { return EsParams(Train("reference", 1)); }>;
 
 TEST_F(EsCluster, ReferenceRunFinishesAllGenerations) {
   uint64_t g = 0;
@@ -199,23 +194,34 @@ TEST(EsClusterStop, SameCountsAfterAStopInMidGeneration) {
 std::string TrainHardcore(const std::string& name, int workers, const std::string& toml) {
   const std::string dir = FreshDir(name);
   std::ofstream(dir + "/hardcore.toml") << "hardcore = true\n" << toml;
-  Process p(With({"train", "--workers", std::to_string(workers), "--quiet", "--out", dir,
-                  "--config", dir + "/hardcore.toml"},
-                 {"--seed", "7", "--generations", "3", "--population", "8", "--eval-every", "2",
-                  "--eval-episodes", "1"}),
-            dir + "/log");
+  Process p(
+      With(
+          {"train", "--workers", std::to_string(workers), "--quiet", "--out", dir, "--config",
+           dir + "/hardcore.toml"},
+          EsFlags(
+              {.seed = 7, .generations = 3, .population = 8, .eval_every = 2, .eval_episodes = 1})),
+      dir + "/log");
   EXPECT_EQ(p.Wait(120s), 0) << testing::ReadFile(dir + "/log");
   return dir;
 }
 
+// The hardcore runs of `toml` with one worker and with two (folders name1,
+// name2), which must end bit-identical, and of `without` with one (no_name),
+// which must not; *one and *two are the first two's folders.
+void TrainWithAndWithout(const std::string& name, const std::string& toml,
+                         const std::string& without, std::string* one, std::string* two) {
+  *one = TrainHardcore(name + "1", 1, toml);
+  *two = TrainHardcore(name + "2", 2, toml);
+  const std::string none = TrainHardcore(std::string("no_").append(name), 1, without);
+  ASSERT_EQ(EsParams(*one).rfind("missing", 0), std::string::npos) << EsParams(*one);
+  EXPECT_EQ(EsParams(*two), EsParams(*one));
+  EXPECT_NE(EsParams(none), EsParams(*one));
+}
+
 TEST(EsClusterCurriculum, SameParametersWithOneAndTwoWorkers) {
   const std::string curriculum = "curriculum_start = 0.0\ncurriculum_generations = 3\n";
-  const std::string one = TrainHardcore("curriculum1", 1, curriculum);
-  const std::string two = TrainHardcore("curriculum2", 2, curriculum);
-  const std::string none = TrainHardcore("no_curriculum", 1, "");
-  ASSERT_EQ(EsParams(one).rfind("missing", 0), std::string::npos) << EsParams(one);
-  EXPECT_EQ(EsParams(two), EsParams(one));
-  EXPECT_NE(EsParams(none), EsParams(one));
+  std::string one, two;
+  ASSERT_NO_FATAL_FAILURE(TrainWithAndWithout("curriculum", curriculum, "", &one, &two));
   const std::string metrics = testing::ReadFile(one + "/metrics.jsonl");
   std::vector<double> difficulty;
   std::istringstream rows(metrics);
@@ -232,12 +238,9 @@ TEST(EsClusterCurriculum, MixCourseSameParametersWithOneAndTwoWorkers) {
   const std::string mix =
       "curriculum_generations = 3\nmix_share = 0.5\nmix_obstacles = [\"stump\"]\n"
       "mix_curriculum_start = 0.0\n";
-  const std::string one = TrainHardcore("mix1", 1, mix);
-  const std::string two = TrainHardcore("mix2", 2, mix);
-  const std::string none = TrainHardcore("no_mix", 1, "curriculum_generations = 3\n");
-  ASSERT_EQ(EsParams(one).rfind("missing", 0), std::string::npos) << EsParams(one);
-  EXPECT_EQ(EsParams(two), EsParams(one));
-  EXPECT_NE(EsParams(none), EsParams(one));
+  std::string one, two;
+  ASSERT_NO_FATAL_FAILURE(
+      TrainWithAndWithout("mix", mix, "curriculum_generations = 3\n", &one, &two));
   std::vector<double> main_course, mix_course;
   std::istringstream rows(testing::ReadFile(two + "/metrics.jsonl"));
   for (std::string row; std::getline(rows, row);) {

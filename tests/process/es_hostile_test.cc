@@ -22,19 +22,11 @@ namespace {
 using namespace std::chrono_literals;
 using namespace testing;  // tests/support/process.h and the other helpers
 
-const std::vector<std::string> kRun = {
-    "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};
-
 TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
-  const std::string clean = FreshDir("hostile-clean");
-  ASSERT_NO_FATAL_FAILURE(TrainClean(clean, kRun));
+  DisturbedRun run;
+  ASSERT_NO_FATAL_FAILURE(StartDisturbedRun("hostile", kShortRun, &run));
 
-  const std::string dir = FreshDir("hostile");
-  std::string endpoint;
-  const auto coordinator = StartCoordinator(dir, kRun, &endpoint);
-  ASSERT_FALSE(endpoint.empty());
-
-  Rogue rogue(endpoint);
+  Rogue rogue(run.endpoint);
   wire::Header h;
   h.set_protocol_version(proto::kProtocolVersion);
   h.set_kind(wire::WORK_REQUEST);
@@ -46,8 +38,8 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
   ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
   const std::string other_run = "not-this-run";
   rogue.Send(wire::WORK_REQUEST, wire::WorkRequest{}, proto::kProtocolVersion,
-             &other_run);    // wrong run
-  Rogue stranger(endpoint);  // knows the run id, never registered
+             &other_run);        // wrong run
+  Rogue stranger(run.endpoint);  // knows the run id, never registered
   stranger.Send(wire::WORK_REQUEST, wire::WorkRequest{}, proto::kProtocolVersion,
                 &rogue.run_id());  // unexpected
 
@@ -62,14 +54,14 @@ TEST(EsHostile, RogueClientChangesNothingAndEveryRejectionIsCounted) {
 
   // Real workers do the rest; replay the old result once the run moved on.
   auto worker = std::make_unique<Process>(
-      std::vector<std::string>{"worker", "--connect", endpoint, "--name", "honest"},
-      dir + "/worker.log");
-  AwaitFirstRow(dir, 10ms);
+      std::vector<std::string>{"worker", "--connect", run.endpoint, "--name", "honest"},
+      run.dir + "/worker.log");
+  AwaitFirstRow(run.dir, 10ms);
   rogue.Send(wire::UNIT_RESULT, truth);  // stale
-  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  ASSERT_EQ(run.coordinator->Wait(120s), 0) << testing::ReadFile(run.dir + "/coordinator.log");
 
-  EXPECT_EQ(testing::EsParams(dir), testing::EsParams(clean));
-  const auto j = LastRow(dir);
+  EXPECT_EQ(testing::EsParams(run.dir), testing::EsParams(run.clean));
+  const auto j = LastRow(run.dir);
   const auto& rejected = j["rejected"];
   for (const char* kind : {"garbage", "truncated", "oversized", "wrong_version", "wrong_run",
                            "unexpected", "invalid", "duplicate", "stale"}) {
@@ -126,19 +118,15 @@ void Flood(Rogue& rogue, const std::string& endpoint, const wire::UnitResult& tr
   ASSERT_NO_FATAL_FAILURE(Register(stranger, &welcome, 20s)) << "the run ended before the flood";
 }
 
-const std::vector<std::string> kFloodRun = {
-    "--seed", "5", "--generations", "10", "--population", "48", "--eval-every", "0", "--quiet"};
+const std::vector<std::string> kFloodRun =
+    EsFlags({.seed = 5, .generations = 10, .population = 48, .quiet = true});
 
 TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind) {
-  const std::string clean = FreshDir("flood-clean");
-  ASSERT_NO_FATAL_FAILURE(TrainClean(clean, kFloodRun));
-  const std::string dir = FreshDir("flood");
-  std::string endpoint;
-  const auto coordinator = StartCoordinator(dir, kFloodRun, &endpoint);
-  ASSERT_FALSE(endpoint.empty());
+  DisturbedRun run;
+  ASSERT_NO_FATAL_FAILURE(StartDisturbedRun("flood", kFloodRun, &run));
 
   // Register, take a real unit and compute its true result, to replay it.
-  Rogue rogue(endpoint);
+  Rogue rogue(run.endpoint);
   wire::Welcome welcome;
   ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
   wire::UnitResult truth;
@@ -147,20 +135,20 @@ TEST(EsHostile, FloodDuringTrainingChangesNothingAndEveryMessageIsCountedByKind)
   // A first burst while generation 0 waits for its workers, a second while
   // two real workers train.
   FloodCounts sent;
-  ASSERT_NO_FATAL_FAILURE(Flood(rogue, endpoint, truth, 200, &sent));
+  ASSERT_NO_FATAL_FAILURE(Flood(rogue, run.endpoint, truth, 200, &sent));
   std::vector<std::unique_ptr<Process>> workers;
   for (const char* name : {"honest-1", "honest-2"}) {
     workers.push_back(std::make_unique<Process>(
-        std::vector<std::string>{"worker", "--connect", endpoint, "--name", name},
-        dir + "/" + name + ".log"));
+        std::vector<std::string>{"worker", "--connect", run.endpoint, "--name", name},
+        run.dir + "/" + name + ".log"));
   }
-  AwaitFirstRow(dir, 5ms);
-  ASSERT_NO_FATAL_FAILURE(Flood(rogue, endpoint, truth, 200, &sent));
-  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  AwaitFirstRow(run.dir, 5ms);
+  ASSERT_NO_FATAL_FAILURE(Flood(rogue, run.endpoint, truth, 200, &sent));
+  ASSERT_EQ(run.coordinator->Wait(120s), 0) << testing::ReadFile(run.dir + "/coordinator.log");
 
-  EXPECT_EQ(testing::EsParams(dir), testing::EsParams(clean));
+  EXPECT_EQ(testing::EsParams(run.dir), testing::EsParams(run.clean));
   int rows = 0;
-  const auto j = LastRow(dir, &rows);
+  const auto j = LastRow(run.dir, &rows);
   ASSERT_EQ(rows, 10);
   const auto& rej = j["rejected"];
   // Kinds that only the rogues send: exactly what was sent.

@@ -8,8 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
+#include "tests/support/reference_run.h"
+#include "tests/support/stopped_run.h"
 
 namespace strider {
 namespace {
@@ -20,9 +23,12 @@ using namespace testing;  // tests/support/process.h and the other helpers
 const std::string kCommitted = std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb";
 
 // A small LSTM run: 8 generations of 16 episodes of at most 400 steps.
-const std::vector<std::string> kRun = {
-    "--seed",      "7", "--generations",   "8", "--population", "16",  "--eval-every", "4",
-    "--lstm-size", "8", "--eval-episodes", "2", "--policy",     "lstm"};
+const std::vector<std::string> kRun = EsFlags({.seed = 7,
+                                               .generations = 8,
+                                               .population = 16,
+                                               .eval_every = 4,
+                                               .eval_episodes = 2,
+                                               .more = {"--lstm-size", "8", "--policy", "lstm"}});
 
 std::vector<std::string> TrainArgs(const std::string& dir, int workers) {
   std::ofstream(dir + "/lstm.toml") << "max_episode_steps = 400\nhidden = [16]\n";
@@ -53,14 +59,8 @@ std::string Figures(const std::string& out) {
   return at == std::string::npos ? "none in: " + out : out.substr(at, out.find('\n', at) - at);
 }
 
-class EsLstm : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { reference_ = new std::string(Train("lstm-reference", 1)); }
-  static void TearDownTestSuite() { delete reference_; }
-  static const std::string& Reference() { return *reference_; }
-  static std::string* reference_;
-};
-std::string* EsLstm::reference_ = nullptr;
+// Reference(): the folder of the run with one worker.
+using EsLstm = ReferenceRunTest<[] { return Train("lstm-reference", 1); }>;
 
 TEST_F(EsLstm, SameParametersWithOneAndThreeWorkers) {
   uint64_t g = 0;
@@ -73,13 +73,7 @@ TEST_F(EsLstm, SameParametersWithOneAndThreeWorkers) {
 TEST_F(EsLstm, SameParametersAfterAStopAndResume) {
   const std::string dir = FreshDir("lstm-resume");
   auto train = std::make_unique<Process>(TrainArgs(dir, 1), dir + "/log");
-  ASSERT_GE(testing::WaitFor(dir + "/run/metrics.jsonl", "\n", 2, 60s), 0);
-  train->Signal(SIGTERM);
-  ASSERT_EQ(train->Wait(30s), 0) << testing::ReadFile(dir + "/log");
-  uint64_t stopped_at = 0;
-  EsParams(dir + "/run", &stopped_at);
-  EXPECT_GE(stopped_at, 2u);
-  EXPECT_LT(stopped_at, 8u);  // else nothing was resumed: make the run longer
+  ASSERT_NO_FATAL_FAILURE(StopAfterTwoGenerations(*train, dir + "/run", dir + "/log", 8));
   std::string out;
   ASSERT_EQ(Strider({"train", "--workers", "1", "--quiet", "--out", dir + "/run", "--resume"},
                     dir + "/resume.log", &out),

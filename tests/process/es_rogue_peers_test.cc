@@ -24,9 +24,6 @@ namespace {
 using namespace std::chrono_literals;
 using namespace testing;  // tests/support/process.h and the other helpers
 
-const std::vector<std::string> kRun = {
-    "--seed", "11", "--generations", "4", "--population", "16", "--eval-every", "0", "--quiet"};
-
 // A result for unit `id` (2 pairs) of `generation` that would win every rank:
 // valid in every field, and false.
 wire::UnitResult Forged(uint64_t generation, uint64_t id) {
@@ -45,16 +42,12 @@ wire::UnitResult Forged(uint64_t generation, uint64_t id) {
 }
 
 TEST(EsRoguePeers, ResultsForUnitsNeverGivenToTheSenderAreRefusedAndCounted) {
-  const std::string clean = FreshDir("forge-clean");
-  ASSERT_NO_FATAL_FAILURE(testing::TrainClean(clean, kRun));
-  const std::string dir = FreshDir("forge");
-  std::string endpoint;
-  const auto coordinator = testing::StartCoordinator(dir, kRun, &endpoint);
-  ASSERT_FALSE(endpoint.empty());
+  DisturbedRun run;
+  ASSERT_NO_FATAL_FAILURE(StartDisturbedRun("forge", kShortRun, &run));
 
   // Registered, never asks for work: results for all 4 units of generation
   // 0, three times, before any worker is there to do them.
-  Rogue rogue(endpoint);
+  Rogue rogue(run.endpoint);
   wire::Welcome welcome;
   ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
   constexpr int kRounds = 3, kUnits = 4;
@@ -63,17 +56,18 @@ TEST(EsRoguePeers, ResultsForUnitsNeverGivenToTheSenderAreRefusedAndCounted) {
   }
   // The rogue's HELLO again is answered after its results were handled.
   ASSERT_NO_FATAL_FAILURE(Register(rogue, &welcome));
-  const auto worker = testing::StartWorker(dir, endpoint, "honest");
-  ASSERT_EQ(coordinator->Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
+  const auto worker = testing::StartWorker(run.dir, run.endpoint, "honest");
+  ASSERT_EQ(run.coordinator->Wait(120s), 0) << testing::ReadFile(run.dir + "/coordinator.log");
 
-  EXPECT_TRUE(testing::EsParams(dir) == testing::EsParams(clean)) << "the final parameters differ";
-  const auto rows = testing::Rows(dir);
-  const auto clean_rows = testing::Rows(clean);
+  EXPECT_TRUE(testing::EsParams(run.dir) == testing::EsParams(run.clean))
+      << "the final parameters differ";
+  const auto rows = testing::Rows(run.dir);
+  const auto clean_rows = testing::Rows(run.clean);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0]["max_return"], clean_rows[0]["max_return"]);  // not 1000
   EXPECT_EQ(rows.back()["rejected"]["not_leased"].get<int>(), kRounds * kUnits)
       << rows.back()["rejected"].dump();
-  EXPECT_NE(testing::ReadFile(dir + "/coordinator.log").find("which was not given it"),
+  EXPECT_NE(testing::ReadFile(run.dir + "/coordinator.log").find("which was not given it"),
             std::string::npos);
 }
 
@@ -111,8 +105,8 @@ class Hoarder {
   std::thread thread_;
 };
 
-const std::vector<std::string> kHoardRun = {
-    "--seed", "5", "--generations", "6", "--population", "32", "--eval-every", "0", "--quiet"};
+const std::vector<std::string> kHoardRun =
+    EsFlags({.seed = 5, .generations = 6, .population = 32, .quiet = true});
 
 TEST(EsRoguePeers, AHoarderThatAsksForEverythingFirstIsGivenOneUnitAndDelaysNothing) {
   const std::string clean = FreshDir("hoard-clean");
@@ -231,59 +225,61 @@ class Liar {
   std::thread thread_;
 };
 
-const std::vector<std::string> kVerifyRun = {
-    "--seed", "7", "--generations", "4", "--population", "24", "--eval-every", "0", "--quiet"};
+const std::vector<std::string> kVerifyRun =
+    EsFlags({.seed = 7, .generations = 4, .population = 24, .quiet = true});
+
+// A run of kVerifyRun with verify = 1 and a liar registered first: its
+// folder, how many units the liar was given, the coordinator's last metrics row.
+struct LiarRun {
+  std::string dir;
+  int liar_units = 0;
+  nlohmann::json row;
+};
 
 // The run of kVerifyRun with verify = 1 and a liar registered first, beside
-// `honest` real workers; the coordinator's last metrics row.
-nlohmann::json RunWithALiar(const std::string& dir, int honest, int* liar_units) {
-  std::ofstream(dir + "/verify.toml") << "verify = 1\n";
-  std::string endpoint;
-  const auto coordinator = testing::StartCoordinator(
-      dir, testing::With(kVerifyRun, {"--config", dir + "/verify.toml"}), &endpoint);
-  EXPECT_FALSE(endpoint.empty());
-  Liar liar(endpoint);
+// `honest` real workers, in FreshDir(name), which must end with the
+// parameters of the undisturbed run (FreshDir(name + "-clean")), trained first.
+void RunWithALiar(const std::string& name, int honest, LiarRun* liar_run) {
+  DisturbedRun run;
+  ASSERT_NO_FATAL_FAILURE(StartDisturbedRun(name, kVerifyRun, &run, "verify = 1\n"));
+  Liar liar(run.endpoint);
   std::vector<std::unique_ptr<Process>> workers;
   for (int k = 0; k < honest; ++k) {
-    workers.push_back(testing::StartWorker(dir, endpoint, "honest-" + std::to_string(k)));
+    workers.push_back(testing::StartWorker(run.dir, run.endpoint, "honest-" + std::to_string(k)));
   }
-  EXPECT_EQ(coordinator->Wait(180s), 0) << testing::ReadFile(dir + "/coordinator.log");
-  *liar_units = liar.units();
-  return testing::LastRow(dir);
+  EXPECT_EQ(run.coordinator->Wait(180s), 0) << testing::ReadFile(run.dir + "/coordinator.log");
+  liar_run->dir = run.dir;
+  liar_run->liar_units = liar.units();
+  liar_run->row = testing::LastRow(run.dir);
+  EXPECT_TRUE(testing::EsParams(run.dir) == testing::EsParams(run.clean))
+      << "the final parameters differ";
 }
 
 TEST(EsRoguePeers, WithVerifyOneALyingWorkerIsCaughtAndChangesNothing) {
-  const std::string clean = FreshDir("liar-clean");
-  ASSERT_NO_FATAL_FAILURE(testing::TrainClean(clean, kVerifyRun));
-  const std::string dir = FreshDir("liar");
-  int liar_units = 0;
-  const auto row = RunWithALiar(dir, 2, &liar_units);
-  EXPECT_TRUE(testing::EsParams(dir) == testing::EsParams(clean)) << "the final parameters differ";
-  ASSERT_TRUE(row.contains("verify")) << row.dump();
-  EXPECT_EQ(row["verify"]["liars"].get<int>(), 1) << row["verify"].dump();
+  LiarRun run;
+  ASSERT_NO_FATAL_FAILURE(RunWithALiar("liar", 2, &run));
+  ASSERT_TRUE(run.row.contains("verify")) << run.row.dump();
+  EXPECT_EQ(run.row["verify"]["liars"].get<int>(), 1) << run.row["verify"].dump();
   // Caught by an honest worker's copy, or, if it was alone for a heartbeat,
   // by the coordinator's.
-  EXPECT_GE(row["verify"]["mismatches"].get<int>() + row["verify"]["computed_here"].get<int>(), 1)
-      << row["verify"].dump();
-  EXPECT_EQ(row["peers"]["banned"].get<int>(), 1) << row["peers"].dump();
-  const std::string log = testing::ReadFile(dir + "/coordinator.log");
+  EXPECT_GE(
+      run.row["verify"]["mismatches"].get<int>() + run.row["verify"]["computed_here"].get<int>(), 1)
+      << run.row["verify"].dump();
+  EXPECT_EQ(run.row["peers"]["banned"].get<int>(), 1) << run.row["peers"].dump();
+  const std::string log = testing::ReadFile(run.dir + "/coordinator.log");
   EXPECT_NE(log.find("worker rogue returned a false result"), std::string::npos) << log;
   // On probation it held one unit at a time, and got nothing after its lie
   // was found: far fewer than the run's 24 units.
-  EXPECT_LT(liar_units, 8);
+  EXPECT_LT(run.liar_units, 8);
 }
 
 // With one honest worker beside the liar, no second worker is left to verify
 // once the liar is caught: the coordinator computes every unit's second result.
 TEST(EsRoguePeers, WithVerifyOneAndASingleHonestWorkerTheCoordinatorVerifiesEachUnit) {
-  const std::string clean = FreshDir("liar-alone-clean");
-  ASSERT_NO_FATAL_FAILURE(testing::TrainClean(clean, kVerifyRun));
-  const std::string dir = FreshDir("liar-alone");
-  int liar_units = 0;
-  const auto row = RunWithALiar(dir, 1, &liar_units);
-  EXPECT_TRUE(testing::EsParams(dir) == testing::EsParams(clean)) << "the final parameters differ";
-  EXPECT_EQ(row["verify"]["liars"].get<int>(), 1) << row["verify"].dump();
-  EXPECT_GE(row["verify"]["computed_here"].get<int>(), 12) << row["verify"].dump();
+  LiarRun run;
+  ASSERT_NO_FATAL_FAILURE(RunWithALiar("liar-alone", 1, &run));
+  EXPECT_EQ(run.row["verify"]["liars"].get<int>(), 1) << run.row["verify"].dump();
+  EXPECT_GE(run.row["verify"]["computed_here"].get<int>(), 12) << run.row["verify"].dump();
 }
 
 }  // namespace

@@ -8,8 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
+#include "tests/support/reference_run.h"
 
 namespace strider {
 namespace {
@@ -18,18 +20,13 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using namespace testing;  // tests/support/process.h and the other helpers
 
-// From the committed walking policy, so that episodes run long (~0.5 s a
-// generation on 2 cores) and a kill lands mid-run; run.toml checkpoints every
-// generation, so a resume starts where the kill struck. Long enough that the
-// survivor alone cannot finish the run before the victim's silence (3 s) is
-// noticed: on a quiet machine 8 generations could, and then nothing is
-// presumed dead at all.
-const std::vector<std::string> kRun = {
-    "--seed",        "3",
-    "--generations", "16",
-    "--init-from",   STRIDER_SOURCE_DIR "/policies/es_bipedal_walker.pb",
-    "--population",  "16",
-    "--eval-every",  "0"};
+// From the committed walking policy, so that a kill lands mid-run; run.toml
+// checkpoints every generation, so a resume starts where the kill struck.
+// Long enough that the survivor alone cannot finish the run before the
+// victim's silence (3 s) is noticed: on a quiet machine 8 generations could,
+// and then nothing is presumed dead at all.
+const std::vector<std::string> kRun =
+    EsFlags({.seed = 3, .generations = 16, .init_from = kCommittedWalker, .population = 16});
 
 // The time of day (s) in the spdlog stamp "[YYYY-mm-dd HH:MM:SS.mmm]" of the
 // n-th line (from 1) holding `needle`; -1 if there is none.
@@ -55,23 +52,22 @@ std::string Config(const std::string& dir) {
   return dir + "/run.toml";
 }
 
-class Liveness : public ::testing::Test {
+// The parameters of the undisturbed run.
+std::string TrainLivenessReference() {
+  const std::string dir = FreshDir("liveness-reference");
+  Process ref(
+      With({"train", "--workers", "1", "--quiet", "--out", dir, "--config", Config(dir)}, kRun),
+      dir + "/log");
+  EXPECT_EQ(ref.Wait(120s), 0) << ReadFile(dir + "/log");
+  return EsParams(dir);
+}
+
+class Liveness : public ReferenceRunTest<TrainLivenessReference> {
  protected:
-  // The undisturbed run, once for the suite.
-  static void SetUpTestSuite() {
-    const std::string dir = FreshDir("liveness-reference");
-    Process ref(
-        With({"train", "--workers", "1", "--quiet", "--out", dir, "--config", Config(dir)}, kRun),
-        dir + "/log");
-    EXPECT_EQ(ref.Wait(120s), 0) << ReadFile(dir + "/log");
-    reference_ = new std::string(EsParams(dir));
-  }
-  static void TearDownTestSuite() { delete reference_; }
   void SetUp() override {
     dir_ = FreshDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     Config(dir_);
   }
-  static std::string* reference_;
   std::unique_ptr<Process> Coordinator(const std::string& bind, bool resume) {
     std::vector<std::string> args = {"coordinator", "--bind", bind,       "--quiet",
                                      "--out",       run(),    "--config", dir_ + "/run.toml"};
@@ -83,25 +79,30 @@ class Liveness : public ::testing::Test {
         std::vector<std::string>{"worker", "--connect", endpoint, "--name", name},
         dir_ + "/" + name + ".log");
   }
+  // The run's coordinator on a loopback port: coordinator_, listening at endpoint_.
+  void StartOnLoopback() {
+    coordinator_ = Coordinator("tcp://127.0.0.1:*", false);
+    endpoint_ = testing::WaitForFile(run() + "/endpoint", 10s);
+    ASSERT_FALSE(endpoint_.empty()) << ReadFile(log());
+  }
   std::string run() const { return dir_ + "/run"; }
   std::string log() const { return dir_ + "/coordinator.log"; }
   std::string dir_;
+  std::unique_ptr<Process> coordinator_;
+  std::string endpoint_;
 };
-std::string* Liveness::reference_ = nullptr;
 
 TEST_F(Liveness, KilledWorkerIsPresumedDeadWithinSecondsAndItsUnitsRedone) {
-  auto c = Coordinator("tcp://127.0.0.1:*", false);
-  const std::string endpoint = testing::WaitForFile(run() + "/endpoint", 10s);
-  ASSERT_FALSE(endpoint.empty()) << ReadFile(log());
-  auto victim = Worker(endpoint, "victim");
-  auto survivor = Worker(endpoint, "survivor");
+  ASSERT_NO_FATAL_FAILURE(StartOnLoopback());
+  auto victim = Worker(endpoint_, "victim");
+  auto survivor = Worker(endpoint_, "survivor");
   ASSERT_GE(WaitFor(log(), "worker survivor joined", 1, 20s), 0);
   ASSERT_GE(WaitFor(log(), "worker victim joined", 1, 20s), 0);
   ASSERT_GE(WaitFor(run() + "/metrics.jsonl", "\n", 1, 60s), 0);
   victim->Signal(SIGKILL);
   const size_t rows_at_kill = Lines(run() + "/metrics.jsonl");
   const double detected = WaitFor(log(), "presumed dead", 1, 20s);
-  ASSERT_EQ(c->Wait(120s), 0) << ReadFile(log());
+  ASSERT_EQ(coordinator_->Wait(120s), 0) << ReadFile(log());
   EXPECT_GE(detected, 0) << "the run ended (" << Lines(run() + "/metrics.jsonl") << " generations, "
                          << rows_at_kill << " at the kill) without the victim presumed dead:\n"
                          << ReadFile(log());
@@ -109,7 +110,7 @@ TEST_F(Liveness, KilledWorkerIsPresumedDeadWithinSecondsAndItsUnitsRedone) {
   RecordProperty("worker_death_detected_ms", static_cast<int>(detected * 1000));
   EXPECT_GT(detected, 2.0);  // three silent heartbeat intervals of 1 s...
   EXPECT_LT(detected, 5.0);  // ...and not much more
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
 }
 
 // `strider train` starts a local worker that dies (SIGKILL here; the OOM
@@ -131,18 +132,16 @@ TEST_F(Liveness, TrainStartsAKilledLocalWorkerAgainAndTheBitsHold) {
   ASSERT_GE(WaitFor(log(), "started it again", 1, 10s), 0) << ReadFile(log());
   ASSERT_EQ(train.Wait(120s), 0) << ReadFile(log());
   EXPECT_NE(ReadFile(log()).find("was killed by signal 9"), std::string::npos) << ReadFile(log());
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
 }
 
 TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
-  auto c = Coordinator("tcp://127.0.0.1:*", false);
-  const std::string endpoint = testing::WaitForFile(run() + "/endpoint", 10s);
-  ASSERT_FALSE(endpoint.empty()) << ReadFile(log());
-  auto a = Worker(endpoint, "a");
-  auto b = Worker(endpoint, "b");
+  ASSERT_NO_FATAL_FAILURE(StartOnLoopback());
+  auto a = Worker(endpoint_, "a");
+  auto b = Worker(endpoint_, "b");
   ASSERT_GE(WaitFor(run() + "/metrics.jsonl", "\n", 3, 60s), 0) << ReadFile(log());
-  c->Signal(SIGKILL);
-  EXPECT_EQ(c->Wait(5s), -1);  // killed, not exited
+  coordinator_->Signal(SIGKILL);
+  EXPECT_EQ(coordinator_->Wait(5s), -1);  // killed, not exited
   const size_t rows_at_kill = Lines(run() + "/metrics.jsonl");
   uint64_t resumed_from = 0;
   EsParams(run(), &resumed_from);
@@ -150,7 +149,7 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   // Down long enough for the workers to notice (3 heartbeats) and back off.
   std::this_thread::sleep_for(5s);
   const auto restart = Clock::now();
-  auto resumed = Coordinator(endpoint, true);
+  auto resumed = Coordinator(endpoint_, true);
   ASSERT_GE(WaitFor(log(), "worker a joined", 2, 30s), 0) << ReadFile(log());
   ASSERT_GE(WaitFor(log(), "worker b joined", 2, 30s), 0) << ReadFile(log());
   const double next_row = WaitFor(run() + "/metrics.jsonl", "\n", resumed_from + 1, 60s);
@@ -175,7 +174,7 @@ TEST_F(Liveness, WorkersRejoinACoordinatorKilledAndResumedOnTheSameEndpoint) {
   EXPECT_EQ(a->Wait(20s), 0);                // the original processes finished the run
   EXPECT_EQ(b->Wait(20s), 0);
   uint64_t g = 0;
-  EXPECT_EQ(EsParams(run(), &g), *reference_);
+  EXPECT_EQ(EsParams(run(), &g), Reference());
   EXPECT_EQ(g, 16u);
   EXPECT_EQ(Lines(run() + "/metrics.jsonl"), 16u);  // no generation listed twice
 }

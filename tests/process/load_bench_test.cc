@@ -13,21 +13,25 @@
 namespace strider {
 namespace {
 
-// Two generations of the load benchmark in a fresh folder, at most 2 minutes.
-bench::LoadBenchOptions TwoGenerations(const std::string& dir_name) {
+// Two generations of the load benchmark in a fresh folder, at most 2
+// minutes: `population` episodes a generation for `workers` simulated
+// workers on `threads` threads.
+bench::LoadBenchOptions TwoGenerations(const std::string& dir_name, int workers, int threads,
+                                       int population) {
   bench::LoadBenchOptions o;
   o.strider_binary = STRIDER_BINARY;
   o.generations = 2;
   o.run_dir = testing::FreshDir(dir_name);
   o.timeout_seconds = 120;
+  o.workers = workers;
+  o.threads = threads;
+  o.population = population;
   return o;
 }
 
 TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
-  bench::LoadBenchOptions o = TwoGenerations("load-bench");
-  o.workers = 20;
-  o.threads = 2;
-  o.population = 1000;
+  const bench::LoadBenchOptions o =
+      TwoGenerations("load-bench", /*workers=*/20, /*threads=*/2, /*population=*/1000);
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->coordinator_exit, 0) << testing::ReadFile(o.run_dir + "/coordinator.log");
@@ -51,11 +55,9 @@ TEST(LoadBench, TwentyWorkersPopulationThousandCompleteWithNothingDropped) {
 // Spread over simulator processes: 30 simulated workers, at most 10 a
 // process, run in 3 `strider bench load-sim` children whose counts add up.
 TEST(LoadBench, ThirtyWorkersInThreeSimulatorProcessesCompleteWithNothingDropped) {
-  bench::LoadBenchOptions o = TwoGenerations("load-bench-spread");
-  o.workers = 30;
-  o.threads = 3;
+  bench::LoadBenchOptions o =
+      TwoGenerations("load-bench-spread", /*workers=*/30, /*threads=*/3, /*population=*/400);
   o.sims_per_process = 10;
-  o.population = 400;
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->sim_processes, 3);
@@ -77,11 +79,9 @@ TEST(LoadBench, ThirtyWorkersInThreeSimulatorProcessesCompleteWithNothingDropped
 // (one simulator process each); the coordinator sees all 30 and nothing is
 // dropped on the way through.
 TEST(LoadBench, ThirtyWorkersBehindThreeRelaysCompleteWithNothingDropped) {
-  bench::LoadBenchOptions o = TwoGenerations("load-bench-relays");
-  o.workers = 30;
-  o.threads = 3;
+  bench::LoadBenchOptions o =
+      TwoGenerations("load-bench-relays", /*workers=*/30, /*threads=*/3, /*population=*/400);
   o.relays = 3;
-  o.population = 400;
   o.coordinator_nice = 5;  // through nice(1): the same pid, its memory still read
   const auto r = bench::RunLoadBench(o);
   ASSERT_TRUE(r.ok()) << r.status().message();

@@ -19,9 +19,11 @@
 
 #include "proto/codec.h"
 #include "proto/transport.h"
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/es_run.h"
 #include "tests/support/process.h"
+#include "tests/support/reference_run.h"
 
 namespace strider {
 namespace {
@@ -29,14 +31,10 @@ namespace {
 using namespace std::chrono_literals;
 using namespace testing;  // tests/support/process.h and the other helpers
 
-// From the committed walking policy: long episodes (~0.5 s a generation on 2
-// cores), so that a relay killed after the second generation dies mid-run.
-const std::vector<std::string> kRun = {
-    "--seed",        "7",
-    "--generations", "10",
-    "--init-from",   STRIDER_SOURCE_DIR "/policies/es_bipedal_walker.pb",
-    "--population",  "16",
-    "--eval-every",  "0"};
+// From the committed walking policy, so that a relay killed after the second
+// generation dies mid-run.
+const std::vector<std::string> kRun =
+    EsFlags({.seed = 7, .generations = 10, .init_from = kCommittedWalker, .population = 16});
 
 // The times (ms since the epoch, UTC) of the log lines that contain `needle`,
 // from their spdlog stamps "[YYYY-mm-dd HH:MM:SS.mmm]".
@@ -55,14 +53,15 @@ std::vector<int64_t> LogTimesMs(const std::string& text, const std::string& need
   return out;
 }
 
-class Relay : public ::testing::Test {
+// The parameters of the undisturbed run.
+std::string TrainRelayReference() {
+  const std::string dir = FreshDir("relay-reference");
+  TrainClean(dir, With({"--quiet"}, kRun));
+  return EsParams(dir);
+}
+
+class Relay : public ReferenceRunTest<TrainRelayReference> {
  protected:
-  static void SetUpTestSuite() {
-    const std::string dir = FreshDir("relay-reference");
-    TrainClean(dir, With({"--quiet"}, kRun));
-    reference_ = new std::string(EsParams(dir));
-  }
-  static void TearDownTestSuite() { delete reference_; }
   void SetUp() override {
     dir_ = FreshDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
@@ -106,11 +105,9 @@ class Relay : public ::testing::Test {
     return all;
   }
 
-  static std::string* reference_;
   std::string dir_, endpoint_, relay_endpoint_;
   int relays_ = 0;
 };
-std::string* Relay::reference_ = nullptr;
 
 TEST_F(Relay, WorkersBehindARelayAndOneDirectTrainTheSameBits) {
   auto c = Coordinator();
@@ -122,7 +119,7 @@ TEST_F(Relay, WorkersBehindARelayAndOneDirectTrainTheSameBits) {
   auto b = Worker(relayed, "behind-2");
   auto d = Worker(endpoint_, "direct");
   ASSERT_EQ(c->Wait(120s), 0) << log();
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
   for (const char* name : {"behind-1", "behind-2", "direct"}) {
     EXPECT_NE(log().find(std::string("worker ") + name + " joined"), std::string::npos) << name;
   }
@@ -162,7 +159,7 @@ TEST_F(Relay, AKilledRelayRestartedOnItsEndpointGetsItsWorkersBackAndTheBitsHold
   auto restarted = StartRelay(relayed, &again);  // the same endpoint
   ASSERT_EQ(again, relayed) << ReadFile(dir_ + "/relay.log");
   ASSERT_EQ(c->Wait(120s), 0) << Logs();
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
   // Every worker leaves on the coordinator's BYE.
   EXPECT_EQ(a->Wait(20s), 0) << Logs();
   EXPECT_EQ(b->Wait(20s), 0) << Logs();
@@ -212,7 +209,7 @@ TEST_F(Relay, CurveOnBothSidesAndAWorkerTheRelayDoesNotAllowGetsNothing) {
   auto w = Worker(relayed, "allowed", With({"--curve-secret", keys + "/worker.key"}, to_relay));
   auto s = Worker(relayed, "stranger", With({"--curve-secret", keys + "/stranger.key"}, to_relay));
   ASSERT_EQ(c->Wait(120s), 0) << log();
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
   const std::string text = log();
   EXPECT_NE(text.find("worker allowed joined"), std::string::npos) << text;
   EXPECT_EQ(text.find("worker stranger joined"), std::string::npos) << text;
@@ -250,7 +247,7 @@ TEST_F(Relay, ADirectPeerUnderARelayedIdentityIsRefusedUnanswered) {
   EXPECT_EQ(log().find("worker forger joined"), std::string::npos);
   auto w = Worker(endpoint_, "honest");  // the run itself goes on
   ASSERT_EQ(c->Wait(120s), 0) << log();
-  EXPECT_EQ(EsParams(run()), *reference_);
+  EXPECT_EQ(EsParams(run()), Reference());
   EXPECT_GE(Rows(run()).back()["rejected"]["invalid"].get<int>(), 1);
 }
 

@@ -12,9 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "run/run_files.h"
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
+#include "tests/support/reference_run.h"
 #include "tests/support/status_matchers.h"
+#include "tests/support/stopped_run.h"
 
 namespace strider {
 namespace {
@@ -24,9 +27,8 @@ using namespace testing;  // tests/support/process.h and the other helpers
 
 // A small run of 3 terrains per candidate: 6 generations of 12 candidates,
 // episodes of at most 200 steps.
-const std::vector<std::string> kRun = {"--seed",          "11", "--generations", "6",
-                                       "--population",    "12", "--eval-every",  "5",
-                                       "--eval-episodes", "2"};
+const std::vector<std::string> kRun =
+    EsFlags({.seed = 11, .generations = 6, .population = 12, .eval_every = 5, .eval_episodes = 2});
 
 std::vector<std::string> TrainArgs(const std::string& dir, int workers, int k) {
   std::ofstream(dir + "/k.toml") << "max_episode_steps = 200\nepisodes_per_candidate = " << k
@@ -43,14 +45,8 @@ std::string Train(const std::string& name, int workers, int k = 3) {
   return dir + "/run";
 }
 
-class RobustFitnessRun : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { reference_ = new std::string(Train("robust-reference", 1)); }
-  static void TearDownTestSuite() { delete reference_; }
-  static const std::string& Reference() { return *reference_; }
-  static std::string* reference_;
-};
-std::string* RobustFitnessRun::reference_ = nullptr;
+// Reference(): the folder of the run of 3 terrains with one worker.
+using RobustFitnessRun = ReferenceRunTest<[] { return Train("robust-reference", 1); }>;
 
 TEST_F(RobustFitnessRun, SameParametersWithOneAndThreeWorkersAndOthersThanOneTerrain) {
   uint64_t g = 0;
@@ -68,13 +64,7 @@ TEST_F(RobustFitnessRun, SameParametersWithOneAndThreeWorkersAndOthersThanOneTer
 TEST_F(RobustFitnessRun, SameParametersAfterAStopAndResume) {
   const std::string dir = FreshDir("robust-resume");
   auto train = std::make_unique<Process>(TrainArgs(dir, 1, 3), dir + "/log");
-  ASSERT_GE(testing::WaitFor(dir + "/run/metrics.jsonl", "\n", 2, 60s), 0);
-  train->Signal(SIGTERM);
-  ASSERT_EQ(train->Wait(30s), 0) << testing::ReadFile(dir + "/log");
-  uint64_t stopped_at = 0;
-  EsParams(dir + "/run", &stopped_at);
-  EXPECT_GE(stopped_at, 2u);
-  EXPECT_LT(stopped_at, 6u);  // else nothing was resumed: make the run longer
+  ASSERT_NO_FATAL_FAILURE(StopAfterTwoGenerations(*train, dir + "/run", dir + "/log", 6));
   Process resumed({"train", "--workers", "1", "--quiet", "--out", dir + "/run", "--resume"},
                   dir + "/resume.log");
   ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(dir + "/resume.log");

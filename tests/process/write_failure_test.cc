@@ -29,6 +29,7 @@
 
 #include "app/exit_codes.h"
 #include "run/run_files.h"
+#include "tests/support/es_flags.h"
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
 
@@ -50,14 +51,21 @@ std::string PrivateMounts() {
   return "";
 }
 
-const std::vector<std::string> kRun = {"--seed",       "4",  "--generations", "20",
-                                       "--population", "16", "--eval-every",  "0",
-                                       "--workers",    "1",  "--quiet"};
+const std::vector<std::string> kRun = EsFlags(
+    {.seed = 4, .generations = 20, .population = 16, .more = {"--workers", "1"}, .quiet = true});
 
 // A config with a checkpoint every generation.
 std::string EveryGeneration(const std::string& dir) {
   std::ofstream(dir + "/every1.toml") << "checkpoint_every = 1\n";
   return dir + "/every1.toml";
+}
+
+// The flags of kRun with a checkpoint every generation (*flags), and their
+// run that never failed, into dir/clean.
+void TrainCleanRun(const std::string& dir, std::vector<std::string>* flags) {
+  *flags = With(kRun, {"--config", EveryGeneration(dir)});
+  Process clean(With({"train", "--out", dir + "/clean"}, *flags), dir + "/clean.log");
+  ASSERT_EQ(clean.Wait(120s), 0) << testing::ReadFile(dir + "/clean.log");
 }
 
 int Rows(const std::string& run) {
@@ -125,9 +133,8 @@ class InjectedWriteFailure : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(FreshDir("injected"));
-    flags_ = new std::vector<std::string>(With(kRun, {"--config", EveryGeneration(*dir_)}));
-    Process clean(With({"train", "--out", *dir_ + "/clean"}, *flags_), *dir_ + "/clean.log");
-    ASSERT_EQ(clean.Wait(120s), 0) << testing::ReadFile(*dir_ + "/clean.log");
+    flags_ = new std::vector<std::string>;
+    TrainCleanRun(*dir_, flags_);
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -230,9 +237,8 @@ int RemountReadOnly(const std::string& path) {
 
 TEST(WriteFailure, ADiskThatFillsUpMidRunStopsItAndResumeFinishesIt) {
   const std::string dir = FreshDir("disk-full");
-  const auto flags = With(kRun, {"--config", EveryGeneration(dir)});
-  Process clean(With({"train", "--out", dir + "/clean"}, flags), dir + "/clean.log");
-  ASSERT_EQ(clean.Wait(120s), 0);
+  std::vector<std::string> flags;
+  ASSERT_NO_FATAL_FAILURE(TrainCleanRun(dir, &flags));
   if (const std::string why = PrivateMounts(); !why.empty()) GTEST_SKIP() << why;
   const std::string disk = dir + "/disk";
   fs::create_directories(disk);
@@ -259,9 +265,8 @@ TEST(WriteFailure, ADiskThatFillsUpMidRunStopsItAndResumeFinishesIt) {
 
 TEST(WriteFailure, ACheckpointsFolderMadeReadOnlyMidRunStopsItAndResumeFinishesIt) {
   const std::string dir = FreshDir("read-only");
-  const auto flags = With(kRun, {"--config", EveryGeneration(dir)});
-  Process clean(With({"train", "--out", dir + "/clean"}, flags), dir + "/clean.log");
-  ASSERT_EQ(clean.Wait(120s), 0);
+  std::vector<std::string> flags;
+  ASSERT_NO_FATAL_FAILURE(TrainCleanRun(dir, &flags));
   if (const std::string why = PrivateMounts(); !why.empty()) GTEST_SKIP() << why;
   const std::string run = dir + "/run", ckpts = run + "/checkpoints";
   fs::create_directories(ckpts);

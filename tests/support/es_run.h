@@ -15,12 +15,17 @@
 #include <nlohmann/json.hpp>
 
 #include "proto/convert.h"
+#include "tests/support/es_flags.h"
 #include "tests/support/process.h"
 #include "tests/support/rogue_client.h"
 #include "tests/support/status_matchers.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider::testing {
+
+// A short run to disturb: 4 generations of 16 episodes, no evaluation.
+inline const std::vector<std::string> kShortRun =
+    EsFlags({.seed = 11, .generations = 4, .population = 16, .quiet = true});
 
 // The undisturbed run of `flags`, with one worker, into `dir`.
 inline void TrainClean(const std::string& dir, const std::vector<std::string>& flags) {
@@ -38,6 +43,28 @@ inline std::unique_ptr<Process> StartCoordinator(const std::string& dir,
       dir + "/coordinator.log");
   *endpoint = WaitForFile(dir + "/endpoint", std::chrono::seconds(10));
   return p;
+}
+
+// A run of `flags` for rogues to disturb: its undisturbed twin trained first
+// (TrainClean, into `clean`: FreshDir(name + "-clean")), then its coordinator
+// alone on a loopback port (into `dir`: FreshDir(name)), at `endpoint`; with
+// `toml` as its config file if given (the twin's is the flags' alone).
+struct DisturbedRun {
+  std::string clean, dir, endpoint;
+  std::unique_ptr<Process> coordinator;
+};
+inline void StartDisturbedRun(const std::string& name, const std::vector<std::string>& flags,
+                              DisturbedRun* run, const std::string& toml = "") {
+  run->clean = FreshDir(name + "-clean");
+  ASSERT_NO_FATAL_FAILURE(TrainClean(run->clean, flags));
+  run->dir = FreshDir(name);
+  std::vector<std::string> disturbed = flags;
+  if (!toml.empty()) {
+    std::ofstream(run->dir + "/disturbed.toml") << toml;
+    disturbed = With(flags, {"--config", run->dir + "/disturbed.toml"});
+  }
+  run->coordinator = StartCoordinator(run->dir, disturbed, &run->endpoint);
+  ASSERT_FALSE(run->endpoint.empty());
 }
 
 // A real worker process named `name`, logging to dir/name.log.
