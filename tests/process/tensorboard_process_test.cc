@@ -14,26 +14,17 @@
 #include <nlohmann/json.hpp>
 
 #include "run/tensorboard_reader.h"
+#include "tests/support/event_files.h"
 #include "tests/support/process.h"
 
 namespace strider::run {
 namespace {
 
 using namespace std::chrono_literals;
+using strider::testing::EventFiles;
 using strider::testing::FreshDir;
 using strider::testing::Process;
 using strider::testing::ReadFile;
-
-std::vector<std::string> EventFiles(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().filename().string().rfind("events.out.tfevents.", 0) == 0) {
-      out.push_back(e.path().string());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 TEST(TensorBoard, TrainRunWritesTheMetricsAsScalars) {
   const std::string dir = FreshDir("tb-train");

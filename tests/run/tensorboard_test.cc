@@ -22,12 +22,14 @@
 #include "run/tensorboard_reader.h"
 #include "run/tensorboard_writer.h"
 #include "run/tfrecord.h"
+#include "tests/support/event_files.h"
 #include "tests/support/process.h"
 #include "tests/support/status_matchers.h"
 
 namespace strider::run {
 namespace {
 
+using strider::testing::EventFiles;
 using strider::testing::FreshDir;
 using strider::testing::ReadFile;
 
@@ -51,17 +53,6 @@ uint64_t Le(const std::string& b, size_t pos, int bytes) {
   uint64_t v = 0;
   for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[pos + i]);
   return v;
-}
-
-std::vector<std::string> EventFiles(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().filename().string().rfind("events.out.tfevents.", 0) == 0) {
-      out.push_back(e.path().string());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 void WriteFile(const std::string& path, const std::string& bytes) {
@@ -197,6 +188,19 @@ TEST(TensorBoard, ValuesAndTagsReadBack) {
   }
 }
 
+// `events` (the read of a damaged file: `what` at byte `at`) is an error
+// naming record `record` and saying `error`.
+template <typename Events>
+void ExpectErrorNamingTheRecord(const Events& events, size_t record, const std::string& error,
+                                const char* what, size_t at) {
+  ASSERT_FALSE(events.ok()) << what << at;
+  std::string want = "record ";
+  want += std::to_string(record);
+  EXPECT_NE(events.status().message().find(want), std::string::npos)
+      << what << at << ": " << events.status().message();
+  EXPECT_NE(events.status().message().find(error), std::string::npos) << events.status().message();
+}
+
 TEST(TensorBoard, EveryTruncationIsAnErrorNamingTheRecord) {
   const std::string dir = FreshDir("tb-truncated");
   const std::string full = ReadFile(WriteSample(dir));
@@ -211,12 +215,8 @@ TEST(TensorBoard, EveryTruncationIsAnErrorNamingTheRecord) {
       ASSERT_TRUE(events.ok()) << n << ": " << events.status().message();
       continue;
     }
-    ASSERT_FALSE(events.ok()) << "cut at " << n;
-    const std::string want = "record " + std::to_string(RecordOf(starts, n));
-    EXPECT_NE(events.status().message().find(want), std::string::npos)
-        << "cut at " << n << ": " << events.status().message();
-    EXPECT_NE(events.status().message().find("truncated"), std::string::npos)
-        << events.status().message();
+    ASSERT_NO_FATAL_FAILURE(
+        ExpectErrorNamingTheRecord(events, RecordOf(starts, n), "truncated", "cut at ", n));
   }
 }
 
@@ -230,12 +230,8 @@ TEST(TensorBoard, EveryFlippedByteIsAnErrorNamingTheRecord) {
     b[i] = static_cast<char>(b[i] ^ 0x10);
     WriteFile(bad, b);
     auto events = ReadEventFile(bad);
-    ASSERT_FALSE(events.ok()) << "flipped byte " << i;
-    const std::string want = "record " + std::to_string(RecordOf(starts, i));
-    EXPECT_NE(events.status().message().find(want), std::string::npos)
-        << "flipped byte " << i << ": " << events.status().message();
-    EXPECT_NE(events.status().message().find("CRC mismatch"), std::string::npos)
-        << events.status().message();
+    ASSERT_NO_FATAL_FAILURE(ExpectErrorNamingTheRecord(events, RecordOf(starts, i), "CRC mismatch",
+                                                       "flipped byte ", i));
   }
 }
 
