@@ -12,6 +12,7 @@
 #include "common/conv_stack.h"
 #include "common/noise.h"
 #include "tests/support/finite_difference.h"
+#include "tests/support/noise_vector.h"
 
 namespace strider::common {
 namespace {
@@ -22,12 +23,7 @@ ConvShape Shape() {
   return ConvShape{.channels = 2, .length = 6, .filters = {3, 4, 2}, .kernels = {3, 2, 1}};
 }
 
-std::vector<float> RandomVector(uint64_t seed, size_t n, float scale) {
-  std::vector<float> v(n);
-  NoiseSource(seed).Fill(0, 0, v.data(), n);
-  for (float& f : v) f *= scale;
-  return v;
-}
+using testing::RandomVector;
 
 Eigen::MatrixXd RandomMatrix(uint64_t seed, int rows, int cols, double scale) {
   const std::vector<float> v = RandomVector(seed, static_cast<size_t>(rows * cols), 1.0f);

@@ -15,34 +15,17 @@
 
 #include "common/lstm_policy.h"
 #include "common/noise.h"
-#include "tests/support/float_hash.h"
+#include "tests/support/lstm_checks.h"
 #include "tests/support/malloc_counter.h"
+#include "tests/support/naive_mlp.h"
+#include "tests/support/noise_vector.h"
 
 namespace strider::common {
 namespace {
 
-std::vector<float> RandomVector(uint64_t seed, size_t n, float scale) {
-  std::vector<float> v(n);
-  NoiseSource(seed).Fill(0, 0, v.data(), n);
-  for (float& f : v) f *= scale;
-  return v;
-}
+using testing::RandomVector;
 
 double Sig(double v) { return 1.0 / (1.0 + std::exp(-v)); }
-
-double NaiveUnit(Unit u, double v) {
-  switch (u) {
-    case Unit::kTanh:
-      return std::tanh(v);
-    case Unit::kLeakyRelu:
-      return v > 0 ? v : 0.1 * v;
-    case Unit::kSoftsign:
-      return v / (1 + std::abs(v));
-    case Unit::kLinear:
-      break;
-  }
-  return v;
-}
 
 // conv_stack.h written out plainly, in double: zero-padded input, then
 // y[o][j] = lrelu(b[o] + sum W[o][c][k] x[c][j + k - K/2]).
@@ -95,19 +78,8 @@ std::vector<double> NaiveConvLstmStep(const LstmShape& s, const std::vector<floa
   std::vector<int> widths = {n + hs};
   widths.insert(widths.end(), s.head_hidden.begin(), s.head_hidden.end());
   widths.push_back(s.output);
-  size_t off = b + static_cast<size_t>(4 * hs);
-  std::vector<double> y = head_in;
-  for (size_t l = 0; l + 1 < widths.size(); ++l) {
-    const int in = widths[l], w = widths[l + 1];
-    std::vector<double> next(static_cast<size_t>(w));
-    for (int o = 0; o < w; ++o) {
-      double acc = p[off + static_cast<size_t>(w * in + o)];
-      for (int i = 0; i < in; ++i) acc += static_cast<double>(p[off + o * in + i]) * y[i];
-      next[o] = NaiveUnit(l + 2 == widths.size() ? s.output_unit : s.hidden_unit, acc);
-    }
-    off += static_cast<size_t>(w * in + w);
-    y = next;
-  }
+  const std::vector<double> y =
+      testing::NaiveMlp(p.data() + b + 4 * hs, widths, head_in, s.hidden_unit, s.output_unit);
   out.insert(out.end(), y.begin(), y.end());
   return out;
 }
@@ -253,29 +225,16 @@ TEST(ConvLstmPolicy, PinnedForwardBits) {
               .conv = SourceShape(),
               .hidden_unit = Unit::kLeakyRelu,
               .output_unit = Unit::kSoftsign};
-  const LstmPolicy lstm(s);
-  const auto p = lstm.InitParams(2024);
-  std::vector<float> state(32, 0.0f), out;
-  for (uint64_t t = 0; t < 50; ++t) {
-    const auto x = RandomVector(500 + t, 96, 3.0f);
-    std::vector<float> y(4);
-    lstm.Step(p.data(), x.data(), state.data(), y.data());
-    out.insert(out.end(), y.begin(), y.end());
-  }
-  EXPECT_EQ(testing::Fnv1a(p), 0x242ca1aff9cafbc6ull);
-  EXPECT_EQ(testing::Fnv1a(out), 0x8674135a56b5c418ull);
-  EXPECT_EQ(testing::Fnv1a(state), 0x9b4c907c4e0f6086ull);
+  const testing::ForwardHashes h =
+      testing::PinnedForward(LstmPolicy(s), /*input=*/96, /*state_size=*/32, /*scale=*/3.0f);
+  EXPECT_EQ(h.params, 0x242ca1aff9cafbc6ull);
+  EXPECT_EQ(h.outputs, 0x8674135a56b5c418ull);
+  EXPECT_EQ(h.state, 0x9b4c907c4e0f6086ull);
 }
 
 TEST(ConvLstmPolicy, StepAllocatesNothing) {
-  const LstmPolicy lstm(SmallConvLstm());
-  const auto p = lstm.InitParams(1);
-  const auto x = RandomVector(2, 72, 1.0f);
-  std::vector<float> state(12, 0.0f), y(4);
-  lstm.Step(p.data(), x.data(), state.data(), y.data());
-  const long before = testing::MallocCount();
-  for (int k = 0; k < 1000; ++k) lstm.Step(p.data(), x.data(), state.data(), y.data());
-  EXPECT_EQ(testing::MallocCount() - before, 0);
+  testing::ExpectStepAllocatesNothing(LstmPolicy(SmallConvLstm()), /*input=*/72,
+                                      /*state_size=*/12, testing::MallocCount);
 }
 
 TEST(ConvLstmPolicy, InitParamsScalesTheConvolutionsAndTheCellFromOneNoiseBlock) {

@@ -12,18 +12,15 @@
 
 #include "common/es_seeds.h"
 #include "common/noise.h"
-#include "tests/support/float_hash.h"
+#include "tests/support/lstm_checks.h"
 #include "tests/support/malloc_counter.h"
+#include "tests/support/naive_mlp.h"
+#include "tests/support/noise_vector.h"
 
 namespace strider::common {
 namespace {
 
-std::vector<float> RandomVector(uint64_t seed, size_t n, float scale) {
-  std::vector<float> v(n);
-  NoiseSource(seed).Fill(0, 0, v.data(), n);
-  for (float& f : v) f *= scale;
-  return v;
-}
+using testing::RandomVector;
 
 double Sig(double v) { return 1.0 / (1.0 + std::exp(-v)); }
 
@@ -54,19 +51,8 @@ std::vector<double> NaiveStep(const LstmShape& s, const std::vector<float>& p,
   std::vector<int> widths = {n + hs};
   widths.insert(widths.end(), s.head_hidden.begin(), s.head_hidden.end());
   widths.push_back(s.output);
-  std::vector<double> y(head_in.begin(), head_in.end());
-  size_t off = b + static_cast<size_t>(4 * hs);
-  for (size_t l = 0; l + 1 < widths.size(); ++l) {
-    const int in = widths[l], outw = widths[l + 1];
-    std::vector<double> next(static_cast<size_t>(outw));
-    for (int o = 0; o < outw; ++o) {
-      double acc = p[off + static_cast<size_t>(outw * in + o)];
-      for (int i = 0; i < in; ++i) acc += static_cast<double>(p[off + o * in + i]) * y[i];
-      next[o] = std::tanh(acc);
-    }
-    off += static_cast<size_t>(outw * in + outw);
-    y = next;
-  }
+  const std::vector<double> y = testing::NaiveMlp(
+      p.data() + b + 4 * hs, widths, {head_in.begin(), head_in.end()}, Unit::kTanh, Unit::kTanh);
   out.insert(out.end(), y.begin(), y.end());
   return out;
 }
@@ -180,29 +166,16 @@ TEST(LstmPolicy, BitsDoNotDependOnTheDataAlignment) {
 TEST(LstmPolicy, PinnedForwardBits) {
   // Pinned from this build, as mlp_test pins the MLP: a 50-step sequence from
   // a zero state with the initial parameters of seed 2024.
-  const LstmPolicy lstm(LstmShape{});
-  const auto p = lstm.InitParams(2024);
-  std::vector<float> state(64, 0.0f), out;
-  for (uint64_t t = 0; t < 50; ++t) {
-    const auto x = RandomVector(500 + t, 24, 1.0f);
-    std::vector<float> y(4);
-    lstm.Step(p.data(), x.data(), state.data(), y.data());
-    out.insert(out.end(), y.begin(), y.end());
-  }
-  EXPECT_EQ(testing::Fnv1a(p), 0x1418f5aa4985344cull);
-  EXPECT_EQ(testing::Fnv1a(out), 0x4edbd4b41e0db23dull);
-  EXPECT_EQ(testing::Fnv1a(state), 0xb19874f01b3850b1ull);
+  const testing::ForwardHashes h = testing::PinnedForward(LstmPolicy(LstmShape{}), /*input=*/24,
+                                                          /*state_size=*/64, /*scale=*/1.0f);
+  EXPECT_EQ(h.params, 0x1418f5aa4985344cull);
+  EXPECT_EQ(h.outputs, 0x4edbd4b41e0db23dull);
+  EXPECT_EQ(h.state, 0xb19874f01b3850b1ull);
 }
 
 TEST(LstmPolicy, StepAllocatesNothing) {
-  const LstmPolicy lstm(LstmShape{});
-  const auto p = lstm.InitParams(1);
-  const auto x = RandomVector(2, 24, 1.0f);
-  std::vector<float> state(64, 0.0f), y(4);
-  lstm.Step(p.data(), x.data(), state.data(), y.data());
-  const long before = testing::MallocCount();
-  for (int k = 0; k < 1000; ++k) lstm.Step(p.data(), x.data(), state.data(), y.data());
-  EXPECT_EQ(testing::MallocCount() - before, 0);
+  testing::ExpectStepAllocatesNothing(LstmPolicy(LstmShape{}), /*input=*/24, /*state_size=*/64,
+                                      testing::MallocCount);
 }
 
 TEST(LstmPolicy, InitParamsScalesTheCellOpensTheForgetGateAndInitsTheHeadAsAnMlp) {

@@ -14,6 +14,7 @@
 #include "common/noise.h"
 #include "tests/support/float_hash.h"
 #include "tests/support/malloc_counter.h"
+#include "tests/support/noise_vector.h"
 
 namespace strider::common {
 namespace {
@@ -41,12 +42,7 @@ std::vector<float> NaiveForward(const MlpShape& shape, const std::vector<float>&
   return x;
 }
 
-std::vector<float> RandomVector(uint64_t seed, size_t n, float scale) {
-  std::vector<float> v(n);
-  NoiseSource(seed).Fill(0, 0, v.data(), n);
-  for (float& f : v) f *= scale;
-  return v;
-}
+using testing::RandomVector;
 
 TEST(Mlp, NumParamsOfTheDefaultShape) {
   const Mlp mlp(MlpShape{});
