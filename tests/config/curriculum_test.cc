@@ -14,6 +14,7 @@
 #include "common/policy_spec.h"
 #include "proto/convert.h"
 #include "run/config_file.h"
+#include "tests/support/wire_round_trip.h"
 #include "worker/a3c_learner.h"
 #include "worker/unit_evaluator.h"
 
@@ -69,8 +70,7 @@ TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
   c.curriculum_generations = 9;
   c.obstacles = env::kStumpBit | env::kStairsBit;
   wire::EsConfigMsg m;
-  proto::ToWire(c, &m);
-  const auto back = proto::FromWire(m);
+  const auto back = testing::ThroughTheWire(c, &m);
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_TRUE(proto::SameEsConfig(*back, c));
   EXPECT_EQ(back->curriculum_start, 0.0);
@@ -260,8 +260,7 @@ TEST(CurriculumMix, ItsFallPenaltyAppliesToItsPairsOnly) {
 TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   const config::EsConfig c = StumpMix(0.25);
   wire::EsConfigMsg m;
-  proto::ToWire(c, &m);
-  const auto back = proto::FromWire(m);
+  const auto back = testing::ThroughTheWire(c, &m);
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->mix_share, 0.25);
   EXPECT_EQ(back->mix_obstacles, env::kStumpBit);
@@ -284,9 +283,7 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   EXPECT_EQ(run::EsConfigToToml(c).find("mix_fall_penalty"), std::string::npos);
   config::EsConfig shaped = c;
   shaped.mix_fall_penalty = false;
-  wire::EsConfigMsg ms;
-  proto::ToWire(shaped, &ms);
-  const auto shaped_back = proto::FromWire(ms);
+  const auto shaped_back = testing::ThroughTheWire(shaped);
   ASSERT_TRUE(shaped_back.ok()) << shaped_back.status().message();
   EXPECT_EQ(shaped_back->mix_fall_penalty, std::optional<bool>(false));
   EXPECT_FALSE(proto::SameEsConfig(shaped, c));

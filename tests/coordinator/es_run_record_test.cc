@@ -10,6 +10,7 @@
 #include <string>
 
 #include "run/run_files.h"
+#include "tests/support/es_config.h"
 #include "tests/support/process.h"
 #include "tests/support/resumed_run.h"
 #include "tests/support/status_matchers.h"
@@ -18,12 +19,7 @@ namespace strider::coordinator {
 namespace {
 
 // 5 pairs a generation, 10 generations, evaluated every 10th and in the last.
-config::EsConfig Small() {
-  config::EsConfig c;
-  c.population = 10;
-  c.generations = 10;
-  return c;
-}
+config::EsConfig Small() { return testing::SmallEsConfig({.population = 10, .generations = 10}); }
 
 // `state` moved to `generation` (as a checkpoint of it would restore it).
 void MoveTo(EsState* state, uint64_t generation) {

@@ -1,6 +1,7 @@
 // The coordinator's ES state without sockets: units fixed by the config,
 // result validation, checkpoint round trip, warm start.
 #include "coordinator/es_state.h"
+#include "tests/support/es_config.h"
 #include "tests/support/status_matchers.h"
 
 #include <cmath>
@@ -11,13 +12,11 @@ namespace strider::coordinator {
 namespace {
 
 config::EsConfig Small() {
-  config::EsConfig c;
-  c.population = 10;
-  c.pairs_per_unit = 2;
-  c.eval_every = 5;
-  c.eval_episodes = 3;
-  c.generations = 10;
-  return c;
+  return testing::SmallEsConfig({.population = 10,
+                                 .pairs_per_unit = 2,
+                                 .generations = 10,
+                                 .eval_every = 5,
+                                 .eval_episodes = 3});
 }
 
 TEST(EsState, UnitsDependOnlyOnTheConfig) {
@@ -113,12 +112,21 @@ TEST(EsState, ResultsInAnyOrderGiveTheSameBits) {
   }
 }
 
+// `state` through its first generation (a good result for every unit) and
+// updated; its checkpoint then.
+wire::EsCheckpoint OneGeneration(EsState* state) {
+  for (const UnitSpec& u : state->MakeUnits()) {
+    state->StoreResult(u, *state->CheckResult(u, GoodResult(u)));
+  }
+  state->Update();
+  wire::EsCheckpoint c;
+  state->SaveTo(&c);
+  return c;
+}
+
 TEST(EsState, CheckpointRoundTripRestoresEveryBit) {
   EsState a(Small());
-  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, *a.CheckResult(u, GoodResult(u)));
-  a.Update();
-  wire::EsCheckpoint c;
-  a.SaveTo(&c);
+  const wire::EsCheckpoint c = OneGeneration(&a);
   EsState b(Small());
   ASSERT_OK(b.RestoreFrom(c));
   EXPECT_EQ(b.generation(), 1u);
@@ -149,10 +157,7 @@ TEST(EsState, RestoreRefusesBadCheckpointsAndKeepsItsState) {
 
 TEST(EsState, WarmStartTakesParametersButStartsAtGenerationZero) {
   EsState a(Small());
-  for (const UnitSpec& u : a.MakeUnits()) a.StoreResult(u, *a.CheckResult(u, GoodResult(u)));
-  a.Update();
-  wire::EsCheckpoint c;
-  a.SaveTo(&c);
+  const wire::EsCheckpoint c = OneGeneration(&a);
   config::EsConfig other = Small();
   other.seed = 99;
   EsState b(other);

@@ -12,7 +12,9 @@
 #include "coordinator/es_state.h"
 #include "proto/convert.h"
 #include "run/config_file.h"
+#include "tests/support/es_config.h"
 #include "tests/support/status_matchers.h"
+#include "tests/support/wire_round_trip.h"
 #include "worker/unit_evaluator.h"
 
 namespace strider {
@@ -32,12 +34,8 @@ TEST(RobustFitness, TerrainZeroIsTheOneTerrainSeedAndTheOthersDiffer) {
 }
 
 config::EsConfig Small(int k) {
-  config::EsConfig c;
-  c.population = 10;
-  c.pairs_per_unit = 2;
-  c.episodes_per_candidate = k;
-  c.eval_every = 0;
-  return c;
+  return testing::SmallEsConfig(
+      {.population = 10, .episodes_per_candidate = k, .pairs_per_unit = 2, .eval_every = 0});
 }
 
 TEST(RobustFitness, UnitsHoldEveryPairOnEveryTerrain) {
@@ -149,9 +147,7 @@ TEST(RobustFitness, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   }
   c.episodes_per_candidate = 16;
   ASSERT_OK(config::ValidateEsConfig(c));
-  wire::EsConfigMsg m;
-  proto::ToWire(c, &m);
-  auto back = proto::FromWire(m);
+  auto back = testing::ThroughTheWire(c);
   ASSERT_OK(back);
   EXPECT_EQ(back->episodes_per_candidate, 16);
   auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "k.toml", config::EsConfig{});

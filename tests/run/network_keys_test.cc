@@ -13,6 +13,7 @@
 #include "run/a3c_config_file.h"
 #include "run/config_file.h"
 #include "tests/support/status_matchers.h"
+#include "tests/support/wire_round_trip.h"
 
 namespace strider::run {
 namespace {
@@ -62,15 +63,13 @@ TEST(NetworkKeys, SavedFilesAndWireMessagesReadBackTheSame) {
   EXPECT_TRUE(proto::SameA3cConfig(*a3c_back, *a3c));
 
   wire::EsConfigMsg em;
-  proto::ToWire(*es, &em);
+  const auto es_wire = testing::ThroughTheWire(*es, &em);
   EXPECT_EQ(em.activation(), wire::ACTIVATION_LEAKY_RELU);
-  const auto es_wire = proto::FromWire(em);
   ASSERT_TRUE(es_wire.ok()) << es_wire.status().message();
   ExpectTheKeys(*es_wire);
   wire::A3cConfigMsg am;
-  proto::ToWire(*a3c, &am);
+  const auto a3c_wire = testing::ThroughTheWire(*a3c, &am);
   EXPECT_EQ(am.obs_transform(), wire::OBS_TRANSFORM_CLIP_SCALE);
-  const auto a3c_wire = proto::FromWire(am);
   ASSERT_TRUE(a3c_wire.ok()) << a3c_wire.status().message();
   ExpectTheKeys(*a3c_wire);
 }

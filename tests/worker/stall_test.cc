@@ -14,6 +14,7 @@
 #include "run/config_file.h"
 #include "run/run_files.h"
 #include "tests/support/status_matchers.h"
+#include "tests/support/wire_round_trip.h"
 #include "worker/episode_runner.h"
 
 namespace strider::worker {
@@ -115,9 +116,7 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   c.stall_penalty = 100;
   ASSERT_OK(config::ValidateEsConfig(c));
 
-  wire::EsConfigMsg m;
-  proto::ToWire(c, &m);
-  auto back = proto::FromWire(m);
+  auto back = testing::ThroughTheWire(c);
   ASSERT_OK(back);
   EXPECT_EQ(back->stall_steps, 250);
   EXPECT_EQ(back->stall_penalty, 100);
