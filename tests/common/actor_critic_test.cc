@@ -6,6 +6,7 @@
 #include "common/actor_critic.h"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -64,14 +65,21 @@ struct Units {
   const char* name;
 };
 
+// SmallShape() with the units of `u`.
+ActorCriticShape SmallShape(const Units& u) {
+  ActorCriticShape s = SmallShape();
+  s.hidden_unit = u.hidden;
+  s.mean_unit = u.mean;
+  return s;
+}
+
+std::string NameOf(const ::testing::TestParamInfo<Units>& kind) { return kind.param.name; }
+
 class ActorCriticGradient : public ::testing::TestWithParam<Units> {};
 
 // With and without a squashing of the mean's output layer, and with each unit.
 TEST_P(ActorCriticGradient, MatchesFiniteDifferencesForEveryBlock) {
-  ActorCriticShape shape = SmallShape();
-  shape.hidden_unit = GetParam().hidden;
-  shape.mean_unit = GetParam().mean;
-  const ActorCritic ac(shape);
+  const ActorCritic ac(SmallShape(GetParam()));
   std::vector<double> p = ToDouble(ac.InitParams(3));
   // Move the policy's output layer and log-stds off their special start.
   for (int k = 0; k < ac.policy_params(); ++k) p[static_cast<size_t>(k)] *= 1.0 + 0.1 * (k % 5);
@@ -111,16 +119,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Units{Unit::kTanh, Unit::kLinear, "LinearMean"},
                       Units{Unit::kLeakyRelu, Unit::kSoftsign, "LeakyReluSoftsignMean"},
                       Units{Unit::kLeakyRelu, Unit::kTanh, "LeakyReluTanhMean"}),
-    [](const auto& kind) { return std::string(kind.param.name); });
+    NameOf);
 
 class ActorCriticMean : public ::testing::TestWithParam<Units> {};
 
 // The squashed mean network is common::Mlp of the same units: same layout,
 // same function (to rounding: Mlp computes in float with DetTanh).
 TEST_P(ActorCriticMean, SquashedMeanIsTheEsPolicyNetwork) {
-  ActorCriticShape s = SmallShape();
-  s.hidden_unit = GetParam().hidden;
-  s.mean_unit = GetParam().mean;
+  const ActorCriticShape s = SmallShape(GetParam());
   const ActorCritic ac(s);
   std::vector<float> pf = ac.InitParams(11);
   for (size_t k = 0; k < pf.size(); ++k) pf[k] *= 1.0f + 0.05f * static_cast<float>(k % 7);
@@ -147,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(Units, ActorCriticMean,
                          ::testing::Values(Units{Unit::kTanh, Unit::kTanh, "Tanh"},
                                            Units{Unit::kLeakyRelu, Unit::kSoftsign,
                                                  "LeakyReluSoftsign"}),
-                         [](const auto& kind) { return std::string(kind.param.name); });
+                         NameOf);
 
 TEST(ActorCritic, LogProbIsTheGaussianDensity) {
   ActorCriticShape s = SmallShape();

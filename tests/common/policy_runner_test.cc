@@ -139,14 +139,23 @@ wire::EsCheckpoint Committed() {
   return ckpt.ok() ? *ckpt : wire::EsCheckpoint{};
 }
 
-TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
-  const wire::EsCheckpoint ckpt = Committed();
-  const auto mlp_config = proto::FromWire(ckpt.config());
+// The committed walker's checkpoint (*ckpt), its config (*mlp, an MLP's),
+// and that config made an LSTM of `lstm_size` (*lstm), to warm-start.
+void CommittedMlpAndLstm(int lstm_size, wire::EsCheckpoint* ckpt, config::EsConfig* mlp,
+                         config::EsConfig* lstm) {
+  *ckpt = Committed();
+  const auto mlp_config = proto::FromWire(ckpt->config());
   ASSERT_OK(mlp_config);
   ASSERT_EQ(mlp_config->policy, PolicyKind::kMlp);
-  config::EsConfig lstm_config = *mlp_config;
-  lstm_config.policy = PolicyKind::kLstm;
-  lstm_config.lstm_size = 16;
+  *mlp = *lstm = *mlp_config;
+  lstm->policy = PolicyKind::kLstm;
+  lstm->lstm_size = lstm_size;
+}
+
+TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
+  wire::EsCheckpoint ckpt;
+  config::EsConfig mlp_config, lstm_config;
+  ASSERT_NO_FATAL_FAILURE(CommittedMlpAndLstm(16, &ckpt, &mlp_config, &lstm_config));
   coordinator::EsState state(lstm_config);
   ASSERT_OK(state.WarmStartFrom(ckpt));
   ASSERT_EQ(static_cast<int>(state.params().size()), PolicyNumParams(lstm_config));
@@ -154,7 +163,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   ObsNormalizer norm(kPolicyObsSize);
   norm.Update(*proto::FromWire(ckpt.obs_totals(), kPolicyObsSize));
   const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
-  PolicyRunner mlp(*mlp_config), lstm(lstm_config);
+  PolicyRunner mlp(mlp_config), lstm(lstm_config);
   env::BipedalWalker w(env::WalkerOptions{});
   const uint64_t seed = ValidationEnvSeed(0);
   env::Observation obs = w.Reset(seed);
@@ -174,7 +183,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
   // And through the ES evaluator: the same return, to the bit.
   worker::PolicySnapshot snap;
   snap.normalizer = norm;
-  worker::EpisodeRunner er_mlp(*mlp_config), er_lstm(lstm_config);
+  worker::EpisodeRunner er_mlp(mlp_config), er_lstm(lstm_config);
   const auto r1 = er_mlp.Run(mlp_params.data(), snap, seed, 0, true, nullptr);
   const auto r2 = er_lstm.Run(state.params().data(), snap, seed, 0, true, nullptr);
   EXPECT_EQ(r1.ret, r2.ret);
@@ -185,12 +194,9 @@ TEST(PolicyRunner, MlpWarmStartedIntoAnLstmActsAsTheMlpOverAnEpisode) {
 // The head reads the raw input, so the MLP fits an LSTM with convolutions
 // too: they and the cell start from the run's own initial parameters.
 TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
-  const wire::EsCheckpoint ckpt = Committed();
-  const auto mlp_config = proto::FromWire(ckpt.config());
-  ASSERT_OK(mlp_config);
-  config::EsConfig conv = *mlp_config;
-  conv.policy = PolicyKind::kLstm;
-  conv.lstm_size = 8;
+  wire::EsCheckpoint ckpt;
+  config::EsConfig mlp_config, conv;
+  ASSERT_NO_FATAL_FAILURE(CommittedMlpAndLstm(8, &ckpt, &mlp_config, &conv));
   conv.conv = {6, 4};
   conv.conv_kernels = {3, 2};
   ASSERT_TRUE(config::ValidateEsConfig(conv).ok()) << config::ValidateEsConfig(conv).message();
@@ -199,7 +205,7 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
   const std::vector<float> mlp_params(ckpt.params().begin(), ckpt.params().end());
   ObsNormalizer norm(kPolicyObsSize);
   norm.Update(*proto::FromWire(ckpt.obs_totals(), kPolicyObsSize));
-  PolicyRunner mlp(*mlp_config), lstm(conv);
+  PolicyRunner mlp(mlp_config), lstm(conv);
   const auto want = Episode(mlp, mlp_params.data(), norm, ValidationEnvSeed(1), 400);
   const auto got = Episode(lstm, state.params().data(), norm, ValidationEnvSeed(1), 400);
   ASSERT_EQ(got.size(), want.size());
@@ -231,12 +237,10 @@ TEST(PolicyRunner, MlpWarmStartedIntoAConvLstmActsAsTheMlp) {
 }
 
 TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
-  const wire::EsCheckpoint ckpt = Committed();
-  const auto mlp_config = proto::FromWire(ckpt.config());
-  ASSERT_OK(mlp_config);
-  config::EsConfig lstm2 = *mlp_config;
-  lstm2.policy = PolicyKind::kLstm;
-  lstm2.history = mlp_config->history + 1;
+  wire::EsCheckpoint ckpt;
+  config::EsConfig mlp_config, lstm2;
+  ASSERT_NO_FATAL_FAILURE(CommittedMlpAndLstm(32, &ckpt, &mlp_config, &lstm2));
+  lstm2.history = mlp_config.history + 1;
   coordinator::EsState s(lstm2);
   const auto before = s.params();
   const auto err = s.WarmStartFrom(ckpt);
@@ -247,12 +251,12 @@ TEST(PolicyRunner, WarmStartRefusesOtherNetworksNamingBoth) {
 
   // An LSTM checkpoint goes into the same LSTM only: not into an MLP, nor
   // into another cell size.
-  config::EsConfig lstm = *mlp_config;
+  config::EsConfig lstm = mlp_config;
   lstm.policy = PolicyKind::kLstm;
   lstm.lstm_size = 4;
   wire::EsCheckpoint lstm_ckpt;
   coordinator::EsState(lstm).SaveTo(&lstm_ckpt);
-  EXPECT_FALSE(coordinator::EsState(*mlp_config).WarmStartFrom(lstm_ckpt).ok());
+  EXPECT_FALSE(coordinator::EsState(mlp_config).WarmStartFrom(lstm_ckpt).ok());
   config::EsConfig lstm5 = lstm;
   lstm5.lstm_size = 5;
   EXPECT_FALSE(coordinator::EsState(lstm5).WarmStartFrom(lstm_ckpt).ok());

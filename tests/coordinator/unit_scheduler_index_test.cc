@@ -9,15 +9,12 @@
 
 #include "coordinator/unit_scheduler.h"
 #include "tests/coordinator/unit_scheduler_reference.h"
+#include "tests/support/unit_specs.h"
 
 namespace strider::coordinator {
 namespace {
 
-std::vector<UnitSpec> Units(int n) {
-  std::vector<UnitSpec> u(n);
-  for (int k = 0; k < n; ++k) u[k].id = static_cast<uint64_t>(k);
-  return u;
-}
+using testing::Units;
 
 int64_t IdOf(const UnitSpec* u) { return u == nullptr ? -1 : static_cast<int64_t>(u->id); }
 

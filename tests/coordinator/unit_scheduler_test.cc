@@ -3,14 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/unit_specs.h"
+
 namespace strider::coordinator {
 namespace {
 
-std::vector<UnitSpec> Units(int n) {
-  std::vector<UnitSpec> u(n);
-  for (int k = 0; k < n; ++k) u[k].id = static_cast<uint64_t>(k);
-  return u;
-}
+using testing::Units;
 
 TEST(UnitScheduler, HandsOutEachUnitOnceInOrder) {
   UnitScheduler s;

@@ -23,13 +23,9 @@ std::string Hex64(uint64_t v) {
   return buf;
 }
 
-class RngGolden : public ::testing::Test {
+class RngGolden : public testing::GoldenCasesTest {
  protected:
-  void SetUp() override {
-    cases_ = testing::ReadJsonLines(testing::GoldenPath("rng.jsonl"));
-    ASSERT_GE(cases_.size(), 10u) << "golden/rng.jsonl not found beside the clone";
-  }
-  std::vector<nlohmann::json> cases_;
+  RngGolden() : GoldenCasesTest("rng.jsonl", 10) {}
 };
 
 TEST_F(RngGolden, SeedSequencePoolAndStateMatchNumpy) {

@@ -25,13 +25,9 @@ const char* MethodName(RngCall::Method m) {
   return "?";
 }
 
-class TerrainGolden : public ::testing::Test {
+class TerrainGolden : public testing::GoldenCasesTest {
  protected:
-  void SetUp() override {
-    cases_ = testing::ReadJsonLines(testing::GoldenPath("terrain.jsonl"));
-    ASSERT_GE(cases_.size(), 60u) << "golden/terrain.jsonl not found beside the clone";
-  }
-  std::vector<nlohmann::json> cases_;
+  TerrainGolden() : GoldenCasesTest("terrain.jsonl", 60) {}
 };
 
 TEST_F(TerrainGolden, RngTraceMatchesCallByCall) {

@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -27,6 +28,29 @@ inline std::vector<nlohmann::json> ReadJsonLines(const std::string& path) {
   }
   return out;
 }
+
+// A fixture over the cases of golden file `name` (cases_, one JSON object a
+// line), each test failing at its start if fewer than `min_cases` are read:
+// the file is not beside the clone. A suite's fixture names its file,
+//
+//   class RngGolden : public testing::GoldenCasesTest {
+//    protected:
+//     RngGolden() : GoldenCasesTest("rng.jsonl", 10) {}
+//   };
+class GoldenCasesTest : public ::testing::Test {
+ protected:
+  GoldenCasesTest(std::string name, size_t min_cases)
+      : name_(std::move(name)), min_cases_(min_cases) {}
+  void SetUp() override {
+    cases_ = ReadJsonLines(GoldenPath(name_));
+    ASSERT_GE(cases_.size(), min_cases_) << "golden/" << name_ << " not found beside the clone";
+  }
+  std::vector<nlohmann::json> cases_;
+
+ private:
+  std::string name_;
+  size_t min_cases_;
+};
 
 // The first `n` lines of golden file `name`.
 inline std::vector<std::string> GoldenLines(const std::string& name, size_t n) {
