@@ -101,30 +101,18 @@ TEST(MixtureActorCritic, MeanIsTheEsMixturePolicy) {
   const ActorCritic ac(Shape());
   const MixturePolicy es(EsShape());
   const std::vector<double> p = Params(ac);
-  const std::vector<float> pf(p.begin(), p.begin() + ac.policy_params());
-  LstmState state = LstmState::Zero(1, 2 * kH);
-  std::vector<float> es_state(static_cast<size_t>(es.state_size()), 0.0f), action(kA);
-  Eigen::MatrixXd mean;
-  double largest = 0;
-  for (int t = 0; t < 12; ++t) {
-    const Eigen::MatrixXd x = Random(1, kN, 30 + static_cast<uint64_t>(t), 2.5);
-    std::vector<float> xf(kN);
-    for (int k = 0; k < kN; ++k) xf[static_cast<size_t>(k)] = static_cast<float>(x(0, k));
-    ac.Step(p, x, &state, &mean, nullptr);
-    es.Step(pf.data(), xf.data(), es_state.data(), action.data());
-    for (int k = 0; k < kA; ++k) {
-      EXPECT_NEAR(mean(0, k), action[static_cast<size_t>(k)], 1e-5) << t << " " << k;
-      largest = std::max(largest, std::abs(mean(0, k)));
-    }
-    // ES's state is [hA | cA | hB | cB].
-    for (int k = 0; k < kH; ++k) {
-      EXPECT_NEAR(state.h(0, k), es_state[static_cast<size_t>(k)], 1e-5);
-      EXPECT_NEAR(state.c(0, k), es_state[static_cast<size_t>(kH + k)], 1e-5);
-      EXPECT_NEAR(state.h(0, kH + k), es_state[static_cast<size_t>(2 * kH + k)], 1e-5);
-      EXPECT_NEAR(state.c(0, kH + k), es_state[static_cast<size_t>(3 * kH + k)], 1e-5);
-    }
-  }
-  EXPECT_GT(largest, 0.05);  // the means were not all near 0
+  ASSERT_EQ(ac.state_size(), 2 * kH);
+  testing::ExpectMeanIsTheEsPolicy(
+      ac, es, p, 12, [](int t) { return Random(1, kN, 30 + static_cast<uint64_t>(t), 2.5); },
+      [](const LstmState& state, const std::vector<float>& es_state) {
+        // ES's state is [hA | cA | hB | cB].
+        for (int k = 0; k < kH; ++k) {
+          EXPECT_NEAR(state.h(0, k), es_state[static_cast<size_t>(k)], 1e-5);
+          EXPECT_NEAR(state.c(0, k), es_state[static_cast<size_t>(kH + k)], 1e-5);
+          EXPECT_NEAR(state.h(0, kH + k), es_state[static_cast<size_t>(2 * kH + k)], 1e-5);
+          EXPECT_NEAR(state.c(0, kH + k), es_state[static_cast<size_t>(3 * kH + k)], 1e-5);
+        }
+      });
 }
 
 // Step by step (state reset after an episode end, as the learner does) gives
@@ -148,62 +136,29 @@ TEST(MixtureActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBloc
     }
   EXPECT_GT(clamped, 3);
   EXPECT_LT(clamped, batch.obs.size() / 2);
-  const ActorCriticLossOptions o{.value_coeff = 0.4, .entropy_coeff = 0.01};
-  std::vector<double> grad;
-  ac.LossAndGradient(p, batch, o, &grad);
-
-  struct Block {
-    std::string name;
-    int begin, end;
-    bool mean;  // the mean network's: checked against the loss without the value term
-  };
-  std::vector<Block> blocks;
+  // The mean network's blocks are checked against the loss without the value term.
+  std::vector<testing::GradientBlock> blocks;
   for (const char* expert : {"A", "B"}) {
     const int o0 = std::string(expert) == "A" ? 0 : es.b_offset();
     const int wx = o0 + 4 * kH * kN, wh = wx + 4 * kH * kH, b = wh + 4 * kH;
-    const int w1 = b + kHead * (kN + kH), b1 = w1 + kHead, w2 = b1 + kA * kHead, b2 = w2 + kA;
     const std::string e(expert);
-    blocks.insert(blocks.end(), {{e + " Wx", o0, wx, true},
-                                 {e + " Wh", wx, wh, true},
-                                 {e + " b", wh, b, true},
-                                 {e + " head W1", b, w1, true},
-                                 {e + " head b1", w1, b1, true},
-                                 {e + " head W2", b1, w2, true},
-                                 {e + " head b2", w2, b2, true}});
+    blocks.insert(blocks.end(),
+                  {{e + " Wx", o0, wx, true}, {e + " Wh", wx, wh, true}, {e + " b", wh, b, true}});
+    testing::AddLayerBlocks(e + " head", b, kN + kH, {kHead, kA}, true, &blocks);
   }
-  const int g0 = es.gate_offset(), gw1 = g0 + kGate * kN, gb1 = gw1 + kGate, gw2 = gb1 + kGate;
-  const int gb2 = gw2 + 1, ls = ac.policy_params(), vo = ac.value_offset();
-  ASSERT_EQ(gb2, ls);
-  const int v1 = vo + 4 * (kN + 2 * kH), vb1 = v1 + 4, v2 = vb1 + 4, vb2 = v2 + 1;
-  ASSERT_EQ(vb2, ac.num_params());
+  const int g0 = es.gate_offset(), ls = ac.policy_params();
   blocks.insert(blocks.end(), {{"scale", es.scale_offset(), es.shift_offset(), true},
-                               {"shift", es.shift_offset(), g0, true},
-                               {"gate W1", g0, gw1, true},
-                               {"gate b1", gw1, gb1, true},
-                               {"gate W2", gb1, gw2, true},
-                               {"gate b2", gw2, gb2, true},
-                               {"log_std", ls, ls + kA, false},
-                               {"value W1", vo, v1, false},
-                               {"value b1", v1, vb1, false},
-                               {"value W2", vb1, v2, false},
-                               {"value b2", v2, vb2, false}});
+                               {"shift", es.shift_offset(), g0, true}});
+  ASSERT_EQ(testing::AddLayerBlocks("gate", g0, kN, {kGate, 1}, true, &blocks), ls);
+  blocks.push_back({"log_std", ls, ls + kA, false});
+  ASSERT_EQ(
+      testing::AddLayerBlocks("value", ac.value_offset(), kN + 2 * kH, {4, 1}, false, &blocks),
+      ac.num_params());
   // Central differences with a step of 1e-5: the loss is of order 10, so
   // 1e-6 would leave a rounding floor of about 1e-9, 1e-6 of the smallest
   // block's largest entry (B's Wh, below 1e-3).
-  auto objective = [&](const std::vector<double>& q, bool mean) {
-    std::vector<double> unused;
-    const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
-    return mean ? l.total - o.value_coeff * l.value : l.total;
-  };
-  double worst = 0;
-  for (const Block& blk : blocks) {
-    const testing::BlockError e = testing::CompareWithFiniteDifferences(
-        p, grad, blk.begin, blk.end,
-        [&](const std::vector<double>& q) { return objective(q, blk.mean); }, 1e-5);
-    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
-    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
-    worst = std::max(worst, e.worst);
-  }
+  const double worst = testing::ExpectGradientMatchesFiniteDifferences(
+      ac, p, batch, {.value_coeff = 0.4, .entropy_coeff = 0.01}, blocks, 1e-5);
   std::printf("%zu blocks, %d of %d inputs of B clamped: largest relative error %.2g\n",
               blocks.size(), clamped, static_cast<int>(batch.obs.size()), worst);
 }

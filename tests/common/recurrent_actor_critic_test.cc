@@ -139,44 +139,30 @@ TEST(RecurrentActorCritic, StepwiseForwardIsTheLossForward) {
   testing::ExpectStepwiseValueLossIsTheLoss(ac, Params(ac), Sequences(2, 7));
 }
 
-TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
-  const ActorCritic ac(Shape());
-  const std::vector<double> p = Params(ac);
-  const ActorCriticBatch batch = Sequences(2, 7);
-  const ActorCriticLossOptions o{.value_coeff = 0.4, .entropy_coeff = 0.01};
-  std::vector<double> grad;
-  ac.LossAndGradient(p, batch, o, &grad);
+// The gradient through time on `batch` against finite differences for
+// every block: the trunk's `blocks` (the cell, after any convolutions,
+// ending where the head starts), then the head's layers (reading [x ; h'],
+// `in` + kH wide), log_std and the value net's layers, which must end where
+// ac's layout does.
+void ExpectGradientMatchesForEveryBlock(const ActorCritic& ac, const ActorCriticBatch& batch,
+                                        int in, std::vector<testing::GradientBlock> blocks) {
+  const int ls = ac.policy_params();
+  ASSERT_EQ(testing::AddLayerBlocks("head", blocks.back().end, in + kH, {6, kA}, false, &blocks),
+            ls);
+  blocks.push_back({"log_std", ls, ls + kA, false});
+  ASSERT_EQ(testing::AddLayerBlocks("value", ac.value_offset(), in + kH, {4, 1}, false, &blocks),
+            ac.num_params());
+  testing::ExpectGradientMatchesFiniteDifferences(
+      ac, Params(ac), batch, {.value_coeff = 0.4, .entropy_coeff = 0.01}, blocks);
+}
 
+TEST(RecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
   const int wx = 4 * kH * kN, wh = wx + 4 * kH * kH, b = wh + 4 * kH;
-  const int w1 = b + 6 * (kN + kH), b1 = w1 + 6, w2 = b1 + kA * 6, b2 = w2 + kA;
-  const int ls = ac.policy_params(), vo = ac.value_offset();
-  const int v1 = vo + 4 * (kN + kH), vb1 = v1 + 4, v2 = vb1 + 4, vb2 = v2 + 1;
-  ASSERT_EQ(b2, ls);
-  ASSERT_EQ(vb2, ac.num_params());
   // The cell learns from the policy loss only (h' is a constant in the value
   // loss): its blocks are checked against the loss without the value term.
-  const struct {
-    const char* name;
-    int begin, end;
-    bool cell;
-  } blocks[] = {{"Wx", 0, wx, true},          {"Wh", wx, wh, true},
-                {"b", wh, b, true},           {"head W1", b, w1, false},
-                {"head b1", w1, b1, false},   {"head W2", b1, w2, false},
-                {"head b2", w2, b2, false},   {"log_std", ls, ls + kA, false},
-                {"value W1", vo, v1, false},  {"value b1", v1, vb1, false},
-                {"value W2", vb1, v2, false}, {"value b2", v2, vb2, false}};
-  auto objective = [&](const std::vector<double>& q, bool cell) {
-    std::vector<double> unused;
-    const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
-    return cell ? l.total - o.value_coeff * l.value : l.total;
-  };
-  for (const auto& blk : blocks) {
-    const testing::BlockError e = testing::CompareWithFiniteDifferences(
-        p, grad, blk.begin, blk.end,
-        [&](const std::vector<double>& q) { return objective(q, blk.cell); });
-    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
-    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
-  }
+  ExpectGradientMatchesForEveryBlock(
+      ActorCritic(Shape()), Sequences(2, 7), kN,
+      {{"Wx", 0, wx, true}, {"Wh", wx, wh, true}, {"b", wh, b, true}});
 }
 
 // The value loss reaches neither the cell nor the head: their gradient is
@@ -228,65 +214,29 @@ TEST(ConvRecurrentActorCritic, MeanIsTheEsLstmPolicyOfTheSameKeys) {
                                 .hidden_unit = s.hidden_unit,
                                 .output_unit = s.mean_unit});
   ASSERT_EQ(es.num_params(), ac.policy_params());
-  const std::vector<float> pf(p.begin(), p.begin() + ac.policy_params());
-  LstmState state = LstmState::Zero(1, kH);
-  std::vector<float> es_state(2 * kH, 0.0f), action(kA);
-  Eigen::MatrixXd mean;
-  double largest = 0;
-  for (int t = 0; t < 8; ++t) {
-    const Eigen::MatrixXd x = Random(1, kConvIn, 30 + static_cast<uint64_t>(t), 1.5);
-    std::vector<float> xf(kConvIn);
-    for (int k = 0; k < kConvIn; ++k) xf[static_cast<size_t>(k)] = static_cast<float>(x(0, k));
-    ac.Step(p, x, &state, &mean, nullptr);
-    es.Step(pf.data(), xf.data(), es_state.data(), action.data());
-    for (int k = 0; k < kA; ++k) {
-      EXPECT_NEAR(mean(0, k), action[static_cast<size_t>(k)], 1e-5) << t << " " << k;
-      largest = std::max(largest, std::abs(mean(0, k)));
-    }
-    for (int k = 0; k < kH; ++k) EXPECT_NEAR(state.h(0, k), es_state[static_cast<size_t>(k)], 1e-5);
-  }
-  EXPECT_GT(largest, 0.05);  // the means were not all near 0
+  ASSERT_EQ(ac.state_size(), kH);
+  ASSERT_EQ(es.state_size(), 2 * kH);  // [h | c]
+  testing::ExpectMeanIsTheEsPolicy(
+      ac, es, p, 8, [](int t) { return Random(1, kConvIn, 30 + static_cast<uint64_t>(t), 1.5); },
+      [](const LstmState& state, const std::vector<float>& es_state) {
+        for (int k = 0; k < kH; ++k)
+          EXPECT_NEAR(state.h(0, k), es_state[static_cast<size_t>(k)], 1e-5);
+      });
 }
 
 TEST(ConvRecurrentActorCritic, GradientThroughTimeMatchesFiniteDifferencesForEveryBlock) {
-  const ActorCritic ac(ConvLstmShape());
-  const std::vector<double> p = Params(ac);
-  const ActorCriticBatch batch = Sequences(2, 7, kConvIn);
-  const ActorCriticLossOptions o{.value_coeff = 0.4, .entropy_coeff = 0.01};
-  std::vector<double> grad;
-  ac.LossAndGradient(p, batch, o, &grad);
-
   const int cw1 = 3 * 2 * 3, cb1 = cw1 + 3, cw2 = cb1 + 2 * 3 * 2, cb2 = cw2 + 2;
   const int wx = cb2 + 4 * kH * kF, wh = wx + 4 * kH * kH, b = wh + 4 * kH;
-  const int w1 = b + 6 * (kConvIn + kH), b1 = w1 + 6, w2 = b1 + kA * 6, b2 = w2 + kA;
-  const int ls = ac.policy_params(), vo = ac.value_offset();
-  const int v1 = vo + 4 * (kConvIn + kH), vb1 = v1 + 4, v2 = vb1 + 4, vb2 = v2 + 1;
-  ASSERT_EQ(b2, ls);
-  ASSERT_EQ(vb2, ac.num_params());
   // The convolutions and the cell learn from the policy loss only.
-  const struct {
-    const char* name;
-    int begin, end;
-    bool trunk;
-  } blocks[] = {
-      {"conv W1", 0, cw1, true},   {"conv b1", cw1, cb1, true},  {"conv W2", cb1, cw2, true},
-      {"conv b2", cw2, cb2, true}, {"Wx", cb2, wx, true},        {"Wh", wx, wh, true},
-      {"b", wh, b, true},          {"head W1", b, w1, false},    {"head b1", w1, b1, false},
-      {"head W2", b1, w2, false},  {"head b2", w2, b2, false},   {"log_std", ls, ls + kA, false},
-      {"value W1", vo, v1, false}, {"value b1", v1, vb1, false}, {"value W2", vb1, v2, false},
-      {"value b2", v2, vb2, false}};
-  auto objective = [&](const std::vector<double>& q, bool trunk) {
-    std::vector<double> unused;
-    const ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
-    return trunk ? l.total - o.value_coeff * l.value : l.total;
-  };
-  for (const auto& blk : blocks) {
-    const testing::BlockError e = testing::CompareWithFiniteDifferences(
-        p, grad, blk.begin, blk.end,
-        [&](const std::vector<double>& q) { return objective(q, blk.trunk); });
-    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
-    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
-  }
+  ExpectGradientMatchesForEveryBlock(ActorCritic(ConvLstmShape()), Sequences(2, 7, kConvIn),
+                                     kConvIn,
+                                     {{"conv W1", 0, cw1, true},
+                                      {"conv b1", cw1, cb1, true},
+                                      {"conv W2", cb1, cw2, true},
+                                      {"conv b2", cw2, cb2, true},
+                                      {"Wx", cb2, wx, true},
+                                      {"Wh", wx, wh, true},
+                                      {"b", wh, b, true}});
 }
 
 // Step by step (state reset after an episode end) gives the values the loss

@@ -1,19 +1,24 @@
 // Checks every recurrent actor-critic's tests make (the LSTM's, the
 // convolutional LSTM's, the mixture's: tests/common/recurrent_actor_critic_test.cc,
 // tests/common/mixture_actor_critic_test.cc), written once: fixed pseudo-random
-// matrices and sequences, the value loss replayed step by step, the value
-// loss's reach, and an episode end as a cut between two sequences.
+// matrices and sequences, the mean against the ES policy step by step, the
+// gradient through time block by block, the value loss replayed step by step,
+// the value loss's reach, and an episode end as a cut between two sequences.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "common/actor_critic.h"
 #include "common/noise.h"
+#include "tests/support/finite_difference.h"
 
 namespace strider::testing {
 
@@ -45,6 +50,94 @@ inline common::ActorCriticBatch RandomSequences(uint64_t seed, int envs, int ste
   if (envs > 1) b.ends[static_cast<size_t>(steps + 4)] = true;
   b.initial = {RandomMatrix(envs, state, seed, 4, 0.5), RandomMatrix(envs, state, seed, 5, 0.5)};
   return b;
+}
+
+// Over `steps` steps from a zero state, carried, of inputs input(t) (1 x n
+// each): the actor-critic's mean is es.Step's action (the ES float policy of
+// the same keys, parameters p's first policy_params()) to 1e-5, and
+// check_state(state, es_state) holds after each step; the means are not all
+// near 0.
+template <typename EsPolicy, typename Input, typename CheckState>
+void ExpectMeanIsTheEsPolicy(const common::ActorCritic& ac, const EsPolicy& es,
+                             const std::vector<double>& p, int steps, const Input& input,
+                             const CheckState& check_state) {
+  const std::vector<float> pf(p.begin(), p.begin() + ac.policy_params());
+  common::LstmState state = common::LstmState::Zero(1, ac.state_size());
+  const int actions = ac.shape().action_dim;
+  std::vector<float> es_state(static_cast<size_t>(es.state_size()), 0.0f),
+      action(static_cast<size_t>(actions));
+  Eigen::MatrixXd mean;
+  double largest = 0;
+  for (int t = 0; t < steps; ++t) {
+    const Eigen::MatrixXd x = input(t);
+    std::vector<float> xf(static_cast<size_t>(x.cols()));
+    for (int k = 0; k < x.cols(); ++k) xf[static_cast<size_t>(k)] = static_cast<float>(x(0, k));
+    ac.Step(p, x, &state, &mean, nullptr);
+    es.Step(pf.data(), xf.data(), es_state.data(), action.data());
+    for (int k = 0; k < actions; ++k) {
+      EXPECT_NEAR(mean(0, k), action[static_cast<size_t>(k)], 1e-5) << t << " " << k;
+      largest = std::max(largest, std::abs(mean(0, k)));
+    }
+    check_state(state, es_state);
+  }
+  EXPECT_GT(largest, 0.05);  // the means were not all near 0
+}
+
+// A block [begin, end) of the parameter vector whose gradient is checked;
+// `policy_loss_only` where only the policy loss reaches it (a recurrent trunk
+// or a mixture's mean network, to which h' is a constant in the value loss):
+// checked against the loss without its value term.
+struct GradientBlock {
+  std::string name;
+  int begin, end;
+  bool policy_loss_only;
+};
+
+// The blocks of an MLP's layers stored from parameter `begin`, each layer's
+// weights (out x in) then its biases: "<name> W1", "<name> b1", "<name> W2",
+// ... for `inputs` inputs and layers of `widths` outputs; where they end.
+inline int AddLayerBlocks(const std::string& name, int begin, int inputs,
+                          const std::vector<int>& widths, bool policy_loss_only,
+                          std::vector<GradientBlock>* blocks) {
+  int at = begin, in = inputs;
+  for (size_t l = 0; l < widths.size(); ++l) {
+    const int out = widths[l], w_end = at + out * in, b_end = w_end + out;
+    const std::string layer = std::to_string(l + 1);
+    blocks->push_back({name + " W" + layer, at, w_end, policy_loss_only});
+    blocks->push_back({name + " b" + layer, w_end, b_end, policy_loss_only});
+    at = b_end;
+    in = out;
+  }
+  return at;
+}
+
+// LossAndGradient's gradient (options `o`) on `batch` against central
+// finite differences of step `h` (CompareWithFiniteDifferences'), block by
+// block: each block to 1e-6 of its largest entry, and each with a gradient
+// to check. The largest relative error.
+inline double ExpectGradientMatchesFiniteDifferences(const common::ActorCritic& ac,
+                                                     const std::vector<double>& p,
+                                                     const common::ActorCriticBatch& batch,
+                                                     const common::ActorCriticLossOptions& o,
+                                                     const std::vector<GradientBlock>& blocks,
+                                                     double h = 1e-6) {
+  std::vector<double> grad;
+  ac.LossAndGradient(p, batch, o, &grad);
+  auto objective = [&](const std::vector<double>& q, bool policy_loss_only) {
+    std::vector<double> unused;
+    const common::ActorCriticLoss l = ac.LossAndGradient(q, batch, o, &unused);
+    return policy_loss_only ? l.total - o.value_coeff * l.value : l.total;
+  };
+  double worst = 0;
+  for (const GradientBlock& blk : blocks) {
+    const BlockError e = CompareWithFiniteDifferences(
+        p, grad, blk.begin, blk.end,
+        [&](const std::vector<double>& q) { return objective(q, blk.policy_loss_only); }, h);
+    EXPECT_LT(e.worst, 1e-6) << blk.name << " (largest entry " << e.scale << ")";
+    EXPECT_GT(e.scale, 1e-6) << blk.name << " has no gradient to check";
+    worst = std::max(worst, e.worst);
+  }
+  return worst;
 }
 
 // Step by step (the state reset after an episode end, as the learner does),
