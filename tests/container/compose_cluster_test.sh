@@ -21,16 +21,9 @@
 # machine included; CTest's limit is 30) so that the clean-up always runs.
 set -euo pipefail
 
-SKIP=77
+# shellcheck source=tests/test_exits.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../test_exits.sh"
 say() { echo "[container-test $(date +%T)] $*"; }
-skip() {
-  echo "SKIPPED: $*"
-  exit "$SKIP"
-}
-fail() {
-  echo "FAILED: $*" >&2
-  exit 1
-}
 
 [ $# -eq 1 ] || fail "usage: $0 PATH/TO/strider (the binary under test)"
 binary=$(readlink -f "$1")

@@ -15,15 +15,8 @@
 # kubectl, node or npm is missing or the packages cannot be installed.
 set -euo pipefail
 
-SKIP=77
-skip() {
-  echo "SKIPPED: $*"
-  exit "$SKIP"
-}
-fail() {
-  echo "FAILED: $*" >&2
-  exit 1
-}
+# shellcheck source=tests/test_exits.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../test_exits.sh"
 
 [ $# -eq 2 ] || fail "usage: $0 REPO CACHE_DIR"
 repo=$(cd "$1" && pwd)
