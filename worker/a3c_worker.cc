@@ -63,11 +63,7 @@ void LearnerLoop::Hello() {
 
 void LearnerLoop::HandleWelcome(const wire::Welcome& w) {
   auto config = proto::FromWire(w.a3c_config());
-  if (!config.ok()) {
-    link_.rejects().Add(proto::Reject::kInvalid);
-    spdlog::error("server sent an unusable A3C {}", config.status().message());
-    return;
-  }
+  if (!config.ok()) return link_.DropUnusable("the server's WELCOME", config.status());
   if (!config_ || !proto::SameA3cConfig(*config_, *config) || link_.run_id() != w.run_id()) {
     // A new run (or this learner's first): new walkers under the server's learner index.
     config_ = *config;
@@ -82,8 +78,7 @@ void LearnerLoop::HandleWelcome(const wire::Welcome& w) {
 
 void LearnerLoop::HandleParams(const wire::A3cParams& p) {
   if (Status err = proto::ValidateA3cParams(p, learner_->model().num_params()); !err.ok()) {
-    link_.rejects().Add(proto::Reject::kInvalid);
-    spdlog::warn("dropped parameters from the server ({}); pulling again", err.message());
+    link_.DropUnusable("parameters from the server (pulling again)", err);
     return link_.Send(wire::A3C_PULL, wire::A3cPull{});
   }
   params_.assign(p.params().begin(), p.params().end());

@@ -132,11 +132,7 @@ void Worker::RequestWork(int n) {
 
 void Worker::HandleWelcome(const wire::Welcome& w) {
   auto config = proto::FromWire(w.config());
-  if (!config.ok()) {
-    link_.rejects().Add(proto::Reject::kInvalid);
-    spdlog::error("coordinator sent an unusable {}", config.status().message());
-    return;
-  }
+  if (!config.ok()) return link_.DropUnusable("the coordinator's WELCOME", config.status());
   const bool same = config_ && proto::SameEsConfig(*config_, *config);
   if (!same) {
     pool_.reset();  // joins the old threads
@@ -156,8 +152,7 @@ void Worker::HandleWelcome(const wire::Welcome& w) {
 void Worker::HandleUnit(wire::WorkUnit& unit) {
   if (unit.has_data()) {
     if (Status err = ValidateGenerationData(unit.data(), *config_); !err.ok()) {
-      link_.rejects().Add(proto::Reject::kInvalid);
-      spdlog::warn("dropped a work unit: {}", err.message());
+      link_.DropUnusable("a work unit", err);
       return RequestWork(1);
     }
     snapshot_ = std::make_shared<const PolicySnapshot>(SnapshotFromWire(unit.data()));

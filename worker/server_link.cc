@@ -111,6 +111,11 @@ bool ServerLink::OnReject(const std::string& body) {
   return false;
 }
 
+void ServerLink::DropUnusable(const std::string& what, const Status& why) {
+  rejects_.Add(proto::Reject::kInvalid);
+  spdlog::warn("dropped {}: {}", what, why.message());
+}
+
 Status ServerLink::GaveUp() const {
   return Status::Error(StatusCode::kUnavailable, "no " + server_ + " at " + o_.connect + " for " +
                                                      std::to_string(o_.give_up_after_ms) +

@@ -86,6 +86,10 @@ class ServerLink {
   bool Tick(int64_t heartbeat_ms);
 
   proto::RejectCounters& rejects() { return rejects_; }
+  // A message from the server that decoded but cannot be used (`why`: what
+  // its conversion or validation said): counted as invalid and logged as
+  // "dropped WHAT: WHY". The worker goes on without it.
+  void DropUnusable(const std::string& what, const Status& why);
   // The worker's counters on /metrics (ConnectionOptions::metrics); none: off.
   const std::optional<metrics::WorkerCounters>& worker_metrics() const { return worker_metrics_; }
   const proto::WireLimits& limits() const { return limits_; }
