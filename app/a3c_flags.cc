@@ -15,7 +15,8 @@ void AddA3cFlags(CLI::App* cmd, EsFlags* f) {
 
 StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& f) {
   return ResolveRunConfig(f, run::LoadA3cConfigFile, config::ValidateA3cConfig,
-                          config::A3cSettings(), "A3C", "ES", "config/a3c_config.h");
+                          config::A3cSettings(), run::A3cConfigKeys(), "A3C", "ES",
+                          "config/a3c_config.h");
 }
 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(

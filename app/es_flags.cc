@@ -29,7 +29,7 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
 
 StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& f) {
   return ResolveRunConfig(f, run::LoadEsConfigFile, config::ValidateEsConfig, config::EsSettings(),
-                          "ES", "A3C", "config/es_config.h");
+                          run::EsConfigKeys(), "ES", "A3C", "config/es_config.h");
 }
 
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(

@@ -15,12 +15,13 @@
 namespace strider::app {
 
 // Defaults <- `load(shared.config_file, defaults)` <- the flags of `table`
-// (app/setting_flags.h: `run`, `other` and `keys_file` name the run's kind,
+// through `setters` (app/setting_flags.h: `run`, `other` and `keys_file` name the run's kind,
 // the other one and its keys' documentation for the errors), then `validate`.
 template <typename Config, typename LoadFn>
 StatusOr<Config> ResolveRunConfig(const EsFlags& shared, LoadFn load,
                                   Status (*validate)(const Config&),
-                                  const config::Settings<Config>& table, const char* run,
+                                  const config::Settings<Config>& table,
+                                  const run::toml_keys::Keys<Config>& setters, const char* run,
                                   const char* other, const char* keys_file) {
   Config c;
   if (!shared.config_file.empty()) {
@@ -28,7 +29,8 @@ StatusOr<Config> ResolveRunConfig(const EsFlags& shared, LoadFn load,
     if (!loaded.ok()) return loaded.status();
     c = *loaded;
   }
-  if (Status s = ApplySettingFlags(shared.settings, table, run, other, keys_file, &c); !s.ok())
+  if (Status s = ApplySettingFlags(shared.settings, table, setters, run, other, keys_file, &c);
+      !s.ok())
     return s;
   if (Status s = validate(c); !s.ok()) return s;
   return c;

@@ -71,13 +71,15 @@ std::string FlagList(const config::Settings<C>& table) {
   return out;
 }
 
-// The given flags onto `c` by `table`. `run` names the run's kind ("A3C"),
+// The given flags onto `c` by `table`, each through its key's setter in
+// `setters` (the table's run::toml_keys::KeysOf, which its config file
+// reader owns: run::EsConfigKeys()). `run` names the run's kind ("A3C"),
 // `other` the other kind ("ES") and `keys_file` where the run's keys are
 // documented, for the errors.
 template <typename C>
-Status ApplySettingFlags(const SettingFlags& f, const config::Settings<C>& table, const char* run,
-                         const char* other, const char* keys_file, C* c) {
-  static const run::toml_keys::Keys<C> setters = run::toml_keys::KeysOf(table);
+Status ApplySettingFlags(const SettingFlags& f, const config::Settings<C>& table,
+                         const run::toml_keys::Keys<C>& setters, const char* run, const char* other,
+                         const char* keys_file, C* c) {
   for (const auto& [key, text] : f.given) {
     const config::Setting<C>* s = config::FindSetting(table, key);
     if (s == nullptr || !s->flag) {

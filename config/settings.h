@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "base/str_format.h"
 #include "common/obs_transform.h"
 #include "common/policy_spec.h"
 #include "common/units.h"
@@ -134,23 +135,26 @@ bool SameValue(const Setting<C>& s, const C& a, const C& b) {
   return std::visit([&](auto m) { return a.*m == b.*m; }, s.member);
 }
 
-// Whether `c` holds setting `s`'s default (a default-built C's).
+// A default-built C, built once: where each setting's default is read.
+template <typename C>
+const C& DefaultsOf() {
+  static const C defaults{};
+  return defaults;
+}
+
+// Whether `c` holds setting `s`'s default.
 template <typename C>
 bool IsDefault(const Setting<C>& s, const C& c) {
-  static const C defaults{};
-  return SameValue(s, c, defaults);
+  return SameValue(s, c, DefaultsOf<C>());
 }
 
 // "[lo, hi]", "(0, 10)", ">= 1": a range as its errors write it.
 inline std::string RangeText(const Range& r) {
   auto num = [](double v) {
-    char buf[32];
     if (std::abs(v) < 1e15 && v == std::floor(v)) {
-      std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
-    } else {
-      std::snprintf(buf, sizeof buf, "%g", v);
+      return StrFormat("%lld", static_cast<long long>(v));
     }
-    return std::string(buf);
+    return StrFormat("%g", v);
   };
   if (std::isinf(r.hi)) return (r.lo_open ? "> " : ">= ") + num(r.lo);
   return std::string(r.lo_open ? "(" : "[") + num(r.lo) + ", " + num(r.hi) +

@@ -107,7 +107,7 @@ void SettingsToWire(const C& c, const config::Settings<C>& table, google::protob
 template <typename C>
 Status SettingsFromWire(const google::protobuf::Message& m, const config::Settings<C>& table,
                         C* c) {
-  static const C defaults{};
+  const C& defaults = config::DefaultsOf<C>();
   const google::protobuf::Reflection& r = *m.GetReflection();
   for (const config::Setting<C>& s : table) {
     if (s.wire_tag == 0) continue;

@@ -5,20 +5,17 @@
 #include "run/settings_toml.h"
 
 namespace strider::run {
-namespace {
 
 using C = config::A3cConfig;
 namespace tk = toml_keys;
 
-const tk::Keys<C>& Keys() {
+const tk::Keys<C>& A3cConfigKeys() {
   static const tk::Keys<C> keys = tk::KeysOf(config::A3cSettings());
   return keys;
 }
 
-}  // namespace
-
 StatusOr<C> ParseA3cConfig(std::string_view text, const std::string& name, C base) {
-  return tk::ApplyValidated(text, name, Keys(), std::move(base), kMaxConfigBytes,
+  return tk::ApplyValidated(text, name, A3cConfigKeys(), std::move(base), kMaxConfigBytes,
                             config::ValidateA3cConfig);
 }
 

@@ -4,16 +4,13 @@
 #include "run/settings_toml.h"
 
 namespace strider::run {
-namespace {
 
 namespace tk = toml_keys;
 
-const tk::Keys<config::EsConfig>& Keys() {
+const tk::Keys<config::EsConfig>& EsConfigKeys() {
   static const tk::Keys<config::EsConfig> keys = tk::KeysOf(config::EsSettings());
   return keys;
 }
-
-}  // namespace
 
 StatusOr<config::EsConfig> LoadEsConfigFile(const std::string& path, config::EsConfig c) {
   auto text = tk::ReadConfigText(path, kMaxConfigBytes);
@@ -23,7 +20,7 @@ StatusOr<config::EsConfig> LoadEsConfigFile(const std::string& path, config::EsC
 
 StatusOr<config::EsConfig> ParseEsConfig(std::string_view text, const std::string& path,
                                          config::EsConfig c) {
-  return tk::ApplyValidated(text, path, Keys(), std::move(c), kMaxConfigBytes,
+  return tk::ApplyValidated(text, path, EsConfigKeys(), std::move(c), kMaxConfigBytes,
                             config::ValidateEsConfig);
 }
 

@@ -9,6 +9,7 @@
 #include "base/status.h"
 #include "config/es_config.h"
 #include "config/size_limits.h"
+#include "run/toml_keys.h"
 
 namespace strider::run {
 
@@ -19,6 +20,10 @@ StatusOr<config::EsConfig> LoadEsConfigFile(const std::string& path, config::EsC
 // The same on a file's text; `name` labels the errors.
 StatusOr<config::EsConfig> ParseEsConfig(std::string_view text, const std::string& name,
                                          config::EsConfig base);
+
+// The setter of each key, built once from config::EsSettings(): what the
+// file reader and the flags (app/setting_flags.h) apply.
+const toml_keys::Keys<config::EsConfig>& EsConfigKeys();
 
 // The TOML text of a config (what `strider train` saves as RUN_DIR/config.toml).
 std::string EsConfigToToml(const config::EsConfig& c);
