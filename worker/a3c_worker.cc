@@ -116,15 +116,9 @@ void LearnerLoop::PushRollout() {
 }
 
 Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
-  wire::Header h;
-  switch (link_.ReadHeader(m, &h)) {
-    case ServerLink::Header::kOk:
-      break;
-    case ServerLink::Header::kDropped:
-      return Exit::kNone;
-    case ServerLink::Header::kFatal:
-      return Exit::kFatal;
-  }
+  const std::optional<wire::Header> triaged = link_.Triage(m);
+  if (!triaged) return link_.refused() ? Exit::kFatal : Exit::kNone;
+  const wire::Header& h = *triaged;
   switch (h.kind()) {
     case wire::WELCOME:
       link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
@@ -132,11 +126,6 @@ Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
     case wire::A3C_PARAMS:
       if (!registered_ || h.run_id() != link_.run_id() || !learner_) break;
       link_.DecodeThen<wire::A3cParams>(m, [&](wire::A3cParams& p) { HandleParams(p); });
-      break;
-    case wire::HEARTBEAT:
-      break;
-    case wire::REJECT:
-      if (link_.OnReject(m.body)) return Exit::kFatal;
       break;
     case wire::BYE:
       spdlog::info("{}: the server says the run is over; {} pushes, {} env steps", name_, pushes_,

@@ -168,15 +168,9 @@ void Worker::HandleUnit(wire::WorkUnit& unit) {
 }
 
 bool Worker::HandleMessage(proto::RawMessage& m) {
-  wire::Header h;
-  switch (link_.ReadHeader(m, &h)) {
-    case ServerLink::Header::kOk:
-      break;
-    case ServerLink::Header::kDropped:
-      return true;
-    case ServerLink::Header::kFatal:
-      return false;
-  }
+  const std::optional<wire::Header> triaged = link_.Triage(m);
+  if (!triaged) return !link_.refused();
+  const wire::Header& h = *triaged;
   switch (h.kind()) {
     case wire::WELCOME:
       link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
@@ -187,11 +181,6 @@ bool Worker::HandleMessage(proto::RawMessage& m) {
       // HELLO is still this worker's, and the coordinator waits for its result.
       if (!pool_ || link_.run_id().empty() || h.run_id() != link_.run_id()) break;
       link_.DecodeThen<wire::WorkUnit>(m, [&](wire::WorkUnit& u) { HandleUnit(u); });
-      break;
-    case wire::HEARTBEAT:
-      break;
-    case wire::REJECT:
-      if (link_.OnReject(m.body)) return false;
       break;
     case wire::BYE:
       spdlog::info("coordinator says the run is over; {} unit(s) done", units_done_);

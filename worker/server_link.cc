@@ -80,7 +80,18 @@ bool ServerLink::Drain(int timeout_ms, const std::function<bool(proto::RawMessag
   }
 }
 
-ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Header* h) {
+std::optional<wire::Header> ServerLink::Triage(const proto::RawMessage& m) {
+  wire::Header h;
+  if (!ReadHeader(m, &h)) return std::nullopt;
+  if (h.kind() == wire::HEARTBEAT) return std::nullopt;
+  if (h.kind() == wire::REJECT) {
+    OnReject(m.body);
+    return std::nullopt;
+  }
+  return h;
+}
+
+bool ServerLink::ReadHeader(const proto::RawMessage& m, wire::Header* h) {
   if (Status rej = proto::DecodeHeader(m.header, limits_, "", h); !rej.ok()) {
     rejects_.Add(proto::RejectOf(rej));
     if (proto::RejectOf(rej) == proto::Reject::kWrongVersion) {
@@ -88,27 +99,26 @@ ServerLink::Header ServerLink::ReadHeader(const proto::RawMessage& m, wire::Head
       refusal_ =
           Status::InvalidArgument("the " + server_ + " speaks another protocol (" + rej.message() +
                                   "): run the same strider version on both sides");
-      return Header::kFatal;
+      return false;
     }
     spdlog::warn("dropped a message from the {}: {}", server_, rej.message());
-    return Header::kDropped;
+    return false;
   }
   last_heard_ms_ = last_contact_ms_ = NowMs();
   reconnect_at_ms_ = 0;
-  return Header::kOk;
+  return true;
 }
 
-bool ServerLink::OnReject(const std::string& body) {
+void ServerLink::OnReject(const std::string& body) {
   wire::Reject r;
   (void)proto::DecodeBody(body, limits_, &r);
   if (r.fatal()) {
     spdlog::error("the {} refuses this worker: {}", server_, r.reason());
     refusal_ = Status::InvalidArgument("the " + server_ + " refuses this worker: " + r.reason());
-    return true;
+    return;
   }
   spdlog::warn("{} refused a message ({}); registering again", server_, r.reason());
   hello_();
-  return false;
 }
 
 void ServerLink::DropUnusable(const std::string& what, const Status& why) {

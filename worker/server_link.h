@@ -56,18 +56,19 @@ class ServerLink {
   // soon as `handle` does.
   bool Drain(int timeout_ms, const std::function<bool(proto::RawMessage&)>& handle);
 
-  enum class Header { kOk, kDropped, kFatal };
-  // Decodes a message's header; kOk also notes that the server is alive.
-  // kDropped: counted and logged; kFatal: a protocol version this worker does
-  // not speak (it should exit).
-  Header ReadHeader(const proto::RawMessage& m, wire::Header* header);
-  // A REJECT: logged; true if it is for good (the worker must exit with
-  // refusal()), otherwise the worker registers again (hello()).
-  bool OnReject(const std::string& body);
-  // Why the server will not have this worker, once ReadHeader said kFatal or
-  // OnReject true (kInvalidArgument: the worker was started wrong, for
-  // another algorithm or another protocol version); Ok before.
+  // The header of a message from the server for the worker to handle, which
+  // also notes that the server is alive; none when the link handled the
+  // message itself, as it does for every worker alike: a header that does
+  // not decode (counted, logged), a HEARTBEAT, a REJECT that asks to
+  // register again (hello()), or one for good and a protocol version this
+  // worker does not speak, after which refused() is true and the worker
+  // exits with refusal().
+  std::optional<wire::Header> Triage(const proto::RawMessage& m);
+  // Why the server will not have this worker (kInvalidArgument: the worker
+  // was started wrong, for another algorithm or another protocol version);
+  // Ok before.
   const Status& refusal() const { return refusal_; }
+  bool refused() const { return !refusal_.ok(); }
   // What a worker whose Tick returned false exits with (kUnavailable).
   Status GaveUp() const;
   // Decodes a message's body as a T within the link's limits and hands it to
@@ -97,6 +98,11 @@ class ServerLink {
  private:
   // Why a CURVE worker may never have heard from its server.
   std::string CurveHint() const;
+  // Decodes a header; false if it is dropped (counted, logged) or of another
+  // protocol version (refusal_ set).
+  bool ReadHeader(const proto::RawMessage& m, wire::Header* header);
+  // A REJECT: logged; for good: refusal_ set; otherwise hello() again.
+  void OnReject(const std::string& body);
 
   ConnectionOptions o_;
   std::string server_;
