@@ -56,6 +56,12 @@ struct A3cConfig : common::PolicySpec {
   // discounted return (VecNormalize's scheme), then clipped to +-reward_clip.
   bool normalize_rewards = true;
   double reward_clip = 10.0;
+  // The env's reward clipped to +-this before anything else, 0 = off. The
+  // published A3C hardcore walker (dgriff777/a3c_continuous at e47c8e0,
+  // player_util.py) trained on rewards clipped to +-1: a fall then costs 1,
+  // not 100, no more than a few steps of walking, so standing before an
+  // obstacle is no longer the safe choice. Evaluations use the true reward.
+  double env_reward_clip = 0;
   // --- Parameter server ---
   double learning_rate = 9.6e-4;  // RMSProp step size at the start
   bool lr_decay = true;           // linearly to 0 at total_steps

@@ -81,6 +81,9 @@ common::ObsStats A3cLearner::TakeObsStats() {
 }
 
 double A3cLearner::ScaleReward(Env& e, double reward) {
+  if (config_.env_reward_clip > 0) {
+    reward = std::clamp(reward, -config_.env_reward_clip, config_.env_reward_clip);
+  }
   if (!config_.normalize_rewards) return reward;
   e.discounted = e.discounted * config_.gamma + reward;
   // One-sample update of the running mean and variance.

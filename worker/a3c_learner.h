@@ -73,6 +73,8 @@ class A3cLearner {
   void StartEpisode(Env& e);
   // The config's input transform of one raw observation (24 floats).
   void Transform(const float* obs, float* out) const;
+  // The reward trained on: clipped to +-env_reward_clip, then (with
+  // normalize_rewards) scaled by the return's running std and clipped.
   double ScaleReward(Env& e, double reward);
 
   config::A3cConfig config_;

@@ -3,6 +3,7 @@
 // and the LSTM state it carries, and short seeded runs that learn.
 #include "worker/a3c_learner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -35,6 +36,36 @@ TEST(A3cLearner, RolloutGradientHasTheModelsSizeAndCountsSteps) {
   const common::ObsStats s = learner.TakeObsStats();
   EXPECT_EQ(s.count, 32);
   EXPECT_EQ(learner.TakeObsStats().count, 0);  // taken
+}
+
+// env_reward_clip clips the env's reward before anything else: with no
+// normalisation and a discount of almost 0, each row's return is the reward
+// trained on, so the clipped run's returns are the plain run's, clipped, on
+// the same trajectory (the actions do not depend on the rewards). The true
+// returns of the episodes stay unclipped.
+TEST(A3cLearner, EnvRewardClipClipsTheRewardsTrainedOnOnly) {
+  config::A3cConfig c = SmallConfig();
+  c.normalize_rewards = false;
+  c.gamma = 1e-12;
+  c.n_steps = 64;  // 256 steps: some rewards beyond the clip
+  config::A3cConfig clipped = c;
+  clipped.env_reward_clip = 0.02;
+  ASSERT_OK(config::ValidateA3cConfig(clipped));
+  A3cLearner plain_learner(c, 0), clipped_learner(clipped, 0);
+  const auto init = plain_learner.model().InitParams(1);
+  const std::vector<double> params(init.begin(), init.end());
+  const auto plain = plain_learner.Rollout(params);
+  const auto clip = clipped_learner.Rollout(params);
+  ASSERT_EQ(plain.batch.returns.size(), clip.batch.returns.size());
+  EXPECT_TRUE(plain.batch.obs == clip.batch.obs);
+  int beyond = 0;
+  for (Eigen::Index i = 0; i < plain.batch.returns.size(); ++i) {
+    const double r = plain.batch.returns(i);
+    beyond += std::abs(r) > 0.021;
+    EXPECT_NEAR(clip.batch.returns(i), std::clamp(r, -0.02, 0.02), 1e-9) << "row " << i;
+  }
+  EXPECT_GT(beyond, 0) << "no reward beyond the clip: the test checks nothing";
+  EXPECT_EQ(plain.finished_returns, clip.finished_returns);
 }
 
 config::A3cConfig LstmConfig() {
