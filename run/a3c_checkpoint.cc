@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +11,6 @@
 #include "run/run_files.h"
 
 namespace strider::run {
-namespace fs = std::filesystem;
 
 namespace {
 

@@ -159,8 +159,9 @@ void Worker::HandleUnit(wire::WorkUnit& unit) {
     unit.clear_data();
   }
   if (!snapshot_ || snapshot_->generation != unit.generation()) {
-    link_.rejects().Add(proto::Reject::kInvalid);
-    spdlog::warn("dropped a unit of generation {} that came without its data", unit.generation());
+    link_.DropUnusable("a work unit",
+                       Status::InvalidArgument("generation " + std::to_string(unit.generation()) +
+                                               " came without its data"));
     return RequestWork(1);
   }
   ++in_flight_;
