@@ -68,10 +68,15 @@ std::string SettingToToml(const config::Setting<C>& s, const C& c) {
         } else if constexpr (std::is_same_v<T, uint32_t>) {
           return ObstaclesToToml(v);
         } else if constexpr (std::is_same_v<T, double>) {
-          std::ostringstream o;
-          o.precision(17);  // reads back to the same bits
-          o << v;
-          return o.str();
+          // The shortest text that reads back to the same bits (0.05, not
+          // 0.050000000000000003), fixed from 1e-4 on and scientific below
+          // (1e-05), as Python's repr writes it.
+          char text[64];
+          const double a = v < 0 ? -v : v;
+          const auto format = (a == 0 || (a >= 1e-4 && a < 1e16)) ? std::chars_format::fixed
+                                                                  : std::chars_format::scientific;
+          const auto end = std::to_chars(text, text + sizeof text, v, format).ptr;
+          return std::string(text, end);
         } else if constexpr (std::is_same_v<T, std::vector<int>>) {
           return IntsToToml(v);
         } else {

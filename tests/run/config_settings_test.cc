@@ -20,6 +20,7 @@
 #include "run/checkpoint_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
+#include "run/settings_toml.h"
 #include "tests/support/process.h"
 #include "tests/support/status_matchers.h"
 
@@ -114,6 +115,32 @@ TEST(ConfigSettings, CommittedCheckpointsConfigsKeepTheirBytes) {
   }
   EXPECT_GT(es, 10);
   EXPECT_GT(a3c, 2);
+}
+
+// A float is written in the shortest text that reads back to its bits, fixed
+// from 1e-4 on and scientific below: what a user typed, not 17 digits.
+TEST(ConfigSettings, AFloatIsWrittenShortestAndReadsBackToItsBits) {
+  const config::Setting<config::EsConfig>* sigma =
+      config::FindSetting(config::EsSettings(), "sigma");
+  ASSERT_NE(sigma, nullptr);
+  for (const auto& [value, text] :
+       std::vector<std::pair<double, std::string>>{{0.05, "0.05"},
+                                                   {0.015, "0.015"},
+                                                   {1e-4, "0.0001"},
+                                                   {1e-5, "1e-05"},
+                                                   {0.1 + 0.2, "0.30000000000000004"},
+                                                   {2.0, "2"},
+                                                   {0.0, "0"}}) {
+    config::EsConfig c;
+    c.sigma = value;
+    const std::string written = run::toml_keys::SettingToToml(*sigma, c);
+    EXPECT_EQ(written, text);
+    auto back = run::ParseEsConfig("sigma = " + written + "\n", "test", {});
+    if (value > 0) {
+      ASSERT_OK(back.status());
+      EXPECT_EQ(back->sigma, value) << written;
+    }
+  }
 }
 
 TEST(ConfigSettings, CommittedConfigFilesKeepTheirText) {
