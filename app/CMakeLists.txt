@@ -28,6 +28,7 @@ add_library(strider_app
   metrics_flags.cc
   fall_table.cc
   es_flags.cc
+  run_config.cc
   unit_referee.cc
   local_workers.cc
   next_steps.cc

@@ -32,6 +32,10 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
     auto config = SaveNewRunConfig(ResolveA3cConfig(es), o.server.run_dir, run::A3cConfigToToml);
     if (!config.ok()) return config.status();
     o.config = *config;
+  } else {
+    auto asked = ResumeRequestOf(es, ResolveA3cConfig);
+    if (!asked.ok()) return asked.status();
+    o.resume_request = *asked;
   }
   return o;
 }

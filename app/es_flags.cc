@@ -21,7 +21,8 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
       ->check(CLI::ExistingPath);
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "
-                "(its saved configuration is used)");
+                "(its saved configuration is used: flags must agree with it, but for its length, "
+                "--generations or --total-steps, which may grow)");
   cmd->add_flag("--fall-back", f->fall_back,
                 "With --resume: if the latest checkpoint is damaged, resume from the newest good "
                 "one (with a warning) instead of refusing");
@@ -40,6 +41,10 @@ StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
     auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, run::EsConfigToToml);
     if (!config.ok()) return config.status();
     co.config = *config;
+  } else {
+    auto asked = ResumeRequestOf(f, ResolveEsConfig);
+    if (!asked.ok()) return asked.status();
+    co.resume_request = *asked;
   }
   co.server.init_from = f.init_from;
   co.referee = MakeUnitReferee();

@@ -1,15 +1,19 @@
 // A run's configuration as `strider train` and `strider coordinator` resolve
 // it, for ES (config::EsConfig) and A3C (config::A3cConfig) alike: the
 // defaults, then the --config file's keys, then the flags, validated; on a new
-// run also saved as RUN_DIR/config.toml.
+// run also saved as RUN_DIR/config.toml; on --resume what the command asks
+// of the saved one.
 #pragma once
 
+#include <optional>
+#include <set>
 #include <string>
 
 #include "app/es_flags.h"
 #include "app/setting_flags.h"
 #include "base/status.h"
 #include "config/settings.h"
+#include "coordinator/run_start.h"
 #include "run/run_files.h"
 
 namespace strider::app {
@@ -45,6 +49,28 @@ StatusOr<Config> SaveNewRunConfig(StatusOr<Config> config, const std::string& ru
     return s;
   }
   return config;
+}
+
+// The keys a --config file sets (the file parses: ResolveRunConfig read it).
+std::set<std::string> ConfigFileKeys(const std::string& path);
+
+// What a --resume command asks of the run's configuration (none if it gives
+// no --config and no setting flag): the config they give, resolved as a new
+// run's would be, and the keys they name. The server holds it against the
+// checkpoint's (coordinator::ApplyResumeRequest). `resolve`: ResolveEsConfig,
+// ResolveA3cConfig.
+template <typename Config>
+StatusOr<std::optional<coordinator::ResumeRequest<Config>>> ResumeRequestOf(
+    const EsFlags& shared, StatusOr<Config> (*resolve)(const EsFlags&)) {
+  if (shared.config_file.empty() && shared.settings.given.empty()) {
+    return std::optional<coordinator::ResumeRequest<Config>>();
+  }
+  auto config = resolve(shared);
+  if (!config.ok()) return config.status();
+  coordinator::ResumeRequest<Config> asked{.config = *config, .keys = {}};
+  if (!shared.config_file.empty()) asked.keys = ConfigFileKeys(shared.config_file);
+  for (const auto& given : shared.settings.given) asked.keys.insert(given.first);
+  return std::optional(std::move(asked));
 }
 
 }  // namespace strider::app

@@ -181,13 +181,29 @@ wire::A3cCheckpoint MakeA3cBestCheckpoint(const A3cRunRecord& run, const A3cEval
 }
 
 Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* run,
-                    A3cEvaluations* evals, ServerSocket* socket) {
+                    A3cEvaluations* evals, ServerSocket* socket,
+                    const std::optional<ResumeRequest<config::A3cConfig>>& asked) {
   std::string from;
   auto ckpt = LoadResumePoint(run_dir, "steps-", fall_back, run::ParseA3cCheckpoint,
                               run::LoadA3cCheckpoint, &from);
   if (!ckpt.ok()) return ckpt.status();
   const wire::A3cCheckpoint& m = ckpt->message;
   run->config = ckpt->config;
+  if (asked) {
+    const uint64_t saved_length = run->config.total_steps;
+    if (Status s = ApplyResumeRequest(*asked, config::A3cSettings(), "total_steps",
+                                      &config::A3cConfig::total_steps, m.env_steps(), run_dir,
+                                      &run->config);
+        !s.ok()) {
+      return s;
+    }
+    if (run->config.lr_decay && run->config.total_steps != saved_length) {
+      spdlog::warn(
+          "lr_decay is on: the learning rate now decays to 0 at the new total_steps, from {:.3f} "
+          "of its start now",
+          1.0 - static_cast<double>(m.env_steps()) / static_cast<double>(run->config.total_steps));
+    }
+  }
   run->model = common::ActorCritic(config::A3cShape(run->config));
   run->ps = ParamServer({m.params().begin(), m.params().end()}, RulesOf(run->config));
   const std::vector<uint64_t> counts = {m.pushes_applied(), m.pushes_stale(), m.pushes_duplicate(),

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "base/status.h"
@@ -18,6 +19,7 @@
 #include "config/a3c_config.h"
 #include "coordinator/a3c_evaluations.h"
 #include "coordinator/param_server.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "proto/checkpoint.pb.h"
 #include "proto/wire.pb.h"
@@ -90,9 +92,12 @@ wire::A3cCheckpoint MakeA3cBestCheckpoint(const A3cRunRecord& run, const A3cEval
 // --resume: `*run` (with its config), `evals`' next mark and `socket`'s
 // run id and traffic from run_dir's checkpoint (latest.pb; with `fall_back`,
 // the newest good one if it is damaged), and the metrics rows past it
-// dropped; logs where it resumed from. The error starts "cannot resume".
+// dropped; logs where it resumed from. `asked`, if any, is what the command
+// asks of the saved configuration (ApplyResumeRequest: only total_steps may
+// change). The error starts "cannot resume".
 Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* run,
-                    A3cEvaluations* evals, ServerSocket* socket);
+                    A3cEvaluations* evals, ServerSocket* socket,
+                    const std::optional<ResumeRequest<config::A3cConfig>>& asked = std::nullopt);
 
 // A new run of `*run`'s config: checks it, gives `socket` a new run id and,
 // with `init_from` (an A3C checkpoint path), takes that run's parameters and

@@ -56,7 +56,7 @@ class Server : public PeerService<Learner> {
     return StartA3cRun(init_from, &run_, socket);
   }
   Status Resume(const std::string& run_dir, bool fall_back, ServerSocket* socket) override {
-    return ResumeA3cRun(run_dir, fall_back, &run_, &evals_, socket);
+    return ResumeA3cRun(run_dir, fall_back, &run_, &evals_, socket, options_.resume_request);
   }
   int64_t heartbeat_ms() const override { return run_.config.heartbeat_ms; }
   std::string Position() const override {

@@ -20,10 +20,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "config/a3c_config.h"
 #include "coordinator/run_outcome.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_options.h"
 
 namespace strider::coordinator {
@@ -48,7 +50,11 @@ struct A3cServerOptions {
   // a3c_run_record.h); its network must be the config's.
   ServerOptions server{.run_dir = "runs/a3c"};
   config::A3cConfig config;  // ignored on resume (the checkpoint's is used)
-  A3cEvaluator evaluate;     // none: no evaluations
+  // On resume: what the command's --config and flags ask of the checkpoint's
+  // config (none given: nothing). Only its length, total_steps, may change;
+  // with lr_decay the rate then decays to 0 at the new length.
+  std::optional<ResumeRequest<config::A3cConfig>> resume_request;
+  A3cEvaluator evaluate;  // none: no evaluations
 };
 
 // Runs until total_steps env steps are done or `stop` is set (then it

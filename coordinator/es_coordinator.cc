@@ -48,7 +48,8 @@ class Coordinator : public PeerService<EsWorker> {
     return Started(StartEsRun(init_from, &state_, socket));
   }
   Status Resume(const std::string& run_dir, bool fall_back, ServerSocket* socket) override {
-    return Started(ResumeEsRun(run_dir, fall_back, &state_, &record_, socket));
+    return Started(
+        ResumeEsRun(run_dir, fall_back, &state_, &record_, socket, options_.resume_request));
   }
   int64_t heartbeat_ms() const override { return options_.config.heartbeat_ms; }
   std::string Position() const override {

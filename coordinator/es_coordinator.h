@@ -9,9 +9,11 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 
 #include "config/es_config.h"
 #include "coordinator/run_outcome.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_options.h"
 #include "proto/wire.pb.h"
 
@@ -25,6 +27,9 @@ struct CoordinatorOptions {
   // es_run_record.h), CURVE, /metrics.
   ServerOptions server{.run_dir = "runs/es"};
   config::EsConfig config;  // ignored on resume (the checkpoint's is used)
+  // On resume: what the command's --config and flags ask of the checkpoint's
+  // config (none given: nothing). Only its length, generations, may change.
+  std::optional<ResumeRequest<config::EsConfig>> resume_request;
   // The first generation starts once this many workers have joined (0: at
   // once): a benchmark's figures then are those of all its workers.
   int wait_workers = 0;

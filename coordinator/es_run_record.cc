@@ -35,7 +35,8 @@ wire::EsCheckpoint MakeEsBestCheckpoint(const EsState& state, const EsRunRecord&
 }
 
 Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, EsRunRecord* record,
-                   ServerSocket* socket) {
+                   ServerSocket* socket,
+                   const std::optional<ResumeRequest<config::EsConfig>>& asked) {
   std::string from;
   auto ckpt = LoadResumePoint(
       run_dir, "gen-", fall_back, run::ParseCheckpoint,
@@ -45,6 +46,14 @@ Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, E
   if (!config.ok()) {
     return Status::Error(config.status().code(),
                          "cannot resume: the checkpoint's " + config.status().message());
+  }
+  if (asked) {
+    if (Status s = ApplyResumeRequest(*asked, config::EsSettings(), "generations",
+                                      &config::EsConfig::generations, ckpt->generation(), run_dir,
+                                      &*config);
+        !s.ok()) {
+      return s;
+    }
   }
   *state = EsState(*config);
   if (Status err = state->RestoreFrom(*ckpt); !err.ok()) return err.Context("cannot resume");

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "config/es_config.h"
 #include "coordinator/es_state.h"
 #include "coordinator/es_verifier.h"
+#include "coordinator/run_start.h"
 #include "coordinator/server_socket.h"
 #include "proto/checkpoint.pb.h"
 
@@ -67,9 +69,12 @@ wire::EsCheckpoint MakeEsBestCheckpoint(const EsState& state, const EsRunRecord&
 // --resume: `*state` (with its config), `*record` and `socket`'s run id and
 // traffic from run_dir's checkpoint (latest.pb; with `fall_back`, the newest
 // good one if it is damaged), and the metrics rows past it dropped; logs
-// where it resumed from. The error starts "cannot resume: ".
+// where it resumed from. `asked`, if any, is what the command asks of the
+// saved configuration (ApplyResumeRequest: only generations may change). The
+// error starts "cannot resume: ".
 Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, EsRunRecord* record,
-                   ServerSocket* socket);
+                   ServerSocket* socket,
+                   const std::optional<ResumeRequest<config::EsConfig>>& asked = std::nullopt);
 
 // A new run of `*state`'s config: checks it, gives `socket` a new run id and,
 // with `init_from` (a checkpoint path), warm-starts `*state` from it

@@ -3,6 +3,7 @@
 // LSTM and an observation history); a learner killed mid-run is
 // noticed and the run goes on with a learner that joins; a stopped parameter
 // server resumes from its checkpoint and its learners rejoin by themselves;
+// a finished run lengthened on --resume trains on to its new length;
 // a seeded one-learner run's evaluation return improves; `strider evaluate`
 // runs an A3C checkpoint; an ES worker is refused with a clear message; an
 // A3C mixture warm-started from the committed ES mixture evaluates as it.
@@ -242,6 +243,29 @@ TEST(A3cCluster, AStoppedServerResumesAndItsLearnersRejoin) {
     EXPECT_LE(rows[k - 1]["env_steps_total"].get<uint64_t>(),
               rows[k]["env_steps_total"].get<uint64_t>());
   }
+}
+
+// A finished run lengthened on --resume (--total-steps) trains on from where
+// it ended to the new length, the same run (its id, its versions going on),
+// and says that the decaying learning rate now decays to the new length.
+TEST(A3cCluster, AFinishedRunLengthenedOnResumeTrainsOnToTheNewLength) {
+  const std::string dir = Train("lengthened", 4000, 0);
+  const auto ended = Final(dir);
+  ASSERT_GE(ended.message.env_steps(), 4000u);
+  ASSERT_LT(ended.message.env_steps(), 8000u);
+  const std::string log = dir + "/longer.log";
+  Process longer({"train", "--algo", "a3c", "--workers", "1", "--quiet", "--out", dir, "--resume",
+                  "--total-steps", "8000"},
+                 log);
+  ASSERT_EQ(longer.Wait(180s), 0) << testing::ReadFile(log);
+  const auto f = Final(dir);
+  EXPECT_GE(f.message.env_steps(), 8000u);
+  EXPECT_GT(f.message.version(), ended.message.version());
+  EXPECT_EQ(f.message.run_id(), ended.message.run_id());
+  EXPECT_EQ(f.config.total_steps, 8000u);
+  EXPECT_NE(testing::ReadFile(log).find("total_steps changed from 4000 to 8000"), std::string::npos)
+      << testing::ReadFile(log);
+  EXPECT_NE(testing::ReadFile(log).find("lr_decay is on"), std::string::npos);
 }
 
 // CURVE applies to A3C as to ES: an allowed learner trains to the end; a

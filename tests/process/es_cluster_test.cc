@@ -1,7 +1,8 @@
 // The ES cluster end to end, with real processes over real ZeroMQ sockets:
 // the same config and seed give bit-identical parameters whatever the number
 // of workers, when a worker is SIGKILLed mid-generation, when workers join
-// mid-run, and when the coordinator is stopped and resumed.
+// mid-run, when the coordinator is stopped and resumed, and when a finished
+// run is lengthened on --resume.
 #include <fcntl.h>
 
 #include <fstream>
@@ -136,6 +137,58 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
   EXPECT_EQ(g, 4u);
   const std::string metrics = testing::ReadFile(c.dir + "/metrics.jsonl");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // no generation twice
+}
+
+// A finished run lengthened on --resume (--generations 4 on a run of 2) goes
+// on as if it had been given 4 from the start: the 4-generation reference's
+// parameters, a metrics row a generation. The same command again with
+// --resume added (a requeued job, a new pod) is accepted and changes nothing;
+// a setting that differs from the saved one, by flag or --config, is refused
+// with both values and what to do, and so is a length not past the
+// generations done, each leaving the run as it was.
+TEST_F(EsCluster, AFinishedRunLengthenedOnResumeEndsAsTheLongerRun) {
+  const std::string dir = FreshDir("lengthened");
+  const auto command = [&](int generations) {
+    return With({"train", "--workers", "1", "--quiet", "--out", dir},
+                EsFlags({.seed = 7,
+                         .generations = generations,
+                         .population = 24,
+                         .eval_every = 3,
+                         .eval_episodes = 2}));
+  };
+  Process first(command(2), dir + "/log");
+  ASSERT_EQ(first.Wait(120s), 0) << testing::ReadFile(dir + "/log");
+  const std::string done = EsParams(dir);
+  // `args` with --resume: exits `exit_code`, its log says `says`, the run as it was.
+  const auto resume = [&](const std::vector<std::string>& args, int exit_code,
+                          const std::string& says) {
+    const std::string log = dir + "/again.log";
+    Process p(With(args, {"--resume"}), log);
+    EXPECT_EQ(p.Wait(60s), exit_code) << testing::ReadFile(log);
+    EXPECT_NE(testing::ReadFile(log).find(says), std::string::npos) << testing::ReadFile(log);
+    EXPECT_EQ(EsParams(dir), done);
+  };
+  const std::vector<std::string> bare = {"train", "--workers", "1", "--quiet", "--out", dir};
+  resume(command(2), 0, "resumed run");
+  resume(With(bare, {"--sigma", "0.5"}), 2, "the command asks for sigma = 0.5 (the run's: 0.05)");
+  std::ofstream(dir + "/other.toml") << "population = 32\n";
+  resume(With(bare, {"--config", dir + "/other.toml"}), 2,
+         "population = 32 (the run's: 24); a resumed run keeps the configuration its checkpoint "
+         "saved, but for its length (generations): drop those, or start a new run from this "
+         "one's policy with --init-from " +
+             dir + "/checkpoints/latest.pb");
+  resume(With(bare, {"--generations", "1"}), 2,
+         "generations 1 is not more than the 2 the run has done");
+
+  Process longer(With(command(4), {"--resume"}), dir + "/longer.log");
+  ASSERT_EQ(longer.Wait(120s), 0) << testing::ReadFile(dir + "/longer.log");
+  EXPECT_NE(testing::ReadFile(dir + "/longer.log").find("generations changed from 2 to 4"),
+            std::string::npos);
+  uint64_t g = 0;
+  EXPECT_EQ(EsParams(dir, &g), Reference());
+  EXPECT_EQ(g, 4u);
+  const std::string metrics = testing::ReadFile(dir + "/metrics.jsonl");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);
 }
 
 // A stop in the middle of a generation (SIGTERM while its results come in:
