@@ -28,14 +28,10 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
   o.server.init_from = es.init_from;
   o.server.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
-  if (!es.resume) {
-    auto config = SaveNewRunConfig(ResolveA3cConfig(es), o.server.run_dir, run::A3cConfigToToml);
-    if (!config.ok()) return config.status();
-    o.config = *config;
-  } else {
-    auto asked = ResumeRequestOf(es, ResolveA3cConfig);
-    if (!asked.ok()) return asked.status();
-    o.resume_request = *asked;
+  if (Status s = RunConfigFromFlags(es, o.server.run_dir, ResolveA3cConfig, run::A3cConfigToToml,
+                                    &o.config, &o.resume_request);
+      !s.ok()) {
+    return s;
   }
   return o;
 }

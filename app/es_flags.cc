@@ -37,14 +37,10 @@ StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
     const EsFlags& f, coordinator::ServerOptions server) {
   coordinator::CoordinatorOptions co;
   co.server = std::move(server);
-  if (!f.resume) {
-    auto config = SaveNewRunConfig(ResolveEsConfig(f), f.out, run::EsConfigToToml);
-    if (!config.ok()) return config.status();
-    co.config = *config;
-  } else {
-    auto asked = ResumeRequestOf(f, ResolveEsConfig);
-    if (!asked.ok()) return asked.status();
-    co.resume_request = *asked;
+  if (Status s = RunConfigFromFlags(f, f.out, ResolveEsConfig, run::EsConfigToToml, &co.config,
+                                    &co.resume_request);
+      !s.ok()) {
+    return s;
   }
   co.server.init_from = f.init_from;
   co.referee = MakeUnitReferee();

@@ -32,7 +32,8 @@ StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& flags);
 // The coordinator's options the flags describe: `server` (the command's
 // bind, CURVE, /metrics...) with the run folder, --resume and --init-from of
 // the flags; on a new run the resolved config, also saved as
-// OUT/config.toml; on --resume the checkpoint's.
+// OUT/config.toml; on --resume the checkpoint's, with what the flags ask of
+// it (app/run_config.h).
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
     const EsFlags& flags, coordinator::ServerOptions server = {});
 

@@ -73,4 +73,25 @@ StatusOr<std::optional<coordinator::ResumeRequest<Config>>> ResumeRequestOf(
   return std::optional(std::move(asked));
 }
 
+// The run's configuration as the flags give it: on a new run the resolved
+// one (`resolve`: ResolveEsConfig, ResolveA3cConfig), saved as
+// RUN_DIR/config.toml (`to_toml`), into `*config`; on --resume what the
+// command asks of the saved one (ResumeRequestOf) into `*asked`.
+template <typename Config>
+Status RunConfigFromFlags(const EsFlags& flags, const std::string& run_dir,
+                          StatusOr<Config> (*resolve)(const EsFlags&),
+                          std::string (*to_toml)(const Config&), Config* config,
+                          std::optional<coordinator::ResumeRequest<Config>>* asked) {
+  if (flags.resume) {
+    auto request = ResumeRequestOf(flags, resolve);
+    if (!request.ok()) return request.status();
+    *asked = std::move(*request);
+    return Status::Ok();
+  }
+  auto resolved = SaveNewRunConfig(resolve(flags), run_dir, to_toml);
+  if (!resolved.ok()) return resolved.status();
+  *config = std::move(*resolved);
+  return Status::Ok();
+}
+
 }  // namespace strider::app
