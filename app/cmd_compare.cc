@@ -10,6 +10,12 @@
 // final evaluation runs each run's last parameters on the same test seeds
 // (TestEnvSeed(j) = 2^31 + j, which no run sees) with the true reward; "best"
 // is the best of the runs' own periodic evaluations on validation seeds.
+//
+// A comparison of hours can be stopped (SIGINT, SIGTERM: a session's end, a
+// Slurm time limit) and continued: the run under way checkpoints, nothing
+// after it starts, and the same command with --resume keeps each run that
+// spent its budget (OUT/RUN/budget-spent), resumes the one that was stopped
+// for the rest of its budget, then runs what is left.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -53,7 +59,16 @@ struct CompareOptions {
   // start (a checkpoint of that algorithm; empty = none).
   std::string es_config, a3c_config;
   std::string es_init_from, a3c_init_from;
+  bool resume = false;  // continue the comparison in `out` (the same command's)
 };
+
+namespace fs = std::filesystem;
+
+// Beside a run's checkpoints once it has spent its budget (or ended on its
+// own): a --resume keeps the run as it is.
+constexpr char kBudgetSpent[] = "budget-spent";
+// In OUT: the command line of the comparison, which a --resume must repeat.
+constexpr char kCommandFile[] = "compare-command.txt";
 
 struct RunSummary {
   std::string name;
@@ -80,10 +95,11 @@ std::string Progress(const std::string& dir) {
 }
 
 // Runs `run` (a coordinator or server in this process) and stops it after
-// `seconds` with `stop`, printing progress every 15 s.
+// `seconds` with `stop`, printing progress every 15 s. True if `signalled`
+// (the process's stop flag, app/stop_signals.h) stopped it first.
 template <typename RunFn, typename StopFn>
-void RunFor(const std::string& name, const std::string& dir, double seconds, RunFn run,
-            StopFn stop) {
+bool RunFor(const std::string& name, const std::string& dir, double seconds, RunFn run, StopFn stop,
+            const std::atomic<bool>& signalled) {
   std::atomic<bool> done{false};
   std::thread t([&] {
     run();
@@ -93,7 +109,7 @@ void RunFor(const std::string& name, const std::string& dir, double seconds, Run
   const auto end = start + std::chrono::duration<double>(seconds);
   auto next = start + std::chrono::seconds(15);
   // The run may end on its own (all generations / steps done) before the budget.
-  while (!done.load() && std::chrono::steady_clock::now() < end) {
+  while (!done.load() && !signalled.load() && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (std::chrono::steady_clock::now() >= next) {
       next += std::chrono::seconds(15);
@@ -103,8 +119,10 @@ void RunFor(const std::string& name, const std::string& dir, double seconds, Run
       std::fflush(stdout);
     }
   }
+  const bool interrupted = signalled.load();
   stop();
   t.join();
+  return interrupted;
 }
 
 void ReadEvalRows(const std::string& dir, RunSummary* s) {
@@ -142,27 +160,47 @@ double FinalEvaluation(const std::string& dir, int episodes) {
 // One algorithm's run for the budget and its figures: `so` (its options,
 // with the seed set here) in OUT/`folder`, served by `run` and stopped by
 // `stop`; `totals` reads the time, steps, updates and bytes from the run's
-// checkpoint.
+// checkpoint. With --resume, a run that spent its budget is kept and one
+// that was stopped is resumed for the rest. Nullopt if a signal stopped it.
 template <typename ServerOptions, typename RunFn, typename StopFn, typename TotalsFn>
-RunSummary RunForBudget(const CompareOptions& o, const std::string& name, const std::string& folder,
-                        ServerOptions so, std::string (*to_toml)(const decltype(so.config)&),
-                        const std::vector<std::string>& worker_args, RunFn run, StopFn stop,
-                        TotalsFn totals) {
+std::optional<RunSummary> RunForBudget(const CompareOptions& o, const std::string& name,
+                                       const std::string& folder, ServerOptions so,
+                                       std::string (*to_toml)(const decltype(so.config)&),
+                                       const std::vector<std::string>& worker_args, RunFn run,
+                                       StopFn stop, TotalsFn totals) {
   RunSummary s;
   s.name = name;
   const std::string dir = o.out + "/" + folder;
   if (o.seed) so.config.seed = *o.seed;
-  auto serve = [&](const ServerOptions& options, const std::atomic<bool>& stop_flag) {
-    // The folder is a run folder like any other: its config beside its checkpoints.
-    std::filesystem::create_directories(dir);
-    if (Status st = run::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
-        !st.ok()) {
-      std::fprintf(stderr, "strider compare: %s\n", st.message().c_str());
+  RunSummary before;
+  totals(dir, &before);  // nothing (0 s) without a checkpoint
+  const bool spent = o.resume && fs::exists(dir + "/" + kBudgetSpent);
+  so.server.resume = o.resume && !spent && fs::exists(dir + "/checkpoints/latest.pb");
+  const double seconds = so.server.resume ? o.seconds - before.seconds : o.seconds;
+  if (spent || seconds <= 0) {
+    std::printf("      %s spent its budget in the comparison's earlier part: kept as it is\n",
+                name.c_str());
+  } else {
+    if (so.server.resume) {
+      std::printf("      %s resumes at %.0f s of %.0f\n", name.c_str(), before.seconds, o.seconds);
     }
-    RunFor(
-        name, dir, o.seconds, [&] { run(options, stop_flag); }, stop);
-  };
-  RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, serve);
+    bool interrupted = false;
+    auto serve = [&](const ServerOptions& options, const std::atomic<bool>& stop_flag) {
+      // The folder is a run folder like any other: its config beside its checkpoints.
+      std::filesystem::create_directories(dir);
+      if (!options.server.resume) {
+        if (Status st = run::WriteFileAtomically(dir + "/config.toml", to_toml(options.config));
+            !st.ok()) {
+          std::fprintf(stderr, "strider compare: %s\n", st.message().c_str());
+        }
+      }
+      interrupted = RunFor(
+          name, dir, seconds, [&] { run(options, stop_flag); }, stop, stop_flag);
+    };
+    RunLocalCluster(std::move(so), dir, o.workers, worker_args, 0, serve);
+    if (interrupted) return std::nullopt;
+    (void)run::WriteFileAtomically(dir + "/" + kBudgetSpent, "the run spent its budget\n");
+  }
   totals(dir, &s);
   ReadEvalRows(dir, &s);
   s.final_eval = FinalEvaluation(dir, o.final_episodes);
@@ -179,7 +217,7 @@ void SetTotals(const CheckpointMessage& c, uint64_t updates, RunSummary* s) {
   s->bytes = c.wire_bytes_in() + c.wire_bytes_out();
 }
 
-RunSummary RunEs(const CompareOptions& o, const config::EsConfig& config) {
+std::optional<RunSummary> RunEs(const CompareOptions& o, const config::EsConfig& config) {
   coordinator::CoordinatorOptions co;
   co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
@@ -191,7 +229,7 @@ RunSummary RunEs(const CompareOptions& o, const config::EsConfig& config) {
                       });
 }
 
-RunSummary RunA3c(const CompareOptions& o, const config::A3cConfig& config) {
+std::optional<RunSummary> RunA3c(const CompareOptions& o, const config::A3cConfig& config) {
   coordinator::A3cServerOptions so;
   so.config = config;
   so.server.init_from = o.a3c_init_from;
@@ -254,6 +292,30 @@ std::string CommandLine(const CompareOptions& o) {
   return c.str();
 }
 
+// A new comparison empties OUT's run folders and writes its command line in
+// OUT; a --resume checks that OUT holds this command's comparison.
+Status StartOrContinue(const CompareOptions& o) {
+  const std::string file = o.out + "/" + kCommandFile;
+  if (!o.resume) {
+    for (const char* run : {"es", "a3c"}) fs::remove_all(o.out + "/" + run);
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    return run::WriteFileAtomically(file, CommandLine(o) + "\n");
+  }
+  std::ifstream in(file);
+  std::string saved;
+  if (!in || !std::getline(in, saved)) {
+    return Status::InvalidArgument(o.out + " holds no comparison to resume (no " + kCommandFile +
+                                   "): start one without --resume");
+  }
+  if (saved != CommandLine(o)) {
+    return Status::InvalidArgument(o.out + " holds the comparison `" + saved +
+                                   "`: resume it with that command and --resume, or give "
+                                   "another --out");
+  }
+  return Status::Ok();
+}
+
 int RunCompare(const CompareOptions& o) {
   config::EsConfig es_config;
   config::A3cConfig a3c_config;
@@ -275,21 +337,31 @@ int RunCompare(const CompareOptions& o) {
             " terrain and the A3C config on " + (a3c_config.hardcore ? "hardcore" : "normal") +
             ": set `hardcore` the same in both, so that they are compared on one task"));
   }
+  if (Status s = StartOrContinue(o); !s.ok()) return Fail("compare", s);
   const char* task = env::EnvId(es_config.hardcore);
   std::printf(
-      "comparing ES and A3C on %s: %.0f s each, %d local worker process(es), results in %s\n", task,
-      o.seconds, o.workers, o.out.c_str());
+      "comparing ES and A3C on %s: %.0f s each, %d local worker process(es), results in %s%s\n",
+      task, o.seconds, o.workers, o.out.c_str(), o.resume ? " (continued)" : "");
+  const auto stopped = [&](const char* name) {
+    std::printf(
+        "%s was stopped: its checkpoint is written and nothing after it ran; continue "
+        "the comparison with\n  %s --out %s --resume\n",
+        name, CommandLine(o).c_str(), o.out.c_str());
+    return kExitFinished;
+  };
   std::printf("[1/2] ES for %.0f s ...\n", o.seconds);
   std::fflush(stdout);
-  const RunSummary es = RunEs(o, es_config);
+  const std::optional<RunSummary> es = RunEs(o, es_config);
+  if (!es) return stopped("ES");
   std::printf("      ES: %.2fM env steps, best evaluation %.2f, final %.2f\n",
-              static_cast<double>(es.env_steps) / 1e6, es.best_eval, es.final_eval);
+              static_cast<double>(es->env_steps) / 1e6, es->best_eval, es->final_eval);
   std::printf("[2/2] A3C for %.0f s ...\n", o.seconds);
   std::fflush(stdout);
-  const RunSummary a3c = RunA3c(o, a3c_config);
+  const std::optional<RunSummary> a3c = RunA3c(o, a3c_config);
+  if (!a3c) return stopped("A3C");
   std::printf("      A3C: %.2fM env steps, best evaluation %.2f, final %.2f\n",
-              static_cast<double>(a3c.env_steps) / 1e6, a3c.best_eval, a3c.final_eval);
-  const std::string table = Table({es, a3c}, o, es_config, a3c_config);
+              static_cast<double>(a3c->env_steps) / 1e6, a3c->best_eval, a3c->final_eval);
+  const std::string table = Table({*es, *a3c}, o, es_config, a3c_config);
   std::printf("\n%s\n", table.c_str());
   std::ostringstream md;
   md << "# ES versus A3C on " << task << ", on this machine\n\n`" << CommandLine(o) << "`: "
@@ -330,6 +402,9 @@ void RegisterCompare(CLI::App& app, Commands& commands) {
                   "Held-out episodes of the final evaluation")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--out", o->out, "Folder: es/, a3c/, comparison.md, comparison.png");
+  cmd->add_flag("--resume", o->resume,
+                "Continue the stopped comparison in --out (the same command): a run that spent "
+                "its budget is kept, the one that was stopped resumes for the rest");
 }
 
 }  // namespace strider::app

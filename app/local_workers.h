@@ -55,19 +55,18 @@ class LocalWorkers {
 
 // A measured run on this machine (`strider bench cluster`, `bench a3c`,
 // `compare`): `options` (coordinator::CoordinatorOptions or
-// coordinator::A3cServerOptions) in the folder `run_dir`, emptied first,
-// bound to a free loopback port and quiet, served by `run(options, stop)`
-// (which returns when the run is over; `stop` is the process's, set by
-// SIGINT and SIGTERM: app/stop_signals.h) while `count` local workers of one
-// thread each, with `worker_args`, connect; then the workers are reaped with
-// `grace_ms`.
+// coordinator::A3cServerOptions) in the folder `run_dir`, emptied first
+// unless the options resume the run in it, bound to a free loopback port and quiet, served by
+// `run(options, stop)` (which returns when the run is over; `stop` is the process's, set by SIGINT
+// and SIGTERM: app/stop_signals.h) while `count` local workers of one thread each, with
+// `worker_args`, connect; then the workers are reaped with `grace_ms`.
 template <typename ServerOptions, typename RunFn>
 void RunLocalCluster(ServerOptions options, const std::string& run_dir, int count,
                      const std::vector<std::string>& worker_args, int grace_ms, RunFn run) {
   options.server.bind = "tcp://127.0.0.1:*";
   options.server.run_dir = run_dir;
   options.server.quiet = true;
-  std::filesystem::remove_all(run_dir);
+  if (!options.server.resume) std::filesystem::remove_all(run_dir);
   LocalWorkers local;
   options.server.on_listening = [&](const std::string& endpoint) {
     local.Start(endpoint, count, 1, worker_args);

@@ -52,7 +52,7 @@ strider_add_test(evaluate_test
                  LIBS strider_app strider_worker strider_coordinator nlohmann_json::nlohmann_json)
 strider_add_test(inspect_test)
 strider_add_test(plot_test)
-strider_add_test(compare_test)
+strider_add_test(compare_test LIBS strider_run)
 strider_add_test(trained_policy_test)
 strider_add_test(next_steps_process_test)
 
