@@ -349,18 +349,21 @@ int RunCompare(const CompareOptions& o) {
         name, CommandLine(o).c_str(), o.out.c_str());
     return kExitFinished;
   };
-  std::printf("[1/2] ES for %.0f s ...\n", o.seconds);
-  std::fflush(stdout);
-  const std::optional<RunSummary> es = RunEs(o, es_config);
+  // One run, between the lines that say what it is and what it reached.
+  const auto phase = [&](const char* step, const char* name, auto run) {
+    std::printf("[%s] %s for %.0f s ...\n", step, name, o.seconds);
+    std::fflush(stdout);
+    const std::optional<RunSummary> r = run();
+    if (r) {
+      std::printf("      %s: %.2fM env steps, best evaluation %.2f, final %.2f\n", name,
+                  static_cast<double>(r->env_steps) / 1e6, r->best_eval, r->final_eval);
+    }
+    return r;
+  };
+  const auto es = phase("1/2", "ES", [&] { return RunEs(o, es_config); });
   if (!es) return stopped("ES");
-  std::printf("      ES: %.2fM env steps, best evaluation %.2f, final %.2f\n",
-              static_cast<double>(es->env_steps) / 1e6, es->best_eval, es->final_eval);
-  std::printf("[2/2] A3C for %.0f s ...\n", o.seconds);
-  std::fflush(stdout);
-  const std::optional<RunSummary> a3c = RunA3c(o, a3c_config);
+  const auto a3c = phase("2/2", "A3C", [&] { return RunA3c(o, a3c_config); });
   if (!a3c) return stopped("A3C");
-  std::printf("      A3C: %.2fM env steps, best evaluation %.2f, final %.2f\n",
-              static_cast<double>(a3c->env_steps) / 1e6, a3c->best_eval, a3c->final_eval);
   const std::string table = Table({*es, *a3c}, o, es_config, a3c_config);
   std::printf("\n%s\n", table.c_str());
   std::ostringstream md;
