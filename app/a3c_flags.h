@@ -24,8 +24,8 @@ StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& flags);
 // The server's options: `server` (the command's bind, CURVE, /metrics...)
 // with the run folder, --resume and --init-from of the flags; on a new run
 // the resolved config, also saved as OUT/config.toml; on --resume the
-// checkpoint's, with what the flags ask of it (app/run_config.h). `cmd` tells whether --out was given (it defaults to
-// runs/a3c); ES-only flags are refused.
+// checkpoint's, with what the flags ask of it (app/run_config.h). `cmd` tells whether --out was
+// given (it defaults to runs/a3c); ES-only flags are refused.
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
     const CLI::App& cmd, const EsFlags& flags, coordinator::ServerOptions server = {});
 
