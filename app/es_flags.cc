@@ -21,8 +21,9 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
       ->check(CLI::ExistingPath);
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "
-                "(its saved configuration is used: flags must agree with it, but for its length, "
-                "--generations or --total-steps, which may grow)");
+                "(its saved configuration: flags must agree with it, but for its length, "
+                "--generations or --total-steps, which may grow, and what it measures and when: "
+                "evaluations, checkpoints, heartbeats)");
   cmd->add_flag("--fall-back", f->fall_back,
                 "With --resume: if the latest checkpoint is damaged, resume from the newest good "
                 "one (with a warning) instead of refusing");

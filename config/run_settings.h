@@ -24,7 +24,8 @@ Setting<C> EvalEpisodesSetting(int tag) {
           .wire_tag = tag,
           .range = Closed(1, 100000),
           .help = "Held-out episodes per evaluation",
-          .flag = true};
+          .flag = true,
+          .on_resume = true};
 }
 
 template <typename C>
@@ -33,7 +34,8 @@ Setting<C> HeartbeatSetting(int tag) {
           .member = &C::heartbeat_ms,
           .wire_tag = tag,
           .range = Closed(10, 60000),
-          .help = "Heartbeat interval; a peer silent for 3 is dead"};
+          .help = "Heartbeat interval; a peer silent for 3 is dead",
+          .on_resume = true};
 }
 
 // `help` says when the ramp starts: at generation 0 (ES) or step 0 (A3C).

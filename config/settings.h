@@ -81,6 +81,10 @@ struct Setting {
   bool toml_unless_default = false;  // a saved file has it only where it is not the default
   const char* help = "";
   bool flag = false;  // also a command-line flag
+  // It sets what a run measures and when (evaluations, checkpoints,
+  // heartbeats), never what it trains: a --resume may change it
+  // (coordinator::ApplyResumeRequest).
+  bool on_resume = false;
 };
 
 template <typename C>

@@ -10,6 +10,8 @@
 #include <set>
 #include <string>
 #include <type_traits>
+#include <variant>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -71,35 +73,56 @@ struct ResumeRequest {
   std::set<std::string> keys;
 };
 
-// Holds `asked` against `*saved`, the checkpoint's config of `table`: every
-// key it names must have the saved value, or a kInvalidArgument error lists
-// each that differs with both values and what to do; but for the run's
-// length (`length_key`, the member `length`), which may grow past `done`
-// (Lengthen), changing `*saved`.
+// Holds `asked` against `*saved`, the checkpoint's config of `table`, and
+// changes `*saved` where it may, logging each change: every key it names
+// must have the saved value, but for the run's length (`length_key`, the
+// member `length`), which may grow past `done` (Lengthen), and the keys
+// marked on_resume (what the run measures and when). Any other that
+// differs is a kInvalidArgument error that lists each with both values and
+// what to do, and nothing is changed.
 template <typename C, typename T>
 Status ApplyResumeRequest(const ResumeRequest<C>& asked, const config::Settings<C>& table,
                           const char* length_key, T C::*length, uint64_t done,
                           const std::string& run_dir, C* saved) {
-  std::string differ;
+  std::string differ, may_change;
+  struct Change {
+    const config::Setting<C>* setting;
+    std::string from, to;
+  };
+  std::vector<Change> changes;
+  for (const config::Setting<C>& s : table) {
+    if (s.on_resume) may_change.append(", ").append(s.key);
+  }
   for (const std::string& key : asked.keys) {
     const config::Setting<C>* s = config::FindSetting(table, key);
     if (s == nullptr || key == length_key) continue;
     const std::string want = run::toml_keys::SettingToToml(*s, asked.config);
     const std::string have = run::toml_keys::SettingToToml(*s, *saved);
-    if (want != have) {
-      differ.append(differ.empty() ? "" : ", ").append(key + " = " + want);
-      differ.append(" (the run's: " + have + ")");
+    if (want == have) continue;
+    if (s->on_resume) {
+      changes.push_back({s, have, want});
+      continue;
     }
+    differ.append(differ.empty() ? "" : ", ").append(key + " = " + want);
+    differ.append(" (the run's: " + have + ")");
   }
   if (!differ.empty()) {
     return Status::InvalidArgument(
         "cannot resume: the command asks for " + differ +
         "; a resumed run keeps the configuration its checkpoint saved, but for its length (" +
-        length_key + "): drop those, or start a new run from this one's policy with --init-from " +
-        run_dir + "/checkpoints/latest.pb");
+        length_key + ") and what it measures and when (" + may_change.substr(2) +
+        "): drop those, or start a new run from this one's policy with --init-from " + run_dir +
+        "/checkpoints/latest.pb");
   }
-  if (asked.keys.count(length_key) == 0) return Status::Ok();
-  return Lengthen(length_key, done, asked.config.*length, &(saved->*length));
+  if (asked.keys.count(length_key) > 0) {
+    if (Status s = Lengthen(length_key, done, asked.config.*length, &(saved->*length)); !s.ok())
+      return s;
+  }
+  for (const Change& c : changes) {
+    std::visit([&](auto m) { saved->*m = asked.config.*m; }, c.setting->member);
+    spdlog::info("the run's {} changed from {} to {}", c.setting->key, c.from, c.to);
+  }
+  return Status::Ok();
 }
 
 }  // namespace strider::coordinator

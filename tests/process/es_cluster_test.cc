@@ -141,7 +141,8 @@ TEST_F(EsCluster, SameParametersAfterCoordinatorStopAndResume) {
 
 // A finished run lengthened on --resume (--generations 4 on a run of 2) goes
 // on as if it had been given 4 from the start: the 4-generation reference's
-// parameters, a metrics row a generation. The same command again with
+// parameters, a metrics row a generation, and evaluated as the resume asked
+// (--eval-every: what it measures may change). The same command again with
 // --resume added (a requeued job, a new pod) is accepted and changes nothing;
 // a setting that differs from the saved one, by flag or --config, is refused
 // with both values and what to do, and so is a length not past the
@@ -174,21 +175,30 @@ TEST_F(EsCluster, AFinishedRunLengthenedOnResumeEndsAsTheLongerRun) {
   std::ofstream(dir + "/other.toml") << "population = 32\n";
   resume(With(bare, {"--config", dir + "/other.toml"}), 2,
          "population = 32 (the run's: 24); a resumed run keeps the configuration its checkpoint "
-         "saved, but for its length (generations): drop those, or start a new run from this "
-         "one's policy with --init-from " +
+         "saved, but for its length (generations) and what it measures and when (eval_every, "
+         "eval_episodes, checkpoint_every, lease_ms, heartbeat_ms): drop those, or start a new "
+         "run from this one's policy with --init-from " +
              dir + "/checkpoints/latest.pb");
   resume(With(bare, {"--generations", "1"}), 2,
          "generations 1 is not more than the 2 the run has done");
 
-  Process longer(With(command(4), {"--resume"}), dir + "/longer.log");
+  // Longer, and evaluated every generation from here: what is measured
+  // changes, what is trained does not.
+  Process longer(With(bare, {"--generations", "4", "--eval-every", "1", "--resume"}),
+                 dir + "/longer.log");
   ASSERT_EQ(longer.Wait(120s), 0) << testing::ReadFile(dir + "/longer.log");
-  EXPECT_NE(testing::ReadFile(dir + "/longer.log").find("generations changed from 2 to 4"),
-            std::string::npos);
+  const std::string said = testing::ReadFile(dir + "/longer.log");
+  EXPECT_NE(said.find("generations changed from 2 to 4"), std::string::npos) << said;
+  EXPECT_NE(said.find("eval_every changed from 3 to 1"), std::string::npos) << said;
   uint64_t g = 0;
   EXPECT_EQ(EsParams(dir, &g), Reference());
   EXPECT_EQ(g, 4u);
-  const std::string metrics = testing::ReadFile(dir + "/metrics.jsonl");
-  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);
+  std::ifstream metrics(dir + "/metrics.jsonl");
+  std::vector<bool> evaluated;
+  for (std::string line; std::getline(metrics, line);) {
+    evaluated.push_back(nlohmann::json::parse(line)["eval_return"].is_number());
+  }
+  EXPECT_EQ(evaluated, (std::vector<bool>{true, true, true, true}));  // 2: only with eval_every 1
 }
 
 // A stop in the middle of a generation (SIGTERM while its results come in:
