@@ -5,6 +5,7 @@
 #include "config/es_settings.h"
 #include "coordinator/run_start.h"
 #include "proto/convert.h"
+#include "run/config_file.h"
 #include "run/run_files.h"
 #include "run/settings_toml.h"
 
@@ -50,7 +51,7 @@ Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, E
   if (asked) {
     if (Status s = ApplyResumeRequest(*asked, config::EsSettings(), "generations",
                                       &config::EsConfig::generations, ckpt->generation(), run_dir,
-                                      &*config);
+                                      run::EsConfigToToml, &*config);
         !s.ok()) {
       return s;
     }

@@ -17,6 +17,7 @@
 
 #include "base/status.h"
 #include "config/settings.h"
+#include "run/atomic_file.h"
 #include "run/run_files.h"
 #include "run/settings_toml.h"
 
@@ -77,13 +78,14 @@ struct ResumeRequest {
 // changes `*saved` where it may, logging each change: every key it names
 // must have the saved value, but for the run's length (`length_key`, the
 // member `length`), which may grow past `done` (Lengthen), and the keys
-// marked on_resume (what the run measures and when). Any other that
+// marked on_resume (what the run measures and when); a changed config is
+// saved again as RUN_DIR/config.toml (`to_toml`). Any other key that
 // differs is a kInvalidArgument error that lists each with both values and
 // what to do, and nothing is changed.
 template <typename C, typename T>
 Status ApplyResumeRequest(const ResumeRequest<C>& asked, const config::Settings<C>& table,
                           const char* length_key, T C::*length, uint64_t done,
-                          const std::string& run_dir, C* saved) {
+                          const std::string& run_dir, std::string (*to_toml)(const C&), C* saved) {
   std::string differ, may_change;
   struct Change {
     const config::Setting<C>* setting;
@@ -114,6 +116,7 @@ Status ApplyResumeRequest(const ResumeRequest<C>& asked, const config::Settings<
         "): drop those, or start a new run from this one's policy with --init-from " + run_dir +
         "/checkpoints/latest.pb");
   }
+  const std::string before = to_toml(*saved);
   if (asked.keys.count(length_key) > 0) {
     if (Status s = Lengthen(length_key, done, asked.config.*length, &(saved->*length)); !s.ok())
       return s;
@@ -122,7 +125,9 @@ Status ApplyResumeRequest(const ResumeRequest<C>& asked, const config::Settings<
     std::visit([&](auto m) { saved->*m = asked.config.*m; }, c.setting->member);
     spdlog::info("the run's {} changed from {} to {}", c.setting->key, c.from, c.to);
   }
-  return Status::Ok();
+  const std::string after = to_toml(*saved);
+  if (after == before) return Status::Ok();
+  return run::WriteFileAtomically(run_dir + "/config.toml", after).Context("cannot resume");
 }
 
 }  // namespace strider::coordinator

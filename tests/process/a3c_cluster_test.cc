@@ -263,6 +263,8 @@ TEST(A3cCluster, AFinishedRunLengthenedOnResumeTrainsOnToTheNewLength) {
   EXPECT_GT(f.message.version(), ended.message.version());
   EXPECT_EQ(f.message.run_id(), ended.message.run_id());
   EXPECT_EQ(f.config.total_steps, 8000u);
+  EXPECT_NE(testing::ReadFile(dir + "/config.toml").find("\ntotal_steps = 8000\n"),
+            std::string::npos);
   EXPECT_NE(testing::ReadFile(log).find("total_steps changed from 4000 to 8000"), std::string::npos)
       << testing::ReadFile(log);
   EXPECT_NE(testing::ReadFile(log).find("lr_decay is on"), std::string::npos);

@@ -190,6 +190,9 @@ TEST_F(EsCluster, AFinishedRunLengthenedOnResumeEndsAsTheLongerRun) {
   const std::string said = testing::ReadFile(dir + "/longer.log");
   EXPECT_NE(said.find("generations changed from 2 to 4"), std::string::npos) << said;
   EXPECT_NE(said.find("eval_every changed from 3 to 1"), std::string::npos) << said;
+  const std::string saved = testing::ReadFile(dir + "/config.toml");  // the run's config now
+  EXPECT_NE(saved.find("\ngenerations = 4\n"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\neval_every = 1\n"), std::string::npos) << saved;
   uint64_t g = 0;
   EXPECT_EQ(EsParams(dir, &g), Reference());
   EXPECT_EQ(g, 4u);
