@@ -12,6 +12,7 @@ add_library(strider_app
   cmd_compare.cc
   cmd_es.cc
   cmd_evaluate.cc
+  cmd_select.cc
   exit_codes.cc
   cmd_health.cc
   cmd_inspect.cc
@@ -28,7 +29,6 @@ add_library(strider_app
   metrics_flags.cc
   fall_table.cc
   es_flags.cc
-  run_config.cc
   unit_referee.cc
   local_workers.cc
   next_steps.cc

@@ -5,18 +5,12 @@
 #include "app/a3c_evaluator.h"
 #include "app/run_config.h"
 #include "config/a3c_settings.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 
 namespace strider::app {
 
 void AddA3cFlags(CLI::App* cmd, EsFlags* f) {
   AddSettingFlags(cmd, config::A3cSettings(), &f->settings, "A3C (with --algo a3c)");
-}
-
-StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& f) {
-  return ResolveRunConfig(f, run::LoadA3cConfigFile, config::ValidateA3cConfig,
-                          config::A3cSettings(), run::A3cConfigKeys(), "A3C", "ES",
-                          "config/a3c_config.h");
 }
 
 StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
@@ -28,9 +22,7 @@ StatusOr<coordinator::A3cServerOptions> A3cServerOptionsFromFlags(
   o.server.init_from = es.init_from;
   o.server.fall_back = es.fall_back;
   o.evaluate = MakeA3cEvaluator();
-  if (Status s = RunConfigFromFlags(es, o.server.run_dir, ResolveA3cConfig, run::A3cConfigToToml,
-                                    &o.config, &o.resume_request);
-      !s.ok()) {
+  if (Status s = RunConfigFromFlags(es, o.server.run_dir, &o.config, &o.resume_request); !s.ok()) {
     return s;
   }
   return o;

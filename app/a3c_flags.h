@@ -18,9 +18,6 @@ namespace strider::app {
 // own: --total-steps, --n-steps ...), into `flags`' settings.
 void AddA3cFlags(CLI::App* cmd, EsFlags* flags);
 
-// Defaults <- config file <- flags, validated.
-StatusOr<config::A3cConfig> ResolveA3cConfig(const EsFlags& flags);
-
 // The server's options: `server` (the command's bind, CURVE, /metrics...)
 // with the run folder, --resume and --init-from of the flags; on a new run
 // the resolved config, also saved as OUT/config.toml; on --resume the

@@ -11,7 +11,7 @@
 #include "bench/a3c_bench.h"
 #include "bench/median.h"
 #include "coordinator/a3c_server.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 
 namespace strider::app {
 namespace {
@@ -72,7 +72,7 @@ struct ThroughputOptions {
 int RunThroughput(const ThroughputOptions& o) {
   config::A3cConfig config;
   if (!o.config_file.empty()) {
-    auto loaded = run::LoadA3cConfigFile(o.config_file, config);
+    auto loaded = run::LoadConfigFile<config::A3cConfig>(o.config_file, config);
     if (!loaded.ok()) {
       return Fail("bench a3c", loaded.status());
     }

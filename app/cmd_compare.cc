@@ -41,7 +41,6 @@
 #include "coordinator/es_coordinator.h"
 #include "env/spaces.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
 #include "worker/checkpoint_policy.h"
@@ -222,8 +221,9 @@ std::optional<RunSummary> RunEs(const CompareOptions& o, const config::EsConfig&
   co.config = config;
   co.config.generations = 1000000;  // the budget ends the run
   co.server.init_from = o.es_init_from;
-  return RunForBudget(o, "ES", "es", co, run::EsConfigToToml, {}, coordinator::RunEsCoordinator,
-                      RequestStop, [](const std::string& dir, RunSummary* s) {
+  return RunForBudget(o, "ES", "es", co, run::ConfigToToml<config::EsConfig>, {},
+                      coordinator::RunEsCoordinator, RequestStop,
+                      [](const std::string& dir, RunSummary* s) {
                         auto c = run::LoadCheckpoint(dir);
                         if (c.ok()) SetTotals(*c, c->generation(), s);
                       });
@@ -234,7 +234,7 @@ std::optional<RunSummary> RunA3c(const CompareOptions& o, const config::A3cConfi
   so.config = config;
   so.server.init_from = o.a3c_init_from;
   so.evaluate = MakeA3cEvaluator();
-  return RunForBudget(o, "A3C", "a3c", so, run::A3cConfigToToml, {"--algo", "a3c"},
+  return RunForBudget(o, "A3C", "a3c", so, run::ConfigToToml<config::A3cConfig>, {"--algo", "a3c"},
                       coordinator::RunA3cServer, RequestStop,
                       [](const std::string& dir, RunSummary* s) {
                         auto c = run::LoadA3cCheckpoint(dir);
@@ -320,12 +320,12 @@ int RunCompare(const CompareOptions& o) {
   config::EsConfig es_config;
   config::A3cConfig a3c_config;
   if (!o.es_config.empty()) {
-    auto c = run::LoadEsConfigFile(o.es_config, es_config);
+    auto c = run::LoadConfigFile<config::EsConfig>(o.es_config, es_config);
     if (!c.ok()) return Fail("compare", c.status());
     es_config = *c;
   }
   if (!o.a3c_config.empty()) {
-    auto c = run::LoadA3cConfigFile(o.a3c_config, a3c_config);
+    auto c = run::LoadConfigFile<config::A3cConfig>(o.a3c_config, a3c_config);
     if (!c.ok()) return Fail("compare", c.status());
     a3c_config = *c;
   }

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/env_flags.h"
 #include "app/exit_codes.h"
 #include "app/fall_table.h"
 #include "app/seed_range.h"
@@ -117,8 +117,7 @@ int RunEvaluate(const EvaluateOptions& o) {
   if (!seeds.ok()) return fail(seeds.status());
   // With --jsonl stdout holds only the episodes' JSON Lines.
   std::FILE* info = o.jsonl ? stderr : stdout;
-  const int threads = std::max(
-      1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = ThreadCount(o.threads);
   std::fprintf(info, "evaluating %s (%s %s %llu, %s, policy %s) on %zu episodes, %d thread(s)\n%s",
                o.checkpoint.c_str(), ckpt->algorithm == "a3c" ? "A3C" : "ES",
                ckpt->algorithm == "a3c" ? "after env steps" : "generation",
@@ -175,13 +174,12 @@ void RegisterEvaluate(CLI::App& app, Commands& commands) {
   cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file or run folder")->required();
   cmd->add_option("--episodes", o->episodes, "Episodes, on the test seeds 2^31 + 0, 1, ...")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seeds", o->seeds,
-                  "Environment seeds A:B instead of the test ones (the output says which ranges "
-                  "they are in: training [0, 2^30), validation [2^30, 2^31), test [2^31, 2^32))");
-  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)");
-  cmd->add_flag("--jsonl", o->jsonl,
-                "One JSON object per episode on stdout (keys seed, ret, steps, end, obstacle, "
-                "final_hull_x, course_share); the rest goes to stderr");
+  AddSeedsFlag(cmd, &o->seeds,
+               " instead of the test ones (the output says which ranges they are in: training "
+               "[0, 2^30), validation [2^30, 2^31), test [2^31, 2^32))");
+  AddThreadsFlag(cmd, &o->threads);
+  AddEpisodeJsonlFlag(cmd, &o->jsonl,
+                      "seed, ret, steps, end, obstacle, final_hull_x, course_share");
   cmd->add_flag("--hardcore", o->hardcore,
                 "Evaluate on BipedalWalkerHardcore-v3, whatever the checkpoint was trained on");
   cmd->add_option("--obstacles", o->obstacles,

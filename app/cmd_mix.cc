@@ -10,10 +10,10 @@
 #include <numeric>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/commands.h"
+#include "app/env_flags.h"
 #include "app/exit_codes.h"
 #include "app/mixture_builder.h"
 #include "common/es_seeds.h"
@@ -75,8 +75,7 @@ int RunMix(const MixOptions& o) {
   if (!mix->config.hardcore)
     return fail(
         Status::InvalidArgument("expert A was not trained on hardcore; mix hardcore walkers"));
-  const int threads = std::max(
-      1, o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = ThreadCount(o.threads);
   const common::PolicyNetwork net(mix->config);
   const common::Mlp& gate = net.mixture()->gate();
   std::printf(
@@ -180,7 +179,7 @@ void RegisterMix(CLI::App& app, Commands& commands) {
                   "Validation episodes (seeds 2^30 + j) that pick the round")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "Seed of the training seeds, the gate's start and shuffles");
-  cmd->add_option("--threads", o->threads, "Threads (0 = one per core)");
+  AddThreadsFlag(cmd, &o->threads);
 }
 
 }  // namespace strider::app

@@ -93,11 +93,9 @@ void RegisterRollout(CLI::App& app, Commands& commands) {
       app, "rollout", "Run one episode per seed with a scripted policy and print the outcomes",
       Run);
   AddScriptedPolicyFlag(cmd, &opts->policy, "zero | random | heuristic");
-  cmd->add_option("--seeds", opts->seeds, "Environment seeds A:B (B exclusive)");
+  AddSeedsFlag(cmd, &opts->seeds);
   AddHardcoreFlag(cmd, &opts->hardcore);
-  cmd->add_flag("--jsonl", opts->jsonl,
-                "One JSON object per episode on stdout (keys seed, steps, ret, terminated, "
-                "truncated, final_hull_x); the summary goes to stderr");
+  AddEpisodeJsonlFlag(cmd, &opts->jsonl, "seed, steps, ret, terminated, truncated, final_hull_x");
   cmd->add_flag("--hash", opts->hash,
                 "Also print each episode's trajectory hash (FNV-1a of every observation, "
                 "reward and flag): equal hashes mean bit-identical episodes");

@@ -56,6 +56,7 @@ void RegisterBenchA3c(CLI::App* bench,
 void RegisterBenchVerify(CLI::App* bench, Commands& commands);  // bench verify (under `bench`)
 void RegisterEs(CLI::App& app, Commands& commands);             // train, coordinator, worker
 void RegisterEvaluate(CLI::App& app, Commands& commands);
+void RegisterSelect(CLI::App& app, Commands& commands);  // select (a checkpoint on validation)
 void RegisterInspect(CLI::App& app, Commands& commands);
 void RegisterMix(CLI::App& app, Commands& commands);      // mix (mixture_builder.h)
 void RegisterRender(CLI::App& app, Commands& commands);   // render (render/)

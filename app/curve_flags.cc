@@ -21,40 +21,45 @@ void AddCurveClientFlags(CLI::App* cmd, CurveClientFlags* f) {
                   "CURVE: the server's public key (its PREFIX.pub)");
 }
 
-StatusOr<std::optional<proto::CurveServerKeys>> LoadCurveServerKeys(const CurveServerFlags& f) {
-  if (f.secret_file.empty() && f.allow.empty()) return std::optional<proto::CurveServerKeys>();
-  if (f.secret_file.empty() || f.allow.empty()) {
-    return Status::InvalidArgument(
-        "CURVE needs both --curve-secret (this server's PREFIX.key) and --curve-allow (the "
-        "workers' public keys); make keys with `strider keygen --out PREFIX`");
+namespace {
+
+// CURVE keys from a pair of flags: off when neither is given, refused when one
+// is; else this `side`'s key pair from --curve-secret and the other side's
+// key(s), `peer_what`, from `peer_file` (flag `peer_flag`) by `load_peer`.
+template <typename Keys, typename Peer>
+StatusOr<std::optional<Keys>> LoadCurveKeys(const std::string& secret_file, const char* side,
+                                            const std::string& peer_file, const char* peer_flag,
+                                            const char* peer_what,
+                                            StatusOr<Peer> (*load_peer)(const std::string&),
+                                            Peer Keys::*peer) {
+  if (secret_file.empty() && peer_file.empty()) return std::optional<Keys>();
+  if (secret_file.empty() || peer_file.empty()) {
+    return Status::InvalidArgument(std::string("CURVE needs both --curve-secret (this ") + side +
+                                   "'s PREFIX.key) and " + peer_flag + " (" + peer_what +
+                                   "); make keys with `strider keygen --out PREFIX`");
   }
-  proto::CurveServerKeys keys;
-  auto own = proto::LoadCurveKeyPair(f.secret_file);
+  Keys keys;
+  auto own = proto::LoadCurveKeyPair(secret_file);
   if (!own.ok()) return own.status().Context("--curve-secret");
   keys.own = *own;
-  auto allowed = proto::LoadCurveAllowlist(f.allow);
-  if (!allowed.ok()) return allowed.status().Context("--curve-allow");
-  keys.allowed = *allowed;
-  return std::optional<proto::CurveServerKeys>(std::move(keys));
+  auto other = load_peer(peer_file);
+  if (!other.ok()) return other.status().Context(peer_flag);
+  keys.*peer = *other;
+  return std::optional<Keys>(std::move(keys));
+}
+
+}  // namespace
+
+StatusOr<std::optional<proto::CurveServerKeys>> LoadCurveServerKeys(const CurveServerFlags& f) {
+  return LoadCurveKeys(f.secret_file, "server", f.allow, "--curve-allow",
+                       "the workers' public keys", proto::LoadCurveAllowlist,
+                       &proto::CurveServerKeys::allowed);
 }
 
 StatusOr<std::optional<proto::CurveClientKeys>> LoadCurveClientKeys(const CurveClientFlags& f) {
-  if (f.secret_file.empty() && f.server_key_file.empty()) {
-    return std::optional<proto::CurveClientKeys>();
-  }
-  if (f.secret_file.empty() || f.server_key_file.empty()) {
-    return Status::InvalidArgument(
-        "CURVE needs both --curve-secret (this worker's PREFIX.key) and --curve-server-key (the "
-        "server's PREFIX.pub); make keys with `strider keygen --out PREFIX`");
-  }
-  proto::CurveClientKeys keys;
-  auto own = proto::LoadCurveKeyPair(f.secret_file);
-  if (!own.ok()) return own.status().Context("--curve-secret");
-  keys.own = *own;
-  auto server = proto::LoadCurvePublicKey(f.server_key_file);
-  if (!server.ok()) return server.status().Context("--curve-server-key");
-  keys.server_public = *server;
-  return std::optional<proto::CurveClientKeys>(std::move(keys));
+  return LoadCurveKeys(f.secret_file, "worker", f.server_key_file, "--curve-server-key",
+                       "the server's PREFIX.pub", proto::LoadCurvePublicKey,
+                       &proto::CurveClientKeys::server_public);
 }
 
 }  // namespace strider::app

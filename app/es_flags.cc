@@ -29,18 +29,11 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
                 "one (with a warning) instead of refusing");
 }
 
-StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& f) {
-  return ResolveRunConfig(f, run::LoadEsConfigFile, config::ValidateEsConfig, config::EsSettings(),
-                          run::EsConfigKeys(), "ES", "A3C", "config/es_config.h");
-}
-
 StatusOr<coordinator::CoordinatorOptions> CoordinatorOptionsFromFlags(
     const EsFlags& f, coordinator::ServerOptions server) {
   coordinator::CoordinatorOptions co;
   co.server = std::move(server);
-  if (Status s = RunConfigFromFlags(f, f.out, ResolveEsConfig, run::EsConfigToToml, &co.config,
-                                    &co.resume_request);
-      !s.ok()) {
+  if (Status s = RunConfigFromFlags(f, f.out, &co.config, &co.resume_request); !s.ok()) {
     return s;
   }
   co.server.init_from = f.init_from;

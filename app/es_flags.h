@@ -26,9 +26,6 @@ struct EsFlags {
 };
 
 void AddEsFlags(CLI::App* cmd, EsFlags* flags);
-// Defaults <- config file <- flags, validated.
-StatusOr<config::EsConfig> ResolveEsConfig(const EsFlags& flags);
-
 // The coordinator's options the flags describe: `server` (the command's
 // bind, CURVE, /metrics...) with the run folder, --resume and --init-from of
 // the flags; on a new run the resolved config, also saved as

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   strider::app::RegisterBench(app, commands);
   strider::app::RegisterEs(app, commands);
   strider::app::RegisterEvaluate(app, commands);
+  strider::app::RegisterSelect(app, commands);
   strider::app::RegisterInspect(app, commands);
   strider::app::RegisterMix(app, commands);
   strider::app::RegisterRender(app, commands);

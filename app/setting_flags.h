@@ -13,7 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include "base/status.h"
+#include "config/config_kind.h"
 #include "config/settings.h"
+#include "run/config_file.h"
 #include "run/settings_toml.h"
 
 namespace strider::app {
@@ -71,21 +73,21 @@ std::string FlagList(const config::Settings<C>& table) {
   return out;
 }
 
-// The given flags onto `c` by `table`, each through its key's setter in
-// `setters` (the table's run::toml_keys::KeysOf, which its config file
-// reader owns: run::EsConfigKeys()). `run` names the run's kind ("A3C"),
-// `other` the other kind ("ES") and `keys_file` where the run's keys are
-// documented, for the errors.
+// The given flags onto `c` by its kind's table (config/config_kind.h), each
+// through its key's setter, the one its config file reader applies
+// (run::ConfigKeys). A flag the table lacks, or does not make a flag, is an
+// error that names the other kind and lists the run's own flags.
 template <typename C>
-Status ApplySettingFlags(const SettingFlags& f, const config::Settings<C>& table,
-                         const run::toml_keys::Keys<C>& setters, const char* run, const char* other,
-                         const char* keys_file, C* c) {
+Status ApplySettingFlags(const SettingFlags& f, C* c) {
+  const config::ConfigKind<C>& kind = config::kKind<C>;
+  const config::Settings<C>& table = kind.table();
+  const run::toml_keys::Keys<C>& setters = run::ConfigKeys<C>();
   for (const auto& [key, text] : f.given) {
     const config::Setting<C>* s = config::FindSetting(table, key);
     if (s == nullptr || !s->flag) {
-      return Status::InvalidArgument(config::FlagName(key) + " is an " + other + " flag; " + run +
-                                     " runs take " + FlagList(table) +
-                                     " (or a --config file with the keys of " + keys_file + ")");
+      return Status::InvalidArgument(
+          config::FlagName(key) + " is an " + kind.other + " flag; " + kind.name + " runs take " +
+          FlagList(table) + " (or a --config file with the keys of " + kind.keys_doc + ")");
     }
     // The text as a TOML value: a name (an enum's, an obstacle list's) is quoted.
     const bool quoted = std::visit(

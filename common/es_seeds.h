@@ -6,7 +6,9 @@
 //                              for A3C; only training episodes use it.
 //   validation  [2^30, 2^31)   ValidationEnvSeed(j) = 2^30 + j: the
 //                              evaluations during a run (eval_return in
-//                              metrics.jsonl, which checkpoint is best.pb).
+//                              metrics.jsonl, which checkpoint is best.pb);
+//                              its upper half, SelectionEnvSeed(j) = 2^30 +
+//                              2^29 + j, `strider select`'s.
 //   test        [2^31, 2^32)   TestEnvSeed(j) = 2^31 + j: `strider evaluate`'s
 //                              default, `strider render`'s default seed,
 //                              `strider compare`'s final scores. No run ever
@@ -52,6 +54,13 @@ inline uint64_t TrainEnvSeed(uint64_t run_seed, uint64_t generation, uint64_t pa
 
 // Validation episode j (j < 2^30): the evaluations during a run.
 inline uint64_t ValidationEnvSeed(uint64_t j) { return kValidationSeedBase + j; }
+
+// Selection episode j (j < 2^29): `strider select`'s default seeds, the upper
+// half of the validation range, which no run's own evaluations reach
+// (eval_episodes is at most 100,000), so that a checkpoint picked on them is
+// not picked on the noise that chose best.pb as well.
+inline constexpr uint64_t kSelectionSeedBase = kValidationSeedBase + (uint64_t{1} << 29);
+inline uint64_t SelectionEnvSeed(uint64_t j) { return kSelectionSeedBase + j; }
 
 // Test episode j (j < 2^31): what a run's result is reported on.
 inline uint64_t TestEnvSeed(uint64_t j) { return kTestSeedBase + j; }

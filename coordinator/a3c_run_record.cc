@@ -11,7 +11,7 @@
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 #include "run/run_files.h"
 #include "run/settings_toml.h"
 
@@ -194,7 +194,7 @@ Status ResumeA3cRun(const std::string& run_dir, bool fall_back, A3cRunRecord* ru
     const uint64_t saved_length = run->config.total_steps;
     if (Status s = ApplyResumeRequest(*asked, config::A3cSettings(), "total_steps",
                                       &config::A3cConfig::total_steps, m.env_steps(), run_dir,
-                                      run::A3cConfigToToml, &run->config);
+                                      run::ConfigToToml<config::A3cConfig>, &run->config);
         !s.ok()) {
       return s;
     }

@@ -51,7 +51,7 @@ Status ResumeEsRun(const std::string& run_dir, bool fall_back, EsState* state, E
   if (asked) {
     if (Status s = ApplyResumeRequest(*asked, config::EsSettings(), "generations",
                                       &config::EsConfig::generations, ckpt->generation(), run_dir,
-                                      run::EsConfigToToml, &*config);
+                                      run::ConfigToToml<config::EsConfig>, &*config);
         !s.ok()) {
       return s;
     }

@@ -2,7 +2,7 @@
 // which; the rest is the input:
 //   0  an A3C checkpoint's bytes (ParseA3cCheckpoint, then what --resume
 //      does with them: ParamServer::Restore);
-//   1  an A3C config file's text (ParseA3cConfig);
+//   1  an A3C config file's text (run::ParseConfig);
 //   2  a push's body as the parameter server gets it (DecodeBody,
 //      ValidateA3cPush, then the ParamServer's rules);
 //   3  a parameters message as a learner gets it (DecodeBody,
@@ -21,7 +21,7 @@
 #include "proto/codec.h"
 #include "proto/convert.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 #include "worker/a3c_learner.h"
 
 namespace strider::fuzz {
@@ -72,15 +72,16 @@ void Checkpoint(std::string_view bytes) {
 }
 
 void Config(std::string_view text) {
-  auto c = run::ParseA3cConfig(text, "fuzz.toml", config::A3cConfig{});
+  auto c = run::ParseConfig<config::A3cConfig>(text, "fuzz.toml", config::A3cConfig{});
   if (!c.ok()) {
     STRIDER_FUZZ_CHECK(!c.status().message().empty());
     return;
   }
   STRIDER_FUZZ_CHECK(config::ValidateA3cConfig(*c).ok());
-  auto again = run::ParseA3cConfig(run::A3cConfigToToml(*c), "saved.toml", config::A3cConfig{});
+  auto again =
+      run::ParseConfig<config::A3cConfig>(run::ConfigToToml(*c), "saved.toml", config::A3cConfig{});
   STRIDER_FUZZ_CHECK(again.ok());
-  STRIDER_FUZZ_CHECK(proto::SameA3cConfig(*c, *again));
+  STRIDER_FUZZ_CHECK(proto::SameConfig(*c, *again));
 }
 
 void Push(std::string_view body) {

@@ -1,8 +1,8 @@
-// Fuzz target: a run configuration file's text, through ParseEsConfig (what
+// Fuzz target: a run configuration file's text, through run::ParseConfig (what
 // `--config F.toml` applies). Invariants: no exception escapes, a refusal is
 // a Status with a message; an accepted configuration is valid, holds exactly
 // the values the file gives its keys (no silent narrowing), and reads back
-// the same from the TOML that `strider train` saves (EsConfigToToml).
+// the same from the TOML that `strider train` saves (run::ConfigToToml).
 #include <cstring>
 #include <set>
 #include <string>
@@ -56,7 +56,7 @@ bool Holds(const config::EsConfig& c, const std::string& key, const toml::node& 
 
 void OneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto config = run::ParseEsConfig(text, "fuzz.toml", config::EsConfig{});
+  const auto config = run::ParseConfig<config::EsConfig>(text, "fuzz.toml", config::EsConfig{});
   if (!config.ok()) {
     STRIDER_FUZZ_CHECK(!config.status().message().empty());
     return;
@@ -73,8 +73,9 @@ void OneInput(const uint8_t* data, size_t size) {
   config::EsConfig other;
   other.population = 2;
   other.hidden = {1};
-  const auto back = run::ParseEsConfig(run::EsConfigToToml(*config), "saved.toml", other);
-  STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
+  const auto back =
+      run::ParseConfig<config::EsConfig>(run::ConfigToToml(*config), "saved.toml", other);
+  STRIDER_FUZZ_CHECK(back.ok() && proto::SameConfig(*back, *config));
 }
 
 }  // namespace strider::fuzz

@@ -17,7 +17,6 @@
 #include "proto/tensorboard.pb.h"
 #include "proto/transport.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
 #include "run/tfrecord.h"
@@ -151,17 +150,17 @@ void CheckpointSeeds(Writer& w) {
 void ConfigSeeds(Writer& w) {
   config::EsConfig c = CoordinatorConfig();
   c.l2_coeff = 0.0001;
-  w.Put("config", "saved-small.toml", run::EsConfigToToml(c));
-  w.Put("config", "saved-defaults.toml", run::EsConfigToToml(config::EsConfig{}));
+  w.Put("config", "saved-small.toml", run::ConfigToToml(c));
+  w.Put("config", "saved-defaults.toml", run::ConfigToToml(config::EsConfig{}));
   c.policy = common::PolicyKind::kLstm;
   c.lstm_size = 3;
-  w.Put("config", "saved-lstm.toml", run::EsConfigToToml(c));
+  w.Put("config", "saved-lstm.toml", run::ConfigToToml(c));
   c = config::EsConfig{};
   c.hardcore = true;
   c.curriculum_start = 0.25;
   c.curriculum_generations = 30;
   c.obstacles = env::kStumpBit | env::kPitBit;
-  w.Put("config", "saved-curriculum.toml", run::EsConfigToToml(c));
+  w.Put("config", "saved-curriculum.toml", run::ConfigToToml(c));
 }
 
 // Event files as TensorBoardWriter writes them; the first byte is the
@@ -223,20 +222,21 @@ void A3cSeeds(Writer& w) {
   lstm.history = 2;
   w.Put("a3c", "checkpoint", std::string(1, '\0') + A3cCheckpointBytes(c, stats));
   w.Put("a3c", "checkpoint-lstm", std::string(1, '\0') + A3cCheckpointBytes(lstm, stats));
-  w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + run::A3cConfigToToml(lstm));
+  w.Put("a3c", "config-lstm.toml", std::string(1, '\1') + run::ConfigToToml(lstm));
   config::A3cConfig mixture = lstm;
   mixture.policy = common::PolicyKind::kMixture;
   mixture.gate_hidden = 2;
   w.Put("a3c", "checkpoint-mixture", std::string(1, '\0') + A3cCheckpointBytes(mixture, stats));
-  w.Put("a3c", "config-mixture.toml", std::string(1, '\1') + run::A3cConfigToToml(mixture));
-  w.Put("a3c", "config-defaults.toml", std::string(1, '\1') + run::A3cConfigToToml({}));
-  w.Put("a3c", "config-small.toml", std::string(1, '\1') + run::A3cConfigToToml(c));
+  w.Put("a3c", "config-mixture.toml", std::string(1, '\1') + run::ConfigToToml(mixture));
+  w.Put("a3c", "config-defaults.toml",
+        std::string(1, '\1') + run::ConfigToToml(config::A3cConfig{}));
+  w.Put("a3c", "config-small.toml", std::string(1, '\1') + run::ConfigToToml(c));
   config::A3cConfig curriculum = c;
   curriculum.hardcore = true;
   curriculum.curriculum_start = 0.5;
   curriculum.curriculum_steps = 100000;
   curriculum.obstacles = env::kStairsBit;
-  w.Put("a3c", "config-curriculum.toml", std::string(1, '\1') + run::A3cConfigToToml(curriculum));
+  w.Put("a3c", "config-curriculum.toml", std::string(1, '\1') + run::ConfigToToml(curriculum));
   wire::A3cPush push;
   push.set_push_seq(1);
   push.set_version(0);

@@ -34,7 +34,7 @@ void HandleWelcome(std::string_view body) {
   wire::EsConfigMsg again;
   proto::ToWire(*config, &again);
   const auto back = proto::FromWire(again);
-  STRIDER_FUZZ_CHECK(back.ok() && proto::SameEsConfig(*back, *config));
+  STRIDER_FUZZ_CHECK(back.ok() && proto::SameConfig(*back, *config));
 }
 
 void CheckPolicy(const worker::PolicySnapshot& snap, const config::EsConfig& config) {

@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include "config/a3c_settings.h"
-#include "config/es_settings.h"
+#include "config/config_kind.h"
 #include "proto/settings_wire.h"
 
 namespace strider::proto {
@@ -20,45 +19,41 @@ static_assert(wire::MEAN_OUTPUT_TANH == static_cast<int>(common::MeanOutput::kTa
 static_assert(wire::OBS_TRANSFORM_NORMALIZE == static_cast<int>(common::ObsTransform::kNormalize) &&
               wire::OBS_TRANSFORM_CLIP_SCALE == static_cast<int>(common::ObsTransform::kClipScale));
 
-// A config from its message by its table, validated.
-template <typename C, typename Msg>
-StatusOr<C> ConfigFromWire(const Msg& m, const config::Settings<C>& table,
-                           Status (*validate)(const C&)) {
+// A config from its message by its kind's table, validated.
+template <typename C>
+StatusOr<C> ConfigFromWire(const typename WireOf<C>::type& m) {
   C c;
-  if (Status s = SettingsFromWire(m, table, &c); !s.ok()) return s;
-  if (Status s = validate(c); !s.ok()) return s;
+  if (Status s = SettingsFromWire(m, config::kKind<C>.table(), &c); !s.ok()) return s;
+  if (Status s = config::kKind<C>.validate(c); !s.ok()) return s;
   return c;
 }
 
-template <typename Msg, typename C>
-bool SameWireBytes(const C& a, const C& b) {
-  Msg ma, mb;
+}  // namespace
+
+template <typename C>
+void ToWire(const C& c, typename WireOf<C>::type* out) {
+  SettingsToWire(c, config::kKind<C>.table(), out);
+}
+
+StatusOr<config::EsConfig> FromWire(const wire::EsConfigMsg& m) {
+  return ConfigFromWire<config::EsConfig>(m);
+}
+StatusOr<config::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
+  return ConfigFromWire<config::A3cConfig>(m);
+}
+
+template <typename C>
+bool SameConfig(const C& a, const C& b) {
+  typename WireOf<C>::type ma, mb;
   ToWire(a, &ma);
   ToWire(b, &mb);
   return ma.SerializeAsString() == mb.SerializeAsString();
 }
 
-}  // namespace
-
-void ToWire(const config::EsConfig& c, wire::EsConfigMsg* out) {
-  SettingsToWire(c, config::EsSettings(), out);
-}
-StatusOr<config::EsConfig> FromWire(const wire::EsConfigMsg& m) {
-  return ConfigFromWire(m, config::EsSettings(), config::ValidateEsConfig);
-}
-bool SameEsConfig(const config::EsConfig& a, const config::EsConfig& b) {
-  return SameWireBytes<wire::EsConfigMsg>(a, b);
-}
-
-void ToWire(const config::A3cConfig& c, wire::A3cConfigMsg* out) {
-  SettingsToWire(c, config::A3cSettings(), out);
-}
-StatusOr<config::A3cConfig> FromWire(const wire::A3cConfigMsg& m) {
-  return ConfigFromWire(m, config::A3cSettings(), config::ValidateA3cConfig);
-}
-bool SameA3cConfig(const config::A3cConfig& a, const config::A3cConfig& b) {
-  return SameWireBytes<wire::A3cConfigMsg>(a, b);
-}
+template void ToWire(const config::EsConfig&, wire::EsConfigMsg*);
+template void ToWire(const config::A3cConfig&, wire::A3cConfigMsg*);
+template bool SameConfig(const config::EsConfig&, const config::EsConfig&);
+template bool SameConfig(const config::A3cConfig&, const config::A3cConfig&);
 
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out) {
   out->mutable_sum()->Assign(s.sum.begin(), s.sum.end());

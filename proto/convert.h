@@ -10,17 +10,27 @@
 
 namespace strider::proto {
 
-void ToWire(const config::EsConfig& c, wire::EsConfigMsg* out);
-// Fails if the message holds an invalid configuration.
+// A run configuration's wire message (config::EsConfig: wire::EsConfigMsg).
+template <typename C>
+struct WireOf {};
+template <>
+struct WireOf<config::EsConfig> {
+  using type = wire::EsConfigMsg;
+};
+template <>
+struct WireOf<config::A3cConfig> {
+  using type = wire::A3cConfigMsg;
+};
+
+// A run configuration into its message, by its kind's settings table.
+template <typename C>
+void ToWire(const C& c, typename WireOf<C>::type* out);
+// Fail if the message holds an invalid configuration.
 StatusOr<config::EsConfig> FromWire(const wire::EsConfigMsg& m);
-
-// Equal configurations (compared through their wire form).
-bool SameEsConfig(const config::EsConfig& a, const config::EsConfig& b);
-
-void ToWire(const config::A3cConfig& c, wire::A3cConfigMsg* out);
-// Fails if the message holds an invalid configuration.
 StatusOr<config::A3cConfig> FromWire(const wire::A3cConfigMsg& m);
-bool SameA3cConfig(const config::A3cConfig& a, const config::A3cConfig& b);
+// Equal configurations (compared through their wire form).
+template <typename C>
+bool SameConfig(const C& a, const C& b);
 
 void ToWire(const common::ObsStats& s, wire::ObsStatsMsg* out);
 // Fails unless the sums have `dim` entries, are finite, the count is a whole

@@ -7,7 +7,6 @@
 # liveness probe reads.
 add_library(strider_run
   a3c_checkpoint.cc
-  a3c_config_file.cc
   atomic_file.cc
   checkpoint_file.cc
   config_file.cc

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -149,10 +150,10 @@ inline std::string ObstaclesToToml(uint32_t mask) {
 }
 
 // Parses `text` (at most max_bytes) and applies its keys on top of `c`;
-// `name` labels the errors.
+// `name` labels the errors; `given`, if not null, receives the keys applied.
 template <typename C>
 StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>& keys, C c,
-                  size_t max_bytes) {
+                  size_t max_bytes, std::set<std::string>* given = nullptr) {
   if (text.size() > max_bytes) {
     return Status::InvalidArgument("config " + name + " is larger than " +
                                    std::to_string(max_bytes) + " bytes");
@@ -176,6 +177,7 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
     }
     if (auto err = it->second(node, c))
       return Status::InvalidArgument("config " + name + ": " + k + " " + *err);
+    if (given != nullptr) given->insert(k);
   }
   return c;
 }
@@ -183,8 +185,9 @@ StatusOr<C> Apply(std::string_view text, const std::string& name, const Keys<C>&
 // Apply, then `validate` on the result; a validation error names the file.
 template <typename C>
 StatusOr<C> ApplyValidated(std::string_view text, const std::string& name, const Keys<C>& keys, C c,
-                           size_t max_bytes, Status (*validate)(const C&)) {
-  auto parsed = Apply(text, name, keys, std::move(c), max_bytes);
+                           size_t max_bytes, Status (*validate)(const C&),
+                           std::set<std::string>* given = nullptr) {
+  auto parsed = Apply(text, name, keys, std::move(c), max_bytes, given);
   if (!parsed.ok()) return parsed;
   if (Status s = validate(*parsed); !s.ok()) {
     return Status::Error(s.code(), s.message() + " (in " + name + ")");

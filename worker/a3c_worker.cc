@@ -64,7 +64,7 @@ void LearnerLoop::Hello() {
 void LearnerLoop::HandleWelcome(const wire::Welcome& w) {
   auto config = proto::FromWire(w.a3c_config());
   if (!config.ok()) return link_.DropUnusable("the server's WELCOME", config.status());
-  if (!config_ || !proto::SameA3cConfig(*config_, *config) || link_.run_id() != w.run_id()) {
+  if (!config_ || !proto::SameConfig(*config_, *config) || link_.run_id() != w.run_id()) {
     // A new run (or this learner's first): new walkers under the server's learner index.
     config_ = *config;
     learner_ = std::make_unique<A3cLearner>(*config_, w.learner_id());
@@ -116,13 +116,11 @@ void LearnerLoop::PushRollout() {
 }
 
 Exit LearnerLoop::HandleMessage(proto::RawMessage& m) {
-  const std::optional<wire::Header> triaged = link_.Triage(m);
+  const std::optional<wire::Header> triaged =
+      link_.Triage(m, [&](wire::Welcome& w) { HandleWelcome(w); });
   if (!triaged) return link_.refused() ? Exit::kFatal : Exit::kNone;
   const wire::Header& h = *triaged;
   switch (h.kind()) {
-    case wire::WELCOME:
-      link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
-      break;
     case wire::A3C_PARAMS:
       if (!registered_ || h.run_id() != link_.run_id() || !learner_) break;
       link_.DecodeThen<wire::A3cParams>(m, [&](wire::A3cParams& p) { HandleParams(p); });

@@ -133,7 +133,7 @@ void Worker::RequestWork(int n) {
 void Worker::HandleWelcome(const wire::Welcome& w) {
   auto config = proto::FromWire(w.config());
   if (!config.ok()) return link_.DropUnusable("the coordinator's WELCOME", config.status());
-  const bool same = config_ && proto::SameEsConfig(*config_, *config);
+  const bool same = config_ && proto::SameConfig(*config_, *config);
   if (!same) {
     pool_.reset();  // joins the old threads
     in_flight_ = 0;
@@ -169,13 +169,11 @@ void Worker::HandleUnit(wire::WorkUnit& unit) {
 }
 
 bool Worker::HandleMessage(proto::RawMessage& m) {
-  const std::optional<wire::Header> triaged = link_.Triage(m);
+  const std::optional<wire::Header> triaged =
+      link_.Triage(m, [&](wire::Welcome& w) { HandleWelcome(w); });
   if (!triaged) return !link_.refused();
   const wire::Header& h = *triaged;
   switch (h.kind()) {
-    case wire::WELCOME:
-      link_.DecodeThen<wire::Welcome>(m, [&](wire::Welcome& w) { HandleWelcome(w); });
-      break;
     case wire::WORK_UNIT:
       // Also while registering again (a refusal makes the worker say HELLO
       // once more): a unit of this run sent before the coordinator heard that

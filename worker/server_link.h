@@ -64,6 +64,15 @@ class ServerLink {
   // worker does not speak, after which refused() is true and the worker
   // exits with refusal().
   std::optional<wire::Header> Triage(const proto::RawMessage& m);
+  // Triage, and a WELCOME as well, which every worker answers alike: its body
+  // decoded and handed to `on_welcome` (one that does not decode is dropped).
+  template <typename OnWelcome>
+  std::optional<wire::Header> Triage(const proto::RawMessage& m, OnWelcome&& on_welcome) {
+    std::optional<wire::Header> h = Triage(m);
+    if (!h || h->kind() != wire::WELCOME) return h;
+    DecodeThen<wire::Welcome>(m, on_welcome);
+    return std::nullopt;
+  }
   // Why the server will not have this worker (kInvalidArgument: the worker
   // was started wrong, for another algorithm or another protocol version);
   // Ok before.

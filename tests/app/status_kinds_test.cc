@@ -78,13 +78,14 @@ TEST_F(StatusKinds, Writes) {
 }
 
 TEST_F(StatusKinds, ConfigFiles) {
-  EXPECT_KIND(run::LoadEsConfigFile((dir_ / "nowhere.toml").string(), {}).status(), kNotFound);
+  EXPECT_KIND(run::LoadConfigFile<config::EsConfig>((dir_ / "nowhere.toml").string(), {}).status(),
+              kNotFound);
   const std::string unknown = Write("unknown.toml", "no_such_key = 3\n");
-  EXPECT_KIND(run::LoadEsConfigFile(unknown, {}).status(), kInvalidArgument);
+  EXPECT_KIND(run::LoadConfigFile<config::EsConfig>(unknown, {}).status(), kInvalidArgument);
   const std::string syntax = Write("syntax.toml", "population = = 3\n");
-  EXPECT_KIND(run::LoadEsConfigFile(syntax, {}).status(), kInvalidArgument);
+  EXPECT_KIND(run::LoadConfigFile<config::EsConfig>(syntax, {}).status(), kInvalidArgument);
   const std::string range = Write("range.toml", "population = -4\n");
-  EXPECT_KIND(run::LoadEsConfigFile(range, {}).status(), kInvalidArgument);
+  EXPECT_KIND(run::LoadConfigFile<config::EsConfig>(range, {}).status(), kInvalidArgument);
 }
 
 TEST_F(StatusKinds, EventFiles) {

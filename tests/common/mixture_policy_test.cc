@@ -139,7 +139,7 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   EXPECT_EQ(m.gate_hidden(), 5u);
   auto back = proto::FromWire(m);
   ASSERT_TRUE(back.ok()) << back.status().message();
-  EXPECT_TRUE(proto::SameEsConfig(*back, c));
+  EXPECT_TRUE(proto::SameConfig(*back, c));
   EXPECT_EQ(back->gate_hidden, 5);
   // A mixture without its gate's size is refused; another kind's bytes have none.
   m.set_gate_hidden(0);
@@ -148,10 +148,11 @@ TEST(MixtureConfig, RoundTripsThroughTheWireAndToml) {
   mlp.gate_hidden = 9;
   proto::ToWire(mlp, &m);
   EXPECT_EQ(m.gate_hidden(), 0u);
-  auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mixture.toml", {});
+  auto toml = run::ParseConfig<config::EsConfig>(run::ConfigToToml(c), "mixture.toml", {});
   ASSERT_TRUE(toml.ok()) << toml.status().message();
-  EXPECT_TRUE(proto::SameEsConfig(*toml, c));
-  auto bad = run::ParseEsConfig("policy = \"mixture\"\ngate_hidden = 0\n", "bad.toml", {});
+  EXPECT_TRUE(proto::SameConfig(*toml, c));
+  auto bad =
+      run::ParseConfig<config::EsConfig>("policy = \"mixture\"\ngate_hidden = 0\n", "bad.toml", {});
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("gate_hidden must be in [1, 1024]"), std::string::npos);
   // A3C trains a mixture too (tests/common/mixture_actor_critic_test.cc).
@@ -199,7 +200,7 @@ TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->params, mix->params);
   EXPECT_EQ(back->normalizer.std(), mix->normalizer.std());
-  EXPECT_TRUE(proto::SameEsConfig(back->config, mix->config));
+  EXPECT_TRUE(proto::SameConfig(back->config, mix->config));
 
   // Experts of different networks are refused, naming both.
   b->config.hidden = {20};

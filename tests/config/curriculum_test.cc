@@ -72,7 +72,7 @@ TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
   wire::EsConfigMsg m;
   const auto back = testing::ThroughTheWire(c, &m);
   ASSERT_TRUE(back.ok()) << back.status().message();
-  EXPECT_TRUE(proto::SameEsConfig(*back, c));
+  EXPECT_TRUE(proto::SameConfig(*back, c));
   EXPECT_EQ(back->curriculum_start, 0.0);
   EXPECT_EQ(back->obstacles, c.obstacles);
   wire::EsConfigMsg bad = m;
@@ -91,7 +91,7 @@ TEST(CurriculumWire, RoundTripsAndRefusesBadValues) {
   proto::ToWire(a, &am);
   const auto aback = proto::FromWire(am);
   ASSERT_TRUE(aback.ok()) << aback.status().message();
-  EXPECT_TRUE(proto::SameA3cConfig(*aback, a));
+  EXPECT_TRUE(proto::SameConfig(*aback, a));
   am.set_curriculum_start(-1);
   EXPECT_FALSE(proto::FromWire(am).ok());
 }
@@ -265,30 +265,31 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
   EXPECT_EQ(back->mix_share, 0.25);
   EXPECT_EQ(back->mix_obstacles, env::kStumpBit);
   EXPECT_EQ(back->mix_curriculum_start, 0.5);
-  EXPECT_TRUE(proto::SameEsConfig(*back, c));
-  EXPECT_FALSE(proto::SameEsConfig(StumpMix(0.5), c));
+  EXPECT_TRUE(proto::SameConfig(*back, c));
+  EXPECT_FALSE(proto::SameConfig(StumpMix(0.5), c));
   // Without a mix course the fields stay unset: the bytes of older runs.
   wire::EsConfigMsg plain;
   proto::ToWire(SmallHardcore(), &plain);
   EXPECT_EQ(plain.mix_share(), 0.0);
   EXPECT_EQ(plain.mix_obstacles(), 0u);
   EXPECT_FALSE(plain.has_mix_curriculum_start());
-  EXPECT_EQ(run::EsConfigToToml(SmallHardcore()).find("mix_"), std::string::npos);
+  EXPECT_EQ(run::ConfigToToml(SmallHardcore()).find("mix_"), std::string::npos);
 
-  const auto toml = run::ParseEsConfig(run::EsConfigToToml(c), "mix.toml", config::EsConfig{});
+  const auto toml =
+      run::ParseConfig<config::EsConfig>(run::ConfigToToml(c), "mix.toml", config::EsConfig{});
   ASSERT_TRUE(toml.ok()) << toml.status().message();
-  EXPECT_TRUE(proto::SameEsConfig(*toml, c));
+  EXPECT_TRUE(proto::SameConfig(*toml, c));
   EXPECT_FALSE(back->mix_fall_penalty.has_value());  // unset: the main course's
   EXPECT_FALSE(m.has_mix_fall_penalty());
-  EXPECT_EQ(run::EsConfigToToml(c).find("mix_fall_penalty"), std::string::npos);
+  EXPECT_EQ(run::ConfigToToml(c).find("mix_fall_penalty"), std::string::npos);
   config::EsConfig shaped = c;
   shaped.mix_fall_penalty = false;
   const auto shaped_back = testing::ThroughTheWire(shaped);
   ASSERT_TRUE(shaped_back.ok()) << shaped_back.status().message();
   EXPECT_EQ(shaped_back->mix_fall_penalty, std::optional<bool>(false));
-  EXPECT_FALSE(proto::SameEsConfig(shaped, c));
+  EXPECT_FALSE(proto::SameConfig(shaped, c));
   const auto shaped_toml =
-      run::ParseEsConfig(run::EsConfigToToml(shaped), "m.toml", config::EsConfig{});
+      run::ParseConfig<config::EsConfig>(run::ConfigToToml(shaped), "m.toml", config::EsConfig{});
   ASSERT_TRUE(shaped_toml.ok()) << shaped_toml.status().message();
   EXPECT_EQ(shaped_toml->mix_fall_penalty, std::optional<bool>(false));
 
@@ -299,7 +300,7 @@ TEST(CurriculumMix, ConfigRoundTripsThroughWireAndTomlAndRefusesBadValues) {
         "hardcore = true\nmix_share = 0.5\nmix_curriculum_start = 0.5\n",  // no ramp
         "hardcore = true\nmix_fall_penalty = false\n",                     // no share
         "hardcore = true\nmix_share = 0.5\nmix_fall_penalty = 0\n"}) {     // not a bool
-    const auto bad = run::ParseEsConfig(text, "bad.toml", config::EsConfig{});
+    const auto bad = run::ParseConfig<config::EsConfig>(text, "bad.toml", config::EsConfig{});
     EXPECT_FALSE(bad.ok()) << text;
     if (!bad.ok()) {
       EXPECT_NE(bad.status().message().find("mix"), std::string::npos) << text;

@@ -13,7 +13,7 @@
 #include "common/policy_network.h"
 #include "proto/codec.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 #include "run/run_files.h"
 #include "tests/support/process.h"
 #include "tests/support/resumed_run.h"
@@ -186,8 +186,10 @@ TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
 // fits it), and would take the ES walker as well.
 TEST(A3cRunRecord, TheMixtureConfigsWarmStartFromTheCommittedWalker) {
   const std::string source(STRIDER_SOURCE_DIR);
-  auto critic = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture_critic.toml", {});
-  auto policy = run::LoadA3cConfigFile(source + "/configs/a3c_hardcore_mixture.toml", {});
+  auto critic = run::LoadConfigFile<config::A3cConfig>(
+      source + "/configs/a3c_hardcore_mixture_critic.toml", {});
+  auto policy =
+      run::LoadConfigFile<config::A3cConfig>(source + "/configs/a3c_hardcore_mixture.toml", {});
   ASSERT_TRUE(critic.ok()) << critic.status().message();
   ASSERT_TRUE(policy.ok()) << policy.status().message();
   EXPECT_TRUE(critic->hardcore && policy->hardcore);

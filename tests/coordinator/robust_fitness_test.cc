@@ -150,7 +150,8 @@ TEST(RobustFitness, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   auto back = testing::ThroughTheWire(c);
   ASSERT_OK(back);
   EXPECT_EQ(back->episodes_per_candidate, 16);
-  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "k.toml", config::EsConfig{});
+  auto parsed =
+      run::ParseConfig<config::EsConfig>(run::ConfigToToml(c), "k.toml", config::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
   EXPECT_EQ(parsed->episodes_per_candidate, 16);
   // A config of before the key, on the wire and in a file, is one terrain.
@@ -158,7 +159,7 @@ TEST(RobustFitness, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   proto::ToWire(config::EsConfig{}, &old);
   EXPECT_EQ(old.episodes_per_candidate(), 0u);  // not written
   EXPECT_EQ(proto::FromWire(old)->episodes_per_candidate, 1);
-  EXPECT_EQ(run::EsConfigToToml(config::EsConfig{}).find("episodes_per_candidate"),
+  EXPECT_EQ(run::ConfigToToml(config::EsConfig{}).find("episodes_per_candidate"),
             std::string::npos);
 }
 

@@ -45,11 +45,12 @@ strider_add_test(status_kinds_process_test)
 strider_add_test(size_limits_process_test)
 strider_add_test(tensorboard_process_test LIBS strider_run)
 # The tools on runs and checkpoints: determinism across processes, parity,
-# evaluate, inspect, plot, compare, trained policies, what train prints last.
+# evaluate, select, inspect, plot, compare, trained policies, what train prints last.
 strider_add_test(determinism_process_test)
 strider_add_test(parity_program_test)
 strider_add_test(evaluate_test
                  LIBS strider_app strider_worker strider_coordinator nlohmann_json::nlohmann_json)
+strider_add_test(select_test LIBS strider_common nlohmann_json::nlohmann_json)
 strider_add_test(inspect_test)
 strider_add_test(plot_test)
 strider_add_test(compare_test LIBS strider_run)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "env/episode.h"
+#include "tests/support/process.h"
 
 namespace strider::env {
 namespace {
@@ -19,12 +20,7 @@ uint64_t FreshHash(uint64_t seed, ScriptedPolicyKind kind, bool hardcore) {
 }
 
 std::string RunStrider(const std::string& args) {
-  const std::string cmd = std::string(STRIDER_BINARY) + " " + args;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buf[512];
-  while (pipe && fgets(buf, sizeof buf, pipe.get())) out += buf;
-  return out;
+  return strider::testing::RunStriderCommand(args).out;
 }
 
 TEST(Determinism, SeparateProcessesProduceTheSameHash) {

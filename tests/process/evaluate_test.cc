@@ -21,22 +21,8 @@ namespace {
 
 const std::string kWalker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_bipedal_walker.pb";
 
-struct Output {
-  int status = 0;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-Output Evaluate(const std::string& args) {
-  const std::string err = testing::FreshDir("evaluate") + "/stderr";
-  const std::string cmd = std::string(STRIDER_BINARY) + " evaluate " + args + " 2>" + err;
-  Output r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) r.out += buf;
-  r.status = p ? pclose(p) : -1;
-  r.err = testing::ReadFile(err);
-  return r;
+testing::CommandOutput Evaluate(const std::string& args) {
+  return testing::RunStriderCommand("evaluate " + args);
 }
 
 std::vector<nlohmann::json> Rows(const std::string& jsonl) {
@@ -54,8 +40,8 @@ int FallsInTable(const std::string& text, const std::string& obstacle) {
 }
 
 TEST(Evaluate, DefaultSeedsAreTheTestRange) {
-  const Output r = Evaluate(kWalker + " --episodes 3 --threads 2 --jsonl");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const testing::CommandOutput r = Evaluate(kWalker + " --episodes 3 --threads 2 --jsonl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("the test range [2^31, 2^32)"), std::string::npos) << r.err;
   const auto rows = Rows(r.out);
   ASSERT_EQ(rows.size(), 3u) << r.out;
@@ -80,16 +66,16 @@ TEST(Evaluate, SeedRangesAreNamedAndTheDishonestOnesWarned) {
       {"4294967296", "in the unassigned [2^32, 2^64) range", false},
   };
   for (const Case& c : cases) {
-    const Output r = Evaluate(kWalker + " --threads 2 --seeds " + c.seeds);
-    ASSERT_EQ(r.status, 0) << r.err;
+    const testing::CommandOutput r = Evaluate(kWalker + " --threads 2 --seeds " + c.seeds);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find(c.names), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("not an honest test score") != std::string::npos, c.warns) << r.out;
   }
 }
 
 TEST(Evaluate, CommittedWalkerFinishesNormalTerrain) {
-  const Output r = Evaluate(kWalker + " --episodes 3 --threads 2 --jsonl");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const testing::CommandOutput r = Evaluate(kWalker + " --episodes 3 --threads 2 --jsonl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("ends: finished 3 (100.0%), timed out 0 (0.0%), fallen 0 (0.0%); course "
                        "covered 100.0%"),
             std::string::npos)
@@ -110,9 +96,9 @@ TEST(Evaluate, TableAttributesFallsToTheCoursesOnlyObstacleKind) {
   const char* kinds[] = {"stump", "stairs", "pit"};
   for (const std::string kind : kinds) {
     SCOPED_TRACE(kind);
-    const Output r =
+    const testing::CommandOutput r =
         Evaluate(kWalker + " --hardcore --obstacles " + kind + " --episodes 8 --threads 2 --jsonl");
-    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("a modified course, not a BipedalWalkerHardcore-v3 score"),
               std::string::npos);
     int fallen = 0, at_kind = 0, on_grass = 0;
@@ -136,8 +122,8 @@ TEST(Evaluate, TableAttributesFallsToTheCoursesOnlyObstacleKind) {
 }
 
 TEST(Evaluate, TrueHardcoreTaskPrintsTheTableOfEveryKind) {
-  const Output r = Evaluate(kWalker + " --hardcore --episodes 4 --threads 2");
-  ASSERT_EQ(r.status, 0) << r.out;
+  const testing::CommandOutput r = Evaluate(kWalker + " --hardcore --episodes 4 --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("BipedalWalkerHardcore-v3"), std::string::npos);
   EXPECT_EQ(r.out.find("modified course"), std::string::npos) << r.out;
   int falls = 0;
@@ -159,8 +145,8 @@ TEST(Evaluate, BadTerrainOptionsAreClearErrors) {
       {"--seeds 0:2000000", "more than 1000000 seeds"},
   };
   for (const auto& [args, want] : cases) {
-    const Output r = Evaluate(kWalker + " " + args);
-    EXPECT_NE(r.status, 0) << args;
+    const testing::CommandOutput r = Evaluate(kWalker + " " + args);
+    EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.err.find(want), std::string::npos) << args << ": " << r.err;
   }
 }

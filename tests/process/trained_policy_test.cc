@@ -6,17 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/process.h"
+
 namespace {
 
-// Runs `strider ARGS` (stderr joined to stdout); returns its output.
+// Runs `strider ARGS`; returns its output, stderr after stdout.
 std::string RunStrider(const std::string& args, int* status) {
-  const std::string cmd = std::string(STRIDER_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (p && fgets(buf, sizeof buf, p)) out += buf;
-  *status = p ? pclose(p) : -1;
-  return out;
+  const strider::testing::CommandOutput r = strider::testing::RunStriderCommand(args);
+  *status = r.exit_code;
+  return r.out + r.err;
 }
 
 TEST(TrainedPolicy, CommittedEsWalkerScoresAboveThreeHundred) {

@@ -19,10 +19,10 @@ TEST(EsConfigWire, LstmConfigRoundTrips) {
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->policy, common::PolicyKind::kLstm);
   EXPECT_EQ(back->lstm_size, 17);
-  EXPECT_TRUE(SameEsConfig(*back, c));
+  EXPECT_TRUE(SameConfig(*back, c));
   config::EsConfig mlp = c;
   mlp.policy = common::PolicyKind::kMlp;
-  EXPECT_FALSE(SameEsConfig(mlp, c));
+  EXPECT_FALSE(SameConfig(mlp, c));
 }
 
 TEST(EsConfigWire, OlderWritersReadAsMlp) {

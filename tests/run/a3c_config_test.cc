@@ -11,7 +11,7 @@
 #include "common/policy_network.h"
 #include "config/a3c_shape.h"
 #include "proto/convert.h"
-#include "run/a3c_config_file.h"
+#include "run/config_file.h"
 #include "tests/support/status_matchers.h"
 
 namespace strider::run {
@@ -21,12 +21,13 @@ using common::PolicyKind;
 using config::A3cConfig;
 
 TEST(A3cConfigFile, ReadsTheMemoryKeys) {
-  const auto c = ParseA3cConfig("history = 3\npolicy = \"lstm\"\nlstm_size = 16\n", "m.toml", {});
+  const auto c = ParseConfig<config::A3cConfig>("history = 3\npolicy = \"lstm\"\nlstm_size = 16\n",
+                                                "m.toml", {});
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_EQ(c->history, 3);
   EXPECT_EQ(c->policy, PolicyKind::kLstm);
   EXPECT_EQ(c->lstm_size, 16);
-  const auto d = ParseA3cConfig("", "empty.toml", {});
+  const auto d = ParseConfig<config::A3cConfig>("", "empty.toml", {});
   ASSERT_OK(d);
   EXPECT_EQ(d->history, 1);
   EXPECT_EQ(d->policy, PolicyKind::kMlp);
@@ -40,12 +41,13 @@ TEST(A3cConfigFile, SavedConfigReadsBackTheSame) {
   c.lstm_size = 7;
   c.hidden = {8};
   c.value_warmup_steps = 5000;
-  const auto back = ParseA3cConfig(A3cConfigToToml(c), "saved.toml", {});
+  const auto back = ParseConfig<config::A3cConfig>(ConfigToToml(c), "saved.toml", {});
   ASSERT_TRUE(back.ok()) << back.status().message();
-  EXPECT_TRUE(proto::SameA3cConfig(c, *back));
+  EXPECT_TRUE(proto::SameConfig(c, *back));
   EXPECT_EQ(back->value_warmup_steps, 5000u);
-  EXPECT_EQ(A3cConfigToToml(A3cConfig{}).find("value_warmup_steps"), std::string::npos);
-  const auto beyond = ParseA3cConfig("total_steps = 100\nvalue_warmup_steps = 101\n", "w.toml", {});
+  EXPECT_EQ(ConfigToToml(A3cConfig{}).find("value_warmup_steps"), std::string::npos);
+  const auto beyond =
+      ParseConfig<config::A3cConfig>("total_steps = 100\nvalue_warmup_steps = 101\n", "w.toml", {});
   ASSERT_FALSE(beyond.ok());
   EXPECT_NE(beyond.status().message().find("value_warmup_steps must be at most total_steps"),
             std::string::npos)
@@ -56,15 +58,15 @@ TEST(A3cConfigFile, SavedConfigReadsBackTheSame) {
 }
 
 TEST(A3cConfigFile, BadMemoryValuesAreErrorsThatSayWhatIsAllowed) {
-  const auto policy = ParseA3cConfig("policy = \"gru\"\n", "p.toml", {});
+  const auto policy = ParseConfig<config::A3cConfig>("policy = \"gru\"\n", "p.toml", {});
   ASSERT_FALSE(policy.ok());
   EXPECT_NE(policy.status().message().find("policy must be \"mlp\", \"lstm\" or \"mixture\""),
             std::string::npos)
       << policy.status().message();
-  const auto history = ParseA3cConfig("history = 65\n", "h.toml", {});
+  const auto history = ParseConfig<config::A3cConfig>("history = 65\n", "h.toml", {});
   ASSERT_FALSE(history.ok());
   EXPECT_NE(history.status().message().find("history must be in [1, 64]"), std::string::npos);
-  const auto size = ParseA3cConfig("lstm_size = 0\n", "s.toml", {});
+  const auto size = ParseConfig<config::A3cConfig>("lstm_size = 0\n", "s.toml", {});
   ASSERT_FALSE(size.ok());
   EXPECT_NE(size.status().message().find("lstm_size must be in [1, 1024]"), std::string::npos);
 }
@@ -85,7 +87,7 @@ TEST(A3cConfigWire, DefaultsStayUnsetAndRoundTrip) {
   EXPECT_EQ(m.SerializeAsString(), old.SerializeAsString());
   auto back = proto::FromWire(old);
   ASSERT_OK(back);
-  EXPECT_TRUE(proto::SameA3cConfig(*back, A3cConfig{}));
+  EXPECT_TRUE(proto::SameConfig(*back, A3cConfig{}));
 
   A3cConfig lstm;
   lstm.history = 2;
@@ -124,18 +126,18 @@ TEST(A3cConfigWire, AnUnknownPolicyOrABadSizeIsRefused) {
 // kind's (their files and bytes stay as they were); it takes no convolutions
 // and no other units, each refusal saying so.
 TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
-  const auto c = ParseA3cConfig(
+  const auto c = ParseConfig<config::A3cConfig>(
       "policy = \"mixture\"\nlstm_size = 6\nhidden = [7]\ngate_hidden = 5\nhistory = 2\n", "m.toml",
       {});
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_EQ(c->policy, PolicyKind::kMixture);
   EXPECT_EQ(c->gate_hidden, 5);
-  const std::string toml = A3cConfigToToml(*c);
+  const std::string toml = ConfigToToml(*c);
   EXPECT_NE(toml.find("gate_hidden = 5\n"), std::string::npos) << toml;
-  EXPECT_EQ(A3cConfigToToml(A3cConfig{}).find("gate_hidden"), std::string::npos);
-  const auto back = ParseA3cConfig(toml, "saved.toml", {});
+  EXPECT_EQ(ConfigToToml(A3cConfig{}).find("gate_hidden"), std::string::npos);
+  const auto back = ParseConfig<config::A3cConfig>(toml, "saved.toml", {});
   ASSERT_TRUE(back.ok()) << back.status().message();
-  EXPECT_TRUE(proto::SameA3cConfig(*c, *back));
+  EXPECT_TRUE(proto::SameConfig(*c, *back));
 
   wire::A3cConfigMsg m;
   proto::ToWire(*c, &m);
@@ -144,7 +146,7 @@ TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
   auto wire_back = proto::FromWire(m);
   ASSERT_TRUE(wire_back.ok()) << wire_back.status().message();
   EXPECT_EQ(wire_back->gate_hidden, 5);
-  EXPECT_TRUE(proto::SameA3cConfig(*c, *wire_back));
+  EXPECT_TRUE(proto::SameConfig(*c, *wire_back));
   A3cConfig lstm = *c;
   lstm.policy = PolicyKind::kLstm;
   proto::ToWire(lstm, &m);
@@ -160,7 +162,8 @@ TEST(A3cConfigMixture, RoundTripsAndRefusesWhatItCannotBe) {
            {"conv = [3]\nconv_kernels = [3]\n", "conv needs policy = \"lstm\""},
            {"activation = \"leaky_relu\"\n", "a mixture's experts and gate are tanh networks"},
            {"gate_hidden = 0\n", "gate_hidden must be in [1, 1024]"}}) {
-    const auto bad = ParseA3cConfig("policy = \"mixture\"\n" + extra, "bad.toml", {});
+    const auto bad =
+        ParseConfig<config::A3cConfig>("policy = \"mixture\"\n" + extra, "bad.toml", {});
     ASSERT_FALSE(bad.ok()) << extra;
     EXPECT_NE(bad.status().message().find(says), std::string::npos) << bad.status().message();
   }

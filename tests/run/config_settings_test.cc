@@ -16,7 +16,6 @@
 #include "proto/convert.h"
 #include "proto/settings_wire.h"
 #include "run/a3c_checkpoint.h"
-#include "run/a3c_config_file.h"
 #include "run/checkpoint_file.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
@@ -135,7 +134,7 @@ TEST(ConfigSettings, AFloatIsWrittenShortestAndReadsBackToItsBits) {
     c.sigma = value;
     const std::string written = run::toml_keys::SettingToToml(*sigma, c);
     EXPECT_EQ(written, text);
-    auto back = run::ParseEsConfig("sigma = " + written + "\n", "test", {});
+    auto back = run::ParseConfig<config::EsConfig>("sigma = " + written + "\n", "test", {});
     if (value > 0) {
       ASSERT_OK(back.status());
       EXPECT_EQ(back->sigma, value) << written;
@@ -162,13 +161,13 @@ TEST(ConfigSettings, CommittedConfigFilesKeepTheirText) {
       return out;
     };
     if (text.find("# strider A3C run configuration") == 0) {
-      auto c = run::ParseA3cConfig(text, e.path().string(), {});
+      auto c = run::ParseConfig<config::A3cConfig>(text, e.path().string(), {});
       ASSERT_OK(c.status());
-      EXPECT_EQ(body(run::A3cConfigToToml(*c)), body(text)) << e.path();
+      EXPECT_EQ(body(run::ConfigToToml(*c)), body(text)) << e.path();
     } else {
-      auto c = run::ParseEsConfig(text, e.path().string(), {});
+      auto c = run::ParseConfig<config::EsConfig>(text, e.path().string(), {});
       ASSERT_OK(c.status());
-      EXPECT_EQ(body(run::EsConfigToToml(*c)), body(text)) << e.path();
+      EXPECT_EQ(body(run::ConfigToToml(*c)), body(text)) << e.path();
     }
     ++n;
   }

@@ -10,7 +10,6 @@
 #include "config/a3c_shape.h"
 #include "config/size_limits.h"
 #include "proto/convert.h"
-#include "run/a3c_config_file.h"
 #include "run/config_file.h"
 #include "tests/support/status_matchers.h"
 #include "tests/support/wire_round_trip.h"
@@ -37,30 +36,30 @@ void ExpectTheKeys(const C& c) {
 }
 
 TEST(NetworkKeys, BothAlgorithmsReadThemByTheSameNames) {
-  const auto es = ParseEsConfig(kKeys, "es.toml", {});
+  const auto es = ParseConfig<config::EsConfig>(kKeys, "es.toml", {});
   ASSERT_TRUE(es.ok()) << es.status().message();
   ExpectTheKeys(*es);
-  const auto a3c = ParseA3cConfig(kKeys, "a3c.toml", {});
+  const auto a3c = ParseConfig<config::A3cConfig>(kKeys, "a3c.toml", {});
   ASSERT_TRUE(a3c.ok()) << a3c.status().message();
   ExpectTheKeys(*a3c);
   // A3C's noise-free policy is the ES network of the same keys.
   config::EsConfig same = *es;
   same.hidden = a3c->hidden;
-  EXPECT_TRUE(proto::SameEsConfig(config::PolicyConfigOf(*a3c), same));
+  EXPECT_TRUE(proto::SameConfig(config::PolicyConfigOf(*a3c), same));
 }
 
 TEST(NetworkKeys, SavedFilesAndWireMessagesReadBackTheSame) {
-  const auto es = ParseEsConfig(kKeys, "es.toml", {});
-  const auto a3c = ParseA3cConfig(kKeys, "a3c.toml", {});
+  const auto es = ParseConfig<config::EsConfig>(kKeys, "es.toml", {});
+  const auto a3c = ParseConfig<config::A3cConfig>(kKeys, "a3c.toml", {});
   ASSERT_TRUE(es.ok() && a3c.ok());
-  const auto es_back = ParseEsConfig(EsConfigToToml(*es), "saved.toml", {});
+  const auto es_back = ParseConfig<config::EsConfig>(ConfigToToml(*es), "saved.toml", {});
   ASSERT_TRUE(es_back.ok()) << es_back.status().message();
   ExpectTheKeys(*es_back);
-  EXPECT_TRUE(proto::SameEsConfig(*es_back, *es));
-  const auto a3c_back = ParseA3cConfig(A3cConfigToToml(*a3c), "saved.toml", {});
+  EXPECT_TRUE(proto::SameConfig(*es_back, *es));
+  const auto a3c_back = ParseConfig<config::A3cConfig>(ConfigToToml(*a3c), "saved.toml", {});
   ASSERT_TRUE(a3c_back.ok()) << a3c_back.status().message();
   ExpectTheKeys(*a3c_back);
-  EXPECT_TRUE(proto::SameA3cConfig(*a3c_back, *a3c));
+  EXPECT_TRUE(proto::SameConfig(*a3c_back, *a3c));
 
   wire::EsConfigMsg em;
   const auto es_wire = testing::ThroughTheWire(*es, &em);
@@ -77,7 +76,8 @@ TEST(NetworkKeys, SavedFilesAndWireMessagesReadBackTheSame) {
 // At their defaults the keys are neither in the saved file nor on the wire:
 // a config without them has the text and the bytes it had before they existed.
 TEST(NetworkKeys, DefaultsLeaveTheSavedFileAndTheWireBytesAsBefore) {
-  for (const std::string& text : {EsConfigToToml({}), A3cConfigToToml({})}) {
+  for (const std::string& text :
+       {ConfigToToml(config::EsConfig{}), ConfigToToml(config::A3cConfig{})}) {
     for (const char* key : {"conv", "activation", "mean_output", "obs_transform"})
       EXPECT_EQ(text.find(key), std::string::npos) << key;
   }
@@ -126,15 +126,15 @@ TEST(NetworkKeys, BadValuesAreErrorsThatSayWhatIsAllowed) {
       {"conv = 32\n", "conv must be a list of at most 8 sizes"},
   };
   for (const auto& c : cases) {
-    for (const Status& s : {ParseEsConfig(c.text, "es.toml", {}).status(),
-                            ParseA3cConfig(c.text, "a3c.toml", {}).status()}) {
+    for (const Status& s : {ParseConfig<config::EsConfig>(c.text, "es.toml", {}).status(),
+                            ParseConfig<config::A3cConfig>(c.text, "a3c.toml", {}).status()}) {
       ASSERT_FALSE(s.ok()) << c.text;
       EXPECT_NE(s.message().find(c.says), std::string::npos) << s.message();
     }
   }
   // A mixture (ES only) keeps its tanh networks on the normalised input.
   const auto mixture =
-      ParseEsConfig("policy = \"mixture\"\nactivation = \"leaky_relu\"\n", "m", {});
+      ParseConfig<config::EsConfig>("policy = \"mixture\"\nactivation = \"leaky_relu\"\n", "m", {});
   ASSERT_FALSE(mixture.ok());
   EXPECT_NE(mixture.status().message().find("for policy = \"mlp\" or \"lstm\""), std::string::npos)
       << mixture.status().message();
@@ -163,7 +163,7 @@ TEST(NetworkKeys, AnUnknownWireValueIsRefusedAsFromANewerStrider) {
 }
 
 TEST(NetworkKeys, DescribePolicyNamesEveryKeyThatIsNotTheDefault) {
-  const auto es = ParseEsConfig(kKeys, "es.toml", {});
+  const auto es = ParseConfig<config::EsConfig>(kKeys, "es.toml", {});
   ASSERT_OK(es);
   EXPECT_EQ(common::DescribePolicy(*es),
             "lstm 32, conv [8, 4] kernels [3, 2], history 2, hidden [40, 40], activation "
@@ -175,7 +175,7 @@ TEST(NetworkKeys, DescribePolicyNamesEveryKeyThatIsNotTheDefault) {
 // convolutions to 1600 features, an LSTM of 128 (about 885k weights), a
 // softsign mean; it fits the message and checkpoint limits with room.
 TEST(NetworkKeys, TheHardcoreConvConfigIsTheSourcesArchitecture) {
-  const auto c = LoadA3cConfigFile(
+  const auto c = LoadConfigFile<config::A3cConfig>(
       std::string(STRIDER_SOURCE_DIR) + "/configs/a3c_hardcore_conv.toml", config::A3cConfig{});
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_TRUE(c->hardcore);

@@ -134,6 +134,29 @@ inline std::string FreshDir(const std::string& name) {
   return dir.string();
 }
 
+// What a strider command printed, and how it exited.
+struct CommandOutput {
+  int exit_code = -1;  // -1: ended by a signal
+  std::string out;     // stdout
+  std::string err;     // stderr
+};
+
+// Runs `strider ARGS` (`args`: the rest of a shell command line) to its exit,
+// its stdout and stderr kept apart.
+inline CommandOutput RunStriderCommand(const std::string& args) {
+  static int calls = 0;
+  const std::string err = FreshDir("command-" + std::to_string(++calls)) + "/stderr";
+  const std::string cmd = std::string(STRIDER_BINARY) + " " + args + " 2>" + err;
+  CommandOutput r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (p && fgets(buf, sizeof buf, p)) r.out += buf;
+  const int status = p ? pclose(p) : -1;
+  r.exit_code = status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = ReadFile(err);
+  return r;
+}
+
 // Sets `path`'s modification time `seconds` into the past.
 inline void Age(const std::string& path, int seconds) {
   timespec times[2];

@@ -7,19 +7,8 @@
 
 namespace strider::testing {
 
-template <typename Config>
-struct WireMessageOf;
-template <>
-struct WireMessageOf<config::EsConfig> {
-  using type = wire::EsConfigMsg;
-};
-template <>
-struct WireMessageOf<config::A3cConfig> {
-  using type = wire::A3cConfigMsg;
-};
-
 // FromWire of ToWire(c); the message itself in *msg if asked.
-template <typename Config, typename Msg = typename WireMessageOf<Config>::type>
+template <typename Config, typename Msg = typename proto::WireOf<Config>::type>
 auto ThroughTheWire(const Config& c, Msg* msg = nullptr) {
   Msg m;
   proto::ToWire(c, &m);

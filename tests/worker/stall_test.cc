@@ -121,15 +121,16 @@ TEST(Stall, TheKeyIsValidatedAndKeptByTheWireAndTheFile) {
   EXPECT_EQ(back->stall_steps, 250);
   EXPECT_EQ(back->stall_penalty, 100);
 
-  auto parsed = run::ParseEsConfig(run::EsConfigToToml(c), "stall.toml", config::EsConfig{});
+  auto parsed =
+      run::ParseConfig<config::EsConfig>(run::ConfigToToml(c), "stall.toml", config::EsConfig{});
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
   EXPECT_EQ(parsed->stall_steps, 250);
   EXPECT_EQ(parsed->stall_penalty, 100);
-  auto none =
-      run::ParseEsConfig(run::EsConfigToToml(config::EsConfig{}), "none.toml", config::EsConfig{});
+  auto none = run::ParseConfig<config::EsConfig>(run::ConfigToToml(config::EsConfig{}), "none.toml",
+                                                 config::EsConfig{});
   ASSERT_OK(none);
   EXPECT_EQ(none->stall_steps, 0);
-  EXPECT_EQ(run::EsConfigToToml(config::EsConfig{}).find("stall_steps"), std::string::npos);
+  EXPECT_EQ(run::ConfigToToml(config::EsConfig{}).find("stall_steps"), std::string::npos);
 }
 
 }  // namespace

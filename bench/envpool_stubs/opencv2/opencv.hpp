@@ -32,16 +32,11 @@ struct Mat {
   unsigned char* data = nullptr;
   int rows = 0, cols = 0;
 };
-template <typename... A>
-void cvtColor(A&&...) {}
-template <typename... A>
-void fillConvexPoly(A&&...) {}
-template <typename... A>
-void flip(A&&...) {}
-template <typename... A>
-void line(A&&...) {}
-template <typename... A>
-void polylines(A&&...) {}
-template <typename... A>
-void resize(A&&...) {}
+// Drawing and colour calls, which a bench without rendering never makes.
+inline constexpr auto cvtColor = [](auto&&...) {};
+inline constexpr auto fillConvexPoly = [](auto&&...) {};
+inline constexpr auto flip = [](auto&&...) {};
+inline constexpr auto line = [](auto&&...) {};
+inline constexpr auto polylines = [](auto&&...) {};
+inline constexpr auto resize = [](auto&&...) {};
 }  // namespace cv
