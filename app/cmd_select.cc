@@ -5,8 +5,8 @@
 // the true reward; the table gives each one's mean, how its episodes ended,
 // and its paired difference from the best (the same seeds, so the terrain's
 // noise cancels) with that difference's standard error. --out copies the best
-// one. Test seeds are refused: a score that picked a checkpoint is no longer
-// an honest report of it (docs/seeds.md).
+// one. A checkpoint that does not load is skipped and named, the others kept. Test seeds are
+// refused: a score that picked a checkpoint is no longer an honest report of it (docs/seeds.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -166,12 +166,18 @@ int RunSelect(const SelectOptions& o) {
   std::fprintf(stderr, "selecting among %zu checkpoint(s) on %zu episodes (%s), %d thread(s)\n",
                files->size(), seeds->size(), where.c_str(), threads);
   std::vector<Scored> scored;
+  std::vector<std::string> skipped;  // candidates that would not load
   std::optional<bool> hardcore;
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t k = 0; k < files->size(); ++k) {
     const std::string& file = (*files)[k];
     auto policy = worker::LoadCheckpointPolicy(file);
-    if (!policy.ok()) return fail(policy.status());
+    if (!policy.ok()) {  // a damaged file costs its own row, not the others'
+      std::fprintf(stderr, "  [%zu/%zu] skipped %s: %s\n", k + 1, files->size(), file.c_str(),
+                   policy.status().message().c_str());
+      skipped.push_back(file);
+      continue;
+    }
     if (o.hardcore) policy->config.hardcore = true;
     if (hardcore && *hardcore != policy->config.hardcore) {
       return fail(Status::InvalidArgument(
@@ -184,6 +190,10 @@ int RunSelect(const SelectOptions& o) {
     std::fprintf(stderr, "  [%zu/%zu] %s: mean %.2f (%.1f s)\n", k + 1, files->size(), file.c_str(),
                  scored.back().mean,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  if (scored.empty()) {
+    return fail(Status::CorruptData("none of the " + std::to_string(files->size()) +
+                                    " checkpoint(s) could be read (above: why)"));
   }
   size_t best = 0;
   for (size_t k = 1; k < scored.size(); ++k) {
@@ -207,6 +217,11 @@ int RunSelect(const SelectOptions& o) {
                 s.ends.finished, s.ends.fallen, s.ends.timed_out, versus.c_str());
   }
   std::printf("\nbest: %s, mean %.2f\n", scored[best].file.c_str(), scored[best].mean);
+  if (!skipped.empty()) {
+    std::printf("skipped %zu checkpoint(s) that could not be read:", skipped.size());
+    for (const auto& f : skipped) std::printf(" %s", f.c_str());
+    std::printf("\n");
+  }
   if (!within.empty()) {
     std::printf("within 2 standard errors of it (not told apart by these episodes):");
     for (const auto& f : within) std::printf(" %s", f.c_str());

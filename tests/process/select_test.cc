@@ -1,10 +1,11 @@
 // `strider select` as a user runs it on a run folder: every checkpoint but
-// latest.pb is scored on the same fresh validation episodes, the best is the
-// one with the highest mean (the same mean `strider evaluate` gives it on
-// those seeds), --out holds its bytes; test seeds and a mix of normal and
-// hardcore checkpoints are refused with exit 2.
+// latest.pb (and a damaged one, skipped and named) is scored on the same fresh validation episodes,
+// the best is the one with the highest mean (the same mean `strider evaluate` gives it on those
+// seeds), --out holds its bytes; test seeds and a mix of normal and hardcore checkpoints are
+// refused with exit 2.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -43,6 +44,9 @@ TEST(Select, PicksTheBestCheckpointOfARunOnFreshValidationSeedsAndCopiesIt) {
   fs::copy_file(kPolicies + "es_bipedal_walker.pb", run + "/checkpoints/gen-000001.pb");
   fs::copy_file(kPolicies + "a3c_bipedal_walker.pb", run + "/checkpoints/gen-000002.pb");
   fs::copy_file(kPolicies + "es_bipedal_walker.pb", run + "/checkpoints/latest.pb");
+  // A damaged checkpoint is skipped and named; the others are still scored.
+  const std::string damaged = run + "/checkpoints/gen-000003.pb";
+  std::ofstream(damaged) << testing::ReadFile(kPolicies + "es_bipedal_walker.pb").substr(0, 500);
   const std::string out = run + "/picked.pb";
 
   const testing::CommandOutput r =
@@ -57,6 +61,9 @@ TEST(Select, PicksTheBestCheckpointOfARunOnFreshValidationSeedsAndCopiesIt) {
   const std::string best = means.at(first) >= means.at(second) ? first : second;
   EXPECT_NE(r.out.find("best: " + best), std::string::npos) << r.out;
   EXPECT_EQ(testing::ReadFile(out), testing::ReadFile(best));
+  EXPECT_NE(r.out.find("skipped 1 checkpoint(s) that could not be read: " + damaged),
+            std::string::npos)
+      << r.out;
 
   // The same mean as `strider evaluate` on the same seeds.
   const uint64_t s = common::SelectionEnvSeed(0);
