@@ -1,8 +1,7 @@
 #include "app/a3c_evaluator.h"
 
-#include <cmath>
-
 #include "common/es_seeds.h"
+#include "common/return_stats.h"
 #include "config/a3c_shape.h"
 #include "worker/episode_runner.h"
 
@@ -15,19 +14,17 @@ coordinator::A3cEvaluator MakeA3cEvaluator() {
     worker::PolicySnapshot snap;
     snap.params = policy;
     snap.normalizer.Set(obs_mean, obs_std);
-    double sum = 0, sumsq = 0;
+    common::ReturnStats stats;
     coordinator::A3cEvalResult r;
     for (int j = 0; j < config.eval_episodes; ++j) {
       const worker::EpisodeOutcome e = runner.Run(
           snap.params.data(), snap, common::ValidationEnvSeed(static_cast<uint64_t>(j)), 0,
           /*fall_penalty=*/true, nullptr);
-      sum += e.ret;
-      sumsq += e.ret * e.ret;
+      stats.Add(e.ret);
       r.steps += static_cast<uint64_t>(e.steps);
     }
-    const double n = config.eval_episodes;
-    r.mean = sum / n;
-    r.std = std::sqrt(std::max(0.0, sumsq / n - r.mean * r.mean));
+    r.mean = stats.mean();
+    r.std = stats.std();
     return r;
   };
 }

@@ -19,6 +19,7 @@
 #include "app/seed_range.h"
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
+#include "common/return_stats.h"
 #include "env/course.h"
 #include "env/spaces.h"
 #include "env/terrain.h"
@@ -145,19 +146,12 @@ int RunEvaluate(const EvaluateOptions& o) {
     for (size_t k = 0; k < outcomes.size(); ++k) PrintEpisodeJson((*seeds)[k], outcomes[k]);
     std::fflush(stdout);
   }
-  double sum = 0, sq = 0, lo = INFINITY, hi = -INFINITY;
-  for (const auto& e : outcomes) {
-    sum += e.ret;
-    sq += e.ret * e.ret;
-    lo = std::min(lo, e.ret);
-    hi = std::max(hi, e.ret);
-  }
-  const double n = static_cast<double>(outcomes.size());
-  const double mean = sum / n;
-  const double sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
-  const bool solved = outcomes.size() >= 100 && mean >= 300.0;
+  common::ReturnStats stats;
+  for (const auto& e : outcomes) stats.Add(e.ret);
+  const bool solved = outcomes.size() >= 100 && stats.mean() >= 300.0;
   std::fprintf(info, "episodes=%zu mean=%.2f std=%.2f min=%.2f max=%.2f solved=%s%s\n",
-               outcomes.size(), mean, sd, lo, hi, solved ? "yes" : "no",
+               outcomes.size(), stats.mean(), stats.std(), stats.min(), stats.max(),
+               solved ? "yes" : "no",
                outcomes.size() < 100 ? " (solved needs >= 100 episodes)" : "");
   std::fputs(FormatEndTally(TallyEnds(outcomes), config.hardcore).c_str(), info);
   return 0;

@@ -12,6 +12,7 @@
 #include "app/env_flags.h"
 #include "app/exit_codes.h"
 #include "app/seed_range.h"
+#include "common/return_stats.h"
 #include "env/episode.h"
 
 namespace strider::app {
@@ -59,30 +60,25 @@ int Run(const RolloutOptions& o) {
     return 2;
   }
   env::ScriptedPolicy policy(*kind);
-  double sum = 0, sum_sq = 0, lo = INFINITY, hi = -INFINITY;
+  common::ReturnStats stats;
   long long steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (uint64_t seed = range->begin; seed < range->end; ++seed) {
     env::BipedalWalker walker(env::WalkerOptions{.hardcore = o.hardcore});
     const env::EpisodeResult e = env::RunEpisode(walker, seed, policy);
     PrintEpisode(e, o.jsonl, o.hash);
-    sum += e.ret;
-    sum_sq += e.ret * e.ret;
-    lo = std::min(lo, e.ret);
-    hi = std::max(hi, e.ret);
+    stats.Add(e.ret);
     steps += e.steps;
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto n = static_cast<double>(range->end - range->begin);
-  const double mean = sum / n;
-  const double stdev = std::sqrt(std::max(0.0, sum_sq / n - mean * mean));
   // The summary goes to stderr with --jsonl so that stdout stays pure JSON Lines.
   std::FILE* out = o.jsonl ? stderr : stdout;
   std::fprintf(out,
                "summary: %s %s episodes=%.0f return mean=%.3f std=%.3f min=%.3f max=%.3f "
                "steps=%lld (%.0f steps/s)\n",
-               o.hardcore ? "hardcore" : "normal", o.policy.c_str(), n, mean, stdev, lo, hi, steps,
-               static_cast<double>(steps) / std::max(secs, 1e-9));
+               o.hardcore ? "hardcore" : "normal", o.policy.c_str(),
+               static_cast<double>(stats.count()), stats.mean(), stats.std(), stats.min(),
+               stats.max(), steps, static_cast<double>(steps) / std::max(secs, 1e-9));
   return 0;
 }
 

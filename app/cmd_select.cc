@@ -26,6 +26,7 @@
 #include "app/seed_range.h"
 #include "base/str_format.h"
 #include "common/es_seeds.h"
+#include "common/return_stats.h"
 #include "config/size_limits.h"
 #include "env/spaces.h"
 #include "run/atomic_file.h"
@@ -116,15 +117,13 @@ Scored Score(const std::string& file, std::vector<worker::EpisodeOutcome> outcom
   Scored s;
   s.file = file;
   s.ends = TallyEnds(outcomes);
-  double sum = 0, sq = 0;
+  common::ReturnStats stats;
   for (const auto& e : outcomes) {
     s.returns.push_back(e.ret);
-    sum += e.ret;
-    sq += e.ret * e.ret;
+    stats.Add(e.ret);
   }
-  const double n = static_cast<double>(outcomes.size());
-  s.mean = sum / n;
-  s.std = std::sqrt(std::max(0.0, sq / n - s.mean * s.mean));
+  s.mean = stats.mean();
+  s.std = stats.std();
   return s;
 }
 

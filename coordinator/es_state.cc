@@ -8,6 +8,7 @@
 #include "common/es_seeds.h"
 #include "common/policy_network.h"
 #include "common/policy_spec.h"
+#include "common/return_stats.h"
 #include "env/observation.h"
 #include "env/walker.h"
 #include "proto/codec.h"
@@ -165,15 +166,13 @@ GenerationStats EsState::Update() {
   }
   s.mean_return = sum / (2.0 * episode_pairs);
   if (!eval_returns_.empty()) {
-    double es = 0, es2 = 0;
+    common::ReturnStats eval;
     for (size_t j = 0; j < eval_returns_.size(); ++j) {
-      es += eval_returns_[j];
-      es2 += eval_returns_[j] * eval_returns_[j];
+      eval.Add(eval_returns_[j]);
       s.eval_steps += eval_steps_[j];
     }
-    const double n = static_cast<double>(eval_returns_.size());
-    s.eval_return = es / n;
-    s.eval_std = std::sqrt(std::max(0.0, es2 / n - (es / n) * (es / n)));
+    s.eval_return = eval.mean();
+    s.eval_std = eval.std();
   }
 
   // A candidate's fitness: its mean over its terrains, summed in terrain

@@ -101,6 +101,10 @@ const UnitSpec* UnitScheduler::Assign(const std::string& worker, int64_t now_ms,
 // with the fewest copies first.
 const UnitSpec* UnitScheduler::AssignWanting(const std::string& worker, int64_t now_ms,
                                              int64_t lease_ms, bool trusted) {
+  if (lookup_ == Lookup::kScan) {
+    const uint64_t id = ScanWanting(worker);
+    return id == slots_.size() ? nullptr : Give(id, worker, now_ms, lease_ms, trusted);
+  }
   for (const auto& [copies, id] : wanting_) {
     if (HasCopy(slots_[id], worker)) continue;
     const uint64_t chosen = id;  // Give re-indexes it
@@ -113,12 +117,46 @@ const UnitSpec* UnitScheduler::AssignWanting(const std::string& worker, int64_t 
 // first.
 const UnitSpec* UnitScheduler::AssignBackup(const std::string& worker, int64_t now_ms,
                                             int64_t lease_ms) {
+  if (lookup_ == Lookup::kScan) {
+    const uint64_t id = ScanBackup(worker);
+    return id == slots_.size() ? nullptr : Give(id, worker, now_ms, lease_ms, true);
+  }
   for (const auto& [deadline, id] : backup_) {
     if (HasCopy(slots_[id], worker)) continue;
     const uint64_t chosen = id;
     return Give(chosen, worker, now_ms, lease_ms, true);
   }
   return nullptr;
+}
+
+uint64_t UnitScheduler::ScanWanting(const std::string& worker) const {
+  uint64_t best = slots_.size();
+  for (uint64_t id = 0; id < slots_.size(); ++id) {
+    const Slot& s = slots_[id];
+    if (s.state != State::kLeased || HasCopy(s, worker)) continue;
+    int covered = 0;
+    for (const Copy& c : s.copies) covered += c.trusted && c.state != CopyState::kLost;
+    if (covered >= s.needed) continue;
+    if (best == slots_.size() || s.copies.size() < slots_[best].copies.size()) best = id;
+  }
+  return best;
+}
+
+uint64_t UnitScheduler::ScanBackup(const std::string& worker) const {
+  uint64_t oldest = slots_.size();
+  int64_t oldest_deadline = 0;
+  for (uint64_t id = 0; id < slots_.size(); ++id) {
+    const Slot& s = slots_[id];
+    if (s.state != State::kLeased || s.backed_up || HasCopy(s, worker)) continue;
+    for (const Copy& c : s.copies) {
+      if (c.state != CopyState::kLive) continue;
+      if (oldest == slots_.size() || c.deadline_ms < oldest_deadline) {
+        oldest = id;
+        oldest_deadline = c.deadline_ms;
+      }
+    }
+  }
+  return oldest;
 }
 
 Completion UnitScheduler::Check(uint64_t generation, uint64_t unit_id,
@@ -277,6 +315,12 @@ int UnitScheduler::Disown(const std::string& worker) {
 // Only the units with a copy past its deadline are visited (live_), in the
 // order a walk over every unit would take them: highest id first.
 int UnitScheduler::ExpireLeases(int64_t now_ms, std::vector<std::string>* whose) {
+  const auto expired = [&](const Copy& c) {
+    if (c.deadline_ms > now_ms) return false;
+    if (whose != nullptr) whose->push_back(c.worker);
+    return true;
+  };
+  if (lookup_ == Lookup::kScan) return LoseLiveCopies(expired);
   if (live_.empty() || live_.begin()->first > now_ms) return 0;
   std::vector<uint64_t> ids;
   for (auto it = live_.begin(); it != live_.end() && it->first <= now_ms; ++it) {
@@ -285,13 +329,7 @@ int UnitScheduler::ExpireLeases(int64_t now_ms, std::vector<std::string>* whose)
   std::sort(ids.begin(), ids.end(), std::greater<>());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   int n = 0;
-  for (const uint64_t id : ids) {
-    n += LoseLiveCopiesOf(id, [&](const Copy& c) {
-      if (c.deadline_ms > now_ms) return false;
-      if (whose != nullptr) whose->push_back(c.worker);
-      return true;
-    });
-  }
+  for (const uint64_t id : ids) n += LoseLiveCopiesOf(id, expired);
   return n;
 }
 

@@ -54,6 +54,14 @@ enum class Standing {
 
 class UnitScheduler {
  public:
+  // How a request finds its unit among the leased ones, and a lease check
+  // the expired copies: through the indexes below (kIndexed), or by walking
+  // every unit (kScan). The walk is the definition the indexes must match
+  // (tests/coordinator/unit_scheduler_index_test.cc runs both on random
+  // histories); the coordinator uses the indexes.
+  enum class Lookup { kIndexed, kScan };
+  explicit UnitScheduler(Lookup lookup = Lookup::kIndexed) : lookup_(lookup) {}
+
   // Starts generation `generation` with these units, all pending.
   void StartGeneration(uint64_t generation, std::vector<UnitSpec> units);
   // `unit_id` is verified: it stays open until the coordinator completes it
@@ -154,6 +162,12 @@ class UnitScheduler {
   const UnitSpec* AssignWanting(const std::string& worker, int64_t now_ms, int64_t lease_ms,
                                 bool trusted);
   const UnitSpec* AssignBackup(const std::string& worker, int64_t now_ms, int64_t lease_ms);
+  // The walks over every unit (Lookup::kScan): the leased unit short of
+  // trusted copies with the fewest copies, and the one not backed up whose
+  // oldest live copy was leased first, each not held by `worker` (ties to the
+  // lowest id), or slots_.size() for none.
+  uint64_t ScanWanting(const std::string& worker) const;
+  uint64_t ScanBackup(const std::string& worker) const;
   bool HasCopy(const Slot& s, const std::string& worker) const;
   // Puts slot `id` in the indexes below, or takes it out, by its state now;
   // called after every change of a slot's state or copies.
@@ -170,6 +184,7 @@ class UnitScheduler {
   void RequeueIfUncovered(uint64_t id);
   void Answered(const std::string& worker);
 
+  Lookup lookup_;
   uint64_t generation_ = 0;
   std::vector<UnitSpec> units_;
   std::vector<Slot> slots_;

@@ -3,7 +3,8 @@
 # walker episodes.
 foreach(name detmath_test noise_test philox_lanes_test mlp_test lstm_policy_test conv_stack_test
              conv_net_test obs_history_test ranks_test adam_test normalizer_test obs_transform_test
-             es_test actor_critic_test recurrent_actor_critic_test advantages_test)
+             es_test actor_critic_test recurrent_actor_critic_test advantages_test
+             return_stats_test)
   strider_add_test(${name} LIBS strider_common)
 endforeach()
 strider_add_test(policy_runner_test LIBS strider_coordinator strider_worker)

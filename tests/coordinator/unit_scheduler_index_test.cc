@@ -1,5 +1,5 @@
-// The indexed UnitScheduler chooses exactly as the scan over every unit that
-// it replaced (tests/coordinator/unit_scheduler_reference.h): on random sequences of
+// The indexed UnitScheduler chooses exactly as its walk over every unit
+// (UnitScheduler::Lookup::kScan, the definition): on random sequences of
 // every call the coordinator makes, each answer of the two is compared.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "coordinator/unit_scheduler.h"
-#include "tests/coordinator/unit_scheduler_reference.h"
 #include "tests/support/unit_specs.h"
 
 namespace strider::coordinator {
@@ -24,7 +23,7 @@ void CompareOnRandomHistory(uint32_t seed, int steps) {
   std::mt19937 rng(seed);
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<uint32_t>(n)); };
   UnitScheduler a;
-  reference::ReferenceScheduler b;
+  UnitScheduler b(UnitScheduler::Lookup::kScan);
   const int num_workers = 2 + pick(6);
   std::vector<std::string> workers;
   for (int k = 0; k < num_workers; ++k) workers.push_back("w" + std::to_string(k));
@@ -106,7 +105,7 @@ TEST(UnitSchedulerIndex, ChoosesAsTheScanOverEveryUnitOnRandomHistories) {
 // leased, the choices still the scan's.
 TEST(UnitSchedulerIndex, ChoosesAsTheScanAtAGenerationsTail) {
   UnitScheduler a;
-  reference::ReferenceScheduler b;
+  UnitScheduler b(UnitScheduler::Lookup::kScan);
   a.StartGeneration(7, Units(300));
   b.StartGeneration(7, Units(300));
   for (int k = 0; k < 300; ++k) a.RequireTwoResults(k % 3 == 0 ? k : 0);
