@@ -99,7 +99,6 @@ class Coordinator : public PeerService<EsWorker> {
   Status Started(const Status& started);
   void StartGeneration();
   void HandleResult(const std::string& identity, EsWorker& w, const wire::UnitResult& r);
-  void WaitForWorkers();
   void FinishGeneration();
 
   CoordinatorOptions options_;  // config: the checkpoint's, on resume
@@ -253,27 +252,10 @@ void Coordinator::FinishGeneration() {
   }
 }
 
-// --wait-workers N: no generation starts before N workers have joined (or
-// the run is stopped); progress logged every 5 s.
-void Coordinator::WaitForWorkers() {
-  const auto wanted = static_cast<size_t>(std::max(0, options_.wait_workers));
-  if (workers_.size() >= wanted) return;
-  spdlog::info("waiting for {} workers to join before the first generation (--wait-workers)",
-               wanted);
-  int64_t logged_ms = NowMs();
-  while (workers_.size() < wanted && !server_.stopped()) {
-    busy_seconds_ += server_.Poll(50);
-    server_.Tick();
-    if (NowMs() - logged_ms >= 5000) {
-      logged_ms = NowMs();
-      spdlog::info("{} of {} workers joined; waiting (--wait-workers)", workers_.size(), wanted);
-    }
-  }
-  if (!server_.stopped()) spdlog::info("{} workers joined: starting", workers_.size());
-}
-
 void Coordinator::Serve() {
-  WaitForWorkers();
+  // --wait-workers N: no generation starts before N workers have joined.
+  busy_seconds_ += server_.WaitForPeers(static_cast<size_t>(std::max(0, options_.wait_workers)),
+                                        "--wait-workers");
   while (!state_.finished() && !server_.stopped() && !server_.failed()) {
     StartGeneration();
     while (!scheduler_.done() && !server_.stopped()) {

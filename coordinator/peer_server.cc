@@ -118,6 +118,23 @@ void PeerServerBase::Tick() {
   socket_.LogAuthFailures(now);
 }
 
+double PeerServerBase::WaitForPeers(size_t wanted, const std::string& flag) {
+  if (Connected() >= wanted) return 0;
+  spdlog::info("waiting for {} {}s to join before starting ({})", wanted, names_.peer, flag);
+  double busy = 0;
+  int64_t logged_ms = common::NowMs();
+  while (Connected() < wanted && !stopped()) {
+    busy += Poll(50);
+    Tick();
+    if (common::NowMs() - logged_ms >= 5000) {
+      logged_ms = common::NowMs();
+      spdlog::info("{} of {} {}s joined; waiting ({})", Connected(), wanted, names_.peer, flag);
+    }
+  }
+  if (!stopped()) spdlog::info("{} {}s joined: starting", Connected(), names_.peer);
+  return busy;
+}
+
 void PeerServerBase::Write(int64_t step, const RunReport& report, const std::string& where,
                            const std::string& line) {
   if (Status st = reporter_->Write(step, report, where, line); !st.ok()) failure_.Fail(st);

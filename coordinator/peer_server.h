@@ -66,6 +66,10 @@ class PeerServerBase {
   double Poll(int timeout_ms);
   // One turn's upkeep (above), the service's Tick included.
   void Tick();
+  // Polls and ticks until `wanted` peers are connected or the run is
+  // stopped, logging how many have joined every 5 s (`flag` names the
+  // option that asked, for the log); the seconds spent handling messages.
+  double WaitForPeers(size_t wanted, const std::string& flag);
 
   // The reporter's Write (run_reporter.h); a failed write fails the run.
   void Write(int64_t step, const RunReport& report, const std::string& where,
@@ -87,6 +91,7 @@ class PeerServerBase {
   virtual void Handle(proto::RawMessage& m) = 0;
   virtual void WalkPeers(int64_t now_ms) = 0;
   virtual std::set<std::string> Identities() const = 0;
+  virtual size_t Connected() const = 0;
 
   // A HELLO from a new peer while `connected` are held: if that is the
   // socket's max_peers(), it is refused (counted as "full", a fatal REJECT
@@ -188,6 +193,8 @@ class PeerServer : public PeerServerBase {
         },
         [&](const std::string& identity) { Send(identity, wire::HEARTBEAT, wire::Heartbeat{}); });
   }
+
+  size_t Connected() const override { return peers_.size(); }
 
   std::set<std::string> Identities() const override {
     std::set<std::string> ids;
