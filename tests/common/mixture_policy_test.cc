@@ -180,7 +180,8 @@ TEST(GateFit, LearnsARuleItCanRepresentAndRepeatsItself) {
 TEST(MixExperts, AShutGateEvaluatesExactlyAsExpertAAndTheCheckpointReadsBack) {
   auto a = worker::LoadCheckpointPolicy(kLstmExpert);
   auto b = worker::LoadCheckpointPolicy(kMlpExpert);
-  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_OK(a);
+  ASSERT_OK(b);
   auto mix = app::MixExperts(*a, *b, 16, 1);
   ASSERT_TRUE(mix.ok()) << mix.status().message();
   EXPECT_EQ(mix->config.policy, common::PolicyKind::kMixture);
@@ -222,7 +223,8 @@ class CommittedExperts : public ::testing::Test {
   void SetUp() override {
     auto la = worker::LoadCheckpointPolicy(kLstmExpert);
     auto lb = worker::LoadCheckpointPolicy(kMlpExpert);
-    ASSERT_TRUE(la.ok() && lb.ok());
+    ASSERT_OK(la);
+    ASSERT_OK(lb);
     a = std::move(*la);
     b = std::move(*lb);
     auto m = app::MixExperts(a, b, 16, 1);

@@ -45,7 +45,8 @@ TEST(Walker, OutOfRangeActionSaturatesLikeOne) {
     const double s = (t / 10) % 2 == 0 ? 1.0 : -1.0;
     const auto ra = a.Step(Action{5.0 * s, -7.0 * s, 1.5, -3.0});
     const auto rb = b.Step(Action{1.0 * s, -1.0 * s, 1.0, -1.0});
-    ASSERT_TRUE(ra.ok() && rb.ok());
+    ASSERT_OK(ra);
+    ASSERT_OK(rb);
     ASSERT_EQ(ra->obs, rb->obs) << t;
     ASSERT_EQ(ra->reward, rb->reward) << t;
     if (ra->terminated) break;

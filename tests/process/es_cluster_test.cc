@@ -15,6 +15,7 @@
 #include "tests/support/es_params.h"
 #include "tests/support/process.h"
 #include "tests/support/reference_run.h"
+#include "tests/support/status_matchers.h"
 
 namespace strider {
 namespace {
@@ -246,7 +247,8 @@ TEST(EsClusterStop, SameCountsAfterAStopInMidGeneration) {
   ASSERT_EQ(resumed.Wait(120s), 0) << testing::ReadFile(dir + "/coordinator.log");
   auto a = run::LoadCheckpoint(dir);
   auto b = run::LoadCheckpoint(ref);
-  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_OK(a);
+  ASSERT_OK(b);
   EXPECT_EQ(a->generation(), 3u);
   EXPECT_EQ(EsParams(dir), EsParams(ref));
   EXPECT_EQ(a->env_steps(), b->env_steps());

@@ -51,7 +51,8 @@ TEST(NetworkKeys, BothAlgorithmsReadThemByTheSameNames) {
 TEST(NetworkKeys, SavedFilesAndWireMessagesReadBackTheSame) {
   const auto es = ParseConfig<config::EsConfig>(kKeys, "es.toml", {});
   const auto a3c = ParseConfig<config::A3cConfig>(kKeys, "a3c.toml", {});
-  ASSERT_TRUE(es.ok() && a3c.ok());
+  ASSERT_OK(es);
+  ASSERT_OK(a3c);
   const auto es_back = ParseConfig<config::EsConfig>(ConfigToToml(*es), "saved.toml", {});
   ASSERT_TRUE(es_back.ok()) << es_back.status().message();
   ExpectTheKeys(*es_back);
