@@ -76,6 +76,8 @@ struct RunSummary {
   double best_eval = NAN, final_eval = NAN;
   std::optional<double> time_to[3];  // 100, 200, 300
   std::optional<uint64_t> steps_to[3];
+  bool at_first_eval[3] = {false, false, false};  // reached by the run's first evaluation
+  bool warm_start = false;                        // --es-init-from / --a3c-init-from
 };
 
 // The last metrics row's env steps and latest evaluation, for the progress line.
@@ -127,6 +129,7 @@ bool RunFor(const std::string& name, const std::string& dir, double seconds, Run
 void ReadEvalRows(const std::string& dir, RunSummary* s) {
   std::ifstream in(dir + "/metrics.jsonl");
   const double marks[3] = {100, 200, 300};
+  bool first = true;
   for (std::string line; std::getline(in, line);) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     if (!j.is_object() || !j.contains("eval_return") || !j["eval_return"].is_number()) continue;
@@ -136,8 +139,10 @@ void ReadEvalRows(const std::string& dir, RunSummary* s) {
       if (e >= marks[k] && !s->time_to[k]) {
         s->time_to[k] = j.value("elapsed_seconds", 0.0);
         s->steps_to[k] = j.value("env_steps_total", uint64_t{0});
+        s->at_first_eval[k] = first;
       }
     }
+    first = false;
   }
 }
 
@@ -169,6 +174,7 @@ std::optional<RunSummary> RunForBudget(const CompareOptions& o, const std::strin
                                        StopFn stop, TotalsFn totals) {
   RunSummary s;
   s.name = name;
+  s.warm_start = !so.server.init_from.empty();
   const std::string dir = o.out + "/" + folder;
   if (o.seed) so.config.seed = *o.seed;
   RunSummary before;
@@ -245,8 +251,12 @@ std::optional<RunSummary> RunA3c(const CompareOptions& o, const config::A3cConfi
 std::string Table(const std::vector<RunSummary>& runs, const CompareOptions& o,
                   const config::EsConfig& es, const config::A3cConfig& a3c) {
   std::ostringstream t;
+  // A warm-started run that is past a mark at its first evaluation (ES's is
+  // stamped at the end of generation 0, A3C's at step 0) did not get there
+  // in this comparison: its time would only say when that evaluation ran.
   auto to = [&](const RunSummary& r, int k) {
     if (!r.time_to[k]) return std::string("not reached");
+    if (r.at_first_eval[k] && r.warm_start) return std::string("at the start (warm start)");
     return StrFormat("%.0f s (%.2fM steps)", *r.time_to[k],
                      static_cast<double>(*r.steps_to[k]) / 1e6);
   };

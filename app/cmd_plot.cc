@@ -6,8 +6,9 @@
 // steps (env_steps_total) and against wall-clock time (elapsed_seconds).
 // --x steps or --x time draws only one of them. Each run is one colour,
 // labelled with its folder's name: the evaluation return (eval_return, rows
-// where it is not null) as a solid line with points, the population mean
-// return (mean_return) as a thin dashed line.
+// where it is not null) as a solid line with points, the mean return of the
+// training episodes (mean_return: ES's population, A3C's finished training
+// episodes) as a thin dashed line.
 //
 // The data and the gnuplot script are written to a fresh temporary folder,
 // which is removed afterwards unless gnuplot fails (its messages are shown).
@@ -168,7 +169,7 @@ std::string WriteScript(const std::vector<Run>& runs, const PlotOptions& o, cons
       }
       s << (first ? "" : ", \\\n     ") << Quote(base + ".mean") << " using " << column
         << ":3 with lines lw 1 dt 2 lc " << lc << " title "
-        << Quote(runs[k].label + " population mean");
+        << Quote(runs[k].label + " training mean");
       first = false;
     }
     s << "\n";
@@ -247,7 +248,7 @@ int PlotRuns(const std::vector<std::string>& runs, const std::string& out, const
 
 void RegisterPlot(CLI::App& app, Commands& commands) {
   auto [cmd, o] = commands.Add<PlotOptions>(
-      app, "plot", "Learning curves (evaluation and population mean return) of runs, with gnuplot",
+      app, "plot", "Learning curves (evaluation and training mean return) of runs, with gnuplot",
       RunPlot);
   cmd->add_option("runs", o->runs, "Run folders (each with a metrics.jsonl)")->required();
   cmd->add_option("--out", o->out, "The picture, FILE.png")->required();

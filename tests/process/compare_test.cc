@@ -56,6 +56,30 @@ TEST(Compare, EachAlgorithmsHardcoreConfigAndWarmStart) {
   EXPECT_EQ(Count(ReadFile(log), "warm start from"), 2u) << ReadFile(log);
 }
 
+// Warm-started from the trained normal walkers, both runs are past 300 at
+// their first evaluation: the "time to" rows say so, rather than the time
+// that evaluation happened to be stamped with (ES's, at the end of
+// generation 0).
+TEST(Compare, AWarmStartAlreadyPastAMarkIsReportedAsSuch) {
+  const std::string root = FreshDir("compare-warm");
+  Write(root + "/es.toml", "population = 8\neval_every = 1\neval_episodes = 2\n");
+  Write(root + "/a3c.toml", "envs_per_learner = 2\neval_every_steps = 2000\neval_episodes = 2\n");
+  const std::string log = root + "/log";
+  Process p({"compare", "--seconds", "4", "--workers", "1", "--final-episodes", "2", "--es-config",
+             root + "/es.toml", "--a3c-config", root + "/a3c.toml", "--es-init-from",
+             kPolicies + "es_bipedal_walker.pb", "--a3c-init-from",
+             kPolicies + "a3c_bipedal_walker.pb", "--out", root + "/out"},
+            log);
+  ASSERT_TRUE(p.started());
+  ASSERT_EQ(p.Wait(std::chrono::seconds(120)), 0) << ReadFile(log);
+  const std::string md = ReadFile(root + "/out/comparison.md");
+  for (int mark : {100, 200, 300}) {
+    const std::string row = "| time to evaluation return " + std::to_string(mark) +
+                            " | at the start (warm start) | at the start (warm start) |";
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  }
+}
+
 // Stopped 2 s into ES's 6: ES checkpoints, A3C never starts, the log says
 // how to continue. A --resume of another command is refused; the same
 // command's resumes the same ES run for the rest of its budget, then runs
