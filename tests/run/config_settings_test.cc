@@ -4,6 +4,7 @@
 // built on them change no byte: every committed checkpoint's config reads
 // back to the same wire bytes, and every committed run folder's config.toml
 // to the same text (but for the keys its writer did not have yet).
+// Every example config in configs/ loads and validates.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -172,6 +173,29 @@ TEST(ConfigSettings, CommittedConfigFilesKeepTheirText) {
     ++n;
   }
   EXPECT_GT(n, 10);
+}
+
+// Every example config in configs/ loads as its algorithm's (the file name
+// says which: es_* or a3c_*) and passes validation, as `strider train
+// --config` would read it: a key renamed or a range narrowed breaks no
+// committed recipe unnoticed.
+TEST(ConfigSettings, EveryShippedConfigLoadsAndValidates) {
+  int es = 0, a3c = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(STRIDER_SOURCE_DIR) / "configs")) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(name);
+    if (name.rfind("a3c_", 0) == 0) {
+      EXPECT_OK(run::LoadConfigFile<config::A3cConfig>(e.path().string()));
+      ++a3c;
+    } else {
+      ASSERT_EQ(name.rfind("es_", 0), 0u) << "configs/ holds es_*.toml and a3c_*.toml only";
+      EXPECT_OK(run::LoadConfigFile<config::EsConfig>(e.path().string()));
+      ++es;
+    }
+  }
+  EXPECT_GT(es, 10);
+  EXPECT_GT(a3c, 3);
 }
 
 }  // namespace
