@@ -407,7 +407,8 @@ void RegisterCompare(CLI::App& app, Commands& commands) {
   cmd->add_option("--a3c-config", o->a3c_config,
                   "A3C run configuration (TOML, config/a3c_config.h)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--es-init-from", o->es_init_from, "Warm-start ES from this ES checkpoint")
+  cmd->add_option("--es-init-from", o->es_init_from,
+                  "Warm-start ES from this checkpoint (ES's, or an A3C one's policy)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--a3c-init-from", o->a3c_init_from, "Warm-start A3C from this A3C checkpoint")
       ->check(CLI::ExistingFile);

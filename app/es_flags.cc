@@ -15,9 +15,9 @@ void AddEsFlags(CLI::App* cmd, EsFlags* f) {
   AddSettingFlags(cmd, config::EsSettings(), &f->settings);
   cmd->add_option("--out", f->out, "Run folder: config.toml, checkpoints/, metrics.jsonl");
   cmd->add_option("--init-from", f->init_from,
-                  "Warm start: begin from this checkpoint's policy and observation statistics "
-                  "(the same network, or an MLP into an LSTM with the same history and hidden "
-                  "layers), with a fresh optimizer")
+                  "Warm start: begin from this checkpoint's policy and observation statistics, "
+                  "an ES or an A3C one's (the same network, or an MLP into an LSTM with the "
+                  "same history and hidden layers), with a fresh optimizer")
       ->check(CLI::ExistingPath);
   cmd->add_flag("--resume", f->resume,
                 "Continue the run in --out from its latest checkpoint, bit-identically "

@@ -80,10 +80,10 @@ StatusOr<std::vector<float>> WarmStartParams(const PolicySpec& from,
                                              const PolicySpec& to,
                                              const std::vector<float>& to_init) {
   if (static_cast<int>(from_params.size()) != PolicyNumParams(from)) {
-    return Status::InvalidArgument("it holds " + std::to_string(from_params.size()) +
-                                   " parameters, its configuration's network has " +
-                                   std::to_string(PolicyNumParams(from)) +
-                                   "; the checkpoint is damaged");
+    return Status::CorruptData("it holds " + std::to_string(from_params.size()) +
+                               " parameters, its configuration's network has " +
+                               std::to_string(PolicyNumParams(from)) +
+                               "; the checkpoint is damaged");
   }
   // The same input stage and units, or the parameters would mean another function.
   const bool same_stack = from.history == to.history && from.hidden == to.hidden &&

@@ -79,7 +79,8 @@ std::string DescribePolicy(const PolicySpec& spec);
 //    LstmFromMlp (lstm_policy.h) with the convolutions' and the cell's
 //    parameters from to_init, which acts exactly as the MLP until training
 //    changes it;
-//  - anything else: an error naming both networks.
+//  - anything else: an error naming both networks (kInvalidArgument; a
+//    parameter count that is not `from`'s network's: kCorruptData).
 StatusOr<std::vector<float>> WarmStartParams(const PolicySpec& from,
                                              const std::vector<float>& from_params,
                                              const PolicySpec& to,

@@ -5,6 +5,7 @@
 #include "config/es_settings.h"
 #include "coordinator/run_start.h"
 #include "proto/convert.h"
+#include "run/a3c_checkpoint.h"
 #include "run/config_file.h"
 #include "run/run_files.h"
 #include "run/settings_toml.h"
@@ -81,7 +82,7 @@ Status StartEsRun(const std::string& init_from, EsState* state, ServerSocket* so
                run::toml_keys::DescribeSettings(state->config(), config::EsSettings()));
   if (init_from.empty()) return Status::Ok();
   bool checksummed = true;
-  auto init = run::LoadCheckpoint(init_from, &checksummed);
+  auto init = run::LoadWarmStartCheckpoint(init_from, &checksummed);  // ES's, or A3C's policy
   if (!init.ok()) return init.status().Context("cannot warm-start");
   if (!checksummed) {
     spdlog::warn("{} has no checksum (written by an older strider): it cannot be checked",

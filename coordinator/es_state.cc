@@ -235,8 +235,10 @@ Status EsState::WarmStartFrom(const wire::EsCheckpoint& c) {
   if (!stats.ok()) return Status::CorruptData("warm-start checkpoint " + stats.status().message());
   auto params = common::WarmStartParams(
       *from, std::vector<float>(c.params().begin(), c.params().end()), config_, params_);
-  if (!params.ok())
-    return Status::CorruptData("warm-start checkpoint: " + params.status().message());
+  // Its kind kept: a network that does not fit is the caller's choice to
+  // mend (kInvalidArgument), a parameter count that is not its network's a
+  // damaged file (kCorruptData).
+  if (!params.ok()) return params.status().Context("warm-start checkpoint");
   params_ = std::move(*params);
   obs_totals_ = *stats;
   ClearUnitStats();

@@ -87,6 +87,29 @@ StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir
   return ParseA3cCheckpoint(file->bytes, file->path);
 }
 
+std::vector<float> A3cPolicyParams(const A3cCheckpointData& ckpt) {
+  const int n = common::ActorCritic(config::A3cShape(ckpt.config)).policy_params();
+  return {ckpt.message.params().begin(), ckpt.message.params().begin() + n};
+}
+
+StatusOr<wire::EsCheckpoint> LoadWarmStartCheckpoint(const std::string& path_or_run_dir,
+                                                     bool* checksummed) {
+  auto file = ReadCheckpointBytes(path_or_run_dir);
+  if (!file.ok()) return file.status();
+  if (checksummed != nullptr) *checksummed = file->checksummed;
+  auto kind = CheckpointAlgorithm(file->bytes, file->path);
+  if (!kind.ok()) return kind.status();
+  if (*kind == CheckpointKind::kEs) return ParseCheckpoint(file->bytes, file->path);
+  auto a3c = ParseA3cCheckpoint(file->bytes, file->path);
+  if (!a3c.ok()) return a3c.status();
+  wire::EsCheckpoint es;
+  proto::ToWire(config::PolicyConfigOf(a3c->config), es.mutable_config());
+  const std::vector<float> params = A3cPolicyParams(*a3c);
+  es.mutable_params()->Assign(params.begin(), params.end());
+  proto::ToWire(a3c->obs_totals, es.mutable_obs_totals());
+  return es;
+}
+
 Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt) {
   char name[64];
   std::snprintf(name, sizeof name, "steps-%010llu.pb",

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "base/status.h"
 #include "common/normalizer.h"
@@ -35,6 +36,20 @@ struct A3cCheckpointData {
 };
 StatusOr<A3cCheckpointData> ParseA3cCheckpoint(std::string_view bytes, const std::string& name);
 StatusOr<A3cCheckpointData> LoadA3cCheckpoint(const std::string& path_or_run_dir);
+
+// An A3C checkpoint's noise-free policy: its mean network (an MLP, or the
+// LSTM cell and its head, the convolutions, the mixture) is the ES policy
+// network of config::PolicyConfigOf(config) whose parameters are the first
+// policy_params() of the checkpoint's.
+std::vector<float> A3cPolicyParams(const A3cCheckpointData& ckpt);
+
+// A checkpoint to warm-start an ES run from: an ES checkpoint as it is, or
+// an A3C checkpoint's noise-free policy and observation statistics as an ES
+// checkpoint of generation 0 (its config PolicyConfigOf the A3C one's; no
+// optimizer state, which a warm start does not take). *checksummed (if
+// given) says whether the file had a checksum.
+StatusOr<wire::EsCheckpoint> LoadWarmStartCheckpoint(const std::string& path_or_run_dir,
+                                                     bool* checksummed = nullptr);
 
 // checkpoints/latest.pb and checkpoints/steps-<env steps>.pb of `run_dir`.
 Status SaveA3cCheckpoint(const std::string& run_dir, const wire::A3cCheckpoint& ckpt);

@@ -18,18 +18,15 @@ namespace strider::worker {
 
 namespace {
 
-// An A3C checkpoint's noise-free policy: its mean network (an MLP, or the
-// LSTM cell and its head) is an ES policy of the same layout, the first
-// policy_params() parameters.
+// An A3C checkpoint's noise-free policy (run::A3cPolicyParams).
 StatusOr<CheckpointPolicy> FromA3c(const run::CheckpointBytes& file) {
   auto ckpt = run::ParseA3cCheckpoint(file.bytes, file.path);
   if (!ckpt.ok()) return ckpt.status();
   CheckpointPolicy p;
   p.algorithm = "a3c";
   p.config = config::PolicyConfigOf(ckpt->config);
-  const int n = common::ActorCritic(config::A3cShape(ckpt->config)).policy_params();
-  assert(n == common::PolicyNumParams(p.config));
-  p.params.assign(ckpt->message.params().begin(), ckpt->message.params().begin() + n);
+  p.params = run::A3cPolicyParams(*ckpt);
+  assert(static_cast<int>(p.params.size()) == common::PolicyNumParams(p.config));
   p.normalizer.Update(ckpt->obs_totals);
   p.obs_totals = ckpt->obs_totals;
   p.generation = ckpt->message.env_steps();

@@ -7,6 +7,7 @@
 # through the tools; robust fitness; hostile and lying peers; BYE.
 strider_add_test(es_cluster_test LIBS strider_coordinator nlohmann_json::nlohmann_json)
 strider_add_test(es_lstm_test LIBS strider_coordinator)
+strider_add_test(es_from_a3c_test LIBS strider_coordinator)
 strider_add_test(es_mixture_test LIBS strider_coordinator)
 strider_add_test(robust_fitness_process_test LIBS strider_run)
 strider_add_test(es_hostile_test LIBS strider_coordinator strider_worker)
