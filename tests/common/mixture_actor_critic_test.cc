@@ -181,8 +181,9 @@ TEST(MixtureActorCritic, AnEpisodeEndIsAsTwoSequences) {
 // a real hardcore episode (the float policy acting, its normaliser), the
 // double mean is the float action to 1e-5 at every step.
 TEST(MixtureActorCritic, MeanIsTheCommittedEsMixtureOverARealEpisode) {
-  auto walker_policy = worker::LoadCheckpointPolicy(std::string(STRIDER_SOURCE_DIR) +
-                                                    "/policies/es_hardcore_walker.pb");
+  auto walker_policy =
+      worker::LoadCheckpointPolicy(std::string(STRIDER_SOURCE_DIR) +
+                                   "/docs/results/runs/es_hardcore_robust/checkpoints/best.pb");
   ASSERT_TRUE(walker_policy.ok()) << walker_policy.status().message();
   const config::EsConfig& es_config = walker_policy->config;
   ASSERT_EQ(es_config.policy, PolicyKind::kMixture);

@@ -149,7 +149,8 @@ TEST(A3cRunRecord, AWarmStartTakesTheParametersOfTheSameNetworkOnly) {
 // the observation statistics are the ES run's. Another gate is refused,
 // naming both networks.
 TEST(A3cRunRecord, AWarmStartFromAnEsMixtureNeedsItsGate) {
-  const std::string path = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
+  const std::string path =
+      std::string(STRIDER_SOURCE_DIR) + "/docs/results/runs/es_hardcore_robust/checkpoints/best.pb";
   auto es = run::LoadCheckpoint(path);
   ASSERT_TRUE(es.ok()) << es.status().message();
   config::A3cConfig c = Small();
@@ -199,7 +200,8 @@ TEST(A3cRunRecord, TheMixtureConfigsWarmStartFromTheCommittedWalker) {
   for (const config::A3cConfig* c : {&*critic, &*policy}) {
     A3cRunRecord run(*c);
     ServerSocket socket;
-    const Status s = StartA3cRun(source + "/policies/es_hardcore_walker.pb", &run, &socket);
+    const Status s = StartA3cRun(
+        source + "/docs/results/runs/es_hardcore_robust/checkpoints/best.pb", &run, &socket);
     EXPECT_TRUE(s.ok()) << s.message();
   }
 }

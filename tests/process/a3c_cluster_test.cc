@@ -494,7 +494,8 @@ TEST(A3cCluster, WarmStartFromAnEsPolicyAndAValueWarmUp) {
 
   const std::string other = FreshDir("a3c-es-warm-other");
   Process q({"train", "--algo", "a3c", "--workers", "1", "--quiet", "--out", other, "--init-from",
-             std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb"},
+             std::string(STRIDER_SOURCE_DIR) +
+                 "/docs/results/runs/es_hardcore_robust/checkpoints/best.pb"},
             other + "/log");
   EXPECT_NE(q.Wait(60s), 0);
   const std::string log = testing::ReadFile(other + "/log");
@@ -526,7 +527,8 @@ double EvaluateOnSeed(const std::string& path, uint64_t seed, const std::string&
 // so is the run's initial checkpoint's; after the value warm-up the policy
 // trains. Its checkpoint is a policy inspect names and render runs.
 TEST(A3cCluster, WarmStartAMixtureFromTheCommittedEsMixture) {
-  const std::string es_walker = std::string(STRIDER_SOURCE_DIR) + "/policies/es_hardcore_walker.pb";
+  const std::string es_walker =
+      std::string(STRIDER_SOURCE_DIR) + "/docs/results/runs/es_hardcore_robust/checkpoints/best.pb";
   auto es = run::LoadCheckpoint(es_walker);
   ASSERT_TRUE(es.ok()) << es.status().message();
   const std::string es_params = testing::EsParams(es_walker);
