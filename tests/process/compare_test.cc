@@ -26,13 +26,13 @@ const std::string kPolicies = std::string(STRIDER_SOURCE_DIR) + "/policies/";
 
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-TEST(Compare, EachAlgorithmsHardcoreConfigAndWarmStart) {
-  const std::string root = FreshDir("compare-hardcore");
-  Write(root + "/es.toml",
-        "hardcore = true\npopulation = 8\neval_every = 1\neval_episodes = 2\n"
-        "max_episode_steps = 200\n");
-  Write(root + "/a3c.toml",
-        "hardcore = true\nenvs_per_learner = 2\neval_every_steps = 2000\neval_episodes = 2\n");
+// A 4-second comparison in `root` with these configs, each warm-started from
+// its committed normal walker, on one worker; fails the test if it does not
+// finish. Its log is root/log, its table root/out/comparison.md.
+void CompareWarmStarted(const std::string& root, const std::string& es_toml,
+                        const std::string& a3c_toml) {
+  Write(root + "/es.toml", es_toml);
+  Write(root + "/a3c.toml", a3c_toml);
   const std::string log = root + "/log";
   Process p({"compare", "--seconds", "4", "--workers", "1", "--final-episodes", "2", "--es-config",
              root + "/es.toml", "--a3c-config", root + "/a3c.toml", "--es-init-from",
@@ -41,6 +41,16 @@ TEST(Compare, EachAlgorithmsHardcoreConfigAndWarmStart) {
             log);
   ASSERT_TRUE(p.started());
   ASSERT_EQ(p.Wait(std::chrono::seconds(120)), 0) << ReadFile(log);
+}
+
+TEST(Compare, EachAlgorithmsHardcoreConfigAndWarmStart) {
+  const std::string root = FreshDir("compare-hardcore");
+  ASSERT_NO_FATAL_FAILURE(CompareWarmStarted(
+      root,
+      "hardcore = true\npopulation = 8\neval_every = 1\neval_episodes = 2\n"
+      "max_episode_steps = 200\n",
+      "hardcore = true\nenvs_per_learner = 2\neval_every_steps = 2000\neval_episodes = 2\n"));
+  const std::string log = root + "/log";
   const std::string md = ReadFile(root + "/out/comparison.md");
   EXPECT_NE(md.find("on BipedalWalkerHardcore-v3"), std::string::npos) << md;
   EXPECT_NE(md.find("--es-config " + root + "/es.toml"), std::string::npos) << md;
@@ -62,16 +72,9 @@ TEST(Compare, EachAlgorithmsHardcoreConfigAndWarmStart) {
 // generation 0).
 TEST(Compare, AWarmStartAlreadyPastAMarkIsReportedAsSuch) {
   const std::string root = FreshDir("compare-warm");
-  Write(root + "/es.toml", "population = 8\neval_every = 1\neval_episodes = 2\n");
-  Write(root + "/a3c.toml", "envs_per_learner = 2\neval_every_steps = 2000\neval_episodes = 2\n");
-  const std::string log = root + "/log";
-  Process p({"compare", "--seconds", "4", "--workers", "1", "--final-episodes", "2", "--es-config",
-             root + "/es.toml", "--a3c-config", root + "/a3c.toml", "--es-init-from",
-             kPolicies + "es_bipedal_walker.pb", "--a3c-init-from",
-             kPolicies + "a3c_bipedal_walker.pb", "--out", root + "/out"},
-            log);
-  ASSERT_TRUE(p.started());
-  ASSERT_EQ(p.Wait(std::chrono::seconds(120)), 0) << ReadFile(log);
+  ASSERT_NO_FATAL_FAILURE(
+      CompareWarmStarted(root, "population = 8\neval_every = 1\neval_episodes = 2\n",
+                         "envs_per_learner = 2\neval_every_steps = 2000\neval_episodes = 2\n"));
   const std::string md = ReadFile(root + "/out/comparison.md");
   for (int mark : {100, 200, 300}) {
     const std::string row = "| time to evaluation return " + std::to_string(mark) +
